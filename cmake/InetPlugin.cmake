@@ -1,0 +1,29 @@
+# inet_add_plugin(NAME SOURCES src... [LIBRARIES lib...] [OUTPUT_DIR dir] [NO_INSTALL])
+#
+# Builds an ImageNets plug-in: a Qt plug-in (MODULE library) that links LogicNet and
+# lands in lib/imagenets/plugins of the build tree and of the install tree, where the
+# core finds it without any environment variable. The plug-in's JSON metadata file must
+# be named NAME.json and sit beside its sources (Q_PLUGIN_METADATA(... FILE "NAME.json")).
+function(inet_add_plugin name)
+  cmake_parse_arguments(P "NO_INSTALL" "OUTPUT_DIR" "SOURCES;LIBRARIES" ${ARGN})
+  add_library(${name} MODULE ${P_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+  if(TARGET LogicNet)
+    target_link_libraries(${name} PRIVATE LogicNet ${P_LIBRARIES})
+  else()
+    target_link_libraries(${name} PRIVATE ImageNets::LogicNet ${P_LIBRARIES})
+  endif()
+  if(COMMAND inet_set_warnings)
+    inet_set_warnings(${name})
+  endif()
+  if(NOT P_OUTPUT_DIR AND DEFINED INET_PLUGIN_OUTPUT_DIR)
+    set(P_OUTPUT_DIR ${INET_PLUGIN_OUTPUT_DIR})
+  endif()
+  if(P_OUTPUT_DIR)
+    set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${P_OUTPUT_DIR})
+  endif()
+  set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+  if(NOT P_NO_INSTALL AND DEFINED INET_PLUGIN_SUBDIR)
+    install(TARGETS ${name} LIBRARY DESTINATION ${INET_PLUGIN_SUBDIR})
+  endif()
+endfunction()

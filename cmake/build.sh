@@ -1,0 +1,30 @@
+#!/bin/sh
+# ImageNets set-up, build and run on Debian 12. Installs what it needs (apt-get, as root).
+#
+#   cmake/build.sh run    build, then run the main job: the Designer on a demo net when a
+#                         display is available, else the headless runner on a demo net
+#   cmake/build.sh test   build everything (warnings are errors) and run all tests
+set -e
+cd "$(dirname "$0")/.."
+what=${1:-run}
+./cmake/install-deps.sh
+jobs=$(nproc 2>/dev/null || echo 2)
+case "$what" in
+  run)
+    cmake --preset release >/dev/null
+    cmake --build --preset release -j "$jobs"
+    mkdir -p out
+    echo "== inet-run nets/gray-threshold.inet (the paper's Table 4 task) =="
+    ./build/release/bin/inet-run nets/gray-threshold.inet --set threshold.value=97 \
+        --save threshold.image=out/gray-threshold.png --print threshold.threshold --profile
+    ;;
+  test)
+    cmake --preset ci
+    cmake --build --preset ci -j "$jobs"
+    ctest --preset ci -j "$jobs"
+    ;;
+  *)
+    echo "usage: cmake/build.sh run|test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,21 @@
+#!/bin/sh
+# Installs every Debian 12 package ImageNets needs to build, test and run.
+# Runs apt-get as root (directly, or through sudo when available).
+set -e
+PKGS="build-essential cmake ninja-build ccache pkg-config file
+qt6-base-dev libqt6opengl6-dev libgl-dev
+libopencv-dev opencv-doc opencv-data
+libpcl-dev libeigen3-dev libtinyxml2-dev libtbb-dev
+libgtest-dev libgmock-dev libbenchmark-dev
+liburdfdom-dev libassimp-dev
+xvfb xauth"
+if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
+missing=""
+for p in $PKGS; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  echo "Installing Debian packages:$missing"
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends $missing
+fi

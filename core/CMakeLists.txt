@@ -1,0 +1,44 @@
+# LogicNet: the core library. QtCore only (plug-in loading); never QtGui or QtWidgets.
+add_library(LogicNet SHARED
+  src/Block.cpp
+  src/BlockInfo.cpp
+  src/BlockRegistry.cpp
+  src/CoreBlocks.cpp
+  src/Events.cpp
+  src/Executor.cpp
+  src/FeedbackController.cpp
+  src/Net.cpp
+  src/NetFile.cpp
+  src/Param.cpp
+  src/PluginManager.cpp
+  src/Session.cpp
+  src/Types.cpp
+  src/Value.cpp
+)
+add_library(ImageNets::LogicNet ALIAS LogicNet)
+target_include_directories(LogicNet PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(LogicNet
+  PUBLIC Qt6::Core opencv_core Eigen3::Eigen
+  PRIVATE TBB::tbb tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
+target_compile_definitions(LogicNet PRIVATE INET_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(LogicNet PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME LogicNet)
+inet_set_warnings(LogicNet)
+
+# The point-cloud payload type: header-only, for the blocks that use clouds.
+find_package(PCL 1.13 QUIET COMPONENTS common)
+if(PCL_FOUND)
+  add_library(LogicNetPointCloud INTERFACE)
+  add_library(ImageNets::PointCloud ALIAS LogicNetPointCloud)
+  target_link_libraries(LogicNetPointCloud INTERFACE LogicNet ${PCL_COMMON_LIBRARIES})
+  target_include_directories(LogicNetPointCloud SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+endif()
+
+install(TARGETS LogicNet EXPORT ImageNetsTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/logicnet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+add_subdirectory(tools)

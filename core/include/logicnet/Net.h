@@ -1,0 +1,181 @@
+#pragma once
+// The net (the paper's CImageNet): blocks, links, feedback rules, layout.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "logicnet/Block.h"
+#include "logicnet/BlockRegistry.h"
+
+namespace inet {
+
+/// A link (the paper's delta): output `fromPort` of block `fromBlock` into input `toPort`
+/// of block `toBlock`. A feedback link ends at the "feedback" input that a feedback rule
+/// gives its block.
+struct Link {
+  int fromBlock = 0;
+  std::string fromPort;
+  int toBlock = 0;
+  std::string toPort;
+  bool feedback = false;
+  bool operator==(const Link&) const = default;
+};
+
+/// The name of the input a feedback rule adds to its block, and of the output that carries
+/// the loop's history (a matrix with one row per iteration: parameter values, criterion).
+inline constexpr const char* FeedbackInput = "feedback";
+inline constexpr const char* HistoryOutput = "history";
+
+enum class Objective { None, Goal, Minimize, Maximize };
+enum class Strategy { Sweep, Bisect, Golden };
+const char* toString(Objective o);
+const char* toString(Strategy s);
+std::optional<Objective> objectiveFromString(std::string_view s);
+std::optional<Strategy> strategyFromString(std::string_view s);
+
+/// A parameter a feedback rule drives, over [from, to] in steps of `step`.
+struct FeedbackParam {
+  std::string name;
+  double from = 0, to = 0, step = 1;
+  std::optional<double> initial;  ///< bump-free start value of the first pass
+  bool operator==(const FeedbackParam&) const = default;
+};
+
+/// The rule of a feedback block (the paper's B_F): how its parameter changes from one
+/// iteration to the next, and when the loop stops.
+struct FeedbackRule {
+  int block = 0;
+  std::vector<FeedbackParam> params;
+  Objective objective = Objective::None;
+  Strategy strategy = Strategy::Sweep;
+  double goalMin = 0, goalMax = 0;  ///< Objective::Goal: stop once the criterion is inside
+  std::vector<double> ignore;       ///< criterion values that never count (the paper ignores 0)
+  int maxIterations = 0;            ///< mandatory bound on re-runs, > 0
+  double timeLimit = 0;             ///< seconds; 0 = none
+  bool operator==(const FeedbackRule&) const = default;
+};
+
+/// An inner parameter offered as a parameter of the sub-net block that runs this net.
+struct ExposedParam {
+  int block = 0;
+  std::string param;
+  std::string as;
+  bool operator==(const ExposedParam&) const = default;
+};
+
+/// One thing that keeps a net from running, naming the block (-1: the whole net).
+struct Problem {
+  int blockId = -1;
+  std::string text;
+};
+
+/// A net of blocks. Owns its blocks. Not thread-safe: edit it only while it does not run.
+///
+///   Net net;
+///   int load = net.addBlock("IO/LoadImage", "load");
+///   int thr = net.addBlock("Segmentation/Threshold");
+///   if (auto why = net.connect({load, "image", thr, "image"}); !why.empty()) ...;
+///   for (const Problem& p : net.validate()) std::cerr << p.text << '\n';
+class Net {
+ public:
+  explicit Net(const BlockRegistry& registry = BlockRegistry::global());
+  ~Net();
+  Net(const Net&) = delete;
+  Net& operator=(const Net&) = delete;
+
+  const BlockRegistry& registry() const { return *registry_; }
+
+  /// Adds a block of a registered type and returns its id. `name` must be unique and made
+  /// of letters, digits, '_' and '-'; empty picks one from the type ("threshold2"). id 0
+  /// picks the next free id. Throws Error for an unknown type, a taken name or id.
+  int addBlock(std::string_view type, std::string name = {}, int id = 0);
+  /// Adds a block instance made elsewhere (a placeholder, a block built by hand).
+  int addBlock(std::unique_ptr<Block> block, std::string name = {}, int id = 0);
+  /// Removes a block with its links and feedback rule.
+  void removeBlock(int id);
+  void renameBlock(int id, std::string name);
+
+  Block* block(int id) const;
+  Block* blockByName(std::string_view name) const;
+  /// Ids in ascending order.
+  std::vector<int> blockIds() const;
+  std::size_t blockCount() const { return nodes_.size(); }
+
+  /// Links two ports. Returns "" on success, otherwise why not: an unknown block or port,
+  /// incompatible types ("image output into double input"), an input already linked.
+  std::string connect(const Link& link);
+  /// Like connect(), replacing a link already in the input (one step for undo).
+  std::string replaceLink(const Link& link);
+  /// Removes the link into (toBlock, toPort); false if there is none.
+  bool disconnect(int toBlock, std::string_view toPort);
+  const std::vector<Link>& links() const { return links_; }
+  /// The link into an input, or nullptr.
+  const Link* linkInto(int toBlock, std::string_view toPort) const;
+  /// Why `link` would be refused, "" if it is fine (does not check for an existing link).
+  std::string checkLink(const Link& link) const;
+
+  /// Sets (replaces) the feedback rule of a block. Returns "" or the reason it is refused.
+  std::string setFeedback(const FeedbackRule& rule);
+  void removeFeedback(int block);
+  const FeedbackRule* feedback(int block) const;
+  const std::vector<FeedbackRule>& feedbackRules() const { return rules_; }
+
+  std::string exposeParam(const ExposedParam& e);
+  const std::vector<ExposedParam>& exposedParams() const { return exposed_; }
+
+  /// Sets a parameter by "blockName.param" text (as in --set); throws ParamError.
+  void setParamText(std::string_view blockDotParam, std::string_view text);
+
+  void setPosition(int id, double x, double y);
+  std::pair<double, double> position(int id) const;
+
+  const std::string& description() const { return description_; }
+  void setDescription(std::string d) { description_ = std::move(d); }
+  /// Designer state kept verbatim on round trip (an XML fragment).
+  const std::string& designerState() const { return designerState_; }
+  void setDesignerState(std::string xml) { designerState_ = std::move(xml); }
+  /// Where the net was loaded from ("" when built in memory).
+  const std::string& fileName() const { return fileName_; }
+  void setFileName(std::string f) { fileName_ = std::move(f); }
+
+  /// Every problem at once: unknown block types, missing required inputs, type mismatches,
+  /// cycles without a feedback link, feedback rules that do not fit, broken sub-nets.
+  std::vector<Problem> validate() const;
+
+  /// Changes with every structural edit (blocks, links, rules); the executor recompiles.
+  std::uint64_t structureVersion() const { return version_; }
+  void markAllDirty();
+  /// Calls reset() on every block (sequences restart) and marks them dirty.
+  void resetAll();
+
+  /// Ids of blocks downstream of `id` along non-feedback links, `id` first, in topological
+  /// order (the paper's extended post blocks).
+  std::vector<int> downstream(int id) const;
+
+ private:
+  struct Node {
+    std::unique_ptr<Block> block;
+    double x = 0, y = 0;
+  };
+  std::string uniqueName(std::string_view base) const;
+  const PortSpec* inputSpec(int block, std::string_view port) const;
+  const PortSpec* outputSpec(int block, std::string_view port) const;
+
+  const BlockRegistry* registry_;
+  std::map<int, Node> nodes_;
+  std::vector<Link> links_;
+  std::vector<FeedbackRule> rules_;
+  std::vector<ExposedParam> exposed_;
+  std::string description_, designerState_, fileName_;
+  std::uint64_t version_ = 1;
+};
+
+/// True when `name` is a valid block name.
+bool isValidBlockName(std::string_view name);
+
+}  // namespace inet

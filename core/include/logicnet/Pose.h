@@ -1,0 +1,7 @@
+#pragma once
+#include <Eigen/Geometry>
+
+namespace inet {
+/// A rigid transform, the payload of type::Pose.
+using Pose = Eigen::Isometry3d;
+}  // namespace inet

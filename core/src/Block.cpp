@@ -1,0 +1,217 @@
+#include "logicnet/Block.h"
+
+#include <filesystem>
+
+#include "RunState.h"
+
+namespace inet {
+
+Block::~Block() = default;
+
+namespace {
+template <class V>
+int indexOf(const V& specs, std::string_view name) {
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (specs[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
+int Block::inputIndex(std::string_view port) const { return indexOf(inputs(), port); }
+int Block::outputIndex(std::string_view port) const { return indexOf(outputs(), port); }
+int Block::paramIndex(std::string_view name) const { return indexOf(params(), name); }
+
+const ParamSpec* Block::findParam(std::string_view name) const {
+  int i = paramIndex(name);
+  return i < 0 ? nullptr : &params()[static_cast<std::size_t>(i)];
+}
+
+const ParamValue& Block::paramValue(std::string_view name) const {
+  int i = paramIndex(name);
+  if (i < 0) throw ParamError(name_ + ": " + type() + " has no parameter '" + std::string(name) + "'");
+  return values_[static_cast<std::size_t>(i)];
+}
+
+template <>
+std::int64_t Block::param<std::int64_t>(std::string_view name) const {
+  const ParamValue& v = paramValue(name);
+  if (auto* i = std::get_if<std::int64_t>(&v)) return *i;
+  if (auto* d = std::get_if<double>(&v)) return static_cast<std::int64_t>(*d);
+  if (auto* b = std::get_if<bool>(&v)) return *b;
+  // Enum: the index of the choice
+  const ParamSpec* spec = findParam(name);
+  for (std::size_t k = 0; k < spec->choices.size(); ++k)
+    if (spec->choices[k] == std::get<std::string>(v)) return static_cast<std::int64_t>(k);
+  throw ParamError(name_ + "." + std::string(name) + ": not a number");
+}
+
+template <>
+int Block::param<int>(std::string_view name) const {
+  return static_cast<int>(param<std::int64_t>(name));
+}
+
+template <>
+double Block::param<double>(std::string_view name) const {
+  const ParamValue& v = paramValue(name);
+  if (auto* d = std::get_if<double>(&v)) return *d;
+  return static_cast<double>(param<std::int64_t>(name));
+}
+
+template <>
+bool Block::param<bool>(std::string_view name) const {
+  const ParamValue& v = paramValue(name);
+  if (auto* b = std::get_if<bool>(&v)) return *b;
+  return param<std::int64_t>(name) != 0;
+}
+
+template <>
+std::string Block::param<std::string>(std::string_view name) const {
+  return formatParam(paramValue(name));
+}
+
+void Block::setParam(std::string_view name, const ParamValue& v) {
+  int i = paramIndex(name);
+  if (i < 0) {
+    std::string known;
+    for (const auto& p : params()) known += (known.empty() ? "" : ", ") + p.name;
+    throw ParamError(name_ + ": " + type() + " has no parameter '" + std::string(name) + "'" +
+                     (known.empty() ? std::string(" (it has none)") : " (it has " + known + ")"));
+  }
+  const ParamSpec& spec = params()[static_cast<std::size_t>(i)];
+  ParamValue value = v;
+  // An integer given to a double parameter is fine; the reverse only when it is whole.
+  if (spec.kind == ParamKind::Double && std::holds_alternative<std::int64_t>(value))
+    value = static_cast<double>(std::get<std::int64_t>(value));
+  std::string why = spec.check(value);
+  if (!why.empty()) throw ParamError(name_ + "." + spec.name + ": " + why);
+  setParamUnchecked(i, std::move(value));
+  paramChanged(spec.name);
+}
+
+void Block::setParamUnchecked(int index, ParamValue v) {
+  auto i = static_cast<std::size_t>(index);
+  values_[i] = std::move(v);
+  set_[i] = 1;
+  markDirty();
+}
+
+void Block::setParamText(std::string_view name, std::string_view text) {
+  const ParamSpec* spec = findParam(name);
+  if (!spec) setParam(name, std::string(text));  // throws the unknown-parameter error
+  std::string error;
+  auto v = spec->parse(text, error);
+  if (!v) throw ParamError(name_ + "." + spec->name + ": " + error + "; allowed: " + spec->rangeText());
+  setParam(name, *v);
+}
+
+bool Block::isParamSet(std::string_view name) const {
+  int i = paramIndex(name);
+  return i >= 0 && set_[static_cast<std::size_t>(i)];
+}
+
+const Value& Block::output(std::string_view port) const {
+  int i = outputIndex(port);
+  if (i < 0) throw Error(name_ + ": " + type() + " has no output '" + std::string(port) + "'");
+  return outputs_[static_cast<std::size_t>(i)];
+}
+
+void Block::refreshInstance() {
+  const auto& specs = params();
+  std::vector<ParamValue> values;
+  std::vector<char> set;
+  values.reserve(specs.size());
+  // Keep values of parameters that still exist (by name); the old names are gone with the
+  // old specs, so the caller keeps them in values_ order until here.
+  for (const auto& s : specs) {
+    values.push_back(s.defaultValue);
+    set.push_back(0);
+  }
+  for (std::size_t i = 0; i < oldNames_.size() && i < values_.size(); ++i) {
+    int k = indexOf(specs, oldNames_[i]);
+    if (k >= 0 && specs[static_cast<std::size_t>(k)].check(values_[i]).empty()) {
+      values[static_cast<std::size_t>(k)] = values_[i];
+      set[static_cast<std::size_t>(k)] = set_[i];
+    }
+  }
+  values_ = std::move(values);
+  set_ = std::move(set);
+  oldNames_.clear();
+  for (const auto& s : specs) oldNames_.push_back(s.name);
+  outputs_.assign(outputs().size(), Value());
+  outputTypes_.clear();
+  for (const auto& o : outputs()) outputTypes_.push_back(TypeRegistry::intern(o.type));
+  ++shapeVersion_;
+  markDirty();
+}
+
+std::string resolvePath(const std::string& base, const std::string& path) {
+  if (path.empty() || base.empty()) return path;
+  std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(base) / p).lexically_normal().string();
+}
+
+// ---- ProcessContext ---------------------------------------------------------------------
+
+bool ProcessContext::has(std::string_view port) const {
+  int i = inputIndex(port);
+  return i >= 0 && has(i);
+}
+
+int ProcessContext::inputIndex(std::string_view port) const {
+  int i = block_.inputIndex(port);
+  if (i < 0) throw Error(block_.name() + ": " + block_.type() + " has no input '" + std::string(port) + "'");
+  return i;
+}
+
+int ProcessContext::outputIndex(std::string_view port) const {
+  int i = block_.outputIndex(port);
+  if (i < 0) throw Error(block_.name() + ": " + block_.type() + " has no output '" + std::string(port) + "'");
+  return i;
+}
+
+const Value& ProcessContext::value(int i) const {
+  if (!has(i))
+    throw Error(block_.name() + ": input '" + block_.inputs()[static_cast<std::size_t>(i)].name + "' has no value");
+  return *inputs_[i];
+}
+
+const Value& ProcessContext::value(std::string_view port) const { return value(inputIndex(port)); }
+
+double ProcessContext::number(int i) const {
+  double d = 0;
+  const Value& v = value(i);
+  if (!v.toDouble(d)) wrongType(i, v);
+  return d;
+}
+
+void ProcessContext::wrongType(int i, const Value& v) const {
+  const PortSpec& p = block_.inputs()[static_cast<std::size_t>(i)];
+  throw Error(block_.name() + ": input '" + p.name + "' expects " + p.type + ", got " + v.type());
+}
+
+const char* ProcessContext::outputType(int i) const { return block_.outputTypes_[static_cast<std::size_t>(i)]; }
+
+void ProcessContext::setOutput(int i, Value v) {
+  const auto& outs = block_.outputs();
+  if (i < 0 || static_cast<std::size_t>(i) >= outs.size())
+    throw Error(block_.name() + ": output index " + std::to_string(i) + " out of range");
+  const char* want = block_.outputTypes_[static_cast<std::size_t>(i)];
+  if (!v.empty() && want != v.type() && !TypeRegistry::instance().accepts(want, v.type()))
+    throw Error(block_.name() + ": output '" + outs[static_cast<std::size_t>(i)].name + "' is " + want +
+                ", the block produced " + v.type());
+  outputs_[i] = std::move(v);
+}
+
+bool ProcessContext::cancelled() const { return run_ && run_->cancel && run_->cancel->load(std::memory_order_relaxed); }
+void ProcessContext::endOfStream() {
+  if (run_) run_->endOfStream.store(true);
+}
+std::uint64_t ProcessContext::pass() const { return run_ ? run_->pass : 0; }
+std::atomic<bool>* ProcessContext::cancelFlag() const { return run_ ? run_->cancel : nullptr; }
+EventLog* ProcessContext::eventLog() const { return run_ ? run_->log : nullptr; }
+void ProcessContext::log(LogLevel level, std::string text) const {
+  if (run_ && run_->log) run_->log->add(level, block_.id(), block_.name(), std::move(text));
+}
+
+}  // namespace inet

@@ -1,0 +1,20 @@
+#pragma once
+// Internal: the executor's access to a block's slots, hidden from block authors.
+#include "logicnet/Block.h"
+
+namespace inet {
+
+struct BlockAccess {
+  static Value* outputs(Block& b) { return b.outputs_.data(); }
+  static void clearOutputs(Block& b) {
+    for (auto& v : b.outputs_) v = Value();
+  }
+  static void clean(Block& b) { b.dirty_.store(false, std::memory_order_release); }
+  static void setParam(Block& b, int index, ParamValue v) {
+    b.setParamUnchecked(index, std::move(v));
+    b.paramChanged(b.params()[static_cast<std::size_t>(index)].name);
+  }
+  static const ParamValue& value(const Block& b, int index) { return b.values_[static_cast<std::size_t>(index)]; }
+};
+
+}  // namespace inet

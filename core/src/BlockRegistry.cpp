@@ -1,0 +1,130 @@
+#include "logicnet/BlockRegistry.h"
+
+#include <algorithm>
+#include <set>
+
+#include "CoreBlocks.h"
+
+namespace inet {
+
+struct BlockRegistry::Entry {
+  BlockInfo info;
+  Factory factory;
+};
+
+BlockRegistry::BlockRegistry() {
+  setCurrentPlugin("core");
+  registerCoreBlocks(*this);
+  setCurrentPlugin({});
+}
+
+BlockRegistry::~BlockRegistry() = default;
+
+BlockRegistry& BlockRegistry::global() {
+  static BlockRegistry r;
+  return r;
+}
+
+namespace {
+std::string checkInfo(const BlockInfo& info) {
+  const auto& types = TypeRegistry::instance();
+  if (info.type.empty() || info.category().empty() || info.name().empty())
+    return "type name '" + info.type + "' must be 'Category/Name'";
+  if (info.description.empty()) return info.type + ": has no description";
+  std::set<std::string> seen;
+  for (const auto& p : info.inputs) {
+    if (!seen.insert("in:" + p.name).second) return info.type + ": duplicate input '" + p.name + "'";
+    if (!types.contains(p.type)) return info.type + ": input '" + p.name + "' has unknown data type '" + p.type + "'";
+  }
+  for (const auto& p : info.outputs) {
+    if (!seen.insert("out:" + p.name).second) return info.type + ": duplicate output '" + p.name + "'";
+    if (!types.contains(p.type)) return info.type + ": output '" + p.name + "' has unknown data type '" + p.type + "'";
+  }
+  for (const auto& p : info.params) {
+    if (p.name.empty() || !seen.insert("param:" + p.name).second)
+      return info.type + ": duplicate or empty parameter name '" + p.name + "'";
+    if (p.isNumeric() && !(p.min <= p.max)) return info.type + "." + p.name + ": min is above max";
+    std::string why = p.check(p.defaultValue);
+    if (!why.empty()) return info.type + "." + p.name + ": default " + why;
+  }
+  return {};
+}
+}  // namespace
+
+void BlockRegistry::addFactory(BlockInfo info, Factory factory) {
+  if (std::string why = checkInfo(info); !why.empty()) throw Error("cannot register block: " + why);
+  std::lock_guard lock(mutex_);
+  for (const auto& e : entries_)
+    if (e->info.type == info.type)
+      throw Error("cannot register block: " + info.type + " is already registered by " +
+                  (e->info.plugin.empty() ? std::string("the application") : e->info.plugin));
+  info.plugin = currentPlugin_;
+  auto e = std::make_unique<Entry>();
+  e->info = std::move(info);
+  e->factory = std::move(factory);
+  entries_.push_back(std::move(e));
+}
+
+const BlockInfo* BlockRegistry::find(std::string_view type) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& e : entries_)
+    if (e->info.type == type) return &e->info;
+  return nullptr;
+}
+
+std::unique_ptr<Block> BlockRegistry::create(std::string_view type) const {
+  const Entry* entry = nullptr;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& e : entries_)
+      if (e->info.type == type) entry = e.get();
+  }
+  if (!entry) return nullptr;
+  std::unique_ptr<Block> b = entry->factory();
+  initBlock(*b, entry->info, this);
+  return b;
+}
+
+std::vector<const BlockInfo*> BlockRegistry::all() const {
+  std::vector<const BlockInfo*> v;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& e : entries_) v.push_back(&e->info);
+  }
+  std::sort(v.begin(), v.end(), [](auto* a, auto* b) { return a->type < b->type; });
+  return v;
+}
+
+std::size_t BlockRegistry::size() const {
+  std::lock_guard lock(mutex_);
+  return entries_.size();
+}
+
+std::vector<const BlockInfo*> BlockRegistry::fromPlugin(std::string_view plugin) const {
+  std::vector<const BlockInfo*> v;
+  for (const BlockInfo* i : all())
+    if (i->plugin == plugin) v.push_back(i);
+  return v;
+}
+
+void BlockRegistry::setCurrentPlugin(std::string plugin) {
+  std::lock_guard lock(mutex_);
+  currentPlugin_ = std::move(plugin);
+}
+
+void BlockRegistry::removePlugin(std::string_view plugin) {
+  std::lock_guard lock(mutex_);
+  entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [&](auto& e) { return e->info.plugin == plugin; }),
+                 entries_.end());
+}
+
+void initBlock(Block& block, const BlockInfo& info, const BlockRegistry* registry) {
+  block.info_ = &info;
+  block.registry_ = registry;
+  block.refreshInstance();
+  block.shapeVersion_ = 0;
+}
+
+const BlockRegistry* registryOf(const Block& block) { return block.registry_; }
+
+}  // namespace inet

@@ -1,0 +1,464 @@
+#include "logicnet/Net.h"
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "logicnet/NetFile.h"
+
+namespace inet {
+
+const char* toString(Objective o) {
+  switch (o) {
+    case Objective::None: return "none";
+    case Objective::Goal: return "goal";
+    case Objective::Minimize: return "minimize";
+    case Objective::Maximize: return "maximize";
+  }
+  return "?";
+}
+
+const char* toString(Strategy s) {
+  switch (s) {
+    case Strategy::Sweep: return "sweep";
+    case Strategy::Bisect: return "bisect";
+    case Strategy::Golden: return "golden";
+  }
+  return "?";
+}
+
+std::optional<Objective> objectiveFromString(std::string_view s) {
+  for (auto o : {Objective::None, Objective::Goal, Objective::Minimize, Objective::Maximize})
+    if (s == toString(o)) return o;
+  return std::nullopt;
+}
+
+std::optional<Strategy> strategyFromString(std::string_view s) {
+  for (auto o : {Strategy::Sweep, Strategy::Bisect, Strategy::Golden})
+    if (s == toString(o)) return o;
+  return std::nullopt;
+}
+
+bool isValidBlockName(std::string_view name) {
+  if (name.empty() || name.size() > 128) return false;
+  if (!std::isalpha(static_cast<unsigned char>(name[0])) && name[0] != '_') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+Net::Net(const BlockRegistry& registry) : registry_(&registry) {}
+Net::~Net() = default;
+
+std::string Net::uniqueName(std::string_view base) const {
+  std::string b;
+  for (char c : base) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')
+      b += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  if (b.empty() || !isValidBlockName(b)) b = "block" + b;
+  if (!blockByName(b)) return b;
+  for (int i = 2;; ++i) {
+    std::string n = b + std::to_string(i);
+    if (!blockByName(n)) return n;
+  }
+}
+
+int Net::addBlock(std::string_view type, std::string name, int id) {
+  std::unique_ptr<Block> b = registry_->create(type);
+  if (!b) throw Error("unknown block type '" + std::string(type) + "' (no loaded plug-in provides it)");
+  return addBlock(std::move(b), std::move(name), id);
+}
+
+int Net::addBlock(std::unique_ptr<Block> block, std::string name, int id) {
+  if (id == 0) id = nodes_.empty() ? 1 : nodes_.rbegin()->first + 1;
+  if (id < 0) throw Error("block id " + std::to_string(id) + " must be positive");
+  if (nodes_.count(id)) throw Error("block id " + std::to_string(id) + " is used twice");
+  if (name.empty()) name = uniqueName(block->info().name());
+  if (!isValidBlockName(name))
+    throw Error("block name '" + name + "' is not valid: use letters, digits, '_' and '-', starting with a letter");
+  if (blockByName(name)) throw Error("block name '" + name + "' is used twice");
+  block->id_ = id;
+  block->name_ = std::move(name);
+  nodes_[id].block = std::move(block);
+  ++version_;
+  return id;
+}
+
+void Net::removeBlock(int id) {
+  if (!nodes_.erase(id)) return;
+  links_.erase(std::remove_if(links_.begin(), links_.end(),
+                              [&](const Link& l) { return l.fromBlock == id || l.toBlock == id; }),
+               links_.end());
+  rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == id; }), rules_.end());
+  exposed_.erase(std::remove_if(exposed_.begin(), exposed_.end(), [&](auto& e) { return e.block == id; }),
+                 exposed_.end());
+  ++version_;
+}
+
+void Net::renameBlock(int id, std::string name) {
+  Block* b = block(id);
+  if (!b) throw Error("no block with id " + std::to_string(id));
+  if (b->name() == name) return;
+  if (!isValidBlockName(name)) throw Error("block name '" + name + "' is not valid");
+  if (blockByName(name)) throw Error("block name '" + name + "' is used twice");
+  b->name_ = std::move(name);
+}
+
+Block* Net::block(int id) const {
+  auto it = nodes_.find(id);
+  return it == nodes_.end() ? nullptr : it->second.block.get();
+}
+
+Block* Net::blockByName(std::string_view name) const {
+  for (const auto& [id, n] : nodes_)
+    if (n.block->name() == name) return n.block.get();
+  return nullptr;
+}
+
+std::vector<int> Net::blockIds() const {
+  std::vector<int> v;
+  v.reserve(nodes_.size());
+  for (const auto& [id, n] : nodes_) v.push_back(id);
+  return v;
+}
+
+namespace {
+const PortSpec& feedbackInputSpec() {
+  static const PortSpec p{FeedbackInput, type::Double,
+                          "The criterion of the feedback loop (the evaluator's result)", true};
+  return p;
+}
+const PortSpec& historyOutputSpec() {
+  static const PortSpec p{HistoryOutput, type::Matrix,
+                          "The loop's history: one row per iteration, parameter values then the criterion"};
+  return p;
+}
+}  // namespace
+
+const PortSpec* Net::inputSpec(int id, std::string_view port) const {
+  Block* b = block(id);
+  if (!b) return nullptr;
+  if (port == FeedbackInput && feedback(id)) return &feedbackInputSpec();
+  int i = b->inputIndex(port);
+  return i < 0 ? nullptr : &b->inputs()[static_cast<std::size_t>(i)];
+}
+
+const PortSpec* Net::outputSpec(int id, std::string_view port) const {
+  Block* b = block(id);
+  if (!b) return nullptr;
+  if (port == HistoryOutput && feedback(id)) return &historyOutputSpec();
+  int i = b->outputIndex(port);
+  return i < 0 ? nullptr : &b->outputs()[static_cast<std::size_t>(i)];
+}
+
+std::string Net::checkLink(const Link& l) const {
+  Block* from = block(l.fromBlock);
+  Block* to = block(l.toBlock);
+  if (!from) return "no block with id " + std::to_string(l.fromBlock);
+  if (!to) return "no block with id " + std::to_string(l.toBlock);
+  const PortSpec* out = outputSpec(l.fromBlock, l.fromPort);
+  if (!out) return "block '" + from->name() + "' (" + from->type() + ") has no output '" + l.fromPort + "'";
+  const PortSpec* in = inputSpec(l.toBlock, l.toPort);
+  if (!in) {
+    if (l.toPort == FeedbackInput)
+      return "block '" + to->name() + "' has no feedback rule, so it has no 'feedback' input";
+    return "block '" + to->name() + "' (" + to->type() + ") has no input '" + l.toPort + "'";
+  }
+  bool isFeedbackPort = l.toPort == FeedbackInput && feedback(l.toBlock);
+  if (l.feedback != isFeedbackPort)
+    return l.feedback ? "a feedback link must end at the 'feedback' input of a block with a feedback rule"
+                      : "a link into the 'feedback' input of '" + to->name() + "' must be marked as feedback";
+  if (!TypeRegistry::instance().accepts(in->type, out->type))
+    return "'" + from->name() + "." + l.fromPort + "' is " + out->type + ", but '" + to->name() + "." + l.toPort +
+           "' accepts " + in->type;
+  if (l.fromBlock == l.toBlock && !l.feedback) return "block '" + from->name() + "' cannot feed itself";
+  return {};
+}
+
+const Link* Net::linkInto(int toBlock, std::string_view toPort) const {
+  for (const auto& l : links_)
+    if (l.toBlock == toBlock && l.toPort == toPort) return &l;
+  return nullptr;
+}
+
+std::string Net::connect(const Link& link) {
+  if (std::string why = checkLink(link); !why.empty()) return why;
+  if (const Link* old = linkInto(link.toBlock, link.toPort)) {
+    Block* src = block(old->fromBlock);
+    return "input '" + block(link.toBlock)->name() + "." + link.toPort + "' is already linked from '" +
+           (src ? src->name() : "?") + "." + old->fromPort + "'";
+  }
+  links_.push_back(link);
+  ++version_;
+  return {};
+}
+
+std::string Net::replaceLink(const Link& link) {
+  if (std::string why = checkLink(link); !why.empty()) return why;
+  disconnect(link.toBlock, link.toPort);
+  links_.push_back(link);
+  ++version_;
+  return {};
+}
+
+bool Net::disconnect(int toBlock, std::string_view toPort) {
+  auto it = std::find_if(links_.begin(), links_.end(),
+                         [&](const Link& l) { return l.toBlock == toBlock && l.toPort == toPort; });
+  if (it == links_.end()) return false;
+  links_.erase(it);
+  ++version_;
+  return true;
+}
+
+std::string Net::setFeedback(const FeedbackRule& rule) {
+  Block* b = block(rule.block);
+  if (!b) return "feedback rule for unknown block id " + std::to_string(rule.block);
+  if (rule.params.empty()) return "feedback rule on '" + b->name() + "' names no parameter";
+  for (const auto& p : rule.params) {
+    const ParamSpec* spec = b->findParam(p.name);
+    if (!spec) return "feedback rule on '" + b->name() + "': " + b->type() + " has no parameter '" + p.name + "'";
+    if (!spec->isNumeric() && spec->kind != ParamKind::Bool)
+      return "feedback rule on '" + b->name() + "': parameter '" + p.name + "' is " + toString(spec->kind) +
+             ", feedback needs a numeric parameter";
+  }
+  if (rule.maxIterations <= 0)
+    return "feedback rule on '" + b->name() + "' has no iteration bound: set max-iterations to at least 1";
+  removeFeedback(rule.block);
+  rules_.push_back(rule);
+  std::sort(rules_.begin(), rules_.end(), [](auto& a, auto& c) { return a.block < c.block; });
+  ++version_;
+  return {};
+}
+
+void Net::removeFeedback(int id) {
+  auto n = rules_.size();
+  rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == id; }), rules_.end());
+  if (n != rules_.size()) {
+    links_.erase(std::remove_if(links_.begin(), links_.end(),
+                                [&](const Link& l) { return l.toBlock == id && l.feedback; }),
+                 links_.end());
+    ++version_;
+  }
+}
+
+const FeedbackRule* Net::feedback(int id) const {
+  for (const auto& r : rules_)
+    if (r.block == id) return &r;
+  return nullptr;
+}
+
+std::string Net::exposeParam(const ExposedParam& e) {
+  Block* b = block(e.block);
+  if (!b) return "exposed parameter of unknown block id " + std::to_string(e.block);
+  if (!b->findParam(e.param)) return "cannot expose '" + b->name() + "." + e.param + "': no such parameter";
+  if (!isValidBlockName(e.as)) return "exposed name '" + e.as + "' is not valid";
+  for (const auto& x : exposed_)
+    if (x.as == e.as) return "exposed name '" + e.as + "' is used twice";
+  exposed_.push_back(e);
+  ++version_;
+  return {};
+}
+
+void Net::setParamText(std::string_view blockDotParam, std::string_view text) {
+  auto dot = blockDotParam.find('.');
+  if (dot == std::string_view::npos)
+    throw ParamError("'" + std::string(blockDotParam) + "' must be BLOCK.PARAM");
+  std::string_view name = blockDotParam.substr(0, dot);
+  Block* b = blockByName(name);
+  if (!b) throw ParamError("no block named '" + std::string(name) + "' in the net");
+  b->setParamText(blockDotParam.substr(dot + 1), text);
+}
+
+void Net::setPosition(int id, double x, double y) {
+  auto it = nodes_.find(id);
+  if (it != nodes_.end()) {
+    it->second.x = x;
+    it->second.y = y;
+  }
+}
+
+std::pair<double, double> Net::position(int id) const {
+  auto it = nodes_.find(id);
+  return it == nodes_.end() ? std::pair{0.0, 0.0} : std::pair{it->second.x, it->second.y};
+}
+
+void Net::markAllDirty() {
+  for (auto& [id, n] : nodes_) n.block->markDirty();
+}
+
+void Net::resetAll() {
+  for (auto& [id, n] : nodes_) {
+    n.block->reset();
+    n.block->markDirty();
+  }
+}
+
+std::vector<int> Net::downstream(int id) const {
+  std::map<int, std::vector<int>> succ;
+  std::map<int, int> indeg;
+  for (const auto& [bid, n] : nodes_) indeg[bid] = 0;
+  for (const auto& l : links_)
+    if (!l.feedback) {
+      succ[l.fromBlock].push_back(l.toBlock);
+      ++indeg[l.toBlock];
+    }
+  std::set<int> reach{id};
+  std::vector<int> stack{id};
+  while (!stack.empty()) {
+    int n = stack.back();
+    stack.pop_back();
+    for (int s : succ[n])
+      if (reach.insert(s).second) stack.push_back(s);
+  }
+  // Kahn order restricted to the reachable set
+  std::vector<int> order, ready;
+  for (auto& [bid, d] : indeg)
+    if (d == 0) ready.push_back(bid);
+  while (!ready.empty()) {
+    int n = ready.back();
+    ready.pop_back();
+    if (reach.count(n)) order.push_back(n);
+    for (int s : succ[n])
+      if (--indeg[s] == 0) ready.push_back(s);
+  }
+  auto it = std::find(order.begin(), order.end(), id);
+  if (it != order.end()) std::rotate(order.begin(), it, it + 1);
+  return order;
+}
+
+std::vector<Problem> Net::validate() const {
+  std::vector<Problem> out;
+  auto who = [&](int id) {
+    Block* b = block(id);
+    return b ? "block '" + b->name() + "'" : "block " + std::to_string(id);
+  };
+  for (const auto& [id, n] : nodes_) {
+    const Block& b = *n.block;
+    if (isPlaceholder(b)) {
+      out.push_back({id, who(id) + ": unknown block type '" + b.type() + "' (no loaded plug-in provides it)"});
+      continue;
+    }
+    std::vector<std::string> own;
+    b.validate(own);
+    for (auto& t : own) out.push_back({id, who(id) + ": " + t});
+    for (const auto& in : b.inputs())
+      if (!in.optional && !linkInto(id, in.name))
+        out.push_back({id, who(id) + ": required input '" + in.name + "' (" + in.type + ") is not linked"});
+  }
+  for (const auto& l : links_)
+    if (std::string why = checkLink(l); !why.empty()) out.push_back({l.toBlock, "link into " + who(l.toBlock) + ": " + why});
+
+  // Cycles along normal links: what Kahn's algorithm cannot order lies on or behind a cycle.
+  std::map<int, std::vector<int>> succ;
+  std::map<int, int> indeg;
+  for (const auto& [id, n] : nodes_) indeg[id] = 0;
+  for (const auto& l : links_)
+    if (!l.feedback && nodes_.count(l.fromBlock) && nodes_.count(l.toBlock)) {
+      succ[l.fromBlock].push_back(l.toBlock);
+      ++indeg[l.toBlock];
+    }
+  {
+    auto deg = indeg;
+    std::vector<int> ready;
+    for (auto& [id, d] : deg)
+      if (d == 0) ready.push_back(id);
+    std::set<int> done;
+    while (!ready.empty()) {
+      int n = ready.back();
+      ready.pop_back();
+      done.insert(n);
+      for (int s : succ[n])
+        if (--deg[s] == 0) ready.push_back(s);
+    }
+    std::set<int> reported;
+    for (const auto& [id, n] : nodes_) {
+      if (done.count(id) || reported.count(id)) continue;
+      // Walk forward inside the unordered set until a block repeats: that is a cycle.
+      std::vector<int> path{id};
+      std::map<int, std::size_t> at{{id, 0}};
+      int cur = id;
+      while (true) {
+        int next = -1;
+        for (int s : succ[cur])
+          if (!done.count(s)) { next = s; break; }
+        if (next < 0) break;
+        if (at.count(next)) {
+          std::string text = "cycle without a feedback link: ";
+          for (std::size_t k = at[next]; k < path.size(); ++k) {
+            text += block(path[k])->name() + " -> ";
+            reported.insert(path[k]);
+          }
+          text += block(next)->name() + " (close it with a feedback rule and link, or remove a link)";
+          out.push_back({next, text});
+          break;
+        }
+        at[next] = path.size();
+        path.push_back(next);
+        cur = next;
+      }
+      reported.insert(id);
+    }
+  }
+
+  // Feedback rules
+  for (const auto& r : rules_) {
+    Block* b = block(r.block);
+    if (!b) {
+      out.push_back({-1, "feedback rule for unknown block id " + std::to_string(r.block)});
+      continue;
+    }
+    std::string pre = "feedback rule on '" + b->name() + "'";
+    if (r.maxIterations <= 0) out.push_back({r.block, pre + ": no iteration bound (max-iterations must be at least 1)"});
+    if (r.timeLimit < 0) out.push_back({r.block, pre + ": negative time limit"});
+    for (const auto& p : r.params) {
+      const ParamSpec* spec = b->findParam(p.name);
+      if (!spec) {
+        out.push_back({r.block, pre + ": " + b->type() + " has no parameter '" + p.name + "'"});
+        continue;
+      }
+      if (!spec->isNumeric() && spec->kind != ParamKind::Bool) {
+        out.push_back({r.block, pre + ": parameter '" + p.name + "' is " + toString(spec->kind) + ", not numeric"});
+        continue;
+      }
+      std::string pp = pre + ", parameter '" + p.name + "'";
+      if (!(p.step > 0)) out.push_back({r.block, pp + ": step must be positive"});
+      if (p.from > p.to) out.push_back({r.block, pp + ": from " + formatParam(p.from) + " is above to " + formatParam(p.to)});
+      if (p.from < spec->min || p.to > spec->max)
+        out.push_back({r.block, pp + ": range [" + formatParam(p.from) + ", " + formatParam(p.to) +
+                                    "] leaves the parameter's range " + spec->rangeText()});
+      if (p.initial && (*p.initial < spec->min || *p.initial > spec->max))
+        out.push_back({r.block, pp + ": initial value " + formatParam(*p.initial) + " is outside " + spec->rangeText()});
+    }
+    if (r.objective == Objective::Goal && r.goalMin > r.goalMax)
+      out.push_back({r.block, pre + ": goal minimum is above goal maximum"});
+    if (r.strategy == Strategy::Bisect && (r.objective != Objective::Goal || r.params.size() != 1))
+      out.push_back({r.block, pre + ": bisection needs a goal range and exactly one parameter"});
+    if (r.strategy == Strategy::Golden &&
+        ((r.objective != Objective::Minimize && r.objective != Objective::Maximize) || r.params.size() != 1))
+      out.push_back({r.block, pre + ": golden-section search needs minimize or maximize and exactly one parameter"});
+    if (r.strategy == Strategy::Sweep && r.params.size() != 1)
+      out.push_back({r.block, pre + ": a sweep drives exactly one parameter"});
+    const Link* fl = linkInto(r.block, FeedbackInput);
+    if (r.objective != Objective::None && !fl)
+      out.push_back({r.block, pre + ": objective " + toString(r.objective) + " needs a feedback link into its 'feedback' input"});
+    if (fl) {
+      auto down = downstream(r.block);
+      if (std::find(down.begin(), down.end(), fl->fromBlock) == down.end())
+        out.push_back({r.block, pre + ": the feedback link comes from '" +
+                                    (block(fl->fromBlock) ? block(fl->fromBlock)->name() : std::string("?")) +
+                                    "', which is not downstream of '" + b->name() + "', so it closes no loop"});
+    }
+  }
+  for (const auto& e : exposed_) {
+    Block* b = block(e.block);
+    if (!b) out.push_back({-1, "exposed parameter '" + e.as + "' refers to unknown block id " + std::to_string(e.block)});
+    else if (!b->findParam(e.param))
+      out.push_back({e.block, "exposed parameter '" + e.as + "': " + who(e.block) + " has no parameter '" + e.param + "'"});
+  }
+  return out;
+}
+
+}  // namespace inet

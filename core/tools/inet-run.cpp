@@ -1,0 +1,283 @@
+// inet-run: runs an ImageNets net with no GUI.
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "ValueWriter.h"
+#include "logicnet/Executor.h"
+#include "logicnet/NetFile.h"
+#include "logicnet/PluginManager.h"
+#include "logicnet/Session.h"
+
+namespace {
+
+std::atomic<bool> g_cancel{false};
+extern "C" void onSigint(int) { g_cancel.store(true); }
+
+const char* kUsage =
+    "Usage: inet-run NET [options]\n"
+    "Runs an ImageNets net (.inet) with no GUI and prints what it computed.\n"
+    "\n"
+    "Options:\n"
+    "  --set NAME.PARAM=VALUE   set a parameter of the block named NAME (repeatable)\n"
+    "  --save NAME.PORT=FILE    write an output after the run (repeatable); the format follows\n"
+    "                           the extension: images losslessly (.png .tiff .bmp .pgm .exr),\n"
+    "                           numbers and text as text, matrices and camera models as OpenCV\n"
+    "                           YAML (.yml .xml .json) or .csv, point clouds as .pcd or .ply.\n"
+    "                           With --frames, a '%d' (or %05d ...) in FILE takes the frame number.\n"
+    "                           NAME.history is the history of the feedback loop on NAME.\n"
+    "  --print NAME.PORT        print an output after the run (repeatable)\n"
+    "  --threads N              worker threads (default: one per core)\n"
+    "  --frames N               run N passes (default: until a stream source ends, else 1)\n"
+    "  --profile                print per-block execution times\n"
+    "  --quiet                  print only errors\n"
+    "  --help                   this text\n"
+    "\n"
+    "Plug-ins are loaded from lib/imagenets/plugins beside the program and from the folders\n"
+    "listed in INET_PLUGIN_PATH.\n"
+    "\n"
+    "Exit codes:\n"
+    "  0  the net ran and every block succeeded\n"
+    "  1  a block failed (its message is printed; independent branches still ran)\n"
+    "  2  usage error, or the net could not be loaded or is not valid\n"
+    "  3  cancelled (SIGINT)\n";
+
+struct Args {
+  std::string net;
+  std::vector<std::pair<std::string, std::string>> sets, saves;
+  std::vector<std::string> prints;
+  int threads = 0;
+  long frames = -1;
+  bool profile = false, quiet = false;
+};
+
+int usage(const std::string& msg) {
+  std::cerr << "inet-run: " << msg << "\n(inet-run --help for usage)\n";
+  return 2;
+}
+
+bool splitEq(const std::string& s, std::pair<std::string, std::string>& out) {
+  auto eq = s.find('=');
+  if (eq == std::string::npos || eq == 0) return false;
+  out = {s.substr(0, eq), s.substr(eq + 1)};
+  return true;
+}
+
+std::string frameName(const std::string& pattern, std::uint64_t frame) {
+  auto pc = pattern.find('%');
+  if (pc == std::string::npos) return pattern;
+  auto d = pattern.find('d', pc);
+  if (d == std::string::npos) return pattern;
+  std::string spec = pattern.substr(pc, d - pc + 1);
+  for (char c : spec.substr(1, spec.size() - 2))
+    if (!std::isdigit(static_cast<unsigned char>(c))) return pattern;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, spec.c_str(), static_cast<int>(frame));
+  return pattern.substr(0, pc) + buf + pattern.substr(d + 1);
+}
+
+std::string ms(std::chrono::nanoseconds ns) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3) << static_cast<double>(ns.count()) / 1e6 << " ms";
+  return s.str();
+}
+
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    auto value = [&](const char* opt) -> const std::string* {
+      if (i + 1 >= args.size()) return nullptr;
+      (void)opt;
+      return &args[++i];
+    };
+    if (s == "--help" || s == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (s == "--set" || s == "--save") {
+      const std::string* v = value(s.c_str());
+      std::pair<std::string, std::string> kv;
+      if (!v || !splitEq(*v, kv)) return usage(s + " needs NAME." + (s == "--set" ? "PARAM=VALUE" : "PORT=FILE"));
+      (s == "--set" ? a.sets : a.saves).push_back(kv);
+    } else if (s == "--print") {
+      const std::string* v = value("--print");
+      if (!v) return usage("--print needs NAME.PORT");
+      a.prints.push_back(*v);
+    } else if (s == "--threads" || s == "--frames") {
+      const std::string* v = value(s.c_str());
+      char* end = nullptr;
+      long n = v ? std::strtol(v->c_str(), &end, 10) : -1;
+      if (!v || *end || n < (s == "--threads" ? 1 : 1) || n > 100000000) return usage(s + " needs a positive integer");
+      if (s == "--threads") a.threads = static_cast<int>(std::min(n, 1024L));
+      else a.frames = n;
+    } else if (s == "--profile") {
+      a.profile = true;
+    } else if (s == "--quiet" || s == "-q") {
+      a.quiet = true;
+    } else if (!s.empty() && s[0] == '-') {
+      return usage("unknown option '" + s + "'");
+    } else if (a.net.empty()) {
+      a.net = s;
+    } else {
+      return usage("more than one net given ('" + a.net + "' and '" + s + "')");
+    }
+  }
+  if (a.net.empty()) return usage("no net given");
+
+  inet::PluginManager& pm = inet::PluginManager::loadGlobalOnce();
+  for (const auto& f : pm.failures())
+    std::cerr << "inet-run: warning: plug-in " << f.path << " not loaded: " << f.error << "\n";
+
+  std::unique_ptr<inet::Net> net;
+  try {
+    net = inet::loadNet(a.net);
+  } catch (const std::exception& e) {
+    std::cerr << "inet-run: " << e.what() << "\n";
+    return 2;
+  }
+  for (const auto& [k, v] : a.sets) {
+    try {
+      net->setParamText(k, v);
+    } catch (const std::exception& e) {
+      std::cerr << "inet-run: --set " << k << "=" << v << ": " << e.what() << "\n";
+      return 2;
+    }
+  }
+  auto checkName = [&](const std::string& what) -> std::string {
+    auto dot = what.find('.');
+    if (dot == std::string::npos) return "'" + what + "' must be NAME.PORT";
+    inet::Block* b = net->blockByName(what.substr(0, dot));
+    if (!b) return "no block named '" + what.substr(0, dot) + "' in " + a.net;
+    std::string port = what.substr(dot + 1);
+    if (b->outputIndex(port) < 0 && !(port == inet::HistoryOutput && net->feedback(b->id()))) {
+      std::string outs;
+      for (const auto& o : b->outputs()) outs += (outs.empty() ? "" : ", ") + o.name;
+      return "block '" + b->name() + "' (" + b->type() + ") has no output '" + port + "' (outputs: " +
+             (outs.empty() ? "none" : outs) + ")";
+    }
+    return {};
+  };
+  for (const auto& [k, f] : a.saves)
+    if (auto why = checkName(k); !why.empty()) return usage("--save " + k + ": " + why);
+  for (const auto& k : a.prints)
+    if (auto why = checkName(k); !why.empty()) return usage("--print " + k + ": " + why);
+
+  bool hasStream = false;
+  for (int id : net->blockIds()) hasStream = hasStream || net->block(id)->info().has(inet::Stream);
+  long frames = a.frames > 0 ? a.frames : (hasStream ? -1 : 1);
+
+  inet::EventLog log;
+  log.subscribe([&](const inet::Event& e) {
+    if (e.level == inet::LogLevel::Error) return;  // failures are reported below, once
+    if (a.quiet && e.level != inet::LogLevel::Warning) return;
+    std::cerr << "[" << inet::toString(e.level) << "] " << (e.blockName.empty() ? "" : e.blockName + ": ") << e.text << "\n";
+  });
+  inet::RunOptions opt;
+  opt.threads = a.threads;
+  opt.log = &log;
+  inet::Executor ex(*net, opt);
+  ex.setCancelFlag(&g_cancel);
+  std::signal(SIGINT, onSigint);
+  std::signal(SIGTERM, onSigint);
+
+  struct Totals {
+    std::chrono::nanoseconds total{0};
+    long runs = 0;
+    inet::BlockStatus last = inet::BlockStatus::Idle;
+  };
+  std::map<int, Totals> prof;
+  int exitCode = 0;
+  std::uint64_t frame = 0;
+  auto wall0 = std::chrono::steady_clock::now();
+  for (; frames < 0 || static_cast<long>(frame) < frames; ++frame) {
+    inet::RunResult r = ex.run();
+    if (r.status == inet::RunStatus::Invalid) {
+      std::cerr << "inet-run: " << a.net << " is not valid:\n";
+      for (const auto& p : r.problems) std::cerr << "  " << p.text << "\n";
+      return 2;
+    }
+    for (int id : net->blockIds()) {
+      auto& t = prof[id];
+      t.total += ex.totalDuration(id);
+      t.runs += ex.runCount(id);
+      t.last = ex.status(id);
+    }
+    for (const auto& f : r.failures) std::cerr << "inet-run: " << f.text << "\n";
+    if (!a.quiet) {
+      for (const auto& fb : r.feedback) {
+        std::cout << "feedback " << fb.blockName << ": " << inet::toString(fb.outcome) << " after " << fb.iterations
+                  << " iterations; ";
+        for (std::size_t k = 0; k < fb.paramNames.size(); ++k)
+          std::cout << (k ? ", " : "") << fb.paramNames[k] << "=" << inet::formatParam(fb.chosen[k]);
+        if (fb.criterion) std::cout << ", criterion=" << inet::formatParam(*fb.criterion);
+        std::cout << " (" << fb.message << ")\n";
+      }
+    }
+    if (r.status == inet::RunStatus::Cancelled) {
+      std::cerr << "inet-run: cancelled during pass " << frame + 1 << "\n";
+      return 3;
+    }
+    if (r.status == inet::RunStatus::Failed) exitCode = 1;
+    bool streamEnded = r.endOfStream;
+    for (const auto& [k, pattern] : a.saves) {
+      std::string file = frames == 1 ? pattern : frameName(pattern, frame);
+      const inet::Value* v = nullptr;
+      auto dot = k.find('.');
+      inet::Block* b = net->blockByName(k.substr(0, dot));
+      std::string port = k.substr(dot + 1);
+      if (b->outputIndex(port) >= 0)
+        v = &b->output(port);
+      else
+        v = ex.history(b->id());
+      std::string warning;
+      std::string err = v ? inet::writeValue(*v, file, warning) : "no value";
+      if (!err.empty()) {
+        std::cerr << "inet-run: --save " << k << "=" << file << ": " << err << "\n";
+        exitCode = std::max(exitCode, 1);
+      } else {
+        if (!warning.empty()) std::cerr << "inet-run: warning: " << file << ": " << warning << "\n";
+        if (!a.quiet) std::cout << "wrote " << k << " (" << v->describe() << ") to " << file << "\n";
+      }
+    }
+    for (const auto& k : a.prints) {
+      auto dot = k.find('.');
+      inet::Block* b = net->blockByName(k.substr(0, dot));
+      std::string port = k.substr(dot + 1);
+      const inet::Value* v = b->outputIndex(port) >= 0 ? &b->output(port) : ex.history(b->id());
+      std::cout << k << " = " << (v ? v->describe() : "(no value)") << "\n";
+    }
+    if (streamEnded) {
+      ++frame;
+      break;
+    }
+  }
+  auto wall = std::chrono::steady_clock::now() - wall0;
+  if (!a.quiet)
+    std::cout << a.net << ": " << frame << (frame == 1 ? " pass" : " passes") << " of " << net->blockCount()
+              << " blocks in " << ms(std::chrono::duration_cast<std::chrono::nanoseconds>(wall))
+              << (exitCode ? ", with failures" : "") << "\n";
+  if (a.profile) {
+    std::vector<std::pair<int, Totals>> rows(prof.begin(), prof.end());
+    std::sort(rows.begin(), rows.end(), [](auto& x, auto& y) { return x.second.total > y.second.total; });
+    std::cout << "profile (sum over all passes and feedback iterations):\n";
+    std::cout << "  " << std::left << std::setw(20) << "block" << std::setw(28) << "type" << std::right << std::setw(8)
+              << "runs" << std::setw(14) << "total" << std::setw(14) << "mean" << "  status\n";
+    for (const auto& [id, t] : rows) {
+      const inet::Block* b = net->block(id);
+      std::cout << "  " << std::left << std::setw(20) << b->name() << std::setw(28) << b->type() << std::right
+                << std::setw(8) << t.runs << std::setw(14) << ms(t.total) << std::setw(14)
+                << ms(t.runs ? t.total / t.runs : std::chrono::nanoseconds{0}) << "  " << inet::toString(t.last) << "\n";
+    }
+  }
+  return exitCode;
+}

@@ -1,0 +1,3 @@
+inet_add_plugin(inet_imgproc
+  SOURCES ImgprocPlugin.cpp ColorBlocks.cpp ThresholdBlocks.cpp
+  LIBRARIES opencv_imgproc)

@@ -1,0 +1,44 @@
+#include "ThresholdBlocks.h"
+
+#include <opencv2/imgproc.hpp>
+
+namespace inet::imgproc {
+
+BlockInfo Threshold::describe() {
+  return BlockInfo("Segmentation/Threshold",
+                   "Applies a threshold to every pixel (cv::threshold). With method 'fixed' the level is the "
+                   "'value' parameter; 'otsu' and 'triangle' choose it from the histogram of an 8-bit gray "
+                   "image and output the level they chose.")
+      .in("image", type::Image, "Single-channel image (8-bit for otsu and triangle); colour images are thresholded per channel with 'fixed'")
+      .out("image", type::Image, "Thresholded image, same size and depth")
+      .out("threshold", type::Double, "The level used (the chosen one for otsu and triangle)")
+      .param(ParamSpec::real("value", 128, 0, 255, 1).withDoc("Threshold level, for method 'fixed'"))
+      .param(ParamSpec::real("max", 255, 0, 255, 1).withDoc("Value given to pixels that pass (binary types)"))
+      .param(ParamSpec::choice("type", {"binary", "binary_inv", "trunc", "tozero", "tozero_inv"})
+                 .withDoc("What happens to pixels above and below the level")
+                 .withChoiceDocs({"above: max, else 0", "above: 0, else max", "above: level, else unchanged",
+                                  "above: unchanged, else 0", "above: 0, else unchanged"}))
+      .param(ParamSpec::choice("method", {"fixed", "otsu", "triangle"})
+                 .withDoc("How the level is chosen")
+                 .withChoiceDocs({"the 'value' parameter", "Otsu's method (maximum between-class variance)",
+                                  "the triangle method"}));
+}
+
+void Threshold::process(ProcessContext& ctx) {
+  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  if (in.empty()) throw Error("input image is empty");
+  static const int types[] = {cv::THRESH_BINARY, cv::THRESH_BINARY_INV, cv::THRESH_TRUNC, cv::THRESH_TOZERO,
+                              cv::THRESH_TOZERO_INV};
+  static const int methods[] = {0, cv::THRESH_OTSU, cv::THRESH_TRIANGLE};
+  int method = param<int>("method");
+  if (method != 0 && (in.type() != CV_8UC1))
+    throw Error("methods otsu and triangle need an 8-bit single-channel image, got " + cv::typeToString(in.type()) +
+                " (convert to gray first)");
+  cv::Mat out;
+  double level = cv::threshold(in, out, param<double>("value"), param<double>("max"),
+                               types[param<int>("type")] | methods[method]);
+  ctx.out(0, std::move(out));
+  ctx.out(1, level);
+}
+
+}  // namespace inet::imgproc

@@ -1,0 +1,13 @@
+#pragma once
+#include "logicnet/Block.h"
+
+namespace inet::imgproc {
+
+/// Segmentation/Threshold: cv::threshold with a fixed level, Otsu's or the triangle method.
+class Threshold : public Block {
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
+}  // namespace inet::imgproc

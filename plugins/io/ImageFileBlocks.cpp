@@ -1,0 +1,60 @@
+#include "ImageFileBlocks.h"
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+namespace inet::io {
+
+BlockInfo LoadImage::describe() {
+  return BlockInfo("IO/LoadImage",
+                   "Reads an image file (PNG, JPEG, TIFF, BMP, PNM, WebP, EXR ...). Colour images come as "
+                   "8-bit BGR, as OpenCV reads them; EXIF orientation is applied in colour and gray modes.")
+      .out("image", type::Image, "The image")
+      .param(ParamSpec::path("path", "", "Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm *.ppm *.webp *.exr)")
+                 .withDoc("The file to read; relative paths are relative to the folder of the net"))
+      .param(ParamSpec::choice("mode", {"color", "gray", "unchanged"})
+                 .withDoc("How to read the file")
+                 .withChoiceDocs({"3-channel 8-bit BGR", "1-channel 8-bit gray",
+                                  "as stored: keeps depth, alpha and channel count"}))
+      .flag(Source);
+}
+
+void LoadImage::process(ProcessContext& ctx) {
+  std::string path = param<std::string>("path");
+  if (path.empty()) throw Error("parameter 'path' is empty: choose an image file");
+  std::string file = resolvePath(baseDir(), path);
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw Error("image file '" + file + "' does not exist");
+  static const int flags[] = {cv::IMREAD_COLOR, cv::IMREAD_GRAYSCALE, cv::IMREAD_UNCHANGED};
+  cv::Mat img = cv::imread(file, flags[param<int>("mode")]);
+  if (img.empty()) throw Error("'" + file + "' is not an image OpenCV can read");
+  ctx.out(0, std::move(img));
+}
+
+BlockInfo SaveImage::describe() {
+  return BlockInfo("IO/SaveImage",
+                   "Writes its input to an image file; the format follows the extension. PNG, TIFF, BMP and "
+                   "PNM are lossless; JPEG is written at the given quality.")
+      .in("image", type::Image, "The image to write")
+      .out("path", type::String, "The file written")
+      .param(ParamSpec::path("path", "out.png", "Images (*.png *.tif *.tiff *.bmp *.pgm *.ppm *.jpg)")
+                 .withDoc("The file to write; relative paths are relative to the folder of the net"))
+      .param(ParamSpec::integer("jpeg-quality", 95, 0, 100).withDoc("JPEG quality, for .jpg files only"));
+}
+
+void SaveImage::process(ProcessContext& ctx) {
+  const cv::Mat& img = ctx.in<cv::Mat>(0);
+  std::string file = resolvePath(baseDir(), param<std::string>("path"));
+  if (file.empty()) throw Error("parameter 'path' is empty");
+  std::vector<int> opts{cv::IMWRITE_JPEG_QUALITY, param<int>("jpeg-quality")};
+  bool ok = false;
+  try {
+    ok = cv::imwrite(file, img, opts);
+  } catch (const cv::Exception& e) {
+    throw Error("cannot write '" + file + "': " + e.err);
+  }
+  if (!ok) throw Error("cannot write '" + file + "' (unknown extension, or the folder is not writable)");
+  ctx.out(0, file);
+}
+
+}  // namespace inet::io

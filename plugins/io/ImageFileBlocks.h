@@ -1,0 +1,20 @@
+#pragma once
+#include "logicnet/Block.h"
+
+namespace inet::io {
+
+/// IO/LoadImage: reads one image file (colour, gray or unchanged).
+class LoadImage : public Block {
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
+/// IO/SaveImage: writes its input to an image file, losslessly unless the format is lossy.
+class SaveImage : public Block {
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
+}  // namespace inet::io

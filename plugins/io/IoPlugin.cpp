@@ -1,0 +1,21 @@
+#include <QObject>
+
+#include "ImageFileBlocks.h"
+#include "logicnet/PluginManager.h"
+
+namespace inet::io {
+
+class IoPlugin : public QObject, public Plugin {
+  Q_OBJECT
+  Q_PLUGIN_METADATA(IID INET_PLUGIN_IID FILE "inet_io.json")
+  Q_INTERFACES(inet::Plugin)
+ public:
+  void registerBlocks(BlockRegistry& r) override {
+    r.add<LoadImage>();
+    r.add<SaveImage>();
+  }
+};
+
+}  // namespace inet::io
+
+#include "IoPlugin.moc"

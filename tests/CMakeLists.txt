@@ -1,0 +1,68 @@
+find_package(GTest REQUIRED)
+
+add_subdirectory(plugins/testblocks)
+add_subdirectory(plugins/broken)
+
+set(INET_TEST_ENV
+  "INET_PLUGIN_PATH=${INET_TEST_PLUGIN_DIR}"
+  "INET_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  "INET_BINARY_DIR=${PROJECT_BINARY_DIR}")
+
+add_executable(inet_core_tests
+  core/TestMain.cpp
+  core/TestParam.cpp
+  core/TestTypes.cpp
+  core/TestNet.cpp
+  core/TestNetFile.cpp
+  core/TestMalformed.cpp
+  core/TestExecutor.cpp
+  core/TestFeedback.cpp
+  core/TestSubNet.cpp
+  core/TestPlugins.cpp
+  core/TestSession.cpp
+  core/TestImgproc.cpp
+)
+target_link_libraries(inet_core_tests PRIVATE LogicNet GTest::gtest opencv_imgproc opencv_imgcodecs TBB::tbb)
+target_compile_definitions(inet_core_tests PRIVATE
+  INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INET_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  INET_BROKEN_PLUGIN_DIR="${INET_BROKEN_PLUGIN_DIR}"
+  INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}"
+  INET_RUN="$<TARGET_FILE:inet-run>")
+inet_set_warnings(inet_core_tests)
+add_dependencies(inet_core_tests inet_testblocks inet_io inet_imgproc inet-run
+  inet_broken_notaplugin inet_broken_wrongiid inet_broken_missingsymbol inet_broken_throws)
+include(GoogleTest)
+gtest_discover_tests(inet_core_tests PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# Dependency rules, checked on the built files.
+add_test(NAME Deps.NoBinaryLoadsQt5
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-no-qt5.sh ${PROJECT_BINARY_DIR})
+add_test(NAME Deps.CoreLinksNoQtGuiOrWidgets
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-core-deps.sh $<TARGET_FILE:LogicNet>)
+
+# The tools, as a user calls them.
+add_test(NAME Tools.InspectListsBlocks COMMAND inet-inspect)
+set_tests_properties(Tools.InspectListsBlocks PROPERTIES PASS_REGULAR_EXPRESSION "Segmentation/Threshold")
+add_test(NAME Tools.InspectUnknownType COMMAND inet-inspect No/Such)
+set_tests_properties(Tools.InspectUnknownType PROPERTIES WILL_FAIL TRUE)
+add_test(NAME Tools.RunHelp COMMAND inet-run --help)
+set_tests_properties(Tools.RunHelp PROPERTIES PASS_REGULAR_EXPRESSION "Exit codes")
+add_test(NAME Tools.RunUsageError COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/expect-exit.sh 2 $<TARGET_FILE:inet-run> --frobnicate)
+add_test(NAME Tools.RunMissingNet COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/expect-exit.sh 2 $<TARGET_FILE:inet-run> /no/such.inet)
+add_test(NAME Tools.RunBadParam COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/expect-exit.sh 2 $<TARGET_FILE:inet-run>
+  ${PROJECT_SOURCE_DIR}/nets/gray-threshold.inet --set threshold.value=300)
+add_test(NAME Tools.RunFailingBlock COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/expect-exit.sh 1 $<TARGET_FILE:inet-run>
+  ${PROJECT_SOURCE_DIR}/nets/gray-threshold.inet --set load.path=/no/such.png)
+add_test(NAME Tools.RunSigintCancels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-sigint.sh $<TARGET_FILE:inet-run>
+  ${CMAKE_CURRENT_SOURCE_DIR}/nets/sleep.inet)
+set_tests_properties(Tools.RunSigintCancels PROPERTIES ENVIRONMENT "${INET_TEST_ENV}")
+
+# The installed package, used out of tree as a robot application and a plug-in author would.
+add_test(NAME Package.OutOfTreeExample
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check-out-of-tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(Package.OutOfTreeExample PROPERTIES TIMEOUT 600)
+
+if(INET_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include "TestUtil.h"
+
+using namespace inet;
+using namespace inet::test;
+
+TEST(Net, NamesAreUniqueAndGenerated) {
+  Net net;
+  int a = net.addBlock("Test/Pass");
+  int b = net.addBlock("Test/Pass");
+  EXPECT_EQ(net.block(a)->name(), "pass");
+  EXPECT_EQ(net.block(b)->name(), "pass2");
+  EXPECT_THROW(net.addBlock("Test/Pass", "pass"), Error);
+  EXPECT_THROW(net.addBlock("Test/Pass", "has space"), Error);
+  EXPECT_THROW(net.addBlock("Test/Pass", "x", a), Error) << "id taken";
+  EXPECT_THROW(net.addBlock("No/Such"), Error);
+  net.renameBlock(a, "first");
+  EXPECT_EQ(net.blockByName("first"), net.block(a));
+  EXPECT_THROW(net.renameBlock(b, "first"), Error);
+}
+
+TEST(Net, LinksAreTypedAndEachInputTakesOne) {
+  Net net;
+  int img = net.addBlock("Test/MakeImage", "img");
+  int c = net.addBlock("Test/Constant", "c");
+  int thr = net.addBlock("Segmentation/Threshold", "thr");
+  int add = net.addBlock("Test/Add", "add");
+  link(net, img, "image", thr, "image");
+  int img2 = net.addBlock("Test/MakeImage", "img2");
+  std::string why = net.connect({img2, "image", thr, "image"});
+  EXPECT_TRUE(contains(why, "already linked from 'img.image'")) << why;
+  why = net.connect({c, "value", thr, "image"});
+  EXPECT_EQ(why, "'c.value' is double, but 'thr.image' accepts image");
+  why = net.connect({img, "image", add, "a"});
+  EXPECT_EQ(why, "'img.image' is image, but 'add.a' accepts double");
+  why = net.connect({c, "nope", add, "a"});
+  EXPECT_TRUE(contains(why, "has no output 'nope'")) << why;
+  why = net.connect({c, "value", add, "zz"});
+  EXPECT_TRUE(contains(why, "has no input 'zz'")) << why;
+  link(net, thr, "threshold", add, "a");  // double -> double
+  // replacing is one step
+  EXPECT_EQ(net.replaceLink({c, "value", add, "a"}), "");
+  ASSERT_TRUE(net.linkInto(add, "a"));
+  EXPECT_EQ(net.linkInto(add, "a")->fromBlock, c);
+  EXPECT_EQ(net.links().size(), 2u);
+  EXPECT_TRUE(net.disconnect(add, "a"));
+  EXPECT_FALSE(net.disconnect(add, "a"));
+}
+
+TEST(Net, ValidationListsEveryProblemAtOnce) {
+  Net net;
+  int thr = net.addBlock("Segmentation/Threshold", "thr");  // required input missing
+  int a = net.addBlock("Test/Add", "a");
+  int b = net.addBlock("Test/Add", "b");
+  link(net, a, "sum", b, "a");
+  link(net, b, "sum", a, "a");  // plain cycle
+  auto problems = net.validate();
+  std::string all = allProblems(problems);
+  EXPECT_TRUE(contains(all, "block 'thr': required input 'image' (image) is not linked")) << all;
+  EXPECT_TRUE(contains(all, "cycle without a feedback link")) << all;
+  EXPECT_TRUE(contains(all, "a -> b -> a") || contains(all, "b -> a -> b")) << all;
+  EXPECT_GE(problems.size(), 2u);
+  (void)thr;
+}
+
+TEST(Net, PlainCycleIsRefusedBeforeRunning) {
+  Net net;
+  int a = net.addBlock("Test/Add", "a");
+  int b = net.addBlock("Test/Add", "b");
+  int c = net.addBlock("Test/Add", "c");
+  link(net, a, "sum", b, "a");
+  link(net, b, "sum", c, "a");
+  link(net, c, "sum", a, "a");
+  Executor ex(net);
+  RunResult r = ex.run();
+  EXPECT_EQ(r.status, RunStatus::Invalid);
+  EXPECT_TRUE(contains(allProblems(r.problems), "cycle without a feedback link")) << allProblems(r.problems);
+  EXPECT_EQ(ex.runCount(a), 0);
+}
+
+TEST(Net, FeedbackRulesAreChecked) {
+  Net net;
+  int f = net.addBlock("Test/Function", "f");
+  int add = net.addBlock("Test/Add", "add");
+  link(net, f, "y", add, "a");
+  FeedbackRule r;
+  r.block = f;
+  r.objective = Objective::Minimize;
+  r.params = {{"x", -10, 10, 0.5, {}}};
+  r.maxIterations = 0;
+  EXPECT_TRUE(contains(net.setFeedback(r), "no iteration bound"));
+  r.maxIterations = 100;
+  r.params[0].name = "nope";
+  EXPECT_TRUE(contains(net.setFeedback(r), "has no parameter 'nope'"));
+  r.params[0].name = "linear";  // bool: allowed (0/1)
+  EXPECT_EQ(net.setFeedback(r), "");
+  r.params[0] = {"x", -2000, 10, 0.5, {}};
+  EXPECT_EQ(net.setFeedback(r), "");
+  auto all = allProblems(net.validate());
+  EXPECT_TRUE(contains(all, "leaves the parameter's range [-1000, 1000]")) << all;
+  EXPECT_TRUE(contains(all, "needs a feedback link")) << all;
+  // A feedback link must come from downstream.
+  int c = net.addBlock("Test/Constant", "c");
+  EXPECT_EQ(net.connect({c, "value", f, FeedbackInput, true}), "");
+  all = allProblems(net.validate());
+  EXPECT_TRUE(contains(all, "not downstream of 'f'")) << all;
+  // Only the feedback input takes feedback links.
+  EXPECT_TRUE(contains(net.connect({add, "sum", f, "offset", true}), "must end at the 'feedback' input"));
+  EXPECT_TRUE(contains(net.connect({add, "sum", add, FeedbackInput, true}), "has no feedback rule"));
+}
+
+TEST(Net, DownstreamIsTopologicalAndStartsAtTheBlock) {
+  Net net;
+  int a = net.addBlock("Test/Constant", "a");
+  int b = net.addBlock("Test/Add", "b");
+  int c = net.addBlock("Test/Add", "c");
+  int d = net.addBlock("Test/Add", "d");
+  link(net, a, "value", b, "a");
+  link(net, b, "sum", c, "a");
+  link(net, b, "sum", d, "a");
+  link(net, c, "sum", d, "b");
+  auto down = net.downstream(b);
+  ASSERT_EQ(down.size(), 3u);
+  EXPECT_EQ(down[0], b);
+  EXPECT_EQ(down[2], d);
+}
