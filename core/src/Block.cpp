@@ -9,6 +9,11 @@ namespace inet {
 Block::~Block() = default;
 
 namespace {
+std::atomic<std::uint64_t> g_shapeEpoch{1};
+}
+std::uint64_t Block::shapeEpoch() { return g_shapeEpoch.load(std::memory_order_acquire); }
+
+namespace {
 template <class V>
 int indexOf(const V& specs, std::string_view name) {
   for (std::size_t i = 0; i < specs.size(); ++i)
@@ -141,6 +146,7 @@ void Block::refreshInstance() {
   outputTypes_.clear();
   for (const auto& o : outputs()) outputTypes_.push_back(TypeRegistry::intern(o.type));
   ++shapeVersion_;
+  g_shapeEpoch.fetch_add(1, std::memory_order_acq_rel);
   markDirty();
 }
 

@@ -1,6 +1,7 @@
 #include "logicnet/Executor.h"
 
-#include <tbb/global_control.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
@@ -39,7 +40,8 @@ const char* toString(FeedbackOutcome o) {
 using Clock = std::chrono::steady_clock;
 
 struct Executor::Plan {
-  struct Node {
+  // One cache line apiece at least: workers write their nodes' status concurrently.
+  struct alignas(64) Node {
     Block* block = nullptr;
     int id = 0;
     std::vector<int> succ, preds;      // along normal links, unique
@@ -72,31 +74,27 @@ struct Executor::Plan {
   std::vector<Rule> rules;
   std::vector<Problem> problems;
   std::uint64_t version = 0;
-  unsigned shapes = 0;
+  std::uint64_t shapes = 0;
+  bool timing = true;
 
   std::unique_ptr<tbb::task_arena> arena;
   int threads = 0;
   RunState state;
   std::vector<char> inSet, need;
   std::vector<int> list, roots;
-  std::atomic<int> blocksRun{0};
   ExecutionObserver* observer = nullptr;
   EventLog* log = nullptr;
 };
 
 namespace {
 
-unsigned shapeSum(const Net& net) {
-  unsigned s = 0;
-  for (int id : net.blockIds()) s += net.block(id)->shapeVersion() * 2654435761u + static_cast<unsigned>(id);
-  return s;
-}
-
 bool isBad(BlockStatus s) {
   return s == BlockStatus::Failed || s == BlockStatus::Skipped || s == BlockStatus::Cancelled;
 }
 
-void execNode(Executor::Plan& p, int n) {
+// Runs one block. `clock` holds the time it starts (the previous block's end on this worker,
+// so a chain reads the clock once per block) and receives the time it ended.
+void execNode(Executor::Plan& p, int n, Clock::time_point& clock) {
   auto& node = p.nodes[static_cast<std::size_t>(n)];
   Block& b = *node.block;
   if (p.state.cancel->load(std::memory_order_relaxed)) {
@@ -116,7 +114,6 @@ void execNode(Executor::Plan& p, int n) {
   node.status = BlockStatus::Running;
   BlockAccess::clean(b);
   if (p.observer) p.observer->blockStarted(b);
-  auto t0 = Clock::now();
   std::string error;
   try {
     ProcessContext ctx(b, node.in.data(), BlockAccess::outputs(b), &p.state);
@@ -127,10 +124,13 @@ void execNode(Executor::Plan& p, int n) {
   } catch (...) {
     error = "threw something that is not a std::exception";
   }
-  node.dur = Clock::now() - t0;
-  node.total += node.dur;
+  if (p.timing) {
+    Clock::time_point end = Clock::now();
+    node.dur = end - clock;
+    node.total += node.dur;
+    clock = end;
+  }
   ++node.runs;
-  p.blocksRun.fetch_add(1, std::memory_order_relaxed);
   if (error.empty()) {
     node.status = BlockStatus::Done;
     node.ok = true;
@@ -145,24 +145,49 @@ void execNode(Executor::Plan& p, int n) {
   if (p.observer) p.observer->blockFinished(b, node.status, node.dur);
 }
 
+constexpr std::size_t kWideFanOut = 16;
+void startChain(Executor::Plan& p, tbb::task_group& tg, int n);
+
 // Runs `n`, then whichever successor it made ready, on this thread; further ready successors
 // go to the task group. So a chain never leaves its worker and never wakes another.
-void runChain(Executor::Plan& p, tbb::task_group& tg, int n) {
+void runChain(Executor::Plan& p, tbb::task_group& tg, int n, Clock::time_point& clock) {
   while (true) {
-    execNode(p, n);
+    execNode(p, n, clock);
+    const auto& succ = p.nodes[static_cast<std::size_t>(n)].succ;
+    if (succ.size() > kWideFanOut) {
+      // A wide fan-out: split the successors recursively, so idle workers steal halves of
+      // the range instead of one tiny task at a time.
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, succ.size(), 8), [&](const tbb::blocked_range<std::size_t>& r) {
+        Clock::time_point c{};
+        if (p.timing) c = Clock::now();
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          int s = succ[i];
+          if (p.inSet[static_cast<std::size_t>(s)] &&
+              p.nodes[static_cast<std::size_t>(s)].pending.fetch_sub(1, std::memory_order_acq_rel) == 1)
+            runChain(p, tg, s, c);
+        }
+      });
+      return;
+    }
     int next = -1;
-    for (int s : p.nodes[static_cast<std::size_t>(n)].succ) {
+    for (int s : succ) {
       if (!p.inSet[static_cast<std::size_t>(s)]) continue;
       if (p.nodes[static_cast<std::size_t>(s)].pending.fetch_sub(1, std::memory_order_acq_rel) == 1) {
         if (next < 0)
           next = s;
         else
-          tg.run([&p, &tg, s] { runChain(p, tg, s); });
+          tg.run([&p, &tg, s] { startChain(p, tg, s); });
       }
     }
     if (next < 0) return;
     n = next;
   }
+}
+
+void startChain(Executor::Plan& p, tbb::task_group& tg, int n) {
+  Clock::time_point clock{};
+  if (p.timing) clock = Clock::now();
+  runChain(p, tg, n, clock);
 }
 
 // Executes the nodes in `list` (topological order) in parallel, honouring the links among them.
@@ -181,9 +206,9 @@ void execList(Executor::Plan& p, const std::vector<int>& list) {
     tbb::task_group tg;
     for (std::size_t i = 1; i < p.roots.size(); ++i) {
       int r = p.roots[i];
-      tg.run([&p, &tg, r] { runChain(p, tg, r); });
+      tg.run([&p, &tg, r] { startChain(p, tg, r); });
     }
-    runChain(p, tg, p.roots.front());
+    startChain(p, tg, p.roots.front());
     tg.wait();
   };
   if (p.arena)
@@ -205,7 +230,7 @@ void Executor::cancel() { cancel_->store(true); }
 static std::unique_ptr<Executor::Plan> compile(Net& net, const RunOptions& opt) {
   auto p = std::make_unique<Executor::Plan>();
   p->version = net.structureVersion();
-  p->shapes = shapeSum(net);
+  p->shapes = Block::shapeEpoch();
   p->problems = net.validate();
   if (!p->problems.empty()) return p;
 
@@ -375,7 +400,7 @@ RunResult Executor::run() {
   RunResult result;
   if (cancel_ == &ownCancel_) ownCancel_.store(false);
 
-  if (!plan_ || plan_->version != net_.structureVersion() || plan_->shapes != shapeSum(net_)) {
+  if (!plan_ || plan_->version != net_.structureVersion() || plan_->shapes != Block::shapeEpoch()) {
     plan_ = compile(net_, options_);
     net_.markAllDirty();
   }
@@ -401,7 +426,7 @@ RunResult Executor::run() {
   p.state.log = options_.log;
   p.observer = options_.observer;
   p.log = options_.log;
-  p.blocksRun.store(0);
+  p.timing = options_.timing;
   for (std::size_t i = 0; i < p.count; ++i) p.nodes[i].total = std::chrono::nanoseconds{0}, p.nodes[i].runs = 0;
 
   // Rules whose block runs this pass start from their declared initial values (bump-free).
@@ -539,7 +564,7 @@ RunResult Executor::run() {
   for (int n : p.topo)
     if (p.nodes[static_cast<std::size_t>(n)].status == BlockStatus::Failed)
       result.failures.push_back({p.nodes[static_cast<std::size_t>(n)].id, p.nodes[static_cast<std::size_t>(n)].error});
-  result.blocksRun = p.blocksRun.load();
+  for (std::size_t i = 0; i < p.count; ++i) result.blocksRun += p.nodes[i].runs;
   result.endOfStream = p.state.endOfStream.load();
   if (cancel_->load())
     result.status = RunStatus::Cancelled;

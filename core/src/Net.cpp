@@ -60,9 +60,13 @@ std::string Net::uniqueName(std::string_view base) const {
   }
   if (b.empty() || !isValidBlockName(b)) b = "block" + b;
   if (!blockByName(b)) return b;
-  for (int i = 2;; ++i) {
+  int& next = nextSuffix_[b];
+  for (int i = std::max(next, 2);; ++i) {
     std::string n = b + std::to_string(i);
-    if (!blockByName(n)) return n;
+    if (!blockByName(n)) {
+      next = i + 1;
+      return n;
+    }
   }
 }
 
@@ -82,16 +86,21 @@ int Net::addBlock(std::unique_ptr<Block> block, std::string name, int id) {
   if (blockByName(name)) throw Error("block name '" + name + "' is used twice");
   block->id_ = id;
   block->name_ = std::move(name);
+  names_[block->name_] = id;
   nodes_[id].block = std::move(block);
   ++version_;
   return id;
 }
 
 void Net::removeBlock(int id) {
-  if (!nodes_.erase(id)) return;
+  auto it = nodes_.find(id);
+  if (it == nodes_.end()) return;
+  names_.erase(it->second.block->name());
+  nodes_.erase(it);
   links_.erase(std::remove_if(links_.begin(), links_.end(),
                               [&](const Link& l) { return l.fromBlock == id || l.toBlock == id; }),
                links_.end());
+  reindexLinks();
   rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == id; }), rules_.end());
   exposed_.erase(std::remove_if(exposed_.begin(), exposed_.end(), [&](auto& e) { return e.block == id; }),
                  exposed_.end());
@@ -104,6 +113,8 @@ void Net::renameBlock(int id, std::string name) {
   if (b->name() == name) return;
   if (!isValidBlockName(name)) throw Error("block name '" + name + "' is not valid");
   if (blockByName(name)) throw Error("block name '" + name + "' is used twice");
+  names_.erase(b->name_);
+  names_[name] = id;
   b->name_ = std::move(name);
 }
 
@@ -113,9 +124,8 @@ Block* Net::block(int id) const {
 }
 
 Block* Net::blockByName(std::string_view name) const {
-  for (const auto& [id, n] : nodes_)
-    if (n.block->name() == name) return n.block.get();
-  return nullptr;
+  auto it = names_.find(std::string(name));
+  return it == names_.end() ? nullptr : block(it->second);
 }
 
 std::vector<int> Net::blockIds() const {
@@ -179,9 +189,13 @@ std::string Net::checkLink(const Link& l) const {
 }
 
 const Link* Net::linkInto(int toBlock, std::string_view toPort) const {
-  for (const auto& l : links_)
-    if (l.toBlock == toBlock && l.toPort == toPort) return &l;
-  return nullptr;
+  auto it = into_.find({toBlock, std::string(toPort)});
+  return it == into_.end() ? nullptr : &links_[it->second];
+}
+
+void Net::reindexLinks() {
+  into_.clear();
+  for (std::size_t i = 0; i < links_.size(); ++i) into_[{links_[i].toBlock, links_[i].toPort}] = i;
 }
 
 std::string Net::connect(const Link& link) {
@@ -192,6 +206,7 @@ std::string Net::connect(const Link& link) {
            (src ? src->name() : "?") + "." + old->fromPort + "'";
   }
   links_.push_back(link);
+  into_[{link.toBlock, link.toPort}] = links_.size() - 1;
   ++version_;
   return {};
 }
@@ -200,6 +215,7 @@ std::string Net::replaceLink(const Link& link) {
   if (std::string why = checkLink(link); !why.empty()) return why;
   disconnect(link.toBlock, link.toPort);
   links_.push_back(link);
+  into_[{link.toBlock, link.toPort}] = links_.size() - 1;
   ++version_;
   return {};
 }
@@ -209,6 +225,7 @@ bool Net::disconnect(int toBlock, std::string_view toPort) {
                          [&](const Link& l) { return l.toBlock == toBlock && l.toPort == toPort; });
   if (it == links_.end()) return false;
   links_.erase(it);
+  reindexLinks();
   ++version_;
   return true;
 }
@@ -240,6 +257,7 @@ void Net::removeFeedback(int id) {
     links_.erase(std::remove_if(links_.begin(), links_.end(),
                                 [&](const Link& l) { return l.toBlock == id && l.feedback; }),
                  links_.end());
+    reindexLinks();
     ++version_;
   }
 }

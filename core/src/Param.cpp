@@ -122,6 +122,11 @@ std::string ParamSpec::check(const ParamValue& v) const {
       if (!i) return "expects an integer " + rangeText() + ", got '" + formatParam(v) + "'";
       if (static_cast<double>(*i) < min || static_cast<double>(*i) > max)
         return std::to_string(*i) + " is outside " + rangeText();
+      // An integer step above 1 is part of the range: odd kernel sizes are 1, 3, 5, ...
+      auto st = static_cast<std::int64_t>(step), lo = static_cast<std::int64_t>(min);
+      if (st > 1 && (*i - lo) % st != 0)
+        return std::to_string(*i) + " is not in " + rangeText() + " in steps of " + std::to_string(st) + " from " +
+               std::to_string(lo);
       return {};
     }
     case ParamKind::Double: {

@@ -1,6 +1,7 @@
 #include <QObject>
 
 #include "ColorBlocks.h"
+#include "FilterBlocks.h"
 #include "ThresholdBlocks.h"
 #include "logicnet/PluginManager.h"
 
@@ -14,6 +15,7 @@ class ImgprocPlugin : public QObject, public Plugin {
   void registerBlocks(BlockRegistry& r) override {
     r.add<ConvertColor>();
     r.add<Threshold>();
+    r.add<GaussianBlur>();
   }
 };
 

@@ -108,3 +108,23 @@ TEST(Imgproc, InetRunGrayThresholdWritesExactlyWhatOpenCvComputes) {
     EXPECT_EQ(cv::norm(got, want, cv::NORM_INF), 0) << img;
   }
 }
+
+TEST(Imgproc, GaussianBlurMatchesOpenCv) {
+  cv::Mat bgr = cv::imread(kData + "/fruits.jpg");
+  for (auto [k, sigma] : {std::pair{5, 0.0}, {9, 2.5}, {1, 0.0}, {31, 7.0}}) {
+    Net net;
+    int src = net.addBlock("IO/LoadImage", "load");
+    net.block(src)->setParam("path", kData + "/fruits.jpg");
+    int b = net.addBlock("Filter/GaussianBlur", "blur");
+    net.block(b)->setParam("ksize", std::int64_t{k});
+    net.block(b)->setParam("sigma", sigma);
+    link(net, src, "image", b, "image");
+    Executor ex(net, {});
+    ASSERT_EQ(ex.run().status, RunStatus::Done);
+    cv::Mat want;
+    cv::GaussianBlur(bgr, want, cv::Size(k, k), sigma, sigma);
+    EXPECT_EQ(cv::norm(net.block(b)->output("image").get<cv::Mat>(), want, cv::NORM_INF), 0) << k;
+  }
+  auto blur = BlockRegistry::global().create("Filter/GaussianBlur");
+  EXPECT_THROW(blur->setParam("ksize", std::int64_t{4}), ParamError) << "even kernel sizes are refused";
+}

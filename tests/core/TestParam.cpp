@@ -13,6 +13,9 @@ TEST(Param, IntegerRangeIsEnforcedWithAClearMessage) {
   EXPECT_EQ(p.check(std::int64_t{300}), "300 is outside [0, 255]");
   EXPECT_EQ(p.check(std::int64_t{-1}), "-1 is outside [0, 255]");
   EXPECT_TRUE(contains(p.check(2.5), "expects an integer"));
+  auto odd = ParamSpec::integer("ksize", 5, 1, 255, 2);
+  EXPECT_EQ(odd.check(std::int64_t{7}), "");
+  EXPECT_EQ(odd.check(std::int64_t{4}), "4 is not in [1, 255] in steps of 2 from 1");
 }
 
 TEST(Param, ParseRejectsTrailingGarbageAndWrongKinds) {

@@ -155,6 +155,8 @@ class Block {
   void markDirty() { dirty_.store(true, std::memory_order_release); }
   /// Changes whenever the instance's ports or parameters change (see refreshInstance()).
   unsigned shapeVersion() const { return shapeVersion_; }
+  /// Changes whenever any block's ports or parameters change; executors recompile then.
+  static std::uint64_t shapeEpoch();
 
  protected:
   /// Called after a parameter took a new valid value.

@@ -61,6 +61,7 @@ struct RunOptions {
   bool incremental = true;   ///< reuse the outputs of blocks that are not dirty
   bool designer = false;     ///< run designer-only blocks (the Designer sets this)
   bool subnet = false;       ///< run as a sub-net: ignore blocks before inputs / after outputs
+  bool timing = true;         ///< measure each block's duration (two clock reads per block)
   ExecutionObserver* observer = nullptr;
   EventLog* log = nullptr;   ///< where blocks' messages and failures go
 };

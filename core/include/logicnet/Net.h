@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "logicnet/Block.h"
@@ -168,7 +169,11 @@ class Net {
 
   const BlockRegistry* registry_;
   std::map<int, Node> nodes_;
+  std::unordered_map<std::string, int> names_;                 // name -> id
+  mutable std::unordered_map<std::string, int> nextSuffix_;    // base name -> next number to try
   std::vector<Link> links_;
+  std::map<std::pair<int, std::string>, std::size_t> into_;  // (toBlock, toPort) -> index in links_
+  void reindexLinks();
   std::vector<FeedbackRule> rules_;
   std::vector<ExposedParam> exposed_;
   std::string description_, designerState_, fileName_;

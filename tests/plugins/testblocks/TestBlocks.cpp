@@ -77,6 +77,16 @@ class Throw : public Block {
   void process(ProcessContext&) override { throw Error(param<std::string>("message")); }
 };
 
+class Nop : public Block {
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Test/Nop", "Does nothing: the empty block of the scheduler benchmarks.")
+        .in("in", type::Any, "Ignored", true)
+        .out("out", type::Any, "Never set");
+  }
+  void process(ProcessContext&) override {}
+};
+
 class Pass : public Block {
  public:
   static BlockInfo describe() {
@@ -156,6 +166,60 @@ class MakeImage : public Block {
   }
 };
 
+class Frames : public Block {
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Test/Frames", "A stream of gray images, a new one each pass; ends after 'count' frames.")
+        .out("image", type::Image, "8-bit gray frame")
+        .param(ParamSpec::integer("width", 1920, 1, 20000))
+        .param(ParamSpec::integer("height", 1080, 1, 20000))
+        .param(ParamSpec::integer("count", 0, 0, 1000000000).withDoc("0 = endless"))
+        .flag(Source | Stream);
+  }
+  void process(ProcessContext& ctx) override {
+    cv::Mat m(param<int>("height"), param<int>("width"), CV_8UC1);
+    cv::randu(m, cv::Scalar(0), cv::Scalar(256));
+    ctx.out(0, std::move(m));
+    if (param<std::int64_t>("count") > 0 && ++n_ >= param<std::int64_t>("count")) ctx.endOfStream();
+  }
+  void reset() override { n_ = 0; }
+
+ private:
+  std::int64_t n_ = 0;
+};
+
+// Inputs made at run time: 'count' inputs named in0, in1, ... (a fan-in of any width).
+class Gather : public Block {
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Test/Gather", "Counts how many of its 'count' inputs carry a value.")
+        .out("count", type::Int, "Inputs with a value")
+        .param(ParamSpec::integer("count", 2, 1, 1000000).withDoc("Number of inputs in0 .. in<count-1>"));
+  }
+  Gather() { rebuild(2); }
+  const std::vector<PortSpec>& inputs() const override { return ins_; }
+  void process(ProcessContext& ctx) override {
+    std::int64_t n = 0;
+    for (std::size_t i = 0; i < ins_.size(); ++i) n += ctx.has(static_cast<int>(i));
+    ctx.out<std::int64_t>(0, n);
+  }
+
+ protected:
+  void paramChanged(std::string_view name) override {
+    if (name == "count") {
+      rebuild(param<int>("count"));
+      refreshInstance();
+    }
+  }
+
+ private:
+  void rebuild(int n) {
+    ins_.clear();
+    for (int i = 0; i < n; ++i) ins_.push_back({"in" + std::to_string(i), type::Any, "A value", true});
+  }
+  std::vector<PortSpec> ins_;
+};
+
 class Show : public Block {
  public:
   static BlockInfo describe() {
@@ -178,11 +242,14 @@ class TestBlocksPlugin : public QObject, public Plugin {
     r.add<Delay>();
     r.add<Throw>();
     r.add<Pass>();
+    r.add<Nop>();
     r.add<Function>();
     r.add<Add>();
     r.add<Sleep>();
     r.add<MakeImage>();
     r.add<Show>();
+    r.add<Frames>();
+    r.add<Gather>();
   }
 };
 

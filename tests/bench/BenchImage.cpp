@@ -1,0 +1,148 @@
+// Image work: the framework must run as fast as the same OpenCV calls written by hand.
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "Compare.h"
+#include "logicnet/Executor.h"
+#include "logicnet/Net.h"
+#include "logicnet/Session.h"
+
+using namespace inet;
+
+namespace {
+
+const std::string kData = "/usr/share/doc/opencv-doc/examples/data";
+
+cv::Mat image1080p() {
+  cv::Mat src = cv::imread(kData + "/fruits.jpg"), big;
+  cv::resize(src, big, cv::Size(1920, 1080), 0, 0, cv::INTER_CUBIC);
+  return big;
+}
+
+std::string jpeg1080p() {
+  static std::string path = [] {
+    std::string p = (std::filesystem::temp_directory_path() / "inet-bench-1080p.jpg").string();
+    cv::imwrite(p, image1080p(), {cv::IMWRITE_JPEG_QUALITY, 90});
+    return p;
+  }();
+  return path;
+}
+
+// The Table 4 task on an image already in memory: gray, threshold.
+void BM_Table4InMemory(benchmark::State& state) {
+  cv::Mat img = image1080p();
+  auto net = std::make_unique<Net>();
+  int in = net->addBlock("Net/Input", "image");
+  net->block(in)->setParam("name", std::string("image"));
+  int gray = net->addBlock("Color/ConvertColor", "gray");
+  int thr = net->addBlock("Segmentation/Threshold", "threshold");
+  net->block(thr)->setParam("value", 97.0);
+  net->connect({in, "out", gray, "image"});
+  net->connect({gray, "image", thr, "image"});
+  RunOptions o;
+  o.incremental = false;
+  Session s(std::move(net), o);
+  s.setInput("image", Value::make<cv::Mat>(type::Image, img));
+  bench::compare(
+      state, [&] { s.run(); },
+      [&] {
+        cv::Mat g, t;
+        cv::cvtColor(img, g, cv::COLOR_BGR2GRAY);
+        cv::threshold(g, t, 97, 255, cv::THRESH_BINARY);
+        benchmark::DoNotOptimize(t.data);
+      });
+}
+BENCHMARK(BM_Table4InMemory)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+// The Table 4 task from a 1080p JPEG on disk: imread, gray, threshold.
+void BM_Table4FromDisk(benchmark::State& state) {
+  std::string file = jpeg1080p();
+  Net net;
+  int load = net.addBlock("IO/LoadImage", "load");
+  net.block(load)->setParam("path", file);
+  int gray = net.addBlock("Color/ConvertColor", "gray");
+  int thr = net.addBlock("Segmentation/Threshold", "threshold");
+  net.block(thr)->setParam("value", 97.0);
+  net.connect({load, "image", gray, "image"});
+  net.connect({gray, "image", thr, "image"});
+  RunOptions o;
+  o.incremental = false;
+  Executor ex(net, o);
+  bench::compare(
+      state, [&] { ex.run(); },
+      [&] {
+        cv::Mat g, t;
+        cv::cvtColor(cv::imread(file, cv::IMREAD_COLOR), g, cv::COLOR_BGR2GRAY);
+        cv::threshold(g, t, 97, 255, cv::THRESH_BINARY);
+        benchmark::DoNotOptimize(t.data);
+      });
+}
+BENCHMARK(BM_Table4FromDisk)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// One 1080p image through 100 pass-through blocks: the pixel pointer never changes.
+void BM_Passthrough100(benchmark::State& state) {
+  Net net;
+  int img = net.addBlock("Test/MakeImage", "img");
+  int prev = img;
+  for (int i = 0; i < 100; ++i) {
+    int p = net.addBlock("Test/Pass");
+    net.connect({prev, prev == img ? "image" : "out", p, "in"});
+    prev = p;
+  }
+  Executor ex(net, {});
+  ex.run();
+  const uchar* pixels = net.block(img)->output("image").get<cv::Mat>().data;
+  std::vector<cv::Mat> hand(100);
+  cv::Mat source = net.block(img)->output("image").get<cv::Mat>();
+  bench::compare(
+      state,
+      [&] {
+        for (int id : net.blockIds())
+          if (id != img) net.block(id)->markDirty();
+        ex.run();
+        if (net.block(prev)->output("out").get<cv::Mat>().data != pixels)
+          state.SkipWithError("the pixels were copied");
+      },
+      [&] {
+        hand[0] = source;
+        for (std::size_t i = 1; i < hand.size(); ++i) hand[i] = hand[i - 1];
+        benchmark::DoNotOptimize(hand.back().data);
+      },
+      100);
+  state.counters["same_pointer"] = net.block(prev)->output("out").get<cv::Mat>().data == pixels ? 1 : 0;
+}
+BENCHMARK(BM_Passthrough100)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+// Two independent gray -> threshold -> blur branches: 2 threads against 1.
+void BM_TwoBranches(benchmark::State& state) {
+  cv::Mat img = image1080p();
+  auto build = [&](int threads) {
+    auto net = std::make_unique<Net>();
+    int in = net->addBlock("Net/Input", "image");
+    net->block(in)->setParam("name", std::string("image"));
+    for (int br = 0; br < 2; ++br) {
+      int g = net->addBlock("Color/ConvertColor");
+      int t = net->addBlock("Segmentation/Threshold");
+      int b = net->addBlock("Filter/GaussianBlur");
+      net->block(b)->setParam("ksize", std::int64_t{31});
+      net->connect({in, "out", g, "image"});
+      net->connect({g, "image", t, "image"});
+      net->connect({t, "image", b, "image"});
+    }
+    RunOptions o;
+    o.incremental = false;
+    o.threads = threads;
+    auto s = std::make_unique<Session>(std::move(net), o);
+    s->setInput("image", Value::make<cv::Mat>(type::Image, img));
+    return s;
+  };
+  auto one = build(1), two = build(2);
+  bench::compare(state, [&] { two->run(); }, [&] { one->run(); });
+  state.counters["speedup_2_threads"] =
+      state.counters["framework_us"] > 0 ? state.counters["baseline_us"] / state.counters["framework_us"] : 0;
+}
+BENCHMARK(BM_TwoBranches)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace
