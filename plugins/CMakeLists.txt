@@ -1,2 +1,6 @@
-add_subdirectory(io)
-add_subdirectory(imgproc)
+# One folder a plug-in; each folder's CMakeLists.txt calls inet_add_plugin().
+foreach(plugin io imgproc segmentation shape features video detect measure scalar viz)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${plugin}/CMakeLists.txt)
+    add_subdirectory(${plugin})
+  endif()
+endforeach()

@@ -21,8 +21,9 @@ add_executable(inet_core_tests
   core/TestPlugins.cpp
   core/TestSession.cpp
   core/TestImgproc.cpp
+  core/TestValueWriter.cpp
 )
-target_link_libraries(inet_core_tests PRIVATE LogicNet GTest::gtest opencv_imgproc opencv_imgcodecs TBB::tbb)
+target_link_libraries(inet_core_tests PRIVATE LogicNet inet_valuewriter GTest::gtest opencv_imgproc opencv_imgcodecs TBB::tbb)
 target_compile_definitions(inet_core_tests PRIVATE
   INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INET_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -58,11 +59,43 @@ add_test(NAME Tools.RunSigintCancels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/ch
   ${CMAKE_CURRENT_SOURCE_DIR}/nets/sleep.inet)
 set_tests_properties(Tools.RunSigintCancels PROPERTIES ENVIRONMENT "${INET_TEST_ENV}")
 
+add_test(NAME Tools.RunFramesSavesEachFrame
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-frames.sh $<TARGET_FILE:inet-run> ${CMAKE_CURRENT_SOURCE_DIR}/nets/counter.inet)
+set_tests_properties(Tools.RunFramesSavesEachFrame PROPERTIES ENVIRONMENT "${INET_TEST_ENV}")
+
 # The installed package, used out of tree as a robot application and a plug-in author would.
-add_test(NAME Package.OutOfTreeExample
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check-out-of-tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(Package.OutOfTreeExample PROPERTIES TIMEOUT 600)
+# (Not in sanitizer builds: the examples are built without the sanitizer runtime.)
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME Package.OutOfTreeExample
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check-out-of-tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(Package.OutOfTreeExample PROPERTIES TIMEOUT 600)
+endif()
+
+# inet_add_block_tests(NAME SOURCES src... [LIBRARIES lib...]): a GoogleTest suite for the
+# blocks of one plug-in, with the block harness (support/BlockHarness.h) and the plug-ins loaded.
+function(inet_add_block_tests name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/support/PluginTestMain.cpp ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/core)
+  target_link_libraries(${name} PRIVATE LogicNet GTest::gtest opencv_imgproc opencv_imgcodecs ${T_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE
+    INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INET_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_RUN="$<TARGET_FILE:inet-run>")
+  inet_set_warnings(${name})
+  add_dependencies(${name} inet_testblocks inet-run)
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(plugin io imgproc segmentation shape features video detect measure scalar viz nets)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${plugin}/CMakeLists.txt)
+    add_subdirectory(plugins/${plugin})
+  endif()
+endforeach()
 
 if(INET_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# docs/blocks is generated from the blocks' own descriptions and must match them.
+add_test(NAME Docs.BlockReferenceIsCurrent
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-block-docs.sh $<TARGET_FILE:inet-inspect> ${PROJECT_SOURCE_DIR}/docs/blocks)

@@ -121,6 +121,13 @@ const Value& Block::output(std::string_view port) const {
 }
 
 void Block::refreshInstance() {
+  rebuildSlots();
+  ++shapeVersion_;
+  g_shapeEpoch.fetch_add(1, std::memory_order_acq_rel);
+  markDirty();
+}
+
+void Block::rebuildSlots() {
   const auto& specs = params();
   std::vector<ParamValue> values;
   std::vector<char> set;
@@ -145,9 +152,6 @@ void Block::refreshInstance() {
   outputs_.assign(outputs().size(), Value());
   outputTypes_.clear();
   for (const auto& o : outputs()) outputTypes_.push_back(TypeRegistry::intern(o.type));
-  ++shapeVersion_;
-  g_shapeEpoch.fetch_add(1, std::memory_order_acq_rel);
-  markDirty();
 }
 
 std::string resolvePath(const std::string& base, const std::string& path) {

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "CoreBlocks.h"
+#include "logicnet/Net.h"
 
 namespace inet {
 
@@ -32,6 +33,12 @@ std::string checkInfo(const BlockInfo& info) {
     return "type name '" + info.type + "' must be 'Category/Name'";
   if (info.description.empty()) return info.type + ": has no description";
   std::set<std::string> seen;
+  for (const auto& p : info.inputs)
+    if (p.name == FeedbackInput)
+      return info.type + ": input name '" + p.name + "' is reserved for feedback loops";
+  for (const auto& p : info.outputs)
+    if (p.name == HistoryOutput)
+      return info.type + ": output name '" + p.name + "' is reserved for the history of feedback loops";
   for (const auto& p : info.inputs) {
     if (!seen.insert("in:" + p.name).second) return info.type + ": duplicate input '" + p.name + "'";
     if (!types.contains(p.type)) return info.type + ": input '" + p.name + "' has unknown data type '" + p.type + "'";
@@ -121,8 +128,7 @@ void BlockRegistry::removePlugin(std::string_view plugin) {
 void initBlock(Block& block, const BlockInfo& info, const BlockRegistry* registry) {
   block.info_ = &info;
   block.registry_ = registry;
-  block.refreshInstance();
-  block.shapeVersion_ = 0;
+  block.rebuildSlots();  // a new block is in no compiled plan: no need to bump the shape epoch
 }
 
 const BlockRegistry* registryOf(const Block& block) { return block.registry_; }

@@ -39,6 +39,23 @@ const char* toString(FeedbackOutcome o) {
 
 using Clock = std::chrono::steady_clock;
 
+// oneTBB is not built with ThreadSanitizer, so TSan cannot see the ordering its task queues
+// give. These annotations state it: everything before a spawn (or a wait) happens before the
+// spawned task (or what follows the wait). They compile to nothing in other builds.
+#if defined(__SANITIZE_THREAD__)
+#include <sanitizer/tsan_interface.h>
+namespace {
+char g_tsanOrder;
+inline void handOver() { __tsan_release(&g_tsanOrder); }
+inline void takeOver() { __tsan_acquire(&g_tsanOrder); }
+}  // namespace
+#else
+namespace {
+inline void handOver() {}
+inline void takeOver() {}
+}  // namespace
+#endif
+
 struct Executor::Plan {
   // One cache line apiece at least: workers write their nodes' status concurrently.
   struct alignas(64) Node {
@@ -113,6 +130,8 @@ void execNode(Executor::Plan& p, int n, Clock::time_point& clock) {
   }
   node.status = BlockStatus::Running;
   BlockAccess::clean(b);
+  // Drop the previous outputs first, so their memory is free for the new ones.
+  BlockAccess::clearOutputs(b);
   if (p.observer) p.observer->blockStarted(b);
   std::string error;
   try {
@@ -157,7 +176,9 @@ void runChain(Executor::Plan& p, tbb::task_group& tg, int n, Clock::time_point& 
     if (succ.size() > kWideFanOut) {
       // A wide fan-out: split the successors recursively, so idle workers steal halves of
       // the range instead of one tiny task at a time.
+      handOver();
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, succ.size(), 8), [&](const tbb::blocked_range<std::size_t>& r) {
+        takeOver();
         Clock::time_point c{};
         if (p.timing) c = Clock::now();
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
@@ -166,7 +187,9 @@ void runChain(Executor::Plan& p, tbb::task_group& tg, int n, Clock::time_point& 
               p.nodes[static_cast<std::size_t>(s)].pending.fetch_sub(1, std::memory_order_acq_rel) == 1)
             runChain(p, tg, s, c);
         }
+        handOver();
       });
+      takeOver();
       return;
     }
     int next = -1;
@@ -176,7 +199,14 @@ void runChain(Executor::Plan& p, tbb::task_group& tg, int n, Clock::time_point& 
         if (next < 0)
           next = s;
         else
-          tg.run([&p, &tg, s] { startChain(p, tg, s); });
+        {
+          handOver();
+          tg.run([&p, &tg, s] {
+            takeOver();
+            startChain(p, tg, s);
+            handOver();
+          });
+        }
       }
     }
     if (next < 0) return;
@@ -206,15 +236,23 @@ void execList(Executor::Plan& p, const std::vector<int>& list) {
     tbb::task_group tg;
     for (std::size_t i = 1; i < p.roots.size(); ++i) {
       int r = p.roots[i];
-      tg.run([&p, &tg, r] { startChain(p, tg, r); });
+      handOver();
+      tg.run([&p, &tg, r] {
+        takeOver();
+        startChain(p, tg, r);
+        handOver();
+      });
     }
     startChain(p, tg, p.roots.front());
     tg.wait();
+    takeOver();
   };
+  handOver();
   if (p.arena)
     p.arena->execute(body);
   else
     body();
+  takeOver();
   for (int n : list) p.inSet[static_cast<std::size_t>(n)] = 0;
 }
 

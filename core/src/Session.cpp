@@ -13,6 +13,12 @@ std::pair<std::string, std::string> splitBlockDot(std::string_view text) {
   return {std::string(text.substr(0, dot)), std::string(text.substr(dot + 1))};
 }
 
+void injectInput(Block& netInput, Value v) {
+  auto* in = dynamic_cast<NetInputBlock*>(&netInput);
+  if (!in) throw Error("block '" + netInput.name() + "' is a " + netInput.type() + ", not a " + NetInputType);
+  in->inject(std::move(v));
+}
+
 Session::Session(const std::string& netFile, RunOptions options) {
   PluginManager::loadGlobalOnce();
   net_ = loadNet(netFile, BlockRegistry::global());

@@ -25,6 +25,14 @@ TypeRegistry::TypeRegistry() {
       {type::Camera, "Camera model", "#00897b", "intrinsics, distortion, image size and pose", {}},
       {type::Pose, "Pose", "#3949ab", "rigid 3-D transform (Eigen::Isometry3d)", {}},
       {type::PointCloud, "Point cloud", "#d81b60", "pcl::PointCloud<pcl::PointXYZRGB>", {}},
+      {type::KeyPoints, "Keypoints", "#ff7043", "feature keypoints (position, size, angle, response)", {}},
+      {type::Matches, "Matches", "#ab47bc", "descriptor matches (query, train, distance)", {}},
+      {type::Contours, "Contours", "#26a69a", "lists of integer points, one list per contour", {}},
+      {type::Rects, "Rectangles", "#5c6bc0", "axis-aligned rectangles", {}},
+      {type::RotatedRects, "Rotated rectangles", "#7e57c2", "rectangles with centre, size and angle", {}},
+      {type::Segments, "Line segments", "#ec407a", "segments x1 y1 x2 y2", {}},
+      {type::Circles, "Circles", "#29b6f6", "circles x y radius", {}},
+      {type::Numbers, "Numbers", "#9ccc65", "a list of numbers", {}},
   };
 }
 

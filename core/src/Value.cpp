@@ -30,8 +30,26 @@ std::string Value::describe() const {
   } else if (is<cv::Mat>()) {
     const cv::Mat& m = get<cv::Mat>();
     s << type() << ' ' << m.cols << 'x' << m.rows << ' ' << cv::typeToString(m.type());
-  } else if (is<std::vector<cv::Point2f>>()) {
-    s << get<std::vector<cv::Point2f>>().size() << " points";
+  } else if (is<Points2D>()) {
+    s << get<Points2D>().size() << " points";
+  } else if (is<KeyPoints>()) {
+    s << get<KeyPoints>().size() << " keypoints";
+  } else if (is<Matches>()) {
+    s << get<Matches>().size() << " matches";
+  } else if (is<Contours>()) {
+    s << get<Contours>().size() << " contours";
+  } else if (is<Rects>()) {
+    s << get<Rects>().size() << " rectangles";
+  } else if (is<RotatedRects>()) {
+    s << get<RotatedRects>().size() << " rotated rectangles";
+  } else if (is<Segments>()) {
+    s << get<Segments>().size() << " segments";
+  } else if (is<Circles>()) {
+    s << get<Circles>().size() << " circles";
+  } else if (is<Numbers>()) {
+    const auto& n = get<Numbers>();
+    s << n.size() << " numbers";
+    if (!n.empty()) s << " (first " << formatParam(ParamValue{n.front()}) << ")";
   } else if (is<Histogram>()) {
     s << "histogram of " << get<Histogram>().bins.size() << " bins";
   } else {

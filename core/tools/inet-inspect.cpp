@@ -83,7 +83,7 @@ std::string md(const std::string& s) {
 }
 
 void writeBlockMarkdown(std::ostream& o, const inet::BlockInfo& i) {
-  o << "## " << i.type << " {#" << anchor(i.type) << "}\n\n" << i.description << "\n\n";
+  o << "<a id=\"" << anchor(i.type) << "\"></a>\n\n## " << i.type << "\n\n" << i.description << "\n\n";
   if (auto f = flagsText(i); !f.empty()) o << "Flags: " << f << ".\n\n";
   if (!i.inputs.empty()) {
     o << "| Input | Type | Description |\n|---|---|---|\n";

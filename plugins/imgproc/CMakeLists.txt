@@ -1,3 +1,3 @@
 inet_add_plugin(inet_imgproc
-  SOURCES ImgprocPlugin.cpp ColorBlocks.cpp ThresholdBlocks.cpp FilterBlocks.cpp
+  SOURCES ImgprocPlugin.cpp ColorBlocks.cpp FilterBlocks.cpp
   LIBRARIES opencv_imgproc)

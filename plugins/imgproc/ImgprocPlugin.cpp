@@ -2,7 +2,6 @@
 
 #include "ColorBlocks.h"
 #include "FilterBlocks.h"
-#include "ThresholdBlocks.h"
 #include "logicnet/PluginManager.h"
 
 namespace inet::imgproc {
@@ -14,7 +13,6 @@ class ImgprocPlugin : public QObject, public Plugin {
  public:
   void registerBlocks(BlockRegistry& r) override {
     r.add<ConvertColor>();
-    r.add<Threshold>();
     r.add<GaussianBlur>();
   }
 };

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "Compare.h"
@@ -115,8 +116,12 @@ void BM_Passthrough100(benchmark::State& state) {
 }
 BENCHMARK(BM_Passthrough100)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
-// Two independent gray -> threshold -> blur branches: 2 threads against 1.
+// Two independent gray -> threshold -> blur branches: 2 threads against 1. With argument 0
+// OpenCV runs each call on one thread, so the speed-up is the executor's own; with 1 OpenCV's
+// parallel_for (oneTBB) runs inside the calls too and shares the same two cores.
 void BM_TwoBranches(benchmark::State& state) {
+  int cvThreads = cv::getNumThreads();
+  if (state.range(0) == 0) cv::setNumThreads(1);
   cv::Mat img = image1080p();
   auto build = [&](int threads) {
     auto net = std::make_unique<Net>();
@@ -142,7 +147,8 @@ void BM_TwoBranches(benchmark::State& state) {
   bench::compare(state, [&] { two->run(); }, [&] { one->run(); });
   state.counters["speedup_2_threads"] =
       state.counters["framework_us"] > 0 ? state.counters["baseline_us"] / state.counters["framework_us"] : 0;
+  cv::setNumThreads(cvThreads);
 }
-BENCHMARK(BM_TwoBranches)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TwoBranches)->Arg(0)->Arg(1)->ArgName("opencv_threads")->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

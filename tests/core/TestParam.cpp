@@ -100,6 +100,11 @@ TEST(Param, RegistryRefusesInconsistentDescriptions) {
   EXPECT_THROW(r.add<BadDefault>(), Error);
   EXPECT_THROW(r.add<UnknownType>(), Error);
   EXPECT_THROW(r.add<DupPort>(), Error);
+  struct Reserved : Block {
+    static BlockInfo describe() { return BlockInfo("T/Reserved", "x").in("feedback", type::Double, ""); }
+    void process(ProcessContext&) override {}
+  };
+  EXPECT_THROW(r.add<Reserved>(), Error);
   struct Fine : Block {
     static BlockInfo describe() { return BlockInfo("T/Fine", "x"); }
     void process(ProcessContext&) override {}

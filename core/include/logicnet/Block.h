@@ -182,6 +182,7 @@ class Block {
   friend void initBlock(Block&, const BlockInfo&, const BlockRegistry*);
   friend const BlockRegistry* registryOf(const Block&);
   void setParamUnchecked(int index, ParamValue v);
+  void rebuildSlots();  // parameter values and output slots for the current params()/outputs()
 
   const BlockInfo* info_ = nullptr;
   int id_ = 0;

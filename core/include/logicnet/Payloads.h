@@ -2,9 +2,20 @@
 // Payload types of the light built-in data types. Pose and CameraModel (Eigen) and
 // PointCloud (PCL) have headers of their own so that only the blocks using them pay for them.
 
+#include <opencv2/core/types.hpp>
 #include <vector>
 
 namespace inet {
+
+using Points2D = std::vector<cv::Point2f>;          ///< type::Points2D
+using KeyPoints = std::vector<cv::KeyPoint>;        ///< type::KeyPoints
+using Matches = std::vector<cv::DMatch>;            ///< type::Matches
+using Contours = std::vector<std::vector<cv::Point>>;  ///< type::Contours
+using Rects = std::vector<cv::Rect>;                ///< type::Rects
+using RotatedRects = std::vector<cv::RotatedRect>;  ///< type::RotatedRects
+using Segments = std::vector<cv::Vec4f>;            ///< type::Segments
+using Circles = std::vector<cv::Vec3f>;             ///< type::Circles
+using Numbers = std::vector<double>;                ///< type::Numbers
 
 /// A 1-D histogram over [low, high) with bins.size() equal bins.
 struct Histogram {

@@ -46,6 +46,10 @@ class Session {
   std::unique_ptr<Executor> executor_;
 };
 
+/// Feeds `v` into a Net/Input block (the value it outputs from the next run on, until
+/// replaced; an empty value clears it). Throws Error when `block` is not a Net/Input.
+void injectInput(Block& netInput, Value v);
+
 /// Splits "block.rest" at the first '.'; throws Error when there is none.
 std::pair<std::string, std::string> splitBlockDot(std::string_view text);
 

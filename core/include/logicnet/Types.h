@@ -22,6 +22,14 @@ inline constexpr const char* Histogram = "histogram";  ///< inet::Histogram
 inline constexpr const char* Camera = "camera";    ///< inet::CameraModel
 inline constexpr const char* Pose = "pose";        ///< inet::Pose (Eigen::Isometry3d)
 inline constexpr const char* PointCloud = "pointcloud";  ///< pcl::PointCloud<pcl::PointXYZRGB>
+inline constexpr const char* KeyPoints = "keypoints";  ///< inet::KeyPoints (std::vector<cv::KeyPoint>)
+inline constexpr const char* Matches = "matches";      ///< inet::Matches (std::vector<cv::DMatch>)
+inline constexpr const char* Contours = "contours";    ///< inet::Contours (std::vector<std::vector<cv::Point>>)
+inline constexpr const char* Rects = "rects";          ///< inet::Rects (std::vector<cv::Rect>)
+inline constexpr const char* RotatedRects = "rotatedrects";  ///< inet::RotatedRects
+inline constexpr const char* Segments = "segments";    ///< inet::Segments (std::vector<cv::Vec4f>: x1 y1 x2 y2)
+inline constexpr const char* Circles = "circles";      ///< inet::Circles (std::vector<cv::Vec3f>: x y radius)
+inline constexpr const char* Numbers = "numbers";      ///< inet::Numbers (std::vector<double>)
 }  // namespace type
 
 /// What the Designer and the inspector know about a data type.

@@ -1,7 +1,7 @@
 #pragma once
 #include "logicnet/Block.h"
 
-namespace inet::imgproc {
+namespace inet::segmentation {
 
 /// Segmentation/Threshold: cv::threshold with a fixed level, Otsu's or the triangle method.
 class Threshold : public Block {
@@ -10,4 +10,4 @@ class Threshold : public Block {
   void process(ProcessContext& ctx) override;
 };
 
-}  // namespace inet::imgproc
+}  // namespace inet::segmentation

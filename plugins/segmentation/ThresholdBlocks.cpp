@@ -2,7 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace inet::imgproc {
+namespace inet::segmentation {
 
 BlockInfo Threshold::describe() {
   return BlockInfo("Segmentation/Threshold",
@@ -41,4 +41,4 @@ void Threshold::process(ProcessContext& ctx) {
   ctx.out(1, level);
 }
 
-}  // namespace inet::imgproc
+}  // namespace inet::segmentation

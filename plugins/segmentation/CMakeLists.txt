@@ -1,0 +1,3 @@
+inet_add_plugin(inet_segmentation
+  SOURCES SegmentationPlugin.cpp ThresholdBlocks.cpp
+  LIBRARIES opencv_imgproc)
