@@ -16,6 +16,8 @@ BlockInfo LoadImage::describe() {
                  .withDoc("How to read the file")
                  .withChoiceDocs({"3-channel 8-bit BGR", "1-channel 8-bit gray",
                                   "as stored: keeps depth, alpha and channel count"}))
+      .param(ParamSpec::boolean("orientation", true)
+                 .withDoc("Rotate and flip the image as its EXIF orientation tag says (colour and gray modes)"))
       .flag(Source);
 }
 
@@ -26,7 +28,9 @@ void LoadImage::process(ProcessContext& ctx) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw Error("image file '" + file + "' does not exist");
   static const int flags[] = {cv::IMREAD_COLOR, cv::IMREAD_GRAYSCALE, cv::IMREAD_UNCHANGED};
-  cv::Mat img = cv::imread(file, flags[param<int>("mode")]);
+  int f = flags[param<int>("mode")];
+  if (!param<bool>("orientation") && f != cv::IMREAD_UNCHANGED) f |= cv::IMREAD_IGNORE_ORIENTATION;
+  cv::Mat img = cv::imread(file, f);
   if (img.empty()) throw Error("'" + file + "' is not an image OpenCV can read");
   ctx.out(0, std::move(img));
 }

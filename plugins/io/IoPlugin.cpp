@@ -1,6 +1,8 @@
 #include <QObject>
 
 #include "ImageFileBlocks.h"
+#include "PatternBlocks.h"
+#include "StreamBlocks.h"
 #include "logicnet/PluginManager.h"
 
 namespace inet::io {
@@ -13,6 +15,12 @@ class IoPlugin : public QObject, public Plugin {
   void registerBlocks(BlockRegistry& r) override {
     r.add<LoadImage>();
     r.add<SaveImage>();
+    r.add<ImageSequence>();
+    r.add<VideoFile>();
+    r.add<Camera>();
+    r.add<WriteVideo>();
+    r.add<ConstantImage>();
+    r.add<TestPattern>();
   }
 };
 

@@ -1,0 +1,240 @@
+#include "StreamBlocks.h"
+
+#include <fnmatch.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+namespace fs = std::filesystem;
+
+namespace inet::io {
+
+namespace {
+const int kReadFlags[] = {cv::IMREAD_COLOR, cv::IMREAD_GRAYSCALE, cv::IMREAD_UNCHANGED};
+
+bool isImageFile(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static const char* exts[] = {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp", ".pgm", ".ppm", ".pnm", ".webp", ".exr", ".hdr"};
+  return std::any_of(std::begin(exts), std::end(exts), [&](const char* x) { return e == x; });
+}
+
+// The frame index (pass) a stream block reports, as an int output.
+Value indexValue(std::int64_t i) { return Value::make<std::int64_t>(type::Int, i); }
+}  // namespace
+
+std::vector<std::string> listImages(const std::string& pattern) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  fs::path p(pattern);
+  if (fs::is_directory(p, ec)) {
+    for (const auto& e : fs::directory_iterator(p, ec))
+      if (e.is_regular_file(ec) && isImageFile(e.path())) out.push_back(e.path().string());
+  } else {
+    fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+    std::string glob = p.filename().string();
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.is_regular_file(ec) && fnmatch(glob.c_str(), e.path().filename().c_str(), 0) == 0)
+        out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---- IO/ImageSequence ---------------------------------------------------------------------
+
+BlockInfo ImageSequence::describe() {
+  return BlockInfo("IO/ImageSequence",
+                   "Reads the images of a folder, or the files matching a pattern such as 'left*.jpg', in name "
+                   "order: one image per pass. The stream ends after the last image unless 'loop' is on.")
+      .out("image", type::Image, "The current image")
+      .out("index", type::Int, "Its position in the sequence, from 0")
+      .out("path", type::String, "Its file")
+      .param(ParamSpec::path("pattern", "").withDoc(
+          "A folder (all images in it) or a path whose file name is a pattern with * and ?; relative to the net's folder"))
+      .param(ParamSpec::choice("mode", {"color", "gray", "unchanged"})
+                 .withDoc("How to read each file")
+                 .withChoiceDocs({"3-channel 8-bit BGR", "1-channel 8-bit gray", "as stored"}))
+      .param(ParamSpec::boolean("loop", false).withDoc("Start again after the last image instead of ending the stream"))
+      .flag(Source | Stream);
+}
+
+void ImageSequence::paramChanged(std::string_view name) {
+  if (name == "pattern") reset();
+}
+
+void ImageSequence::reset() {
+  files_.clear();
+  next_ = 0;
+  listed_ = false;
+}
+
+void ImageSequence::process(ProcessContext& ctx) {
+  std::string pattern = param<std::string>("pattern");
+  if (pattern.empty()) throw Error("parameter 'pattern' is empty: give a folder or a pattern such as data/left*.jpg");
+  if (!listed_) {
+    files_ = listImages(resolvePath(baseDir(), pattern));
+    listed_ = true;
+    next_ = 0;
+  }
+  if (files_.empty()) throw Error("no image files match '" + resolvePath(baseDir(), pattern) + "'");
+  if (next_ >= files_.size()) next_ = 0;  // loop, or a run after the end: start over
+  const std::string& file = files_[next_];
+  cv::Mat img = cv::imread(file, kReadFlags[param<int>("mode")]);
+  if (img.empty()) throw Error("'" + file + "' is not an image OpenCV can read");
+  ctx.out(0, std::move(img));
+  ctx.setOutput(1, indexValue(static_cast<std::int64_t>(next_)));
+  ctx.out(2, file);
+  ++next_;
+  if (next_ >= files_.size() && !param<bool>("loop")) ctx.endOfStream();
+}
+
+// ---- IO/VideoFile -------------------------------------------------------------------------
+
+BlockInfo VideoFile::describe() {
+  return BlockInfo("IO/VideoFile",
+                   "Reads a video file (AVI, MP4, MKV, ... as the system's FFmpeg reads them): one frame per "
+                   "pass. The stream ends with the last frame unless 'loop' is on.")
+      .out("image", type::Image, "The current frame, 8-bit BGR")
+      .out("index", type::Int, "The frame number, from 0")
+      .out("fps", type::Double, "Frames per second stored in the file (0 when unknown)")
+      .param(ParamSpec::path("path", "", "Videos (*.avi *.mp4 *.mkv *.mov *.webm)")
+                 .withDoc("The video file; relative to the net's folder"))
+      .param(ParamSpec::boolean("loop", false).withDoc("Start again after the last frame instead of ending the stream"))
+      .flag(Source | Stream);
+}
+
+void VideoFile::paramChanged(std::string_view name) {
+  if (name == "path") reset();
+}
+
+void VideoFile::reset() {
+  cap_.release();
+  ahead_.release();
+  index_ = 0;
+  opened_ = false;
+}
+
+void VideoFile::open() {
+  std::string file = resolvePath(baseDir(), param<std::string>("path"));
+  if (param<std::string>("path").empty()) throw Error("parameter 'path' is empty: choose a video file");
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw Error("video file '" + file + "' does not exist");
+  if (!cap_.open(file, cv::CAP_FFMPEG))
+    throw Error("'" + file + "' cannot be opened as a video");
+  if (!cap_.read(ahead_) || ahead_.empty()) throw Error("'" + file + "' has no frames");
+  index_ = 0;
+  opened_ = true;
+}
+
+void VideoFile::process(ProcessContext& ctx) {
+  if (!opened_) open();
+  if (ahead_.empty()) {  // a run after the end of the stream: start over
+    reset();
+    open();
+  }
+  cv::Mat frame = ahead_;
+  ahead_ = cv::Mat();  // the next read must not overwrite the frame handed on
+  if (!cap_.read(ahead_) || ahead_.empty()) {
+    ahead_ = cv::Mat();
+    if (param<bool>("loop")) {
+      cap_.set(cv::CAP_PROP_POS_FRAMES, 0);
+      if (!cap_.read(ahead_)) ahead_ = cv::Mat();
+    }
+  }
+  ctx.out(0, frame);
+  ctx.setOutput(1, indexValue(index_++));
+  ctx.out(2, cap_.get(cv::CAP_PROP_FPS));
+  if (ahead_.empty()) ctx.endOfStream();
+}
+
+// ---- IO/Camera ----------------------------------------------------------------------------
+
+BlockInfo Camera::describe() {
+  return BlockInfo("IO/Camera",
+                   "Grabs frames from a camera through Video4Linux2 (/dev/videoN): one frame per pass, for as "
+                   "long as the net runs.")
+      .out("image", type::Image, "The current frame, 8-bit BGR")
+      .out("index", type::Int, "The frame number, from 0")
+      .param(ParamSpec::integer("device", 0, 0, 63).withDoc("The camera number N of /dev/videoN"))
+      .param(ParamSpec::integer("width", 640, 0, 8192).withDoc("Requested frame width in pixels; 0 = the camera's default"))
+      .param(ParamSpec::integer("height", 480, 0, 8192).withDoc("Requested frame height in pixels; 0 = the camera's default"))
+      .param(ParamSpec::real("fps", 30, 0, 1000, 1).withDoc("Requested frames per second; 0 = the camera's default"))
+      .flag(Source | Stream | Hardware);
+}
+
+void Camera::paramChanged(std::string_view) { reset(); }
+
+void Camera::reset() {
+  cap_.release();
+  index_ = 0;
+}
+
+void Camera::process(ProcessContext& ctx) {
+  int dev = param<int>("device");
+  std::string node = "/dev/video" + std::to_string(dev);
+  if (!cap_.isOpened()) {
+    std::error_code ec;
+    if (!fs::exists(node, ec)) throw Error("no camera: " + node + " does not exist (is the camera connected?)");
+    if (!cap_.open(dev, cv::CAP_V4L2)) throw Error("camera " + node + " cannot be opened (in use, or no permission?)");
+    if (param<int>("width") > 0) cap_.set(cv::CAP_PROP_FRAME_WIDTH, param<double>("width"));
+    if (param<int>("height") > 0) cap_.set(cv::CAP_PROP_FRAME_HEIGHT, param<double>("height"));
+    if (param<double>("fps") > 0) cap_.set(cv::CAP_PROP_FPS, param<double>("fps"));
+  }
+  cv::Mat frame;
+  if (!cap_.read(frame) || frame.empty()) {
+    cap_.release();
+    throw Error("camera " + node + " delivered no frame");
+  }
+  ctx.out(0, std::move(frame));
+  ctx.setOutput(1, indexValue(index_++));
+}
+
+// ---- IO/WriteVideo ------------------------------------------------------------------------
+
+BlockInfo WriteVideo::describe() {
+  return BlockInfo("IO/WriteVideo",
+                   "Appends its input to a video file, one frame per pass; the file is complete when the run "
+                   "ends (or the block is reset). All frames must have the size and type of the first.")
+      .in("image", type::Image, "8-bit frame, gray or BGR")
+      .out("frames", type::Int, "Frames written so far")
+      .param(ParamSpec::path("path", "out.avi", "Videos (*.avi *.mkv *.mp4)").withDoc("The file to write; relative to the net's folder"))
+      .param(ParamSpec::real("fps", 25, 0.1, 1000, 1).withDoc("Frames per second stored in the file"))
+      .param(ParamSpec::choice("codec", {"MJPG", "FFV1", "XVID", "mp4v"})
+                 .withDoc("Video codec")
+                 .withChoiceDocs({"Motion JPEG (lossy, fast, .avi)", "FFV1 (lossless, .avi or .mkv)",
+                                  "MPEG-4 Part 2 (lossy, .avi)", "MPEG-4 Part 2 (lossy, .mp4)"}));
+}
+
+void WriteVideo::paramChanged(std::string_view) { reset(); }
+
+void WriteVideo::reset() {
+  writer_.release();
+  type_ = -1;
+  frames_ = 0;
+}
+
+void WriteVideo::process(ProcessContext& ctx) {
+  const cv::Mat& img = ctx.in<cv::Mat>(0);
+  if (img.empty()) throw Error("input 'image' is empty");
+  if (img.depth() != CV_8U || (img.channels() != 1 && img.channels() != 3))
+    throw Error("input 'image' must be 8-bit gray or BGR, got " + cv::typeToString(img.type()));
+  if (!writer_.isOpened()) {
+    std::string file = resolvePath(baseDir(), param<std::string>("path"));
+    std::string c = param<std::string>("codec");
+    int fourcc = cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]);
+    if (!writer_.open(file, cv::CAP_FFMPEG, fourcc, param<double>("fps"), img.size(), img.channels() == 3))
+      throw Error("cannot write the video '" + file + "' with codec " + c + " (is the folder writable?)");
+    size_ = img.size();
+    type_ = img.type();
+  } else if (img.size() != size_ || img.type() != type_) {
+    throw Error("frame " + std::to_string(frames_) + " is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                " " + cv::typeToString(img.type()) + ", the video is " + std::to_string(size_.width) + "x" +
+                std::to_string(size_.height) + " " + cv::typeToString(type_));
+  }
+  writer_.write(img);
+  ctx.out(0, ++frames_);
+}
+
+}  // namespace inet::io

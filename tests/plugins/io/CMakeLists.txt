@@ -1,0 +1,1 @@
+inet_add_block_tests(inet_io_tests SOURCES TestIo.cpp LIBRARIES opencv_videoio)

@@ -1,0 +1,202 @@
+// Sources and sinks, each against the same OpenCV calls.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "BlockHarness.h"
+#include "TestUtil.h"
+
+using namespace inet;
+using namespace inet::test;
+
+TEST(ImageSequence, YieldsEveryMatchingFileInNameOrderThenEnds) {
+  Harness h("IO/ImageSequence");
+  h.set("pattern", kData + "/left*.jpg");
+  std::vector<std::string> want;
+  for (const auto& e : std::filesystem::directory_iterator(kData)) {
+    std::string n = e.path().filename().string();
+    if (n.rfind("left", 0) == 0 && e.path().extension() == ".jpg") want.push_back(e.path().string());
+  }
+  std::sort(want.begin(), want.end());
+  ASSERT_GE(want.size(), 10u);
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    ASSERT_TRUE(h.run()) << h.error();
+    EXPECT_EQ(h.out<std::string>("path"), want[i]);
+    EXPECT_EQ(h.number("index"), static_cast<double>(i));
+    EXPECT_EQ(cv::norm(h.out<cv::Mat>("image"), cv::imread(want[i]), cv::NORM_INF), 0);
+    EXPECT_EQ(h.result().endOfStream, i + 1 == want.size()) << i;
+  }
+}
+
+TEST(ImageSequence, FolderModeGrayAndLoop) {
+  TempDir t;
+  for (int i = 0; i < 3; ++i) cv::imwrite(t.file("f" + std::to_string(i) + ".png"), cv::Mat(4, 4, CV_8UC3, cv::Scalar::all(i * 50)));
+  t.write("notes.txt", "not an image");
+  Harness h("IO/ImageSequence");
+  h.set("pattern", t.path.string()).setText("mode", "gray").set("loop", true);
+  for (int i = 0; i < 7; ++i) {
+    ASSERT_TRUE(h.run()) << h.error();
+    EXPECT_EQ(h.out<cv::Mat>("image").type(), CV_8UC1);
+    EXPECT_EQ(h.out<cv::Mat>("image").at<uchar>(0, 0), (i % 3) * 50);
+    EXPECT_FALSE(h.result().endOfStream);
+  }
+}
+
+TEST(ImageSequence, NoMatchIsAClearError) {
+  Harness h("IO/ImageSequence");
+  h.set("pattern", kData + "/nothing*.xyz");
+  EXPECT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "no image files match")) << h.error();
+  Harness e("IO/ImageSequence");
+  EXPECT_FALSE(e.run());
+  EXPECT_TRUE(contains(e.error(), "'pattern' is empty")) << e.error();
+}
+
+TEST(VideoFile, EveryFrameEqualsOpenCvsAndTheLastEndsTheStream) {
+  std::string file = kData + "/vtest.avi";
+  cv::VideoCapture ref(file);
+  ASSERT_TRUE(ref.isOpened());
+  Harness h("IO/VideoFile");
+  h.set("path", file);
+  int n = 0;
+  cv::Mat want;
+  while (ref.read(want)) {
+    ASSERT_TRUE(h.run()) << h.error();
+    ASSERT_EQ(cv::norm(h.out<cv::Mat>("image"), want, cv::NORM_INF), 0) << "frame " << n;
+    EXPECT_EQ(h.number("index"), n);
+    ++n;
+    if (h.result().endOfStream) break;
+  }
+  EXPECT_FALSE(ref.read(want)) << "the stream ended before the video did";
+  EXPECT_TRUE(h.result().endOfStream);
+  EXPECT_GT(n, 100);
+  EXPECT_GT(h.number("fps"), 0);
+}
+
+TEST(VideoFile, MissingAndBrokenFilesAreNamed) {
+  TempDir t;
+  Harness h("IO/VideoFile");
+  h.set("path", std::string("/no/such.avi"));
+  EXPECT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "video file '/no/such.avi' does not exist")) << h.error();
+  Harness b("IO/VideoFile");
+  b.set("path", t.write("junk.avi", "this is not a video"));
+  EXPECT_FALSE(b.run());
+  EXPECT_TRUE(contains(b.error(), "junk.avi")) << b.error();
+}
+
+TEST(Camera, AMissingDeviceIsAClearError) {
+  Harness h("IO/Camera");
+  h.set("device", std::int64_t{63});
+  EXPECT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "no camera: /dev/video63 does not exist")) << h.error();
+  EXPECT_TRUE(h.block().info().has(Hardware));
+}
+
+TEST(WriteVideo, WritesEveryFrameAndRefusesAChangeOfSize) {
+  TempDir t;
+  std::string file = t.file("out.avi");
+  {
+    Harness h("IO/WriteVideo");
+    h.set("path", file).setText("codec", "MJPG").set("fps", 10.0);
+    cv::Mat frame(120, 160, CV_8UC3);
+    for (int i = 0; i < 12; ++i) {
+      frame.setTo(cv::Scalar(i * 20, 100, 255 - i * 20));
+      h.input("image", frame.clone());
+      ASSERT_TRUE(h.run()) << h.error();
+      EXPECT_EQ(h.number("frames"), i + 1);
+    }
+    h.input("image", cv::Mat(10, 10, CV_8UC3, cv::Scalar::all(0)));
+    EXPECT_FALSE(h.run());
+    EXPECT_TRUE(contains(h.error(), "frame 12 is 10x10 CV_8UC3, the video is 160x120 CV_8UC3")) << h.error();
+  }  // the writer closes with the block
+  cv::VideoCapture back(file);
+  ASSERT_TRUE(back.isOpened());
+  int n = 0;
+  cv::Mat f;
+  while (back.read(f)) {
+    EXPECT_EQ(f.size(), cv::Size(160, 120));
+    // MJPG is lossy: the flat colour comes back within a few grey levels.
+    cv::Scalar mean = cv::mean(f);
+    EXPECT_NEAR(mean[0], n * 20, 6) << n;
+    ++n;
+  }
+  EXPECT_EQ(n, 12);
+}
+
+TEST(WriteVideo, RefusesImagesItCannotEncode) {
+  TempDir t;
+  Harness h("IO/WriteVideo");
+  h.set("path", t.file("x.avi"));
+  h.input("image", cv::Mat(8, 8, CV_32FC1, cv::Scalar(0.5)));
+  EXPECT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "must be 8-bit gray or BGR, got CV_32FC1")) << h.error();
+}
+
+TEST(ConstantImage, EqualsAMatOfThatValue) {
+  Harness h("IO/ConstantImage");
+  h.set("width", std::int64_t{33}).set("height", std::int64_t{21}).setText("type", "bgr8");
+  h.set("v0", 10.0).set("v1", 20.0).set("v2", 30.0);
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(cv::norm(h.out<cv::Mat>("image"), cv::Mat(21, 33, CV_8UC3, cv::Scalar(10, 20, 30)), cv::NORM_INF), 0);
+  h.setText("type", "gray32f").set("v0", -1.5);
+  ASSERT_TRUE(h.run());
+  EXPECT_EQ(h.out<cv::Mat>("image").type(), CV_32FC1);
+  EXPECT_FLOAT_EQ(h.out<cv::Mat>("image").at<float>(3, 3), -1.5f);
+}
+
+TEST(TestPattern, CheckerboardGradientAndNoise) {
+  Harness h("IO/TestPattern");
+  h.set("width", std::int64_t{100}).set("height", std::int64_t{60}).set("square", std::int64_t{10});
+  ASSERT_TRUE(h.run()) << h.error();
+  const cv::Mat& c = h.out<cv::Mat>("image");
+  for (int r = 0; r < c.rows; ++r)
+    for (int x = 0; x < c.cols; ++x) ASSERT_EQ(c.at<uchar>(r, x), ((r / 10 + x / 10) % 2) ? 255 : 0);
+  h.setText("pattern", "gradient");
+  ASSERT_TRUE(h.run());
+  const cv::Mat& g = h.out<cv::Mat>("image");
+  EXPECT_EQ(g.at<uchar>(0, 0), 0);
+  EXPECT_EQ(g.at<uchar>(59, 99), 255);
+  EXPECT_EQ(g.at<uchar>(30, 50), (255 * 50 + 49) / 99);
+  h.setText("pattern", "noise").set("color", true);
+  ASSERT_TRUE(h.run());
+  cv::Mat a = h.out<cv::Mat>("image");
+  ASSERT_TRUE(h.run());
+  EXPECT_EQ(cv::norm(a, h.out<cv::Mat>("image"), cv::NORM_INF), 0) << "the same seed gives the same image";
+  cv::Mat want(60, 100, CV_8UC3);
+  cv::RNG(1).fill(want, cv::RNG::UNIFORM, 0, 256);
+  EXPECT_EQ(cv::norm(a, want, cv::NORM_INF), 0);
+  h.set("seed", std::int64_t{2});
+  ASSERT_TRUE(h.run());
+  EXPECT_GT(cv::norm(a, h.out<cv::Mat>("image"), cv::NORM_INF), 0);
+}
+
+TEST(LoadImage, ModesMatchImread) {
+  for (auto [mode, flag] : {std::pair{"color", cv::IMREAD_COLOR}, {"gray", cv::IMREAD_GRAYSCALE}, {"unchanged", cv::IMREAD_UNCHANGED}}) {
+    Harness h("IO/LoadImage");
+    h.set("path", kData + "/opencv-logo.png").setText("mode", mode);
+    ASSERT_TRUE(h.run()) << h.error();
+    EXPECT_EQ(cv::norm(h.out<cv::Mat>("image"), cv::imread(kData + "/opencv-logo.png", flag), cv::NORM_INF), 0) << mode;
+  }
+  Harness h("IO/LoadImage");
+  h.set("path", kData + "/fruits.jpg").set("orientation", false);
+  ASSERT_TRUE(h.run());
+  EXPECT_EQ(cv::norm(h.out<cv::Mat>("image"), cv::imread(kData + "/fruits.jpg", cv::IMREAD_COLOR | cv::IMREAD_IGNORE_ORIENTATION),
+                     cv::NORM_INF), 0);
+}
+
+TEST(SaveImage, WritesLosslesslyAndReportsUnwritablePaths) {
+  TempDir t;
+  cv::Mat img = cv::imread(kData + "/baboon.jpg");
+  Harness h("IO/SaveImage");
+  h.set("path", t.file("b.png")).input("image", img);
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(h.out<std::string>("path"), t.file("b.png"));
+  EXPECT_EQ(cv::norm(cv::imread(t.file("b.png")), img, cv::NORM_INF), 0);
+  h.set("path", std::string("/no/such/folder/b.png"));
+  EXPECT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "cannot write '/no/such/folder/b.png'")) << h.error();
+}
