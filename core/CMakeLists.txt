@@ -3,6 +3,7 @@ add_library(LogicNet SHARED
   src/Block.cpp
   src/BlockInfo.cpp
   src/BlockRegistry.cpp
+  src/Checks.cpp
   src/CoreBlocks.cpp
   src/Events.cpp
   src/Executor.cpp

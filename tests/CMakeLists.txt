@@ -22,6 +22,7 @@ add_executable(inet_core_tests
   core/TestSession.cpp
   core/TestImgproc.cpp
   core/TestValueWriter.cpp
+  core/TestChecks.cpp
 )
 target_link_libraries(inet_core_tests PRIVATE LogicNet inet_valuewriter GTest::gtest opencv_imgproc opencv_imgcodecs TBB::tbb)
 target_compile_definitions(inet_core_tests PRIVATE
@@ -30,6 +31,7 @@ target_compile_definitions(inet_core_tests PRIVATE
   INET_BROKEN_PLUGIN_DIR="${INET_BROKEN_PLUGIN_DIR}"
   INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}"
   INET_RUN="$<TARGET_FILE:inet-run>")
+target_include_directories(inet_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 inet_set_warnings(inet_core_tests)
 add_dependencies(inet_core_tests inet_testblocks inet_io inet_imgproc inet-run
   inet_broken_notaplugin inet_broken_wrongiid inet_broken_missingsymbol inet_broken_throws)
