@@ -12,6 +12,7 @@ endif()
 option(INET_WERROR "Treat compiler warnings as errors" OFF)
 option(INET_BUILD_TESTS "Build the test suites" ON)
 option(INET_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(INET_BUILD_DESIGNER "Build the ImageNet Designer (Qt Widgets)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
@@ -38,6 +39,9 @@ include(InetPlugin)
 
 add_subdirectory(core)
 add_subdirectory(plugins)
+if(INET_BUILD_DESIGNER)
+  add_subdirectory(designer)
+endif()
 
 if(INET_BUILD_TESTS)
   enable_testing()

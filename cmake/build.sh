@@ -2,7 +2,7 @@
 # ImageNets set-up, build and run on Debian 12. Installs what it needs (apt-get, as root).
 #
 #   cmake/build.sh run    build, then run the main job: the Designer on a demo net when a
-#                         display is available, else the headless runner on a demo net
+#                         display is available (DISPLAY set), else the headless runner on it
 #   cmake/build.sh test   build everything (warnings are errors) and run all tests
 set -e
 cd "$(dirname "$0")/.."
@@ -14,7 +14,11 @@ case "$what" in
     cmake --preset release >/dev/null
     cmake --build --preset release -j "$jobs"
     mkdir -p out
-    echo "== inet-run nets/gray-threshold.inet (the paper's Table 4 task) =="
+    if [ -n "${DISPLAY:-}" ] && [ -x build/release/bin/imagenet-designer ]; then
+      echo "== ImageNet Designer on nets/gray-threshold.inet (press F5 to run) =="
+      exec ./build/release/bin/imagenet-designer nets/gray-threshold.inet
+    fi
+    echo "== no display: inet-run nets/gray-threshold.inet (the paper's Table 4 task) =="
     ./build/release/bin/inet-run nets/gray-threshold.inet --set threshold.value=97 \
         --save threshold.image=out/gray-threshold.png --print threshold.threshold --profile
     ;;

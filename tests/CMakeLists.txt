@@ -98,6 +98,14 @@ if(INET_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# The Designer, run for real under Xvfb (the offscreen platform cannot create OpenGL widgets).
+if(TARGET imagenet-designer)
+  add_test(NAME Gui.DesignerRunsTheTable4Net
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/check-designer.sh $<TARGET_FILE:imagenet-designer> $<TARGET_FILE:inet-run>
+            ${PROJECT_SOURCE_DIR}/nets/gray-threshold.inet ${PROJECT_BINARY_DIR}/screenshots)
+  set_tests_properties(Gui.DesignerRunsTheTable4Net PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()
+
 # docs/blocks is generated from the blocks' own descriptions and must match them.
 add_test(NAME Docs.BlockReferenceIsCurrent
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-block-docs.sh $<TARGET_FILE:inet-inspect> ${PROJECT_SOURCE_DIR}/docs/blocks)

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "logicnet/BlockRegistry.h"
+#include "logicnet/NetFile.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/Types.h"
 
@@ -22,6 +23,7 @@ const char* kUsage =
     "  --plugins        the plug-ins found, with version, path and load errors\n"
     "  --types          the port data types and what each accepts\n"
     "  --markdown DIR   write the block reference (one page per plug-in and an index) into DIR\n"
+    "  --format NET...  rewrite each net in canonical form (what the Designer and the tools write)\n"
     "Exit codes: 0 ok, 1 an unknown TYPE, 2 usage error.\n";
 
 std::string firstSentence(const std::string& s) {
@@ -193,6 +195,24 @@ int main(int argc, char** argv) {
       return 2;
     }
     return writeMarkdown(args[1], pm);
+  }
+  if (args[0] == "--format") {
+    if (args.size() < 2) {
+      std::cerr << "inet-inspect: --format needs one or more .inet files\n";
+      return 2;
+    }
+    int rc = 0;
+    for (std::size_t i = 1; i < args.size(); ++i) {
+      try {
+        auto net = inet::loadNet(args[i]);
+        inet::saveNet(*net, args[i]);
+        for (const auto& p : net->validate()) std::cerr << args[i] << ": warning: " << p.text << "\n";
+      } catch (const std::exception& e) {
+        std::cerr << "inet-inspect: " << e.what() << "\n";
+        rc = 2;
+      }
+    }
+    return rc;
   }
   if (args[0][0] == '-') {
     std::cerr << "inet-inspect: unknown option '" << args[0] << "'\n" << kUsage;

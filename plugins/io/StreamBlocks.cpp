@@ -196,7 +196,8 @@ void Camera::process(ProcessContext& ctx) {
 BlockInfo WriteVideo::describe() {
   return BlockInfo("IO/WriteVideo",
                    "Appends its input to a video file, one frame per pass; the file is complete when the run "
-                   "ends (or the block is reset). All frames must have the size and type of the first.")
+                   "ends (or the block is reset). All frames must have the size and type of the first. A "
+                   "missing folder is created.")
       .in("image", type::Image, "8-bit frame, gray or BGR")
       .out("frames", type::Int, "Frames written so far")
       .param(ParamSpec::path("path", "out.avi", "Videos (*.avi *.mkv *.mp4)").withDoc("The file to write; relative to the net's folder"))
@@ -222,6 +223,8 @@ void WriteVideo::process(ProcessContext& ctx) {
     throw Error("input 'image' must be 8-bit gray or BGR, got " + cv::typeToString(img.type()));
   if (!writer_.isOpened()) {
     std::string file = resolvePath(baseDir(), param<std::string>("path"));
+    std::error_code ec;
+    if (fs::path(file).has_parent_path()) fs::create_directories(fs::path(file).parent_path(), ec);
     std::string c = param<std::string>("codec");
     int fourcc = cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]);
     if (!writer_.open(file, cv::CAP_FFMPEG, fourcc, param<double>("fps"), img.size(), img.channels() == 3))

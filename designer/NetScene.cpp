@@ -1,0 +1,297 @@
+#include "NetScene.h"
+
+#include <QGraphicsPathItem>
+#include <QGraphicsSceneMouseEvent>
+#include <QPainter>
+#include <QStyleOptionGraphicsItem>
+
+#include "logicnet/Types.h"
+
+namespace inet::designer {
+
+namespace {
+constexpr double kPortRadius = 5.5;
+constexpr double kHeader = 22;
+constexpr double kRow = 18;
+
+QColor categoryColour(const std::string& category) {
+  // A stable hue per top-level category, muted so that names stay readable.
+  std::string top = category.substr(0, category.find('/'));
+  unsigned h = 2166136261u;
+  for (char c : top) h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
+  return QColor::fromHsv(static_cast<int>(h % 360), 110, 170);
+}
+
+QColor statusColour(BlockStatus s) {
+  switch (s) {
+    case BlockStatus::Running: return QColor("#f9a825");
+    case BlockStatus::Done: return QColor("#43a047");
+    case BlockStatus::Cached: return QColor("#81c784");
+    case BlockStatus::Failed: return QColor("#e53935");
+    case BlockStatus::Skipped: return QColor("#fb8c00");
+    case BlockStatus::Cancelled: return QColor("#8d6e63");
+    case BlockStatus::Off: return QColor("#424242");
+    default: return QColor("#9e9e9e");
+  }
+}
+}  // namespace
+
+QColor NetScene::typeColour(const std::string& typeId) {
+  return QColor(QString::fromStdString(TypeRegistry::instance().info(typeId).color));
+}
+
+// ---- PortItem ------------------------------------------------------------------------------
+
+PortItem::PortItem(BlockItem* block, bool input, int index, const PortSpec& spec)
+    : QGraphicsItem(block), block_(block), input_(input), index_(index), name_(spec.name), type_(spec.type) {
+  setAcceptHoverEvents(true);
+  setToolTip(QString::fromStdString(spec.name + " (" + spec.type + ")\n" + spec.doc));
+  setCursor(Qt::CrossCursor);
+}
+
+QRectF PortItem::boundingRect() const { return {-kPortRadius - 2, -kPortRadius - 2, 2 * kPortRadius + 4, 2 * kPortRadius + 4}; }
+
+void PortItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
+  p->setRenderHint(QPainter::Antialiasing);
+  QColor c = NetScene::typeColour(type_);
+  QPen pen(highlight_ > 0 ? QColor("#ffffff") : QColor("#202020"), highlight_ > 0 ? 2.5 : 1);
+  p->setPen(pen);
+  p->setBrush(highlight_ < 0 ? c.darker(300) : c);
+  p->drawEllipse(QPointF(0, 0), kPortRadius, kPortRadius);
+}
+
+void PortItem::mousePressEvent(QGraphicsSceneMouseEvent* e) {
+  auto* s = static_cast<NetScene*>(scene());
+  if (e->button() != Qt::LeftButton) return;
+  if (!input_) {
+    emit s->portClicked(block_->blockId(), QString::fromStdString(name_));
+    s->beginLink(this);
+  }
+  e->accept();
+}
+
+// ---- BlockItem -----------------------------------------------------------------------------
+
+BlockItem::BlockItem(const Block& block, bool hasFeedback)
+    : id_(block.id()),
+      name_(QString::fromStdString(block.name())),
+      type_(QString::fromStdString(block.type())),
+      colour_(categoryColour(block.info().category())),
+      designerOnly_(block.info().has(DesignerOnly)) {
+  setFlags(ItemIsMovable | ItemIsSelectable | ItemSendsGeometryChanges);
+  setToolTip(QString::fromStdString(block.type() + "\n" + block.info().description));
+  std::vector<PortSpec> ins = block.inputs();
+  if (hasFeedback) ins.push_back({FeedbackInput, type::Double, "The criterion of the feedback loop", true});
+  std::vector<PortSpec> outs = block.outputs();
+  if (hasFeedback) outs.push_back({HistoryOutput, type::Matrix, "The feedback loop's history"});
+  std::size_t rows = std::max(ins.size(), outs.size());
+  height_ = kHeader + 8 + static_cast<double>(std::max<std::size_t>(rows, 1)) * kRow + 14;
+  for (std::size_t i = 0; i < ins.size(); ++i) {
+    auto* pi = new PortItem(this, true, static_cast<int>(i), ins[i]);
+    pi->setPos(0, kHeader + 8 + (static_cast<double>(i) + 0.5) * kRow);
+    ports_.push_back(pi);
+  }
+  for (std::size_t i = 0; i < outs.size(); ++i) {
+    auto* po = new PortItem(this, false, static_cast<int>(i), outs[i]);
+    po->setPos(width_, kHeader + 8 + (static_cast<double>(i) + 0.5) * kRow);
+    ports_.push_back(po);
+  }
+}
+
+QRectF BlockItem::boundingRect() const { return {-8, -4, width_ + 16, height_ + 8}; }
+
+void BlockItem::paint(QPainter* p, const QStyleOptionGraphicsItem* opt, QWidget*) {
+  p->setRenderHint(QPainter::Antialiasing);
+  QRectF body(0, 0, width_, height_);
+  bool selected = opt->state & QStyle::State_Selected;
+  p->setPen(QPen(selected ? QColor("#ffd54f") : QColor("#101010"), selected ? 2.5 : 1));
+  p->setBrush(QColor("#2b2b2b"));
+  p->drawRoundedRect(body, 6, 6);
+  QRectF header(0, 0, width_, kHeader);
+  p->setBrush(designerOnly_ ? colour_.darker(140) : colour_);
+  p->setPen(Qt::NoPen);
+  p->drawRoundedRect(header, 6, 6);
+  p->drawRect(QRectF(0, kHeader - 6, width_, 6));
+  p->setPen(QColor("#101010"));
+  QFont f = p->font();
+  f.setBold(true);
+  f.setPointSizeF(9);
+  p->setFont(f);
+  p->drawText(header.adjusted(8, 0, -22, 0), Qt::AlignVCenter | Qt::AlignLeft, name_);
+  // status badge
+  p->setBrush(statusColour(status_));
+  p->setPen(QPen(QColor("#101010"), 1));
+  p->drawEllipse(QPointF(width_ - 11, kHeader / 2), 5.5, 5.5);
+  f.setBold(false);
+  f.setPointSizeF(7.5);
+  p->setFont(f);
+  p->setPen(QColor("#cfcfcf"));
+  for (PortItem* port : ports_) {
+    QPointF at = port->pos();
+    QRectF r = port->isInput() ? QRectF(10, at.y() - kRow / 2, width_ / 2, kRow)
+                               : QRectF(width_ / 2 - 10, at.y() - kRow / 2, width_ / 2, kRow);
+    p->drawText(r, Qt::AlignVCenter | (port->isInput() ? Qt::AlignLeft : Qt::AlignRight),
+                QString::fromStdString(port->name()));
+  }
+  p->setPen(QColor("#9e9e9e"));
+  QString foot = type_;
+  if (designerOnly_) foot += "  (designer only)";
+  if (status_ == BlockStatus::Done || status_ == BlockStatus::Failed)
+    foot += QString("  %1 ms").arg(static_cast<double>(ns_) / 1e6, 0, 'f', ns_ < 10000000 ? 2 : 0);
+  p->drawText(QRectF(8, height_ - 15, width_ - 16, 13), Qt::AlignLeft | Qt::AlignVCenter, foot);
+}
+
+void BlockItem::setStatus(BlockStatus s, qint64 ns) {
+  status_ = s;
+  if (s != BlockStatus::Running) ns_ = ns;
+  update();
+}
+
+PortItem* BlockItem::port(bool input, const std::string& name) const {
+  for (PortItem* p : ports_)
+    if (p->isInput() == input && p->name() == name) return p;
+  return nullptr;
+}
+
+QVariant BlockItem::itemChange(GraphicsItemChange change, const QVariant& value) {
+  if (change == ItemPositionHasChanged && scene()) static_cast<NetScene*>(scene())->drawLinks();
+  return QGraphicsItem::itemChange(change, value);
+}
+
+void BlockItem::mouseReleaseEvent(QGraphicsSceneMouseEvent* e) {
+  QGraphicsItem::mouseReleaseEvent(e);
+  auto* s = static_cast<NetScene*>(scene());
+  std::vector<std::pair<int, QPointF>> moves;
+  for (QGraphicsItem* it : s->selectedItems())
+    if (auto* b = dynamic_cast<BlockItem*>(it)) moves.emplace_back(b->blockId(), b->pos());
+  if (moves.empty()) moves.emplace_back(id_, pos());
+  emit s->requestMove(moves);
+}
+
+// ---- NetScene ------------------------------------------------------------------------------
+
+NetScene::NetScene(QObject* parent) : QGraphicsScene(parent) { setBackgroundBrush(QColor("#1e1e1e")); }
+
+void NetScene::setNet(const Net* net) {
+  dragFrom_ = nullptr;
+  dragLine_ = nullptr;
+  links_.clear();
+  blocks_.clear();
+  clear();
+  net_ = net;
+  if (!net_) return;
+  for (int id : net_->blockIds()) {
+    auto* item = new BlockItem(*net_->block(id), net_->feedback(id) != nullptr);
+    auto [x, y] = net_->position(id);
+    item->setPos(x, y);
+    addItem(item);
+    blocks_[id] = item;
+  }
+  drawLinks();
+}
+
+BlockItem* NetScene::blockItem(int id) const {
+  auto it = blocks_.find(id);
+  return it == blocks_.end() ? nullptr : it->second;
+}
+
+std::vector<int> NetScene::selectedBlocks() const {
+  std::vector<int> ids;
+  for (QGraphicsItem* it : selectedItems())
+    if (auto* b = dynamic_cast<BlockItem*>(it)) ids.push_back(b->blockId());
+  return ids;
+}
+
+void NetScene::setStatus(int id, BlockStatus s, qint64 ns) {
+  if (BlockItem* b = blockItem(id)) b->setStatus(s, ns);
+}
+
+void NetScene::clearStatus() {
+  for (auto& [id, b] : blocks_) b->setStatus(BlockStatus::Idle, 0);
+}
+
+void NetScene::drawLinks() {
+  for (auto* l : links_) {
+    removeItem(l);
+    delete l;
+  }
+  links_.clear();
+  if (!net_) return;
+  for (const Link& l : net_->links()) {
+    BlockItem* from = blockItem(l.fromBlock);
+    BlockItem* to = blockItem(l.toBlock);
+    if (!from || !to) continue;
+    PortItem* out = from->port(false, l.fromPort);
+    PortItem* in = to->port(true, l.toPort);
+    if (!out || !in) continue;
+    QPointF a = out->anchor(), b = in->anchor();
+    double dx = std::max(40.0, std::abs(b.x() - a.x()) / 2);
+    QPainterPath path(a);
+    path.cubicTo(a + QPointF(dx, 0), b - QPointF(dx, 0), b);
+    auto* item = addPath(path, QPen(typeColour(out->typeId()), l.feedback ? 2.5 : 2, l.feedback ? Qt::DashLine : Qt::SolidLine));
+    item->setZValue(-1);
+    item->setToolTip(QString::fromStdString(from->ports().empty() ? "" : l.fromPort + " -> " + l.toPort));
+    links_.push_back(item);
+  }
+}
+
+void NetScene::beginLink(PortItem* port) {
+  dragFrom_ = port;
+  dragLine_ = addPath(QPainterPath(), QPen(typeColour(port->typeId()), 2, Qt::DashLine));
+  // Highlight every input that could take this output.
+  for (auto& [id, b] : blocks_)
+    for (PortItem* p : b->ports())
+      if (p->isInput() && b != port->block()) {
+        Link l{port->block()->blockId(), port->name(), b->blockId(), p->name(), p->name() == FeedbackInput};
+        p->setHighlight(net_->checkLink(l).empty() ? 1 : -1);
+      }
+}
+
+void NetScene::mouseMoveEvent(QGraphicsSceneMouseEvent* e) {
+  if (dragFrom_ && dragLine_) {
+    QPointF a = dragFrom_->anchor(), b = e->scenePos();
+    QPainterPath path(a);
+    double dx = std::max(40.0, std::abs(b.x() - a.x()) / 2);
+    path.cubicTo(a + QPointF(dx, 0), b - QPointF(dx, 0), b);
+    dragLine_->setPath(path);
+    return;
+  }
+  QGraphicsScene::mouseMoveEvent(e);
+}
+
+void NetScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* e) {
+  if (dragFrom_) {
+    endLink(e->scenePos());
+    return;
+  }
+  QGraphicsScene::mouseReleaseEvent(e);
+}
+
+void NetScene::endLink(QPointF at) {
+  PortItem* from = dragFrom_;
+  dragFrom_ = nullptr;
+  if (dragLine_) {
+    removeItem(dragLine_);
+    delete dragLine_;
+    dragLine_ = nullptr;
+  }
+  for (auto& [id, b] : blocks_)
+    for (PortItem* p : b->ports()) p->setHighlight(0);
+  PortItem* target = nullptr;
+  for (QGraphicsItem* it : items(at))
+    if (auto* p = dynamic_cast<PortItem*>(it); p && p->isInput()) target = p;
+  if (!target) {
+    // a short click on an output only selects it for the viewer
+    return;
+  }
+  Link l{from->block()->blockId(), from->name(), target->block()->blockId(), target->name(),
+         target->name() == FeedbackInput};
+  std::string why = net_->checkLink(l);
+  if (!why.empty()) {
+    emit linkRefused(QString::fromStdString(why));
+    return;
+  }
+  emit requestLink(l);
+}
+
+}  // namespace inet::designer

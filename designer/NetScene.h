@@ -1,0 +1,108 @@
+#pragma once
+// The canvas: a QGraphicsScene that mirrors a Net. It never edits the net itself; it asks the
+// window to (requestLink, requestMove), which records each edit for undo.
+
+#include <QGraphicsItem>
+#include <QGraphicsScene>
+#include <map>
+
+#include "logicnet/Events.h"
+#include "logicnet/Net.h"
+
+namespace inet::designer {
+
+class BlockItem;
+
+/// One port of a block on the canvas.
+class PortItem : public QGraphicsItem {
+ public:
+  PortItem(BlockItem* block, bool input, int index, const PortSpec& spec);
+  QRectF boundingRect() const override;
+  void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override;
+  bool isInput() const { return input_; }
+  const std::string& name() const { return name_; }
+  const std::string& typeId() const { return type_; }
+  BlockItem* block() const { return block_; }
+  QPointF anchor() const { return scenePos(); }
+  void setHighlight(int h) {
+    highlight_ = h;
+    update();
+  }
+
+ protected:
+  void mousePressEvent(QGraphicsSceneMouseEvent* e) override;
+
+ private:
+  BlockItem* block_;
+  bool input_;
+  int index_;
+  std::string name_, type_;
+  int highlight_ = 0;  // 1 compatible, -1 not
+};
+
+/// A block: header with its name in the category's colour, typed ports, a status badge.
+class BlockItem : public QGraphicsItem {
+ public:
+  BlockItem(const Block& block, bool hasFeedback);
+  QRectF boundingRect() const override;
+  void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override;
+  int blockId() const { return id_; }
+  void setStatus(BlockStatus s, qint64 ns);
+  PortItem* port(bool input, const std::string& name) const;
+  const std::vector<PortItem*>& ports() const { return ports_; }
+
+ protected:
+  QVariant itemChange(GraphicsItemChange change, const QVariant& value) override;
+  void mouseReleaseEvent(QGraphicsSceneMouseEvent* e) override;
+
+ private:
+  int id_;
+  QString name_, type_;
+  QColor colour_;
+  bool designerOnly_;
+  double width_ = 190, height_ = 60;
+  std::vector<PortItem*> ports_;
+  BlockStatus status_ = BlockStatus::Idle;
+  qint64 ns_ = 0;
+};
+
+class NetScene : public QGraphicsScene {
+  Q_OBJECT
+ public:
+  explicit NetScene(QObject* parent = nullptr);
+  /// Shows `net` (rebuilding every item); nullptr clears.
+  void setNet(const Net* net);
+  /// Re-reads the net after an edit.
+  void sync() { setNet(net_); }
+  BlockItem* blockItem(int id) const;
+  std::vector<int> selectedBlocks() const;
+  void setStatus(int id, BlockStatus s, qint64 ns);
+  void clearStatus();
+  /// Starts dragging a new link from `port`.
+  void beginLink(PortItem* port);
+  /// The colour of a data type's ports and links.
+  static QColor typeColour(const std::string& typeId);
+
+ signals:
+  void requestLink(Link link);
+  void linkRefused(QString why);
+  void requestMove(std::vector<std::pair<int, QPointF>> moves);
+  void portClicked(int blockId, QString port);
+  void blockMoved();
+
+ protected:
+  void mouseMoveEvent(QGraphicsSceneMouseEvent* e) override;
+  void mouseReleaseEvent(QGraphicsSceneMouseEvent* e) override;
+
+ private:
+  friend class BlockItem;
+  void drawLinks();
+  void endLink(QPointF at);
+  const Net* net_ = nullptr;
+  std::map<int, BlockItem*> blocks_;
+  std::vector<QGraphicsPathItem*> links_;
+  PortItem* dragFrom_ = nullptr;
+  QGraphicsPathItem* dragLine_ = nullptr;
+};
+
+}  // namespace inet::designer

@@ -1,0 +1,77 @@
+#include "NetView.h"
+
+#include <QDragEnterEvent>
+#include <QMimeData>
+#include <QScrollBar>
+#include <QWheelEvent>
+
+namespace inet::designer {
+
+NetView::NetView(QWidget* parent) : QGraphicsView(parent) {
+  setRenderHint(QPainter::Antialiasing);
+  setDragMode(QGraphicsView::RubberBandDrag);
+  setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+  setViewportUpdateMode(QGraphicsView::SmartViewportUpdate);
+  setAcceptDrops(true);
+}
+
+void NetView::frameAll() {
+  if (!scene()) return;
+  QRectF r = scene()->itemsBoundingRect().adjusted(-40, -40, 40, 40);
+  if (r.isEmpty()) r = QRectF(-200, -150, 400, 300);
+  fitInView(r, Qt::KeepAspectRatio);
+  if (transform().m11() > 1.5) setTransform(QTransform::fromScale(1.5, 1.5));
+}
+
+void NetView::wheelEvent(QWheelEvent* e) {
+  double f = e->angleDelta().y() > 0 ? 1.15 : 1 / 1.15;
+  double s = transform().m11() * f;
+  if (s < 0.05 || s > 8) return;
+  scale(f, f);
+}
+
+void NetView::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && e->modifiers() & Qt::AltModifier)) {
+    panning_ = true;
+    last_ = e->pos();
+    setCursor(Qt::ClosedHandCursor);
+    return;
+  }
+  QGraphicsView::mousePressEvent(e);
+}
+
+void NetView::mouseMoveEvent(QMouseEvent* e) {
+  if (panning_) {
+    QPoint d = e->pos() - last_;
+    last_ = e->pos();
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() - d.x());
+    verticalScrollBar()->setValue(verticalScrollBar()->value() - d.y());
+    return;
+  }
+  QGraphicsView::mouseMoveEvent(e);
+}
+
+void NetView::mouseReleaseEvent(QMouseEvent* e) {
+  if (panning_) {
+    panning_ = false;
+    unsetCursor();
+    return;
+  }
+  QGraphicsView::mouseReleaseEvent(e);
+}
+
+void NetView::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasFormat("application/x-inet-block")) e->acceptProposedAction();
+}
+
+void NetView::dragMoveEvent(QDragMoveEvent* e) {
+  if (e->mimeData()->hasFormat("application/x-inet-block")) e->acceptProposedAction();
+}
+
+void NetView::dropEvent(QDropEvent* e) {
+  if (!e->mimeData()->hasFormat("application/x-inet-block")) return;
+  emit dropBlock(QString::fromUtf8(e->mimeData()->data("application/x-inet-block")), mapToScene(e->position().toPoint()));
+  e->acceptProposedAction();
+}
+
+}  // namespace inet::designer

@@ -1,0 +1,35 @@
+#pragma once
+#include <QWidget>
+
+#include "logicnet/Net.h"
+
+class QFormLayout;
+class QLabel;
+
+namespace inet::designer {
+
+/// The selected block's parameters, as editors generated from their descriptions: spin boxes
+/// bounded by the hard range, combo boxes for choices, check boxes, file pickers. An invalid
+/// value cannot be entered; every field has its documentation as tooltip.
+class PropertyWidget : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PropertyWidget(QWidget* parent = nullptr);
+  /// Shows the parameters of `block` (nullptr: nothing).
+  void setBlock(const Block* block);
+  int blockId() const { return blockId_; }
+
+ signals:
+  void paramEdited(int blockId, QString param, QString value);
+  void renamed(int blockId, QString name);
+
+ private:
+  QFormLayout* form_;
+  QLabel* title_;
+  int blockId_ = 0;
+};
+
+/// The selected block's documentation: description, ports and parameters.
+QString blockDocumentationHtml(const BlockInfo& info);
+
+}  // namespace inet::designer
