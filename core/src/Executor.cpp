@@ -450,7 +450,8 @@ RunResult Executor::run() {
   }
   int threads = options_.threads;
   if (threads >= 0) {
-    if (threads == 0) threads = tbb::info::default_concurrency();
+    // More threads than the machine has are not created (oneTBB would refuse them anyway).
+    if (threads == 0 || threads > tbb::info::default_concurrency()) threads = tbb::info::default_concurrency();
     if (!p.arena || p.threads != threads) {
       p.arena = std::make_unique<tbb::task_arena>(threads);
       p.threads = threads;

@@ -101,7 +101,8 @@ TEST(Scheduler, Table2ExecutionWaves) {
     int b3 = net.addBlock("Test/Delay", "grayR", 3);
     int b4 = net.addBlock("Test/Delay", "disparity", 4);
     int b5 = net.addBlock("Test/Delay", "cloud", 5);
-    for (int id : net.blockIds()) net.block(id)->setParam("ms", std::int64_t{60});
+    // Long enough that a worker woken on a busy machine still overlaps its sibling.
+    for (int id : net.blockIds()) net.block(id)->setParam("ms", std::int64_t{300});
     link(net, b1, "out", b2, "a");
     link(net, b1, "out", b3, "a");
     link(net, b2, "out", b4, "a");

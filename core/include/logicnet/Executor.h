@@ -57,7 +57,7 @@ struct RunResult {
 };
 
 struct RunOptions {
-  int threads = 0;           ///< worker threads; 0 = one per core; -1 = the caller's (sub-nets)
+  int threads = 0;           ///< worker threads (at most one per core); 0 = one per core; -1 = the caller's (sub-nets)
   bool incremental = true;   ///< reuse the outputs of blocks that are not dirty
   bool designer = false;     ///< run designer-only blocks (the Designer sets this)
   bool subnet = false;       ///< run as a sub-net: ignore blocks before inputs / after outputs
