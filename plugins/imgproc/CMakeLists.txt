@@ -1,3 +1,11 @@
 inet_add_plugin(inet_imgproc
-  SOURCES ImgprocPlugin.cpp ColorBlocks.cpp FilterBlocks.cpp
-  LIBRARIES opencv_imgproc)
+  SOURCES
+    ImgprocPlugin.cpp
+    ImgprocCommon.cpp
+    ImgprocFunctions.cpp
+    ColorBlocks.cpp
+    GeometryBlocks.cpp
+    ArithmeticBlocks.cpp
+    FilterBlocks.cpp
+    MorphologyBlocks.cpp
+  LIBRARIES opencv_core opencv_imgproc)

@@ -2,6 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "logicnet/Checks.h"
+
 namespace inet::segmentation {
 
 BlockInfo Threshold::describe() {
@@ -39,6 +41,36 @@ void Threshold::process(ProcessContext& ctx) {
                                types[param<int>("type")] | methods[method]);
   ctx.out(0, std::move(out));
   ctx.out(1, level);
+}
+
+BlockInfo AdaptiveThreshold::describe() {
+  return BlockInfo("Segmentation/AdaptiveThreshold",
+                   "Thresholds each pixel against a level computed from its neighbourhood (cv::adaptiveThreshold): "
+                   "the mean or the Gaussian-weighted mean of a blockSize x blockSize window, minus C. Copes with "
+                   "uneven lighting where one global level does not.")
+      .in("image", type::Image, "8-bit single-channel (gray) image")
+      .out("image", type::Image, "Binary 8-bit image: 'max' where the pixel passes, 0 elsewhere")
+      .param(ParamSpec::choice("method", {"mean", "gaussian"})
+                 .withDoc("How the neighbourhood level is computed")
+                 .withChoiceDocs({"plain mean of the window", "Gaussian-weighted mean of the window"}))
+      .param(ParamSpec::choice("type", {"binary", "binary_inv"})
+                 .withDoc("Which side of the level becomes 'max'")
+                 .withChoiceDocs({"above the level: max, else 0", "above the level: 0, else max"}))
+      .param(ParamSpec::integer("blockSize", 11, 3, 255, 2).withDoc("Window width and height in pixels (odd, >= 3)"))
+      .param(ParamSpec::real("C", 2, -255, 255, 1)
+                 .withDoc("Constant subtracted from the neighbourhood level, in gray levels (may be negative)"))
+      .param(ParamSpec::real("max", 255, 0, 255, 1).withDoc("Value given to pixels that pass, in gray levels"));
+}
+
+void AdaptiveThreshold::process(ProcessContext& ctx) {
+  requireType(ctx, 0, CV_8UC1, "convert to gray first");
+  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  static const int methods[] = {cv::ADAPTIVE_THRESH_MEAN_C, cv::ADAPTIVE_THRESH_GAUSSIAN_C};
+  static const int types[] = {cv::THRESH_BINARY, cv::THRESH_BINARY_INV};
+  cv::Mat out;
+  cv::adaptiveThreshold(in, out, param<double>("max"), methods[param<int>("method")], types[param<int>("type")],
+                        param<int>("blockSize"), param<double>("C"));
+  ctx.out(0, std::move(out));
 }
 
 }  // namespace inet::segmentation

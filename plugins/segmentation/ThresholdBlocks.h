@@ -10,4 +10,12 @@ class Threshold : public Block {
   void process(ProcessContext& ctx) override;
 };
 
+/// Segmentation/AdaptiveThreshold: cv::adaptiveThreshold, a level per pixel from its neighbourhood.
+class AdaptiveThreshold : public Block {
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
+
 }  // namespace inet::segmentation

@@ -6,6 +6,8 @@
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/PluginManager.h"
 
+void registerBlockBenchmarks();
+
 int main(int argc, char** argv) {
   if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
   inet::PluginManager::loadGlobalOnce();
@@ -13,6 +15,7 @@ int main(int argc, char** argv) {
     std::cerr << "the testblocks plug-in did not load\n";
     return 1;
   }
+  registerBlockBenchmarks();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

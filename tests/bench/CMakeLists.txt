@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(inet_bench BenchMain.cpp BenchEngine.cpp BenchImage.cpp)
+add_executable(inet_bench BenchMain.cpp BenchEngine.cpp BenchImage.cpp BenchBlocks.cpp)
 target_link_libraries(inet_bench PRIVATE LogicNet benchmark::benchmark TBB::tbb opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(inet_bench PRIVATE INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}")
 add_dependencies(inet_bench inet_testblocks inet_io inet_imgproc)

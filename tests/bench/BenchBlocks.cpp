@@ -1,0 +1,127 @@
+// A representative dozen blocks on a 1080p image: each through the engine against the same
+// OpenCV call, interleaved in one run (target: at most 1.05x).
+
+#include <functional>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "Compare.h"
+#include "logicnet/BlockRegistry.h"
+#include "logicnet/Session.h"
+
+using namespace inet;
+
+namespace {
+
+struct Case {
+  const char* name;
+  const char* type;
+  std::vector<std::pair<const char*, const char*>> params;
+  bool gray;    // feed the gray image instead of the colour one
+  bool second;  // the block has a second image input 'b' (fed with a blurred copy)
+  std::function<cv::Mat(const cv::Mat& in, const cv::Mat& other)> baseline;
+};
+
+const cv::Mat& colour1080p() {
+  static cv::Mat img = [] {
+    cv::Mat src = cv::imread("/usr/share/doc/opencv-doc/examples/data/fruits.jpg"), big;
+    cv::resize(src, big, cv::Size(1920, 1080), 0, 0, cv::INTER_CUBIC);
+    return big;
+  }();
+  return img;
+}
+
+const cv::Mat& gray1080p() {
+  static cv::Mat g = [] {
+    cv::Mat out;
+    cv::cvtColor(colour1080p(), out, cv::COLOR_BGR2GRAY);
+    return out;
+  }();
+  return g;
+}
+
+void runCase(benchmark::State& state, const Case& c) {
+  if (!BlockRegistry::global().find(c.type)) {
+    state.SkipWithError((std::string(c.type) + " is not loaded").c_str());
+    return;
+  }
+  const cv::Mat& in = c.gray ? gray1080p() : colour1080p();
+  cv::Mat other;
+  cv::GaussianBlur(in, other, cv::Size(9, 9), 0);
+  auto net = std::make_unique<Net>();
+  int a = net->addBlock("Net/Input", "a");
+  net->block(a)->setParam("name", std::string("a"));
+  int b = net->addBlock(c.type, "block");
+  for (auto [k, v] : c.params) net->block(b)->setParamText(k, v);
+  const std::string firstIn = net->block(b)->inputs().front().name;
+  net->connect({a, "out", b, firstIn});
+  if (c.second) {
+    int s = net->addBlock("Net/Input", "b");
+    net->block(s)->setParam("name", std::string("b"));
+    net->connect({s, "out", b, net->block(b)->inputs()[1].name});
+  }
+  RunOptions o;
+  o.incremental = false;
+  Session session(std::move(net), o);
+  session.setInput("a", Value::make<cv::Mat>(type::Image, in));
+  if (c.second) session.setInput("b", Value::make<cv::Mat>(type::Image, other));
+  RunResult r = session.run();
+  if (r.status != RunStatus::Done) {
+    state.SkipWithError((std::string(c.type) + " failed: " + (r.failures.empty() ? "invalid" : r.failures[0].text)).c_str());
+    return;
+  }
+  // The block must compute what OpenCV computes, or the timing means nothing.
+  const cv::Mat& got = session.output("block." + session.net().blockByName("block")->outputs().front().name).get<cv::Mat>();
+  if (cv::norm(got, c.baseline(in, other), cv::NORM_INF) != 0) {
+    state.SkipWithError((std::string(c.type) + " differs from the OpenCV call").c_str());
+    return;
+  }
+  bench::compare(state, [&] { session.run(); }, [&] { benchmark::DoNotOptimize(c.baseline(in, other).data); });
+}
+
+const std::vector<Case>& cases() {
+  static const std::vector<Case> list = {
+      {"ConvertColor", "Color/ConvertColor", {{"conversion", "bgr2gray"}}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::cvtColor(in, o, cv::COLOR_BGR2GRAY); return o; }},
+      {"GaussianBlur", "Filter/GaussianBlur", {{"ksize", "5"}}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::GaussianBlur(in, o, cv::Size(5, 5), 0); return o; }},
+      {"MedianBlur", "Filter/MedianBlur", {{"ksize", "5"}}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::medianBlur(in, o, 5); return o; }},
+      {"BoxFilter", "Filter/BoxFilter", {{"ksize_x", "5"}, {"ksize_y", "5"}}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::boxFilter(in, o, -1, cv::Size(5, 5)); return o; }},
+      {"Threshold", "Segmentation/Threshold", {{"value", "97"}}, true, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::threshold(in, o, 97, 255, cv::THRESH_BINARY); return o; }},
+      {"Canny", "Edges/Canny", {{"threshold1", "100"}, {"threshold2", "200"}}, true, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::Canny(in, o, 100, 200); return o; }},
+      {"Erode", "Morphology/Erode", {{"ksize", "3"}}, true, false,
+       [](const cv::Mat& in, const cv::Mat&) {
+         cv::Mat o;
+         cv::erode(in, o, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+         return o;
+       }},
+      {"Open", "Morphology/Open", {{"ksize", "5"}}, true, false,
+       [](const cv::Mat& in, const cv::Mat&) {
+         cv::Mat o;
+         cv::morphologyEx(in, o, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+         return o;
+       }},
+      {"Resize", "Geometry/Resize", {{"mode", "scale"}, {"fx", "0.5"}, {"fy", "0.5"}}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::resize(in, o, cv::Size(), 0.5, 0.5, cv::INTER_LINEAR); return o; }},
+      {"EqualizeHist", "Color/EqualizeHist", {}, true, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::equalizeHist(in, o); return o; }},
+      {"CLAHE", "Color/CLAHE", {{"clip", "2"}}, true, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::createCLAHE(2.0, cv::Size(8, 8))->apply(in, o); return o; }},
+      {"AbsDiff", "Arithmetic/AbsDiff", {}, false, true,
+       [](const cv::Mat& in, const cv::Mat& other) { cv::Mat o; cv::absdiff(in, other, o); return o; }},
+  };
+  return list;
+}
+
+}  // namespace
+
+void registerBlockBenchmarks() {
+  for (const Case& c : cases())
+    benchmark::RegisterBenchmark((std::string("BM_Block/") + c.name).c_str(), [&c](benchmark::State& s) { runCase(s, c); })
+        ->UseManualTime()
+        ->Unit(benchmark::kMicrosecond);
+}

@@ -1,0 +1,4 @@
+inet_add_block_tests(inet_detect_tests
+  SOURCES TestDetect.cpp
+  LIBRARIES opencv_core opencv_objdetect opencv_aruco opencv_wechat_qrcode opencv_videoio)
+add_dependencies(inet_detect_tests inet_detect)

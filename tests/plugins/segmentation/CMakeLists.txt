@@ -1,0 +1,4 @@
+inet_add_block_tests(inet_segmentation_tests
+  SOURCES TestRegions.cpp TestEdges.cpp TestBadInput.cpp
+  LIBRARIES opencv_core opencv_imgproc opencv_imgcodecs)
+add_dependencies(inet_segmentation_tests inet_segmentation)
