@@ -21,7 +21,7 @@ std::string inputName(const ProcessContext& ctx, int i) {
 
 const cv::Mat& requireImage(const ProcessContext& ctx, int i) {
   const cv::Mat& m = ctx.in<cv::Mat>(i);
-  if (m.empty()) throw Error("input '" + inputName(ctx, i) + "' is an empty image");
+  if (m.empty()) throw Error("input '" + inputName(ctx, i) + "' is empty");
   return m;
 }
 
@@ -40,6 +40,30 @@ void requireChannels(const ProcessContext& ctx, int i, std::initializer_list<int
   for (int c : channels) list += (list.empty() ? "" : " or ") + std::to_string(c);
   throw Error("input '" + inputName(ctx, i) + "' must have " + list + " channel" +
               (channels.size() == 1 && *channels.begin() == 1 ? "" : "s") + ", got " + describeMat(m));
+}
+
+void requireDepth(const ProcessContext& ctx, int i, std::initializer_list<int> depths, const std::string& expected) {
+  const cv::Mat& m = requireImage(ctx, i);
+  if (std::find(depths.begin(), depths.end(), m.depth()) == depths.end())
+    throw Error("input '" + inputName(ctx, i) + "' must be " + expected + ", got " + cv::typeToString(m.type()));
+}
+
+void requireChannels(const ProcessContext& ctx, int i, std::initializer_list<int> channels, const std::string& expected) {
+  const cv::Mat& m = requireImage(ctx, i);
+  if (std::find(channels.begin(), channels.end(), m.channels()) == channels.end())
+    throw Error("input '" + inputName(ctx, i) + "' must be " + expected + ", got " + cv::typeToString(m.type()));
+}
+
+cv::Mat optionalMask(const ProcessContext& ctx, int i, const cv::Mat& image) {
+  if (!ctx.has(i)) return {};
+  const cv::Mat& m = ctx.in<cv::Mat>(i);
+  if (m.empty()) return {};
+  if (m.type() != CV_8UC1)
+    throw Error("input '" + inputName(ctx, i) + "' must be an 8-bit single-channel mask, got " + cv::typeToString(m.type()));
+  if (m.size() != image.size())
+    throw Error("input '" + inputName(ctx, i) + "' must have the size of the image (" + describeMat(image) + "), got " +
+                describeMat(m));
+  return m;
 }
 
 void requireType(const ProcessContext& ctx, int i, int type, const std::string& hint) {

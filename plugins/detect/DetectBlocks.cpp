@@ -76,9 +76,9 @@ ParamSpec dictionaryParam() {
 const Dictionary& dictionaryOf(const Block& b) { return kDictionaries[b.param<int>("dictionary")]; }
 
 // 8-bit gray or colour, as the detectors convert colour to gray themselves.
-void requireGrayOrColour8(const ProcessContext& ctx, int i, const cv::Mat& m) {
-  requireDepth(ctx, i, m, {CV_8U}, "8-bit with 1, 3 or 4 channels");
-  requireChannels(ctx, i, m, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
+void requireGrayOrColour8(const ProcessContext& ctx, int i) {
+  requireDepth(ctx, i, {CV_8U}, "8-bit with 1, 3 or 4 channels");
+  requireChannels(ctx, i, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
 }
 
 // The detectors take gray or BGR; BGRA is converted (this is the only case that copies pixels).
@@ -117,8 +117,8 @@ BlockInfo CascadeDetect::describe() {
 }
 
 void CascadeDetect::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
-  requireGrayOrColour8(ctx, 0, in);
+  const cv::Mat& in = requireImage(ctx, 0);
+  requireGrayOrColour8(ctx, 0);
   const int choice = param<int>("cascade");
   const std::string path = choice == 0 ? resolvePath(baseDir(), param<std::string>("file"))
                                        : bundledCascades()[static_cast<std::size_t>(choice - 1)].file;
@@ -171,7 +171,7 @@ BlockInfo HogPeople::describe() {
 }
 
 void HogPeople::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   if (in.type() != CV_8UC1 && in.type() != CV_8UC3)
     throw Error("input 'image' must be 8-bit gray or BGR, got " + cv::typeToString(in.type()));
   Rects rects;
@@ -211,8 +211,8 @@ BlockInfo QRDetect::describe() {
 }
 
 void QRDetect::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
-  requireGrayOrColour8(ctx, 0, in);
+  const cv::Mat& in = requireImage(ctx, 0);
+  requireGrayOrColour8(ctx, 0);
   const cv::Mat image = withoutAlpha(in);
   Points2D corners;
   std::string text;
@@ -254,8 +254,8 @@ BlockInfo ArucoDetect::describe() {
 }
 
 void ArucoDetect::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
-  requireGrayOrColour8(ctx, 0, in);
+  const cv::Mat& in = requireImage(ctx, 0);
+  requireGrayOrColour8(ctx, 0);
   auto dictionary = cv::aruco::getPredefinedDictionary(dictionaryOf(*this).id);
   auto parameters = cv::aruco::DetectorParameters::create();
   parameters->cornerRefinementMethod = param<int>("refinement");  // choices in the order of CornerRefineMethod
@@ -287,7 +287,7 @@ BlockInfo DrawMarkers::describe() {
 }
 
 void DrawMarkers::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   if (in.type() != CV_8UC1 && in.type() != CV_8UC3)
     throw Error("input 'image' must be 8-bit gray or BGR, got " + cv::typeToString(in.type()));
   const auto& corners = ctx.in<Points2D>(1);

@@ -29,7 +29,7 @@ BlockInfo HarrisCorners::describe() {
 }
 
 void HarrisCorners::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   if (in.type() != CV_8UC1 && in.type() != CV_32FC1)
     throw Error("input 'image' must be 8-bit or 32-bit float single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
@@ -78,7 +78,7 @@ BlockInfo ShiTomasiCorners::describe() {
 }
 
 void ShiTomasiCorners::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   if (in.type() != CV_8UC1 && in.type() != CV_32FC1)
     throw Error("input 'image' must be 8-bit or 32-bit float single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
@@ -110,7 +110,7 @@ BlockInfo Fast::describe() {
 }
 
 void Fast::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   if (in.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");

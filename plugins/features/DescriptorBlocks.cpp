@@ -62,9 +62,9 @@ BlockInfo Orb::describe() {
 }
 
 void Orb::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
-  requireDepth(ctx, 0, in, {CV_8U}, "8-bit with 1, 3 or 4 channels");
-  requireChannels(ctx, 0, in, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
+  const cv::Mat& in = requireImage(ctx, 0);
+  requireDepth(ctx, 0, {CV_8U}, "8-bit with 1, 3 or 4 channels");
+  requireChannels(ctx, 0, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
   auto orb = cv::ORB::create(param<int>("nfeatures"), static_cast<float>(param<double>("scaleFactor")),
                              param<int>("nlevels"), param<int>("edgeThreshold"), 0, param<int>("wtaK") + 2,
                              param<int>("score") == 0 ? cv::ORB::HARRIS_SCORE : cv::ORB::FAST_SCORE,
@@ -98,10 +98,10 @@ BlockInfo Akaze::describe() {
 }
 
 void Akaze::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   const std::string expected = "8-bit, 16-bit or 32-bit float with 1, 3 or 4 channels";
-  requireDepth(ctx, 0, in, {CV_8U, CV_16U, CV_32F}, expected);
-  requireChannels(ctx, 0, in, {1, 3, 4}, expected);
+  requireDepth(ctx, 0, {CV_8U, CV_16U, CV_32F}, expected);
+  requireChannels(ctx, 0, {1, 3, 4}, expected);
   static const cv::AKAZE::DescriptorType kinds[] = {cv::AKAZE::DESCRIPTOR_MLDB, cv::AKAZE::DESCRIPTOR_MLDB_UPRIGHT,
                                                     cv::AKAZE::DESCRIPTOR_KAZE, cv::AKAZE::DESCRIPTOR_KAZE_UPRIGHT};
   static const cv::KAZE::DiffusivityType diffusivities[] = {cv::KAZE::DIFF_PM_G1, cv::KAZE::DIFF_PM_G2,
@@ -134,9 +134,9 @@ BlockInfo Sift::describe() {
 }
 
 void Sift::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
-  requireDepth(ctx, 0, in, {CV_8U}, "8-bit with 1, 3 or 4 channels");
-  requireChannels(ctx, 0, in, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
+  const cv::Mat& in = requireImage(ctx, 0);
+  requireDepth(ctx, 0, {CV_8U}, "8-bit with 1, 3 or 4 channels");
+  requireChannels(ctx, 0, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
   auto sift = cv::SIFT::create(param<int>("nfeatures"), param<int>("octaveLayers"), param<double>("contrastThreshold"),
                                param<double>("edgeThreshold"), param<double>("sigma"));
   detectAndOutput(ctx, *sift, "SIFT", in);
@@ -156,9 +156,9 @@ BlockInfo Brisk::describe() {
 }
 
 void Brisk::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
-  requireDepth(ctx, 0, in, {CV_8U}, "8-bit with 1, 3 or 4 channels");
-  requireChannels(ctx, 0, in, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
+  const cv::Mat& in = requireImage(ctx, 0);
+  requireDepth(ctx, 0, {CV_8U}, "8-bit with 1, 3 or 4 channels");
+  requireChannels(ctx, 0, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
   auto brisk = cv::BRISK::create(param<int>("threshold"), param<int>("octaves"),
                                  static_cast<float>(param<double>("patternScale")));
   detectAndOutput(ctx, *brisk, "BRISK", in);

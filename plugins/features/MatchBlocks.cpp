@@ -47,7 +47,7 @@ void MatchDescriptors::process(ProcessContext& ctx) {
   for (int i : {0, 1}) {
     const cv::Mat& m = i == 0 ? query : train;
     if (m.channels() != 1 || (m.depth() != CV_8U && m.depth() != CV_32F))
-      throw Error("input '" + portName(ctx, i) +
+      throw Error("input '" + inputName(ctx, i) +
                   "' must be an 8-bit or 32-bit float single-channel descriptor matrix, got " +
                   cv::typeToString(m.type()));
   }
@@ -164,9 +164,9 @@ BlockInfo MatchTemplate::describe() {
 }
 
 void MatchTemplate::process(ProcessContext& ctx) {
-  const cv::Mat& image = inputImage(ctx, 0);
-  const cv::Mat& templ = inputImage(ctx, 1);
-  requireDepth(ctx, 0, image, {CV_8U, CV_32F}, "8-bit or 32-bit float");
+  const cv::Mat& image = requireImage(ctx, 0);
+  const cv::Mat& templ = requireImage(ctx, 1);
+  requireDepth(ctx, 0, {CV_8U, CV_32F}, "8-bit or 32-bit float");
   if (templ.type() != image.type())
     throw Error("input 'template' must have the type of the image (" + cv::typeToString(image.type()) + "), got " +
                 cv::typeToString(templ.type()));
@@ -207,7 +207,7 @@ void TransformPoints::process(ProcessContext& ctx) {
   if (ctx.has(0)) {
     points = ctx.in<Points2D>(0);
   } else if (ctx.has(1)) {
-    const cv::Mat& image = inputImage(ctx, 1);
+    const cv::Mat& image = requireImage(ctx, 1);
     const auto w = static_cast<float>(image.cols), h = static_cast<float>(image.rows);
     points = {{0, 0}, {w, 0}, {w, h}, {0, h}};
   } else {

@@ -47,7 +47,7 @@ BlockInfo Histogram::describe() {
 }
 
 void Histogram::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   int d = in.depth();
   if (d != CV_8U && d != CV_16U && d != CV_32F)
     throw Error("input 'image' must be 8-bit, 16-bit unsigned or 32-bit float, got " + cv::typeToString(in.type()));
@@ -59,7 +59,7 @@ void Histogram::process(ProcessContext& ctx) {
   if (!(high > low))
     throw Error("parameter 'high' (" + std::to_string(high) + ") must be greater than 'low' (" + std::to_string(low) +
                 ")");
-  cv::Mat mask = optionalMask(ctx, 1, in);
+  cv::Mat mask = evaluatedMask(ctx, 1, in);
   int bins = param<int>("bins");
   float range[] = {static_cast<float>(low), static_cast<float>(high)};
   const float* ranges[] = {range};
@@ -89,11 +89,11 @@ BlockInfo Entropy::describe() {
 }
 
 void Entropy::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   if (in.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
-  cv::Mat mask = optionalMask(ctx, 1, in);
+  cv::Mat mask = evaluatedMask(ctx, 1, in);
   int channel = 0, bins = 256;
   float range[] = {0, 256};
   const float* ranges[] = {range};
@@ -131,9 +131,9 @@ BlockInfo MeanStdDev::describe() {
 }
 
 void MeanStdDev::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   if (in.channels() > 4) throw Error("input 'image' must have 1 to 4 channels, got " + std::to_string(in.channels()));
-  cv::Mat mask = optionalMask(ctx, 1, in);
+  cv::Mat mask = evaluatedMask(ctx, 1, in);
   cv::Scalar mean, dev;
   cv::meanStdDev(in, mean, dev, mask);
   Numbers means(mean.val, mean.val + in.channels()), devs(dev.val, dev.val + in.channels());
@@ -153,7 +153,7 @@ BlockInfo CountNonZero::describe() {
 }
 
 void CountNonZero::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   requireSingleChannel(ctx, 0, in);
   int n = cv::countNonZero(in);
   ctx.out(0, std::int64_t{n});
@@ -172,7 +172,7 @@ BlockInfo Sharpness::describe() {
 }
 
 void Sharpness::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   requireSingleChannel(ctx, 0, in);
   int d = in.depth();
   if (d != CV_8U && d != CV_16U && d != CV_16S && d != CV_32F && d != CV_64F)
@@ -195,7 +195,7 @@ BlockInfo Contrast::describe() {
 }
 
 void Contrast::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   requireSingleChannel(ctx, 0, in);
   double scale = 1;
   switch (in.depth()) {

@@ -85,8 +85,8 @@ BlockInfo Psnr::describe() {
 }
 
 void Psnr::process(ProcessContext& ctx) {
-  const cv::Mat& a = inputImage(ctx, 0);
-  const cv::Mat& b = inputImage(ctx, 1);
+  const cv::Mat& a = requireImage(ctx, 0);
+  const cv::Mat& b = requireImage(ctx, 1);
   requireSameSizeAndType(ctx, 0, a, 1, b);
   ctx.out(0, cv::PSNR(a, b, param<double>("peak")));
 }
@@ -106,8 +106,8 @@ BlockInfo Ssim::describe() {
 }
 
 void Ssim::process(ProcessContext& ctx) {
-  const cv::Mat& a = inputImage(ctx, 0);
-  const cv::Mat& b = inputImage(ctx, 1);
+  const cv::Mat& a = requireImage(ctx, 0);
+  const cv::Mat& b = requireImage(ctx, 1);
   requireSameSizeAndType(ctx, 0, a, 1, b);
   if (a.channels() > 4) throw Error("input 'image' must have 1 to 4 channels, got " + std::to_string(a.channels()));
   cv::Scalar s = meanSsim(a, b, param<double>("range"));
@@ -130,7 +130,7 @@ BlockInfo BetweenClassVariance::describe() {
 }
 
 void BetweenClassVariance::process(ProcessContext& ctx) {
-  const cv::Mat& in = inputImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, 0);
   if (in.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");

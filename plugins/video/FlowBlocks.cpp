@@ -13,7 +13,7 @@ namespace {
 void requireSameSizeAndType(const ProcessContext& ctx, int pi, const cv::Mat& previous, int ci,
                             const cv::Mat& current) {
   if (previous.size() != current.size() || previous.type() != current.type())
-    throw Error("inputs '" + portName(ctx, pi) + "' and '" + portName(ctx, ci) +
+    throw Error("inputs '" + inputName(ctx, pi) + "' and '" + inputName(ctx, ci) +
                 "' must have the same size and type, got " + describeMat(previous) + " and " + describeMat(current));
 }
 
@@ -50,13 +50,13 @@ BlockInfo OpticalFlowFarneback::describe() {
 }
 
 void OpticalFlowFarneback::process(ProcessContext& ctx) {
-  const cv::Mat& current = inputImage(ctx, 1);
+  const cv::Mat& current = requireImage(ctx, 1);
   if (current.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(current.type()) +
                 " (convert to gray first)");
   cv::Mat previous;
   if (ctx.has(0)) {
-    previous = inputImage(ctx, 0);
+    previous = requireImage(ctx, 0);
     requireSameSizeAndType(ctx, 0, previous, 1, current);
   } else {
     if (!previous_.empty() && previous_.size() != current.size())
@@ -91,7 +91,7 @@ BlockInfo FlowToColor::describe() {
 }
 
 void FlowToColor::process(ProcessContext& ctx) {
-  const cv::Mat& flow = inputImage(ctx, 0);
+  const cv::Mat& flow = requireImage(ctx, 0);
   if (flow.type() != CV_32FC2)
     throw Error("input 'flow' must be 32-bit float with 2 channels (dx, dy), got " + cv::typeToString(flow.type()));
   cv::Mat xy[2], magnitude, angle;
@@ -132,11 +132,11 @@ BlockInfo OpticalFlowLK::describe() {
 }
 
 void OpticalFlowLK::process(ProcessContext& ctx) {
-  const cv::Mat& previous = inputImage(ctx, 0);
-  const cv::Mat& current = inputImage(ctx, 1);
+  const cv::Mat& previous = requireImage(ctx, 0);
+  const cv::Mat& current = requireImage(ctx, 1);
   const auto& points = ctx.in<Points2D>(2);
-  requireDepth(ctx, 0, previous, {CV_8U}, "8-bit with 1 or 3 channels");
-  requireChannels(ctx, 0, previous, {1, 3}, "8-bit with 1 or 3 channels");
+  requireDepth(ctx, 0, {CV_8U}, "8-bit with 1 or 3 channels");
+  requireChannels(ctx, 0, {1, 3}, "8-bit with 1 or 3 channels");
   requireSameSizeAndType(ctx, 0, previous, 1, current);
   Points2D tracked, from;
   Numbers status(points.size(), 0.0);

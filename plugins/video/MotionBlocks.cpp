@@ -19,7 +19,7 @@ BlockInfo FrameDifference::describe() {
 }
 
 void FrameDifference::process(ProcessContext& ctx) {
-  const cv::Mat& frame = inputImage(ctx, 0);
+  const cv::Mat& frame = requireImage(ctx, 0);
   cv::Mat out;
   if (previous_.empty()) {
     out = cv::Mat::zeros(frame.size(), frame.type());
@@ -45,10 +45,10 @@ BlockInfo RunningAverage::describe() {
 }
 
 void RunningAverage::process(ProcessContext& ctx) {
-  const cv::Mat& frame = inputImage(ctx, 0);
+  const cv::Mat& frame = requireImage(ctx, 0);
   const std::string expected = "8-bit, 16-bit, 32-bit or 64-bit float with 1, 3 or 4 channels";
-  requireDepth(ctx, 0, frame, {CV_8U, CV_16U, CV_32F, CV_64F}, expected);
-  requireChannels(ctx, 0, frame, {1, 3, 4}, expected);
+  requireDepth(ctx, 0, {CV_8U, CV_16U, CV_32F, CV_64F}, expected);
+  requireChannels(ctx, 0, {1, 3, 4}, expected);
   const int depth = frame.depth() == CV_64F ? CV_64F : CV_32F;
   const int type = CV_MAKETYPE(depth, frame.channels());
   if (!average_.empty() && (average_.size() != frame.size() || average_.type() != type)) {
@@ -73,14 +73,14 @@ void BackgroundBlock::paramChanged(std::string_view name) {
 }
 
 void BackgroundBlock::process(ProcessContext& ctx) {
-  const cv::Mat& frame = inputImage(ctx, 0);
+  const cv::Mat& frame = requireImage(ctx, 0);
   if (acceptsFloat()) {
     const std::string expected = "8-bit or 32-bit float with 1 or 3 channels";
-    requireDepth(ctx, 0, frame, {CV_8U, CV_32F}, expected);
-    requireChannels(ctx, 0, frame, {1, 3}, expected);
+    requireDepth(ctx, 0, {CV_8U, CV_32F}, expected);
+    requireChannels(ctx, 0, {1, 3}, expected);
   } else {
-    requireDepth(ctx, 0, frame, {CV_8U}, "8-bit with 1 or 3 channels");
-    requireChannels(ctx, 0, frame, {1, 3}, "8-bit with 1 or 3 channels");
+    requireDepth(ctx, 0, {CV_8U}, "8-bit with 1 or 3 channels");
+    requireChannels(ctx, 0, {1, 3}, "8-bit with 1 or 3 channels");
   }
   if (!model_) {
     model_ = create();

@@ -3,6 +3,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "logicnet/Checks.h"
 #include "logicnet/Payloads.h"
 
 namespace inet::viz {
@@ -226,7 +227,7 @@ void DrawMatches::process(ProcessContext& ctx) {
   for (int i : {0, 2}) {
     const cv::Mat& m = i == 0 ? a : b;
     if (m.channels() == 4)
-      throw Error("input '" + portName(ctx, i) + "' must be 8-bit gray or BGR, got " + cv::typeToString(m.type()));
+      throw Error("input '" + inputName(ctx, i) + "' must be 8-bit gray or BGR, got " + cv::typeToString(m.type()));
   }
   const auto& k1 = ctx.in<KeyPoints>(1);
   const auto& k2 = ctx.in<KeyPoints>(3);

@@ -1,21 +1,16 @@
 #include "VizCommon.h"
 
+#include "logicnet/Checks.h"
+
 #include <cctype>
 #include <opencv2/imgproc.hpp>
 
 namespace inet::viz {
 
-std::string portName(const ProcessContext& ctx, int i) {
-  return ctx.block().inputs()[static_cast<std::size_t>(i)].name;
-}
-
 const cv::Mat& input8u(const ProcessContext& ctx, int i) {
-  const cv::Mat& m = ctx.in<cv::Mat>(i);
-  if (m.empty()) throw Error("input '" + portName(ctx, i) + "' is empty");
-  if (m.depth() != CV_8U || (m.channels() != 1 && m.channels() != 3 && m.channels() != 4))
-    throw Error("input '" + portName(ctx, i) + "' must be 8-bit with 1, 3 or 4 channels, got " +
-                cv::typeToString(m.type()));
-  return m;
+  requireDepth(ctx, i, {CV_8U}, "8-bit with 1, 3 or 4 channels");
+  requireChannels(ctx, i, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
+  return ctx.in<cv::Mat>(i);
 }
 
 cv::Mat canvas(const ProcessContext& ctx, int i) {

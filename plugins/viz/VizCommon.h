@@ -16,7 +16,6 @@ namespace inet::viz {
     void process(ProcessContext& ctx) override; \
   }
 
-std::string portName(const ProcessContext& ctx, int i);
 
 /// The image at input `i`: not empty, 8-bit, 1, 3 or 4 channels; otherwise an Error naming the port.
 const cv::Mat& input8u(const ProcessContext& ctx, int i);

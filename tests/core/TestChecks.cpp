@@ -42,7 +42,7 @@ std::string failure(const cv::Mat& a, const cv::Mat& b) {
 TEST(Checks, MessagesNameThePortAndWhatItExpected) {
   cv::Mat g(10, 20, CV_8UC1, cv::Scalar(1));
   EXPECT_EQ(failure(g, g), "");
-  EXPECT_TRUE(contains(failure(cv::Mat(), g), "input 'base' is an empty image"));
+  EXPECT_TRUE(contains(failure(cv::Mat(), g), "input 'base' is empty"));
   EXPECT_TRUE(contains(failure(cv::Mat(10, 20, CV_32FC1), g), "input 'base' must have depth 8u, got 20x10 CV_32FC1"));
   EXPECT_TRUE(contains(failure(cv::Mat(10, 20, CV_8UC3), g), "input 'base' must have 1 channel, got 20x10 CV_8UC3"));
   EXPECT_TRUE(contains(failure(g, cv::Mat(5, 5, CV_8UC1)),

@@ -28,11 +28,18 @@ const cv::Mat& requireImage(const ProcessContext& ctx, int i);
 void requireDepth(const ProcessContext& ctx, int i, std::initializer_list<int> depths);
 /// Throws unless the image at input `i` has one of `channels` channels.
 void requireChannels(const ProcessContext& ctx, int i, std::initializer_list<int> channels);
+/// The same checks with the block's own words for what it expects:
+/// "input 'image' must be 8-bit with 1 or 3 channels, got CV_32FC1".
+void requireDepth(const ProcessContext& ctx, int i, std::initializer_list<int> depths, const std::string& expected);
+void requireChannels(const ProcessContext& ctx, int i, std::initializer_list<int> channels, const std::string& expected);
 /// Throws unless the image at input `i` is exactly `type` (CV_8UC1, ...); `hint` says how to get there.
 void requireType(const ProcessContext& ctx, int i, int type, const std::string& hint = {});
 /// Throws, naming both ports, unless the images at `a` and `b` have the same size.
 void requireSameSize(const ProcessContext& ctx, int a, int b);
 /// Throws, naming both ports, unless the images at `a` and `b` have the same size and type.
 void requireSameSizeAndType(const ProcessContext& ctx, int a, int b);
+/// The optional 8-bit single-channel mask at input `i`, which must have the size of `image`;
+/// an empty Mat when the input is unlinked or empty.
+cv::Mat optionalMask(const ProcessContext& ctx, int i, const cv::Mat& image);
 
 }  // namespace inet

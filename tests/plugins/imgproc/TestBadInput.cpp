@@ -106,7 +106,7 @@ TEST(BadInput, AnEmptyImageIsRefusedNamingThePort) {
       std::string error;
       ASSERT_FALSE(runBlock(s.type, in, error)) << s.type << " " << in[i].first;
       std::string want =
-          in[i].first == "matrix" ? "input 'matrix' must be a" : "input '" + in[i].first + "' is an empty image";
+          in[i].first == "matrix" ? "input 'matrix' must be a" : "input '" + in[i].first + "' is empty";
       EXPECT_TRUE(contains(error, want)) << s.type << ": " << error;
     }
   }

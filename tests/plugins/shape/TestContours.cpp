@@ -47,7 +47,7 @@ TEST(Contours, FindContoursMatchesOpenCvForEveryModeAndMethod) {
 
 TEST(Contours, FindContoursRefusesImagesThatAreNotBinary) {
   for (auto [img, msg] :
-       {std::pair{cv::Mat(), std::string("input 'image' is an empty image")},
+       {std::pair{cv::Mat(), std::string("input 'image' is empty")},
         {cv::Mat(10, 10, CV_8UC3, cv::Scalar(0)),
          std::string("input 'image' must be CV_8UC1, got 10x10 CV_8UC3 (threshold the image first)")},
         {cv::Mat(10, 10, CV_32FC1, cv::Scalar(0)), std::string("input 'image' must be CV_8UC1, got 10x10 CV_32FC1")}}) {
