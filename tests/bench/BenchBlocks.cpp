@@ -76,7 +76,16 @@ void runCase(benchmark::State& state, const Case& c) {
     state.SkipWithError((std::string(c.type) + " differs from the OpenCV call").c_str());
     return;
   }
-  bench::compare(state, [&] { session.run(); }, [&] { benchmark::DoNotOptimize(c.baseline(in, other).data); });
+  // The hand-written loop keeps its result until the next frame, as the block keeps its output,
+  // so that both leave the allocator in the same state.
+  cv::Mat kept;
+  bench::compare(
+      state, [&] { session.run(); },
+      [&] {
+        kept.release();
+        kept = c.baseline(in, other);
+        benchmark::DoNotOptimize(kept.data);
+      });
 }
 
 const std::vector<Case>& cases() {
