@@ -69,6 +69,7 @@ struct Executor::Plan {
     BlockStatus status = BlockStatus::Idle;
     std::chrono::nanoseconds dur{0}, total{0};
     int runs = 0;
+    bool timed = false;                // dur holds a measured duration
     bool ok = false;                   // outputs are those of a successful run
     std::string error;                 // the message of its last failure
   };
@@ -98,7 +99,7 @@ struct Executor::Plan {
   int threads = 0;
   RunState state;
   std::vector<char> inSet, need;
-  std::vector<int> list, roots;
+  std::vector<int> list, roots, localRoots;
   ExecutionObserver* observer = nullptr;
   EventLog* log = nullptr;
 };
@@ -147,6 +148,7 @@ void execNode(Executor::Plan& p, int n, Clock::time_point& clock) {
     Clock::time_point end = Clock::now();
     node.dur = end - clock;
     node.total += node.dur;
+    node.timed = true;
     clock = end;
   }
   ++node.runs;
@@ -165,6 +167,14 @@ void execNode(Executor::Plan& p, int n, Clock::time_point& clock) {
 }
 
 constexpr std::size_t kWideFanOut = 16;
+
+// A block whose last run took less than this is run on the worker that made it ready rather
+// than handed to another: waking a worker and moving the data costs more than the block.
+constexpr std::chrono::nanoseconds kCheapBlock{20000};
+bool isCheap(const Executor::Plan& p, int n) {
+  const auto& node = p.nodes[static_cast<std::size_t>(n)];
+  return p.timing && node.timed && node.dur < kCheapBlock;
+}
 void startChain(Executor::Plan& p, tbb::task_group& tg, int n);
 
 // Runs `n`, then whichever successor it made ready, on this thread; further ready successors
@@ -196,10 +206,11 @@ void runChain(Executor::Plan& p, tbb::task_group& tg, int n, Clock::time_point& 
     for (int s : succ) {
       if (!p.inSet[static_cast<std::size_t>(s)]) continue;
       if (p.nodes[static_cast<std::size_t>(s)].pending.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-        if (next < 0)
+        if (next < 0) {
           next = s;
-        else
-        {
+        } else if (isCheap(p, s)) {
+          runChain(p, tg, s, clock);  // cheaper to run here than to wake a worker for it
+        } else {
           handOver();
           tg.run([&p, &tg, s] {
             takeOver();
@@ -234,8 +245,15 @@ void execList(Executor::Plan& p, const std::vector<int>& list) {
   }
   auto body = [&] {
     tbb::task_group tg;
+    // Decide once which roots run here: a spawned root may finish (and become "cheap")
+    // before this loop ends, and must not run twice.
+    p.localRoots.clear();
     for (std::size_t i = 1; i < p.roots.size(); ++i) {
       int r = p.roots[i];
+      if (isCheap(p, r)) {
+        p.localRoots.push_back(r);
+        continue;
+      }
       handOver();
       tg.run([&p, &tg, r] {
         takeOver();
@@ -243,6 +261,7 @@ void execList(Executor::Plan& p, const std::vector<int>& list) {
         handOver();
       });
     }
+    for (int r : p.localRoots) startChain(p, tg, r);
     startChain(p, tg, p.roots.front());
     tg.wait();
     takeOver();
@@ -418,6 +437,7 @@ static std::unique_ptr<Executor::Plan> compile(Net& net, const RunOptions& opt) 
   p->need.assign(p->count, 0);
   p->list.reserve(p->count);
   p->roots.reserve(p->count);
+  p->localRoots.reserve(p->count);
   return p;
 }
 

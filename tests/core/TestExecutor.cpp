@@ -308,3 +308,29 @@ TEST(Scheduler, ObserverSeesEveryBlockStartAndFinish) {
   }
   EXPECT_GT(ex.duration(c).count(), 0);
 }
+
+// Many cheap sources into one block: each runs exactly once per pass, whichever worker runs
+// it, and the consumer sees every value (a root must never run twice and clear its output
+// while its consumer reads it).
+TEST_P(Scheduler, EveryBlockRunsExactlyOncePerPass) {
+  Net net;
+  const int n = 40;
+  int sink = net.addBlock("Test/Gather", "sink");
+  net.block(sink)->setParam("count", std::int64_t{n});
+  std::vector<int> roots;
+  for (int i = 0; i < n; ++i) {
+    int c = net.addBlock("Test/Constant");
+    link(net, c, "value", sink, ("in" + std::to_string(i)).c_str());
+    roots.push_back(c);
+  }
+  RunOptions o = opts();
+  o.incremental = false;
+  Executor ex(net, o);
+  for (int pass = 0; pass < 200; ++pass) {
+    RunResult r = ex.run();
+    ASSERT_EQ(r.status, RunStatus::Done) << allProblems(r.failures);
+    ASSERT_EQ(number(*net.block(sink), "count"), n) << "pass " << pass;
+    for (int id : roots) ASSERT_EQ(ex.runCount(id), 1) << "pass " << pass;
+    ASSERT_EQ(r.blocksRun, n + 1);
+  }
+}
