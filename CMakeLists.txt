@@ -37,6 +37,7 @@ find_package(tinyxml2 REQUIRED)
 
 include(InetPlugin)
 
+add_custom_target(inet_plugins)
 add_subdirectory(core)
 add_subdirectory(plugins)
 if(INET_BUILD_DESIGNER)

@@ -26,4 +26,8 @@ function(inet_add_plugin name)
   if(NOT P_NO_INSTALL AND DEFINED INET_PLUGIN_SUBDIR)
     install(TARGETS ${name} LIBRARY DESTINATION ${INET_PLUGIN_SUBDIR})
   endif()
+  # The product's plug-ins, so that `cmake --build . --target inet_plugins` builds them all.
+  if(NOT P_NO_INSTALL AND TARGET inet_plugins)
+    add_dependencies(inet_plugins ${name})
+  endif()
 endfunction()

@@ -12,7 +12,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 case "$what" in
   run)
     cmake --preset release >/dev/null
-    cmake --build --preset release -j "$jobs"
+    # The product only: the tools, the Designer and the plug-ins (the tests build with 'test').
+    cmake --build --preset release -j "$jobs" --target inet_plugins inet-run inet-inspect imagenet-designer
     mkdir -p out
     if [ -n "${DISPLAY:-}" ] && [ -x build/release/bin/imagenet-designer ]; then
       echo "== ImageNet Designer on nets/gray-threshold.inet (press F5 to run) =="
