@@ -431,11 +431,11 @@ void MainWindow::onRunFinished() {
                                .arg(static_cast<double>(r.duration.count()) / 1e6, 0, 'f', 1),
                            10000);
   if (!viewerBlock_) {
-    // Nothing chosen yet: show the last block's first image output, the net's result.
+    // Nothing chosen yet: show the last block whose first output is an image, the net's result.
     const std::vector<int> ids = net_->blockIds();
     for (auto it = ids.rbegin(); it != ids.rend(); ++it) {
       Block* b = net_->block(*it);
-      if (!b->outputs().empty() && b->outputValues()[0].is<cv::Mat>()) {
+      if (!b->outputs().empty() && std::string(b->outputValues()[0].type()) == type::Image) {
         showPort(b->id(), QString::fromStdString(b->outputs()[0].name));
         break;
       }

@@ -1,5 +1,7 @@
 #include "ViewerWidget.h"
 
+#include "logicnet/Types.h"
+
 #include <QEvent>
 #include <QLabel>
 #include <QMouseEvent>
@@ -70,7 +72,26 @@ void ViewerWidget::clear() {
 void ViewerWidget::show(const QString& what, const Value& v) {
   value_ = v;
   title_->setText(what + "  —  " + QString::fromStdString(v.describe()));
-  shown_ = toQImage(v);
+  shown_ = std::string(v.type()) == type::Image ? toQImage(v) : QImage();
+  if (v.is<cv::Mat>() && std::string(v.type()) != type::Image) {
+    // A numeric matrix: its values, as far as they fit.
+    const cv::Mat& m = v.get<cv::Mat>();
+    cv::Mat d;
+    m.reshape(1, m.rows).convertTo(d, CV_64F);
+    QString text;
+    for (int r = 0; r < std::min(d.rows, 40); ++r) {
+      for (int c = 0; c < std::min(d.cols, 12); ++c) text += QString::number(d.at<double>(r, c), 'g', 6).rightJustified(13);
+      if (d.cols > 12) text += "  ...";
+      text += "\n";
+    }
+    if (d.rows > 40) text += QString("... %1 more rows\n").arg(d.rows - 40);
+    picture_->setPixmap(QPixmap());
+    picture_->setFont(QFont("monospace"));
+    picture_->setText(text);
+    picture_->adjustSize();
+    info_->clear();
+    return;
+  }
   if (shown_.isNull()) {
     picture_->setPixmap(QPixmap());
     picture_->setText(QString::fromStdString(v.describe()));
