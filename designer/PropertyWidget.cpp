@@ -138,10 +138,7 @@ QString blockDocumentationHtml(const BlockInfo& info) {
                .arg(esc(p.name), toString(p.kind), esc(formatParam(p.defaultValue)), esc(p.rangeText()), esc(p.doc));
     h += "</ul>";
   }
-  std::string plugin = info.plugin.empty() ? "core" : info.plugin;
-  std::string anchor;
-  for (char c : info.type) anchor += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(static_cast<unsigned char>(c))) : '-';
-  h += QString("<p>Reference: <code>docs/blocks/%1.md#%2</code></p>").arg(esc(plugin), esc(anchor));
+  h += QString("<p>Reference: <code>docs/blocks/%1.md#%2</code></p>").arg(esc(info.referencePage()), esc(info.referenceAnchor()));
   return h;
 }
 

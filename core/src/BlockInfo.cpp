@@ -1,5 +1,7 @@
 #include "logicnet/BlockInfo.h"
 
+#include <cctype>
+
 namespace inet {
 
 BlockInfo&& BlockInfo::in(std::string n, std::string typeId, std::string doc, bool optional) && {
@@ -25,6 +27,13 @@ std::string BlockInfo::category() const {
 std::string BlockInfo::name() const {
   auto p = type.rfind('/');
   return p == std::string::npos ? type : type.substr(p + 1);
+}
+
+std::string BlockInfo::referenceAnchor() const {
+  std::string a;
+  for (char c : type)
+    a += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(static_cast<unsigned char>(c))) : '-';
+  return a;
 }
 
 const ParamSpec* BlockInfo::findParam(std::string_view n) const {

@@ -68,11 +68,6 @@ void printBlock(std::ostream& o, const inet::BlockInfo& i) {
   }
 }
 
-std::string anchor(const std::string& type) {
-  std::string a;
-  for (char c : type) a += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(static_cast<unsigned char>(c))) : '-';
-  return a;
-}
 
 std::string md(const std::string& s) {
   std::string o;
@@ -85,7 +80,7 @@ std::string md(const std::string& s) {
 }
 
 void writeBlockMarkdown(std::ostream& o, const inet::BlockInfo& i) {
-  o << "<a id=\"" << anchor(i.type) << "\"></a>\n\n## " << i.type << "\n\n" << i.description << "\n\n";
+  o << "<a id=\"" << i.referenceAnchor() << "\"></a>\n\n## " << i.type << "\n\n" << i.description << "\n\n";
   if (auto f = flagsText(i); !f.empty()) o << "Flags: " << f << ".\n\n";
   if (!i.inputs.empty()) {
     o << "| Input | Type | Description |\n|---|---|---|\n";
@@ -117,7 +112,7 @@ int writeMarkdown(const std::string& dir, inet::PluginManager& pm) {
   fs::create_directories(dir, ec);
   auto& reg = inet::BlockRegistry::global();
   std::map<std::string, std::vector<const inet::BlockInfo*>> byPlugin;
-  for (const auto* i : reg.all()) byPlugin[i->plugin.empty() ? "core" : i->plugin].push_back(i);
+  for (const auto* i : reg.all()) byPlugin[i->referencePage()].push_back(i);
   std::ofstream index(fs::path(dir) / "README.md");
   if (!index) {
     std::cerr << "inet-inspect: cannot write into " << dir << "\n";
@@ -127,8 +122,8 @@ int writeMarkdown(const std::string& dir, inet::PluginManager& pm) {
            "do not edit by hand.\n\n";
   index << "| Block | Plug-in | Summary |\n|---|---|---|\n";
   for (const auto* i : reg.all()) {
-    std::string p = i->plugin.empty() ? "core" : i->plugin;
-    index << "| [" << i->type << "](" << p << ".md#" << anchor(i->type) << ") | " << p << " | " << md(firstSentence(i->description)) << " |\n";
+    std::string p = i->referencePage();
+    index << "| [" << i->type << "](" << p << ".md#" << i->referenceAnchor() << ") | " << p << " | " << md(firstSentence(i->description)) << " |\n";
   }
   index << "\n## Data types\n\n| Id | Name | Accepts also | Description |\n|---|---|---|---|\n";
   for (const auto& t : inet::TypeRegistry::instance().all()) {

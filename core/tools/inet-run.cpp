@@ -196,6 +196,13 @@ int main(int argc, char** argv) {
     inet::BlockStatus last = inet::BlockStatus::Idle;
   };
   std::map<int, Totals> prof;
+  // The value at NAME.PORT (checked above): a block's output, or the history of its loop.
+  auto valueAt = [&](const std::string& what) -> const inet::Value* {
+    auto dot = what.find('.');
+    inet::Block* b = net->blockByName(what.substr(0, dot));
+    std::string port = what.substr(dot + 1);
+    return b->outputIndex(port) >= 0 ? &b->output(port) : ex.history(b->id());
+  };
   int exitCode = 0;
   std::uint64_t frame = 0;
   auto wall0 = std::chrono::steady_clock::now();
@@ -231,14 +238,7 @@ int main(int argc, char** argv) {
     bool streamEnded = r.endOfStream;
     for (const auto& [k, pattern] : a.saves) {
       std::string file = frames == 1 ? pattern : frameName(pattern, frame);
-      const inet::Value* v = nullptr;
-      auto dot = k.find('.');
-      inet::Block* b = net->blockByName(k.substr(0, dot));
-      std::string port = k.substr(dot + 1);
-      if (b->outputIndex(port) >= 0)
-        v = &b->output(port);
-      else
-        v = ex.history(b->id());
+      const inet::Value* v = valueAt(k);
       std::string warning;
       std::string err = v ? inet::writeValue(*v, file, warning) : "no value";
       if (!err.empty()) {
@@ -250,10 +250,7 @@ int main(int argc, char** argv) {
       }
     }
     for (const auto& k : a.prints) {
-      auto dot = k.find('.');
-      inet::Block* b = net->blockByName(k.substr(0, dot));
-      std::string port = k.substr(dot + 1);
-      const inet::Value* v = b->outputIndex(port) >= 0 ? &b->output(port) : ex.history(b->id());
+      const inet::Value* v = valueAt(k);
       std::cout << k << " = " << (v ? v->describe() : "(no value)") << "\n";
     }
     if (streamEnded) {

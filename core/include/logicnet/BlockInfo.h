@@ -55,6 +55,10 @@ struct BlockInfo {
   /// "Threshold" of "Segmentation/Threshold".
   std::string name() const;
   bool has(unsigned f) const { return (flags & f) == f; }
+  /// The block reference's page and anchor for this block: "imgproc" and "filter-gaussianblur"
+  /// (docs/blocks/imgproc.md#filter-gaussianblur).
+  std::string referencePage() const { return plugin.empty() ? "core" : plugin; }
+  std::string referenceAnchor() const;
 
   const ParamSpec* findParam(std::string_view n) const;
 };
