@@ -1,0 +1,18 @@
+# The point cloud plug-in: PCL's filters, features, segmentation and search, without its io
+# (which pulls in VTK) and without visualization. PCD and PLY files are read and written by
+# the plug-in's own code (CloudFiles.cpp).
+#
+# PCL's CMake package resolves the optional VTK dependency of its 'features' and
+# 'segmentation' components (through the header-only '2d'), and Debian's VTK brings Qt5::Core
+# into the targets that link them. Their shared libraries themselves need neither VTK nor Qt,
+# so those two are linked by file; the other components come from the package.
+find_package(PCL 1.13 REQUIRED COMPONENTS common filters sample_consensus search kdtree)
+find_library(INET_PCL_FEATURES pcl_features REQUIRED)
+find_library(INET_PCL_SEGMENTATION pcl_segmentation REQUIRED)
+set(INET_PCL_LIBS ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+  ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${INET_PCL_FEATURES} ${INET_PCL_SEGMENTATION}
+  CACHE INTERNAL "PCL libraries of the point cloud plug-in (no io, no visualization)")
+inet_add_plugin(inet_pointcloud
+  SOURCES PointCloudPlugin.cpp CloudFiles.cpp FileBlocks.cpp FilterBlocks.cpp SegmentBlocks.cpp SceneBlocks.cpp
+  LIBRARIES LogicNetPointCloud opencv_core opencv_imgproc opencv_calib3d ${INET_PCL_LIBS})
+target_include_directories(inet_pointcloud SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -1,0 +1,76 @@
+// Loading and saving clouds, and the cloud input check shared by all blocks.
+
+#include <filesystem>
+
+#include "CloudCommon.h"
+#include "PointCloudBlocks.h"
+#include "logicnet/Checks.h"
+#include "logicnet/Types.h"
+
+namespace inet::pointcloud {
+
+const PointCloud& requireCloud(const ProcessContext& ctx, int i) {
+  const PointCloud& c = ctx.in<PointCloud>(i);
+  if (c.empty()) throw Error("input '" + inputName(ctx, i) + "' is an empty point cloud");
+  if (!c.is_dense && !allFinite(c)) {
+    bool any = false;
+    for (const auto& p : c.points)
+      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+        any = true;
+        break;
+      }
+    if (!any)
+      throw Error("input '" + inputName(ctx, i) + "' has " + std::to_string(c.size()) +
+                  " points, none of them with finite coordinates (all NaN)");
+  }
+  return c;
+}
+
+BlockInfo LoadCloud::describe() {
+  return BlockInfo("PointCloud/LoadCloud",
+                   "Reads a point cloud from a PCD file (DATA ascii or binary; fields x y z and optionally rgb or rgba) "
+                   "or a PLY file (ascii or binary_little_endian; vertex properties x y z and optionally red green "
+                   "blue). Points without colour are white. A missing or malformed file fails with the file name and "
+                   "the line or field that is wrong.")
+      .out("cloud", inet::type::PointCloud, "The points as read, in metres (or whatever unit the file uses)")
+      .out("points", inet::type::Int, "Number of points in the file")
+      .param(ParamSpec::path("path", "", "Point clouds (*.pcd *.ply)")
+                 .withDoc("The .pcd or .ply file; a relative path is taken from the net's folder"))
+      .flag(Source);
+}
+
+void LoadCloud::process(ProcessContext& ctx) {
+  std::string p = param<std::string>("path");
+  if (p.empty()) throw Error("parameter 'path' is empty: choose a .pcd or .ply file");
+  PointCloud c = readCloudFile(resolvePath(baseDir(), p));
+  auto n = static_cast<std::int64_t>(c.size());
+  ctx.out(0, std::move(c));
+  ctx.out<std::int64_t>(1, n);
+}
+
+BlockInfo SaveCloud::describe() {
+  return BlockInfo("PointCloud/SaveCloud",
+                   "Writes a point cloud to a PCD file (fields x y z rgb, as PCL writes them) or a PLY file (float x "
+                   "y z, uchar red green blue), chosen by the file's extension, in binary or ascii. The folder is "
+                   "created when it does not exist.")
+      .in("cloud", inet::type::PointCloud, "The cloud to write (may be organized; NaN points are kept)")
+      .out("path", inet::type::String, "The absolute path of the file written")
+      .param(ParamSpec::path("path", "../out/cloud.pcd", "Point clouds (*.pcd *.ply)")
+                 .withDoc("The .pcd or .ply file to write; a relative path is taken from the net's folder"))
+      .param(ParamSpec::boolean("binary", true)
+                 .withDoc("true: binary data (PCD 'binary', PLY 'binary_little_endian'); false: ascii text"));
+}
+
+void SaveCloud::process(ProcessContext& ctx) {
+  const PointCloud& c = ctx.in<PointCloud>(0);
+  if (c.empty()) throw Error("input 'cloud' is an empty point cloud: there is nothing to save");
+  std::string p = param<std::string>("path");
+  if (p.empty()) throw Error("parameter 'path' is empty: choose a .pcd or .ply file");
+  std::filesystem::path full = std::filesystem::absolute(resolvePath(baseDir(), p));
+  std::error_code ec;
+  if (full.has_parent_path()) std::filesystem::create_directories(full.parent_path(), ec);
+  writeCloudFile(c, full.string(), param<bool>("binary"));
+  ctx.out(0, full.string());
+}
+
+}  // namespace inet::pointcloud
