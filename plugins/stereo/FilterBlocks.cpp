@@ -1,0 +1,72 @@
+// Stereo/WLSFilter and Stereo/SpeckleFilter: post-filters of a raw disparity map.
+
+#include "StereoBlocks.h"
+#include "StereoCommon.h"
+
+namespace inet::stereo {
+
+BlockInfo WlsFilter::describe() {
+  return BlockInfo("Stereo/WLSFilter",
+                   "Edge-aware smoothing of a disparity map guided by the left image "
+                   "(cv::ximgproc::DisparityWLSFilter, weighted least squares, without a confidence map): "
+                   "disparities are smoothed within regions of similar colour and kept sharp at image edges, "
+                   "and small holes are filled from their neighbours.")
+      .in("raw", type::Image, "Raw disparity of the left view, CV_16SC1 in 1/16 pixel (a matcher's 'raw' output)")
+      .in("guide", type::Image, "Left image the disparity was computed for, 8-bit gray or BGR, the same size")
+      .out("disparity", type::Image,
+           "Filtered disparity in pixels, CV_32FC1; NaN where the filtered value is below 'minDisparity'")
+      .out("raw", type::Image, "Filtered disparity, CV_16SC1 in 1/16 pixel")
+      .param(ParamSpec::real("lambda", 8000, 0, 1000000, 100)
+                 .withDoc("Strength of the smoothing, 0 to 1000000 (8000 is usual); larger follows the guide's "
+                          "edges more closely"))
+      .param(ParamSpec::real("sigmaColor", 1.5, 0.01, 10, 0.1)
+                 .withDoc("How sensitive the smoothing is to colour differences of the guide, 0.01 to 10 "
+                          "(0.8 to 2 is usual); small values stop at weak edges"))
+      .param(ParamSpec::integer("minDisparity", 0, -1024, 1024)
+                 .withDoc("Filtered disparities below this (pixels) are invalid (NaN) in 'disparity', -1024 "
+                          "to 1024; use the matcher's minDisparity"));
+}
+
+void WlsFilter::process(ProcessContext& ctx) {
+  const cv::Mat& raw = requireRawDisparity(ctx, 0);
+  const cv::Mat& guide = requireImage(ctx, 1);
+  requireDepth(ctx, 1, {CV_8U}, "8-bit gray or BGR");
+  requireChannels(ctx, 1, {1, 3}, "8-bit gray or BGR");
+  requireSameSize(ctx, 0, 1);
+  if (!wls_) wls_ = cv::ximgproc::createDisparityWLSFilterGeneric(false);
+  wls_->setLambda(param<double>("lambda"));
+  wls_->setSigmaColor(param<double>("sigmaColor"));
+  cv::Mat filtered;
+  wls_->filter(raw, guide, filtered, cv::Mat(), cv::Rect(0, 0, raw.cols, raw.rows));
+  ctx.out(0, rawToPixels(filtered, param<int>("minDisparity")));
+  ctx.out(1, std::move(filtered));
+}
+
+BlockInfo SpeckleFilter::describe() {
+  return BlockInfo("Stereo/SpeckleFilter",
+                   "Removes speckles from a disparity map (cv::filterSpeckles): connected blobs of similar "
+                   "disparity smaller than 'maxSpeckleSize' pixels are isolated mismatches and are marked "
+                   "invalid.")
+      .in("raw", type::Image, "Raw disparity, CV_16SC1 in 1/16 pixel (a matcher's 'raw' output)")
+      .out("disparity", type::Image, "Filtered disparity in pixels, CV_32FC1; NaN where invalid")
+      .out("raw", type::Image, "Filtered disparity, CV_16SC1; removed pixels hold 16 x (minDisparity - 1)")
+      .param(ParamSpec::integer("maxSpeckleSize", 100, 0, 1000000)
+                 .withDoc("Blobs of at most this many pixels are removed, 0 to 1000000 (0 removes nothing)"))
+      .param(ParamSpec::real("maxDiff", 1, 0, 1024, 0.0625)
+                 .withDoc("Neighbours whose disparities differ by at most this many pixels belong to one "
+                          "blob, 0 to 1024"))
+      .param(ParamSpec::integer("minDisparity", 0, -1024, 1024)
+                 .withDoc("The matcher's minDisparity, -1024 to 1024: raw values below 16 x minDisparity are "
+                          "invalid, and removed pixels get 16 x (minDisparity - 1)"));
+}
+
+void SpeckleFilter::process(ProcessContext& ctx) {
+  const cv::Mat& raw = requireRawDisparity(ctx, 0);
+  const int minD = param<int>("minDisparity");
+  cv::Mat out = raw.clone();  // filterSpeckles works in place; inputs are never written
+  cv::filterSpeckles(out, (minD - 1) * kDispScale, param<int>("maxSpeckleSize"), param<double>("maxDiff") * kDispScale);
+  ctx.out(0, rawToPixels(out, minD));
+  ctx.out(1, std::move(out));
+}
+
+}  // namespace inet::stereo
