@@ -1,0 +1,562 @@
+// Calibration from many views: intrinsic, stereo, rectification, board pose, hand-eye.
+
+#include <cfloat>
+#include <cmath>
+#include <opencv2/calib3d.hpp>
+
+#include "CalibCommon.h"
+#include "CalibPlugin.h"
+#include "logicnet/BlockRegistry.h"
+#include "logicnet/Checks.h"
+#include "logicnet/Payloads.h"
+
+namespace inet::calib {
+namespace {
+
+std::string sizeText(const cv::Size& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
+
+/// A block whose inputs are `views` groups of ports (corners0, corners1, ...): the count is a
+/// parameter, as in Test/Gather.
+class ViewsBlock : public Block {
+ public:
+  const std::vector<PortSpec>& inputs() const override { return ins_; }
+
+ protected:
+  virtual std::vector<PortSpec> inputsFor(int views) const = 0;
+  /// Called by the constructors with the default count, and whenever 'views' changes.
+  void rebuild(int n) { ins_ = inputsFor(n); }
+  void paramChanged(std::string_view name) override {
+    if (name == "views") {
+      rebuild(param<int>("views"));
+      refreshInstance();
+    }
+  }
+  int views() const { return param<int>("views"); }
+
+ private:
+  std::vector<PortSpec> ins_;
+};
+
+/// The static description lists the ports of the default instance (3 views).
+BlockInfo withInputs(BlockInfo info, const std::vector<PortSpec>& ports) {
+  for (const auto& p : ports) static_cast<void>(std::move(info).in(p.name, p.type, p.doc, p.optional));
+  return info;
+}
+
+ParamSpec viewsParam(std::int64_t def, const std::string& what) {
+  return ParamSpec::integer("views", def, 1, 500).withDoc("Number of views, 1 to 500: " + what);
+}
+ParamSpec minViewsParam() {
+  return ParamSpec::integer("min-views", 3, 1, 500)
+      .withDoc("Fewest views with a board for a calibration, 1 to 500; with fewer the block fails and says how many had one");
+}
+ParamSpec widthParam() {
+  return ParamSpec::integer("image-width", 0, 0, 100000)
+      .withDoc("Image width in pixels, used when no image input is linked; 0 = take it from the images");
+}
+ParamSpec heightParam() {
+  return ParamSpec::integer("image-height", 0, 0, 100000)
+      .withDoc("Image height in pixels, used when no image input is linked; 0 = take it from the images");
+}
+
+/// The image size: from the linked image inputs (which must all agree), else from the parameters.
+cv::Size viewSize(const Block& b, ProcessContext& ctx, const std::vector<int>& imageInputs) {
+  cv::Size size;
+  int first = -1;
+  for (int i : imageInputs) {
+    if (!ctx.has(i)) continue;
+    const cv::Mat& img = requireImage(ctx, i);
+    if (first < 0) {
+      size = img.size();
+      first = i;
+    } else if (img.size() != size) {
+      throw Error("views of different sizes: input '" + inputName(ctx, i) + "' is " + sizeText(img.size()) +
+                  " but '" + inputName(ctx, first) + "' is " + sizeText(size) +
+                  "; calibrate each camera resolution separately");
+    }
+  }
+  if (first >= 0) return size;
+  size = cv::Size(b.param<int>("image-width"), b.param<int>("image-height"));
+  if (size.width <= 0 || size.height <= 0)
+    throw Error("the image size is unknown: link an image input or set 'image-width' and 'image-height'");
+  return size;
+}
+
+/// The points at input `i`: empty (no board), or exactly the board's count, inside the image.
+const Points2D& viewPoints(ProcessContext& ctx, int i, std::size_t expected, const cv::Size& size) {
+  const auto& pts = ctx.in<Points2D>(i);
+  if (pts.empty()) return pts;
+  if (pts.size() != expected)
+    throw Error("input '" + inputName(ctx, i) + "' has " + std::to_string(pts.size()) + " points but the board has " +
+                std::to_string(expected) + ": check 'columns', 'rows' and 'pattern'");
+  for (const auto& p : pts)
+    if (p.x < 0 || p.y < 0 || p.x > static_cast<float>(size.width) || p.y > static_cast<float>(size.height))
+      throw Error("input '" + inputName(ctx, i) + "' has a point at (" + formatParam(double(p.x)) + ", " +
+                  formatParam(double(p.y)) + "), outside the " + sizeText(size) + " image: is the image size right?");
+  return pts;
+}
+
+std::string listText(const std::vector<int>& v) {
+  std::string s;
+  for (int x : v) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s.empty() ? "none" : s;
+}
+
+CameraModel modelOf(const cv::Mat& K, const cv::Mat& D, cv::Size size) {
+  CameraModel c;
+  cv::Mat k64;
+  K.convertTo(k64, CV_64F);
+  c.K = cv::Matx33d(k64);
+  D.reshape(1, 1).convertTo(c.distortion, CV_64F);
+  c.imageSize = size;
+  return c;
+}
+
+// ---- Calibration/CalibrateCamera ------------------------------------------------------------
+
+class CalibrateCamera : public ViewsBlock {
+ public:
+  static BlockInfo describe() {
+    return withInputs(BlockInfo("Calibration/CalibrateCamera",
+                     "Computes a camera's intrinsics (focal lengths, principal point) and lens distortion from "
+                     "many views of a flat calibration board (cv::calibrateCamera, Zhang's method). Link each "
+                     "view's detected points to 'corners0' .. 'corners<views-1>'; views with empty points (board "
+                     "not found) are skipped and listed in the log. Link the views' images to 'image0' .. "
+                     "'image<views-1>' (only their size is used, and all must agree), or set the image size as "
+                     "parameters. The RMS reprojection error in pixels says how well the model fits: below 0.5 "
+                     "is a good calibration.")
+        .out("camera", type::Camera, "The camera model: K, distortion (k1 k2 p1 p2 k3 [k4 k5 k6]) and image size")
+        .out("rms", type::Double, "RMS reprojection error over all used views, in pixels")
+        .out("view-errors", type::Numbers, "RMS reprojection error of each used view in pixels, in input order")
+        .out("poses", type::Matrix, "One row per used view: rvec (Rodrigues, radians) then tvec (mm), board-to-camera; N x 6 CV_64F")
+        .out("views-used", type::Int, "How many views had a board and went into the calibration")
+        .param(viewsParam(3, "inputs corners0 .. corners<views-1> and image0 .. image<views-1>"))
+        .param(patternParam())
+        .param(columnsParam())
+        .param(rowsParam())
+        .param(squareParam())
+        .param(minViewsParam())
+        .param(widthParam())
+        .param(heightParam())
+        .param(ParamSpec::boolean("fix-aspect-ratio", false)
+                   .withDoc("Keep fx / fy = 1 (CALIB_FIX_ASPECT_RATIO): square pixels"))
+        .param(ParamSpec::boolean("zero-tangent", false)
+                   .withDoc("Assume no tangential distortion: p1 = p2 = 0 (CALIB_ZERO_TANGENT_DIST)"))
+        .param(ParamSpec::boolean("fix-principal-point", false)
+                   .withDoc("Keep the principal point at the image centre (CALIB_FIX_PRINCIPAL_POINT)"))
+        .param(ParamSpec::boolean("fix-k3", false).withDoc("Keep k3 = 0 (CALIB_FIX_K3); wise for narrow lenses"))
+        .param(ParamSpec::boolean("rational", false)
+                   .withDoc("The rational model with k4 k5 k6 (CALIB_RATIONAL_MODEL): 8 coefficients, for wide lenses"))
+        .param(ParamSpec::integer("iterations", 30, 1, 10000).withDoc("Most Levenberg-Marquardt iterations, 1 to 10000"))
+        .param(ParamSpec::real("epsilon", DBL_EPSILON, 0.0, 1.0, 1e-6)
+                   .withDoc("Stop when the parameters change by less than this (relative), 0 to 1")),
+                      ports(3));
+  }
+  CalibrateCamera() { rebuild(3); }
+
+  void process(ProcessContext& ctx) override {
+    const int n = views();
+    std::vector<int> imageInputs;
+    for (int i = 0; i < n; ++i) imageInputs.push_back(n + i);
+    const cv::Size size = viewSize(*this, ctx, imageInputs);
+    const auto board = boardPointsOf(*this);
+    std::vector<std::vector<cv::Point3f>> objectPoints;
+    std::vector<Points2D> imagePoints;
+    std::vector<int> used, skipped;
+    for (int i = 0; i < n; ++i) {
+      const auto& pts = viewPoints(ctx, i, board.size(), size);
+      if (pts.empty()) {
+        skipped.push_back(i);
+        ctx.log(LogLevel::Warning, "view " + std::to_string(i) + " (input '" + inputName(ctx, i) +
+                                       "') has no board: skipped");
+        continue;
+      }
+      used.push_back(i);
+      objectPoints.push_back(board);
+      imagePoints.push_back(pts);
+    }
+    const int minViews = param<int>("min-views");
+    if (static_cast<int>(used.size()) < minViews)
+      throw Error("only " + std::to_string(used.size()) + " of " + std::to_string(n) +
+                  " views had a board (views " + listText(used) + "); a calibration needs at least " +
+                  std::to_string(minViews));
+    int flags = 0;
+    if (param<bool>("fix-aspect-ratio")) flags |= cv::CALIB_FIX_ASPECT_RATIO;
+    if (param<bool>("zero-tangent")) flags |= cv::CALIB_ZERO_TANGENT_DIST;
+    if (param<bool>("fix-principal-point")) flags |= cv::CALIB_FIX_PRINCIPAL_POINT;
+    if (param<bool>("fix-k3")) flags |= cv::CALIB_FIX_K3;
+    if (param<bool>("rational")) flags |= cv::CALIB_RATIONAL_MODEL;
+    cv::Mat K = cv::Mat::eye(3, 3, CV_64F), D;
+    std::vector<cv::Mat> rvecs, tvecs;
+    cv::Mat stdIn, stdEx, perView;
+    const double rms = cv::calibrateCamera(
+        objectPoints, imagePoints, size, K, D, rvecs, tvecs, stdIn, stdEx, perView, flags,
+        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, param<int>("iterations"),
+                         param<double>("epsilon")));
+    if (!skipped.empty())
+      ctx.log(LogLevel::Info, "calibrated from " + std::to_string(used.size()) + " of " + std::to_string(n) +
+                                  " views (skipped: " + listText(skipped) + "), RMS " + formatParam(rms) + " px");
+    cv::Mat poses(static_cast<int>(rvecs.size()), 6, CV_64F);
+    for (int v = 0; v < poses.rows; ++v)
+      for (int k = 0; k < 3; ++k) {
+        poses.at<double>(v, k) = rvecs[static_cast<std::size_t>(v)].at<double>(k);
+        poses.at<double>(v, 3 + k) = tvecs[static_cast<std::size_t>(v)].at<double>(k);
+      }
+    Numbers errors;
+    for (int v = 0; v < static_cast<int>(perView.total()); ++v) errors.push_back(perView.at<double>(v));
+    ctx.out(0, modelOf(K, D, size));
+    ctx.out(1, rms);
+    ctx.out(2, std::move(errors));
+    ctx.out(3, poses);
+    ctx.out(4, static_cast<std::int64_t>(used.size()));
+  }
+
+ protected:
+  std::vector<PortSpec> inputsFor(int n) const override { return ports(n); }
+
+ private:
+  static std::vector<PortSpec> ports(int n) {
+    std::vector<PortSpec> ins;
+    for (int i = 0; i < n; ++i)
+      ins.push_back({"corners" + std::to_string(i), type::Points2D,
+                     "Board points found in view " + std::to_string(i) + " (empty: no board, the view is skipped)", false});
+    for (int i = 0; i < n; ++i)
+      ins.push_back({"image" + std::to_string(i), type::Image,
+                     "Optional: view " + std::to_string(i) + "'s image, only its size is used", true});
+    return ins;
+  }
+};
+
+// ---- Calibration/StereoCalibrate -----------------------------------------------------------
+
+class StereoCalibrate : public ViewsBlock {
+ public:
+  static BlockInfo describe() {
+    return withInputs(BlockInfo("Calibration/StereoCalibrate",
+                     "Calibrates a stereo pair from views of a board seen by both cameras at once "
+                     "(cv::stereoCalibrate): the rotation R and translation T from the left camera to the "
+                     "right one, the essential and fundamental matrices, and both cameras' intrinsics. Link "
+                     "the left views' points to 'left0' ..., the right views' to 'right0' ...; a pair in which "
+                     "either board was not found is skipped and listed in the log. With 'intrinsics' = sample, "
+                     "the intrinsics start from cv::initCameraMatrix2D and are refined with the flags of "
+                     "OpenCV's stereo_calib sample; with guess or fixed they come from the camera inputs.")
+        .out("camera-left", type::Camera, "The left camera; its pose is the identity (the left camera is the reference)")
+        .out("camera-right", type::Camera, "The right camera; its pose is the right camera in the left camera's frame (mm)")
+        .out("pose", type::Pose, "[R|T]: maps a point from the left camera's frame into the right camera's (mm)")
+        .out("R", type::Matrix, "Rotation from the left to the right camera frame, 3x3 CV_64F")
+        .out("T", type::Matrix, "Translation from the left to the right camera frame in mm, 3x1 CV_64F")
+        .out("E", type::Matrix, "Essential matrix, 3x3 CV_64F")
+        .out("F", type::Matrix, "Fundamental matrix (pixels), 3x3 CV_64F")
+        .out("rms", type::Double, "RMS reprojection error over both cameras and all used pairs, in pixels")
+        .out("views-used", type::Int, "How many pairs had a board in both views")
+        .param(viewsParam(3, "inputs left0 .. left<views-1> and right0 .. right<views-1>"))
+        .param(patternParam())
+        .param(columnsParam())
+        .param(rowsParam())
+        .param(squareParam())
+        .param(minViewsParam())
+        .param(widthParam())
+        .param(heightParam())
+        .param(ParamSpec::choice("intrinsics", {"sample", "guess", "fixed"}, "sample")
+                   .withDoc("Where the cameras' intrinsics come from")
+                   .withChoiceDocs({"Start from cv::initCameraMatrix2D and refine with OpenCV's stereo_calib flags "
+                                    "(same focal length, square pixels, no tangential distortion, rational model with k3 k4 k5 fixed)",
+                                    "Start from the camera inputs and refine them (CALIB_USE_INTRINSIC_GUESS)",
+                                    "Keep the camera inputs as they are (CALIB_FIX_INTRINSIC): only R and T are estimated"}))
+        .param(ParamSpec::integer("iterations", 100, 1, 10000).withDoc("Most Levenberg-Marquardt iterations, 1 to 10000"))
+        .param(ParamSpec::real("epsilon", 1e-5, 0.0, 1.0, 1e-6)
+                   .withDoc("Stop when the parameters change by less than this (relative), 0 to 1")),
+                      ports(3));
+  }
+  StereoCalibrate() { rebuild(3); }
+
+  void process(ProcessContext& ctx) override {
+    const int n = views();
+    const int imageIn = 2 * n, camL = 2 * n + 1, camR = 2 * n + 2;
+    const cv::Size size = viewSize(*this, ctx, {imageIn});
+    const auto board = boardPointsOf(*this);
+    std::vector<std::vector<cv::Point3f>> objectPoints;
+    std::vector<Points2D> left, right;
+    std::vector<int> used, skipped;
+    for (int i = 0; i < n; ++i) {
+      const auto& l = viewPoints(ctx, i, board.size(), size);
+      const auto& r = viewPoints(ctx, n + i, board.size(), size);
+      if (l.empty() || r.empty()) {
+        skipped.push_back(i);
+        ctx.log(LogLevel::Warning, "pair " + std::to_string(i) + ": no board in the " +
+                                       (l.empty() && r.empty() ? "left and right views" : l.empty() ? "left view" : "right view") +
+                                       ": skipped");
+        continue;
+      }
+      used.push_back(i);
+      objectPoints.push_back(board);
+      left.push_back(l);
+      right.push_back(r);
+    }
+    const int minViews = param<int>("min-views");
+    if (static_cast<int>(used.size()) < minViews)
+      throw Error("only " + std::to_string(used.size()) + " of " + std::to_string(n) +
+                  " pairs had a board in both views (pairs " + listText(used) + "); a stereo calibration needs at least " +
+                  std::to_string(minViews));
+    cv::Mat K1, D1, K2, D2;
+    int flags = 0;
+    const int mode = param<int>("intrinsics");
+    if (mode == 0) {
+      K1 = cv::initCameraMatrix2D(objectPoints, left, size, 0);
+      K2 = cv::initCameraMatrix2D(objectPoints, right, size, 0);
+      flags = cv::CALIB_FIX_ASPECT_RATIO | cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_USE_INTRINSIC_GUESS |
+              cv::CALIB_SAME_FOCAL_LENGTH | cv::CALIB_RATIONAL_MODEL | cv::CALIB_FIX_K3 | cv::CALIB_FIX_K4 |
+              cv::CALIB_FIX_K5;
+    } else {
+      for (int c : {camL, camR})
+        if (!ctx.has(c))
+          throw Error("'intrinsics' is " + std::string(mode == 1 ? "guess" : "fixed") + " but input '" +
+                      inputName(ctx, c) + "' is not linked");
+      const auto& l = ctx.in<CameraModel>(camL);
+      const auto& r = ctx.in<CameraModel>(camR);
+      requireCamera(l, "camera-left");
+      requireCamera(r, "camera-right");
+      for (const auto* c : {&l, &r})
+        if (!c->imageSize.empty() && c->imageSize != size)
+          throw Error("input '" + std::string(c == &l ? "camera-left" : "camera-right") + "' was calibrated at " +
+                      sizeText(c->imageSize) + " but the views are " + sizeText(size));
+      K1 = cv::Mat(l.K).clone();
+      K2 = cv::Mat(r.K).clone();
+      D1 = distortionOf(l);
+      D2 = distortionOf(r);
+      flags = mode == 1 ? cv::CALIB_USE_INTRINSIC_GUESS : cv::CALIB_FIX_INTRINSIC;
+    }
+    cv::Mat R, T, E, F;
+    const double rms = cv::stereoCalibrate(
+        objectPoints, left, right, K1, D1, K2, D2, size, R, T, E, F, flags,
+        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, param<int>("iterations"),
+                         param<double>("epsilon")));
+    if (!skipped.empty())
+      ctx.log(LogLevel::Info, "stereo calibration from " + std::to_string(used.size()) + " of " +
+                                  std::to_string(n) + " pairs (skipped: " + listText(skipped) + ")");
+    R.convertTo(R, CV_64F);
+    T.convertTo(T, CV_64F);
+    const Pose leftToRight = poseFromRt(R, T);
+    CameraModel cl = modelOf(K1, D1, size), cr = modelOf(K2, D2, size);
+    cr.pose = leftToRight.inverse();
+    ctx.out(0, std::move(cl));
+    ctx.out(1, std::move(cr));
+    ctx.out(2, leftToRight);
+    ctx.out(3, R);
+    ctx.out(4, T);
+    ctx.out(5, E);
+    ctx.out(6, F);
+    ctx.out(7, rms);
+    ctx.out(8, static_cast<std::int64_t>(used.size()));
+  }
+
+ protected:
+  std::vector<PortSpec> inputsFor(int n) const override { return ports(n); }
+
+ private:
+  static std::vector<PortSpec> ports(int n) {
+    std::vector<PortSpec> ins;
+    for (int i = 0; i < n; ++i)
+      ins.push_back({"left" + std::to_string(i), type::Points2D,
+                     "Board points in the left view of pair " + std::to_string(i) + " (empty: the pair is skipped)", false});
+    for (int i = 0; i < n; ++i)
+      ins.push_back({"right" + std::to_string(i), type::Points2D,
+                     "Board points in the right view of pair " + std::to_string(i) + " (empty: the pair is skipped)", false});
+    ins.push_back({"image", type::Image, "Optional: a view's image, only its size is used (both cameras have the same size)", true});
+    ins.push_back({"camera-left", type::Camera, "The left camera's intrinsics, for 'intrinsics' = guess or fixed", true});
+    ins.push_back({"camera-right", type::Camera, "The right camera's intrinsics, for 'intrinsics' = guess or fixed", true});
+    return ins;
+  }
+};
+
+// ---- Calibration/StereoRectify -------------------------------------------------------------
+
+class StereoRectify : public Block {
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Calibration/StereoRectify",
+                     "Computes the rectification of a calibrated stereo pair (cv::stereoRectify, Bouguet's "
+                     "method): rotations that make both image planes coplanar with their rows aligned, so that "
+                     "a scene point appears on the same row in both rectified images, and new projection "
+                     "matrices. Feed R1/P1 and R2/P2 to Calibration/RectifyImage; Q maps (x, y, disparity) to 3-D.")
+        .in("camera-left", type::Camera, "The left camera (intrinsics, distortion, image size)")
+        .in("camera-right", type::Camera, "The right camera")
+        .in("pose", type::Pose, "[R|T] from the left to the right camera frame, as Calibration/StereoCalibrate gives it")
+        .out("R1", type::Matrix, "Rectifying rotation of the left camera, 3x3 CV_64F")
+        .out("R2", type::Matrix, "Rectifying rotation of the right camera, 3x3 CV_64F")
+        .out("P1", type::Matrix, "Projection matrix of the rectified left camera, 3x4 CV_64F (pixels)")
+        .out("P2", type::Matrix, "Projection matrix of the rectified right camera, 3x4 CV_64F; P2(0,3) = -f * baseline")
+        .out("Q", type::Matrix, "Disparity-to-depth matrix, 4x4 CV_64F: [x y d 1] -> homogeneous 3-D point (mm)")
+        .param(ParamSpec::real("alpha", -1.0, -1.0, 1.0, 0.1)
+                   .withDoc("Scaling, -1 to 1: 0 keeps only valid pixels, 1 keeps every source pixel, -1 = OpenCV's default"))
+        .param(ParamSpec::boolean("zero-disparity", true)
+                   .withDoc("Give both rectified views the same principal point (CALIB_ZERO_DISPARITY)"));
+  }
+  void process(ProcessContext& ctx) override {
+    const auto& l = ctx.in<CameraModel>(0);
+    const auto& r = ctx.in<CameraModel>(1);
+    requireCamera(l, "camera-left");
+    requireCamera(r, "camera-right");
+    if (l.imageSize.empty()) throw Error("input 'camera-left' has no image size");
+    if (r.imageSize != l.imageSize)
+      throw Error("input 'camera-right' is " + sizeText(r.imageSize) + " but 'camera-left' is " + sizeText(l.imageSize) +
+                  "; both cameras of a rectified pair must have the same image size");
+    const Pose& pose = ctx.in<Pose>(2);
+    cv::Mat R1, R2, P1, P2, Q;
+    cv::stereoRectify(cv::Mat(l.K), distortionOf(l), cv::Mat(r.K), distortionOf(r), l.imageSize, rotationOf(pose),
+                      translationOf(pose), R1, R2, P1, P2, Q, param<bool>("zero-disparity") ? cv::CALIB_ZERO_DISPARITY : 0,
+                      param<double>("alpha"));
+    ctx.out(0, R1);
+    ctx.out(1, R2);
+    ctx.out(2, P1);
+    ctx.out(3, P2);
+    ctx.out(4, Q);
+  }
+};
+
+// ---- Calibration/BoardPose -----------------------------------------------------------------
+
+class BoardPose : public Block {
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Calibration/BoardPose",
+                     "Finds where a known board is in front of a calibrated camera (cv::solvePnP): the pose "
+                     "of the board in the camera's frame, from the board points found in one view, and the "
+                     "RMS reprojection error that says how well it fits.")
+        .in("corners", type::Points2D, "The board points found in the view, as a detector gives them")
+        .in("camera", type::Camera, "The calibrated camera")
+        .out("pose", type::Pose, "Board-to-camera transform: maps board coordinates (mm) into the camera frame (mm)")
+        .out("error", type::Double, "RMS reprojection error of the board points in pixels")
+        .param(patternParam())
+        .param(columnsParam())
+        .param(rowsParam())
+        .param(squareParam())
+        .param(ParamSpec::choice("method", {"iterative", "epnp", "sqpnp", "ippe"}, "iterative")
+                   .withDoc("The PnP solver")
+                   .withChoiceDocs({"Levenberg-Marquardt from a homography start (SOLVEPNP_ITERATIVE)",
+                                    "Efficient PnP (SOLVEPNP_EPNP)", "Globally optimal SQPnP (SOLVEPNP_SQPNP)",
+                                    "Planar targets: infinitesimal plane-based (SOLVEPNP_IPPE)"}));
+  }
+  void process(ProcessContext& ctx) override {
+    const auto& pts = ctx.in<Points2D>(0);
+    const auto& cam = ctx.in<CameraModel>(1);
+    requireCamera(cam, "camera");
+    const auto board = boardPointsOf(*this);
+    if (pts.empty()) throw Error("input 'corners' is empty: no board was found in the view");
+    if (pts.size() != board.size())
+      throw Error("input 'corners' has " + std::to_string(pts.size()) + " points but the board has " +
+                  std::to_string(board.size()) + ": check 'columns', 'rows' and 'pattern'");
+    static const int methods[] = {cv::SOLVEPNP_ITERATIVE, cv::SOLVEPNP_EPNP, cv::SOLVEPNP_SQPNP, cv::SOLVEPNP_IPPE};
+    cv::Mat rvec, tvec, D = distortionOf(cam);
+    if (!cv::solvePnP(board, pts, cv::Mat(cam.K), D, rvec, tvec, false, methods[param<int>("method")]))
+      throw Error("cv::solvePnP found no pose for the board");
+    Points2D proj;
+    cv::projectPoints(board, rvec, tvec, cv::Mat(cam.K), D, proj);
+    double sum = 0;
+    for (std::size_t i = 0; i < proj.size(); ++i) {
+      const cv::Point2f d = proj[i] - pts[i];
+      sum += d.dot(d);
+    }
+    ctx.out(0, poseFrom(rvec, tvec));
+    ctx.out(1, std::sqrt(sum / static_cast<double>(proj.size())));
+  }
+};
+
+// ---- Calibration/HandEye -------------------------------------------------------------------
+
+class HandEye : public ViewsBlock {
+ public:
+  static BlockInfo describe() {
+    return withInputs(BlockInfo("Calibration/HandEye",
+                     "Hand-eye calibration for a camera mounted on a robot's gripper (cv::calibrateHandEye): "
+                     "from N robot stations, each with the gripper's pose in the robot base frame (from the "
+                     "robot controller) and the calibration target's pose in the camera frame (from "
+                     "Calibration/BoardPose), it finds the fixed transform from the camera to the gripper. "
+                     "Use at least 3 stations whose rotations differ about non-parallel axes.")
+        .out("camera-to-gripper", type::Pose, "Maps camera coordinates into the gripper frame (the sought X; mm)")
+        .out("target-to-base", type::Pose, "Where the target stands in the robot base frame, averaged over the stations")
+        .out("spread", type::Double, "RMS distance (mm) between the stations' estimates of the target's position in the base frame: small when the data agree")
+        .param(viewsParam(3, "inputs gripper0 .. gripper<views-1> and target0 .. target<views-1>"))
+        .param(ParamSpec::choice("method", {"tsai", "park", "horaud", "andreff", "daniilidis"}, "tsai")
+                   .withDoc("The solver (cv::HandEyeCalibrationMethod)")
+                   .withChoiceDocs({"Tsai-Lenz 1989", "Park-Martin 1994", "Horaud-Dornaika 1995",
+                                    "Andreff et al. 1999", "Daniilidis 1999 (dual quaternions)"})),
+                      ports(3));
+  }
+  HandEye() { rebuild(3); }
+
+  void process(ProcessContext& ctx) override {
+    const int n = views();
+    if (n < 3) throw Error("parameter 'views' is " + std::to_string(n) + ": hand-eye calibration needs at least 3 stations");
+    std::vector<cv::Mat> Rg, tg, Rt, tt;
+    for (int i = 0; i < n; ++i) {
+      const Pose& g = ctx.in<Pose>(i);
+      const Pose& t = ctx.in<Pose>(n + i);
+      Rg.push_back(rotationOf(g));
+      tg.push_back(translationOf(g));
+      Rt.push_back(rotationOf(t));
+      tt.push_back(translationOf(t));
+    }
+    cv::Mat R, t;
+    static const cv::HandEyeCalibrationMethod methods[] = {cv::CALIB_HAND_EYE_TSAI, cv::CALIB_HAND_EYE_PARK,
+                                                            cv::CALIB_HAND_EYE_HORAUD, cv::CALIB_HAND_EYE_ANDREFF,
+                                                            cv::CALIB_HAND_EYE_DANIILIDIS};
+    cv::calibrateHandEye(Rg, tg, Rt, tt, R, t, methods[param<int>("method")]);
+    if (R.empty() || cv::countNonZero(R != R) > 0)
+      throw Error("cv::calibrateHandEye found no solution: the stations' rotations are too alike");
+    const Pose X = poseFromRt(R, t);
+    // The target in the base frame, seen from each station: gripper * X * target.
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d rsum = Eigen::Matrix3d::Zero();
+    std::vector<Eigen::Vector3d> positions;
+    for (int i = 0; i < n; ++i) {
+      Pose b = ctx.in<Pose>(i) * X * ctx.in<Pose>(n + i);
+      positions.push_back(b.translation());
+      mean += b.translation();
+      rsum += b.rotation();
+    }
+    mean /= n;
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(rsum, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d rot = svd.matrixU() * svd.matrixV().transpose();
+    if (rot.determinant() < 0) {
+      Eigen::Matrix3d u = svd.matrixU();
+      u.col(2) *= -1;
+      rot = u * svd.matrixV().transpose();
+    }
+    double spread = 0;
+    for (const auto& p : positions) spread += (p - mean).squaredNorm();
+    Pose target = Pose::Identity();
+    target.linear() = rot;
+    target.translation() = mean;
+    ctx.out(0, X);
+    ctx.out(1, target);
+    ctx.out(2, std::sqrt(spread / n));
+  }
+
+ protected:
+  std::vector<PortSpec> inputsFor(int n) const override { return ports(n); }
+
+ private:
+  static std::vector<PortSpec> ports(int n) {
+    std::vector<PortSpec> ins;
+    for (int i = 0; i < n; ++i)
+      ins.push_back({"gripper" + std::to_string(i), type::Pose,
+                     "Station " + std::to_string(i) + ": gripper-to-base pose from the robot (mm)", false});
+    for (int i = 0; i < n; ++i)
+      ins.push_back({"target" + std::to_string(i), type::Pose,
+                     "Station " + std::to_string(i) + ": target-to-camera pose, e.g. from Calibration/BoardPose (mm)", false});
+    return ins;
+  }
+};
+
+}  // namespace
+
+void registerCalibrateBlocks(BlockRegistry& r) {
+  r.add<CalibrateCamera>();
+  r.add<StereoCalibrate>();
+  r.add<StereoRectify>();
+  r.add<BoardPose>();
+  r.add<HandEye>();
+}
+
+}  // namespace inet::calib

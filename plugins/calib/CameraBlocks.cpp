@@ -1,0 +1,220 @@
+// Camera-model blocks: undistortion, rectification remap, camera-model files.
+
+#include <filesystem>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "CalibCommon.h"
+#include "CalibPlugin.h"
+#include "logicnet/BlockRegistry.h"
+#include "logicnet/Checks.h"
+
+namespace inet::calib {
+namespace {
+
+std::string sizeText(const cv::Size& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
+
+/// Throws unless the image at input `i` has the size the camera was calibrated at (when known).
+void requireCameraSize(ProcessContext& ctx, int i, const CameraModel& cam) {
+  const cv::Mat& img = ctx.in<cv::Mat>(i);
+  if (!cam.imageSize.empty() && img.size() != cam.imageSize)
+    throw Error("input '" + inputName(ctx, i) + "' is " + sizeText(img.size()) + " but the camera was calibrated at " +
+                sizeText(cam.imageSize) + "; resize the image or recalibrate");
+}
+
+ParamSpec interpolationParam() {
+  return ParamSpec::choice("interpolation", {"nearest", "linear", "cubic", "lanczos4"}, "linear")
+      .withDoc("How pixels between source pixels are computed")
+      .withChoiceDocs({"Nearest neighbour (INTER_NEAREST)", "Bilinear (INTER_LINEAR)", "Bicubic (INTER_CUBIC)",
+                       "Lanczos over 8x8 pixels (INTER_LANCZOS4)"});
+}
+int interpolationOf(const Block& b) {
+  static const int modes[] = {cv::INTER_NEAREST, cv::INTER_LINEAR, cv::INTER_CUBIC, cv::INTER_LANCZOS4};
+  return modes[b.param<int>("interpolation")];
+}
+
+class Undistort : public Block {
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Calibration/Undistort",
+                     "Removes lens distortion from an image with a calibrated camera model (cv::undistort): "
+                     "straight lines in the scene become straight in the image. With alpha = -1 the camera "
+                     "matrix is kept; with alpha from 0 to 1 a new one is chosen "
+                     "(cv::getOptimalNewCameraMatrix) that keeps only valid pixels (0) or all source pixels (1).")
+        .in("image", type::Image, "The distorted image, of the size the camera was calibrated at")
+        .in("camera", type::Camera, "The calibrated camera")
+        .out("image", type::Image, "The undistorted image, same size and type")
+        .out("camera", type::Camera, "The camera of the undistorted image: the new K, no distortion, same pose")
+        .param(ParamSpec::real("alpha", -1.0, -1.0, 1.0, 0.1)
+                   .withDoc("-1 keeps K; 0 to 1: free scaling, 0 = only valid pixels, 1 = every source pixel"));
+  }
+  void process(ProcessContext& ctx) override {
+    const cv::Mat& img = requireImage(ctx, 0);
+    const auto& cam = ctx.in<CameraModel>(1);
+    requireCamera(cam, "camera");
+    requireCameraSize(ctx, 0, cam);
+    const cv::Mat K(cam.K), D = distortionOf(cam);
+    const double alpha = param<double>("alpha");
+    cv::Mat newK = alpha < 0 ? K.clone() : cv::getOptimalNewCameraMatrix(K, D, img.size(), alpha, img.size());
+    cv::Mat out;
+    cv::undistort(img, out, K, D, newK);
+    CameraModel nc = cam;
+    nc.K = cv::Matx33d(newK);
+    nc.distortion = cv::Mat();
+    nc.imageSize = img.size();
+    ctx.out(0, std::move(out));
+    ctx.out(1, std::move(nc));
+  }
+};
+
+class RectifyImage : public Block {
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Calibration/RectifyImage",
+                     "Undistorts and rectifies an image (cv::initUndistortRectifyMap, then cv::remap): the "
+                     "rotation R and projection P of Calibration/StereoRectify turn each view of a stereo pair "
+                     "so that matching points lie on the same row. Without R the image is only undistorted; "
+                     "without P the camera matrix is kept.")
+        .in("image", type::Image, "The view, of the size the camera was calibrated at")
+        .in("camera", type::Camera, "The calibrated camera of this view")
+        .in("R", type::Matrix, "Optional rectifying rotation, 3x3 (R1 or R2 of StereoRectify)", true)
+        .in("P", type::Matrix, "Optional new projection matrix, 3x3 or 3x4 (P1 or P2 of StereoRectify)", true)
+        .out("image", type::Image, "The rectified image, same size and type")
+        .param(interpolationParam());
+  }
+  void process(ProcessContext& ctx) override {
+    const cv::Mat& img = requireImage(ctx, 0);
+    const auto& cam = ctx.in<CameraModel>(1);
+    requireCamera(cam, "camera");
+    requireCameraSize(ctx, 0, cam);
+    cv::Mat R, P;
+    if (ctx.has(2)) {
+      R = ctx.in<cv::Mat>(2);
+      if (R.rows != 3 || R.cols != 3 || R.channels() != 1)
+        throw Error("input 'R' must be a 3x3 rotation, got " + describeMat(R));
+    }
+    if (ctx.has(3)) {
+      P = ctx.in<cv::Mat>(3);
+      if (P.rows != 3 || (P.cols != 3 && P.cols != 4) || P.channels() != 1)
+        throw Error("input 'P' must be a 3x3 or 3x4 projection matrix, got " + describeMat(P));
+      P = P.colRange(0, 3);
+    } else {
+      P = cv::Mat(cam.K);
+    }
+    cv::Mat map1, map2, out;
+    cv::initUndistortRectifyMap(cv::Mat(cam.K), distortionOf(cam), R, P, img.size(), CV_16SC2, map1, map2);
+    cv::remap(img, out, map1, map2, interpolationOf(*this), cv::BORDER_CONSTANT);
+    ctx.out(0, std::move(out));
+  }
+};
+
+class SaveCamera : public Block {
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Calibration/SaveCamera",
+                     "Writes a camera model to a file with cv::FileStorage (YAML, XML or JSON by the "
+                     "extension), with the keys OpenCV's calibration sample writes: image_width, image_height, "
+                     "camera_matrix, distortion_coefficients, avg_reprojection_error (when 'rms' is linked), "
+                     "and camera_pose (4x4, camera-to-world). OpenCV programs and Calibration/LoadCamera read it.")
+        .in("camera", type::Camera, "The camera model to write")
+        .in("rms", type::Double, "Optional: the calibration's RMS reprojection error in pixels, written as avg_reprojection_error", true)
+        .out("path", type::String, "The file written")
+        .param(ParamSpec::path("path", "camera.yml", "Camera models (*.yml *.yaml *.xml *.json)")
+                   .withDoc("The file to write; a relative path is relative to the net's folder"));
+  }
+  void process(ProcessContext& ctx) override {
+    const auto& cam = ctx.in<CameraModel>(0);
+    const std::string file = resolvePath(baseDir(), param<std::string>("path"));
+    if (param<std::string>("path").empty()) throw Error("parameter 'path' is empty: choose a file to write");
+    try {
+      cv::FileStorage fs(file, cv::FileStorage::WRITE);
+      if (!fs.isOpened()) throw Error("cannot write camera file '" + file + "' (is the folder there and writable?)");
+      fs << "image_width" << cam.imageSize.width;
+      fs << "image_height" << cam.imageSize.height;
+      fs << "camera_matrix" << cv::Mat(cam.K);
+      fs << "distortion_coefficients" << distortionOf(cam).reshape(1, static_cast<int>(distortionOf(cam).total()));
+      if (ctx.has(1)) fs << "avg_reprojection_error" << ctx.number(1);
+      cv::Mat pose(4, 4, CV_64F);
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) pose.at<double>(r, c) = cam.pose.matrix()(r, c);
+      fs << "camera_pose" << pose;
+      fs.release();
+    } catch (const cv::Exception& e) {
+      throw Error("cannot write camera file '" + file + "': " + e.err);
+    }
+    ctx.out(0, file);
+  }
+};
+
+class LoadCamera : public Block {
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Calibration/LoadCamera",
+                     "Reads a camera model from a cv::FileStorage file (YAML, XML or JSON) with the keys of "
+                     "OpenCV's calibration sample: camera_matrix (3x3), distortion_coefficients (4, 5, 8, 12 "
+                     "or 14 values), image_width and image_height; camera_pose (4x4) when present. A missing "
+                     "or malformed file, or a missing key, fails with a message naming the file.")
+        .out("camera", type::Camera, "The camera model")
+        .param(ParamSpec::path("path", "camera.yml", "Camera models (*.yml *.yaml *.xml *.json)")
+                   .withDoc("The file to read; a relative path is relative to the net's folder"))
+        .flag(Source);
+  }
+  void process(ProcessContext& ctx) override {
+    if (param<std::string>("path").empty()) throw Error("parameter 'path' is empty: choose a camera file");
+    ctx.out(0, load(resolvePath(baseDir(), param<std::string>("path"))));
+  }
+
+  static CameraModel load(const std::string& file) {
+    if (!std::filesystem::is_regular_file(file)) throw Error("camera file '" + file + "' does not exist");
+    cv::FileStorage fs;
+    try {
+      fs.open(file, cv::FileStorage::READ);
+    } catch (const cv::Exception& e) {
+      throw Error("camera file '" + file + "' is malformed: " + e.err);
+    }
+    if (!fs.isOpened()) throw Error("camera file '" + file + "' is malformed or unreadable");
+    CameraModel cam;
+    try {
+      cv::Mat K, D, pose;
+      fs["camera_matrix"] >> K;
+      if (K.rows != 3 || K.cols != 3) throw Error("camera file '" + file + "': 'camera_matrix' is missing or not 3x3");
+      K.convertTo(K, CV_64F);
+      cam.K = cv::Matx33d(K);
+      if (fs["distortion_coefficients"].empty())
+        throw Error("camera file '" + file + "': 'distortion_coefficients' is missing");
+      fs["distortion_coefficients"] >> D;
+      const auto nd = D.total();
+      if (nd != 4 && nd != 5 && nd != 8 && nd != 12 && nd != 14)
+        throw Error("camera file '" + file + "': 'distortion_coefficients' has " + std::to_string(nd) +
+                    " values; OpenCV uses 4, 5, 8, 12 or 14");
+      D.reshape(1, 1).convertTo(cam.distortion, CV_64F);
+      if (!fs["image_width"].isInt() || !fs["image_height"].isInt())
+        throw Error("camera file '" + file + "': 'image_width' and 'image_height' must be integers");
+      cam.imageSize = cv::Size(static_cast<int>(fs["image_width"]), static_cast<int>(fs["image_height"]));
+      if (cam.imageSize.width <= 0 || cam.imageSize.height <= 0)
+        throw Error("camera file '" + file + "': the image size " + sizeText(cam.imageSize) + " is not positive");
+      if (!fs["camera_pose"].empty()) {
+        fs["camera_pose"] >> pose;
+        if (pose.rows != 4 || pose.cols != 4) throw Error("camera file '" + file + "': 'camera_pose' is not 4x4");
+        pose.convertTo(pose, CV_64F);
+        for (int r = 0; r < 4; ++r)
+          for (int c = 0; c < 4; ++c) cam.pose.matrix()(r, c) = pose.at<double>(r, c);
+      }
+    } catch (const cv::Exception& e) {
+      throw Error("camera file '" + file + "' is malformed: " + e.err);
+    }
+    requireCamera(cam, "camera_matrix of '" + file + "'");
+    return cam;
+  }
+};
+
+}  // namespace
+
+void registerCameraBlocks(BlockRegistry& r) {
+  r.add<Undistort>();
+  r.add<RectifyImage>();
+  r.add<SaveCamera>();
+  r.add<LoadCamera>();
+}
+
+}  // namespace inet::calib
