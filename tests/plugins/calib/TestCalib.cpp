@@ -791,3 +791,87 @@ TEST(Calib, HandEyeRecoversAKnownCameraToGripperTransform) {
   EXPECT_FALSE(few.run());
   EXPECT_TRUE(contains(few.error(), "needs at least 3 stations")) << few.error();
 }
+
+TEST(Calib, CalibrateCameraRecoversAKnownCameraFromCircleGrids) {
+  // Ground truth: a known camera sees a grid from 6 poses; the block gets the exact projections.
+  const cv::Matx33d K(800, 0, 330, 0, 790, 250, 0, 0, 1);
+  const cv::Mat D = (cv::Mat_<double>(1, 5) << -0.2, 0.05, 0.001, -0.0005, 0.0);
+  for (const std::string pattern : {"symmetric-circles", "asymmetric-circles"}) {
+    const bool asym = pattern == "asymmetric-circles";
+    const int cols = asym ? 4 : 7, rows = asym ? 11 : 5;
+    const double step = 20;
+    std::vector<cv::Point3f> board;
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) board.emplace_back(float((asym ? 2 * j + i % 2 : j) * step), float(i * step), 0.f);
+    Harness h("Calibration/CalibrateCamera");
+    h.set("views", std::int64_t{6}).set("pattern", pattern).set("columns", std::int64_t{cols}).set("rows", std::int64_t{rows});
+    h.set("square-size", step).set("image-width", std::int64_t{640}).set("image-height", std::int64_t{480});
+    h.set("fix-k3", true);
+    std::vector<Points2D> views;
+    for (int v = 0; v < 6; ++v) {
+      cv::Mat rvec = (cv::Mat_<double>(3, 1) << 0.3 * std::sin(v), 0.3 * std::cos(v), 0.1 * v - 0.25);
+      cv::Mat tvec = (cv::Mat_<double>(3, 1) << -60 + 5 * v, -100, 500 + 20 * v);
+      Points2D p;
+      cv::projectPoints(board, rvec, tvec, cv::Mat(K), D, p);
+      h.input("corners" + std::to_string(v), p);
+      views.push_back(p);
+    }
+    ASSERT_TRUE(h.run()) << pattern << ": " << h.error();
+    const auto& cam = h.out<CameraModel>("camera");
+    EXPECT_LT(h.number("rms"), 1e-3) << pattern;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(cam.K(r, c), K(r, c), 1e-2) << pattern;
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(cam.distortion.at<double>(k), D.at<double>(k), 1e-4) << pattern;
+    // The same points taken for a chessboard of the same size lie in the wrong places: a poor fit.
+    if (asym) {
+      Harness wrong("Calibration/CalibrateCamera");
+      wrong.set("views", std::int64_t{6}).set("columns", std::int64_t{cols}).set("rows", std::int64_t{rows});
+      wrong.set("square-size", step).set("image-width", std::int64_t{640}).set("image-height", std::int64_t{480});
+      for (int v = 0; v < 6; ++v) wrong.input("corners" + std::to_string(v), views[static_cast<std::size_t>(v)]);
+      ASSERT_TRUE(wrong.run()) << wrong.error();
+      EXPECT_GT(wrong.number("rms"), 1.0);
+    }
+  }
+}
+
+TEST(Calib, StereoCalibrateSkipsPairsWithoutABoard) {
+  auto L = referenceViews("left");
+  auto R = referenceViews("right");
+  L[3].clear();
+  R[7].clear();
+  EventLog log;
+  RunOptions o;
+  o.log = &log;
+  Harness h("Calibration/StereoCalibrate", o);
+  h.set("views", std::int64_t(L.size()));
+  feedViews(h, L, "left");
+  feedViews(h, R, "right");
+  h.input("image", grayView("left01.jpg"));
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(h.number("views-used"), double(L.size() - 2));
+  EXPECT_TRUE(hasEvent(log, LogLevel::Warning, "pair 3: no board in the left view: skipped"));
+  EXPECT_TRUE(hasEvent(log, LogLevel::Warning, "pair 7: no board in the right view: skipped"));
+  // The same as OpenCV on the 11 complete pairs.
+  std::vector<std::vector<cv::Point3f>> obj;
+  std::vector<Points2D> a, b;
+  for (std::size_t i = 0; i < L.size(); ++i)
+    if (!L[i].empty() && !R[i].empty()) {
+      obj.push_back(board96());
+      a.push_back(L[i]);
+      b.push_back(R[i]);
+    }
+  const cv::Size size(640, 480);
+  cv::Mat K1 = cv::initCameraMatrix2D(obj, a, size, 0), K2 = cv::initCameraMatrix2D(obj, b, size, 0), D1, D2, Rm, T, E, F;
+  double rms = cv::stereoCalibrate(obj, a, b, K1, D1, K2, D2, size, Rm, T, E, F, kSampleFlags,
+                                   cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-5));
+  EXPECT_NEAR(h.number("rms"), rms, 1e-9);
+  EXPECT_LT(relDiff(h.out<cv::Mat>("T"), T), 1e-8);
+
+  Harness few("Calibration/StereoCalibrate");
+  few.set("views", std::int64_t{3});
+  few.input("left0", L[0]).input("left1", L[1]).input("left2", Points2D{});
+  few.input("right0", R[0]).input("right1", Points2D{}).input("right2", R[2]);
+  few.input("image", grayView("left01.jpg"));
+  EXPECT_FALSE(few.run());
+  EXPECT_TRUE(contains(few.error(), "only 1 of 3 pairs had a board in both views (pairs 0)")) << few.error();
+}
