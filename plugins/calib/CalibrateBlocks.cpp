@@ -124,7 +124,7 @@ class CalibrateCamera : public ViewsBlock {
                      "not found) are skipped and listed in the log. Link the views' images to 'image0' .. "
                      "'image<views-1>' (only their size is used, and all must agree), or set the image size as "
                      "parameters. The RMS reprojection error in pixels says how well the model fits: below 0.5 "
-                     "is a good calibration.")
+                     "is a good calibration. (The inputs listed are those of views = 3.)")
         .out("camera", type::Camera, "The camera model: K, distortion (k1 k2 p1 p2 k3 [k4 k5 k6]) and image size")
         .out("rms", type::Double, "RMS reprojection error over all used views, in pixels")
         .out("view-errors", type::Numbers, "RMS reprojection error of each used view in pixels, in input order")
@@ -239,7 +239,7 @@ class StereoCalibrate : public ViewsBlock {
                      "the left views' points to 'left0' ..., the right views' to 'right0' ...; a pair in which "
                      "either board was not found is skipped and listed in the log. With 'intrinsics' = sample, "
                      "the intrinsics start from cv::initCameraMatrix2D and are refined with the flags of "
-                     "OpenCV's stereo_calib sample; with guess or fixed they come from the camera inputs.")
+                     "OpenCV's stereo_calib sample; with guess or fixed they come from the camera inputs. (The inputs listed are those of views = 3.)")
         .out("camera-left", type::Camera, "The left camera; its pose is the identity (the left camera is the reference)")
         .out("camera-right", type::Camera, "The right camera; its pose is the right camera in the left camera's frame (mm)")
         .out("pose", type::Pose, "[R|T]: maps a point from the left camera's frame into the right camera's (mm)")
@@ -472,7 +472,8 @@ class HandEye : public ViewsBlock {
                      "from N robot stations, each with the gripper's pose in the robot base frame (from the "
                      "robot controller) and the calibration target's pose in the camera frame (from "
                      "Calibration/BoardPose), it finds the fixed transform from the camera to the gripper. "
-                     "Use at least 3 stations whose rotations differ about non-parallel axes.")
+                     "Use at least 3 stations whose rotations differ about non-parallel axes. (The inputs listed are "
+                     "those of views = 3.)")
         .out("camera-to-gripper", type::Pose, "Maps camera coordinates into the gripper frame (the sought X; mm)")
         .out("target-to-base", type::Pose, "Where the target stands in the robot base frame, averaged over the stations")
         .out("spread", type::Double, "RMS distance (mm) between the stations' estimates of the target's position in the base frame: small when the data agree")
