@@ -95,6 +95,8 @@ TEST(CalibNets, CalibrateCameraSkipsAViewWithoutABoard) {
   auto net = demo("calibrate-camera.inet");
   // A view of something else: the board is not found there; the calibration uses the others.
   net->blockByName("left05")->setParam("path", kData + "/aloeL.jpg");
+  // Not this camera's file: the other test reads out/left-camera.yml, and may run at the same time.
+  net->removeBlock(net->blockByName("save")->id());
   EventLog log;
   RunOptions o;
   o.log = &log;
