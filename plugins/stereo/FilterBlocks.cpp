@@ -8,20 +8,33 @@ namespace inet::stereo {
 BlockInfo WlsFilter::describe() {
   return BlockInfo("Stereo/WLSFilter",
                    "Edge-aware smoothing of a disparity map guided by the left image "
-                   "(cv::ximgproc::DisparityWLSFilter, weighted least squares, without a confidence map): "
-                   "disparities are smoothed within regions of similar colour and kept sharp at image edges, "
-                   "and small holes are filled from their neighbours.")
+                   "(cv::ximgproc::DisparityWLSFilter, weighted least squares): disparities are smoothed within "
+                   "regions of similar colour and kept sharp at image edges, and holes are filled from their "
+                   "neighbours. With the right view's disparity linked ('rightRaw', from a matcher with "
+                   "'rightView' on), each pixel is weighted by its left-right consistency, which keeps "
+                   "mismatches and invalid pixels from spreading; without it the whole map is smoothed as it is.")
       .in("raw", type::Image, "Raw disparity of the left view, CV_16SC1 in 1/16 pixel (a matcher's 'raw' output)")
       .in("guide", type::Image, "Left image the disparity was computed for, 8-bit gray or BGR, the same size")
+      .in("rightRaw", type::Image,
+          "Optional raw disparity of the right view, CV_16SC1, the same size (a matcher's 'rightRaw' output)", true)
       .out("disparity", type::Image,
            "Filtered disparity in pixels, CV_32FC1; NaN where the filtered value is below 'minDisparity'")
       .out("raw", type::Image, "Filtered disparity, CV_16SC1 in 1/16 pixel")
+      .out("confidence", type::Image,
+           "With 'rightRaw': the confidence of each input disparity, CV_32FC1 from 0 (none) to 255 (full); an "
+           "empty image otherwise")
       .param(ParamSpec::real("lambda", 8000, 0, 1000000, 100)
                  .withDoc("Strength of the smoothing, 0 to 1000000 (8000 is usual); larger follows the guide's "
                           "edges more closely"))
       .param(ParamSpec::real("sigmaColor", 1.5, 0.01, 10, 0.1)
                  .withDoc("How sensitive the smoothing is to colour differences of the guide, 0.01 to 10 "
                           "(0.8 to 2 is usual); small values stop at weak edges"))
+      .param(ParamSpec::integer("lrcThresh", 24, 0, 1024)
+                 .withDoc("With 'rightRaw': left and right disparities further apart than this (1/16 pixel, 0 "
+                          "to 1024) get no confidence"))
+      .param(ParamSpec::integer("depthDiscontinuityRadius", 7, 1, 255)
+                 .withDoc("With 'rightRaw': radius in pixels (1 to 255) around depth jumps where confidence is "
+                          "lowered; about a third of the matcher's block size"))
       .param(ParamSpec::integer("minDisparity", 0, -1024, 1024)
                  .withDoc("Filtered disparities below this (pixels) are invalid (NaN) in 'disparity', -1024 "
                           "to 1024; use the matcher's minDisparity"));
@@ -33,13 +46,27 @@ void WlsFilter::process(ProcessContext& ctx) {
   requireDepth(ctx, 1, {CV_8U}, "8-bit gray or BGR");
   requireChannels(ctx, 1, {1, 3}, "8-bit gray or BGR");
   requireSameSize(ctx, 0, 1);
-  if (!wls_) wls_ = cv::ximgproc::createDisparityWLSFilterGeneric(false);
+  cv::Mat right;
+  if (ctx.has(2)) {
+    if (ctx.in<cv::Mat>(2).empty())
+      throw Error("input 'rightRaw' is empty: turn on 'rightView' of the matcher that feeds it");
+    right = requireRawDisparity(ctx, 2);
+    requireSameSize(ctx, 0, 2);
+  }
+  const bool confidence = !right.empty();
+  if (!wls_ || confidence != withConfidence_) {
+    wls_ = cv::ximgproc::createDisparityWLSFilterGeneric(confidence);
+    withConfidence_ = confidence;
+  }
   wls_->setLambda(param<double>("lambda"));
   wls_->setSigmaColor(param<double>("sigmaColor"));
+  wls_->setLRCthresh(param<int>("lrcThresh"));
+  wls_->setDepthDiscontinuityRadius(param<int>("depthDiscontinuityRadius"));
   cv::Mat filtered;
-  wls_->filter(raw, guide, filtered, cv::Mat(), cv::Rect(0, 0, raw.cols, raw.rows));
+  wls_->filter(raw, guide, filtered, right, cv::Rect(0, 0, raw.cols, raw.rows));
   ctx.out(0, rawToPixels(filtered, param<int>("minDisparity")));
   ctx.out(1, std::move(filtered));
+  ctx.out(2, confidence ? wls_->getConfidenceMap().clone() : cv::Mat());
 }
 
 BlockInfo SpeckleFilter::describe() {

@@ -14,6 +14,20 @@ const char* kOutRaw =
     "The matcher's raw disparity, CV_16SC1 in 1/16 pixel; invalid pixels hold 16 x (minDisparity - 1). "
     "Feed it to Stereo/SpeckleFilter or Stereo/WLSFilter";
 
+const char* kOutRight =
+    "With 'rightView': the right view's raw disparity (cv::ximgproc::createRightMatcher), CV_16SC1 in 1/16 "
+    "pixel, for the confidence of Stereo/WLSFilter; an empty image otherwise";
+const char* kRightDoc =
+    "Also match the right image against the left one (a second matching, about twice the time) and give "
+    "'rightRaw', which lets Stereo/WLSFilter weigh each pixel by its left-right consistency";
+
+/// The right view's disparity by the matcher configured like `left` (an empty Mat when off).
+cv::Mat rightDisparity(bool on, const cv::Ptr<cv::StereoMatcher>& left, const cv::Mat& l, const cv::Mat& r) {
+  cv::Mat out;
+  if (on) cv::ximgproc::createRightMatcher(left)->compute(r, l, out);
+  return out;
+}
+
 }  // namespace
 
 BlockInfo BlockMatching::describe() {
@@ -26,6 +40,7 @@ BlockInfo BlockMatching::describe() {
       .in("right", type::Image, "Right image, 8-bit gray, the same size as 'left'")
       .out("disparity", type::Image, kOutDisparity)
       .out("raw", type::Image, kOutRaw)
+      .out("rightRaw", type::Image, kOutRight)
       .param(ParamSpec::integer("minDisparity", 0, -1024, 1024)
                  .withDoc("Smallest disparity searched, in pixels, -1024 to 1024 (usually 0)"))
       .param(ParamSpec::integer("numDisparities", 64, 16, 1024, 16)
@@ -54,7 +69,8 @@ BlockInfo BlockMatching::describe() {
       .param(ParamSpec::integer("speckleRange", 0, 0, 1024)
                  .withDoc("Largest disparity step inside one blob for the speckle filter, in pixels, 0 to 1024"))
       .param(ParamSpec::integer("disp12MaxDiff", -1, -1, 1024)
-                 .withDoc("Largest left-right consistency difference in pixels, -1 (check off) to 1024"));
+                 .withDoc("Largest left-right consistency difference in pixels, -1 (check off) to 1024"))
+      .param(ParamSpec::boolean("rightView", false).withDoc(kRightDoc));
 }
 
 void BlockMatching::process(ProcessContext& ctx) {
@@ -80,6 +96,7 @@ void BlockMatching::process(ProcessContext& ctx) {
   bm_->compute(left, right, raw);
   ctx.out(0, rawToPixels(raw, minD));
   ctx.out(1, std::move(raw));
+  ctx.out(2, rightDisparity(param<bool>("rightView"), bm_, left, right));
 }
 
 BlockInfo SemiGlobalMatching::describe() {
@@ -92,6 +109,7 @@ BlockInfo SemiGlobalMatching::describe() {
       .in("right", type::Image, "Right image, the same size and type as 'left'")
       .out("disparity", type::Image, kOutDisparity)
       .out("raw", type::Image, kOutRaw)
+      .out("rightRaw", type::Image, kOutRight)
       .param(ParamSpec::integer("minDisparity", 0, -1024, 1024)
                  .withDoc("Smallest disparity searched, in pixels, -1024 to 1024 (usually 0)"))
       .param(ParamSpec::integer("numDisparities", 64, 16, 1024, 16)
@@ -119,7 +137,8 @@ BlockInfo SemiGlobalMatching::describe() {
       .param(ParamSpec::choice("mode", {"sgbm", "hh", "sgbm_3way", "hh4"}, "sgbm")
                  .withDoc("Cost aggregation")
                  .withChoiceDocs({"5 directions, one pass (OpenCV's default)", "full 8-direction two-pass (more memory)",
-                                  "3 directions, fastest", "4 directions, two passes"}));
+                                  "3 directions, fastest", "4 directions, two passes"}))
+      .param(ParamSpec::boolean("rightView", false).withDoc(kRightDoc));
 }
 
 void SemiGlobalMatching::process(ProcessContext& ctx) {
@@ -152,6 +171,7 @@ void SemiGlobalMatching::process(ProcessContext& ctx) {
   sgbm_->compute(left, right, raw);
   ctx.out(0, rawToPixels(raw, minD));
   ctx.out(1, std::move(raw));
+  ctx.out(2, rightDisparity(param<bool>("rightView"), sgbm_, left, right));
 }
 
 }  // namespace inet::stereo

@@ -36,6 +36,7 @@ class WlsFilter : public Block {
 
  private:
   cv::Ptr<cv::ximgproc::DisparityWLSFilter> wls_;
+  bool withConfidence_ = false;
 };
 
 /// Stereo/SpeckleFilter: cv::filterSpeckles.

@@ -257,10 +257,54 @@ TEST(StereoWLSFilter, EqualsDisparityWLSFilter) {
   wls->filter(raw, p.colorL, want, cv::Mat(), cv::Rect(0, 0, raw.cols, raw.rows));
   ASSERT_EQ(h.out<cv::Mat>("raw").type(), CV_16SC1);
   EXPECT_EQ(cv::norm(h.out<cv::Mat>("raw"), want, cv::NORM_INF), 0);
+  EXPECT_TRUE(h.out<cv::Mat>("confidence").empty());
   std::string why;
   EXPECT_TRUE(sameDisparity(h.out<cv::Mat>("disparity"), referencePixels(want, 0), why)) << why;
   // The filter fills holes: fewer invalid pixels than the block-matching input.
   EXPECT_LT(cv::countNonZero(want < 0), cv::countNonZero(raw < 0));
+}
+
+TEST(StereoWLSFilter, WithTheRightViewEqualsTheConfidenceFilter) {
+  const Pair& p = halfPair();
+  Harness m("Stereo/BlockMatching");
+  m.setText("numDisparities", "64").setText("blockSize", "15").set("rightView", true);
+  m.input("left", p.grayL).input("right", p.grayR);
+  ASSERT_TRUE(m.run()) << m.error();
+  // The right view as OpenCV's disparity-filtering sample computes it.
+  auto bm = cv::StereoBM::create(64, 15);
+  cv::Mat leftRaw, rightRaw;
+  bm->compute(p.grayL, p.grayR, leftRaw);
+  cv::ximgproc::createRightMatcher(bm)->compute(p.grayR, p.grayL, rightRaw);
+  EXPECT_EQ(cv::norm(m.out<cv::Mat>("raw"), leftRaw, cv::NORM_INF), 0);
+  ASSERT_EQ(m.out<cv::Mat>("rightRaw").type(), CV_16SC1);
+  EXPECT_EQ(cv::norm(m.out<cv::Mat>("rightRaw"), rightRaw, cv::NORM_INF), 0);
+
+  Harness h("Stereo/WLSFilter");
+  h.setText("lambda", "8000").setText("sigmaColor", "1.5").setText("lrcThresh", "20").setText(
+      "depthDiscontinuityRadius", "5");
+  h.input("raw", leftRaw).input("guide", p.colorL).input("rightRaw", rightRaw);
+  ASSERT_TRUE(h.run()) << h.error();
+  auto wls = cv::ximgproc::createDisparityWLSFilterGeneric(true);
+  wls->setLambda(8000);
+  wls->setSigmaColor(1.5);
+  wls->setLRCthresh(20);
+  wls->setDepthDiscontinuityRadius(5);
+  cv::Mat want;
+  wls->filter(leftRaw, p.colorL, want, rightRaw, cv::Rect(0, 0, leftRaw.cols, leftRaw.rows));
+  EXPECT_EQ(cv::norm(h.out<cv::Mat>("raw"), want, cv::NORM_INF), 0);
+  const cv::Mat& conf = h.out<cv::Mat>("confidence");
+  ASSERT_EQ(conf.size(), leftRaw.size());
+  EXPECT_EQ(cv::norm(conf, wls->getConfidenceMap(), cv::NORM_INF), 0);
+  double lo, hi;
+  cv::minMaxLoc(conf, &lo, &hi);
+  EXPECT_GE(lo, 0);
+  EXPECT_LE(hi, 255);
+  EXPECT_LT(lo, hi) << "some pixels are trusted less than others";
+  // Without the right view the matcher's rightRaw is empty, and the filter says what to do.
+  Harness off("Stereo/WLSFilter");
+  off.input("raw", leftRaw).input("guide", p.colorL).input("rightRaw", cv::Mat());
+  std::string e = runError(off);
+  EXPECT_TRUE(contains(e, "'rightRaw'") && contains(e, "rightView")) << e;
 }
 
 TEST(StereoWLSFilter, RefusesBadInput) {

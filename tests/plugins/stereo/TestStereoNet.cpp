@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -13,6 +15,7 @@
 #include "StereoTestData.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/PointCloud.h"
+#include "logicnet/Session.h"
 
 using namespace inet;
 using namespace inet::test;
@@ -206,4 +209,80 @@ TEST(StereoPointCloudNet, ExecutionStepsAreThoseOfTable2) {
     for (std::size_t k = 0; k < waves[s].size(); ++k) std::cout << (k ? ", " : "") << waves[s][k];
     std::cout << "}\n";
   }
+}
+
+TEST(StereoPointCloudNet, NetFilesAreCanonical) {
+  for (const char* name : {"/nets/stereo-pointcloud.inet", "/nets/subnets/color-to-3d.inet"}) {
+    const std::string path = sourceDir() + name;
+    std::ifstream f(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(saveNetToString(*loadNet(path)), text) << path << " is not canonical: run inet-inspect --format";
+  }
+}
+
+// Semi-global matching, then the WLS filter with the right view's confidence, on the half-size pair (641x555) against the ground
+// truth halved (nearest-neighbour size, values / 2: disparities scale with the image width).
+TEST(StereoGroundTruth, SemiGlobalMatchingAndWLSOnTheHalfSizePair) {
+  cv::Mat l = aloe("aloeL.jpg"), r = aloe("aloeR.jpg"), gt = aloe("aloeGT.png", cv::IMREAD_UNCHANGED);
+  cv::Mat hl = half(l), hr = half(r), hgt;
+  cv::resize(gt, hgt, hl.size(), 0, 0, cv::INTER_NEAREST);
+  Net net;
+  int inL = net.addBlock("Net/Input", "inL"), inR = net.addBlock("Net/Input", "inR");
+  int sgbm = net.addBlock("Stereo/SemiGlobalMatching", "sgbm");
+  int wls = net.addBlock("Stereo/WLSFilter", "wls");
+  net.block(sgbm)->setParamText("minDisparity", "16");
+  net.block(sgbm)->setParamText("numDisparities", "96");
+  net.block(sgbm)->setParamText("blockSize", "5");
+  net.block(sgbm)->setParam("rightView", true);
+  net.block(wls)->setParamText("depthDiscontinuityRadius", "2");
+  net.block(wls)->setParamText("minDisparity", "16");
+  link(net, inL, "out", sgbm, "left");
+  link(net, inR, "out", sgbm, "right");
+  link(net, sgbm, "raw", wls, "raw");
+  link(net, inL, "out", wls, "guide");
+  link(net, sgbm, "rightRaw", wls, "rightRaw");
+  injectInput(*net.block(inL), Value::make<cv::Mat>(type::Image, hl));
+  injectInput(*net.block(inR), Value::make<cv::Mat>(type::Image, hr));
+  Executor ex(net);
+  RunResult res = ex.run();
+  ASSERT_EQ(res.status, RunStatus::Done) << (res.failures.empty() ? "" : res.failures[0].text);
+
+  struct Score {
+    double mae, bad, coverage;
+  };
+  // Scores `disp` on the known ground-truth pixels where `where` (if given) is a valid disparity.
+  auto score = [&](const cv::Mat& disp, const cv::Mat* where) {
+    double sum = 0;
+    long known = 0, n = 0, bad = 0;
+    for (int y = 0; y < hgt.rows; ++y)
+      for (int x = 0; x < hgt.cols; ++x) {
+        int g = hgt.at<uchar>(y, x);
+        if (g == 0) continue;
+        ++known;
+        float d = disp.at<float>(y, x);
+        if (std::isnan(d) || (where && std::isnan(where->at<float>(y, x)))) continue;
+        double e = std::abs(d - g / 2.0);
+        sum += e;
+        bad += e > 1;
+        ++n;
+      }
+    return Score{sum / static_cast<double>(n), static_cast<double>(bad) / static_cast<double>(n),
+                 static_cast<double>(n) / static_cast<double>(known)};
+  };
+  const cv::Mat& sd = net.block(sgbm)->output("disparity").get<cv::Mat>();
+  const cv::Mat& wd = net.block(wls)->output("disparity").get<cv::Mat>();
+  Score s = score(sd, nullptr), same = score(wd, &sd), all = score(wd, nullptr);
+  std::cout << "[ stereo  ] half-size SGBM vs ground truth: MAE " << s.mae << " px, bad (> 1 px) " << 100 * s.bad
+            << " %, valid on " << 100 * s.coverage << " % of the known pixels\n"
+            << "[ stereo  ] after WLS, on the same pixels: MAE " << same.mae << " px, bad " << 100 * same.bad
+            << " %; on all it covers: MAE " << all.mae << " px, bad " << 100 * all.bad << " %, valid on "
+            << 100 * all.coverage << " %\n";
+  // Measured: SGBM 0.95 px, 5.5 %, 73 %; WLS on the same pixels 1.47 px, 13 % (the smoothing trades
+  // sub-pixel accuracy for a dense, edge-aligned map); WLS covers 82 %.
+  EXPECT_LT(s.mae, 1.3);
+  EXPECT_LT(s.bad, 0.08);
+  EXPECT_GT(s.coverage, 0.65);
+  EXPECT_LT(same.mae, 2.0);
+  EXPECT_LT(same.bad, 0.18);
+  EXPECT_GT(all.coverage, s.coverage + 0.05) << "the WLS filter fills holes";
 }
