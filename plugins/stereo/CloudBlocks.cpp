@@ -64,7 +64,7 @@ void ReprojectTo3D::process(ProcessContext& ctx) {
       const bool ok = std::isfinite(d[x]) && a * d[x] + b != 0 && std::isfinite(v[0]) && std::isfinite(v[1]) &&
                       std::isfinite(v[2]) && v[2] > 0 && (maxDepth <= 0 || v[2] <= maxDepth);
       if (!ok) {
-        v = cv::Vec3f(nan, nan, nan);
+        if (!std::isnan(v[2])) v = cv::Vec3f(nan, nan, nan);  // a NaN disparity already gave NaN
         continue;
       }
       pcl::PointXYZRGB pt;
