@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "StereoBlocks.h"
 #include "StereoCommon.h"
@@ -83,6 +84,9 @@ void ReprojectTo3D::process(ProcessContext& ctx) {
       cloud.push_back(pt);
     }
   }
+  if (cloud.empty())
+    ctx.log(LogLevel::Warning, "the cloud is empty: no pixel has a valid disparity in front of the camera" +
+                                   std::string(maxDepth > 0 ? " within 'maxDepth'" : ""));
   cloud.width = static_cast<std::uint32_t>(cloud.size());
   cloud.height = 1;
   cloud.is_dense = true;

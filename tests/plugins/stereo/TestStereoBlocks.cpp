@@ -602,12 +602,19 @@ TEST(StereoReprojectTo3D, MaxDepthGrayColourAndNoColour) {
   for (const auto& pt : w.out<PointCloud>("cloud")) ASSERT_TRUE(pt.r == 255 && pt.g == 255 && pt.b == 255);
 }
 
-TEST(StereoReprojectTo3D, AllInvalidGivesAnEmptyCloud) {
+TEST(StereoReprojectTo3D, AllInvalidGivesAnEmptyCloudAndAWarning) {
   cv::Mat disp(40, 50, CV_32FC1, cv::Scalar(std::nanf("")));
-  Harness h("Stereo/ReprojectTo3D");
+  EventLog log;
+  RunOptions o;
+  o.log = &log;
+  Harness h("Stereo/ReprojectTo3D", o);
   h.input("disparity", disp);
   ASSERT_TRUE(h.run()) << h.error();
   EXPECT_EQ(h.out<PointCloud>("cloud").size(), 0u);
+  bool warned = false;
+  for (const auto& e : log.events())
+    warned |= e.level == LogLevel::Warning && e.blockName == "block" && contains(e.text, "cloud is empty");
+  EXPECT_TRUE(warned);
 }
 
 TEST(StereoReprojectTo3D, RefusesBadInput) {
