@@ -108,6 +108,55 @@ void BM_DetectNetVsSerialLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectNetVsSerialLoop)->UseManualTime()->Unit(benchmark::kMillisecond);
 
+/// The 13 detections as a hand-written oneTBB flow graph on `threads` threads.
+struct TbbDetect {
+  using Node = tbb::flow::continue_node<tbb::flow::continue_msg>;
+  tbb::task_arena arena{kThreads};
+  tbb::flow::graph g;
+  tbb::flow::broadcast_node<tbb::flow::continue_msg> start{g};
+  std::vector<std::unique_ptr<Node>> nodes;
+  std::vector<std::vector<cv::Point2f>> views;
+  explicit TbbDetect(const std::vector<std::string>& f) : views(f.size()) {
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      nodes.push_back(std::make_unique<Node>(g, [this, &f, i](const tbb::flow::continue_msg&) { views[i] = detect(f[i]); }));
+      tbb::flow::make_edge(start, *nodes.back());
+    }
+  }
+  void run() {
+    arena.execute([&] {
+      start.try_put(tbb::flow::continue_msg());
+      g.wait_for_all();
+    });
+  }
+};
+
+// What a hand-written parallel version gains over the serial loop on this machine, right now:
+// the ceiling for the net's detection speed-up (here "framework" is the oneTBB graph).
+void BM_DetectTbbFlowGraphVsSerialLoop(benchmark::State& state) {
+  const auto f = files();
+  TbbDetect tbbDetect(f);
+  tbbDetect.run();
+  bench::compare(
+      state, [&] { tbbDetect.run(); },
+      [&] {
+        for (const auto& file : f) benchmark::DoNotOptimize(detect(file));
+      },
+      static_cast<double>(f.size()));
+  state.counters["speedup"] = state.counters["ratio"] > 0 ? 1.0 / state.counters["ratio"] : 0;
+}
+BENCHMARK(BM_DetectTbbFlowGraphVsSerialLoop)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+void BM_DetectNetVsTbbFlowGraph(benchmark::State& state) {
+  auto net = detectionNet();
+  Executor ex(*net, options());
+  check(ex.run());
+  const auto f = files();
+  TbbDetect tbbDetect(f);
+  tbbDetect.run();
+  bench::compare(state, [&] { check(ex.run()); }, [&] { tbbDetect.run(); }, static_cast<double>(f.size()));
+}
+BENCHMARK(BM_DetectNetVsTbbFlowGraph)->UseManualTime()->Unit(benchmark::kMillisecond);
+
 void BM_CalibrateNetVsSerialLoop(benchmark::State& state) {
   auto net = calibrationNet();
   Executor ex(*net, options());
