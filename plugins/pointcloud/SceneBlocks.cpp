@@ -36,7 +36,7 @@ BlockInfo CloudFromDepth::describe() {
                  .withDoc("Metres per unit of a CV_16U depth image (0.001: millimetres); floating-point depths are in metres"))
       .param(ParamSpec::choice("frame", {"world", "camera"}, "world")
                  .withDoc("Coordinates of the output points")
-                 .withChoiceDocs({"world: the camera model's pose applied", "camera: x right, y down, z forward"}))
+                 .withChoiceDocs({"the camera model's pose applied (camera-to-world)", "x right, y down, z forward from the camera"}))
       .param(ParamSpec::real("minDepth", 0.0, 0.0, 1e4, 0.01).withDoc("Nearest depth kept, in metres (0 itself never is)"))
       .param(ParamSpec::real("maxDepth", 10.0, 0.0, 1e4, 0.1).withDoc("Farthest depth kept, in metres"))
       .param(ParamSpec::boolean("organized", false)

@@ -92,9 +92,9 @@ Box boxOf(const PointCloud::ConstPtr& cloud, bool upright) {
 ParamSpec methodParam() {
   return ParamSpec::choice("method", {"pca", "upright"}, "pca")
       .withDoc("How the box is oriented")
-      .withChoiceDocs({"pca: along the principal axes of the points (pcl::MomentOfInertiaEstimation); any object "
+      .withChoiceDocs({"along the principal axes of the points (pcl::MomentOfInertiaEstimation); any object "
                        "orientation, but a partial view (only the faces a camera sees) tilts the axes",
-                       "upright: world z is the box's third axis; the smallest rectangle around the points seen from "
+                       "world z is the box's third axis; the smallest rectangle around the points seen from "
                        "above (cv::minAreaRect) gives the other two; for objects standing on a horizontal table"});
 }
 

@@ -336,6 +336,18 @@ TEST(CloudBlocks, ClusterBoxMeasuresARotatedBox) {
   EXPECT_NEAR(grasp.linear().col(2).dot(Eigen::Vector3d(0, 0, -1)), 1.0, 1e-6) << "approach downwards";
   EXPECT_NEAR(std::abs(grasp.linear().col(0).dot(pose.linear().col(1))), 1.0, 1e-6) << "close across the 0.2 m side";
 
+  // Upright: the footprint rectangle (cv::minAreaRect) and the height range.
+  Harness up("PointCloud/ClusterBox");
+  up.set("method", std::string("upright")).input("cloud", pc);
+  ASSERT_TRUE(up.run()) << up.error();
+  const auto& us = up.out<Numbers>("size");
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(us[static_cast<std::size_t>(k)], s[k], 1e-4) << k;
+  const Pose& ub = up.out<Pose>("pose");
+  EXPECT_NEAR(std::abs(ub.linear().col(0).dot(pose.linear().col(0))), 1.0, 1e-6) << "x along the 0.3 m side";
+  EXPECT_NEAR(ub.linear().col(2).z(), 1.0, 1e-12);
+  EXPECT_NEAR((ub.translation() - pose.translation()).norm(), 0, 1e-4);
+  EXPECT_NEAR((up.out<Pose>("grasp").translation() - Eigen::Vector3d(1, 2, 0.1)).norm(), 0, 1e-4);
+
   Harness many("PointCloud/ClusterBoxes");
   PointCloud shifted;
   pcl::transformPointCloud(pc, shifted, Eigen::Affine3d(Eigen::Translation3d(0, 0, 1)));

@@ -268,3 +268,17 @@ TEST(CloudFiles, SavingAnEmptyCloudFails) {
   EXPECT_FALSE(bad.run());
   EXPECT_TRUE(contains(bad.error(), ".pcd or .ply")) << bad.error();
 }
+
+TEST(CloudFiles, CloudsSavedByInetRunLoad) {
+  // inet-run --save writes clouds with its own writer (core/tools/ValueWriter.cpp).
+  TempDir dir;
+  std::string pcd = dir.file("run.pcd"), ply = dir.file("run.ply");
+  std::string cmd = std::string(INET_RUN) + " " + sourceDir() + "/nets/table-objects.inet --quiet --save table.remaining=" +
+                    pcd + " --save table.remaining=" + ply;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  PointCloud ref;
+  ASSERT_EQ(pcl::io::loadPCDFile(pcd, ref), 0);
+  ASSERT_GT(ref.size(), 1000u);
+  expectSame(ref, load(pcd));
+  expectSame(ref, load(ply));
+}

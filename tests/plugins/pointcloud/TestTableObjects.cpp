@@ -198,7 +198,10 @@ INSTANTIATE_TEST_SUITE_P(TableObjectsNet, TableObjectsScenes,
                          ::testing::Values(SceneCase{1, 0.001, 0.012}, SceneCase{2, 0.001, 0.012}, SceneCase{3, 0.001, 0.012},
                                            SceneCase{4, 0.001, 0.012}, SceneCase{5, 0.001, 0.012}, SceneCase{1, 0, 0.001},
                                            SceneCase{2, 0, 0.001}, SceneCase{3, 0, 0.001}, SceneCase{4, 0, 0.001},
-                                           SceneCase{5, 0, 0.001}));
+                                           SceneCase{5, 0, 0.001}),
+                         [](const ::testing::TestParamInfo<SceneCase>& p) {
+                           return "Seed" + std::to_string(p.param.seed) + (p.param.noise > 0 ? "Noisy" : "Exact");
+                         });
 
 TEST(TableObjectsNet, EqualsTheHandWrittenPclPipeline) {
   auto net = loadNet(sourceDir() + "/nets/table-objects.inet");
