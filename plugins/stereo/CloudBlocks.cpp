@@ -53,22 +53,33 @@ void ReprojectTo3D::process(ProcessContext& ctx) {
   cv::reprojectImageTo3D(disp, points, q, false, CV_32F);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const double a = q(3, 2), b = q(3, 3);
-  PointCloud cloud;
-  cloud.reserve(disp.total());
+  // First pass: mark what is left out (NaN in 'points') and count the rest, so that the cloud is
+  // allocated once at its size (a reserve for every pixel would touch fresh pages on each run).
+  std::size_t n = 0;
   for (int y = 0; y < disp.rows; ++y) {
     const float* d = disp.ptr<float>(y);
     cv::Vec3f* p = points.ptr<cv::Vec3f>(y);
-    const uchar* c = color.empty() ? nullptr : color.ptr<uchar>(y);
-    const int cn = color.empty() ? 0 : color.channels();
     for (int x = 0; x < disp.cols; ++x) {
       cv::Vec3f& v = p[x];
       const bool ok = std::isfinite(d[x]) && a * d[x] + b != 0 && std::isfinite(v[0]) && std::isfinite(v[1]) &&
                       std::isfinite(v[2]) && v[2] > 0 && (maxDepth <= 0 || v[2] <= maxDepth);
-      if (!ok) {
-        if (!std::isnan(v[2])) v = cv::Vec3f(nan, nan, nan);  // a NaN disparity already gave NaN
-        continue;
-      }
-      pcl::PointXYZRGB pt;
+      if (ok)
+        ++n;
+      else if (!std::isnan(v[2]))  // a NaN disparity already gave NaN
+        v = cv::Vec3f(nan, nan, nan);
+    }
+  }
+  PointCloud cloud;
+  cloud.resize(n);
+  std::size_t i = 0;
+  for (int y = 0; y < disp.rows; ++y) {
+    const cv::Vec3f* p = points.ptr<cv::Vec3f>(y);
+    const uchar* c = color.empty() ? nullptr : color.ptr<uchar>(y);
+    const int cn = color.empty() ? 0 : color.channels();
+    for (int x = 0; x < disp.cols; ++x) {
+      const cv::Vec3f& v = p[x];
+      if (std::isnan(v[2])) continue;
+      pcl::PointXYZRGB& pt = cloud[i++];
       pt.x = v[0];
       pt.y = v[1];
       pt.z = v[2];
@@ -81,7 +92,6 @@ void ReprojectTo3D::process(ProcessContext& ctx) {
       } else {
         pt.r = pt.g = pt.b = c[x];
       }
-      cloud.push_back(pt);
     }
   }
   if (cloud.empty())

@@ -83,22 +83,28 @@ struct Baseline {
     const double cx = (left.cols - 1) / 2.0, cy = (left.rows - 1) / 2.0;
     cv::Matx44d Q(1, 0, 0, -cx, 0, 1, 0, -cy, 0, 0, 0, kFocal, 0, 0, 1 / kBaseline, 0);
     cv::reprojectImageTo3D(disp, xyz, Q, false, CV_32F);
+    std::size_t n = 0;
+    for (int y = 0; y < disp.rows; ++y) {
+      const float* d = disp.ptr<float>(y);
+      const cv::Vec3f* p = xyz.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < disp.cols; ++x) n += !std::isnan(d[x]) && p[x][2] > 0 && std::isfinite(p[x][2]);
+    }
     PointCloud c;
-    c.reserve(disp.total());
+    c.resize(n);
+    std::size_t i = 0;
     for (int y = 0; y < disp.rows; ++y) {
       const float* d = disp.ptr<float>(y);
       const cv::Vec3f* p = xyz.ptr<cv::Vec3f>(y);
       const cv::Vec3b* col = left.ptr<cv::Vec3b>(y);
       for (int x = 0; x < disp.cols; ++x) {
         if (std::isnan(d[x]) || !(p[x][2] > 0) || !std::isfinite(p[x][2])) continue;
-        pcl::PointXYZRGB pt;
+        pcl::PointXYZRGB& pt = c[i++];
         pt.x = p[x][0];
         pt.y = p[x][1];
         pt.z = p[x][2];
         pt.b = col[x][0];
         pt.g = col[x][1];
         pt.r = col[x][2];
-        c.push_back(pt);
       }
     }
     c.width = static_cast<std::uint32_t>(c.size());
