@@ -21,6 +21,12 @@ using Clouds = std::vector<PointCloud>;
 /// The cloud at input `i`; throws an Error naming the port when it is missing, empty, or
 /// holds no point with finite coordinates.
 const PointCloud& requireCloud(const ProcessContext& ctx, int i);
+/// requireCloud(), then the cloud as PCL wants it (a shared pointer): the input itself, not
+/// copied, when all its points are finite; otherwise a copy without the NaN points (PCL's
+/// search structures need finite points).
+PointCloud::ConstPtr finiteInput(const ProcessContext& ctx, int i);
+/// A non-owning shared pointer to `c`, for PCL calls that take one; `c` must outlive it.
+inline PointCloud::ConstPtr borrow(const PointCloud& c) { return PointCloud::ConstPtr(&c, [](const PointCloud*) {}); }
 /// A copy of `in` without the points that have a NaN or infinite coordinate.
 PointCloud::Ptr finiteCopy(const PointCloud& in);
 /// True when every point of the cloud has finite coordinates.

@@ -1,5 +1,6 @@
 // Loading and saving clouds, and the cloud input check shared by all blocks.
 
+#include <cmath>
 #include <filesystem>
 
 #include "CloudCommon.h"
@@ -12,18 +13,16 @@ namespace inet::pointcloud {
 const PointCloud& requireCloud(const ProcessContext& ctx, int i) {
   const PointCloud& c = ctx.in<PointCloud>(i);
   if (c.empty()) throw Error("input '" + inputName(ctx, i) + "' is an empty point cloud");
-  if (!c.is_dense && !allFinite(c)) {
-    bool any = false;
-    for (const auto& p : c.points)
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
-        any = true;
-        break;
-      }
-    if (!any)
-      throw Error("input '" + inputName(ctx, i) + "' has " + std::to_string(c.size()) +
-                  " points, none of them with finite coordinates (all NaN)");
-  }
-  return c;
+  for (const auto& p : c.points)
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) return c;
+  throw Error("input '" + inputName(ctx, i) + "' has " + std::to_string(c.size()) +
+              " points, none of them with finite coordinates (all NaN)");
+}
+
+PointCloud::ConstPtr finiteInput(const ProcessContext& ctx, int i) {
+  const PointCloud& c = requireCloud(ctx, i);
+  if (allFinite(c)) return borrow(c);
+  return finiteCopy(c);
 }
 
 BlockInfo LoadCloud::describe() {

@@ -22,14 +22,6 @@ namespace inet::pointcloud {
 
 namespace {
 
-/// The input cloud as PCL wants it (a shared pointer), without copying it when all its points
-/// are finite; otherwise a copy without the NaN points (PCL's search structures need finite points).
-PointCloud::ConstPtr finiteInput(const ProcessContext& ctx, int i) {
-  const PointCloud& c = requireCloud(ctx, i);
-  if (allFinite(c)) return PointCloud::ConstPtr(&c, [](const PointCloud*) {});
-  return finiteCopy(c);
-}
-
 void unorganized(PointCloud& c) {
   c.width = static_cast<std::uint32_t>(c.size());
   c.height = 1;
@@ -60,7 +52,7 @@ void PassThrough::process(ProcessContext& ctx) {
   double lo = param<double>("min"), hi = param<double>("max");
   if (lo > hi) throw Error("parameter 'min' (" + std::to_string(lo) + ") is larger than 'max' (" + std::to_string(hi) + ")");
   pcl::PassThrough<pcl::PointXYZRGB> f;
-  f.setInputCloud(PointCloud::ConstPtr(&in, [](const PointCloud*) {}));
+  f.setInputCloud(borrow(in));
   f.setFilterFieldName(param<std::string>("field"));
   f.setFilterLimits(static_cast<float>(lo), static_cast<float>(hi));
   f.setNegative(param<bool>("negative"));

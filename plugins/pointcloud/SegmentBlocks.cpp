@@ -27,12 +27,6 @@ namespace inet::pointcloud {
 
 namespace {
 
-PointCloud::ConstPtr finiteInput(const ProcessContext& ctx, int i) {
-  const PointCloud& c = requireCloud(ctx, i);
-  if (allFinite(c)) return PointCloud::ConstPtr(&c, [](const PointCloud*) {});
-  return finiteCopy(c);
-}
-
 const char* kCloudIn = "The input cloud (points with NaN coordinates are ignored)";
 
 struct Box {
@@ -343,7 +337,7 @@ void ClusterBoxes::process(ProcessContext& ctx) {
   for (int i = 0; i < n; ++i) {
     const PointCloud& c = cs[static_cast<std::size_t>(i)];
     if (c.empty()) throw Error("cluster " + std::to_string(i) + " of input 'clusters' is empty");
-    PointCloud::ConstPtr p = allFinite(c) ? PointCloud::ConstPtr(&c, [](const PointCloud*) {}) : finiteCopy(c);
+    PointCloud::ConstPtr p = allFinite(c) ? borrow(c) : finiteCopy(c);
     if (p->empty()) throw Error("cluster " + std::to_string(i) + " of input 'clusters' has only NaN points");
     Box b = boxOf(p, upright);
     double* cr = centroids.ptr<double>(i);
