@@ -22,7 +22,7 @@ using Clouds = std::vector<PointCloud>;
 /// holds no point with finite coordinates.
 const PointCloud& requireCloud(const ProcessContext& ctx, int i);
 /// requireCloud(), then the cloud as PCL wants it (a shared pointer): the input itself, not
-/// copied, when all its points are finite; otherwise a copy without the NaN points (PCL's
+/// copied, when it is dense (PCL's flag for "no NaN point") or all its points are finite; otherwise a copy without the NaN points (PCL's
 /// search structures need finite points).
 PointCloud::ConstPtr finiteInput(const ProcessContext& ctx, int i);
 /// A non-owning shared pointer to `c`, for PCL calls that take one; `c` must outlive it.

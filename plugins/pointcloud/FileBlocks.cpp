@@ -21,7 +21,7 @@ const PointCloud& requireCloud(const ProcessContext& ctx, int i) {
 
 PointCloud::ConstPtr finiteInput(const ProcessContext& ctx, int i) {
   const PointCloud& c = requireCloud(ctx, i);
-  if (allFinite(c)) return borrow(c);
+  if (c.is_dense || allFinite(c)) return borrow(c);  // is_dense: PCL's promise that no point is NaN
   return finiteCopy(c);
 }
 

@@ -122,20 +122,24 @@ BlockInfo VoxelGrid::describe() {
 void VoxelGrid::process(ProcessContext& ctx) {
   PointCloud::ConstPtr in = finiteInput(ctx, 0);
   const double leaf = param<double>("leaf");
-  pcl::PointXYZRGB lo, hi;
-  pcl::getMinMax3D(*in, lo, hi);
-  double cells = (std::floor((hi.x - lo.x) / leaf) + 1) * (std::floor((hi.y - lo.y) / leaf) + 1) *
-                 (std::floor((hi.z - lo.z) / leaf) + 1);
-  if (cells > static_cast<double>(std::numeric_limits<std::int32_t>::max()))
-    throw Error("parameter 'leaf' = " + std::to_string(leaf) + " is too small for a cloud of extent " +
-                std::to_string(hi.x - lo.x) + " x " + std::to_string(hi.y - lo.y) + " x " + std::to_string(hi.z - lo.z) +
-                ": the grid would have more than 2^31 voxels");
   pcl::VoxelGrid<pcl::PointXYZRGB> f;
   f.setInputCloud(in);
   auto l = static_cast<float>(leaf);
   f.setLeafSize(l, l, l);
   PointCloud out;
   f.filter(out);
+  if (out.size() == in->size()) {
+    // PCL returns the input unchanged (with a warning on the console) when the grid would
+    // have more cells than a 32-bit index can number; tell that apart from a sparse cloud.
+    pcl::PointXYZRGB lo, hi;
+    pcl::getMinMax3D(*in, lo, hi);
+    double cells = (std::floor((hi.x - lo.x) / leaf) + 1) * (std::floor((hi.y - lo.y) / leaf) + 1) *
+                   (std::floor((hi.z - lo.z) / leaf) + 1);
+    if (cells > static_cast<double>(std::numeric_limits<std::int32_t>::max()))
+      throw Error("parameter 'leaf' = " + std::to_string(leaf) + " is too small for a cloud of extent " +
+                  std::to_string(hi.x - lo.x) + " x " + std::to_string(hi.y - lo.y) + " x " +
+                  std::to_string(hi.z - lo.z) + ": the grid would have more than 2^31 voxels");
+  }
   auto n = static_cast<std::int64_t>(out.size());
   ctx.out(0, std::move(out));
   ctx.out<std::int64_t>(1, n);

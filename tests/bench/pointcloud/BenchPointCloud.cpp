@@ -1,6 +1,7 @@
 // The table-objects pipeline (depth image -> cloud -> voxel grid -> RANSAC plane removal ->
 // Euclidean clusters -> centroids and upright boxes) through the engine against the same OpenCV
-// and PCL calls written by hand, interleaved in one run; the ratio is printed as a counter.
+// and PCL calls written by hand, interleaved in one run; and one block (the voxel grid) alone
+// against its PCL call. The ratio (framework / hand-written) is printed as a counter.
 
 #include <benchmark/benchmark.h>
 
@@ -105,9 +106,54 @@ void BM_TableObjects(benchmark::State& state) {
   state.counters["points_in"] = static_cast<double>(cv::countNonZero(s.depth));
 }
 
+// One block on the scene's data against its PCL call: the cost of the engine per block.
+void BM_VoxelGrid(benchmark::State& state) {
+  if (!BlockRegistry::global().find("PointCloud/VoxelGrid")) {
+    state.SkipWithError("the pointcloud plug-in is not loaded");
+    return;
+  }
+  Session src(std::string(INET_SOURCE_DIR) + "/nets/table-objects.inet");
+  if (src.run().status != RunStatus::Done) {
+    state.SkipWithError("nets/table-objects.inet did not run");
+    return;
+  }
+  const Value cloudValue = src.output("cloud.cloud");
+  auto cloud = cloudValue.shared<PointCloud>();
+  auto net = std::make_unique<Net>();
+  int in = net->addBlock("Net/Input", "cloud");
+  net->block(in)->setParam("name", std::string("cloud"));
+  int vg = net->addBlock("PointCloud/VoxelGrid", "voxels");
+  net->block(vg)->setParam("leaf", 0.005);
+  net->connect({in, "out", vg, "cloud"});
+  RunOptions o;
+  o.incremental = false;
+  Session session(std::move(net), o);
+  session.setInput("cloud", cloudValue);
+  if (session.run().status != RunStatus::Done) {
+    state.SkipWithError("PointCloud/VoxelGrid failed");
+    return;
+  }
+  PointCloud kept;
+  auto hand = [&] {
+    pcl::VoxelGrid<pcl::PointXYZRGB> f;
+    f.setInputCloud(cloud);
+    f.setLeafSize(0.005f, 0.005f, 0.005f);
+    kept = PointCloud();
+    f.filter(kept);
+  };
+  hand();
+  if (session.output("voxels.cloud").get<PointCloud>().size() != kept.size()) {
+    state.SkipWithError("the block and pcl::VoxelGrid differ");
+    return;
+  }
+  bench::compare(state, [&] { session.run(); }, hand, static_cast<double>(cloud->size()));
+  state.counters["points_in"] = static_cast<double>(cloud->size());
+}
+
 }  // namespace
 
 BENCHMARK(BM_TableObjects)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VoxelGrid)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
