@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <pcl/common/centroid.h>
+#include <pcl/common/common.h>
 #include <pcl/common/transforms.h>
 #include <pcl/features/moment_of_inertia_estimation.h>
 #include <pcl/features/normal_3d.h>
@@ -211,6 +212,53 @@ TEST(CloudBlocks, NormalsEqualPclAndThePlane) {
     Eigen::Vector3d got(m.at<float>(r, 0), m.at<float>(r, 1), m.at<float>(r, 2));
     ASSERT_NEAR(got.dot(truth), 1.0, 1e-5) << "row " << r << ": the exact plane's normal, facing the viewpoint";
   }
+}
+
+TEST(CloudBlocks, NormalsWithinARadiusEqualPcl) {
+  PointCloud pc = blob({0, 0, 1}, 0.2, 2000, 8);
+  Harness h("PointCloud/Normals");
+  h.set("radius", 0.03).input("cloud", pc);
+  ASSERT_TRUE(h.run()) << h.error();
+  pcl::NormalEstimation<pcl::PointXYZRGB, pcl::Normal> ne;
+  ne.setInputCloud(view(pc));
+  ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZRGB>>());
+  ne.setRadiusSearch(0.03);
+  pcl::PointCloud<pcl::Normal> ref;
+  ne.compute(ref);
+  const cv::Mat& m = h.out<cv::Mat>("normals");
+  ASSERT_EQ(m.rows, static_cast<int>(ref.size()));
+  for (int r = 0; r < m.rows; ++r) {
+    const auto& n = ref[static_cast<std::size_t>(r)];
+    if (std::isnan(n.normal_x)) {
+      ASSERT_TRUE(std::isnan(m.at<float>(r, 0))) << r;
+      continue;
+    }
+    ASSERT_EQ(m.at<float>(r, 0), n.normal_x) << r;
+    ASSERT_EQ(m.at<float>(r, 2), n.normal_z) << r;
+    ASSERT_EQ(m.at<float>(r, 3), n.curvature) << r;
+  }
+  expectSamePoints(h.out<PointCloud>("cloud"), pc);
+}
+
+TEST(CloudBlocks, CloudInfoEqualsPcl) {
+  PointCloud pc = blob({1, -2, 3}, 0.5, 300, 12);
+  pc[4].z = NAN;
+  pc.is_dense = false;
+  Harness h("PointCloud/CloudInfo");
+  h.input("cloud", pc);
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(h.number("points"), 300.0);
+  EXPECT_EQ(h.number("finite"), 299.0);
+  pcl::PointXYZRGB lo, hi;
+  pcl::getMinMax3D(pc, lo, hi);  // skips NaN points of a non-dense cloud
+  const auto& b = h.out<Numbers>("bounds");
+  ASSERT_EQ(b.size(), 6u);
+  EXPECT_EQ(b[0], lo.x);
+  EXPECT_EQ(b[2], lo.z);
+  EXPECT_EQ(b[4], hi.y);
+  EXPECT_EQ(b[5], hi.z);
+  EXPECT_GE(b[0], 0.75);
+  EXPECT_LE(b[3], 1.25);
 }
 
 TEST(CloudBlocks, SegmentPlaneEqualsPclAndFindsThePlane) {
