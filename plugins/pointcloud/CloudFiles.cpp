@@ -178,6 +178,9 @@ PointCloud readPcd(std::istream& in, const std::string& file) {
     }
   }
   if (fields.empty()) throw fail("the header has no FIELDS");
+  for (const auto& f : fields)
+    if (f.type == 'F' && f.size != 4 && f.size != 8)
+      throw fail("field '" + f.name + "' is TYPE F with SIZE " + std::to_string(f.size) + ": floats have SIZE 4 or 8");
   if (!havePoints) {
     if (!haveWidth) throw fail("the header has neither POINTS nor WIDTH");
     points = width * height;

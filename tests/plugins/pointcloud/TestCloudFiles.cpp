@@ -194,6 +194,10 @@ TEST(CloudFiles, MissingAndMalformedFilesNameFileAndLine) {
   e = loadError(noZ);
   EXPECT_TRUE(contains(e, "no field z")) << e;
 
+  std::string halfFloat = dir.write("hf.pcd", "FIELDS x y z\nSIZE 2 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nPOINTS 1\nDATA binary\n");
+  e = loadError(halfFloat);
+  EXPECT_TRUE(contains(e, "field 'x' is TYPE F with SIZE 2")) << e;
+
   std::string badNumber = dir.write(
       "n.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n1 abc 3\n");
   e = loadError(badNumber);
