@@ -59,7 +59,7 @@ add_test(NAME Tools.RunFailingBlock COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/exp
   ${PROJECT_SOURCE_DIR}/nets/gray-threshold.inet --set load.path=/no/such.png)
 add_test(NAME Tools.RunSigintCancels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-sigint.sh $<TARGET_FILE:inet-run>
   ${CMAKE_CURRENT_SOURCE_DIR}/nets/sleep.inet)
-set_tests_properties(Tools.RunSigintCancels PROPERTIES ENVIRONMENT "${INET_TEST_ENV}")
+set_tests_properties(Tools.RunSigintCancels PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" TIMEOUT 120)
 
 add_test(NAME Tools.RunFramesSavesEachFrame
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-frames.sh $<TARGET_FILE:inet-run> ${CMAKE_CURRENT_SOURCE_DIR}/nets/counter.inet)
@@ -88,7 +88,7 @@ function(inet_add_block_tests name)
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(plugin io imgproc segmentation shape features video detect measure scalar viz nets)
+foreach(plugin io imgproc segmentation shape features video detect measure scalar viz calib stereo pointcloud robot nets)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${plugin}/CMakeLists.txt)
     add_subdirectory(plugins/${plugin})
   endif()

@@ -92,6 +92,9 @@ std::string ms(std::chrono::nanoseconds ns) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First of all: a SIGINT while the plug-ins load must cancel the run too, not be lost.
+  std::signal(SIGINT, onSigint);
+  std::signal(SIGTERM, onSigint);
   Args a;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -186,9 +189,7 @@ int main(int argc, char** argv) {
   opt.threads = a.threads;
   opt.log = &log;
   inet::Executor ex(*net, opt);
-  ex.setCancelFlag(&g_cancel);
-  std::signal(SIGINT, onSigint);
-  std::signal(SIGTERM, onSigint);
+  ex.setCancelFlag(&g_cancel);  // set by onSigint, installed at the start of main
 
   struct Totals {
     std::chrono::nanoseconds total{0};

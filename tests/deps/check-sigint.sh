@@ -4,6 +4,15 @@ run=${1:?inet-run}
 net=${2:?net}
 "$run" "$net" > /tmp/inet-sigint.$$ 2>&1 &
 pid=$!
+# Wait until inet-run catches SIGINT (bit 2 of SigCgt in /proc), however long it takes to
+# start on a busy machine, then give it a moment to be inside the run.
+i=0
+while [ $i -lt 600 ]; do
+  cgt=$(awk '/^SigCgt:/ {print $2}' /proc/$pid/status 2>/dev/null)
+  [ -n "$cgt" ] && [ $(( 0x$cgt & 2 )) -ne 0 ] && break
+  sleep 0.1
+  i=$((i + 1))
+done
 sleep 1
 start=$(date +%s%N)
 kill -INT $pid
