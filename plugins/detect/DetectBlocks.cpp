@@ -1,6 +1,9 @@
 #include "DetectBlocks.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <numeric>
+#include <tuple>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -102,7 +105,7 @@ BlockInfo CascadeDetect::describe() {
                    "(cv::CascadeClassifier::detectMultiScale), at every scale between minSize and maxSize. Choose "
                    "one of the cascades installed with OpenCV, or 'file' for your own.")
       .in("image", type::Image, "Image, 8-bit gray or colour (colour is converted to gray)")
-      .out("rects", type::Rects, "Bounding boxes of the detections (pixels)")
+      .out("rects", type::Rects, "Bounding boxes of the detections (pixels), largest first")
       .out("count", type::Int, "Number of detections")
       .param(ParamSpec::choice("cascade", names, "file").withDoc("Which cascade").withChoiceDocs(docs))
       .param(ParamSpec::path("file", std::string(kHaarDir) + "haarcascade_frontalface_default.xml", "Cascades (*.xml)")
@@ -144,6 +147,11 @@ void CascadeDetect::process(ProcessContext& ctx) {
   Rects rects;
   classifier_.detectMultiScale(withoutAlpha(in), rects, param<double>("scaleFactor"), param<int>("minNeighbors"), 0,
                                cv::Size(minSide, minSide), cv::Size(maxSide, maxSide));
+  // The detector groups candidates found on several threads in no fixed order: largest first,
+  // then top to bottom and left to right, so that every run lists the same boxes the same way.
+  std::sort(rects.begin(), rects.end(), [](const cv::Rect& a, const cv::Rect& b) {
+    return std::make_tuple(-a.area(), a.y, a.x, a.width) < std::make_tuple(-b.area(), b.y, b.x, b.width);
+  });
   const auto count = static_cast<std::int64_t>(rects.size());
   ctx.out(0, std::move(rects));
   ctx.out(1, count);
@@ -159,7 +167,7 @@ BlockInfo HogPeople::describe() {
              "People smaller than about 48x96 pixels are not found; an image smaller than the 64x128 window gives no "
              "detections.")
       .in("image", type::Image, "Image, 8-bit gray or BGR")
-      .out("rects", type::Rects, "Bounding boxes of the people found (pixels)")
+      .out("rects", type::Rects, "Bounding boxes of the people found (pixels), highest score first")
       .out("weights", type::Numbers, "SVM score of each box, in the order of 'rects' (higher is surer)")
       .out("count", type::Int, "Number of people found")
       .param(ParamSpec::real("hitThreshold", 0, -2, 5, 0.1)
@@ -192,6 +200,18 @@ void HogPeople::process(ProcessContext& ctx) {
   }
   // One weight per box, whatever the grouping did, so that the two outputs stay aligned.
   weights.resize(rects.size(), 0.0);
+  // Windows are collected on several threads in no fixed order: surest first, so that every
+  // run lists the same boxes the same way.
+  std::vector<std::size_t> order(rects.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::make_tuple(-weights[a], rects[a].y, rects[a].x) < std::make_tuple(-weights[b], rects[b].y, rects[b].x);
+  });
+  Rects sortedRects;
+  std::vector<double> sortedWeights;
+  for (std::size_t i : order) sortedRects.push_back(rects[i]), sortedWeights.push_back(weights[i]);
+  rects = std::move(sortedRects);
+  weights = std::move(sortedWeights);
   const auto count = static_cast<std::int64_t>(rects.size());
   ctx.out(0, std::move(rects));
   ctx.out(1, Numbers(std::move(weights)));

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <tuple>
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -71,6 +74,10 @@ TEST(DemoNets, FaceDetection) {
   ASSERT_FALSE(cascade.empty());
   std::vector<cv::Rect> faces;
   cascade.detectMultiScale(eq, faces, 1.1, 5, 0, cv::Size(30, 30));
+  // The block lists the boxes largest first (OpenCV's order varies with its threads).
+  std::sort(faces.begin(), faces.end(), [](const cv::Rect& a, const cv::Rect& b) {
+    return std::make_tuple(-a.area(), a.y, a.x, a.width) < std::make_tuple(-b.area(), b.y, b.x, b.width);
+  });
   const auto& got = net->blockByName("faces")->output("rects").get<Rects>();
   EXPECT_EQ(got, faces);
   EXPECT_GE(faces.size(), 1u) << "the photo shows a face";
@@ -147,11 +154,18 @@ TEST(DemoNets, ColorTrackingByHsvRange) {
 }
 
 TEST(DemoNets, EveryDemoNetRunsWithInetRun) {
+  // A copy of nets/ in a temporary folder: nets write their files to ../out/, which is then
+  // the temporary folder's out/ and not the source tree's.
   TempDir t;
-  for (const auto& e : std::filesystem::directory_iterator(sourceDir() + "/nets")) {
+  const auto nets = t.path / "nets";
+  std::filesystem::copy(sourceDir() + "/nets", nets, std::filesystem::copy_options::recursive);
+  std::filesystem::create_directories(t.path / "out");
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(nets)) {
     if (e.path().extension() != ".inet") continue;
     std::string cmd = std::string(INET_RUN) + " " + e.path().string() + " --frames 3 --quiet";
-    if (e.path().filename() == "background-subtraction.inet") cmd += " --set write.path=" + t.file("m.avi");
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    ++count;
   }
+  EXPECT_GE(count, 7);
 }
