@@ -81,6 +81,7 @@ struct Executor::Plan {
     std::vector<int> closure;          // plan indices, topological order
     std::vector<const ParamSpec*> specs;
     std::vector<int> paramIdx;
+    std::vector<int> paramNode;        // plan index of the block owning each parameter
     Value history;
     bool historyConsumed = false;
   };
@@ -108,6 +109,19 @@ namespace {
 
 bool isBad(BlockStatus s) {
   return s == BlockStatus::Failed || s == BlockStatus::Skipped || s == BlockStatus::Cancelled;
+}
+
+// Why a feedback loop's pass gave no criterion: the first block of the loop that failed (with its
+// message), else the evaluator that did not run; "" when the pass went well.
+std::string loopFailure(const Executor::Plan& p, const Executor::Plan::Rule& r) {
+  for (int n : r.closure) {
+    const auto& node = p.nodes[static_cast<std::size_t>(n)];
+    if (node.status == BlockStatus::Failed) return node.error;
+  }
+  if (isBad(p.nodes[static_cast<std::size_t>(r.node)].status)) return "the feedback block did not run";
+  if (r.srcNode >= 0 && isBad(p.nodes[static_cast<std::size_t>(r.srcNode)].status))
+    return "the evaluator '" + p.nodes[static_cast<std::size_t>(r.srcNode)].block->name() + "' did not run";
+  return {};
 }
 
 // Runs one block. `clock` holds the time it starts (the previous block's end on this worker,
@@ -310,10 +324,12 @@ static std::unique_ptr<Executor::Plan> compile(Net& net, const RunOptions& opt) 
     Executor::Plan::Rule pr;
     pr.rule = r;
     pr.node = static_cast<int>(idx(r.block));
-    Block* b = net.block(r.block);
     for (const auto& fp : r.params) {
+      const int owner = fp.block ? fp.block : r.block;
+      Block* b = net.block(owner);
       pr.specs.push_back(b->findParam(fp.name));
       pr.paramIdx.push_back(b->paramIndex(fp.name));
+      pr.paramNode.push_back(static_cast<int>(idx(owner)));
     }
     p->rules.push_back(std::move(pr));
   }
@@ -425,6 +441,7 @@ static std::unique_ptr<Executor::Plan> compile(Net& net, const RunOptions& opt) 
   for (auto& r : p->rules) {
     std::vector<char> in(p->count, 0);
     in[static_cast<std::size_t>(r.node)] = 1;
+    for (int n : r.paramNode) in[static_cast<std::size_t>(n)] = 1;
     for (int n : p->topo) {
       if (!in[static_cast<std::size_t>(n)] || off[static_cast<std::size_t>(n)]) continue;
       for (int s : p->nodes[static_cast<std::size_t>(n)].succ) in[static_cast<std::size_t>(s)] = 1;
@@ -510,9 +527,10 @@ RunResult Executor::run() {
     if (!p.need[static_cast<std::size_t>(r.node)]) continue;
     if (r.historyConsumed)  // consumers of the history see an empty one in the first pass
       r.history = Value::make<cv::Mat>(type::Matrix, cv::Mat(0, static_cast<int>(r.rule.params.size()) + 1, CV_64F));
-    Block& b = *p.nodes[static_cast<std::size_t>(r.node)].block;
     for (std::size_t k = 0; k < r.rule.params.size(); ++k)
-      if (r.rule.params[k].initial) BlockAccess::setParam(b, r.paramIdx[k], r.specs[k]->fromNumber(*r.rule.params[k].initial));
+      if (r.rule.params[k].initial)
+        BlockAccess::setParam(*p.nodes[static_cast<std::size_t>(r.paramNode[k])].block, r.paramIdx[k],
+                              r.specs[k]->fromNumber(*r.rule.params[k].initial));
   }
   execList(p, p.list);
 
@@ -528,11 +546,16 @@ RunResult Executor::run() {
     if (!ran) continue;
     Block& b = *p.nodes[static_cast<std::size_t>(r.node)].block;
     std::vector<double> cur;
-    for (std::size_t k = 0; k < r.specs.size(); ++k)
-      cur.push_back(paramAsNumber(BlockAccess::value(b, r.paramIdx[k])).value_or(0.0));
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < r.specs.size(); ++k) {
+      Block& owner = *p.nodes[static_cast<std::size_t>(r.paramNode[k])].block;
+      cur.push_back(paramAsNumber(BlockAccess::value(owner, r.paramIdx[k])).value_or(0.0));
+      names.push_back(&owner == &b ? r.rule.params[k].name : owner.name() + "." + r.rule.params[k].name);
+    }
     Active a{&r, std::make_unique<FeedbackController>(r.rule, r.specs, cur, t0), true};
     a.ctl->result().block = r.rule.block;
     a.ctl->result().blockName = b.name();
+    a.ctl->result().paramNames = std::move(names);
     active.push_back(std::move(a));
   }
   auto publishHistory = [](Plan::Rule& r, const FeedbackController& ctl) {
@@ -559,11 +582,11 @@ RunResult Executor::run() {
         Plan::Rule& r = *a.rule;
         if (cancel_->load()) {
           a.ctl->abort(FeedbackOutcome::Cancelled, "the run was cancelled");
-        } else if (r.srcNode >= 0 && isBad(p.nodes[static_cast<std::size_t>(r.srcNode)].status)) {
+        } else if (const std::string why = loopFailure(p, r); !why.empty()) {
           a.ctl->observe(std::nullopt);
-          a.ctl->abort(FeedbackOutcome::Failed, "the evaluator '" + p.nodes[static_cast<std::size_t>(r.srcNode)].block->name() + "' did not produce a criterion");
-        } else if (isBad(p.nodes[static_cast<std::size_t>(r.node)].status)) {
-          a.ctl->abort(FeedbackOutcome::Failed, "the feedback block failed");
+          std::string when = a.ctl->iterations() == 0 ? std::string("in the first pass")
+                                                      : "in iteration " + std::to_string(a.ctl->iterations());
+          a.ctl->abort(FeedbackOutcome::Failed, when + ": " + why);
         } else {
           std::optional<double> c = criterionOf(r);
           a.ctl->observe(c);
@@ -577,9 +600,11 @@ RunResult Executor::run() {
       if (a.ctl->finished()) continue;
       FeedbackController::Step step = a.ctl->next();
       Plan::Rule& r = *a.rule;
-      Block& b = *p.nodes[static_cast<std::size_t>(r.node)].block;
       for (std::size_t k = 0; k < step.values.size(); ++k)
-        BlockAccess::setParam(b, r.paramIdx[k], r.specs[k]->fromNumber(step.values[k]));
+        BlockAccess::setParam(*p.nodes[static_cast<std::size_t>(r.paramNode[k])].block, r.paramIdx[k],
+                              r.specs[k]->fromNumber(step.values[k]));
+      for (std::string& w : a.ctl->takeWarnings())
+        if (p.log) p.log->add(LogLevel::Warning, r.rule.block, p.nodes[static_cast<std::size_t>(r.node)].block->name(), std::move(w));
       if (step.evaluate) {
         a.evaluating = true;
         anyEval = true;
@@ -632,9 +657,9 @@ RunResult Executor::run() {
   else
     result.status = RunStatus::Done;
   for (const auto& f : result.feedback)
-    if (f.outcome == FeedbackOutcome::Failed && result.status == RunStatus::Done) {
+    if (f.outcome == FeedbackOutcome::Failed && result.status != RunStatus::Cancelled) {
       result.status = RunStatus::Failed;
-      result.failures.push_back({f.block, "feedback loop on '" + f.blockName + "' failed: " + f.message});
+      result.failures.push_back({f.block, "feedback loop on '" + f.blockName + "' failed " + f.message});
     }
   ++pass_;
   result.duration = Clock::now() - t0;

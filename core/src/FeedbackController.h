@@ -5,6 +5,7 @@
 #include <chrono>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "logicnet/Executor.h"
@@ -39,28 +40,43 @@ class FeedbackController {
   const FeedbackResult& result() const { return result_; }
   FeedbackResult& result() { return result_; }
   int iterations() const { return iterations_; }
+  /// Observations that break the strategy's assumption (a criterion that is not monotonic for
+  /// bisection, not unimodal for golden-section search), each once, in words; then cleared.
+  std::vector<std::string> takeWarnings() { return std::move(warnings_); }
 
  private:
-  double snap(double x) const;
+  using Point = std::vector<double>;
+  double snap(std::size_t k, double x) const;
+  Point snap(const Point& x) const;
   bool inGoal(double c) const;
   bool isIgnored(double c) const;
   /// Lower is better; +inf for ignored or missing values.
   double score(const FeedbackStep& s) const;
-  std::optional<double> cached(double x) const;
-  std::optional<double> propose();
-  void finish(FeedbackOutcome outcome, std::vector<double> chosen, std::string message);
-  std::vector<double> best() const;
+  /// The score at a grid point evaluated before, or nullopt.
+  std::optional<double> cached(const Point& x) const;
+  std::optional<double> cached(double x) const { return cached(Point{x}); }
+  std::optional<double> criterionAt(double x) const;
+  std::optional<Point> propose();
+  std::optional<Point> proposeNelderMead();
+  void finish(FeedbackOutcome outcome, Point chosen, std::string message);
+  Point best() const;
+  void warn(std::string text);
+  void checkUnimodal();
+  std::string who() const;        // "'threshold'"
+  std::string paramName(std::size_t k) const;
 
   FeedbackRule rule_;
   std::vector<const ParamSpec*> specs_;
-  std::vector<double> first_, last_, chosen_;
+  Point first_, last_, chosen_;
   Clock::time_point start_;
   FeedbackResult result_;
-  std::map<double, std::size_t> seen_;  // single-parameter cache: value -> history index
+  std::map<Point, std::size_t> seen_;  // grid point -> history index
   int iterations_ = 0;
   bool finished_ = false;
+  std::vector<std::string> warnings_;
+  bool warnedShape_ = false;
 
-  // strategy state
+  // sweep, bisection, golden section (one parameter)
   long sweepIndex_ = 0, sweepCount_ = 0;
   int phase_ = 0;
   double lo_ = 0, hi_ = 0, mid_ = 0, c_ = 0, d_ = 0;
@@ -68,6 +84,17 @@ class FeedbackController {
   std::vector<double> grid_;
   std::size_t gridIndex_ = 0;
   bool gridPhase_ = false;
+
+  // Nelder-Mead over the continuous simplex; points are evaluated where they snap to the grid
+  enum class Nm { Start, Fill, Order, Reflect, Expand, Contract, Polish, Done };
+  Nm nm_ = Nm::Start;
+  std::vector<Point> simplex_;
+  std::vector<std::optional<double>> fs_;
+  Point centroid_, xr_, xe_, xc_, polish_;
+  double fr_ = 0;
+  bool inside_ = false;
+  std::size_t polishDim_ = 0;
+  int polishSign_ = 0;
 };
 
 }  // namespace inet

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -25,6 +26,7 @@ const char* toString(Strategy s) {
     case Strategy::Sweep: return "sweep";
     case Strategy::Bisect: return "bisect";
     case Strategy::Golden: return "golden";
+    case Strategy::NelderMead: return "nelder-mead";
   }
   return "?";
 }
@@ -36,7 +38,7 @@ std::optional<Objective> objectiveFromString(std::string_view s) {
 }
 
 std::optional<Strategy> strategyFromString(std::string_view s) {
-  for (auto o : {Strategy::Sweep, Strategy::Bisect, Strategy::Golden})
+  for (auto o : {Strategy::Sweep, Strategy::Bisect, Strategy::Golden, Strategy::NelderMead})
     if (s == toString(o)) return o;
   return std::nullopt;
 }
@@ -102,6 +104,13 @@ void Net::removeBlock(int id) {
                links_.end());
   reindexLinks();
   rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == id; }), rules_.end());
+  // Rules of other blocks stop driving the removed block's parameters; a rule left with none goes.
+  std::vector<int> emptied;
+  for (auto& r : rules_) {
+    std::erase_if(r.params, [&](const FeedbackParam& p) { return p.block == id; });
+    if (r.params.empty()) emptied.push_back(r.block);
+  }
+  for (int b : emptied) removeFeedback(b);
   exposed_.erase(std::remove_if(exposed_.begin(), exposed_.end(), [&](auto& e) { return e.block == id; }),
                  exposed_.end());
   ++version_;
@@ -235,10 +244,16 @@ std::string Net::setFeedback(const FeedbackRule& rule) {
   if (!b) return "feedback rule for unknown block id " + std::to_string(rule.block);
   if (rule.params.empty()) return "feedback rule on '" + b->name() + "' names no parameter";
   for (const auto& p : rule.params) {
-    const ParamSpec* spec = b->findParam(p.name);
-    if (!spec) return "feedback rule on '" + b->name() + "': " + b->type() + " has no parameter '" + p.name + "'";
+    Block* owner = block(p.block ? p.block : rule.block);
+    if (!owner)
+      return "feedback rule on '" + b->name() + "': parameter '" + p.name + "' belongs to unknown block id " +
+             std::to_string(p.block);
+    const std::string pname = owner == b ? p.name : owner->name() + "." + p.name;
+    const ParamSpec* spec = owner->findParam(p.name);
+    if (!spec) return "feedback rule on '" + b->name() + "': " + owner->type() + " '" + owner->name() +
+                      "' has no parameter '" + p.name + "'";
     if (!spec->isNumeric() && spec->kind != ParamKind::Bool)
-      return "feedback rule on '" + b->name() + "': parameter '" + p.name + "' is " + toString(spec->kind) +
+      return "feedback rule on '" + b->name() + "': parameter '" + pname + "' is " + toString(spec->kind) +
              ", feedback needs a numeric parameter";
   }
   if (rule.maxIterations <= 0)
@@ -431,17 +446,26 @@ std::vector<Problem> Net::validate() const {
     std::string pre = "feedback rule on '" + b->name() + "'";
     if (r.maxIterations <= 0) out.push_back({r.block, pre + ": no iteration bound (max-iterations must be at least 1)"});
     if (r.timeLimit < 0) out.push_back({r.block, pre + ": negative time limit"});
+    std::set<std::pair<int, std::string>> driven;
     for (const auto& p : r.params) {
-      const ParamSpec* spec = b->findParam(p.name);
+      Block* owner = block(p.block ? p.block : r.block);
+      if (!owner) {
+        out.push_back({r.block, pre + ": parameter '" + p.name + "' belongs to unknown block id " + std::to_string(p.block)});
+        continue;
+      }
+      const std::string pname = owner == b ? p.name : owner->name() + "." + p.name;
+      if (!driven.insert({owner->id(), p.name}).second)
+        out.push_back({r.block, pre + ": parameter '" + pname + "' is driven twice"});
+      const ParamSpec* spec = owner->findParam(p.name);
       if (!spec) {
-        out.push_back({r.block, pre + ": " + b->type() + " has no parameter '" + p.name + "'"});
+        out.push_back({r.block, pre + ": " + owner->type() + " '" + owner->name() + "' has no parameter '" + p.name + "'"});
         continue;
       }
       if (!spec->isNumeric() && spec->kind != ParamKind::Bool) {
-        out.push_back({r.block, pre + ": parameter '" + p.name + "' is " + toString(spec->kind) + ", not numeric"});
+        out.push_back({r.block, pre + ": parameter '" + pname + "' is " + toString(spec->kind) + ", not numeric"});
         continue;
       }
-      std::string pp = pre + ", parameter '" + p.name + "'";
+      std::string pp = pre + ", parameter '" + pname + "'";
       if (!(p.step > 0)) out.push_back({r.block, pp + ": step must be positive"});
       if (p.from > p.to) out.push_back({r.block, pp + ": from " + formatParam(p.from) + " is above to " + formatParam(p.to)});
       if (p.from < spec->min || p.to > spec->max)
@@ -449,25 +473,40 @@ std::vector<Problem> Net::validate() const {
                                     "] leaves the parameter's range " + spec->rangeText()});
       if (p.initial && (*p.initial < spec->min || *p.initial > spec->max))
         out.push_back({r.block, pp + ": initial value " + formatParam(*p.initial) + " is outside " + spec->rangeText()});
+      if (p.initial && (*p.initial < p.from || *p.initial > p.to))
+        out.push_back({r.block, pp + ": initial value " + formatParam(*p.initial) + " is outside the rule's range [" +
+                                    formatParam(p.from) + ", " + formatParam(p.to) + "]"});
     }
     if (r.objective == Objective::Goal && r.goalMin > r.goalMax)
-      out.push_back({r.block, pre + ": goal minimum is above goal maximum"});
+      out.push_back({r.block, pre + ": goal minimum " + formatParam(r.goalMin) + " is above goal maximum " +
+                                  formatParam(r.goalMax)});
+    if (r.objective == Objective::Goal && (!std::isfinite(r.goalMin) || !std::isfinite(r.goalMax)))
+      out.push_back({r.block, pre + ": the goal range must be finite"});
     if (r.strategy == Strategy::Bisect && (r.objective != Objective::Goal || r.params.size() != 1))
       out.push_back({r.block, pre + ": bisection needs a goal range and exactly one parameter"});
     if (r.strategy == Strategy::Golden &&
         ((r.objective != Objective::Minimize && r.objective != Objective::Maximize) || r.params.size() != 1))
       out.push_back({r.block, pre + ": golden-section search needs minimize or maximize and exactly one parameter"});
     if (r.strategy == Strategy::Sweep && r.params.size() != 1)
-      out.push_back({r.block, pre + ": a sweep drives exactly one parameter"});
+      out.push_back({r.block, pre + ": a sweep drives exactly one parameter (use nelder-mead for several)"});
+    if (r.strategy == Strategy::NelderMead && r.objective == Objective::None)
+      out.push_back({r.block, pre + ": nelder-mead needs an objective (minimize, maximize or goal)"});
     const Link* fl = linkInto(r.block, FeedbackInput);
     if (r.objective != Objective::None && !fl)
       out.push_back({r.block, pre + ": objective " + toString(r.objective) + " needs a feedback link into its 'feedback' input"});
     if (fl) {
-      auto down = downstream(r.block);
-      if (std::find(down.begin(), down.end(), fl->fromBlock) == down.end())
-        out.push_back({r.block, pre + ": the feedback link comes from '" +
-                                    (block(fl->fromBlock) ? block(fl->fromBlock)->name() : std::string("?")) +
-                                    "', which is not downstream of '" + b->name() + "', so it closes no loop"});
+      std::set<int> owners{r.block};
+      for (const auto& p : r.params)
+        if (p.block && block(p.block)) owners.insert(p.block);
+      const std::string src = block(fl->fromBlock) ? block(fl->fromBlock)->name() : std::string("?");
+      for (int o : owners) {
+        auto down = downstream(o);
+        if (std::find(down.begin(), down.end(), fl->fromBlock) == down.end())
+          out.push_back({r.block, pre + ": the feedback link comes from '" + src + "', which is not downstream of '" +
+                                      block(o)->name() + "', so " +
+                                      (o == r.block ? std::string("it closes no loop")
+                                                    : "the parameters of '" + block(o)->name() + "' cannot change it")});
+      }
     }
   }
   for (const auto& e : exposed_) {

@@ -291,7 +291,7 @@ std::unique_ptr<Net> parse(const std::string& xml, const std::string& source, co
     else r.objective = *o;
     const char* st = e->Attribute("strategy");
     auto s = strategyFromString(st ? st : "sweep");
-    if (!s) rd.error(line, who + ": unknown strategy '" + std::string(st) + "' (sweep, bisect, golden)");
+    if (!s) rd.error(line, who + ": unknown strategy '" + std::string(st) + "' (sweep, bisect, golden, nelder-mead)");
     else r.strategy = *s;
     if (!e->Attribute("max-iterations")) {
       rd.error(line, who + " has no max-iterations: every loop needs a bound");
@@ -329,8 +329,16 @@ std::unique_ptr<Net> parse(const std::string& xml, const std::string& source, co
         rd.error(c->GetLineNum(), "unknown element <" + std::string(c->Name()) + "> in <feedback> (only <param>)");
         continue;
       }
-      if (!checkAttributes(rd, c, {"name", "from", "to", "step", "initial"})) continue;
+      if (!checkAttributes(rd, c, {"name", "block", "from", "to", "step", "initial"})) continue;
       FeedbackParam fp;
+      if (const char* pb = c->Attribute("block")) {
+        auto id = toInt(pb);
+        if (!id || !net->block(static_cast<int>(*id))) {
+          rd.error(c->GetLineNum(), who + ": <param block=\"" + std::string(pb) + "\"> refers to no block");
+          continue;
+        }
+        fp.block = static_cast<int>(*id);
+      }
       const char* pn = c->Attribute("name");
       auto from = toDouble(c->Attribute("from")), to = toDouble(c->Attribute("to")), step = toDouble(c->Attribute("step"));
       if (!pn || !from || !to || !step) {
@@ -508,7 +516,9 @@ std::string saveNetToString(const Net& net) {
     }
     o << ">\n";
     for (const auto& p : r.params) {
-      o << "    <param name=\"" << esc(p.name, true) << "\" from=\"" << num(p.from) << "\" to=\"" << num(p.to)
+      o << "    <param";
+      if (p.block && p.block != r.block) o << " block=\"" << p.block << "\"";  // another block's parameter
+      o << " name=\"" << esc(p.name, true) << "\" from=\"" << num(p.from) << "\" to=\"" << num(p.to)
         << "\" step=\"" << num(p.step) << "\"";
       if (p.initial) o << " initial=\"" << num(*p.initial) << "\"";
       o << "/>\n";

@@ -116,7 +116,7 @@ void BM_FeedbackIteration(benchmark::State& state) {
   FeedbackRule r;
   r.block = f;
   r.objective = Objective::None;
-  r.params = {{"k", -1000, 1000, 1, -1000.0}};
+  r.params = {{"k", -1000, 1000, 1, -1000.0, 0}};
   r.maxIterations = iters;
   net.setFeedback(r);
   net.connect({b, "sum", f, FeedbackInput, true});

@@ -39,7 +39,7 @@ TEST(Feedback, SweepFindsTheKnownMinimumAndRerunsOnlyDownstream) {
     FeedbackRule r;
     r.objective = Objective::Minimize;
     r.strategy = Strategy::Sweep;
-    r.params = {{"x", -10, 10, 0.5, {}}};
+    r.params = {{"x", -10, 10, 0.5, {}, 0}};
     r.maxIterations = 1000;
     l.rule(r);
     RunOptions o;
@@ -78,7 +78,7 @@ TEST(Feedback, ALoopWithNoStopCriterionEndsAtItsBound) {
   Loop l(0, 0);
   FeedbackRule r;
   r.objective = Objective::None;
-  r.params = {{"x", -1000, 1000, 0.5, {}}};
+  r.params = {{"x", -1000, 1000, 0.5, {}, 0}};
   r.maxIterations = 7;
   l.rule(r);
   Executor ex(l.net, {});
@@ -102,7 +102,7 @@ TEST(Feedback, TimeLimitStopsTheLoop) {
   FeedbackRule r;
   r.block = f;
   r.objective = Objective::Minimize;
-  r.params = {{"x", -1000, 1000, 0.5, {}}};
+  r.params = {{"x", -1000, 1000, 0.5, {}, 0}};
   r.maxIterations = 100000;
   r.timeLimit = 0.2;
   ASSERT_EQ(net.setFeedback(r), "");
@@ -120,7 +120,7 @@ TEST(Feedback, IgnoredValuesNeverWin) {
   Loop l(3.0, 0.0);  // y = 0 at x = 3, which the rule ignores (the paper ignores entropy 0)
   FeedbackRule r;
   r.objective = Objective::Minimize;
-  r.params = {{"x", 0, 6, 0.5, {}}};
+  r.params = {{"x", 0, 6, 0.5, {}, 0}};
   r.ignore = {0};
   r.maxIterations = 100;
   l.rule(r);
@@ -140,7 +140,7 @@ TEST(Feedback, MaximiseAndBumpFreeInitialValue) {
   Loop l(0, 0);
   FeedbackRule r;
   r.objective = Objective::Maximize;
-  r.params = {{"x", -4, 2, 1, -1.0}};
+  r.params = {{"x", -4, 2, 1, -1.0, 0}};
   r.maxIterations = 100;
   l.rule(r);
   Executor ex(l.net, {});
@@ -159,7 +159,7 @@ TEST(Feedback, GoalRangeStopsAsSoonAsItIsReached) {
   r.strategy = Strategy::Sweep;
   r.goalMin = 4.2;
   r.goalMax = 4.8;
-  r.params = {{"x", 0, 10, 0.5, 0.0}};
+  r.params = {{"x", 0, 10, 0.5, 0.0, 0}};
   r.maxIterations = 100;
   l.rule(r);
   Executor ex(l.net, {});
@@ -177,7 +177,7 @@ TEST(Feedback, BisectionReachesTheGoalInLogarithmicSteps) {
   r.strategy = Strategy::Bisect;
   r.goalMin = 613.2;
   r.goalMax = 613.8;
-  r.params = {{"x", -1000, 1000, 0.5, {}}};
+  r.params = {{"x", -1000, 1000, 0.5, {}, 0}};
   r.maxIterations = 100;
   l.rule(r);
   Executor ex(l.net, {});
@@ -193,7 +193,7 @@ TEST(Feedback, GoldenSectionFindsTheMinimumOfAUnimodalCriterion) {
   FeedbackRule r;
   r.objective = Objective::Minimize;
   r.strategy = Strategy::Golden;
-  r.params = {{"x", -1000, 1000, 0.5, {}}};
+  r.params = {{"x", -1000, 1000, 0.5, {}, 0}};
   r.maxIterations = 100;
   l.rule(r);
   Executor ex(l.net, {});
@@ -211,7 +211,7 @@ TEST(Feedback, AFailingEvaluatorFailsTheLoop) {
   FeedbackRule r;
   r.block = f;
   r.objective = Objective::Minimize;
-  r.params = {{"x", 0, 10, 1, {}}};
+  r.params = {{"x", 0, 10, 1, {}, 0}};
   r.maxIterations = 50;
   ASSERT_EQ(net.setFeedback(r), "");
   link(net, bad, "out", f, FeedbackInput, true);
@@ -233,7 +233,7 @@ TEST(Feedback, CancelStopsALoop) {
   FeedbackRule r;
   r.block = f;
   r.objective = Objective::Minimize;
-  r.params = {{"x", -1000, 1000, 0.5, {}}};
+  r.params = {{"x", -1000, 1000, 0.5, {}, 0}};
   r.maxIterations = 100000;
   ASSERT_EQ(net.setFeedback(r), "");
   link(net, e, "sum", f, FeedbackInput, true);
@@ -253,7 +253,7 @@ TEST(Feedback, HistoryOutputCanBeLinkedLikeAnyPort) {
   Loop l(1, 0);
   FeedbackRule r;
   r.objective = Objective::Minimize;
-  r.params = {{"x", 0, 3, 1, {}}};
+  r.params = {{"x", 0, 3, 1, {}, 0}};
   r.maxIterations = 10;
   l.rule(r);
   int plot = l.net.addBlock("Test/Pass", "plot");
@@ -264,4 +264,256 @@ TEST(Feedback, HistoryOutputCanBeLinkedLikeAnyPort) {
   const cv::Mat& m = l.net.block(plot)->output("out").get<cv::Mat>();
   EXPECT_EQ(m.rows, 4);
   EXPECT_DOUBLE_EQ(res.feedback[0].chosen[0], 1);
+}
+
+namespace {
+std::string warnings(const EventLog& log) {
+  std::string all;
+  for (const Event& e : log.events())
+    if (e.level == LogLevel::Warning) all += "[" + e.blockName + "] " + e.text + "\n";
+  return all;
+}
+}  // namespace
+
+TEST(Feedback, NelderMeadTunesTwoParametersOfOneBlock) {
+  // y = (x - 12.5)^2 + (k + 7)^2 + 1 over a grid of 201 x 101 points.
+  Loop l(12.5, 1.0);
+  l.net.block(l.f)->setParam("ka", -7.0);
+  FeedbackRule r;
+  r.objective = Objective::Minimize;
+  r.strategy = Strategy::NelderMead;
+  r.params = {{"x", -50, 50, 0.5, {}, 0}, {"k", -50, 50, 1, 30.0, 0}};
+  r.maxIterations = 500;
+  l.rule(r);
+  Executor ex(l.net, {});
+  RunResult res = ex.run();
+  ASSERT_EQ(res.status, RunStatus::Done) << allProblems(res.failures);
+  const FeedbackResult& fb = res.feedback.at(0);
+  EXPECT_EQ(fb.outcome, FeedbackOutcome::Converged) << fb.message;
+  ASSERT_EQ(fb.chosen.size(), 2u);
+  EXPECT_DOUBLE_EQ(fb.chosen[0], 12.5);
+  EXPECT_DOUBLE_EQ(fb.chosen[1], -7);
+  ASSERT_TRUE(fb.criterion);
+  EXPECT_DOUBLE_EQ(*fb.criterion, 1.0);
+  EXPECT_LT(fb.iterations, 200) << "against 20301 grid points";
+  EXPECT_DOUBLE_EQ(number(*l.net.block(l.tail), "out"), 1.0) << "the outputs are those of the chosen values";
+  for (const auto& s : fb.history) {  // every evaluated point lies on the grid, inside the ranges
+    EXPECT_GE(s.params[0], -50);
+    EXPECT_LE(s.params[0], 50);
+    EXPECT_DOUBLE_EQ(std::round(s.params[0] * 2) / 2, s.params[0]);
+    EXPECT_DOUBLE_EQ(std::round(s.params[1]), s.params[1]);
+  }
+  const cv::Mat& m = ex.history(l.f)->get<cv::Mat>();
+  EXPECT_EQ(m.cols, 3) << "x, k, criterion";
+}
+
+TEST(Feedback, NelderMeadTunesParametersOfSeveralBlocks) {
+  // Two blocks, one parameter each, one criterion: y1 + y2 = (x1 - 3)^2 + 2 + (x2 + 4)^2 + 5.
+  Net net;
+  int f1 = net.addBlock("Test/Function", "f1"), f2 = net.addBlock("Test/Function", "f2");
+  int sum = net.addBlock("Test/Add", "sum");
+  net.block(f1)->setParam("a", 3.0);
+  net.block(f1)->setParam("b", 2.0);
+  net.block(f2)->setParam("a", -4.0);
+  net.block(f2)->setParam("b", 5.0);
+  link(net, f1, "y", sum, "a");
+  link(net, f2, "y", sum, "b");
+  FeedbackRule r;
+  r.block = f1;
+  r.objective = Objective::Minimize;
+  r.strategy = Strategy::NelderMead;
+  r.params = {{"x", -20, 20, 0.5, {}, 0}, {"x", -20, 20, 0.5, {}, f2}};
+  r.maxIterations = 300;
+  ASSERT_EQ(net.setFeedback(r), "");
+  link(net, sum, "sum", f1, FeedbackInput, true);
+  ASSERT_EQ(allProblems(net.validate()), "");
+
+  // The rule survives a save and a load, with the other block's parameter named by its id.
+  std::string xml = saveNetToString(net);
+  EXPECT_TRUE(contains(xml, "<param block=\"" + std::to_string(f2) + "\" name=\"x\"")) << xml;
+  auto again = loadNetFromString(xml, "two-blocks.inet", "");
+  ASSERT_TRUE(again->feedback(f1));
+  EXPECT_EQ(*again->feedback(f1), r);
+
+  Executor ex(*again, {});
+  RunResult res = ex.run();
+  ASSERT_EQ(res.status, RunStatus::Done) << allProblems(res.failures);
+  const FeedbackResult& fb = res.feedback.at(0);
+  EXPECT_EQ(fb.outcome, FeedbackOutcome::Converged) << fb.message;
+  EXPECT_EQ(fb.paramNames, (std::vector<std::string>{"x", "f2.x"}));
+  EXPECT_DOUBLE_EQ(fb.chosen.at(0), 3);
+  EXPECT_DOUBLE_EQ(fb.chosen.at(1), -4);
+  EXPECT_DOUBLE_EQ(fb.criterion.value_or(-1), 7);
+  EXPECT_DOUBLE_EQ(again->block(f2)->param<double>("x"), -4);
+  EXPECT_GT(ex.runCount(f2), 1) << "the second block is part of the loop";
+
+  // Deleting the second block leaves the rule driving the first block's parameter only.
+  again->removeBlock(f2);
+  ASSERT_TRUE(again->feedback(f1));
+  EXPECT_EQ(again->feedback(f1)->params.size(), 1u);
+}
+
+TEST(Feedback, NelderMeadStopsInTheGoalRange) {
+  Loop l(10, 0);
+  FeedbackRule r;
+  r.objective = Objective::Goal;
+  r.strategy = Strategy::NelderMead;
+  r.goalMin = 15.5;
+  r.goalMax = 16.5;  // y = (x - 10)^2 = 16 at x = 6 or 14
+  r.params = {{"x", -40, 40, 0.5, -40.0, 0}, {"k", 0, 0, 1, {}, 0}};
+  r.maxIterations = 200;
+  l.rule(r);
+  Executor ex(l.net, {});
+  const FeedbackResult fb = ex.run().feedback.at(0);
+  EXPECT_EQ(fb.outcome, FeedbackOutcome::Converged) << fb.message;
+  ASSERT_TRUE(fb.criterion);
+  EXPECT_GE(*fb.criterion, 15.5);
+  EXPECT_LE(*fb.criterion, 16.5);
+}
+
+TEST(Feedback, GoldenSectionWarnsWhenTheCriterionIsNotUnimodal) {
+  Loop l(0, 0);
+  l.net.block(l.f)->setParam("ripple", 300.0);  // x^2 + 300 cos(x): many minima over [-40, 40]
+  FeedbackRule r;
+  r.objective = Objective::Minimize;
+  r.strategy = Strategy::Golden;
+  r.params = {{"x", -40, 40, 0.5, {}, 0}};
+  r.maxIterations = 100;
+  l.rule(r);
+  EventLog log;
+  RunOptions o;
+  o.log = &log;
+  Executor ex(l.net, o);
+  ex.run();
+  std::string w = warnings(log);
+  EXPECT_TRUE(contains(w, "[f] feedback on 'f': the criterion is not unimodal over 'x'")) << w;
+  EXPECT_TRUE(contains(w, "use strategy sweep")) << w;
+
+  // The same search on a unimodal criterion stays quiet.
+  l.net.block(l.f)->setParam("ripple", 0.0);
+  log.clear();
+  ex.run();
+  EXPECT_EQ(warnings(log), "");
+}
+
+TEST(Feedback, BisectionWarnsWhenTheCriterionIsNotMonotonicOrCannotReachTheGoal) {
+  {
+    Loop l(5, 0);  // (x - 5)^2 over [0, 10]: 25 at both ends, 0 in the middle
+    FeedbackRule r;
+    r.objective = Objective::Goal;
+    r.strategy = Strategy::Bisect;
+    r.goalMin = 9;
+    r.goalMax = 10;
+    r.params = {{"x", 0, 10, 0.5, {}, 0}};
+    r.maxIterations = 50;
+    l.rule(r);
+    EventLog log;
+    RunOptions o;
+    o.log = &log;
+    Executor ex(l.net, o);
+    ex.run();
+    EXPECT_TRUE(contains(warnings(log), "the criterion is not monotonic over 'x'")) << warnings(log);
+  }
+  {
+    Loop l(0, 0);
+    l.net.block(l.f)->setParam("linear", true);  // y = x over [0, 10]
+    FeedbackRule r;
+    r.objective = Objective::Goal;
+    r.strategy = Strategy::Bisect;
+    r.goalMin = 100;
+    r.goalMax = 200;
+    r.params = {{"x", 0, 10, 0.5, {}, 0}};
+    r.maxIterations = 50;
+    l.rule(r);
+    EventLog log;
+    RunOptions o;
+    o.log = &log;
+    Executor ex(l.net, o);
+    const FeedbackResult fb = ex.run().feedback.at(0);
+    EXPECT_EQ(fb.outcome, FeedbackOutcome::LimitReached);
+    EXPECT_TRUE(contains(warnings(log), "the goal range [100, 200] lies outside the criterion's values at the ends of 'x'"))
+        << warnings(log);
+  }
+}
+
+TEST(Feedback, ABlockFailingInsideTheLoopEndsItWithTheIterationNumber) {
+  Net net;
+  int f = net.addBlock("Test/Function", "f");
+  net.block(f)->setParam("linear", true);  // y = x
+  int bad = net.addBlock("Test/Throw", "bad");
+  net.block(bad)->setParam("above", 5.5);
+  int e = net.addBlock("Test/Add", "e");
+  link(net, f, "y", bad, "in");
+  link(net, bad, "out", e, "a");
+  FeedbackRule r;
+  r.block = f;
+  r.objective = Objective::Maximize;
+  r.params = {{"x", 0, 10, 1, 0.0, 0}};
+  r.maxIterations = 50;
+  ASSERT_EQ(net.setFeedback(r), "");
+  link(net, e, "sum", f, FeedbackInput, true);
+  Executor ex(net, {});
+  RunResult res = ex.run();
+  EXPECT_EQ(res.status, RunStatus::Failed);
+  const FeedbackResult& fb = res.feedback.at(0);
+  EXPECT_EQ(fb.outcome, FeedbackOutcome::Failed);
+  EXPECT_EQ(fb.message, "in iteration 6: block 'bad' (Test/Throw) failed: deliberate failure") << fb.message;
+  EXPECT_EQ(fb.iterations, 6);
+  EXPECT_TRUE(contains(allProblems(res.failures), "feedback loop on 'f' failed in iteration 6: block 'bad'")) << allProblems(res.failures);
+}
+
+TEST(Feedback, BadRulesAreReportedNamingBlockAndParameter) {
+  auto problems = [](auto edit) {
+    Loop l(0, 0);
+    FeedbackRule r;
+    r.objective = Objective::Minimize;
+    r.params = {{"x", -10, 10, 0.5, {}, 0}};
+    r.maxIterations = 10;
+    edit(r, l);
+    r.block = l.f;
+    std::string why = l.net.setFeedback(r);
+    if (!why.empty()) return why;
+    link(l.net, l.eval, "sum", l.f, FeedbackInput, true);
+    return allProblems(l.net.validate());
+  };
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop&) { r.maxIterations = 0; }), "has no iteration bound"));
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop&) { r.params[0].name = "nope"; }),
+                       "Test/Function 'f' has no parameter 'nope'"));
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop&) { r.params[0].block = 99; }), "belongs to unknown block id 99"));
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop&) { r.params[0].to = 5000; }),
+                       "feedback rule on 'f', parameter 'x': range [-10, 5000] leaves the parameter's range"));
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop&) { r.params[0].initial = 20; }),
+                       "parameter 'x': initial value 20 is outside the rule's range [-10, 10]"));
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop&) {
+                         r.objective = Objective::Goal;
+                         r.goalMin = 5;
+                         r.goalMax = 1;
+                       }),
+                       "goal minimum 5 is above goal maximum 1"));
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop&) { r.params.push_back({"k", 0, 3, 1, {}, 0}); }),
+                       "a sweep drives exactly one parameter (use nelder-mead for several)"));
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop&) {
+                         r.strategy = Strategy::NelderMead;
+                         r.objective = Objective::None;
+                       }),
+                       "nelder-mead needs an objective"));
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop&) {
+                         r.strategy = Strategy::NelderMead;
+                         r.params.push_back({"x", -10, 10, 0.5, {}, 0});
+                       }),
+                       "parameter 'x' is driven twice"));
+  // A parameter of a block the evaluator does not depend on cannot steer the criterion.
+  EXPECT_TRUE(contains(problems([](FeedbackRule& r, Loop& l) {
+                         r.strategy = Strategy::NelderMead;
+                         int side = l.net.addBlock("Test/Constant", "side");
+                         r.params.push_back({"value", -1, 1, 0.5, {}, side});
+                       }),
+                       "the feedback link comes from 'eval', which is not downstream of 'side', so the parameters of "
+                       "'side' cannot change it"));
+  // A well-formed two-parameter rule has no problems.
+  EXPECT_EQ(problems([](FeedbackRule& r, Loop&) {
+              r.strategy = Strategy::NelderMead;
+              r.params.push_back({"k", -5, 5, 1, {}, 0});
+            }),
+            "");
 }

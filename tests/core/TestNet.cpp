@@ -87,7 +87,7 @@ TEST(Net, FeedbackRulesAreChecked) {
   FeedbackRule r;
   r.block = f;
   r.objective = Objective::Minimize;
-  r.params = {{"x", -10, 10, 0.5, {}}};
+  r.params = {{"x", -10, 10, 0.5, {}, 0}};
   r.maxIterations = 0;
   EXPECT_TRUE(contains(net.setFeedback(r), "no iteration bound"));
   r.maxIterations = 100;
@@ -95,7 +95,7 @@ TEST(Net, FeedbackRulesAreChecked) {
   EXPECT_TRUE(contains(net.setFeedback(r), "has no parameter 'nope'"));
   r.params[0].name = "linear";  // bool: allowed (0/1)
   EXPECT_EQ(net.setFeedback(r), "");
-  r.params[0] = {"x", -2000, 10, 0.5, {}};
+  r.params[0] = {"x", -2000, 10, 0.5, {}, 0};
   EXPECT_EQ(net.setFeedback(r), "");
   auto all = allProblems(net.validate());
   EXPECT_TRUE(contains(all, "leaves the parameter's range [-1000, 1000]")) << all;

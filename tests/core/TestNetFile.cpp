@@ -54,7 +54,7 @@ TEST(NetFile, BuiltNetSavesAndLoadsTheSame) {
   r.strategy = Strategy::Bisect;
   r.goalMin = 1;
   r.goalMax = 2;
-  r.params = {{"x", -10, 10, 0.5, 2.0}};
+  r.params = {{"x", -10, 10, 0.5, 2.0, 0}};
   r.maxIterations = 30;
   r.timeLimit = 1.5;
   r.ignore = {0, -1};

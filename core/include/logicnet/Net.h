@@ -33,7 +33,13 @@ inline constexpr const char* FeedbackInput = "feedback";
 inline constexpr const char* HistoryOutput = "history";
 
 enum class Objective { None, Goal, Minimize, Maximize };
-enum class Strategy { Sweep, Bisect, Golden };
+/// How a feedback loop chooses the next values to try.
+///  - Sweep: every value of one parameter from `from` to `to` in steps of `step`.
+///  - Bisect: halves [from, to] toward a goal range; assumes a monotonic criterion.
+///  - Golden: golden-section search for a minimum or maximum; assumes a unimodal criterion.
+///  - NelderMead: the downhill simplex over one or more parameters (of one or several
+///    blocks), on the grid their steps define, inside their ranges.
+enum class Strategy { Sweep, Bisect, Golden, NelderMead };
 const char* toString(Objective o);
 const char* toString(Strategy s);
 std::optional<Objective> objectiveFromString(std::string_view s);
@@ -44,6 +50,7 @@ struct FeedbackParam {
   std::string name;
   double from = 0, to = 0, step = 1;
   std::optional<double> initial;  ///< bump-free start value of the first pass
+  int block = 0;  ///< the block that owns the parameter; 0 means the rule's own block
   bool operator==(const FeedbackParam&) const = default;
 };
 

@@ -378,7 +378,7 @@ TEST(Measure, BetweenClassVarianceInAFeedbackLoopFindsOtsusThreshold) {
     r.block = id;
     r.objective = Objective::Maximize;
     r.strategy = Strategy::Sweep;
-    r.params = {{"t", 0, 255, 1, {}}};
+    r.params = {{"t", 0, 255, 1, {}, 0}};
     r.maxIterations = 300;
     ASSERT_EQ(net.setFeedback(r), "");
     link(net, eval, "out", id, FeedbackInput, true);

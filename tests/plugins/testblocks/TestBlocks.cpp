@@ -69,12 +69,21 @@ class Delay : public Block {
 class Throw : public Block {
  public:
   static BlockInfo describe() {
-    return BlockInfo("Test/Throw", "Always fails with its message.")
+    return BlockInfo("Test/Throw", "Fails with its message (always, or when its number exceeds 'above').")
         .in("in", type::Any, "Anything", true)
-        .out("out", type::Any, "Never set")
-        .param(ParamSpec::text("message", "deliberate failure").withDoc("The exception's message"));
+        .out("out", type::Any, "The input, when it did not fail")
+        .param(ParamSpec::text("message", "deliberate failure").withDoc("The exception's message"))
+        .param(ParamSpec::real("above", -1e9, -1e9, 1e9)
+                   .withDoc("Fails only when the input is a number above this; passes it on otherwise"));
   }
-  void process(ProcessContext&) override { throw Error(param<std::string>("message")); }
+  void process(ProcessContext& ctx) override {
+    double x = 0;
+    if (ctx.has(0) && ctx.value(0).toDouble(x) && x <= param<double>("above")) {
+      ctx.setOutput(0, ctx.value(0));
+      return;
+    }
+    throw Error(param<std::string>("message"));
+  }
 };
 
 class Nop : public Block {
@@ -109,12 +118,14 @@ class Function : public Block {
         .param(ParamSpec::real("a", 0, -1000, 1000).withDoc("Where the minimum is"))
         .param(ParamSpec::real("ka", 0, -1000, 1000).withDoc("Where the minimum over k is"))
         .param(ParamSpec::real("b", 0, -1000, 1000).withDoc("The minimum value"))
-        .param(ParamSpec::boolean("linear", false).withDoc("y = x - a + b instead (monotonic)"));
+        .param(ParamSpec::boolean("linear", false).withDoc("y = x - a + b instead (monotonic)"))
+        .param(ParamSpec::real("ripple", 0, -1000, 1000).withDoc("y adds ripple * cos(x): many local minima"));
   }
   void process(ProcessContext& ctx) override {
     double x = param<double>("x"), a = param<double>("a"), b = param<double>("b");
     double k = param<double>("k"), ka = param<double>("ka");
     double y = param<bool>("linear") ? x - a + b : (x - a) * (x - a) + (k - ka) * (k - ka) + b;
+    y += param<double>("ripple") * std::cos(x);
     if (ctx.has(0)) y += ctx.number(0);
     ctx.out(0, y);
     ctx.out(1, x);
