@@ -3,6 +3,7 @@
 #include "ImageFileBlocks.h"
 #include "PatternBlocks.h"
 #include "StreamBlocks.h"
+#include "TableBlocks.h"
 #include "logicnet/PluginManager.h"
 
 namespace inet::io {
@@ -21,6 +22,7 @@ class IoPlugin : public QObject, public Plugin {
     r.add<WriteVideo>();
     r.add<ConstantImage>();
     r.add<TestPattern>();
+    r.add<WriteCsv>();
   }
 };
 

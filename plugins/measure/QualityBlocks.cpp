@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "MeasureCommon.h"
@@ -122,8 +123,11 @@ BlockInfo BetweenClassVariance::describe() {
   return BlockInfo("Measure/BetweenClassVariance",
                    "Otsu's criterion for a threshold t: the between-class variance w0 w1 (mu0 - mu1)^2 of the "
                    "gray levels <= t and > t, with w the class shares and mu the class means. A feedback loop "
-                   "that maximises it over t in 0..255 finds Otsu's threshold.")
+                   "that maximises it over t in 0..255 finds Otsu's threshold. Link a threshold block's "
+                   "'threshold' output into 't' to rate the level that block used.")
       .in("image", type::Image, "8-bit single-channel image")
+      .in("t", type::Double, "Optional threshold in gray levels, 0 to 255 (rounded down to an integer); overrides "
+          "the parameter", true)
       .out("variance", type::Double, "Between-class variance in squared gray levels, >= 0; 0 when a class is empty")
       .param(ParamSpec::integer("t", 128, 0, 255)
                  .withDoc("Threshold in gray levels, 0 to 255: class 0 is <= t, class 1 is > t (as cv::threshold)"));
@@ -134,7 +138,14 @@ void BetweenClassVariance::process(ProcessContext& ctx) {
   if (in.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
-  ctx.out(0, betweenClassVariance(in, param<int>("t")));
+  int t = param<int>("t");
+  if (ctx.has(1)) {
+    double v = ctx.number(1);
+    if (!(v >= 0 && v < 256))
+      throw Error("input 't' is " + std::to_string(v) + ", outside the gray levels 0 to 255");
+    t = static_cast<int>(std::floor(v));
+  }
+  ctx.out(0, betweenClassVariance(in, t));
 }
 
 }  // namespace inet::measure

@@ -1,6 +1,7 @@
 #include <QObject>
 
 #include "DrawBlocks.h"
+#include "PlotBlocks.h"
 #include "ViewBlocks.h"
 #include "logicnet/PluginManager.h"
 
@@ -23,6 +24,7 @@ class VizPlugin : public QObject, public Plugin {
     r.add<ColorMap>();
     r.add<SideBySide>();
     r.add<Overlay>();
+    r.add<Plot>();
   }
 };
 

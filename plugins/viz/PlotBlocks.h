@@ -1,0 +1,11 @@
+#pragma once
+// Plots of numbers: a curve over a feedback loop's iterations or over passes.
+
+#include "VizCommon.h"
+
+namespace inet::viz {
+
+/// View/Plot: a line plot of one column of a matrix against another, with axes and a marker.
+INET_VIZ_BLOCK(Plot);
+
+}  // namespace inet::viz
