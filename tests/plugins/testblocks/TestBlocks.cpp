@@ -114,7 +114,7 @@ class Function : public Block {
         .out("y", type::Double, "The function value")
         .out("x", type::Double, "The x used")
         .param(ParamSpec::real("x", 0, -1000, 1000, 0.5).withDoc("The variable"))
-        .param(ParamSpec::integer("k", 0, -1000, 1000).withDoc("An integer variable; y adds (k - ka)^2"))
+        .param(ParamSpec::integer("k", 0, -1000000, 1000000).withDoc("An integer variable; y adds (k - ka)^2"))
         .param(ParamSpec::real("a", 0, -1000, 1000).withDoc("Where the minimum is"))
         .param(ParamSpec::real("ka", 0, -1000, 1000).withDoc("Where the minimum over k is"))
         .param(ParamSpec::real("b", 0, -1000, 1000).withDoc("The minimum value"))
