@@ -1,9 +1,9 @@
 # The ImageNet Designer: the node editor. Qt Widgets on the core library; never computes on the
-# GUI thread.
+# GUI thread. Everything but main() is the library imagenet_designer_lib, which the program and
+# the GUI tests (tests/gui) link.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent)
 
-add_executable(imagenet-designer
-  main.cpp
+add_library(imagenet_designer_lib STATIC
   MainWindow.cpp
   NetScene.cpp
   NetView.cpp
@@ -12,9 +12,22 @@ add_executable(imagenet-designer
   RunController.cpp
   ViewerWidget.cpp
   Commands.cpp
+  BlockSearchPopup.cpp
 )
+set_target_properties(imagenet_designer_lib PROPERTIES AUTOMOC ON)
+target_include_directories(imagenet_designer_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imagenet_designer_lib PUBLIC LogicNet inet_valuewriter Qt6::Widgets Qt6::Concurrent opencv_imgproc)
+target_compile_definitions(imagenet_designer_lib PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+inet_set_warnings(imagenet_designer_lib)
+
+add_executable(imagenet-designer main.cpp)
 set_target_properties(imagenet-designer PROPERTIES AUTOMOC ON)
-target_link_libraries(imagenet-designer PRIVATE LogicNet inet_valuewriter Qt6::Widgets Qt6::Concurrent opencv_imgproc)
-target_compile_definitions(imagenet-designer PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(imagenet-designer PRIVATE imagenet_designer_lib)
 inet_set_warnings(imagenet-designer)
 install(TARGETS imagenet-designer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The QTest GUI tests live in tests/gui; they need enable_testing(), so they are read at the end
+# of the top-level directory.
+if(INET_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/gui/CMakeLists.txt)
+  cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL include ${PROJECT_SOURCE_DIR}/tests/gui/CMakeLists.txt)
+endif()

@@ -3,6 +3,10 @@
 #include <QApplication>
 #include <cstdio>
 #include <QCheckBox>
+#include <QCursor>
+#include <QClipboard>
+#include <QMimeData>
+#include <QTimer>
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QDir>
@@ -20,6 +24,7 @@
 #include <QTextBrowser>
 #include <QToolBar>
 
+#include "BlockSearchPopup.h"
 #include "Commands.h"
 #include "NetScene.h"
 #include "NetView.h"
@@ -28,11 +33,30 @@
 #include "RunController.h"
 #include "ViewerWidget.h"
 #include "logicnet/BlockRegistry.h"
+#include "logicnet/Error.h"
 #include "logicnet/NetFile.h"
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <cctype>
+#include <map>
+
 namespace inet::designer {
+
+namespace {
+constexpr const char* kNetMime = "application/x-inet-net";
+
+/// `want` if no block has that name, otherwise its stem with the first free number ("load2").
+std::string freeName(const Net& net, const std::string& want) {
+  if (!net.blockByName(want)) return want;
+  std::string stem = want;
+  while (!stem.empty() && std::isdigit(static_cast<unsigned char>(stem.back()))) stem.pop_back();
+  if (stem.empty()) stem = want;
+  for (int k = 2;; ++k)
+    if (std::string c = stem + std::to_string(k); !net.blockByName(c)) return c;
+}
+}  // namespace
 
 QString demoDirectory() {
   QDir exe(QCoreApplication::applicationDirPath());
@@ -53,14 +77,32 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()) {
   runner_ = new RunController(this);
   buildDocks();
   buildMenus();
-  connect(scene_, &NetScene::requestLink, this, [this](Link l) { link(l); });
+  // The scene's requests come from inside its mouse handlers; each edit rebuilds the scene's
+  // items, so the edits run once the event is done.
+  connect(scene_, &NetScene::requestLink, this, [this](Link l) { QTimer::singleShot(0, this, [this, l] { link(l); }); });
+  connect(scene_, &NetScene::linkDroppedOnCanvas, this, [this](int block, QString port, QString typeId, QPointF at) {
+    QTimer::singleShot(0, this, [=, this] { openBlockSearch(at, block, port, typeId); });
+  });
+  connect(view_, &NetView::searchRequested, this, [this](QPointF at) { openBlockSearch(at); });
+  search_ = new BlockSearchPopup(this);
+  connect(search_, &BlockSearchPopup::chosen, this, [this](QString type) {
+    if (searchFromBlock_)
+      addLinkedBlock(type, searchAt_, searchFromBlock_, searchFromPort_);
+    else
+      addBlock(type, searchAt_);
+    searchFromBlock_ = 0;
+  });
+  connect(search_, &BlockSearchPopup::dismissed, this, [this] { searchFromBlock_ = 0; });
   connect(scene_, &NetScene::linkRefused, this, [this](QString why) { statusBar()->showMessage(tr("Link refused: ") + why, 8000); });
   connect(scene_, &NetScene::requestMove, this, [this](std::vector<std::pair<int, QPointF>> moves) {
-    bool changed = false;
-    for (auto& [id, p] : moves) changed = changed || net_->position(id) != std::pair{p.x(), p.y()};
-    if (!changed) return;
-    edit(tr("Move"), 1, [&] {
-      for (auto& [id, p] : moves) net_->setPosition(id, p.x(), p.y());
+    QTimer::singleShot(0, this, [this, moves] {
+      bool changed = false;
+      for (auto& [id, p] : moves) changed = changed || (net_->block(id) && net_->position(id) != std::pair{p.x(), p.y()});
+      if (!changed) return;
+      edit(tr("Move"), 1, [&] {
+        for (auto& [id, p] : moves)
+          if (net_->block(id)) net_->setPosition(id, p.x(), p.y());
+      });
     });
   });
   connect(scene_, &NetScene::portClicked, this, [this](int id, QString port) { showPort(id, port); });
@@ -80,6 +122,9 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()) {
 
 MainWindow::~MainWindow() {
   runner_->stop();
+  // The scene goes after the net: it must not report the loss of its items to this window.
+  disconnect(scene_, nullptr, this, nullptr);
+  scene_->setNet(nullptr);
   runner_->setNet(nullptr);
 }
 
@@ -93,7 +138,8 @@ void MainWindow::buildDocks() {
   };
   palette_ = new PaletteWidget;
   connect(palette_, &PaletteWidget::addBlock, this, [this](QString type) {
-    addBlock(type, view_->mapToScene(view_->viewport()->rect().center()));
+    int id = addBlock(type, freeSpot(view_->mapToScene(view_->viewport()->rect().center()) - QPointF(95, 40)));
+    if (BlockItem* b = scene_->blockItem(id)) view_->ensureVisible(b);
   });
   dock(tr("Blocks"), palette_, Qt::LeftDockWidgetArea);
   props_ = new PropertyWidget;
@@ -172,8 +218,21 @@ void MainWindow::buildMenus() {
   editMenu->addAction(undo);
   editMenu->addAction(redo);
   editMenu->addSeparator();
+  QAction* cut = editMenu->addAction(tr("Cu&t"), QKeySequence::Cut, this, [this] { cutSelection(); });
+  cut->setStatusTip(tr("Remove the selected blocks and put them, with the links among them, on the clipboard"));
+  QAction* copy = editMenu->addAction(tr("&Copy"), QKeySequence::Copy, this, [this] { copySelection(); });
+  copy->setStatusTip(tr("Put the selected blocks, with the links among them, on the clipboard as .inet text"));
+  QAction* paste = editMenu->addAction(tr("&Paste"), QKeySequence::Paste, this, [this] { pasteClipboard(); });
+  paste->setStatusTip(tr("Add the blocks on the clipboard, with new names, next to where they were"));
+  QAction* dup = editMenu->addAction(tr("D&uplicate"), QKeySequence(Qt::CTRL | Qt::Key_D), this, [this] { duplicateSelection(); });
+  dup->setStatusTip(tr("Add a copy of the selected blocks next to them"));
   QAction* del = editMenu->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
   del->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
+  editMenu->addAction(tr("&Add block at the cursor (Tab on the canvas)"), this, [this] {
+    QPoint at = view_->viewport()->mapFromGlobal(QCursor::pos());
+    if (!view_->viewport()->rect().contains(at)) at = view_->viewport()->rect().center();
+    openBlockSearch(view_->mapToScene(at));
+  });
   editMenu->addAction(tr("Find &block..."), QKeySequence(Qt::CTRL | Qt::Key_F), this, [this] {
     palette_->filterEdit()->setFocus();
     palette_->filterEdit()->selectAll();
@@ -318,7 +377,13 @@ bool MainWindow::edit(const QString& what, int mergeId, const std::function<void
     return false;
   }
   std::string before = saveNetToString(*net_);
-  change();  // may throw; then nothing was recorded
+  try {
+    change();
+  } catch (...) {
+    // Nothing is recorded, and a change that failed half-way is taken back.
+    if (saveNetToString(*net_) != before) applyText(before);
+    throw;
+  }
   std::string after = saveNetToString(*net_);
   if (after == before) return false;
   undo_.push(new NetEditCommand(what, before, after, mergeId, [this](const std::string& t) { applyText(t); }));
@@ -365,6 +430,179 @@ QString MainWindow::setParam(int blockId, const QString& param, const QString& v
   }
   if (why.isEmpty() && live_ && live_->isChecked()) runNet();
   return why;
+}
+
+int MainWindow::addLinkedBlock(const QString& type, QPointF pos, int fromBlock, const QString& fromPort) {
+  Block* from = net_->block(fromBlock);
+  if (!from) return 0;
+  int id = 0;
+  try {
+    edit(tr("Add %1 linked to %2.%3").arg(type, QString::fromStdString(from->name()), fromPort), -1, [&] {
+      id = net_->addBlock(type.toStdString());
+      net_->setPosition(id, pos.x(), pos.y() - 38);  // its first input about where the link was dropped
+      for (const PortSpec& p : net_->block(id)->inputs()) {
+        Link l{fromBlock, fromPort.toStdString(), id, p.name, false};
+        if (net_->checkLink(l).empty() && net_->connect(l).empty()) return;
+      }
+      throw Error("no input of " + type.toStdString() + " accepts " + from->name() + "." + fromPort.toStdString());
+    });
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
+    return 0;
+  }
+  scene_->selectBlocks({id});
+  return id;
+}
+
+QPointF MainWindow::freeSpot(QPointF pos) const {
+  for (int tries = 0; tries < 200; ++tries) {
+    QRectF want(pos - QPointF(30, 30), QSizeF(190 + 60, 90 + 60));
+    bool taken = false;
+    for (int id : net_->blockIds())
+      if (BlockItem* b = scene_->blockItem(id); b && b->sceneBoundingRect().intersects(want)) taken = true;
+    if (!taken) return pos;
+    pos.rx() += 250;
+  }
+  return pos;
+}
+
+std::string MainWindow::selectionText() const {
+  std::vector<int> ids = scene_->selectedBlocks();
+  if (ids.empty()) return {};
+  std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
+  std::unique_ptr<Net> part = loadNetFromString(saveNetToString(*net_), "selection.inet", base);
+  for (int id : part->blockIds())
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) part->removeBlock(id);
+  part->setDescription({});
+  part->setDesignerState({});
+  return saveNetToString(*part);
+}
+
+std::vector<int> MainWindow::pasteText(const std::string& text, QPointF offset, const QString& what) {
+  std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
+  std::unique_ptr<Net> part;
+  try {
+    part = loadNetFromString(text, "clipboard", base);
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("The clipboard holds no ImageNets blocks: ") + QString::fromStdString(e.what()), 8000);
+    return {};
+  }
+  if (part->blockCount() == 0) {
+    statusBar()->showMessage(tr("The clipboard holds no ImageNets blocks"), 8000);
+    return {};
+  }
+  for (int id : part->blockIds())
+    if (isPlaceholder(*part->block(id))) {
+      statusBar()->showMessage(tr("Cannot paste '%1': no loaded plug-in provides %2")
+                                   .arg(QString::fromStdString(part->block(id)->name()), QString::fromStdString(part->block(id)->type())),
+                               8000);
+      return {};
+    }
+  std::map<int, int> ids;  // id on the clipboard -> id in the net
+  try {
+    edit(what, -1, [&] {
+      for (int old : part->blockIds()) {
+        const Block* b = part->block(old);
+        int id = net_->addBlock(b->type(), freeName(*net_, b->name()));
+        Block* copy = net_->block(id);
+        for (const ParamSpec& p : b->params()) copy->setParamText(p.name, formatParam(b->paramValue(p.name)));
+        auto [x, y] = part->position(old);
+        net_->setPosition(id, x + offset.x(), y + offset.y());
+        ids[old] = id;
+      }
+      for (FeedbackRule r : part->feedbackRules()) {
+        r.block = ids.at(r.block);
+        for (FeedbackParam& p : r.params)
+          if (p.block) p.block = ids.at(p.block);
+        if (std::string why = net_->setFeedback(r); !why.empty()) throw Error(why);
+      }
+      for (Link l : part->links()) {
+        l.fromBlock = ids.at(l.fromBlock);
+        l.toBlock = ids.at(l.toBlock);
+        if (std::string why = net_->connect(l); !why.empty()) throw Error(why);
+      }
+    });
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Cannot paste: ") + QString::fromStdString(e.what()), 8000);
+    return {};
+  }
+  std::vector<int> added;
+  for (auto& [old, id] : ids) added.push_back(id);
+  scene_->selectBlocks(added);
+  selectionChanged();
+  statusBar()->showMessage(tr("%1: %n block(s)", nullptr, static_cast<int>(added.size())).arg(what), 5000);
+  return added;
+}
+
+void MainWindow::copySelection() {
+  std::string text = selectionText();
+  if (text.empty()) {
+    statusBar()->showMessage(tr("Select the blocks to copy first"), 5000);
+    return;
+  }
+  auto* m = new QMimeData;
+  m->setData(kNetMime, QByteArray::fromStdString(text));
+  m->setText(QString::fromStdString(text));
+  QGuiApplication::clipboard()->setMimeData(m);
+  lastClip_ = text;
+  pasteCount_ = 0;
+  statusBar()->showMessage(tr("Copied %n block(s)", nullptr, static_cast<int>(scene_->selectedBlocks().size())), 5000);
+}
+
+void MainWindow::cutSelection() {
+  if (runner_->isRunning()) {
+    statusBar()->showMessage(tr("Stop the run before editing the net"), 5000);
+    return;
+  }
+  std::vector<int> ids = scene_->selectedBlocks();
+  copySelection();
+  if (ids.empty()) return;
+  pasteCount_ = -1;  // the first paste puts the blocks back where they were
+  edit(tr("Cut"), -1, [&] {
+    for (int id : ids) net_->removeBlock(id);
+  });
+}
+
+void MainWindow::pasteClipboard() {
+  const QMimeData* m = QGuiApplication::clipboard()->mimeData();
+  std::string text;
+  if (m && m->hasFormat(kNetMime))
+    text = m->data(kNetMime).toStdString();
+  else if (m && m->hasText())
+    text = m->text().toStdString();
+  if (text.empty()) {
+    statusBar()->showMessage(tr("The clipboard is empty"), 5000);
+    return;
+  }
+  if (text == lastClip_) {
+    ++pasteCount_;
+  } else {
+    lastClip_ = text;
+    pasteCount_ = 1;
+  }
+  pasteText(text, QPointF(40, 40) * pasteCount_, tr("Paste"));
+}
+
+void MainWindow::duplicateSelection() {
+  std::string text = selectionText();
+  if (text.empty()) {
+    statusBar()->showMessage(tr("Select the blocks to duplicate first"), 5000);
+    return;
+  }
+  pasteText(text, QPointF(40, 40), tr("Duplicate"));
+}
+
+void MainWindow::openBlockSearch(QPointF scenePos, int fromBlock, const QString& fromPort, const QString& typeId) {
+  if (runner_->isRunning()) {
+    statusBar()->showMessage(tr("Stop the run before editing the net"), 5000);
+    return;
+  }
+  searchAt_ = scenePos;
+  searchFromBlock_ = fromBlock;
+  searchFromPort_ = fromPort;
+  QPoint at = view_->viewport()->mapToGlobal(view_->mapFromScene(scenePos));
+  search_->open(at, typeId.toStdString());
+  if (fromBlock) statusBar()->showMessage(tr("Choose a block that takes %1 (%2)").arg(fromPort, typeId), 8000);
 }
 
 void MainWindow::deleteSelection() {

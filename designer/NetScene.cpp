@@ -141,6 +141,8 @@ void BlockItem::paint(QPainter* p, const QStyleOptionGraphicsItem* opt, QWidget*
   p->drawText(QRectF(8, height_ - 15, width_ - 16, 13), Qt::AlignLeft | Qt::AlignVCenter, foot);
 }
 
+QPointF BlockItem::badgeCentre() const { return {width_ - 11, kHeader / 2}; }
+
 void BlockItem::setStatus(BlockStatus s, qint64 ns) {
   status_ = s;
   if (s != BlockStatus::Running) ns_ = ns;
@@ -170,7 +172,11 @@ void BlockItem::mouseReleaseEvent(QGraphicsSceneMouseEvent* e) {
 
 // ---- NetScene ------------------------------------------------------------------------------
 
-NetScene::NetScene(QObject* parent) : QGraphicsScene(parent) { setBackgroundBrush(QColor("#1e1e1e")); }
+NetScene::NetScene(QObject* parent) : QGraphicsScene(parent) {
+  setBackgroundBrush(QColor("#1e1e1e"));
+  // A fixed, large canvas: adding or removing a block never scrolls the view.
+  setSceneRect(-20000, -20000, 40000, 40000);
+}
 
 void NetScene::setNet(const Net* net) {
   dragFrom_ = nullptr;
@@ -188,6 +194,18 @@ void NetScene::setNet(const Net* net) {
     blocks_[id] = item;
   }
   drawLinks();
+}
+
+void NetScene::sync() {
+  std::vector<int> keep = selectedBlocks();
+  setNet(net_);
+  selectBlocks(keep);
+}
+
+void NetScene::selectBlocks(const std::vector<int>& ids) {
+  clearSelection();
+  for (int id : ids)
+    if (BlockItem* b = blockItem(id)) b->setSelected(true);
 }
 
 BlockItem* NetScene::blockItem(int id) const {
@@ -261,6 +279,8 @@ void NetScene::mouseMoveEvent(QGraphicsSceneMouseEvent* e) {
 
 void NetScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* e) {
   if (dragFrom_) {
+    // The port that started the drag grabbed the mouse; let go of it before the scene changes.
+    if (QGraphicsItem* g = mouseGrabberItem()) g->ungrabMouse();
     endLink(e->scenePos());
     return;
   }
@@ -281,7 +301,12 @@ void NetScene::endLink(QPointF at) {
   for (QGraphicsItem* it : items(at))
     if (auto* p = dynamic_cast<PortItem*>(it); p && p->isInput()) target = p;
   if (!target) {
-    // a short click on an output only selects it for the viewer
+    // A short click on an output only selects it for the viewer; a drag that ends on empty
+    // canvas asks which block to add there, linked to this output.
+    QLineF drag(from->anchor(), at);
+    if (drag.length() > 12 && items(at).isEmpty())
+      emit linkDroppedOnCanvas(from->block()->blockId(), QString::fromStdString(from->name()),
+                               QString::fromStdString(from->typeId()), at);
     return;
   }
   Link l{from->block()->blockId(), from->name(), target->block()->blockId(), target->name(),

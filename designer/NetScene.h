@@ -28,6 +28,8 @@ class PortItem : public QGraphicsItem {
     highlight_ = h;
     update();
   }
+  /// While a link is dragged: 1 this input can take it, -1 it cannot, 0 no drag.
+  int highlight() const { return highlight_; }
 
  protected:
   void mousePressEvent(QGraphicsSceneMouseEvent* e) override;
@@ -48,6 +50,9 @@ class BlockItem : public QGraphicsItem {
   void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override;
   int blockId() const { return id_; }
   void setStatus(BlockStatus s, qint64 ns);
+  BlockStatus status() const { return status_; }
+  /// The centre of the status badge, in item coordinates.
+  QPointF badgeCentre() const;
   PortItem* port(bool input, const std::string& name) const;
   const std::vector<PortItem*>& ports() const { return ports_; }
 
@@ -72,8 +77,10 @@ class NetScene : public QGraphicsScene {
   explicit NetScene(QObject* parent = nullptr);
   /// Shows `net` (rebuilding every item); nullptr clears.
   void setNet(const Net* net);
-  /// Re-reads the net after an edit.
-  void sync() { setNet(net_); }
+  /// Re-reads the net after an edit, keeping the selection of blocks that are still there.
+  void sync();
+  /// Selects exactly the blocks `ids`.
+  void selectBlocks(const std::vector<int>& ids);
   BlockItem* blockItem(int id) const;
   std::vector<int> selectedBlocks() const;
   void setStatus(int id, BlockStatus s, qint64 ns);
@@ -86,6 +93,8 @@ class NetScene : public QGraphicsScene {
  signals:
   void requestLink(Link link);
   void linkRefused(QString why);
+  /// A link drag from output `port` of `blockId` (of data type `typeId`) ended on empty canvas.
+  void linkDroppedOnCanvas(int blockId, QString port, QString typeId, QPointF scenePos);
   void requestMove(std::vector<std::pair<int, QPointF>> moves);
   void portClicked(int blockId, QString port);
   void blockMoved();

@@ -1,6 +1,8 @@
 #include "NetView.h"
 
+#include <QCursor>
 #include <QDragEnterEvent>
+#include <QKeyEvent>
 #include <QMimeData>
 #include <QScrollBar>
 #include <QWheelEvent>
@@ -21,6 +23,21 @@ void NetView::frameAll() {
   if (r.isEmpty()) r = QRectF(-200, -150, 400, 300);
   fitInView(r, Qt::KeepAspectRatio);
   if (transform().m11() > 1.5) setTransform(QTransform::fromScale(1.5, 1.5));
+  centerOn(r.center());
+}
+
+bool NetView::event(QEvent* e) {
+  // Tab would move the keyboard focus to the next widget; on the canvas it opens the search.
+  if (e->type() == QEvent::KeyPress) {
+    auto* k = static_cast<QKeyEvent*>(e);
+    if (k->key() == Qt::Key_Tab && !(k->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::ShiftModifier))) {
+      QPoint at = viewport()->mapFromGlobal(QCursor::pos());
+      if (!viewport()->rect().contains(at)) at = viewport()->rect().center();
+      emit searchRequested(mapToScene(at));
+      return true;
+    }
+  }
+  return QGraphicsView::event(e);
 }
 
 void NetView::wheelEvent(QWheelEvent* e) {

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "logicnet/BlockRegistry.h"
+#include "logicnet/Types.h"
 
 namespace inet::designer {
 
@@ -24,7 +25,9 @@ class BlockTree : public QTreeWidget {
   QStringList mimeTypes() const override { return {"application/x-inet-block"}; }
 };
 
-bool matches(const BlockInfo& b, const QString& f) {
+}  // namespace
+
+bool blockMatches(const BlockInfo& b, const QString& f) {
   if (f.isEmpty()) return true;
   auto has = [&](const std::string& s) { return QString::fromStdString(s).contains(f, Qt::CaseInsensitive); };
   if (f.startsWith("in:") || f.startsWith("out:")) {
@@ -36,7 +39,22 @@ bool matches(const BlockInfo& b, const QString& f) {
   }
   return has(b.type) || has(b.description);
 }
-}  // namespace
+
+int matchRank(const BlockInfo& b, const QString& f) {
+  if (!blockMatches(b, f)) return -1;
+  QString name = QString::fromStdString(b.name()), t = f.trimmed();
+  if (t.isEmpty() || t.startsWith("in:") || t.startsWith("out:")) return 3;
+  if (name.compare(t, Qt::CaseInsensitive) == 0 || QString::fromStdString(b.type).compare(t, Qt::CaseInsensitive) == 0) return 0;
+  if (name.startsWith(t, Qt::CaseInsensitive)) return 1;
+  if (name.contains(t, Qt::CaseInsensitive)) return 2;
+  return 3;
+}
+
+bool hasInputAccepting(const BlockInfo& b, const std::string& typeId) {
+  for (const PortSpec& p : b.inputs)
+    if (TypeRegistry::instance().accepts(p.type, typeId)) return true;
+  return false;
+}
 
 PaletteWidget::PaletteWidget(QWidget* parent) : QWidget(parent) {
   auto* lay = new QVBoxLayout(this);
@@ -51,6 +69,9 @@ PaletteWidget::PaletteWidget(QWidget* parent) : QWidget(parent) {
   lay->addWidget(filter_);
   lay->addWidget(tree_);
   connect(filter_, &QLineEdit::textChanged, this, [this] { applyFilter(); });
+  connect(filter_, &QLineEdit::returnPressed, this, [this] {
+    if (QString best = bestMatch(); !best.isEmpty()) emit addBlock(best);
+  });
   connect(tree_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* it, int) {
     QString t = it->data(0, Qt::UserRole).toString();
     if (!t.isEmpty()) emit addBlock(t);
@@ -86,7 +107,7 @@ void PaletteWidget::applyFilter() {
     for (int k = 0; k < cat->childCount(); ++k) {
       QTreeWidgetItem* it = cat->child(k);
       const BlockInfo* b = BlockRegistry::global().find(it->data(0, Qt::UserRole).toString().toStdString());
-      bool ok = b && matches(*b, f);
+      bool ok = b && blockMatches(*b, f);
       it->setHidden(!ok);
       shown += ok;
     }
@@ -103,6 +124,25 @@ QStringList PaletteWidget::visibleTypes() const {
       if (!it->isHidden()) out << it->data(0, Qt::UserRole).toString();
     }
   return out;
+}
+
+}  // namespace inet::designer
+
+namespace inet::designer {
+
+QString PaletteWidget::bestMatch() const {
+  QString best;
+  int bestRank = 99;
+  QString f = filter_->text().trimmed();
+  for (const QString& t : visibleTypes()) {
+    const BlockInfo* b = BlockRegistry::global().find(t.toStdString());
+    int r = b ? matchRank(*b, f) : -1;
+    if (r >= 0 && r < bestRank) {
+      best = t;
+      bestRank = r;
+    }
+  }
+  return best;
 }
 
 }  // namespace inet::designer

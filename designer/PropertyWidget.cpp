@@ -27,7 +27,20 @@ PropertyWidget::PropertyWidget(QWidget* parent) : QWidget(parent) {
 }
 
 void PropertyWidget::setBlock(const Block* block) {
-  while (form_->rowCount() > 0) form_->removeRow(0);
+  // The editors go later: this is often called from one of their own signals.
+  while (form_->rowCount() > 0) {
+    QFormLayout::TakeRowResult row = form_->takeRow(0);
+    for (QLayoutItem* item : {row.labelItem, row.fieldItem}) {
+      if (!item) continue;
+      if (QWidget* w = item->widget()) {
+        w->hide();
+        w->setObjectName(QString());
+        for (QWidget* c : w->findChildren<QWidget*>()) c->setObjectName(QString());
+        w->deleteLater();
+      }
+      delete item;
+    }
+  }
   blockId_ = block ? block->id() : 0;
   if (!block) {
     title_->setText(tr("Select a block to edit its parameters."));
@@ -37,6 +50,7 @@ void PropertyWidget::setBlock(const Block* block) {
                                                            QString::fromStdString(block->type()).toHtmlEscaped()));
   int id = block->id();
   auto* name = new QLineEdit(QString::fromStdString(block->name()));
+  name->setObjectName("name");
   name->setToolTip(tr("Unique name of the block in the net: letters, digits, '_' and '-'"));
   connect(name, &QLineEdit::editingFinished, this, [this, id, name] { emit renamed(id, name->text()); });
   form_->addRow(tr("name"), name);
@@ -94,6 +108,7 @@ void PropertyWidget::setBlock(const Block* block) {
         auto* h = new QHBoxLayout(w);
         h->setContentsMargins(0, 0, 0, 0);
         auto* e = new QLineEdit(QString::fromStdString(std::get<std::string>(v)));
+        e->setObjectName("param-" + pname);
         h->addWidget(e);
         connect(e, &QLineEdit::editingFinished, this, [this, id, pname, e] { emit paramEdited(id, pname, e->text()); });
         if (p.kind == ParamKind::Path) {
@@ -114,6 +129,7 @@ void PropertyWidget::setBlock(const Block* block) {
       }
     }
     editor->setToolTip(tip);
+    editor->setObjectName("param-" + pname);
     auto* label = new QLabel(pname);
     label->setToolTip(tip);
     form_->addRow(label, editor);

@@ -1,0 +1,39 @@
+# QTest GUI tests of the Designer: real widgets driven by mouse and keyboard events, under Xvfb
+# (the offscreen platform cannot create OpenGL widgets). One ctest test per test function.
+# Read with include() at the end of the top-level directory (see designer/CMakeLists.txt), so
+# paths are spelled out.
+if(TARGET inet_designer_gui_tests OR NOT TARGET imagenet_designer_lib)
+  return()
+endif()
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+set(INET_GUI_TEST_DIR ${PROJECT_BINARY_DIR}/tests/gui)
+
+add_executable(inet_designer_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerGui.cpp)
+set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(inet_designer_gui_tests PRIVATE imagenet_designer_lib Qt6::Test opencv_imgproc opencv_imgcodecs)
+target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+inet_set_warnings(inet_designer_gui_tests)
+add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation)
+
+set(INET_GUI_TESTS
+  buildTable4NetWithMouseAndKeyboard
+  undoEverythingThenRedoEverything
+  saveReopenIsByteForByte
+  refusedLinkSaysWhy
+  failingBlockShowsMessageAndBadge
+  guiStaysResponsiveDuringLongRun
+  copyPasteKeepsInnerLinks
+  cutPasteRestores
+  duplicateLeavesClipboard
+  deleteRemovesBlocksWithLinks
+  pasteRefusesForeignText
+  tabOpensSearchAtCursor
+  linkDroppedOnCanvasOffersMatchingBlocks)
+foreach(t ${INET_GUI_TESTS})
+  add_test(NAME Gui.Designer.${t}
+    COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:inet_designer_gui_tests> ${t})
+  set_tests_properties(Gui.Designer.${t} PROPERTIES TIMEOUT 180
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins;XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config;XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime")
+endforeach()
+file(MAKE_DIRECTORY ${INET_GUI_TEST_DIR}/runtime)
+file(CHMOD ${INET_GUI_TEST_DIR}/runtime PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)

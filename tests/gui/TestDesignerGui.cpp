@@ -1,0 +1,594 @@
+// The Designer driven like a user drives it: key strokes into the palette search, the property
+// editors and the block search, mouse drags between ports on the canvas, shortcuts. Results are
+// checked against plain OpenCV on the same image, against the demo net of the same task and
+// against the net's own file format.
+
+#include <QApplication>
+#include <QClipboard>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMimeData>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "BlockSearchPopup.h"
+#include "MainWindow.h"
+#include "NetScene.h"
+#include "NetView.h"
+#include "PaletteWidget.h"
+#include "PropertyWidget.h"
+#include "RunController.h"
+#include "ViewerWidget.h"
+#include "logicnet/BlockRegistry.h"
+#include "logicnet/NetFile.h"
+#include "logicnet/PluginManager.h"
+#include "logicnet/Types.h"
+
+using namespace inet;
+using namespace inet::designer;
+
+namespace {
+const QString kFruits = "/usr/share/doc/opencv-doc/examples/data/fruits.jpg";
+
+/// Ids of `net` that are not in `before`.
+std::vector<int> newIds(const Net& net, const std::vector<int>& before) {
+  std::vector<int> out;
+  for (int id : net.blockIds())
+    if (std::find(before.begin(), before.end(), id) == before.end()) out.push_back(id);
+  return out;
+}
+}  // namespace
+
+class DesignerGui : public QObject {
+  Q_OBJECT
+
+  std::unique_ptr<MainWindow> w_;
+  struct Table4 {
+    int load = 0, gray = 0, thr = 0;
+  };
+
+  QWidget* viewport() const { return w_->view()->viewport(); }
+  QPoint toView(QPointF scene) const { return w_->view()->mapFromScene(scene); }
+  static void settle(int ms = 30) { QTest::qWait(ms); }
+
+  QPoint portAt(int block, bool input, const std::string& port) const {
+    BlockItem* b = w_->scene()->blockItem(block);
+    if (!b) return {};
+    PortItem* p = b->port(input, port);
+    return p ? toView(p->anchor()) : QPoint();
+  }
+  QPoint headerAt(int block) const {
+    BlockItem* b = w_->scene()->blockItem(block);
+    return b ? toView(b->mapToScene(QPointF(60, 11))) : QPoint();
+  }
+
+  /// Types `text` into the palette search and presses Enter; returns the id of the new block.
+  int addFromPalette(const QString& text) {
+    QLineEdit* f = w_->palette()->filterEdit();
+    QTest::mouseClick(f, Qt::LeftButton);
+    QTest::keyClick(f, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(f, text);
+    std::vector<int> before = w_->net()->blockIds();
+    QTest::keyClick(f, Qt::Key_Return);
+    settle();
+    std::vector<int> added = newIds(*w_->net(), before);
+    return added.size() == 1 ? added.front() : 0;
+  }
+
+  template <class T>
+  T* editor(const QString& name) const {
+    for (T* c : w_->properties()->findChildren<T*>(name))
+      if (c->isVisible()) return c;
+    return nullptr;
+  }
+
+  /// Clicks into `e`, replaces its text by `text` and presses Enter.
+  static void typeInto(QWidget* e, const QString& text) {
+    QTest::mouseClick(e, Qt::LeftButton);
+    QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(e, text);
+    QTest::keyClick(e, Qt::Key_Return);
+    settle();
+  }
+
+  /// Presses on `from`, drags over the canvas in steps and releases on `to`.
+  void drag(QPoint from, QPoint to, const std::function<void()>& whileDragging = {}) {
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, from);
+    for (int k = 1; k <= 6; ++k) QTest::mouseMove(viewport(), from + (to - from) * k / 6);
+    if (whileDragging) whileDragging();
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, to);
+    settle();
+  }
+
+  void clickBlock(int id, Qt::KeyboardModifiers mods = {}) {
+    QTest::mouseClick(viewport(), Qt::LeftButton, mods, headerAt(id));
+    settle();
+  }
+
+  void key(int k, Qt::KeyboardModifiers mods = {}) {
+    QTest::keyClick(w_->view(), static_cast<Qt::Key>(k), mods);
+    settle();
+  }
+
+  /// The paper's Table 4 net, built with the palette, the property editor and the canvas.
+  Table4 buildTable4() {
+    Table4 t;
+    t.load = addFromPalette("LoadImage");
+    if (!t.load) return {};
+    typeInto(editor<QLineEdit>("name"), "load");
+    typeInto(editor<QLineEdit>("param-path"), kFruits);
+    t.gray = addFromPalette("ConvertColor");
+    if (!t.gray) return {};
+    typeInto(editor<QLineEdit>("name"), "gray");
+    t.thr = addFromPalette("Threshold");
+    if (!t.thr) return {};
+    typeInto(editor<QLineEdit>("name"), "threshold");
+    typeInto(editor<QDoubleSpinBox>("param-value"), "97");
+    key(Qt::Key_F);  // frame all
+    drag(portAt(t.load, false, "image"), portAt(t.gray, true, "image"));
+    drag(portAt(t.gray, false, "image"), portAt(t.thr, true, "image"));
+    return t;
+  }
+
+  bool run() {
+    QSignalSpy done(w_.get(), &MainWindow::runFinished);
+    QTest::keyClick(w_.get(), Qt::Key_F5);
+    return done.wait(60000);
+  }
+
+  QString status() const { return w_->statusBar()->currentMessage(); }
+
+ private slots:
+  void initTestCase() {
+    QApplication::setApplicationName("ImageNet Designer tests");
+    QApplication::setOrganizationName("ImageNets");
+    qApp->setProperty("inetQuitting", true);  // closing never asks to save
+    PluginManager::loadGlobalOnce();
+    QVERIFY2(BlockRegistry::global().find("IO/LoadImage"), "the io plug-in is not loaded");
+    QVERIFY2(BlockRegistry::global().find("Test/Sleep"), "the test plug-in is not loaded (INET_PLUGIN_PATH)");
+    QVERIFY(QFile::exists(kFruits));
+  }
+
+  void init() {
+    w_ = std::make_unique<MainWindow>();
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+    w_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+  }
+
+  void cleanup() {
+    if (w_) {
+      w_->runner()->stop();
+      w_->close();
+      w_.reset();
+    }
+    QApplication::clipboard()->clear();
+  }
+
+  // a. The net of the paper's Table 4, built from an empty Designer; its run shows OpenCV's pixels.
+  void buildTable4NetWithMouseAndKeyboard() {
+    QCOMPARE(w_->net()->blockCount(), std::size_t(0));
+    Table4 t = buildTable4();
+    QVERIFY(t.load && t.gray && t.thr);
+    const Net& n = *w_->net();
+    QCOMPARE(n.block(t.load)->type(), std::string("IO/LoadImage"));
+    QCOMPARE(n.block(t.gray)->type(), std::string("Color/ConvertColor"));
+    QCOMPARE(n.block(t.thr)->type(), std::string("Segmentation/Threshold"));
+
+    // The same blocks, parameters and links as the demo net of the task (with value 97).
+    auto demo = loadNet(QString(INET_SOURCE_DIR "/nets/gray-threshold.inet").toStdString());
+    demo->setParamText("threshold.value", "97");
+    for (const char* name : {"load", "gray", "threshold"}) {
+      const Block* a = n.blockByName(name);
+      const Block* b = demo->blockByName(name);
+      QVERIFY2(a && b, name);
+      QCOMPARE(a->type(), b->type());
+      for (const ParamSpec& p : b->params())
+        QCOMPARE(formatParam(a->paramValue(p.name)), formatParam(b->paramValue(p.name)));
+    }
+    QCOMPARE(n.links().size(), demo->links().size());
+    for (const Link& l : demo->links()) {
+      const Link* mine = n.linkInto(n.blockByName(demo->block(l.toBlock)->name())->id(), l.toPort);
+      QVERIFY(mine);
+      QCOMPARE(n.block(mine->fromBlock)->name(), demo->block(l.fromBlock)->name());
+      QCOMPARE(mine->fromPort, l.fromPort);
+    }
+
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    for (int id : {t.load, t.gray, t.thr}) QCOMPARE(w_->scene()->blockItem(id)->status(), BlockStatus::Done);
+    // A click on the threshold's output shows it in the viewer.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(t.thr, false, "image"));
+    settle();
+    QVERIFY2(w_->viewer()->title().startsWith("threshold.image"), qPrintable(w_->viewer()->title()));
+
+    cv::Mat gray, ref;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, ref, 97, 255, cv::THRESH_BINARY);
+    const QImage& shown = w_->viewer()->image();
+    QCOMPARE(shown.size(), QSize(ref.cols, ref.rows));
+    int differ = 0;
+    for (int y = 0; y < ref.rows; ++y)
+      for (int x = 0; x < ref.cols; ++x) {
+        QRgb p = shown.pixel(x, y);
+        int v = ref.at<uchar>(y, x);
+        differ += qRed(p) != v || qGreen(p) != v || qBlue(p) != v;
+      }
+    qInfo("viewer %dx%d, %d of %d pixels differ from OpenCV, %d are white", shown.width(), shown.height(), differ,
+          ref.rows * ref.cols, cv::countNonZero(ref));
+    QCOMPARE(differ, 0);
+    QVERIFY(cv::countNonZero(ref) > 0 && cv::countNonZero(ref) < ref.rows * ref.cols);
+  }
+
+  // b. Ctrl+Z back to the empty net, Ctrl+Shift+Z forward to the same net.
+  void undoEverythingThenRedoEverything() {
+    Table4 t = buildTable4();
+    QVERIFY(t.thr);
+    const std::string built = saveNetToString(*w_->net());
+    QUndoStack* u = w_->undoStack();
+    QStringList steps;
+    for (int i = 0; i < u->count(); ++i) steps << u->text(i);
+    qInfo("undo steps: %s", qPrintable(steps.join(" | ")));
+    // 3 adds, the renames that changed a name, the path, the threshold value, 2 links: one step each.
+    QCOMPARE(steps.filter(QRegularExpression("^Add ")).size(), 3);
+    QCOMPARE(steps.filter("Link").size(), 2);
+    QCOMPARE(steps.filter(QRegularExpression("^Set (load.path|threshold.value)$")).size(), 2);
+    QCOMPARE(u->count(), 7 + static_cast<int>(steps.filter("Rename").size()));
+    for (int k = 0; k < 50 && u->canUndo(); ++k) key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(!u->canUndo());
+    QCOMPARE(w_->net()->blockCount(), std::size_t(0));
+    QVERIFY(w_->net()->links().empty());
+    QVERIFY(w_->scene()->items().isEmpty());
+    for (int k = 0; k < 50 && u->canRedo(); ++k) key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(!u->canRedo());
+    QCOMPARE(saveNetToString(*w_->net()), built);
+    QVERIFY(w_->scene()->blockItem(t.thr));
+  }
+
+  // c. Save, reopen: the file is the canonical text of the net, and so is a save of the reopened net.
+  void saveReopenIsByteForByte() {
+    Table4 t = buildTable4();
+    QVERIFY(t.thr);
+    const std::string original = saveNetToString(*w_->net());
+    QTemporaryDir dir;
+    QString first = dir.filePath("table4.inet"), second = dir.filePath("again.inet");
+    QVERIFY(w_->saveFile(first));
+    QVERIFY(!w_->windowTitle().contains('*'));
+    QVERIFY(w_->openFile(first, true));
+    QCOMPARE(w_->net()->blockCount(), std::size_t(3));
+    QVERIFY(w_->saveFile(second));
+    QFile a(first), b(second);
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    QByteArray bytesA = a.readAll(), bytesB = b.readAll();
+    QCOMPARE(bytesA, QByteArray::fromStdString(original));
+    QCOMPARE(bytesB, bytesA);
+  }
+
+  // d. An image output dragged onto a double input: no link, and the status bar says why.
+  void refusedLinkSaysWhy() {
+    int load = addFromPalette("LoadImage");
+    int add = addFromPalette("Test/Add");
+    QVERIFY(load && add);
+    QCOMPARE(w_->net()->block(add)->type(), std::string("Test/Add"));
+    key(Qt::Key_F);
+    int steps = w_->undoStack()->count();
+    int highlight = 0;
+    drag(portAt(load, false, "image"), portAt(add, true, "a"),
+         [&] { highlight = w_->scene()->blockItem(add)->port(true, "a")->highlight(); });
+    QCOMPARE(highlight, -1);  // darkened while dragging
+    QVERIFY(w_->net()->links().empty());
+    QCOMPARE(w_->undoStack()->count(), steps);
+    QString why = status();
+    qInfo("status bar: %s", qPrintable(why));
+    QVERIFY2(why.startsWith("Link refused") && why.contains("image") && why.contains("double"), qPrintable(why));
+    // After the refusal the canvas still works: the block can be dragged away.
+    QPointF before = w_->scene()->blockItem(add)->pos();
+    drag(headerAt(add), headerAt(add) + QPoint(0, 80));
+    QVERIFY(w_->scene()->blockItem(add)->pos().y() > before.y() + 20);
+  }
+
+  // e. LoadImage of a missing file: its message in the event log, the red badge on its block.
+  void failingBlockShowsMessageAndBadge() {
+    int load = addFromPalette("LoadImage");
+    QVERIFY(load);
+    const QString missing = "/no/such/folder/missing.png";
+    typeInto(editor<QLineEdit>("param-path"), missing);
+    QCOMPARE(formatParam(w_->net()->block(load)->paramValue("path")), missing.toStdString());
+    QVERIFY(run());
+    settle(100);
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Failed);
+    BlockItem* item = w_->scene()->blockItem(load);
+    QCOMPARE(item->status(), BlockStatus::Failed);
+    QTableWidget* log = w_->logTable();
+    int found = -1;
+    for (int r = 0; r < log->rowCount(); ++r)
+      if (log->item(r, 3)->text().contains(missing) && log->item(r, 1)->text() == "error") found = r;
+    QVERIFY2(found >= 0, "no error naming the file in the event log");
+    qInfo("event log: [%s] %s: %s", qPrintable(log->item(found, 1)->text()), qPrintable(log->item(found, 2)->text()),
+          qPrintable(log->item(found, 3)->text()));
+    QCOMPARE(log->item(found, 2)->data(Qt::UserRole).toInt(), load);
+    // The badge as drawn on the screen is red.
+    QImage screen = viewport()->grab().toImage();
+    QPoint badge = toView(item->mapToScene(item->badgeCentre())) * screen.devicePixelRatio();
+    QColor c = screen.pixelColor(badge);
+    qInfo("badge pixel %s", qPrintable(c.name()));
+    QColor red("#e53935");
+    QVERIFY2(std::abs(c.red() - red.red()) < 12 && std::abs(c.green() - red.green()) < 12 && std::abs(c.blue() - red.blue()) < 12,
+             qPrintable(c.name()));
+  }
+
+  // f. A run of 1.5 s (Test/Sleep) off the GUI thread: the event loop keeps ticking every 10 ms.
+  void guiStaysResponsiveDuringLongRun() {
+    int sleep = addFromPalette("Test/Sleep");
+    QVERIFY(sleep);
+    typeInto(editor<QSpinBox>("param-ms"), "1500");
+    QCOMPARE(formatParam(w_->net()->block(sleep)->paramValue("ms")), std::string("1500"));
+    QElapsedTimer clock, total;
+    qint64 last = 0, worst = 0;
+    int ticks = 0;
+    QTimer timer;
+    timer.setTimerType(Qt::PreciseTimer);
+    connect(&timer, &QTimer::timeout, this, [&] {
+      qint64 now = clock.nsecsElapsed();
+      worst = std::max(worst, now - last);
+      last = now;
+      ++ticks;
+    });
+    QSignalSpy done(w_.get(), &MainWindow::runFinished);
+    clock.start();
+    timer.start(10);
+    total.start();
+    QTest::keyClick(w_.get(), Qt::Key_F5);
+    QVERIFY(w_->runner()->isRunning());
+    // Editing is refused while the run goes on.
+    clickBlock(sleep);
+    key(Qt::Key_Delete);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+    QVERIFY(done.wait(30000));
+    timer.stop();
+    double ms = static_cast<double>(total.nsecsElapsed()) / 1e6;
+    qInfo("run %.0f ms, %d ticks of 10 ms, largest gap of the event loop %.1f ms", ms, ticks, static_cast<double>(worst) / 1e6);
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    QVERIFY(ms >= 1450);
+    QVERIFY(ticks > 50);
+    QVERIFY2(worst < 50'000'000, "the event loop stalled for 50 ms or more");
+  }
+
+  // 3. Ctrl+C / Ctrl+V: the selected blocks and the link between them, as .inet text.
+  void copyPasteKeepsInnerLinks() {
+    Table4 t = buildTable4();
+    QVERIFY(t.thr);
+    clickBlock(t.gray);
+    clickBlock(t.thr, Qt::ControlModifier);
+    QCOMPARE(w_->scene()->selectedBlocks().size(), std::size_t(2));
+    key(Qt::Key_C, Qt::ControlModifier);
+    const QMimeData* m = QApplication::clipboard()->mimeData();
+    QVERIFY(m && m->hasFormat("application/x-inet-net") && m->hasText());
+    auto clip = loadNetFromString(m->text().toStdString(), "clipboard", "");
+    QCOMPARE(clip->blockCount(), std::size_t(2));
+    QCOMPARE(clip->links().size(), std::size_t(1));  // gray -> threshold, not load -> gray
+    QVERIFY(clip->blockByName("gray") && clip->blockByName("threshold") && !clip->blockByName("load"));
+
+    const std::string before = saveNetToString(*w_->net());
+    int steps = w_->undoStack()->count();
+    key(Qt::Key_V, Qt::ControlModifier);
+    const Net& n = *w_->net();
+    QCOMPARE(n.blockCount(), std::size_t(5));
+    QCOMPARE(w_->undoStack()->count(), steps + 1);
+    const Block* g2 = n.blockByName("gray2");
+    const Block* t2 = n.blockByName("threshold2");
+    QVERIFY(g2 && t2);
+    QVERIFY(g2->id() > t.thr && t2->id() > t.thr);
+    QCOMPARE(formatParam(t2->paramValue("value")), std::string("97"));
+    QCOMPARE(n.position(t2->id()).first, n.position(t.thr).first + 40);
+    QCOMPARE(n.position(t2->id()).second, n.position(t.thr).second + 40);
+    const Link* inner = n.linkInto(t2->id(), "image");
+    QVERIFY(inner && inner->fromBlock == g2->id() && inner->fromPort == "image");
+    QVERIFY(!n.linkInto(g2->id(), "image"));
+    QCOMPARE(n.links().size(), std::size_t(3));
+    std::vector<int> sel = w_->scene()->selectedBlocks();
+    std::sort(sel.begin(), sel.end());
+    QCOMPARE(sel, (std::vector<int>{g2->id(), t2->id()}));
+    // A second paste goes further and numbers on.
+    key(Qt::Key_V, Qt::ControlModifier);
+    QVERIFY(w_->net()->blockByName("threshold3"));
+    QCOMPARE(w_->net()->position(w_->net()->blockByName("threshold3")->id()).first, n.position(t.thr).first + 80);
+    // Each paste is one step.
+    key(Qt::Key_Z, Qt::ControlModifier);
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(saveNetToString(*w_->net()), before);
+  }
+
+  void cutPasteRestores() {
+    Table4 t = buildTable4();
+    QVERIFY(t.thr);
+    const std::string before = saveNetToString(*w_->net());
+    auto [x, y] = w_->net()->position(t.thr);
+    clickBlock(t.thr);
+    key(Qt::Key_X, Qt::ControlModifier);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(2));
+    QVERIFY(!w_->net()->blockByName("threshold"));
+    QCOMPARE(w_->net()->links().size(), std::size_t(1));
+    key(Qt::Key_V, Qt::ControlModifier);
+    const Block* back = w_->net()->blockByName("threshold");  // the name is free again
+    QVERIFY(back);
+    QCOMPARE(w_->net()->position(back->id()), std::make_pair(x, y));  // where it was
+    QCOMPARE(formatParam(back->paramValue("value")), std::string("97"));
+    QCOMPARE(w_->net()->links().size(), std::size_t(1));  // its link from outside the cut is gone
+    key(Qt::Key_Z, Qt::ControlModifier);  // the paste
+    QCOMPARE(w_->net()->blockCount(), std::size_t(2));
+    key(Qt::Key_Z, Qt::ControlModifier);  // the cut
+    QCOMPARE(saveNetToString(*w_->net()), before);
+  }
+
+  void duplicateLeavesClipboard() {
+    Table4 t = buildTable4();
+    QVERIFY(t.thr);
+    QApplication::clipboard()->setText("some text of the user");
+    // Rubber band around load and gray (they are left of the threshold).
+    QRectF both = w_->scene()->blockItem(t.load)->sceneBoundingRect().united(w_->scene()->blockItem(t.gray)->sceneBoundingRect());
+    QPoint a = toView(both.topLeft() - QPointF(15, 15)), b = toView(both.bottomRight() + QPointF(10, 10));
+    drag(a, b);
+    std::vector<int> sel = w_->scene()->selectedBlocks();
+    std::sort(sel.begin(), sel.end());
+    QCOMPARE(sel, (std::vector<int>{t.load, t.gray}));
+    key(Qt::Key_D, Qt::ControlModifier);
+    const Net& n = *w_->net();
+    QCOMPARE(n.blockCount(), std::size_t(5));
+    const Block* l2 = n.blockByName("load2");
+    const Block* g2 = n.blockByName("gray2");
+    QVERIFY(l2 && g2);
+    QCOMPARE(formatParam(l2->paramValue("path")), kFruits.toStdString());
+    const Link* inner = n.linkInto(g2->id(), "image");
+    QVERIFY(inner && inner->fromBlock == l2->id());
+    QCOMPARE(n.position(g2->id()).second, n.position(t.gray).second + 40);
+    QCOMPARE(QApplication::clipboard()->text(), QString("some text of the user"));
+  }
+
+  void deleteRemovesBlocksWithLinks() {
+    Table4 t = buildTable4();
+    QVERIFY(t.thr);
+    const std::string before = saveNetToString(*w_->net());
+    clickBlock(t.gray);
+    key(Qt::Key_Delete);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(2));
+    QVERIFY(!w_->net()->block(t.gray));
+    QVERIFY(w_->net()->links().empty());
+    QVERIFY(!w_->scene()->blockItem(t.gray));
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(saveNetToString(*w_->net()), before);
+  }
+
+  void pasteRefusesForeignText() {
+    int load = addFromPalette("LoadImage");
+    QVERIFY(load);
+    int steps = w_->undoStack()->count();
+    QApplication::clipboard()->setText("not a net");
+    key(Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+    QCOMPARE(w_->undoStack()->count(), steps);
+    QVERIFY2(status().contains("no ImageNets blocks"), qPrintable(status()));
+    // A net with a block type no plug-in provides.
+    QApplication::clipboard()->setText(
+        "<?xml version=\"1.0\"?>\n<inet version=\"1\"><block id=\"1\" type=\"No/Such\" name=\"x\" x=\"0\" y=\"0\"/></inet>\n");
+    key(Qt::Key_V, Qt::ControlModifier);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+    QVERIFY2(status().contains("No/Such"), qPrintable(status()));
+  }
+
+  // 4. Tab on the canvas: the block search at the cursor; Enter adds the block there.
+  void tabOpensSearchAtCursor() {
+    BlockSearchPopup* popup = w_->searchPopup();
+    QPoint at = viewport()->rect().center() + QPoint(-150, 60);
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, at);  // focus the canvas
+    QTest::mouseMove(viewport(), at);
+    settle(100);
+    key(Qt::Key_Tab);
+    QTRY_VERIFY(popup->isVisible());
+    QCOMPARE(popup->shownTypes().size(), static_cast<qsizetype>(BlockRegistry::global().all().size()));
+    QVERIFY((popup->pos() - viewport()->mapToGlobal(at)).manhattanLength() <= 2);
+    QTest::keyClicks(popup->filterEdit(), "Threshold");
+    QStringList shown = popup->shownTypes();
+    QVERIFY(!shown.isEmpty());
+    QCOMPARE(shown.front(), QString("Segmentation/Threshold"));
+    for (const QString& s : shown) QVERIFY(blockMatches(*BlockRegistry::global().find(s.toStdString()), "Threshold"));
+    int steps = w_->undoStack()->count();
+    QPointF want = w_->view()->mapToScene(at);
+    QTest::keyClick(popup->filterEdit(), Qt::Key_Return);
+    settle();
+    QVERIFY(!popup->isVisible());
+    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+    int id = w_->net()->blockIds().front();
+    QCOMPARE(w_->net()->block(id)->type(), std::string("Segmentation/Threshold"));
+    QCOMPARE(w_->view()->mapToScene(at), want);  // the view did not move
+    auto [x, y] = w_->net()->position(id);
+    QVERIFY2(std::abs(x - want.x()) < 2 && std::abs(y - want.y()) < 2, qPrintable(QString("%1,%2 vs %3,%4").arg(x).arg(y).arg(want.x()).arg(want.y())));
+    QCOMPARE(w_->undoStack()->count(), steps + 1);
+    // Down picks the next one; Escape closes without adding.
+    QTest::mouseMove(viewport(), at + QPoint(300, 0));
+    key(Qt::Key_Tab);
+    QTRY_VERIFY(popup->isVisible());
+    QTest::keyClicks(popup->filterEdit(), "Threshold");
+    QTest::keyClick(popup->filterEdit(), Qt::Key_Down);
+    QCOMPARE(popup->list()->currentRow(), 1);
+    QTest::keyClick(popup->filterEdit(), Qt::Key_Escape);
+    settle();
+    QVERIFY(!popup->isVisible());
+    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+  }
+
+  // 4. A link dropped on empty canvas: the search offers only blocks that take the output's type,
+  // and the choice comes linked, in one undoable step.
+  void linkDroppedOnCanvasOffersMatchingBlocks() {
+    int load = addFromPalette("LoadImage");
+    QVERIFY(load);
+    key(Qt::Key_F);
+    BlockSearchPopup* popup = w_->searchPopup();
+    QPoint from = portAt(load, false, "image");
+    QPoint to(from.x() + (viewport()->width() - from.x()) / 2, from.y() + 40);
+    QVERIFY2(viewport()->rect().contains(to) && to.x() - from.x() > 40,
+             qPrintable(QString("from %1,%2 to %3,%4").arg(from.x()).arg(from.y()).arg(to.x()).arg(to.y())));
+    QVERIFY(w_->scene()->items(w_->view()->mapToScene(to)).isEmpty());
+    int steps = w_->undoStack()->count();
+    drag(from, to);
+    QTRY_VERIFY(popup->isVisible());
+    QCOMPARE(popup->acceptType(), std::string(type::Image));
+    QStringList shown = popup->shownTypes();
+    // Independently: every registered block with an input port whose type accepts an image.
+    QStringList want;
+    for (const BlockInfo* b : BlockRegistry::global().all()) {
+      bool takes = false;
+      for (const PortSpec& p : b->inputs) {
+        const TypeInfo ti = TypeRegistry::instance().info(p.type);
+        takes = takes || p.type == type::Image || p.type == type::Any ||
+                std::find(ti.accepts.begin(), ti.accepts.end(), type::Image) != ti.accepts.end();
+      }
+      if (takes) want << QString::fromStdString(b->type);
+    }
+    QStringList sortedShown = shown;
+    sortedShown.sort();
+    want.sort();
+    QCOMPARE(sortedShown, want);
+    QVERIFY(shown.contains("Color/ConvertColor"));
+    QVERIFY(!shown.contains("Test/Add") && !shown.contains("IO/LoadImage"));
+    QTest::keyClicks(popup->filterEdit(), "ConvertColor");
+    QCOMPARE(popup->shownTypes().front(), QString("Color/ConvertColor"));
+    QTest::keyClick(popup->filterEdit(), Qt::Key_Return);
+    settle();
+    const Net& n = *w_->net();
+    QCOMPARE(n.blockCount(), std::size_t(2));
+    int conv = newIds(n, {load}).front();
+    QCOMPARE(n.block(conv)->type(), std::string("Color/ConvertColor"));
+    const Link* l = n.linkInto(conv, "image");
+    QVERIFY(l && l->fromBlock == load && l->fromPort == "image");
+    QPointF drop = w_->view()->mapToScene(to);
+    QVERIFY(std::abs(n.position(conv).first - drop.x()) < 2);
+    QCOMPARE(w_->undoStack()->count(), steps + 1);
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+    QVERIFY(w_->net()->links().empty());
+    // Escape on the offer adds nothing.
+    drag(portAt(load, false, "image"), to);
+    QTRY_VERIFY(popup->isVisible());
+    QTest::keyClick(popup->filterEdit(), Qt::Key_Escape);
+    settle();
+    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+  }
+};
+
+QTEST_MAIN(DesignerGui)
+#include "TestDesignerGui.moc"
