@@ -1,0 +1,30 @@
+#include <QObject>
+
+#include "RobotBlocks.h"
+#include "logicnet/PluginManager.h"
+#include "logicnet/Types.h"
+
+namespace inet::robot {
+
+class RobotPlugin : public QObject, public Plugin {
+  Q_OBJECT
+  Q_PLUGIN_METADATA(IID INET_PLUGIN_IID FILE "inet_robot.json")
+  Q_INTERFACES(inet::Plugin)
+ public:
+  void registerBlocks(BlockRegistry& r) override {
+    TypeRegistry::instance().add({inet::type::Robot, "Robot", "#b05ad0",
+                                  "A robot model: links with their shapes, joints with axes and limits, the joint "
+                                  "values and the world pose of every link (inet::RobotModel)",
+                                  {}});
+    r.add<LoadRobot>();
+    r.add<ForwardKinematics>();
+    r.add<ComposePose>();
+    r.add<PoseFromValues>();
+    r.add<PoseToValues>();
+    r.add<SimulatedArm>();
+  }
+};
+
+}  // namespace inet::robot
+
+#include "RobotPlugin.moc"
