@@ -227,6 +227,7 @@ void MainWindow::buildMenus() {
   QAction* dup = editMenu->addAction(tr("D&uplicate"), QKeySequence(Qt::CTRL | Qt::Key_D), this, [this] { duplicateSelection(); });
   dup->setStatusTip(tr("Add a copy of the selected blocks next to them"));
   QAction* del = editMenu->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
+  editMenu->addAction(tr("Select &all"), QKeySequence::SelectAll, this, [this] { scene_->selectBlocks(net_->blockIds()); });
   del->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
   editMenu->addAction(tr("&Add block at the cursor (Tab on the canvas)"), this, [this] {
     QPoint at = view_->viewport()->mapFromGlobal(QCursor::pos());

@@ -13,7 +13,7 @@ set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_designer_gui_tests PRIVATE imagenet_designer_lib Qt6::Test opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inet_set_warnings(inet_designer_gui_tests)
-add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation)
+add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure)
 
 set(INET_GUI_TESTS
   buildTable4NetWithMouseAndKeyboard
@@ -23,6 +23,7 @@ set(INET_GUI_TESTS
   failingBlockShowsMessageAndBadge
   guiStaysResponsiveDuringLongRun
   copyPasteKeepsInnerLinks
+  copyPasteOfFeedbackLoopRuns
   cutPasteRestores
   duplicateLeavesClipboard
   deleteRemovesBlocksWithLinks
@@ -31,7 +32,7 @@ set(INET_GUI_TESTS
   linkDroppedOnCanvasOffersMatchingBlocks)
 foreach(t ${INET_GUI_TESTS})
   add_test(NAME Gui.Designer.${t}
-    COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:inet_designer_gui_tests> ${t})
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh $<TARGET_FILE:inet_designer_gui_tests> ${t})
   set_tests_properties(Gui.Designer.${t} PROPERTIES TIMEOUT 180
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins;XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config;XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime")
 endforeach()

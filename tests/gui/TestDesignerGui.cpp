@@ -413,6 +413,47 @@ class DesignerGui : public QObject {
     QCOMPARE(saveNetToString(*w_->net()), before);
   }
 
+  // A whole feedback net (goal-area: bisection toward 30-32 % foreground) copied and pasted: the
+  // copy has its own rule and feedback link, and both loops find a level OpenCV agrees with.
+  void copyPasteOfFeedbackLoopRuns() {
+    QVERIFY(w_->openFile(INET_SOURCE_DIR "/nets/goal-area.inet", true));
+    QVERIFY(BlockRegistry::global().find("Measure/CountNonZero"));
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, QPoint(5, 5));  // focus the canvas
+    key(Qt::Key_A, Qt::ControlModifier);
+    QCOMPARE(w_->scene()->selectedBlocks().size(), std::size_t(4));
+    key(Qt::Key_C, Qt::ControlModifier);
+    key(Qt::Key_V, Qt::ControlModifier);
+    const Net& n = *w_->net();
+    QCOMPARE(n.blockCount(), std::size_t(8));
+    const Block* thr2 = n.blockByName("threshold2");
+    const Block* area2 = n.blockByName("area2");
+    QVERIFY(thr2 && area2);
+    const FeedbackRule* rule = n.feedback(thr2->id());
+    QVERIFY(rule);
+    QCOMPARE(rule->strategy, Strategy::Bisect);
+    QCOMPARE(rule->params.size(), std::size_t(1));
+    QCOMPARE(rule->params[0].name, std::string("value"));
+    QVERIFY(rule->params[0].block == 0 || rule->params[0].block == thr2->id());
+    const Link* back = n.linkInto(thr2->id(), FeedbackInput);
+    QVERIFY(back && back->feedback && back->fromBlock == area2->id() && back->fromPort == "ratio");
+    QVERIFY(n.validate().empty());
+
+    QVERIFY(run());
+    const RunResult& r = w_->runner()->lastResult();
+    QCOMPARE(r.status, RunStatus::Done);
+    QCOMPARE(r.feedback.size(), std::size_t(2));
+    QCOMPARE(r.feedback[0].chosen, r.feedback[1].chosen);
+    QCOMPARE(r.feedback[0].iterations, r.feedback[1].iterations);
+    double level = r.feedback[0].chosen.at(0);
+    cv::Mat gray, mask;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, mask, level, 255, cv::THRESH_BINARY);
+    double share = cv::countNonZero(mask) / static_cast<double>(mask.total());
+    qInfo("both loops chose level %g after %d iterations; OpenCV's foreground share there %.4f", level,
+          r.feedback[0].iterations, share);
+    QVERIFY(share >= 0.3 && share <= 0.32);
+  }
+
   void cutPasteRestores() {
     Table4 t = buildTable4();
     QVERIFY(t.thr);

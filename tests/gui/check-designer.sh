@@ -4,6 +4,7 @@
 # see Imgproc.InetRunGrayThresholdWritesExactlyWhatOpenCvComputes); the screenshot is kept
 # in the build tree for a person to look at.
 set -eu
+xvfb="$(dirname "$0")/xvfb-run.sh"
 designer=${1:?imagenet-designer}
 run=${2:?inet-run}
 net=${3:?net}
@@ -16,14 +17,14 @@ rm -f "$out/designer.png" "$out/designer-threshold.png" "$out/run-threshold.png"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 sed 's|<param name="value">128</param>|<param name="value">97</param>|' "$net" > "$tmp/net.inet"
-timeout 120 xvfb-run -a -s "-screen 0 1600x1000x24" "$designer" "$tmp/net.inet" --run \
+timeout 120 "$xvfb" "$designer" "$tmp/net.inet" --run \
     --save "threshold.image=$out/designer-threshold.png" --screenshot "$out/designer.png" --quit
 test -s "$out/designer.png" || { echo "FAIL: no screenshot"; exit 1; }
 cmp "$out/designer-threshold.png" "$out/run-threshold.png" || { echo "FAIL: the Designer computed other pixels"; exit 1; }
 # A net that cannot be loaded: a clear message and exit code 2, no crash.
 printf 'not xml' > "$tmp/broken.inet"
 set +e
-msg=$(timeout 60 xvfb-run -a "$designer" "$tmp/broken.inet" --quit 2>&1)
+msg=$(timeout 60 "$xvfb" "$designer" "$tmp/broken.inet" --quit 2>&1)
 code=$?
 set -e
 echo "$msg" | grep -q "broken.inet:1: not well-formed XML" || { echo "FAIL: no clear message: $msg"; exit 1; }
