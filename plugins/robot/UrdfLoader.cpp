@@ -118,6 +118,25 @@ std::shared_ptr<const RobotMesh> readMesh(const std::string& path, const Eigen::
   return mesh;
 }
 
+/// tinyxml2's error in words, with the element or attribute it names.
+std::string xmlError(const tinyxml2::XMLDocument& doc) {
+  std::string what;
+  switch (doc.ErrorID()) {
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: what = "the file is empty"; break;
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = "an element is not closed, or closed with another name"; break;
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "an element cannot be read"; break;
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute cannot be read (missing quotes or '=')"; break;
+    case tinyxml2::XML_ERROR_PARSING_TEXT: what = "text cannot be read"; break;
+    case tinyxml2::XML_ERROR_PARSING_COMMENT: what = "a comment is not closed"; break;
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION: what = "the <?xml ...?> declaration cannot be read"; break;
+    default: what = doc.ErrorName(); break;
+  }
+  std::string detail = doc.ErrorStr();  // "Error=... ErrorID=... Line number=N: XMLElement name=link"
+  auto colon = detail.find(": ", detail.find("Line number="));
+  if (colon != std::string::npos) what += " (" + detail.substr(colon + 2) + ")";
+  return what;
+}
+
 /// What the XML check learns: the document order of links and joints, and the lines.
 struct Outline {
   std::vector<std::string> links, joints;
@@ -254,7 +273,7 @@ RobotModel loadUrdf(const std::string& path, const std::string& packages) {
 
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
-    throw Error(path + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML: " + doc.ErrorStr());
+    throw Error(path + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML: " + xmlError(doc));
   Outline o = checkXml(doc, w);
 
   urdf::ModelInterfaceSharedPtr m;
