@@ -358,7 +358,8 @@ void SimulatedArm::process(ProcessContext& ctx) {
   };
   if (!first) {
     double d = distance();
-    if (d <= speed) {
+    // Within rounding of the last step (1.2 rad at 0.1 rad per pass arrives in pass 12, not 13).
+    if (d <= speed * (1 + 1e-9)) {
       current_ = target;
     } else {
       double f = speed / d;

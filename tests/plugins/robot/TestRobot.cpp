@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <tuple>
 
@@ -146,6 +147,35 @@ TEST(LoadRobot, ReadsTheArm) {
   EXPECT_TRUE((hi - lo).isApprox(Eigen::Vector3f(0.006f, 0.03f, 0.03f), 1e-5f)) << (hi - lo).transpose();
   for (const auto& t : pad.mesh->triangles)
     for (int k = 0; k < 3; ++k) EXPECT_LT(t[k], static_cast<int>(pad.mesh->vertices.size()));
+}
+
+TEST(LoadRobot, MeshEqualsTheStlFileTriangleByTriangle) {
+  // The triangles of the ASCII STL file, read here by hand, against those Assimp gave the model.
+  std::ifstream f(sourceDir() + "/nets/robots/meshes/finger_pad.stl");
+  ASSERT_TRUE(f);
+  std::vector<Eigen::Vector3f> corners;
+  std::string word;
+  while (f >> word)
+    if (word == "vertex") {
+      Eigen::Vector3f v;
+      f >> v.x() >> v.y() >> v.z();
+      corners.push_back(v);
+    }
+  ASSERT_EQ(corners.size() % 3, 0u);
+  const RobotMesh& mesh = *arm().links[static_cast<std::size_t>(arm().linkIndex("finger_right"))].visuals[1].mesh;
+  ASSERT_EQ(mesh.triangles.size(), corners.size() / 3);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_LT((mesh.vertices[static_cast<std::size_t>(mesh.triangles[t][k])] - corners[3 * t + static_cast<std::size_t>(k)]).norm(), 1e-7f)
+          << "triangle " << t << " corner " << k;
+  ASSERT_EQ(mesh.normals.size(), mesh.vertices.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {  // flat triangles: each corner has the face normal
+    const auto& tri = mesh.triangles[t];
+    Eigen::Vector3f a = mesh.vertices[static_cast<std::size_t>(tri[0])], b = mesh.vertices[static_cast<std::size_t>(tri[1])],
+                    c = mesh.vertices[static_cast<std::size_t>(tri[2])];
+    Eigen::Vector3f n = (b - a).cross(c - a).normalized();
+    EXPECT_GT(n.dot(mesh.normals[static_cast<std::size_t>(tri[0])]), 0.999f) << "triangle " << t;
+  }
 }
 
 TEST(LoadRobot, CountsMovableJointsAndPosesAtZero) {
@@ -518,6 +548,32 @@ TEST(SimulatedArm, Errors) {
     EXPECT_FALSE(h.run());
     EXPECT_TRUE(contains(h.error(), "parameter 'target'")) << h.error();
   }
+}
+
+TEST(SimulatedArm, DrivesForwardKinematicsPassByPass) {
+  // SimulatedArm -> ForwardKinematics in one net: each pass poses the arm where it is now.
+  Net net;
+  int load = net.addBlock("Robot/LoadRobot", "robot");
+  net.block(load)->setParam("path", kArm);
+  int sim = net.addBlock("Robot/SimulatedArm", "arm");
+  net.block(sim)->setParam("target", std::string("0.5, -0.4, 1.2, 0, 0.8, 0, 0.03"));
+  net.block(sim)->setParam("speed", 0.1);
+  net.block(sim)->setParam("stopWhenArrived", true);
+  int fk = net.addBlock("Robot/ForwardKinematics", "kinematics");
+  net.block(fk)->setParam("link", std::string("gripper_camera"));
+  link(net, load, "robot", fk, "robot");
+  link(net, sim, "joints", fk, "joints");
+  Executor ex(net);
+  int pass = 0;
+  for (; pass < 50; ++pass) {
+    RunResult r = ex.run();
+    ASSERT_EQ(r.status, RunStatus::Done) << (r.failures.empty() ? "" : r.failures[0].text);
+    const Numbers& q = net.block(sim)->output("joints").get<Numbers>();
+    EXPECT_LT(maxDiff(net.block(fk)->output("pose").get<Pose>(), handCamera({q.begin(), q.begin() + 6})), 1e-9) << pass;
+    if (r.endOfStream) break;
+  }
+  EXPECT_EQ(pass, 12) << "1.2 rad at 0.1 rad per pass";
+  EXPECT_LT(maxDiff(net.block(fk)->output("pose").get<Pose>(), handCamera({0.5, -0.4, 1.2, 0, 0.8, 0})), 1e-9);
 }
 
 // ---- nets/robot-scene.inet ------------------------------------------------------------------
