@@ -113,6 +113,7 @@ struct RobotModel {
       if (J.mimic >= 0) values[j] = J.multiplier * values[static_cast<std::size_t>(J.mimic)] + J.offset;
     }
     linkPoses.assign(links.size(), Pose::Identity());
+    if (root < 0 || static_cast<std::size_t>(root) >= links.size()) return;  // an empty model
     linkPoses[static_cast<std::size_t>(root)] = base;
     for (std::size_t j = 0; j < joints.size(); ++j) {
       const RobotJoint& J = joints[j];
