@@ -1,6 +1,8 @@
 #include "BlockSearchPopup.h"
 
+#include <QGuiApplication>
 #include <QKeyEvent>
+#include <QScreen>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QVBoxLayout>
@@ -36,6 +38,12 @@ void BlockSearchPopup::open(QPoint globalPos, const std::string& acceptType) {
   chose_ = false;
   filter_->clear();
   refill();
+  // Inside the screen, also when opened near its edge.
+  if (QScreen* sc = QGuiApplication::screenAt(globalPos)) {
+    QRect room = sc->availableGeometry();
+    globalPos.setX(std::clamp(globalPos.x(), room.left(), std::max(room.left(), room.right() - width())));
+    globalPos.setY(std::clamp(globalPos.y(), room.top(), std::max(room.top(), room.bottom() - height())));
+  }
   move(globalPos);
   show();
   raise();

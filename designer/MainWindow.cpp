@@ -438,7 +438,7 @@ int MainWindow::addLinkedBlock(const QString& type, QPointF pos, int fromBlock, 
   if (!from) return 0;
   int id = 0;
   try {
-    edit(tr("Add %1 linked to %2.%3").arg(type, QString::fromStdString(from->name()), fromPort), -1, [&] {
+    bool done = edit(tr("Add %1 linked to %2.%3").arg(type, QString::fromStdString(from->name()), fromPort), -1, [&] {
       id = net_->addBlock(type.toStdString());
       net_->setPosition(id, pos.x(), pos.y() - 38);  // its first input about where the link was dropped
       for (const PortSpec& p : net_->block(id)->inputs()) {
@@ -447,6 +447,7 @@ int MainWindow::addLinkedBlock(const QString& type, QPointF pos, int fromBlock, 
       }
       throw Error("no input of " + type.toStdString() + " accepts " + from->name() + "." + fromPort.toStdString());
     });
+    if (!done) return 0;
   } catch (const std::exception& e) {
     statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
     return 0;
@@ -501,7 +502,7 @@ std::vector<int> MainWindow::pasteText(const std::string& text, QPointF offset, 
     }
   std::map<int, int> ids;  // id on the clipboard -> id in the net
   try {
-    edit(what, -1, [&] {
+    if (!edit(what, -1, [&] {
       for (int old : part->blockIds()) {
         const Block* b = part->block(old);
         int id = net_->addBlock(b->type(), freeName(*net_, b->name()));
@@ -522,7 +523,8 @@ std::vector<int> MainWindow::pasteText(const std::string& text, QPointF offset, 
         l.toBlock = ids.at(l.toBlock);
         if (std::string why = net_->connect(l); !why.empty()) throw Error(why);
       }
-    });
+    }))
+      return {};  // refused (a run is going on); the status bar says why
   } catch (const std::exception& e) {
     statusBar()->showMessage(tr("Cannot paste: ") + QString::fromStdString(e.what()), 8000);
     return {};

@@ -15,6 +15,10 @@ NetView::NetView(QWidget* parent) : QGraphicsView(parent) {
   setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
   setViewportUpdateMode(QGraphicsView::SmartViewportUpdate);
   setAcceptDrops(true);
+  // The canvas is large and fixed (see NetScene); it is panned with the middle button or
+  // Alt + drag, so scroll bars would only show a tiny thumb.
+  setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
 }
 
 void NetView::frameAll() {
