@@ -301,6 +301,26 @@ void NetScene::endLink(QPointF at) {
   for (QGraphicsItem* it : items(at))
     if (auto* p = dynamic_cast<PortItem*>(it); p && p->isInput()) target = p;
   if (!target) {
+    // Dropped on a block's body: its first free input that can take the link.
+    for (QGraphicsItem* it : items(at)) {
+      auto* b = dynamic_cast<BlockItem*>(it);
+      if (!b || b == from->block()) continue;
+      std::string refusal;
+      for (PortItem* p : b->ports()) {
+        if (!p->isInput() || p->name() == FeedbackInput || net_->linkInto(b->blockId(), p->name())) continue;
+        Link l{from->block()->blockId(), from->name(), b->blockId(), p->name(), false};
+        std::string why = net_->checkLink(l);
+        if (why.empty()) {
+          emit requestLink(l);
+          return;
+        }
+        if (refusal.empty()) refusal = why;
+      }
+      const Block* blk = net_->block(b->blockId());
+      emit linkRefused(refusal.empty() ? QString("'%1' has no free input").arg(QString::fromStdString(blk ? blk->name() : ""))
+                                       : QString::fromStdString(refusal));
+      return;
+    }
     // A short click on an output only selects it for the viewer; a drag that ends on empty
     // canvas asks which block to add there, linked to this output.
     QLineF drag(from->anchor(), at);

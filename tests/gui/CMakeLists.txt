@@ -20,6 +20,7 @@ set(INET_GUI_TESTS
   undoEverythingThenRedoEverything
   saveReopenIsByteForByte
   refusedLinkSaysWhy
+  linkDroppedOnBlockBodyTakesFirstFreeInput
   failingBlockShowsMessageAndBadge
   guiStaysResponsiveDuringLongRun
   copyPasteKeepsInnerLinks

@@ -19,6 +19,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
 #include <QUndoStack>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
@@ -88,6 +90,27 @@ class DesignerGui : public QObject {
     return added.size() == 1 ? added.front() : 0;
   }
 
+  /// Types `text` into the palette search and double-clicks the entry of `type` in the tree.
+  int addFromPaletteByDoubleClick(const QString& text, const QString& type) {
+    QLineEdit* f = w_->palette()->filterEdit();
+    QTest::mouseClick(f, Qt::LeftButton);
+    QTest::keyClick(f, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(f, text);
+    QTreeWidget* tree = w_->palette()->tree();
+    QTreeWidgetItem* entry = nullptr;
+    for (QTreeWidgetItemIterator it(tree); *it; ++it)
+      if ((*it)->data(0, Qt::UserRole).toString() == type && !(*it)->isHidden()) entry = *it;
+    if (!entry) return 0;
+    tree->scrollToItem(entry);
+    QPoint at = tree->visualItemRect(entry).center();
+    std::vector<int> before = w_->net()->blockIds();
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, at);
+    QTest::mouseDClick(tree->viewport(), Qt::LeftButton, {}, at);
+    settle();
+    std::vector<int> added = newIds(*w_->net(), before);
+    return added.size() == 1 ? added.front() : 0;
+  }
+
   template <class T>
   T* editor(const QString& name) const {
     for (T* c : w_->properties()->findChildren<T*>(name))
@@ -130,7 +153,7 @@ class DesignerGui : public QObject {
     if (!t.load) return {};
     typeInto(editor<QLineEdit>("name"), "load");
     typeInto(editor<QLineEdit>("param-path"), kFruits);
-    t.gray = addFromPalette("ConvertColor");
+    t.gray = addFromPaletteByDoubleClick("ConvertColor", "Color/ConvertColor");
     if (!t.gray) return {};
     typeInto(editor<QLineEdit>("name"), "gray");
     t.thr = addFromPalette("Threshold");
@@ -299,6 +322,24 @@ class DesignerGui : public QObject {
     QPointF before = w_->scene()->blockItem(add)->pos();
     drag(headerAt(add), headerAt(add) + QPoint(0, 80));
     QVERIFY(w_->scene()->blockItem(add)->pos().y() > before.y() + 20);
+  }
+
+  // A link dropped on a block's body goes into its first free input that can take it.
+  void linkDroppedOnBlockBodyTakesFirstFreeInput() {
+    int load = addFromPalette("LoadImage");
+    int thr = addFromPalette("Threshold");
+    QVERIFY(load && thr);
+    key(Qt::Key_F);
+    BlockItem* item = w_->scene()->blockItem(thr);
+    QPoint body = toView(item->mapToScene(QPointF(95, 45)));  // between the port rows, off the ports
+    drag(portAt(load, false, "image"), body);
+    const Link* l = w_->net()->linkInto(thr, "image");
+    QVERIFY(l && l->fromBlock == load && l->fromPort == "image");
+    QCOMPARE(w_->net()->links().size(), std::size_t(1));
+    // LoadImage has no input at all: refused, with the reason.
+    drag(portAt(thr, false, "threshold"), toView(w_->scene()->blockItem(load)->mapToScene(QPointF(95, 45))));
+    QCOMPARE(w_->net()->links().size(), std::size_t(1));
+    QVERIFY2(status().contains("has no free input"), qPrintable(status()));
   }
 
   // e. LoadImage of a missing file: its message in the event log, the red badge on its block.
