@@ -405,11 +405,17 @@ TEST(ForwardKinematics, LimitsFailOrClamp) {
   Fk edge("elbow=2.6", "forearm_link");
   EXPECT_TRUE(edge.h.run()) << edge.h.error();
 
-  Fk clamp("elbow=2.7, shoulder_lift=-3", "gripper_camera");
-  clamp.h.set("limits", std::string("clamp"));
-  ASSERT_TRUE(clamp.h.run()) << clamp.h.error();
-  EXPECT_LT(maxDiff(clamp.h.out<Pose>("pose"), handCamera({0, -2.0, 2.6, 0, 0, 0})), 1e-9);
-  EXPECT_EQ(clamp.h.out<Numbers>("joints"), (Numbers{0, -2.0, 2.6, 0, 0, 0, 0}));
+  EventLog log;
+  Harness clamp("Robot/ForwardKinematics", RunOptions{.log = &log});
+  clamp.input("robot", arm()).set("joints", std::string("elbow=2.7, shoulder_lift=-3"));
+  clamp.set("link", std::string("gripper_camera")).set("limits", std::string("clamp"));
+  ASSERT_TRUE(clamp.run()) << clamp.error();
+  EXPECT_LT(maxDiff(clamp.out<Pose>("pose"), handCamera({0, -2.0, 2.6, 0, 0, 0})), 1e-9);
+  EXPECT_EQ(clamp.out<Numbers>("joints"), (Numbers{0, -2.0, 2.6, 0, 0, 0, 0}));
+  int warnings = 0;
+  for (const auto& ev : log.events())
+    if (ev.level == LogLevel::Warning && contains(ev.text, "clamped")) ++warnings;
+  EXPECT_EQ(warnings, 2) << "one warning for each clamped joint";
 }
 
 TEST(ForwardKinematics, ContinuousJointHasNoLimits) {
