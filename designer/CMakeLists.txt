@@ -25,9 +25,3 @@ set_target_properties(imagenet-designer PROPERTIES AUTOMOC ON)
 target_link_libraries(imagenet-designer PRIVATE imagenet_designer_lib)
 inet_set_warnings(imagenet-designer)
 install(TARGETS imagenet-designer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-# The QTest GUI tests live in tests/gui; they need enable_testing(), so they are read at the end
-# of the top-level directory.
-if(INET_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/gui/CMakeLists.txt)
-  cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL include ${PROJECT_SOURCE_DIR}/tests/gui/CMakeLists.txt)
-endif()

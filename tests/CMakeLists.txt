@@ -98,7 +98,11 @@ if(INET_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# The Designer, run for real under Xvfb (the offscreen platform cannot create OpenGL widgets).
+# The Designer, run for real under Xvfb (the offscreen platform cannot create OpenGL widgets):
+# QTest GUI tests driven by mouse and keyboard, and the command line as docs/designer.md shows it.
+if(TARGET imagenet_designer_lib)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+endif()
 if(TARGET imagenet-designer)
   add_test(NAME Gui.DesignerRunsTheTable4Net
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/check-designer.sh $<TARGET_FILE:imagenet-designer> $<TARGET_FILE:inet-run>

@@ -96,7 +96,7 @@ struct Executor::Plan {
   std::uint64_t shapes = 0;
   bool timing = true;
 
-  std::unique_ptr<tbb::task_arena> arena;
+  std::shared_ptr<tbb::task_arena> arena;
   int threads = 0;
   RunState state;
   std::vector<char> inSet, need;
@@ -476,7 +476,15 @@ RunResult Executor::run() {
   if (cancel_ == &ownCancel_) ownCancel_.store(false);
 
   if (!plan_ || plan_->version != net_.structureVersion() || plan_->shapes != Block::shapeEpoch()) {
+    // A recompiled plan keeps the arena: a new oneTBB arena gets its worker threads only some
+    // 0.1 s after another arena was used, so the first passes after each edit of the net would
+    // otherwise run on one thread.
+    std::shared_ptr<tbb::task_arena> arena;
+    int arenaThreads = 0;
+    if (plan_) arena = std::move(plan_->arena), arenaThreads = plan_->threads;
     plan_ = compile(net_, options_);
+    plan_->arena = std::move(arena);
+    plan_->threads = arenaThreads;
     net_.markAllDirty();
   }
   Plan& p = *plan_;
@@ -490,7 +498,7 @@ RunResult Executor::run() {
     // More threads than the machine has are not created (oneTBB would refuse them anyway).
     if (threads == 0 || threads > tbb::info::default_concurrency()) threads = tbb::info::default_concurrency();
     if (!p.arena || p.threads != threads) {
-      p.arena = std::make_unique<tbb::task_arena>(threads);
+      p.arena = std::make_shared<tbb::task_arena>(threads);
       p.threads = threads;
     }
   } else {

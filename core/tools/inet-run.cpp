@@ -1,8 +1,11 @@
 // inet-run: runs an ImageNets net with no GUI.
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -31,7 +34,10 @@ const char* kUsage =
     "                           numbers and text as text, matrices and camera models as OpenCV\n"
     "                           YAML (.yml .xml .json) or .csv, point clouds as .pcd or .ply.\n"
     "                           With --frames, a '%d' (or %05d ...) in FILE takes the frame number.\n"
-    "                           NAME.history is the history of the feedback loop on NAME.\n"
+    "                           NAME.history is the history of the feedback loop on NAME (a\n"
+    "                           matrix: the parameters, then the criterion, a row per try);\n"
+    "                           NAME.loop its outcome, chosen values, criterion and history\n"
+    "                           (.json as JSON, any other extension as OpenCV YAML).\n"
     "  --print NAME.PORT        print an output after the run (repeatable)\n"
     "  --threads N              worker threads (default: one per core)\n"
     "  --frames N               run N passes (default: until a stream source ends, else 1)\n"
@@ -162,7 +168,8 @@ int main(int argc, char** argv) {
     inet::Block* b = net->blockByName(what.substr(0, dot));
     if (!b) return "no block named '" + what.substr(0, dot) + "' in " + a.net;
     std::string port = what.substr(dot + 1);
-    if (b->outputIndex(port) < 0 && !(port == inet::HistoryOutput && net->feedback(b->id()))) {
+    bool loopPort = (port == inet::HistoryOutput || port == "loop") && net->feedback(b->id());
+    if (b->outputIndex(port) < 0 && !loopPort) {
       std::string outs;
       for (const auto& o : b->outputs()) outs += (outs.empty() ? "" : ", ") + o.name;
       return "block '" + b->name() + "' (" + b->type() + ") has no output '" + port + "' (outputs: " +
@@ -204,6 +211,54 @@ int main(int argc, char** argv) {
     std::string port = what.substr(dot + 1);
     return b->outputIndex(port) >= 0 ? &b->output(port) : ex.history(b->id());
   };
+  // NAME.loop: the last result of the feedback loop on NAME, as JSON or YAML.
+  std::map<std::string, inet::FeedbackResult> loops;
+  auto isLoop = [&](const std::string& what) {
+    auto dot = what.find('.');
+    return what.substr(dot + 1) == "loop" && net->blockByName(what.substr(0, dot))->outputIndex("loop") < 0;
+  };
+  auto writeLoop = [&](const std::string& what, const std::string& file) -> std::string {
+    auto it = loops.find(what.substr(0, what.find('.')));
+    if (it == loops.end()) return "the loop did not run";
+    const inet::FeedbackResult& f = it->second;
+    bool json = std::filesystem::path(file).extension() == ".json";
+    std::ofstream o(file);
+    if (!o) return "cannot write";
+    auto q = [](const std::string& t) {
+      std::string r = "\"";
+      for (char c : t) r += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+      return r + "\"";
+    };
+    auto num = [](double v) { return std::isfinite(v) ? inet::formatParam(v) : std::string("null"); };
+    auto list = [&](const std::vector<double>& v) {
+      std::string r = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) r += (i ? ", " : "") + num(v[i]);
+      return r + "]";
+    };
+    std::vector<std::string> names;
+    for (const auto& n : f.paramNames) names.push_back(q(n));
+    std::string nameList = "[";
+    for (std::size_t i = 0; i < names.size(); ++i) nameList += (i ? ", " : "") + names[i];
+    nameList += "]";
+    const char* sep = json ? "," : "";
+    o << (json ? "{\n" : "%YAML:1.0\n---\n");  // YAML as OpenCV writes and reads it
+    auto key = [&](const char* k) { return json ? "  " + q(k) + ": " : std::string(k) + ": "; };
+    o << key("block") << q(f.blockName) << sep << "\n";
+    o << key("outcome") << q(inet::toString(f.outcome)) << sep << "\n";
+    o << key("message") << q(f.message) << sep << "\n";
+    o << key("iterations") << f.iterations << sep << "\n";
+    o << key("parameters") << nameList << sep << "\n";
+    o << key("chosen") << list(f.chosen) << sep << "\n";
+    o << key("criterion") << (f.criterion ? num(*f.criterion) : std::string("null")) << sep << "\n";
+    o << key("history") << "[";
+    for (std::size_t i = 0; i < f.history.size(); ++i) {
+      std::vector<double> row = f.history[i].params;
+      row.push_back(f.history[i].valid ? f.history[i].criterion : std::nan(""));
+      o << (i ? ", " : "") << list(row);
+    }
+    o << "]\n" << (json ? "}\n" : "");
+    return o ? "" : "cannot write";
+  };
   int exitCode = 0;
   std::uint64_t frame = 0;
   auto wall0 = std::chrono::steady_clock::now();
@@ -221,6 +276,7 @@ int main(int argc, char** argv) {
       t.last = ex.status(id);
     }
     for (const auto& f : r.failures) std::cerr << "inet-run: " << f.text << "\n";
+    for (const auto& fb : r.feedback) loops[fb.blockName] = fb;
     if (!a.quiet) {
       for (const auto& fb : r.feedback) {
         std::cout << "feedback " << fb.blockName << ": " << inet::toString(fb.outcome) << " after " << fb.iterations
@@ -239,6 +295,16 @@ int main(int argc, char** argv) {
     bool streamEnded = r.endOfStream;
     for (const auto& [k, pattern] : a.saves) {
       std::string file = frames == 1 ? pattern : frameName(pattern, frame);
+      if (isLoop(k)) {
+        std::string err = writeLoop(k, file);
+        if (!err.empty()) {
+          std::cerr << "inet-run: --save " << k << "=" << file << ": " << err << "\n";
+          exitCode = std::max(exitCode, 1);
+        } else if (!a.quiet) {
+          std::cout << "wrote " << k << " (the loop's result) to " << file << "\n";
+        }
+        continue;
+      }
       const inet::Value* v = valueAt(k);
       std::string warning;
       std::string err = v ? inet::writeValue(*v, file, warning) : "no value";
@@ -251,6 +317,15 @@ int main(int argc, char** argv) {
       }
     }
     for (const auto& k : a.prints) {
+      if (isLoop(k)) {
+        auto it = loops.find(k.substr(0, k.find('.')));
+        std::cout << k << " = "
+                  << (it == loops.end() ? std::string("(the loop did not run)")
+                                        : std::string(inet::toString(it->second.outcome)) + " after " +
+                                              std::to_string(it->second.iterations) + " iterations")
+                  << "\n";
+        continue;
+      }
       const inet::Value* v = valueAt(k);
       std::cout << k << " = " << (v ? v->describe() : "(no value)") << "\n";
     }

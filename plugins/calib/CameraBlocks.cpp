@@ -120,12 +120,18 @@ class SaveCamera : public Block {
         .in("rms", type::Double, "Optional: the calibration's RMS reprojection error in pixels, written as avg_reprojection_error", true)
         .out("path", type::String, "The file written")
         .param(ParamSpec::path("path", "camera.yml", "Camera models (*.yml *.yaml *.xml *.json)")
-                   .withDoc("The file to write; a relative path is relative to the net's folder"));
+                   .withDoc("The file to write; a relative path is relative to the net's folder; missing folders "
+                            "are created"));
   }
   void process(ProcessContext& ctx) override {
     const auto& cam = ctx.in<CameraModel>(0);
     const std::string file = resolvePath(baseDir(), param<std::string>("path"));
     if (param<std::string>("path").empty()) throw Error("parameter 'path' is empty: choose a file to write");
+    {  // missing folders are created
+      std::error_code ec;
+      const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+      if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    }
     try {
       cv::FileStorage fs(file, cv::FileStorage::WRITE);
       if (!fs.isOpened()) throw Error("cannot write camera file '" + file + "' (is the folder there and writable?)");

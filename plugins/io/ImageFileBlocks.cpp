@@ -42,7 +42,8 @@ BlockInfo SaveImage::describe() {
       .in("image", type::Image, "The image to write")
       .out("path", type::String, "The file written")
       .param(ParamSpec::path("path", "out.png", "Images (*.png *.tif *.tiff *.bmp *.pgm *.ppm *.jpg)")
-                 .withDoc("The file to write; relative paths are relative to the folder of the net"))
+                 .withDoc("The file to write; relative paths are relative to the folder of the net; missing "
+                          "folders are created"))
       .param(ParamSpec::integer("jpeg-quality", 95, 0, 100).withDoc("JPEG quality, for .jpg files only"));
 }
 
@@ -50,6 +51,11 @@ void SaveImage::process(ProcessContext& ctx) {
   const cv::Mat& img = ctx.in<cv::Mat>(0);
   std::string file = resolvePath(baseDir(), param<std::string>("path"));
   if (file.empty()) throw Error("parameter 'path' is empty");
+  {  // missing folders are created
+    std::error_code ec;
+    const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  }
   std::vector<int> opts{cv::IMWRITE_JPEG_QUALITY, param<int>("jpeg-quality")};
   bool ok = false;
   try {

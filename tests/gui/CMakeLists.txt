@@ -1,7 +1,6 @@
 # QTest GUI tests of the Designer: real widgets driven by mouse and keyboard events, under Xvfb
 # (the offscreen platform cannot create OpenGL widgets). One ctest test per test function.
-# Read with include() at the end of the top-level directory (see designer/CMakeLists.txt), so
-# paths are spelled out.
+# Read with include() from tests/CMakeLists.txt.
 if(TARGET inet_designer_gui_tests OR NOT TARGET imagenet_designer_lib)
   return()
 endif()

@@ -688,9 +688,13 @@ TEST(Calib, LoadCameraNamesTheFileOfEveryProblem) {
                 "   dt: d\n   data: [ 500., 0., 320., 0., 500., 240., 0., 0., 1. ]\n"),
         "'distortion_coefficients' is missing");
   Harness s("Calibration/SaveCamera");
-  s.set("path", t.file("no/such/folder/cam.yml")).input("camera", leftCamera());
+  s.set("path", t.file("new/folder/cam.yml")).input("camera", leftCamera());
+  EXPECT_TRUE(s.run()) << "missing folders are created: " << s.error();
+  // A folder that cannot be made (a file is in the way): the message names the file.
+  const std::string blocked = t.write("plain-file", "x") + "/folder/cam.yml";
+  s.set("path", blocked);
   EXPECT_FALSE(s.run());
-  EXPECT_TRUE(contains(s.error(), "no/such/folder/cam.yml")) << s.error();
+  EXPECT_TRUE(contains(s.error(), blocked)) << s.error();
 }
 
 // ---- poses ----------------------------------------------------------------------------------------

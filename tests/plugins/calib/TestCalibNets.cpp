@@ -23,7 +23,9 @@ bool overlap(const TraceObserver::Span& a, const TraceObserver::Span& b) { retur
 }  // namespace
 
 TEST(CalibNets, CalibrateCameraEqualsOpenCVAndDetectsInParallel) {
+  TempDir tmp;
   auto net = demo("calibrate-camera.inet");
+  net->setParamText("save.path", tmp.file("left-camera.yml"));
   TraceObserver trace;
   RunOptions o;
   o.threads = 2;
@@ -55,7 +57,7 @@ TEST(CalibNets, CalibrateCameraEqualsOpenCVAndDetectsInParallel) {
             << cam.K(0, 0) << " (OpenCV " << K.at<double>(0, 0) << ")\n";
 
   // The camera file the net wrote is the same model.
-  cv::FileStorage fs(sourceDir() + "/out/left-camera.yml", cv::FileStorage::READ);
+  cv::FileStorage fs(tmp.file("left-camera.yml"), cv::FileStorage::READ);
   ASSERT_TRUE(fs.isOpened());
   cv::Mat fk;
   fs["camera_matrix"] >> fk;
@@ -95,8 +97,7 @@ TEST(CalibNets, CalibrateCameraSkipsAViewWithoutABoard) {
   auto net = demo("calibrate-camera.inet");
   // A view of something else: the board is not found there; the calibration uses the others.
   net->blockByName("left05")->setParam("path", kData + "/aloeL.jpg");
-  // Not this camera's file: the other test reads out/left-camera.yml, and may run at the same time.
-  net->removeBlock(net->blockByName("save")->id());
+  net->removeBlock(net->blockByName("save")->id());  // no camera file from this test
   EventLog log;
   RunOptions o;
   o.log = &log;
@@ -122,7 +123,12 @@ TEST(CalibNets, CalibrateCameraSkipsAViewWithoutABoard) {
 }
 
 TEST(CalibNets, StereoCalibrateEqualsOpenCVAndRectifiesRows) {
+  TempDir tmp;
   auto net = demo("stereo-calibrate.inet");
+  net->setParamText("saveLeft.path", tmp.file("rectified-left01.png"));
+  net->setParamText("saveRight.path", tmp.file("rectified-right01.png"));
+  net->setParamText("saveCameraLeft.path", tmp.file("stereo-left.yml"));
+  net->setParamText("saveCameraRight.path", tmp.file("stereo-right.yml"));
   Executor ex(*net, {});
   RunResult r = ex.run();
   ASSERT_EQ(r.status, RunStatus::Done) << allProblems(r.problems) << allProblems(r.failures);
@@ -181,10 +187,10 @@ TEST(CalibNets, StereoCalibrateEqualsOpenCVAndRectifiesRows) {
   cv::remap(grayView("left01.jpg"), want, m1, m2, cv::INTER_LINEAR);
   const cv::Mat& got = net->blockByName("rectifyLeft")->output("image").get<cv::Mat>();
   EXPECT_LE(cv::norm(got, want, cv::NORM_INF), 1.0);
-  cv::Mat written = cv::imread(sourceDir() + "/out/rectified-left01.png", cv::IMREAD_UNCHANGED);
+  cv::Mat written = cv::imread(tmp.file("rectified-left01.png"), cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(written.empty());
   EXPECT_EQ(cv::norm(written, got, cv::NORM_INF), 0.0);
-  cv::Mat wr = cv::imread(sourceDir() + "/out/rectified-right01.png", cv::IMREAD_UNCHANGED);
+  cv::Mat wr = cv::imread(tmp.file("rectified-right01.png"), cv::IMREAD_UNCHANGED);
   bool fl = false, fr = false;
   Points2D cl = referenceCorners(written, &fl), cr = referenceCorners(wr, &fr);
   ASSERT_TRUE(fl && fr);
@@ -194,15 +200,15 @@ TEST(CalibNets, StereoCalibrateEqualsOpenCVAndRectifiesRows) {
 }
 
 TEST(CalibNets, DemoNetsRunWithInetRun) {
-  TempDir t;
-  std::filesystem::create_directories(t.path / "nets");
-  std::filesystem::create_directories(t.path / "out");
+  TempDir tmp;
+  std::filesystem::create_directories(tmp.path / "nets");
+  std::filesystem::create_directories(tmp.path / "out");
   for (const char* n : {"calibrate-camera.inet", "stereo-calibrate.inet"}) {
-    std::filesystem::copy_file(sourceDir() + "/nets/" + n, t.path / "nets" / n);
-    std::string cmd = std::string(INET_RUN) + " " + (t.path / "nets" / n).string() + " --frames 3 --quiet";
+    std::filesystem::copy_file(sourceDir() + "/nets/" + n, tmp.path / "nets" / n);
+    std::string cmd = std::string(INET_RUN) + " " + (tmp.path / "nets" / n).string() + " --frames 3 --quiet";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
-  EXPECT_TRUE(std::filesystem::exists(t.path / "out" / "left-camera.yml"));
-  EXPECT_TRUE(std::filesystem::exists(t.path / "out" / "rectified-left01.png"));
-  EXPECT_TRUE(std::filesystem::exists(t.path / "out" / "stereo-right.yml"));
+  EXPECT_TRUE(std::filesystem::exists(tmp.path / "out" / "left-camera.yml"));
+  EXPECT_TRUE(std::filesystem::exists(tmp.path / "out" / "rectified-left01.png"));
+  EXPECT_TRUE(std::filesystem::exists(tmp.path / "out" / "stereo-right.yml"));
 }

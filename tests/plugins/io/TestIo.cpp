@@ -196,7 +196,13 @@ TEST(SaveImage, WritesLosslesslyAndReportsUnwritablePaths) {
   ASSERT_TRUE(h.run()) << h.error();
   EXPECT_EQ(h.out<std::string>("path"), t.file("b.png"));
   EXPECT_EQ(cv::norm(cv::imread(t.file("b.png")), img, cv::NORM_INF), 0);
-  h.set("path", std::string("/no/such/folder/b.png"));
+  // Missing folders are created.
+  h.set("path", t.file("new/folder/c.png"));
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(cv::norm(cv::imread(t.file("new/folder/c.png")), img, cv::NORM_INF), 0);
+  // A folder that cannot be made (a file is in the way): a clear message, even for root.
+  const std::string blocked = t.write("plain-file", "x") + "/folder/b.png";
+  h.set("path", blocked);
   EXPECT_FALSE(h.run());
-  EXPECT_TRUE(contains(h.error(), "cannot write '/no/such/folder/b.png'")) << h.error();
+  EXPECT_TRUE(contains(h.error(), "cannot write '" + blocked + "'")) << h.error();
 }

@@ -231,3 +231,32 @@ TEST(FeedbackNets, NelderMeadOnCannyAgreesWithAnExhaustiveGridSearch) {
   cv::Canny(half, edges, fb.chosen[0], fb.chosen[1], 3, false);
   EXPECT_TRUE(same(net->blockByName("canny")->output("edges").get<cv::Mat>(), edges));
 }
+
+TEST(FeedbackNets, InetRunSavesTheLoopsOutcomeChosenValuesAndHistory) {
+  TempDir t;
+  const std::string json = t.file("loop.json"), yml = t.file("loop.yml"), csv = t.file("history.csv");
+  std::string cmd = std::string(INET_RUN) + " " + sourceDir() + "/nets/goal-area.inet --quiet --save threshold.loop=" +
+                    json + " --save threshold.loop=" + yml + " --save threshold.history=" + csv;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  auto net = demo("goal-area.inet");
+  const FeedbackResult fb = loopOn(runOnce(*net), "threshold");
+  for (const std::string& file : {json, yml}) {
+    cv::FileStorage fs(file, cv::FileStorage::READ);
+    ASSERT_TRUE(fs.isOpened()) << file;
+    EXPECT_EQ(static_cast<std::string>(fs["outcome"]), "Converged") << file;
+    EXPECT_EQ(static_cast<int>(fs["iterations"]), fb.iterations) << file;
+    EXPECT_EQ(static_cast<std::string>(fs["parameters"][0]), "value") << file;
+    EXPECT_DOUBLE_EQ(static_cast<double>(fs["chosen"][0]), fb.chosen.at(0)) << file;
+    EXPECT_DOUBLE_EQ(static_cast<double>(fs["criterion"]), fb.criterion.value_or(-1)) << file;
+    cv::FileNode h = fs["history"];
+    ASSERT_EQ(h.size(), fb.history.size()) << file;
+    for (std::size_t i = 0; i < fb.history.size(); ++i) {
+      EXPECT_DOUBLE_EQ(static_cast<double>(h[static_cast<int>(i)][0]), fb.history[i].params[0]);
+      EXPECT_DOUBLE_EQ(static_cast<double>(h[static_cast<int>(i)][1]), fb.history[i].criterion);
+    }
+  }
+  std::ifstream in(csv);
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, static_cast<int>(fb.history.size()));
+}
