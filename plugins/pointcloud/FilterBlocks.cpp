@@ -161,6 +161,18 @@ BlockInfo StatisticalOutlierRemoval::describe() {
       .param(ParamSpec::boolean("negative", false).withDoc("true: output the outliers instead"));
 }
 
+namespace {
+// Runs an outlier filter and outputs the points it keeps and how many of `inputSize` it removed.
+template <class Filter>
+void outputKeptAndRemoved(ProcessContext& ctx, Filter& f, std::size_t inputSize) {
+  PointCloud out;
+  f.filter(out);
+  auto removed = static_cast<std::int64_t>(inputSize - out.size());
+  ctx.out(0, std::move(out));
+  ctx.out<std::int64_t>(1, removed);
+}
+}  // namespace
+
 void StatisticalOutlierRemoval::process(ProcessContext& ctx) {
   PointCloud::ConstPtr in = finiteInput(ctx, 0);
   pcl::StatisticalOutlierRemoval<pcl::PointXYZRGB> f;
@@ -168,11 +180,7 @@ void StatisticalOutlierRemoval::process(ProcessContext& ctx) {
   f.setMeanK(param<int>("meanK"));
   f.setStddevMulThresh(param<double>("stddev"));
   f.setNegative(param<bool>("negative"));
-  PointCloud out;
-  f.filter(out);
-  auto removed = static_cast<std::int64_t>(in->size() - out.size());
-  ctx.out(0, std::move(out));
-  ctx.out<std::int64_t>(1, removed);
+  outputKeptAndRemoved(ctx, f, in->size());
 }
 
 BlockInfo RadiusOutlierRemoval::describe() {
@@ -194,11 +202,7 @@ void RadiusOutlierRemoval::process(ProcessContext& ctx) {
   f.setRadiusSearch(param<double>("radius"));
   f.setMinNeighborsInRadius(param<int>("minNeighbors"));
   f.setNegative(param<bool>("negative"));
-  PointCloud out;
-  f.filter(out);
-  auto removed = static_cast<std::int64_t>(in->size() - out.size());
-  ctx.out(0, std::move(out));
-  ctx.out<std::int64_t>(1, removed);
+  outputKeptAndRemoved(ctx, f, in->size());
 }
 
 // ---- TransformCloud ------------------------------------------------------------------------

@@ -397,13 +397,15 @@ TEST(Feedback, GoldenSectionWarnsWhenTheCriterionIsNotUnimodal) {
 }
 
 TEST(Feedback, BisectionWarnsWhenTheCriterionIsNotMonotonicOrCannotReachTheGoal) {
-  {
-    Loop l(5, 0);  // (x - 5)^2 over [0, 10]: 25 at both ends, 0 in the middle
+  // Bisection on x over [0, 10] toward [goalMin, goalMax]; the warnings and the outcome.
+  auto bisect = [](bool linear, double a, double goalMin, double goalMax) {
+    Loop l(a, 0);
+    l.net.block(l.f)->setParam("linear", linear);
     FeedbackRule r;
     r.objective = Objective::Goal;
     r.strategy = Strategy::Bisect;
-    r.goalMin = 9;
-    r.goalMax = 10;
+    r.goalMin = goalMin;
+    r.goalMax = goalMax;
     r.params = {{"x", 0, 10, 0.5, {}, 0}};
     r.maxIterations = 50;
     l.rule(r);
@@ -411,29 +413,17 @@ TEST(Feedback, BisectionWarnsWhenTheCriterionIsNotMonotonicOrCannotReachTheGoal)
     RunOptions o;
     o.log = &log;
     Executor ex(l.net, o);
-    ex.run();
-    EXPECT_TRUE(contains(warnings(log), "the criterion is not monotonic over 'x'")) << warnings(log);
-  }
-  {
-    Loop l(0, 0);
-    l.net.block(l.f)->setParam("linear", true);  // y = x over [0, 10]
-    FeedbackRule r;
-    r.objective = Objective::Goal;
-    r.strategy = Strategy::Bisect;
-    r.goalMin = 100;
-    r.goalMax = 200;
-    r.params = {{"x", 0, 10, 0.5, {}, 0}};
-    r.maxIterations = 50;
-    l.rule(r);
-    EventLog log;
-    RunOptions o;
-    o.log = &log;
-    Executor ex(l.net, o);
-    const FeedbackResult fb = ex.run().feedback.at(0);
-    EXPECT_EQ(fb.outcome, FeedbackOutcome::LimitReached);
-    EXPECT_TRUE(contains(warnings(log), "the goal range [100, 200] lies outside the criterion's values at the ends of 'x'"))
-        << warnings(log);
-  }
+    FeedbackOutcome outcome = ex.run().feedback.at(0).outcome;
+    return std::pair{warnings(log), outcome};
+  };
+  // (x - 5)^2: 25 at both ends, 0 in the middle.
+  auto [w1, o1] = bisect(false, 5, 9, 10);
+  EXPECT_TRUE(contains(w1, "the criterion is not monotonic over 'x'")) << w1;
+  // y = x never reaches [100, 200].
+  auto [w2, o2] = bisect(true, 0, 100, 200);
+  EXPECT_EQ(o2, FeedbackOutcome::LimitReached);
+  EXPECT_TRUE(contains(w2, "the goal range [100, 200] lies outside the criterion's values at the ends of 'x'")) << w2;
+  (void)o1;
 }
 
 TEST(Feedback, ABlockFailingInsideTheLoopEndsItWithTheIterationNumber) {
