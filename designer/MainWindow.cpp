@@ -147,6 +147,25 @@ void MainWindow::buildDocks() {
     QString why = setParam(id, p, v);
     if (!why.isEmpty()) statusBar()->showMessage(why, 8000);
   });
+  connect(props_, &PropertyWidget::feedbackEdited, this, [this](FeedbackRule r) {
+    Block* b = net_->block(r.block);
+    if (!b) return;
+    try {
+      edit(tr("Feedback on %1").arg(QString::fromStdString(b->name())), -1, [&] {
+        std::string why = net_->setFeedback(r);
+        if (!why.empty()) throw Error(why);
+      });
+    } catch (const std::exception& e) {
+      statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
+      selectionChanged();  // the editors show the rule as it still is
+    }
+  }, Qt::QueuedConnection);  // after the editor's own event: the edit rebuilds the editors
+  connect(props_, &PropertyWidget::feedbackRemoved, this, [this](int id) {
+    Block* b = net_->block(id);
+    if (!b) return;
+    edit(tr("Remove the feedback loop on %1").arg(QString::fromStdString(b->name())), -1,
+         [&] { net_->removeFeedback(id); });
+  }, Qt::QueuedConnection);
   connect(props_, &PropertyWidget::renamed, this, [this](int id, QString name) {
     Block* b = net_->block(id);
     if (!b || b->name() == name.toStdString()) return;
@@ -154,7 +173,8 @@ void MainWindow::buildDocks() {
       edit(tr("Rename"), -1, [&] { net_->renameBlock(id, name.toStdString()); });
     } catch (const std::exception& e) {
       statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
-      props_->setBlock(b);
+      props_->setNet(net_.get());
+  props_->setBlock(b);
     }
   });
   QDockWidget* propDock = dock(tr("Properties"), props_, Qt::RightDockWidgetArea);
@@ -619,6 +639,7 @@ void MainWindow::deleteSelection() {
 void MainWindow::selectionChanged() {
   std::vector<int> ids = scene_->selectedBlocks();
   const Block* b = ids.size() == 1 ? net_->block(ids.front()) : nullptr;
+  props_->setNet(net_.get());
   props_->setBlock(b);
   docs_->setHtml(b ? blockDocumentationHtml(b->info()) : QString());
   if (b && !b->outputs().empty()) showPort(b->id(), QString::fromStdString(b->outputs().front().name));
@@ -683,6 +704,12 @@ void MainWindow::onRunFinished() {
     }
   }
   if (viewerBlock_) showPort(viewerBlock_, viewerPort_);
+  // Feedback loops leave their parameters at the chosen values: show them.
+  if (!r.feedback.empty()) {
+    std::vector<int> ids = scene_->selectedBlocks();
+    props_->setNet(net_.get());
+    props_->setBlock(ids.size() == 1 ? net_->block(ids.front()) : nullptr);
+  }
   emit runFinished();
 }
 

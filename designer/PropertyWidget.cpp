@@ -1,5 +1,6 @@
 #include "PropertyWidget.h"
 
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -13,6 +14,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace inet::designer {
 
@@ -27,6 +29,11 @@ PropertyWidget::PropertyWidget(QWidget* parent) : QWidget(parent) {
 }
 
 void PropertyWidget::setBlock(const Block* block) {
+  rebuilding_ = true;
+  struct Done {
+    bool& flag;
+    ~Done() { flag = false; }
+  } done{rebuilding_};
   // The editors go later: this is often called from one of their own signals.
   while (form_->rowCount() > 0) {
     QFormLayout::TakeRowResult row = form_->takeRow(0);
@@ -134,6 +141,218 @@ void PropertyWidget::setBlock(const Block* block) {
     label->setToolTip(tip);
     form_->addRow(label, editor);
   }
+  addFeedbackRows(*block);
+}
+
+namespace {
+bool drivable(const ParamSpec& p) { return p.isNumeric() || p.kind == ParamKind::Bool; }
+
+// A parameter's whole range on its grid, as a new feedback rule starts with it.
+FeedbackParam wholeRange(const ParamSpec& p) {
+  FeedbackParam fp;
+  fp.name = p.name;
+  fp.from = std::max(p.min, -1e6);
+  fp.to = std::min(p.max, 1e6);
+  fp.step = p.kind == ParamKind::Bool ? 1 : (p.step > 0 ? p.step : (fp.to - fp.from) / 100);
+  if (!(fp.step > 0)) fp.step = 1;
+  return fp;
+}
+
+QDoubleSpinBox* numberBox(double lo, double hi, double value, const QString& name, const QString& tip) {
+  auto* s = new QDoubleSpinBox;
+  s->setDecimals(6);
+  s->setRange(lo, hi);
+  s->setValue(value);
+  s->setObjectName(name);
+  s->setToolTip(tip);
+  return s;
+}
+}  // namespace
+
+// The block's feedback loop (docs/feedback.md): a check box makes or removes the rule; its
+// objective, strategy, bounds and driven parameters are edited here, each change one undoable
+// edit. The criterion is linked into the block's 'feedback' input on the canvas.
+void PropertyWidget::addFeedbackRows(const Block& block) {
+  if (!net_ || net_->block(block.id()) != &block) return;
+  std::vector<const ParamSpec*> numeric;
+  for (const ParamSpec& p : block.params())
+    if (drivable(p)) numeric.push_back(&p);
+  if (numeric.empty()) return;
+  const FeedbackRule* current = net_->feedback(block.id());
+  const int id = block.id();
+
+  auto* title = new QLabel(tr("<b>Feedback loop</b>"));
+  title->setToolTip(tr("Tune parameters of this block until a criterion computed downstream is good: link the "
+                       "evaluator's number into this block's 'feedback' input"));
+  auto* on = new QCheckBox(tr("tune parameters by feedback"));
+  on->setObjectName("feedback-enabled");
+  on->setChecked(current != nullptr);
+  connect(on, &QCheckBox::toggled, this, [this, id, first = numeric.front()](bool checked) {
+    if (!checked) {
+      emit feedbackRemoved(id);
+      return;
+    }
+    FeedbackRule r;
+    r.block = id;
+    r.objective = Objective::Minimize;
+    r.strategy = Strategy::Sweep;
+    r.params = {wholeRange(*first)};
+    const FeedbackParam& fp = r.params.front();
+    r.maxIterations = static_cast<int>(std::min(1e6, std::floor((fp.to - fp.from) / fp.step) + 11));
+    emit feedbackEdited(r);
+  });
+  form_->addRow(title, on);
+  if (!current) return;
+
+  FeedbackRule rule = *current;
+  // Editors being taken down (hidden, so they lose the focus and finish editing) say nothing.
+  auto changed = [this, id](FeedbackRule r) {
+    if (blockId_ == id && !rebuilding_) emit feedbackEdited(std::move(r));
+  };
+
+  auto* objective = new QComboBox;
+  objective->setObjectName("feedback-objective");
+  for (auto o : {Objective::None, Objective::Goal, Objective::Minimize, Objective::Maximize}) objective->addItem(toString(o));
+  objective->setCurrentText(toString(rule.objective));
+  objective->setToolTip(tr("none: visit the values; goal: stop once the criterion is in [goal min, goal max]; "
+                           "minimize / maximize the criterion"));
+  connect(objective, &QComboBox::currentTextChanged, this, [rule, changed](const QString& t) {
+    FeedbackRule r = rule;
+    r.objective = objectiveFromString(t.toStdString()).value_or(r.objective);
+    changed(r);
+  });
+  form_->addRow(tr("objective"), objective);
+
+  auto* strategy = new QComboBox;
+  strategy->setObjectName("feedback-strategy");
+  for (auto s : {Strategy::Sweep, Strategy::Bisect, Strategy::Golden, Strategy::NelderMead}) strategy->addItem(toString(s));
+  strategy->setCurrentText(toString(rule.strategy));
+  strategy->setToolTip(tr("sweep: every value; bisect: toward a goal, for a monotonic criterion; golden: the optimum "
+                          "of a single-peaked criterion; nelder-mead: several parameters at once"));
+  connect(strategy, &QComboBox::currentTextChanged, this, [rule, changed](const QString& t) {
+    FeedbackRule r = rule;
+    r.strategy = strategyFromString(t.toStdString()).value_or(r.strategy);
+    changed(r);
+  });
+  form_->addRow(tr("strategy"), strategy);
+
+  auto* bound = new QSpinBox;
+  bound->setObjectName("feedback-max-iterations");
+  bound->setRange(1, 100000000);
+  bound->setValue(rule.maxIterations);
+  bound->setToolTip(tr("Every loop stops after this many re-runs at the latest"));
+  connect(bound, &QSpinBox::editingFinished, this, [rule, changed, bound] {
+    FeedbackRule r = rule;
+    r.maxIterations = bound->value();
+    changed(r);
+  });
+  form_->addRow(tr("max iterations"), bound);
+
+  auto* limit = numberBox(0, 1e6, rule.timeLimit, "feedback-time-limit", tr("Seconds; 0 for no time limit"));
+  connect(limit, &QDoubleSpinBox::editingFinished, this, [rule, changed, limit] {
+    FeedbackRule r = rule;
+    r.timeLimit = limit->value();
+    changed(r);
+  });
+  form_->addRow(tr("time limit (s)"), limit);
+
+  if (rule.objective == Objective::Goal) {
+    auto* gmin = numberBox(-1e12, 1e12, rule.goalMin, "feedback-goal-min", tr("The loop stops once the criterion is at least this..."));
+    auto* gmax = numberBox(-1e12, 1e12, rule.goalMax, "feedback-goal-max", tr("...and at most this"));
+    auto edited = [rule, changed, gmin, gmax] {
+      FeedbackRule r = rule;
+      r.goalMin = gmin->value();
+      r.goalMax = gmax->value();
+      changed(r);
+    };
+    connect(gmin, &QDoubleSpinBox::editingFinished, this, edited);
+    connect(gmax, &QDoubleSpinBox::editingFinished, this, edited);
+    form_->addRow(tr("goal min"), gmin);
+    form_->addRow(tr("goal max"), gmax);
+  }
+
+  QStringList ignored;
+  for (double v : rule.ignore) ignored << QString::fromStdString(formatParam(ParamValue{v}));
+  auto* ignore = new QLineEdit(ignored.join(' '));
+  ignore->setObjectName("feedback-ignore");
+  ignore->setToolTip(tr("Criterion values that never count, separated by spaces (e.g. 0)"));
+  connect(ignore, &QLineEdit::editingFinished, this, [rule, changed, ignore] {
+    FeedbackRule r = rule;
+    r.ignore.clear();
+    for (const QString& t : ignore->text().split(' ', Qt::SkipEmptyParts)) {
+      bool ok = false;
+      double v = t.toDouble(&ok);
+      if (ok) r.ignore.push_back(v);
+    }
+    changed(r);
+  });
+  form_->addRow(tr("ignore"), ignore);
+
+  // One row per driven parameter of this block: from, to, step, initial (empty: none).
+  for (std::size_t k = 0; k < rule.params.size(); ++k) {
+    const FeedbackParam& fp = rule.params[k];
+    const Block* owner = net_->block(fp.block ? fp.block : id);
+    const ParamSpec* spec = owner ? owner->findParam(fp.name) : nullptr;
+    QString pname = QString::fromStdString(owner && owner != &block ? owner->name() + "." + fp.name : fp.name);
+    auto* row = new QWidget;
+    auto* h = new QHBoxLayout(row);
+    h->setContentsMargins(0, 0, 0, 0);
+    double lo = spec ? std::max(spec->min, -1e9) : -1e9, hi = spec ? std::min(spec->max, 1e9) : 1e9;
+    auto* from = numberBox(lo, hi, fp.from, "feedback-from-" + pname, tr("First value"));
+    auto* to = numberBox(lo, hi, fp.to, "feedback-to-" + pname, tr("Last value"));
+    auto* step = numberBox(1e-9, std::max(1e-9, hi - lo), fp.step, "feedback-step-" + pname, tr("Step between values"));
+    auto* initial = new QLineEdit(fp.initial ? QString::fromStdString(formatParam(ParamValue{*fp.initial})) : QString());
+    initial->setObjectName("feedback-initial-" + pname);
+    initial->setPlaceholderText(tr("initial"));
+    initial->setToolTip(tr("The value of each run's first pass (bump-free start); empty: the current value"));
+    auto* remove = new QPushButton("×");
+    remove->setFixedWidth(24);
+    remove->setToolTip(tr("Stop driving this parameter"));
+    for (QWidget* w : std::initializer_list<QWidget*>{from, to, step, initial, remove}) h->addWidget(w);
+    auto edited = [rule, changed, k, from, to, step, initial] {
+      FeedbackRule r = rule;
+      FeedbackParam& p = r.params[k];
+      p.from = from->value();
+      p.to = to->value();
+      p.step = step->value();
+      bool ok = false;
+      double v = initial->text().toDouble(&ok);
+      p.initial = ok ? std::optional<double>(v) : std::nullopt;
+      changed(r);
+    };
+    for (QDoubleSpinBox* b : {from, to, step}) connect(b, &QDoubleSpinBox::editingFinished, this, edited);
+    connect(initial, &QLineEdit::editingFinished, this, edited);
+    connect(remove, &QPushButton::clicked, this, [this, rule, changed, k, id] {
+      FeedbackRule r = rule;
+      r.params.erase(r.params.begin() + static_cast<std::ptrdiff_t>(k));
+      if (r.params.empty()) emit feedbackRemoved(id);
+      else changed(r);
+    });
+    auto* label = new QLabel(tr("drives %1").arg(pname));
+    label->setToolTip(tr("from, to, step, initial value"));
+    form_->addRow(label, row);
+  }
+  // Another parameter of this block to drive (nelder-mead tunes several at once).
+  auto* more = new QComboBox;
+  more->setObjectName("feedback-add-param");
+  more->addItem(tr("drive another parameter…"));
+  for (const ParamSpec* p : numeric) {
+    bool driven = false;
+    for (const auto& fp : rule.params) driven |= (fp.block == 0 || fp.block == id) && fp.name == p->name;
+    if (!driven) more->addItem(QString::fromStdString(p->name));
+  }
+  connect(more, &QComboBox::activated, this, [rule, changed, more, numeric](int index) {
+    if (index <= 0) return;
+    for (const ParamSpec* p : numeric)
+      if (QString::fromStdString(p->name) == more->itemText(index)) {
+        FeedbackRule r = rule;
+        r.params.push_back(wholeRange(*p));
+        if (r.params.size() > 1 && r.strategy != Strategy::NelderMead) r.strategy = Strategy::NelderMead;
+        if (r.strategy == Strategy::NelderMead && r.objective == Objective::None) r.objective = Objective::Minimize;
+        changed(r);
+      }
+  });
+  if (more->count() > 1) form_->addRow(QString(), more);
 }
 
 QString blockDocumentationHtml(const BlockInfo& info) {

@@ -15,15 +15,23 @@ class PropertyWidget : public QWidget {
   Q_OBJECT
  public:
   explicit PropertyWidget(QWidget* parent = nullptr);
-  /// Shows the parameters of `block` (nullptr: nothing).
+  /// Shows the parameters of `block` (nullptr: nothing), and its feedback rule in the net set
+  /// with setNet().
   void setBlock(const Block* block);
+  void setNet(const Net* net) { net_ = net; }
   int blockId() const { return blockId_; }
 
  signals:
   void paramEdited(int blockId, QString param, QString value);
   void renamed(int blockId, QString name);
+  /// The block's feedback rule as edited (rule.block is the block), or removed.
+  void feedbackEdited(FeedbackRule rule);
+  void feedbackRemoved(int blockId);
 
  private:
+  void addFeedbackRows(const Block& block);
+  const Net* net_ = nullptr;
+  bool rebuilding_ = false;  // setBlock() is taking the editors down and making new ones
   QFormLayout* form_;
   QLabel* title_;
   int blockId_ = 0;

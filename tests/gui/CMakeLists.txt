@@ -24,6 +24,7 @@ set(INET_GUI_TESTS
   guiStaysResponsiveDuringLongRun
   copyPasteKeepsInnerLinks
   copyPasteOfFeedbackLoopRuns
+  feedbackLoopMadeInThePropertyDock
   cutPasteRestores
   duplicateLeavesClipboard
   deleteRemovesBlocksWithLinks

@@ -4,7 +4,9 @@
 // against the net's own file format.
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QClipboard>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -22,6 +24,7 @@
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
 #include <QUndoStack>
+#include <cstdlib>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -35,6 +38,7 @@
 #include "RunController.h"
 #include "ViewerWidget.h"
 #include "logicnet/BlockRegistry.h"
+#include "logicnet/Executor.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/Types.h"
@@ -493,6 +497,92 @@ class DesignerGui : public QObject {
     qInfo("both loops chose level %g after %d iterations; OpenCV's foreground share there %.4f", level,
           r.feedback[0].iterations, share);
     QVERIFY(share >= 0.3 && share <= 0.32);
+  }
+
+  /// A feedback loop made in the Designer: the Fig. 6 net without its rule; the rule is made in
+  /// the property dock, the criterion linked into the new 'feedback' port on the canvas.
+  void feedbackLoopMadeInThePropertyDock() {
+    // The blocks and links of nets/entropy-threshold.inet, without the loop and the plot.
+    const char* xml = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="IO/LoadImage" name="load" x="0" y="0">
+    <param name="path">/usr/share/doc/opencv-doc/examples/data/fruits.jpg</param>
+  </block>
+  <block id="2" type="Color/ConvertColor" name="gray" x="250" y="0"/>
+  <block id="3" type="Segmentation/Threshold" name="threshold" x="500" y="0"/>
+  <block id="4" type="Measure/Entropy" name="entropy" x="750" y="0"/>
+  <link from="1" out="image" to="2" in="image"/>
+  <link from="2" out="image" to="3" in="image"/>
+  <link from="3" out="image" to="4" in="image"/>
+</inet>
+)";
+    QTemporaryDir dir;
+    const QString path = dir.filePath("entropy-no-loop.inet");
+    QFile out(path);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(xml);
+    out.close();
+    QVERIFY(w_->openFile(path, true));
+    const Net& n = *w_->net();
+    const int thr = n.blockByName("threshold")->id(), entropy = n.blockByName("entropy")->id();
+    QVERIFY(!n.feedback(thr));
+    const int undoBefore = w_->undoStack()->index();
+
+    clickBlock(thr);
+    QCheckBox* on = editor<QCheckBox>("feedback-enabled");
+    QVERIFY(on);
+    QTest::mouseClick(on, Qt::LeftButton, {}, QPoint(8, on->height() / 2));
+    settle();
+    const FeedbackRule* rule = n.feedback(thr);
+    QVERIFY(rule);
+    QCOMPARE(rule->params.at(0).name, std::string("value"));
+    QCOMPARE(rule->params[0].from, 0.0);
+    QCOMPARE(rule->params[0].to, 255.0);
+    QCOMPARE(rule->params[0].step, 1.0);
+    QCOMPARE(rule->objective, Objective::Minimize);
+    typeInto(editor<QLineEdit>("feedback-ignore"), "0");
+    typeInto(editor<QLineEdit>("feedback-initial-value"), "0");
+    rule = n.feedback(thr);
+    QCOMPARE(rule->ignore, std::vector<double>{0.0});
+    QVERIFY(rule->params[0].initial && *rule->params[0].initial == 0.0);
+    // The block now has a 'feedback' input: link the evaluator into it.
+    QVERIFY(!portAt(thr, true, FeedbackInput).isNull());
+    drag(portAt(entropy, false, "entropy"), portAt(thr, true, FeedbackInput));
+    const Link* back = n.linkInto(thr, FeedbackInput);
+    QVERIFY(back && back->feedback && back->fromBlock == entropy);
+    for (const Problem& p : n.validate()) qWarning("%s", p.text.c_str());
+    QVERIFY(n.validate().empty());
+
+    // It runs as the shipped Fig. 6 net does.
+    clickBlock(thr);
+    QVERIFY(run());
+    const RunResult& r = w_->runner()->lastResult();
+    QCOMPARE(r.status, RunStatus::Done);
+    QCOMPARE(r.feedback.size(), std::size_t(1));
+    auto shipped = loadNet(INET_SOURCE_DIR "/nets/entropy-threshold.inet");
+    Executor ex(*shipped, {});
+    const RunResult want = ex.run();
+    QCOMPARE(r.feedback[0].chosen, want.feedback.at(0).chosen);
+    QCOMPARE(r.feedback[0].iterations, want.feedback.at(0).iterations);
+    qInfo("the loop made in the Designer chose level %g after %d iterations, as the shipped net",
+          r.feedback[0].chosen.at(0), r.feedback[0].iterations);
+    // The property dock shows the level the loop left in the parameter.
+    settle();
+    QDoubleSpinBox* value = editor<QDoubleSpinBox>("param-value");
+    QVERIFY(value);
+    QCOMPARE(value->value(), r.feedback[0].chosen.at(0));
+    if (const char* shot = std::getenv("INET_GUI_SCREENSHOT_DIR"))  // for a person to look at
+      w_->grab().save(QString(shot) + "/designer-feedback-rule.png");
+
+    // Changing the objective is one more edit; undo takes everything back.
+    QComboBox* objective = editor<QComboBox>("feedback-objective");
+    QVERIFY(objective);
+    objective->setCurrentText("maximize");
+    settle();
+    QCOMPARE(n.feedback(thr)->objective, Objective::Maximize);
+    while (w_->undoStack()->index() > undoBefore) key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(!w_->net()->feedback(thr));
+    QVERIFY(!w_->net()->linkInto(thr, FeedbackInput));
   }
 
   void cutPasteRestores() {
