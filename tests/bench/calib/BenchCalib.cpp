@@ -108,27 +108,46 @@ void BM_DetectNetVsSerialLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectNetVsSerialLoop)->UseManualTime()->Unit(benchmark::kMillisecond);
 
-/// The 13 detections as a hand-written oneTBB flow graph on `threads` threads.
+/// The 13 detections as a hand-written oneTBB flow graph on `threads` threads. The graph is made
+/// inside its arena: a graph runs its tasks in the arena it was made in.
 struct TbbDetect {
   using Node = tbb::flow::continue_node<tbb::flow::continue_msg>;
   tbb::task_arena arena{kThreads};
-  tbb::flow::graph g;
-  tbb::flow::broadcast_node<tbb::flow::continue_msg> start{g};
+  std::unique_ptr<tbb::flow::graph> g;
+  std::unique_ptr<tbb::flow::broadcast_node<tbb::flow::continue_msg>> start;
   std::vector<std::unique_ptr<Node>> nodes;
   std::vector<std::vector<cv::Point2f>> views;
   explicit TbbDetect(const std::vector<std::string>& f) : views(f.size()) {
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      nodes.push_back(std::make_unique<Node>(g, [this, &f, i](const tbb::flow::continue_msg&) { views[i] = detect(f[i]); }));
-      tbb::flow::make_edge(start, *nodes.back());
-    }
+    arena.execute([&] {
+      g = std::make_unique<tbb::flow::graph>();
+      start = std::make_unique<tbb::flow::broadcast_node<tbb::flow::continue_msg>>(*g);
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        nodes.push_back(std::make_unique<Node>(*g, [this, &f, i](const tbb::flow::continue_msg&) { views[i] = detect(f[i]); }));
+        tbb::flow::make_edge(*start, *nodes.back());
+      }
+    });
   }
   void run() {
     arena.execute([&] {
-      start.try_put(tbb::flow::continue_msg());
-      g.wait_for_all();
+      start->try_put(tbb::flow::continue_msg());
+      g->wait_for_all();
     });
   }
 };
+
+// The net's own speed-up: the same detection net on 2 threads against 1 thread.
+void BM_DetectNetTwoThreadsVsOne(benchmark::State& state) {
+  auto two = detectionNet(), one = detectionNet();
+  RunOptions o1 = options();
+  o1.threads = 1;
+  Executor ex2(*two, options()), ex1(*one, o1);
+  check(ex2.run());
+  check(ex1.run());
+  bench::compare(
+      state, [&] { check(ex2.run()); }, [&] { check(ex1.run()); }, 13.0);
+  state.counters["speedup"] = state.counters["ratio"] > 0 ? 1.0 / state.counters["ratio"] : 0;
+}
+BENCHMARK(BM_DetectNetTwoThreadsVsOne)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 // What a hand-written parallel version gains over the serial loop on this machine, right now:
 // the ceiling for the net's detection speed-up (here "framework" is the oneTBB graph).
@@ -178,26 +197,32 @@ void BM_CalibrateNetVsTbbFlowGraph(benchmark::State& state) {
   Executor ex(*net, options());
   check(ex.run());
   const auto f = files();
-  // The hand-written version: 13 detection nodes, joined by a node that waits for all of them.
+  // The hand-written version: 13 detection nodes, joined by a node that waits for all of them,
+  // made inside the arena they run in.
   tbb::task_arena arena(kThreads);
-  tbb::flow::graph g;
   std::vector<std::vector<cv::Point2f>> views(f.size());
   double rms = 0;
   using Node = tbb::flow::continue_node<tbb::flow::continue_msg>;
-  tbb::flow::broadcast_node<tbb::flow::continue_msg> start(g);
+  std::unique_ptr<tbb::flow::graph> g;
+  std::unique_ptr<tbb::flow::broadcast_node<tbb::flow::continue_msg>> start;
+  std::unique_ptr<Node> calib;
   std::vector<std::unique_ptr<Node>> detectNodes;
-  Node calib(g, [&](const tbb::flow::continue_msg&) { rms = calibrate(views); });
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    detectNodes.push_back(std::make_unique<Node>(g, [&, i](const tbb::flow::continue_msg&) { views[i] = detect(f[i]); }));
-    tbb::flow::make_edge(start, *detectNodes.back());
-    tbb::flow::make_edge(*detectNodes.back(), calib);
-  }
+  arena.execute([&] {
+    g = std::make_unique<tbb::flow::graph>();
+    start = std::make_unique<tbb::flow::broadcast_node<tbb::flow::continue_msg>>(*g);
+    calib = std::make_unique<Node>(*g, [&](const tbb::flow::continue_msg&) { rms = calibrate(views); });
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      detectNodes.push_back(std::make_unique<Node>(*g, [&, i](const tbb::flow::continue_msg&) { views[i] = detect(f[i]); }));
+      tbb::flow::make_edge(*start, *detectNodes.back());
+      tbb::flow::make_edge(*detectNodes.back(), *calib);
+    }
+  });
   bench::compare(
       state, [&] { check(ex.run()); },
       [&] {
         arena.execute([&] {
-          start.try_put(tbb::flow::continue_msg());
-          g.wait_for_all();
+          start->try_put(tbb::flow::continue_msg());
+          g->wait_for_all();
         });
         benchmark::DoNotOptimize(rms);
       });
