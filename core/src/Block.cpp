@@ -161,6 +161,14 @@ std::string resolvePath(const std::string& base, const std::string& path) {
   return (std::filesystem::path(base) / p).lexically_normal().string();
 }
 
+std::string resolveOutputPath(const std::string& base, const std::string& path) {
+  std::string file = resolvePath(base, path);
+  const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+  std::error_code ec;
+  if (!file.empty() && !parent.empty()) std::filesystem::create_directories(parent, ec);
+  return file;
+}
+
 // ---- ProcessContext ---------------------------------------------------------------------
 
 bool ProcessContext::has(std::string_view port) const {

@@ -111,17 +111,19 @@ bool isBad(BlockStatus s) {
   return s == BlockStatus::Failed || s == BlockStatus::Skipped || s == BlockStatus::Cancelled;
 }
 
-// Why a feedback loop's pass gave no criterion: the first block of the loop that failed (with its
-// message), else the evaluator that did not run; "" when the pass went well.
+// Why a feedback loop's pass gave no criterion, or "" when it gave one: the feedback block or
+// the evaluator did not run, because of the first block of the loop that failed (its message).
+// Two status reads per iteration; the loop's blocks are looked at only when one of them is bad.
 std::string loopFailure(const Executor::Plan& p, const Executor::Plan::Rule& r) {
+  const bool blockBad = isBad(p.nodes[static_cast<std::size_t>(r.node)].status);
+  const bool evaluatorBad = r.srcNode >= 0 && isBad(p.nodes[static_cast<std::size_t>(r.srcNode)].status);
+  if (!blockBad && !evaluatorBad) return {};
   for (int n : r.closure) {
     const auto& node = p.nodes[static_cast<std::size_t>(n)];
     if (node.status == BlockStatus::Failed) return node.error;
   }
-  if (isBad(p.nodes[static_cast<std::size_t>(r.node)].status)) return "the feedback block did not run";
-  if (r.srcNode >= 0 && isBad(p.nodes[static_cast<std::size_t>(r.srcNode)].status))
-    return "the evaluator '" + p.nodes[static_cast<std::size_t>(r.srcNode)].block->name() + "' did not run";
-  return {};
+  if (blockBad) return "the feedback block did not run";
+  return "the evaluator '" + p.nodes[static_cast<std::size_t>(r.srcNode)].block->name() + "' did not run";
 }
 
 // Runs one block. `clock` holds the time it starts (the previous block's end on this worker,

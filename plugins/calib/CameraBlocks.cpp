@@ -125,13 +125,8 @@ class SaveCamera : public Block {
   }
   void process(ProcessContext& ctx) override {
     const auto& cam = ctx.in<CameraModel>(0);
-    const std::string file = resolvePath(baseDir(), param<std::string>("path"));
     if (param<std::string>("path").empty()) throw Error("parameter 'path' is empty: choose a file to write");
-    {  // missing folders are created
-      std::error_code ec;
-      const std::filesystem::path parent = std::filesystem::path(file).parent_path();
-      if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    }
+    const std::string file = resolveOutputPath(baseDir(), param<std::string>("path"));
     try {
       cv::FileStorage fs(file, cv::FileStorage::WRITE);
       if (!fs.isOpened()) throw Error("cannot write camera file '" + file + "' (is the folder there and writable?)");

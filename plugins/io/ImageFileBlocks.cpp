@@ -49,13 +49,8 @@ BlockInfo SaveImage::describe() {
 
 void SaveImage::process(ProcessContext& ctx) {
   const cv::Mat& img = ctx.in<cv::Mat>(0);
-  std::string file = resolvePath(baseDir(), param<std::string>("path"));
+  std::string file = resolveOutputPath(baseDir(), param<std::string>("path"));
   if (file.empty()) throw Error("parameter 'path' is empty");
-  {  // missing folders are created
-    std::error_code ec;
-    const std::filesystem::path parent = std::filesystem::path(file).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  }
   std::vector<int> opts{cv::IMWRITE_JPEG_QUALITY, param<int>("jpeg-quality")};
   bool ok = false;
   try {

@@ -222,9 +222,7 @@ void WriteVideo::process(ProcessContext& ctx) {
   if (img.depth() != CV_8U || (img.channels() != 1 && img.channels() != 3))
     throw Error("input 'image' must be 8-bit gray or BGR, got " + cv::typeToString(img.type()));
   if (!writer_.isOpened()) {
-    std::string file = resolvePath(baseDir(), param<std::string>("path"));
-    std::error_code ec;
-    if (fs::path(file).has_parent_path()) fs::create_directories(fs::path(file).parent_path(), ec);
+    std::string file = resolveOutputPath(baseDir(), param<std::string>("path"));
     std::string c = param<std::string>("codec");
     int fourcc = cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]);
     if (!writer_.open(file, cv::CAP_FFMPEG, fourcc, param<double>("fps"), img.size(), img.channels() == 3))

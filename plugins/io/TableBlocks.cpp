@@ -1,15 +1,12 @@
 #include "TableBlocks.h"
 
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <opencv2/core.hpp>
 #include <sstream>
 
 #include "logicnet/Net.h"
 #include "logicnet/Payloads.h"
-
-namespace fs = std::filesystem;
 
 namespace inet::io {
 
@@ -97,11 +94,9 @@ void WriteCsv::process(ProcessContext& ctx) {
   std::string path = resolvePath(baseDir(), param<std::string>("path"));
   if (path.empty()) throw Error("parameter 'path' is empty");
   auto open = [&](bool truncate) {
-    std::error_code ec;
-    if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path(), ec);
     file_.close();
     file_.clear();
-    file_.open(path, truncate ? std::ios::trunc : std::ios::app);
+    file_.open(resolveOutputPath(baseDir(), param<std::string>("path")), truncate ? std::ios::trunc : std::ios::app);
     if (!file_) throw Error("cannot write '" + path + "' (is the folder writable?)");
     openPath_ = path;
   };

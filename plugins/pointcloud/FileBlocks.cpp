@@ -65,9 +65,7 @@ void SaveCloud::process(ProcessContext& ctx) {
   if (c.empty()) throw Error("input 'cloud' is an empty point cloud: there is nothing to save");
   std::string p = param<std::string>("path");
   if (p.empty()) throw Error("parameter 'path' is empty: choose a .pcd or .ply file");
-  std::filesystem::path full = std::filesystem::absolute(resolvePath(baseDir(), p));
-  std::error_code ec;
-  if (full.has_parent_path()) std::filesystem::create_directories(full.parent_path(), ec);
+  std::filesystem::path full = std::filesystem::absolute(resolveOutputPath(baseDir(), p));
   writeCloudFile(c, full.string(), param<bool>("binary"));
   ctx.out(0, full.string());
 }

@@ -200,6 +200,9 @@ class Block {
 
 /// Resolves `path` against `base` unless it is absolute or base is empty.
 std::string resolvePath(const std::string& base, const std::string& path);
+/// resolvePath() for a file a block is about to write: also creates its missing folders (when
+/// that fails, writing the file fails and the block reports it).
+std::string resolveOutputPath(const std::string& base, const std::string& path);
 
 template <>
 std::int64_t Block::param<std::int64_t>(std::string_view name) const;
