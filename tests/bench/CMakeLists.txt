@@ -18,8 +18,8 @@ gtest_discover_tests(inet_memory_tests PROPERTIES ENVIRONMENT "${INET_TEST_ENV}"
 add_test(NAME Bench.Smoke COMMAND inet_bench --benchmark_min_time=0.01)
 set_tests_properties(Bench.Smoke PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" TIMEOUT 600)
 
-# Benchmarks of the robot-vision plug-ins, one folder each (bench/<plugin>/CMakeLists.txt).
-foreach(sub calib stereo pointcloud robot)
+# Benchmarks of the robot-vision plug-ins and the Designer, one folder each (bench/<plugin>/CMakeLists.txt).
+foreach(sub calib stereo pointcloud robot designer view3d)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -39,3 +39,8 @@ foreach(t ${INET_GUI_TESTS})
 endforeach()
 file(MAKE_DIRECTORY ${INET_GUI_TEST_DIR}/runtime)
 file(CHMOD ${INET_GUI_TEST_DIR}/runtime PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+
+# The 3D viewer's rendering tests (their own executable).
+include(${PROJECT_SOURCE_DIR}/tests/gui/View3D.cmake OPTIONAL)
+# The 2D viewer's and the minimap's tests (their own executable).
+include(${PROJECT_SOURCE_DIR}/tests/gui/Viewer2D.cmake OPTIONAL)
