@@ -1,0 +1,87 @@
+#pragma once
+// The 3D viewer panel for a dock: a tool bar (fit, top, front, side, the view from a camera,
+// follow results, grid), the list of layers with the style of the selected one, the OpenGL
+// view and a status line with the picked point.
+
+#include <QStringList>
+#include <functional>
+#include <QWidget>
+
+#include "logicnet/Value.h"
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QListWidget;
+class QListWidgetItem;
+class QMenu;
+class QPushButton;
+class QToolButton;
+
+namespace inet::designer {
+
+class View3DWidget;
+struct Style;
+
+class View3DPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit View3DPanel(QWidget* parent = nullptr);
+  ~View3DPanel() override;
+
+  /// True for the payloads the 3D view draws (point clouds, clusters, poses, camera models,
+  /// robot models, boxes and point matrices, plane coefficients).
+  static bool canShow(const inet::Value& v);
+  /// Adds layer `key` or replaces its value, keeping its style and visibility. Values that
+  /// cannot be shown are refused (the scene stays as it was, the status line says why).
+  void showValue(const QString& key, const inet::Value& v);
+  /// Textures `image` on the far plane of camera layer `cameraKey` (empty value: removes it).
+  void setLayerImage(const QString& cameraKey, const inet::Value& image);
+  void removeLayer(const QString& key);
+  void clear();
+  QStringList layerKeys() const;
+  View3DWidget* view() { return view_; }
+
+  /// Follow results: the view is fitted when the first layer arrives.
+  void setFollow(bool on);
+  bool follow() const;
+  /// The status line's text (the picked point, or why a value was refused).
+  QString statusText() const;
+  /// The style editors' panel of the selected layer, and the layer list (for tests).
+  QListWidget* layerList() const { return list_; }
+  QString selectedLayer() const;
+  void selectLayer(const QString& key);
+
+ signals:
+  void layersChanged();
+
+ private:
+  void refreshList();
+  void refreshCameraMenu();
+  void showStyle();
+  void applyStyle();
+  void setStatus(const QString& text);
+  void edit(const std::function<void(Style&)>& change);
+
+  View3DWidget* view_ = nullptr;
+  QListWidget* list_ = nullptr;
+  QLabel* status_ = nullptr;
+  QLabel* note_ = nullptr;
+  QAction* follow_ = nullptr;
+  QAction* grid_ = nullptr;
+  QMenu* cameraMenu_ = nullptr;
+  QWidget* styleBox_ = nullptr;
+  QFormLayout* form_ = nullptr;
+  QDoubleSpinBox *pointSize_ = nullptr, *axisLength_ = nullptr, *frustumDepth_ = nullptr, *planeSize_ = nullptr,
+                 *opacity_ = nullptr;
+  QComboBox *colorMode_ = nullptr, *colorMap_ = nullptr;
+  QPushButton* color_ = nullptr;
+  QCheckBox* showImage_ = nullptr;
+  QPushButton* remove_ = nullptr;
+  bool updating_ = false;
+};
+
+}  // namespace inet::designer
