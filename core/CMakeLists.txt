@@ -28,13 +28,15 @@ set_target_properties(LogicNet PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
   EXPORT_NAME LogicNet)
 inet_set_warnings(LogicNet)
 
-# The point-cloud payload type: header-only, for the blocks that use clouds.
+# The point-cloud payload type and its files (PCD, PLY), for the code that uses clouds.
 find_package(PCL 1.13 QUIET COMPONENTS common)
 if(PCL_FOUND)
-  add_library(LogicNetPointCloud INTERFACE)
+  add_library(LogicNetPointCloud STATIC src/CloudFiles.cpp)
   add_library(ImageNets::PointCloud ALIAS LogicNetPointCloud)
-  target_link_libraries(LogicNetPointCloud INTERFACE LogicNet ${PCL_COMMON_LIBRARIES})
-  target_include_directories(LogicNetPointCloud SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+  set_target_properties(LogicNetPointCloud PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(LogicNetPointCloud PUBLIC LogicNet ${PCL_COMMON_LIBRARIES})
+  target_include_directories(LogicNetPointCloud SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+  inet_set_warnings(LogicNetPointCloud)
 endif()
 
 install(TARGETS LogicNet EXPORT ImageNetsTargets

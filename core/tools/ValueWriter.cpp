@@ -10,7 +10,7 @@
 #include "logicnet/Payloads.h"
 #include "logicnet/Types.h"
 #ifdef INET_HAVE_PCL
-#include "logicnet/PointCloud.h"
+#include "logicnet/CloudFiles.h"
 #endif
 
 namespace inet {
@@ -34,35 +34,16 @@ bool writeCsv(const cv::Mat& m, const std::string& path) {
   return static_cast<bool>(o);
 }
 #ifdef INET_HAVE_PCL
-// PCD (binary, the layout PCL itself writes for PointXYZRGB) and binary little-endian PLY.
-std::string writeCloud(const PointCloud& pc, const std::string& path, const std::string& ext) {
+// PCD or PLY, binary, by the shared writer of LogicNetPointCloud; its messages start with the path.
+std::string writeCloud(const PointCloud& pc, const std::string& path) {
   if (pc.empty()) return "the point cloud is empty";
-  std::ofstream o(path, std::ios::binary);
-  if (!o) return "cannot open for writing";
-  if (ext == ".pcd") {
-    o << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F U\n"
-      << "COUNT 1 1 1 1\nWIDTH " << pc.width << "\nHEIGHT " << pc.height << "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
-      << pc.size() << "\nDATA binary\n";
-    for (const auto& p : pc.points) {
-      float xyz[3] = {p.x, p.y, p.z};
-      std::uint32_t rgb = p.rgba & 0x00ffffffu;
-      o.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
-      o.write(reinterpret_cast<const char*>(&rgb), sizeof rgb);
-    }
-  } else if (ext == ".ply") {
-    o << "ply\nformat binary_little_endian 1.0\nelement vertex " << pc.size()
-      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
-         "property uchar blue\nend_header\n";
-    for (const auto& p : pc.points) {
-      float xyz[3] = {p.x, p.y, p.z};
-      unsigned char c[3] = {p.r, p.g, p.b};
-      o.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
-      o.write(reinterpret_cast<const char*>(c), sizeof c);
-    }
-  } else {
-    return "point clouds are written as .pcd or .ply";
+  try {
+    writeCloudFile(pc, path, true);
+  } catch (const std::exception& e) {
+    std::string m = e.what();
+    return m.rfind(path + ": ", 0) == 0 ? m.substr(path.size() + 2) : m;
   }
-  return o ? "" : "cannot write";
+  return {};
 }
 #endif
 
@@ -134,7 +115,7 @@ std::string writeValue(const Value& v, const std::string& path, std::string& war
       return {};
     }
 #ifdef INET_HAVE_PCL
-    if (v.is<PointCloud>()) return writeCloud(v.get<PointCloud>(), path, ext);
+    if (v.is<PointCloud>()) return writeCloud(v.get<PointCloud>(), path);
 #endif
     std::string text;
     double d = 0;

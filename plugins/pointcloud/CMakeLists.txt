@@ -1,6 +1,6 @@
 # The point cloud plug-in: PCL's filters, features, segmentation and search, without its io
 # (which pulls in VTK) and without visualization. PCD and PLY files are read and written by
-# the plug-in's own code (CloudFiles.cpp).
+# the project's own code (core/src/CloudFiles.cpp, part of LogicNetPointCloud).
 #
 # PCL's CMake package resolves the optional VTK dependency of its 'features' and
 # 'segmentation' components (through the header-only '2d'), and Debian's VTK brings Qt5::Core
@@ -13,6 +13,6 @@ set(INET_PCL_LIBS ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SAMPLE_
   ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${INET_PCL_FEATURES} ${INET_PCL_SEGMENTATION}
   CACHE INTERNAL "PCL libraries of the point cloud plug-in (no io, no visualization)")
 inet_add_plugin(inet_pointcloud
-  SOURCES PointCloudPlugin.cpp CloudFiles.cpp FileBlocks.cpp FilterBlocks.cpp SegmentBlocks.cpp SceneBlocks.cpp
+  SOURCES PointCloudPlugin.cpp FileBlocks.cpp FilterBlocks.cpp SegmentBlocks.cpp SceneBlocks.cpp
   LIBRARIES LogicNetPointCloud opencv_core opencv_imgproc opencv_calib3d ${INET_PCL_LIBS})
 target_include_directories(inet_pointcloud SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

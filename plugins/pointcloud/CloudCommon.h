@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "logicnet/Block.h"
+#include "logicnet/CloudFiles.h"
 #include "logicnet/PointCloud.h"
 
 namespace inet::pointcloud {
@@ -27,16 +28,5 @@ const PointCloud& requireCloud(const ProcessContext& ctx, int i);
 PointCloud::ConstPtr finiteInput(const ProcessContext& ctx, int i);
 /// A non-owning shared pointer to `c`, for PCL calls that take one; `c` must outlive it.
 inline PointCloud::ConstPtr borrow(const PointCloud& c) { return PointCloud::ConstPtr(&c, [](const PointCloud*) {}); }
-/// A copy of `in` without the points that have a NaN or infinite coordinate.
-PointCloud::Ptr finiteCopy(const PointCloud& in);
-/// True when every point of the cloud has finite coordinates.
-bool allFinite(const PointCloud& in);
-
-/// Reads a PCD (ascii or binary) or PLY (ascii or binary_little_endian) file, chosen by the
-/// extension. Throws Error naming the file and the line or field that is wrong.
-PointCloud readCloudFile(const std::string& path);
-/// Writes a PCD or PLY file, chosen by the extension; `binary` selects binary data (PCD
-/// "binary", PLY "binary_little_endian") over ascii. Throws Error naming the file.
-void writeCloudFile(const PointCloud& cloud, const std::string& path, bool binary);
 
 }  // namespace inet::pointcloud

@@ -1,7 +1,7 @@
 // PCD and PLY files, read and written without libpcl_io (which would load VTK into every
-// process that loads plug-ins). The layouts written are those of core/tools/ValueWriter.cpp
-// (inet-run --save): PCD v0.7 with fields x y z rgb (TYPE F F F U), PLY with float x y z and
-// uchar red green blue; both also in ascii.
+// process that loads plug-ins). Used by the point cloud plug-in's LoadCloud and SaveCloud and
+// by inet-run --save. Written: PCD v0.7 with fields x y z rgb (TYPE F F F U), PLY with float
+// x y z and uchar red green blue; each in binary or ascii.
 
 #include <bit>
 #include <charconv>
@@ -12,10 +12,10 @@
 #include <limits>
 #include <sstream>
 
-#include "CloudCommon.h"
+#include "logicnet/CloudFiles.h"
 #include "logicnet/Error.h"
 
-namespace inet::pointcloud {
+namespace inet {
 
 namespace {
 
@@ -486,23 +486,6 @@ void writePly(std::ostream& o, const PointCloud& pc, bool binary) {
 
 }  // namespace
 
-bool allFinite(const PointCloud& in) {
-  for (const auto& p : in.points)
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
-  return true;
-}
-
-PointCloud::Ptr finiteCopy(const PointCloud& in) {
-  auto out = std::make_shared<PointCloud>();
-  out->reserve(in.size());
-  for (const auto& p : in.points)
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) out->push_back(p);
-  out->width = static_cast<std::uint32_t>(out->size());
-  out->height = 1;
-  out->is_dense = true;
-  return out;
-}
-
 PointCloud readCloudFile(const std::string& path) {
   std::string ext = lowerExt(path);
   if (ext != ".pcd" && ext != ".ply") throw Error(path + ": point clouds are read from .pcd or .ply files");
@@ -524,4 +507,4 @@ void writeCloudFile(const PointCloud& cloud, const std::string& path, bool binar
   if (!o) throw Error(path + ": cannot write the file");
 }
 
-}  // namespace inet::pointcloud
+}  // namespace inet
