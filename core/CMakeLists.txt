@@ -45,3 +45,4 @@ install(TARGETS LogicNet EXPORT ImageNetsTargets
 install(DIRECTORY include/logicnet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 add_subdirectory(tools)
+  src/SubNetSplit.cpp

@@ -113,3 +113,4 @@ endif()
 # docs/blocks is generated from the blocks' own descriptions and must match them.
 add_test(NAME Docs.BlockReferenceIsCurrent
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-block-docs.sh $<TARGET_FILE:inet-inspect> ${PROJECT_SOURCE_DIR}/docs/blocks)
+  core/TestSubNetSplit.cpp
