@@ -13,6 +13,7 @@ add_library(LogicNet SHARED
   src/Param.cpp
   src/PluginManager.cpp
   src/Session.cpp
+  src/SubNetSplit.cpp
   src/Types.cpp
   src/Value.cpp
 )
@@ -45,4 +46,3 @@ install(TARGETS LogicNet EXPORT ImageNetsTargets
 install(DIRECTORY include/logicnet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 add_subdirectory(tools)
-  src/SubNetSplit.cpp

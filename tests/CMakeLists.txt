@@ -18,6 +18,7 @@ add_executable(inet_core_tests
   core/TestExecutor.cpp
   core/TestFeedback.cpp
   core/TestSubNet.cpp
+  core/TestSubNetSplit.cpp
   core/TestPlugins.cpp
   core/TestSession.cpp
   core/TestImgproc.cpp
@@ -113,4 +114,3 @@ endif()
 # docs/blocks is generated from the blocks' own descriptions and must match them.
 add_test(NAME Docs.BlockReferenceIsCurrent
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-block-docs.sh $<TARGET_FILE:inet-inspect> ${PROJECT_SOURCE_DIR}/docs/blocks)
-  core/TestSubNetSplit.cpp
