@@ -1,10 +1,14 @@
 #pragma once
 // Times the framework and a hand-written baseline in the same benchmark, interleaved
-// iteration by iteration (alternating which goes first), and reports both and their ratio.
+// iteration by iteration (alternating which goes first), and reports both and their ratio:
+// of the means (ratio), and of the medians (ratio_median), which a few stalled iterations
+// (another process, a thread pool waking up) do not move.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 namespace inet::bench {
 
@@ -13,6 +17,7 @@ void compare(benchmark::State& state, Framework&& framework, Baseline&& baseline
   using Clock = std::chrono::steady_clock;
   double tf = 0, tb = 0;
   long n = 0;
+  std::vector<double> fs, bs;
   for (auto _ : state) {
     double f = 0, b = 0;
     if (n % 2 == 0) {
@@ -34,6 +39,8 @@ void compare(benchmark::State& state, Framework&& framework, Baseline&& baseline
     }
     tf += f;
     tb += b;
+    fs.push_back(f);
+    bs.push_back(b);
     ++n;
     state.SetIterationTime(f);
   }
@@ -41,6 +48,14 @@ void compare(benchmark::State& state, Framework&& framework, Baseline&& baseline
   state.counters["framework_us"] = tf / static_cast<double>(n) * 1e6;
   state.counters["baseline_us"] = tb / static_cast<double>(n) * 1e6;
   state.counters["ratio"] = tb > 0 ? tf / tb : 0;
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  double mf = median(fs), mb = median(bs);
+  state.counters["framework_median_us"] = mf * 1e6;
+  state.counters["baseline_median_us"] = mb * 1e6;
+  state.counters["ratio_median"] = mb > 0 ? mf / mb : 0;
   if (itemsPerRun > 1) {
     state.counters["framework_ns_per_item"] = tf / static_cast<double>(n) / itemsPerRun * 1e9;
     state.counters["baseline_ns_per_item"] = tb / static_cast<double>(n) / itemsPerRun * 1e9;
