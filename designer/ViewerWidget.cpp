@@ -1,29 +1,64 @@
 #include "ViewerWidget.h"
 
-#include "logicnet/Types.h"
-
-#include <QEvent>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QScrollArea>
+#include <QPainter>
+#include <QPlainTextEdit>
+#include <QStackedWidget>
+#include <QStandardItemModel>
+#include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <QWheelEvent>
-#include <opencv2/core.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
+
+#include "HistogramWidget.h"
+#include "PlotWidget.h"
+#include "logicnet/CameraModel.h"
+#include "logicnet/Payloads.h"
+#include "logicnet/Pose.h"
+#include "logicnet/Types.h"
 
 namespace inet::designer {
 
-QImage toQImage(const Value& v) {
-  if (!v.is<cv::Mat>()) return {};
-  const cv::Mat& m = v.get<cv::Mat>();
-  if (m.empty() || m.dims != 2) return {};
+namespace {
+
+/// The finite values of a 1-channel image (all of them unless it is floating point).
+cv::Mat finiteMask(const cv::Mat& one) {
+  if (one.depth() != CV_32F && one.depth() != CV_64F) return {};
+  cv::Mat mask = one == one;  // false for NaN
+  cv::Mat bounded = cv::abs(one) <= (one.depth() == CV_32F ? std::numeric_limits<float>::max() : std::numeric_limits<double>::max());
+  return mask & bounded;
+}
+
+/// Any image as 8-bit RGB (OpenCV channel order BGR/BGRA becomes RGB).
+cv::Mat toRgb(const cv::Mat& m) {
   cv::Mat eight;
   if (m.depth() == CV_8U) {
     eight = m;
+  } else if (m.channels() == 1) {
+    eight = toEightBit(m);
   } else {
+    // All channels scaled by one common range, so that colours keep their balance.
+    cv::Mat flat = m.reshape(1);
+    cv::Mat mask = finiteMask(flat);
     double lo = 0, hi = 0;
-    cv::minMaxLoc(m.reshape(1), &lo, &hi);
-    m.convertTo(eight, CV_8U, hi > lo ? 255.0 / (hi - lo) : 1.0, hi > lo ? -lo * 255.0 / (hi - lo) : 0);
+    cv::minMaxLoc(flat, &lo, &hi, nullptr, nullptr, mask);
+    cv::Mat clean = m;
+    if (!mask.empty()) {
+      clean = m.clone();
+      cv::Mat cleanFlat = clean.reshape(1);
+      cleanFlat.setTo(lo, ~mask);
+    }
+    double scale = hi > lo ? 255.0 * (1.0 / (hi - lo)) : 1.0;
+    clean.convertTo(eight, CV_8U, scale, hi > lo ? -lo * scale : -lo);
   }
   cv::Mat rgb;
   switch (eight.channels()) {
@@ -31,111 +66,747 @@ QImage toQImage(const Value& v) {
     case 3: cv::cvtColor(eight, rgb, cv::COLOR_BGR2RGB); break;
     case 4: cv::cvtColor(eight, rgb, cv::COLOR_BGRA2RGB); break;
     default: {
-      std::vector<cv::Mat> ch;
-      cv::split(eight, ch);
-      cv::cvtColor(ch[0], rgb, cv::COLOR_GRAY2RGB);
+      cv::Mat first;
+      cv::extractChannel(eight, first, 0);
+      cv::cvtColor(first, rgb, cv::COLOR_GRAY2RGB);
     }
   }
+  return rgb;
+}
+
+QImage rgbToQImage(const cv::Mat& rgb) {
   QImage img(rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step), QImage::Format_RGB888);
   return img.copy();  // owns its pixels
 }
 
+cv::Point px(const cv::Point2f& p) { return {cvRound(p.x), cvRound(p.y)}; }
+
+bool isImage(const Value& v) {
+  if (!v.is<cv::Mat>()) return false;
+  std::string t = v.type();
+  return t == type::Image || (t != type::Matrix && TypeRegistry::instance().accepts(type::Image, t));
+}
+
+bool isShapes(const Value& v) {
+  return v.is<Points2D>() || v.is<KeyPoints>() || v.is<Contours>() || v.is<Rects>() || v.is<RotatedRects>() || v.is<Circles>() ||
+         v.is<Segments>();
+}
+
+QString num(double v) { return QString::number(v, 'g', 8); }
+
+/// A table cell: the number with 10 significant digits, the exact value as its Qt::UserRole.
+QTableWidgetItem* cell(double v) {
+  auto* item = new QTableWidgetItem(QString::number(v, 'g', 10));
+  item->setData(Qt::UserRole, v);
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return item;
+}
+
+}  // namespace
+
+// ---- conversions and drawing ----
+
+cv::Mat toEightBit(const cv::Mat& one, double* low, double* high) {
+  if (one.depth() == CV_8U) {
+    if (low) *low = 0;
+    if (high) *high = 255;
+    return one;
+  }
+  cv::Mat mask = finiteMask(one);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(one, &lo, &hi, nullptr, nullptr, mask);
+  if (low) *low = lo;
+  if (high) *high = hi;
+  // The same scale and shift as cv::normalize(..., 0, 255, NORM_MINMAX, CV_8U).
+  double scale = hi - lo > DBL_EPSILON ? 255.0 * (1.0 / (hi - lo)) : 0.0;
+  cv::Mat eight;
+  one.convertTo(eight, CV_8U, scale, 0.0 - lo * scale);
+  if (!mask.empty()) eight.setTo(0, ~mask);
+  return eight;
+}
+
+QImage toQImage(const cv::Mat& m) {
+  if (m.empty() || m.dims != 2) return {};
+  return rgbToQImage(toRgb(m));
+}
+
+QImage toQImage(const Value& v) {
+  if (!v.is<cv::Mat>()) return {};
+  return toQImage(v.get<cv::Mat>());
+}
+
+int drawShapes(cv::Mat& rgb, const Value& s, const cv::Scalar& colour, int thickness) {
+  const int t = std::max(1, thickness);
+  if (s.is<Points2D>()) {
+    for (const auto& p : s.get<Points2D>()) cv::drawMarker(rgb, px(p), colour, cv::MARKER_CROSS, 3 + 4 * t, t);
+    return static_cast<int>(s.get<Points2D>().size());
+  }
+  if (s.is<KeyPoints>()) {
+    for (const auto& k : s.get<KeyPoints>()) {
+      int r = std::max(1, cvRound(k.size / 2));
+      cv::circle(rgb, px(k.pt), r, colour, t);
+      if (k.angle >= 0) {
+        double a = k.angle * CV_PI / 180.0;
+        cv::line(rgb, px(k.pt), px(k.pt + cv::Point2f(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)))), colour, t);
+      }
+    }
+    return static_cast<int>(s.get<KeyPoints>().size());
+  }
+  if (s.is<Contours>()) {
+    cv::drawContours(rgb, s.get<Contours>(), -1, colour, t);
+    return static_cast<int>(s.get<Contours>().size());
+  }
+  if (s.is<Rects>()) {
+    for (const auto& r : s.get<Rects>()) cv::rectangle(rgb, r, colour, t);
+    return static_cast<int>(s.get<Rects>().size());
+  }
+  if (s.is<RotatedRects>()) {
+    for (const auto& r : s.get<RotatedRects>()) {
+      cv::Point2f c[4];
+      r.points(c);
+      for (int i = 0; i < 4; ++i) cv::line(rgb, px(c[i]), px(c[(i + 1) % 4]), colour, t);
+    }
+    return static_cast<int>(s.get<RotatedRects>().size());
+  }
+  if (s.is<Circles>()) {
+    for (const auto& c : s.get<Circles>()) cv::circle(rgb, cv::Point(cvRound(c[0]), cvRound(c[1])), std::max(0, cvRound(c[2])), colour, t);
+    return static_cast<int>(s.get<Circles>().size());
+  }
+  if (s.is<Segments>()) {
+    for (const auto& g : s.get<Segments>()) cv::line(rgb, cv::Point(cvRound(g[0]), cvRound(g[1])), cv::Point(cvRound(g[2]), cvRound(g[3])), colour, t);
+    return static_cast<int>(s.get<Segments>().size());
+  }
+  return -1;
+}
+
+cv::Rect2f shapesBounds(const Value& s) {
+  std::vector<cv::Point2f> pts;
+  auto add = [&](float x, float y) { pts.emplace_back(x, y); };
+  if (s.is<Points2D>()) pts = s.get<Points2D>();
+  if (s.is<KeyPoints>())
+    for (const auto& k : s.get<KeyPoints>()) {
+      add(k.pt.x - k.size / 2, k.pt.y - k.size / 2);
+      add(k.pt.x + k.size / 2, k.pt.y + k.size / 2);
+    }
+  if (s.is<Contours>())
+    for (const auto& c : s.get<Contours>())
+      for (const auto& p : c) add(static_cast<float>(p.x), static_cast<float>(p.y));
+  if (s.is<Rects>())
+    for (const auto& r : s.get<Rects>()) {
+      add(static_cast<float>(r.x), static_cast<float>(r.y));
+      add(static_cast<float>(r.x + r.width), static_cast<float>(r.y + r.height));
+    }
+  if (s.is<RotatedRects>())
+    for (const auto& r : s.get<RotatedRects>()) {
+      cv::Point2f c[4];
+      r.points(c);
+      pts.insert(pts.end(), c, c + 4);
+    }
+  if (s.is<Circles>())
+    for (const auto& c : s.get<Circles>()) {
+      add(c[0] - c[2], c[1] - c[2]);
+      add(c[0] + c[2], c[1] + c[2]);
+    }
+  if (s.is<Segments>())
+    for (const auto& g : s.get<Segments>()) {
+      add(g[0], g[1]);
+      add(g[2], g[3]);
+    }
+  if (pts.empty()) return {};
+  float x0 = pts[0].x, y0 = pts[0].y, x1 = x0, y1 = y0;
+  for (const auto& p : pts) {
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// ---- ImageCanvas ----
+
+ImageCanvas::ImageCanvas(QWidget* parent) : QWidget(parent) {
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+  setMinimumSize(80, 60);
+}
+
+void ImageCanvas::setImage(const QImage& image) {
+  bool same = !image_.isNull() && image.size() == image_.size();
+  image_ = image;
+  if (!same) fit();
+  update();
+}
+
+void ImageCanvas::fit() {
+  fitted_ = true;
+  if (image_.isNull() || width() <= 0 || height() <= 0) return;
+  zoom_ = std::min({1.0, width() / static_cast<double>(image_.width()), height() / static_cast<double>(image_.height())});
+  if (zoom_ <= 0) zoom_ = 1;
+  offset_ = QPointF((width() - image_.width() * zoom_) / 2.0, (height() - image_.height() * zoom_) / 2.0);
+  update();
+  emit zoomChanged(zoom_);
+}
+
+void ImageCanvas::zoomBy(double factor, QPointF at) {
+  double z = std::clamp(zoom_ * factor, 0.02, 64.0);
+  QPointF img = toImage(at);
+  zoom_ = z;
+  offset_ = at - img * zoom_;
+  fitted_ = false;
+  update();
+  emit zoomChanged(zoom_);
+}
+
+void ImageCanvas::setZoom(double zoom) { zoomBy(zoom / zoom_, QPointF(width() / 2.0, height() / 2.0)); }
+
+void ImageCanvas::panBy(QPointF d) {
+  offset_ += d;
+  fitted_ = false;
+  update();
+}
+
+QPointF ImageCanvas::toImage(QPointF p) const { return (p - offset_) / zoom_; }
+QPointF ImageCanvas::toWidget(QPointF q) const { return q * zoom_ + offset_; }
+
+void ImageCanvas::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), QColor(48, 48, 52));
+  if (image_.isNull()) return;
+  p.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ < 2);
+  QRectF target(offset_, QSizeF(image_.width() * zoom_, image_.height() * zoom_));
+  // Only the visible part of the image is scaled.
+  QRectF visible = target.intersected(QRectF(rect()));
+  if (visible.isEmpty()) return;
+  QRectF source(toImage(visible.topLeft()), toImage(visible.bottomRight()));
+  p.drawImage(visible, image_, source);
+}
+
+void ImageCanvas::wheelEvent(QWheelEvent* e) {
+  if (e->modifiers() & Qt::ControlModifier) {
+    zoomBy(e->angleDelta().y() > 0 ? 1.25 : 0.8, e->position());
+  } else if (e->modifiers() & Qt::ShiftModifier) {
+    panBy(QPointF(e->angleDelta().y() / 4.0, 0));
+  } else {
+    panBy(QPointF(e->angleDelta().x() / 4.0, e->angleDelta().y() / 4.0));
+  }
+  e->accept();
+}
+
+void ImageCanvas::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
+    dragging_ = true;
+    last_ = e->position();
+    setCursor(Qt::ClosedHandCursor);
+  }
+}
+
+void ImageCanvas::mouseMoveEvent(QMouseEvent* e) {
+  if (dragging_) {
+    panBy(e->position() - last_);
+    last_ = e->position();
+  }
+  QPointF q = toImage(e->position());
+  int x = static_cast<int>(std::floor(q.x())), y = static_cast<int>(std::floor(q.y()));
+  if (!image_.isNull() && x >= 0 && y >= 0 && x < image_.width() && y < image_.height()) emit hovered(x, y);
+}
+
+void ImageCanvas::mouseReleaseEvent(QMouseEvent*) {
+  if (dragging_) {
+    dragging_ = false;
+    unsetCursor();
+  }
+}
+
+void ImageCanvas::keyPressEvent(QKeyEvent* e) {
+  const QPointF centre(width() / 2.0, height() / 2.0);
+  switch (e->key()) {
+    case Qt::Key_Plus:
+    case Qt::Key_Equal: zoomBy(1.25, centre); break;
+    case Qt::Key_Minus: zoomBy(0.8, centre); break;
+    case Qt::Key_F: fit(); break;
+    case Qt::Key_1: setZoom(1.0); break;
+    case Qt::Key_Left: panBy(QPointF(40, 0)); break;
+    case Qt::Key_Right: panBy(QPointF(-40, 0)); break;
+    case Qt::Key_Up: panBy(QPointF(0, 40)); break;
+    case Qt::Key_Down: panBy(QPointF(0, -40)); break;
+    default: QWidget::keyPressEvent(e); return;
+  }
+  e->accept();
+}
+
+void ImageCanvas::resizeEvent(QResizeEvent*) {
+  if (fitted_) fit();
+}
+
+void ImageCanvas::leaveEvent(QEvent*) { emit left(); }
+
+// ---- ColourBar ----
+
+ColourBar::ColourBar(QWidget* parent) : QWidget(parent) { setMinimumWidth(60); }
+
+void ColourBar::setRange(int map, double low, double high) {
+  low_ = low;
+  high_ = high;
+  cv::Mat ramp(256, 1, CV_8U);
+  for (int i = 0; i < 256; ++i) ramp.at<uchar>(i) = static_cast<uchar>(255 - i);  // high at the top
+  cv::Mat colours, rgb;
+  cv::applyColorMap(ramp, colours, map);
+  cv::cvtColor(colours, rgb, cv::COLOR_BGR2RGB);
+  bar_ = rgbToQImage(rgb);
+  update();
+}
+
+void ColourBar::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  const QFontMetrics fm(font());
+  QRectF bar(4, fm.height() + 4, 16, std::max(10, height() - 2 * fm.height() - 8));
+  p.drawImage(bar, bar_);
+  p.setPen(palette().color(QPalette::Text));
+  p.drawRect(bar);
+  p.drawText(QRectF(0, 0, width(), fm.height() + 2), Qt::AlignLeft | Qt::AlignVCenter, num(high_));
+  p.drawText(QRectF(0, bar.bottom() + 2, width(), fm.height() + 2), Qt::AlignLeft | Qt::AlignVCenter, num(low_));
+  p.drawText(QRectF(bar.right() + 4, bar.top(), width() - bar.right() - 4, bar.height()), Qt::AlignLeft | Qt::AlignVCenter,
+             num((low_ + high_) / 2));
+}
+
+// ---- ViewerWidget ----
+
 ViewerWidget::ViewerWidget(QWidget* parent) : QWidget(parent) {
   auto* lay = new QVBoxLayout(this);
   lay->setContentsMargins(2, 2, 2, 2);
+  lay->setSpacing(2);
   title_ = new QLabel(tr("Click an output port (or select a block) to see its value."));
-  picture_ = new QLabel;
-  picture_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-  picture_->setMouseTracking(true);
-  picture_->installEventFilter(this);
-  scroll_ = new QScrollArea;
-  scroll_->setWidget(picture_);
-  scroll_->setWidgetResizable(false);
-  scroll_->viewport()->installEventFilter(this);
+  title_->setWordWrap(true);
+  title_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  auto* tools = new QHBoxLayout;
+  viewBox_ = new QComboBox;
+  viewBox_->addItems({tr("image"), tr("channel 0"), tr("channel 1"), tr("channel 2"), tr("channel 3"), tr("histogram")});
+  viewBox_->setToolTip(tr("Show the image, one of its channels (OpenCV order: 0 blue, 1 green, 2 red, 3 alpha) or the histograms of its channels"));
+  mapBox_ = new QComboBox;
+  mapBox_->addItems({tr("gray"), tr("JET"), tr("TURBO"), tr("VIRIDIS")});
+  mapBox_->setToolTip(tr("Colour map of a 1-channel image (or a channel), scaled from its smallest to its largest value (8-bit: 0..255)"));
+  fit_ = new QToolButton;
+  fit_->setText(tr("fit"));
+  fit_->setToolTip(tr("Fit the image into the viewer (F); Ctrl + wheel zooms, dragging pans, 1 shows 100 %"));
+  pin_ = new QToolButton;
+  pin_->setText(tr("pin"));
+  pin_->setCheckable(true);
+  pin_->setToolTip(tr("Keep this viewer on its port: clicks on other ports go to another viewer"));
+  more_ = new QToolButton;
+  more_->setText(tr("+"));
+  more_->setToolTip(tr("Open another viewer"));
+  tools->addWidget(viewBox_);
+  tools->addWidget(mapBox_);
+  tools->addWidget(fit_);
+  tools->addStretch(1);
+  tools->addWidget(pin_);
+  tools->addWidget(more_);
+
+  pages_ = new QStackedWidget;
+  message_ = new QLabel;
+  message_->setAlignment(Qt::AlignCenter);
+  message_->setWordWrap(true);
+  message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  pages_->addWidget(message_);
+
+  imagePage_ = new QWidget;
+  auto* il = new QHBoxLayout(imagePage_);
+  il->setContentsMargins(0, 0, 0, 0);
+  canvas_ = new ImageCanvas;
+  bar_ = new ColourBar;
+  bar_->hide();
+  il->addWidget(canvas_, 1);
+  il->addWidget(bar_);
+  pages_->addWidget(imagePage_);
+
+  histogram_ = new HistogramWidget;
+  pages_->addWidget(histogram_);
+
+  scalarPage_ = new QWidget;
+  auto* sl = new QVBoxLayout(scalarPage_);
+  sl->setContentsMargins(0, 0, 0, 0);
+  big_ = new QLabel;
+  QFont f = big_->font();
+  f.setPointSizeF(f.pointSizeF() * 2.4);
+  f.setBold(true);
+  big_->setFont(f);
+  big_->setAlignment(Qt::AlignCenter);
+  big_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  plot_ = new PlotWidget;
+  sl->addWidget(big_);
+  sl->addWidget(plot_, 1);
+  pages_->addWidget(scalarPage_);
+
+  tablePage_ = new QWidget;
+  auto* tl = new QVBoxLayout(tablePage_);
+  tl->setContentsMargins(0, 0, 0, 0);
+  historyPlot_ = new PlotWidget;
+  historyPlot_->setLabels(tr("iteration"), tr("criterion"));
+  table_ = new QTableWidget;
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  tl->addWidget(historyPlot_, 1);
+  tl->addWidget(table_, 1);
+  pages_->addWidget(tablePage_);
+
+  text_ = new QPlainTextEdit;
+  text_->setReadOnly(true);
+  pages_->addWidget(text_);
+
   info_ = new QLabel;
   info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
   lay->addWidget(title_);
-  lay->addWidget(scroll_, 1);
+  lay->addLayout(tools);
+  lay->addWidget(pages_, 1);
   lay->addWidget(info_);
+
+  connect(viewBox_, &QComboBox::activated, this, [this](int i) { setImageView(static_cast<ImageView>(i)); });
+  connect(mapBox_, &QComboBox::activated, this, [this](int i) { setColourMap(static_cast<ColourMap>(i)); });
+  connect(fit_, &QToolButton::clicked, canvas_, &ImageCanvas::fit);
+  connect(pin_, &QToolButton::toggled, this, [this](bool on) {
+    if (on == pinned_) return;
+    pinned_ = on;
+    emit pinnedChanged(on);
+  });
+  connect(more_, &QToolButton::clicked, this, &ViewerWidget::newViewerRequested);
+  connect(canvas_, &ImageCanvas::hovered, this, &ViewerWidget::hover);
+  connect(canvas_, &ImageCanvas::zoomChanged, this, [this](double z) {
+    if (pages_->currentWidget() == imagePage_) info_->setText(QString("zoom %1%").arg(qRound(z * 100)) + overlayNote_);
+  });
+  updateSelectors();
 }
 
 QString ViewerWidget::title() const { return title_->text(); }
 
+void ViewerWidget::setTitle(const QString& what, const QString& description) {
+  what_ = what;
+  title_->setText(what + "  —  " + description);
+}
+
+bool ViewerWidget::accepts(const QString& what) const { return !pinned_ || what_.isEmpty() || what == what_; }
+
+void ViewerWidget::setPinned(bool pinned) { pin_->setChecked(pinned); }
+
+void ViewerWidget::setSource(int blockId, const QString& port) {
+  sourceBlock_ = blockId;
+  sourcePort_ = port;
+}
+
+ViewerWidget::Page ViewerWidget::page() const {
+  QWidget* w = pages_->currentWidget();
+  if (w == imagePage_) return Page::Image;
+  if (w == histogram_) return Page::Histogram;
+  if (w == scalarPage_) return Page::Scalar;
+  if (w == tablePage_) return Page::Table;
+  if (w == text_) return Page::Text;
+  return Page::Message;
+}
+
+int ViewerWidget::cvColourMap(ColourMap m) {
+  switch (m) {
+    case ColourMap::Jet: return cv::COLORMAP_JET;
+    case ColourMap::Turbo: return cv::COLORMAP_TURBO;
+    case ColourMap::Viridis: return cv::COLORMAP_VIRIDIS;
+    case ColourMap::None: break;
+  }
+  return -1;
+}
+
+int ViewerWidget::overlayThickness(QSize size) { return std::max(1, qRound(std::max(size.width(), size.height()) / 1000.0)); }
+
+std::vector<double> ViewerWidget::series(const QString& what) const {
+  auto it = series_.find(what);
+  return it == series_.end() ? std::vector<double>{} : it->second;
+}
+
+void ViewerWidget::addRunSample(const QString& what, double value) {
+  series_[what].push_back(value);
+  if (what == what_ && page() == Page::Scalar) plot_->setSeries(series_[what]);
+}
+
+void ViewerWidget::clearSeries() {
+  series_.clear();
+  plot_->setSeries({});
+}
+
 void ViewerWidget::clear() {
   value_ = Value();
+  shapes_ = Value();
   shown_ = QImage();
-  picture_->clear();
-  picture_->resize(0, 0);
+  what_.clear();
+  overlayNote_.clear();
+  canvas_->setImage(QImage());
+  histogram_->clear();
+  table_->clear();
+  table_->setRowCount(0);
+  table_->setColumnCount(0);
+  message_->clear();
   info_->clear();
+  pages_->setCurrentWidget(message_);
+  updateSelectors();
 }
 
-void ViewerWidget::show(const QString& what, const Value& v) {
-  value_ = v;
-  title_->setText(what + "  —  " + QString::fromStdString(v.describe()));
-  shown_ = std::string(v.type()) == type::Image ? toQImage(v) : QImage();
-  if (v.is<cv::Mat>() && std::string(v.type()) != type::Image) {
-    // A numeric matrix: its values, as far as they fit.
-    const cv::Mat& m = v.get<cv::Mat>();
-    cv::Mat d;
-    m.reshape(1, m.rows).convertTo(d, CV_64F);
-    QString text;
-    for (int r = 0; r < std::min(d.rows, 40); ++r) {
-      for (int c = 0; c < std::min(d.cols, 12); ++c) text += QString::number(d.at<double>(r, c), 'g', 6).rightJustified(13);
-      if (d.cols > 12) text += "  ...";
-      text += "\n";
-    }
-    if (d.rows > 40) text += QString("... %1 more rows\n").arg(d.rows - 40);
-    picture_->setPixmap(QPixmap());
-    picture_->setFont(QFont("monospace"));
-    picture_->setText(text);
-    picture_->adjustSize();
-    info_->clear();
-    return;
-  }
-  if (shown_.isNull()) {
-    picture_->setPixmap(QPixmap());
-    picture_->setText(QString::fromStdString(v.describe()));
-    picture_->adjustSize();
-    info_->clear();
-    return;
-  }
-  if (!fitted_) {  // the first image fits the viewer; later ones keep the user's zoom
-    QSize area = scroll_->viewport()->size();
-    zoom_ = std::min({1.0, area.width() / static_cast<double>(shown_.width()), area.height() / static_cast<double>(shown_.height())});
-    if (zoom_ <= 0) zoom_ = 1;
-    fitted_ = true;
-  }
-  rescale();
+void ViewerWidget::updateSelectors() {
+  const bool image = value_.is<cv::Mat>() && isImage(value_);
+  const int channels = image ? value_.get<cv::Mat>().channels() : 0;
+  auto* model = qobject_cast<QStandardItemModel*>(viewBox_->model());
+  for (int c = 0; c < 4; ++c) model->item(1 + c)->setEnabled(channels > 1 && c < channels);
+  model->item(static_cast<int>(ImageView::Histogram))->setEnabled(image);
+  viewBox_->setEnabled(image);
+  viewBox_->setCurrentIndex(static_cast<int>(view_));
+  const bool oneChannel = channels == 1 || (channels > 1 && view_ >= ImageView::Channel0 && view_ <= ImageView::Channel3);
+  mapBox_->setEnabled(image && oneChannel);
+  mapBox_->setCurrentIndex(static_cast<int>(map_));
+  fit_->setEnabled(!shown_.isNull());
 }
 
-void ViewerWidget::rescale() {
-  if (shown_.isNull()) return;
-  QSize s = shown_.size() * zoom_;
-  picture_->setPixmap(QPixmap::fromImage(shown_.scaled(s, Qt::KeepAspectRatio, zoom_ >= 2 ? Qt::FastTransformation : Qt::SmoothTransformation)));
-  picture_->resize(s);
-  info_->setText(QString("zoom %1%").arg(static_cast<int>(zoom_ * 100)));
+void ViewerWidget::setImageView(ImageView v) {
+  view_ = v;
+  if (value_.is<cv::Mat>() && isImage(value_)) renderImage();
+  updateSelectors();
 }
 
-bool ViewerWidget::eventFilter(QObject* o, QEvent* e) {
-  if (e->type() == QEvent::Wheel && (static_cast<QWheelEvent*>(e)->modifiers() & Qt::ControlModifier)) {
-    zoom_ = std::clamp(zoom_ * (static_cast<QWheelEvent*>(e)->angleDelta().y() > 0 ? 1.25 : 0.8), 0.05, 32.0);
-    rescale();
-    return true;
+void ViewerWidget::setColourMap(ColourMap m) {
+  map_ = m;
+  if (value_.is<cv::Mat>() && isImage(value_)) renderImage();
+  updateSelectors();
+}
+
+void ViewerWidget::renderImage() {
+  try {
+    renderImageOrThrow();
+  } catch (const cv::Exception& e) {
+    // Never expected; the viewer says so instead of taking the Designer down.
+    shown_ = QImage();
+    message_->setText(tr("This value cannot be shown: %1").arg(QString::fromStdString(e.what())));
+    pages_->setCurrentWidget(message_);
   }
-  if (o == picture_ && e->type() == QEvent::MouseMove && value_.is<cv::Mat>()) {
+}
+
+void ViewerWidget::renderImageOrThrow() {
+  const bool haveImage = value_.is<cv::Mat>() && !value_.get<cv::Mat>().empty();
+  cv::Mat rgb;
+  bar_->hide();
+  if (haveImage) {
     const cv::Mat& m = value_.get<cv::Mat>();
-    QPoint p = static_cast<QMouseEvent*>(e)->position().toPoint();
-    int x = static_cast<int>(p.x() / zoom_), y = static_cast<int>(p.y() / zoom_);
-    if (x >= 0 && y >= 0 && x < m.cols && y < m.rows) {
-      QString val;
-      cv::Mat px = m(cv::Rect(x, y, 1, 1));
-      cv::Mat d;
-      px.convertTo(d, CV_64F);
-      for (int c = 0; c < m.channels(); ++c) val += (c ? ", " : "") + QString::number(d.ptr<double>(0)[c], 'g', 6);
-      info_->setText(QString("x %1  y %2  value (%3)   zoom %4%").arg(x).arg(y).arg(val).arg(static_cast<int>(zoom_ * 100)));
+    cv::Mat src = m;
+    const int k = static_cast<int>(view_) - static_cast<int>(ImageView::Channel0);
+    if (k >= 0 && k < 4 && k < m.channels() && m.channels() > 1) cv::extractChannel(m, src, k);
+    if (src.channels() == 1 && map_ != ColourMap::None) {
+      double lo = 0, hi = 0;
+      cv::Mat eight = toEightBit(src, &lo, &hi), colours;
+      cv::applyColorMap(eight, colours, cvColourMap(map_));
+      cv::cvtColor(colours, rgb, cv::COLOR_BGR2RGB);
+      bar_->setRange(cvColourMap(map_), lo, hi);
+      bar_->show();
+    } else {
+      rgb = toRgb(src);
+      if (rgb.data == m.data) rgb = rgb.clone();  // never draw into the value's pixels
     }
+  } else {
+    // Shapes without an image: a black canvas that holds them.
+    cv::Rect2f b = shapesBounds(shapes_);
+    int w = std::clamp(static_cast<int>(std::ceil(b.x + b.width)) + 10, 64, 8192);
+    int h = std::clamp(static_cast<int>(std::ceil(b.y + b.height)) + 10, 64, 8192);
+    rgb = cv::Mat::zeros(h, w, CV_8UC3);
   }
-  return QWidget::eventFilter(o, e);
+  overlayNote_.clear();
+  if (!shapes_.empty()) {
+    QColor c = overlayColour();
+    int n = drawShapes(rgb, shapes_, cv::Scalar(c.red(), c.green(), c.blue()), overlayThickness(QSize(rgb.cols, rgb.rows)));
+    overlayNote_ = tr("   %1 %2 drawn%3").arg(n).arg(QString(shapes_.type())).arg(haveImage ? QString() : tr(" (no image)"));
+  }
+  shown_ = rgbToQImage(rgb);
+  canvas_->setImage(shown_);
+  if (view_ == ImageView::Histogram && haveImage) {
+    histogram_->setImage(value_.get<cv::Mat>());
+    pages_->setCurrentWidget(histogram_);
+    const cv::Mat& m = value_.get<cv::Mat>();
+    info_->setText(tr("%1 channel(s), %2 bins over %3 .. %4").arg(m.channels()).arg(HistogramWidget::kBins).arg(num(histogram_->low(0)), num(histogram_->high(0))));
+  } else {
+    pages_->setCurrentWidget(imagePage_);
+    info_->setText(QString("zoom %1%").arg(qRound(canvas_->zoom() * 100)) + overlayNote_);
+  }
+}
+
+void ViewerWidget::hover(int x, int y) {
+  QString val;
+  if (value_.is<cv::Mat>() && !value_.get<cv::Mat>().empty()) {
+    const cv::Mat& m = value_.get<cv::Mat>();
+    if (x >= m.cols || y >= m.rows) return;
+    cv::Mat d;
+    m(cv::Rect(x, y, 1, 1)).convertTo(d, CV_64F);
+    for (int c = 0; c < m.channels(); ++c) val += (c ? ", " : "") + QString::number(d.ptr<double>(0)[c], 'g', 6);
+    val = QString("  value (%1)").arg(val);
+  }
+  info_->setText(QString("x %1  y %2%3   zoom %4%").arg(x).arg(y).arg(val).arg(qRound(canvas_->zoom() * 100)) + overlayNote_);
+}
+
+bool ViewerWidget::show(const QString& what, const Value& v) {
+  if (!accepts(what)) return false;
+  const std::string t = v.type();
+  if (isShapes(v)) return showOverlay(what, v, Value());
+  value_ = v;
+  shapes_ = Value();
+  shown_ = QImage();
+  setTitle(what, QString::fromStdString(v.describe()));
+  double x = 0;
+  if (v.empty()) {
+    message_->setText(tr("No value yet: run the net (F5)."));
+    pages_->setCurrentWidget(message_);
+    info_->clear();
+  } else if (isImage(v)) {
+    const cv::Mat& m = v.get<cv::Mat>();
+    if (m.empty() || m.dims != 2) {
+      message_->setText(m.empty() ? tr("An empty image.") : tr("A %1-dimensional array: only 2-dimensional images are shown.").arg(m.dims));
+      pages_->setCurrentWidget(message_);
+      info_->clear();
+      value_ = Value();
+    } else {
+      renderImage();
+    }
+  } else if (v.is<cv::Mat>()) {
+    showMatrix(v.get<cv::Mat>(), what.endsWith(".history"));
+  } else if ((t == type::Int || t == type::Double || t == type::Bool) && v.toDouble(x)) {
+    showScalar(what, x, v);
+  } else if (v.is<Numbers>()) {
+    showNumbers(v);
+  } else if (v.is<Histogram>()) {
+    const Histogram& h = v.get<Histogram>();
+    histogram_->setBins(h.bins, h.low, h.high);
+    pages_->setCurrentWidget(histogram_);
+    info_->setText(tr("%1 bins over %2 .. %3").arg(h.bins.size()).arg(num(h.low), num(h.high)));
+  } else if (v.is<CameraModel>()) {
+    showCamera(v);
+  } else if (v.is<Pose>()) {
+    showPose(v);
+  } else if (v.is<std::string>()) {
+    showText(QString::fromStdString(v.get<std::string>()));
+  } else {
+    message_->setText(QString::fromStdString(v.describe()));
+    pages_->setCurrentWidget(message_);
+    info_->clear();
+  }
+  updateSelectors();
+  return true;
+}
+
+bool ViewerWidget::showOverlay(const QString& what, const Value& shapes, const Value& image) {
+  if (!accepts(what)) return false;
+  if (!isShapes(shapes)) return false;
+  value_ = image.is<cv::Mat>() ? image : Value();
+  shapes_ = shapes;
+  QString desc = QString::fromStdString(shapes.describe());
+  if (value_.is<cv::Mat>()) desc += tr(" on ") + QString::fromStdString(image.describe());
+  setTitle(what, desc);
+  renderImage();
+  updateSelectors();
+  return true;
+}
+
+void ViewerWidget::showScalar(const QString& what, double x, const Value& v) {
+  std::vector<double>& s = series_[what];
+  s.push_back(x);
+  const std::string t = v.type();
+  big_->setText(t == type::Bool ? (x != 0 ? "true" : "false") : QString::fromStdString(v.describe()));
+  plot_->setLabels(tr("run"), what);
+  plot_->setSeries(s);
+  pages_->setCurrentWidget(scalarPage_);
+  info_->setText(tr("%1 run(s): min %2, max %3").arg(s.size()).arg(num(plot_->yMin()), num(plot_->yMax())));
+  if (s.size() == 1) info_->setText(tr("1 run"));
+}
+
+void ViewerWidget::showNumbers(const Value& v) {
+  const Numbers& n = v.get<Numbers>();
+  big_->setText(tr("%1 numbers").arg(n.size()));
+  plot_->setLabels(tr("index"), what_);
+  plot_->setSeries(n);
+  pages_->setCurrentWidget(scalarPage_);
+  info_->setText(n.empty() ? QString() : tr("min %1, max %2").arg(num(plot_->yMin()), num(plot_->yMax())));
+}
+
+void ViewerWidget::showMatrix(const cv::Mat& m, bool history) {
+  table_->clear();
+  cv::Mat d;
+  if (!m.empty()) m.reshape(1, m.rows).convertTo(d, CV_64F);
+  const int rows = std::min(d.rows, kMaxTableRows), cols = std::min(d.cols, kMaxTableColumns);
+  table_->setRowCount(rows);
+  table_->setColumnCount(cols);
+  QStringList heads;
+  for (int c = 0; c < cols; ++c)
+    heads << (history && c == d.cols - 1 ? tr("criterion") : history ? tr("parameter %1").arg(c + 1) : QString::number(c));
+  table_->setHorizontalHeaderLabels(heads);
+  QStringList vheads;
+  for (int r = 0; r < rows; ++r) vheads << QString::number(history ? r + 1 : r);
+  table_->setVerticalHeaderLabels(vheads);
+  table_->setUpdatesEnabled(false);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) table_->setItem(r, c, cell(d.at<double>(r, c)));
+  table_->setUpdatesEnabled(true);
+  QString note = tr("%1 x %2 matrix").arg(m.rows).arg(m.cols * m.channels());
+  if (d.rows > rows) note += tr("; the first %1 rows shown").arg(rows);
+  if (d.cols > cols) note += tr("; the first %1 columns shown").arg(cols);
+  historyPlot_->setVisible(history && d.cols >= 1 && d.rows >= 1);
+  if (historyPlot_->isVisible() || history) {
+    std::vector<double> crit;
+    for (int r = 0; r < d.rows; ++r) crit.push_back(d.at<double>(r, d.cols - 1));
+    historyPlot_->setSeries(crit);
+    note += tr("; criterion %1 .. %2 over %3 iterations").arg(num(historyPlot_->yMin()), num(historyPlot_->yMax())).arg(d.rows);
+  }
+  pages_->setCurrentWidget(tablePage_);
+  info_->setText(note);
+}
+
+void ViewerWidget::showCamera(const Value& v) {
+  const CameraModel& cam = v.get<CameraModel>();
+  historyPlot_->hide();
+  table_->clear();
+  const int distN = cam.distortion.empty() ? 0 : static_cast<int>(cam.distortion.total());
+  table_->setColumnCount(std::max(4, distN));
+  table_->setRowCount(9);
+  table_->setVerticalHeaderLabels({"K", "", "", tr("distortion"), tr("image size"), tr("pose R|t"), "", "", ""});
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) table_->setItem(r, c, cell(cam.K(r, c)));
+  if (distN) {
+    cv::Mat d;
+    cam.distortion.reshape(1, 1).convertTo(d, CV_64F);
+    for (int c = 0; c < distN; ++c) table_->setItem(3, c, cell(d.at<double>(0, c)));
+  }
+  table_->setItem(4, 0, new QTableWidgetItem(QString::number(cam.imageSize.width)));
+  table_->setItem(4, 1, new QTableWidgetItem(QString::number(cam.imageSize.height)));
+  const Eigen::Matrix4d P = cam.pose.matrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) table_->setItem(5 + r, c, cell(P(r, c)));
+  pages_->setCurrentWidget(tablePage_);
+  info_->setText(tr("fx %1  fy %2  cx %3  cy %4  (pixels); pose camera-to-world, translation in the calibration's units")
+                     .arg(num(cam.K(0, 0)), num(cam.K(1, 1)), num(cam.K(0, 2)), num(cam.K(1, 2))));
+}
+
+void ViewerWidget::showPose(const Value& v) {
+  const Pose& pose = v.get<Pose>();
+  historyPlot_->hide();
+  table_->clear();
+  table_->setRowCount(4);
+  table_->setColumnCount(4);
+  const Eigen::Matrix4d P = pose.matrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) table_->setItem(r, c, cell(P(r, c)));
+  table_->setHorizontalHeaderLabels({"", "", "", "t"});
+  table_->setVerticalHeaderLabels({"", "", "", ""});
+  Eigen::AngleAxisd aa(pose.rotation());
+  pages_->setCurrentWidget(tablePage_);
+  info_->setText(tr("rotation %1° about (%2, %3, %4), translation (%5, %6, %7)")
+                     .arg(num(aa.angle() * 180.0 / CV_PI), num(aa.axis().x()), num(aa.axis().y()), num(aa.axis().z()))
+                     .arg(num(pose.translation().x()), num(pose.translation().y()), num(pose.translation().z())));
+}
+
+void ViewerWidget::showText(const QString& text) {
+  text_->setPlainText(text);
+  pages_->setCurrentWidget(text_);
+  info_->setText(tr("%1 characters").arg(text.size()));
 }
 
 }  // namespace inet::designer

@@ -1,44 +1,245 @@
 #pragma once
+// The viewer of one value (an output port's latest value): images with zoom, pan, the pixel
+// under the cursor, channel and histogram views and colour maps; shapes drawn on their image;
+// numbers large with a plot over runs; feedback histories as a criterion curve; camera models,
+// poses and matrices as tables; text.
+//
+// How a main window uses it (every ViewerWidget is self-contained, so any number of them can
+// live in docks side by side):
+//   - show(what, value) after a click on a port and after every run; `what` is "block.port".
+//     Each show() of a number appends one sample to the plot of `what` (its series over runs).
+//   - showOverlay(what, shapes, image) for points2d, keypoints, contours, rects, rotatedrects,
+//     circles and segments values, with the image they belong to (for example the nearest
+//     image input upstream of the block); an empty image draws them on a black canvas.
+//   - setSource(blockId, port) tells the viewer which port it shows; sourceBlock() and
+//     sourcePort() give it back, so that after a run the window can refresh every viewer with
+//     the value of its own port.
+//   - The pin button (setPinned, isPinned, pinnedChanged): a pinned viewer keeps its port:
+//     show() and showOverlay() of another title are refused (they return false), so the window
+//     sends clicks to an unpinned viewer, or makes a new one (newViewerRequested is emitted by
+//     the viewer's "new viewer" button).
+
 #include <QImage>
 #include <QWidget>
+#include <map>
+#include <opencv2/core.hpp>
+#include <vector>
 
 #include "logicnet/Value.h"
 
+class QComboBox;
 class QLabel;
-class QScrollArea;
+class QPlainTextEdit;
+class QStackedWidget;
+class QTableWidget;
+class QToolButton;
 
 namespace inet::designer {
 
-/// Shows one value: images with zoom (Ctrl+wheel, or the +/- keys) and the pixel value and
-/// coordinates under the cursor; numbers, text and lists as text.
+class HistogramWidget;
+class PlotWidget;
+
+/// An image on a canvas that zooms (Ctrl + wheel, + and - keys, about the cursor), pans (drag
+/// with the left or middle button, or the arrow keys) and fits the widget (fit(), the F key).
+/// It reports the image pixel under the cursor.
+class ImageCanvas : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ImageCanvas(QWidget* parent = nullptr);
+  /// Shows `image`; keeps the zoom and pan when the size is the same as before, fits otherwise.
+  void setImage(const QImage& image);
+  const QImage& image() const { return image_; }
+  /// Zooms so that the whole image is visible (at most 100 %), centred.
+  void fit();
+  /// Zoom factor (1 = one image pixel per screen pixel) and the widget position of the image's
+  /// top-left corner.
+  double zoom() const { return zoom_; }
+  QPointF offset() const { return offset_; }
+  /// Zooms by `factor` keeping the image point under widget point `at` in place.
+  void zoomBy(double factor, QPointF at);
+  void setZoom(double zoom);
+  /// Moves the image by `d` widget pixels.
+  void panBy(QPointF d);
+  /// The image coordinates at widget point `p` (may be outside the image).
+  QPointF toImage(QPointF p) const;
+  QPointF toWidget(QPointF imagePoint) const;
+
+ signals:
+  /// The cursor is over image pixel (x, y) (inside the image).
+  void hovered(int x, int y);
+  void left();
+  void zoomChanged(double zoom);
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void wheelEvent(QWheelEvent* e) override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
+  void leaveEvent(QEvent* e) override;
+
+ private:
+  QImage image_;
+  double zoom_ = 1.0;
+  QPointF offset_;
+  bool fitted_ = false;  // fit() was the last zoom: a resize fits again
+  bool dragging_ = false;
+  QPointF last_;
+};
+
+/// A vertical colour bar of a colour map with the values at its ends.
+class ColourBar : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ColourBar(QWidget* parent = nullptr);
+  /// `map` is a cv::ColormapTypes value; low and high the values at the bottom and the top.
+  void setRange(int map, double low, double high);
+  double low() const { return low_; }
+  double high() const { return high_; }
+  QSize sizeHint() const override { return {70, 200}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  QImage bar_;
+  double low_ = 0, high_ = 1;
+};
+
+/// Shows one value; see the top of this header for how a main window drives it.
 class ViewerWidget : public QWidget {
   Q_OBJECT
  public:
+  /// What an image is shown as (the view selector).
+  enum class ImageView { Image, Channel0, Channel1, Channel2, Channel3, Histogram };
+  /// Colour maps for 1-channel images (the colour-map selector): None shows gray levels.
+  enum class ColourMap { None, Jet, Turbo, Viridis };
+  /// Which page of the viewer is showing.
+  enum class Page { Message, Image, Histogram, Scalar, Table, Text };
+
   explicit ViewerWidget(QWidget* parent = nullptr);
-  /// Shows `v`, titled `what` ("threshold.image").
-  void show(const QString& what, const Value& v);
+
+  /// Shows `v`, titled `what` ("threshold.image"). Numbers (int, double, bool) also append one
+  /// sample to the series of `what`. Returns false (and shows nothing) when the viewer is pinned
+  /// to another title.
+  bool show(const QString& what, const Value& v);
+  /// Shows the shapes value `shapes` (points2d, keypoints, contours, rects, rotatedrects,
+  /// circles, segments) drawn on `image` (any image value; empty: a black canvas that holds the
+  /// shapes). Returns false when pinned to another title or when `shapes` is not a shapes value.
+  bool showOverlay(const QString& what, const Value& shapes, const Value& image);
+  /// Appends a sample to the series of `what` without showing it.
+  void addRunSample(const QString& what, double value);
+  /// Forgets the value shown (the series over runs are kept; clearSeries() forgets them).
   void clear();
+  void clearSeries();
+  /// The title line: "what  —  description of the value".
   QString title() const;
-  /// The displayed image (8-bit RGB), for tests.
+  /// The `what` of the value shown ("" when none).
+  QString what() const { return what_; }
+  /// The displayed image (8-bit RGB: the image view, channel, colour map or overlay as shown).
   const QImage& image() const { return shown_; }
 
- protected:
-  bool eventFilter(QObject* o, QEvent* e) override;
+  // Pinning and the port shown.
+  void setPinned(bool pinned);
+  bool isPinned() const { return pinned_; }
+  void setSource(int blockId, const QString& port);
+  int sourceBlock() const { return sourceBlock_; }
+  QString sourcePort() const { return sourcePort_; }
+
+  // The view selectors (also set by the user in the viewer's tool bar).
+  void setImageView(ImageView v);
+  ImageView imageView() const { return view_; }
+  void setColourMap(ColourMap m);
+  ColourMap colourMap() const { return map_; }
+  /// The cv::ColormapTypes value of a colour map (-1 for None).
+  static int cvColourMap(ColourMap m);
+
+  // For tests and for the window: the parts and what they show.
+  Page page() const;
+  ImageCanvas* canvas() const { return canvas_; }
+  HistogramWidget* histogram() const { return histogram_; }
+  PlotWidget* plot() const { return plot_; }
+  QTableWidget* table() const { return table_; }
+  ColourBar* colourBar() const { return bar_; }
+  QLabel* valueLabel() const { return big_; }
+  QLabel* infoLabel() const { return info_; }
+  /// The samples of `what` over runs (empty when none).
+  std::vector<double> series(const QString& what) const;
+  /// The colour (RGB) shapes are drawn in, and the line thickness for an image of `size`.
+  static QColor overlayColour() { return QColor(0, 255, 0); }
+  static int overlayThickness(QSize size);
+  /// Rows of a matrix shown at most in the table (each cell holds its exact value as Qt::UserRole).
+  static constexpr int kMaxTableRows = 1000;
+  static constexpr int kMaxTableColumns = 100;
+
+ signals:
+  void pinnedChanged(bool pinned);
+  /// The user asked for another viewer (the "new viewer" button).
+  void newViewerRequested();
 
  private:
-  void rescale();
+  bool accepts(const QString& what) const;
+  void setTitle(const QString& what, const QString& description);
+  void renderImage();  // value_ (+ shapes_) to shown_ in the current view
+  void renderImageOrThrow();
+  void showScalar(const QString& what, double x, const Value& v);
+  void showNumbers(const Value& v);
+  void showMatrix(const cv::Mat& m, bool history);
+  void showCamera(const Value& v);
+  void showPose(const Value& v);
+  void showText(const QString& text);
+  void updateSelectors();
+  void hover(int x, int y);
+
   QLabel* title_;
-  QLabel* picture_;
+  QToolButton* pin_;
+  QToolButton* more_;
+  QComboBox* viewBox_;
+  QComboBox* mapBox_;
+  QToolButton* fit_;
+  QStackedWidget* pages_;
+  QLabel* message_;
+  QWidget* imagePage_;
+  ImageCanvas* canvas_;
+  ColourBar* bar_;
+  HistogramWidget* histogram_;
+  QWidget* scalarPage_;
+  QLabel* big_;
+  PlotWidget* plot_;
+  QWidget* tablePage_;
+  PlotWidget* historyPlot_;
+  QTableWidget* table_;
+  QPlainTextEdit* text_;
   QLabel* info_;
-  QScrollArea* scroll_;
+
+  QString what_;
+  Value value_;   // the value shown (for shapes: the base image)
+  Value shapes_;  // the shapes drawn on value_
   QImage shown_;
-  Value value_;
-  double zoom_ = 1.0;
-  bool fitted_ = false;
+  QString overlayNote_;
+  ImageView view_ = ImageView::Image;
+  ColourMap map_ = ColourMap::None;
+  std::map<QString, std::vector<double>> series_;
+  bool pinned_ = false;
+  int sourceBlock_ = 0;
+  QString sourcePort_;
 };
 
 /// An 8-bit RGB rendering of an image of any depth and channel count (float and 16-bit
 /// images are scaled from their minimum to their maximum).
 QImage toQImage(const Value& image);
+/// The same for a cv::Mat (1, 3 or 4 channels; other counts show their first channel).
+QImage toQImage(const cv::Mat& image);
+/// A 1-channel image of any depth as 8 bits: 8-bit as is, others scaled from their smallest to
+/// their largest finite value to 0..255 (NaN and infinities become 0). `low`, `high` receive
+/// that range (0..255 for 8-bit).
+cv::Mat toEightBit(const cv::Mat& oneChannel, double* low = nullptr, double* high = nullptr);
+/// Draws a shapes value on an 8-bit RGB image with `colour` (RGB) and `thickness`. Returns the
+/// number of shapes drawn, or -1 when `shapes` is not a shapes value.
+int drawShapes(cv::Mat& rgb, const Value& shapes, const cv::Scalar& colour, int thickness);
+/// The bounding box of a shapes value's points (empty when it has none).
+cv::Rect2f shapesBounds(const Value& shapes);
 
 }  // namespace inet::designer
