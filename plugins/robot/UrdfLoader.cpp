@@ -5,6 +5,7 @@
 #include <tinyxml2.h>
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <console_bridge/console.h>
 #include <filesystem>
 #include <fstream>
@@ -107,6 +108,9 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
 
 std::shared_ptr<const RobotMesh> readMesh(const std::string& path, const Eigen::Vector3d& scale, const std::string& where) {
   Assimp::Importer importer;
+  // URDF frames are z-up whatever a Collada file's <up_axis> says: as the ROS tools do, the up
+  // axis is not applied (Assimp would turn a Z_UP file to y-up); <unit> and node transforms are.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                      aiProcess_GenNormals | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode)

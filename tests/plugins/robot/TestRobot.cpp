@@ -178,6 +178,51 @@ TEST(LoadRobot, MeshEqualsTheStlFileTriangleByTriangle) {
   }
 }
 
+/// A Collada file with one triangle (0 0 0, 1 0 0, 0 2 0) in a node translated by (0 0 5), in
+/// units of `meter` metres, with the given up axis.
+std::string colladaTriangle(const std::string& upAxis, double meter) {
+  return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="u" meter=")" + std::to_string(meter) + R"("/><up_axis>)" + upAxis + R"(</up_axis></asset>
+  <library_geometries>
+    <geometry id="tri" name="tri"><mesh>
+      <source id="tri-pos"><float_array id="tri-pos-array" count="9">0 0 0 1 0 0 0 2 0</float_array>
+        <technique_common><accessor source="#tri-pos-array" count="3" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+        </accessor></technique_common></source>
+      <vertices id="tri-vtx"><input semantic="POSITION" source="#tri-pos"/></vertices>
+      <triangles count="1"><input semantic="VERTEX" source="#tri-vtx" offset="0"/><p>0 1 2</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene"><node id="n" name="n"><translate>0 0 5</translate><instance_geometry url="#tri"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+}
+
+TEST(LoadRobot, ColladaMeshKeepsUnitsAndNodeTransformsAndIgnoresTheUpAxis) {
+  // URDF frames are z-up whatever a mesh file's <up_axis> says (the convention of the ROS
+  // tools: a file's up axis is not applied); its <unit> and node transforms are.
+  for (std::string up : {"Z_UP", "Y_UP"}) {
+    TempDir t;
+    t.write("tri.dae", colladaTriangle(up, 0.01));
+    Harness h("Robot/LoadRobot");
+    h.set("path", t.write("c.urdf", robot(linkXml("a", R"(<visual><geometry><mesh filename="tri.dae" scale="2 2 2"/></geometry></visual>)"))));
+    ASSERT_TRUE(h.run()) << h.error();
+    const RobotVisual& v = h.out<RobotModel>("robot").links[0].visuals[0];
+    ASSERT_TRUE(v.mesh);
+    ASSERT_EQ(v.mesh->triangles.size(), 1u) << up;
+    // (corner + node translation) * unit * URDF scale, in metres.
+    std::vector<Eigen::Vector3f> want{{0, 0, 0.1f}, {0.02f, 0, 0.1f}, {0, 0.04f, 0.1f}};
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3f got = v.mesh->vertices[static_cast<std::size_t>(v.mesh->triangles[0][k])];
+      EXPECT_LT((got - want[static_cast<std::size_t>(k)]).norm(), 1e-6f) << up << " corner " << k << ": " << got.transpose();
+    }
+  }
+}
+
 TEST(LoadRobot, CountsMovableJointsAndPosesAtZero) {
   Harness h("Robot/LoadRobot");
   h.set("path", kArm);
