@@ -23,6 +23,15 @@
 #include <QTableWidget>
 #include <QTextBrowser>
 #include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QCryptographicHash>
+#include <QSaveFile>
+#include <QStandardPaths>
+#include <QLabel>
+#include <QMenu>
+#include <QPushButton>
+#include <QUndoGroup>
 
 #include "BlockSearchPopup.h"
 #include "Commands.h"
@@ -35,6 +44,7 @@
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Error.h"
 #include "logicnet/NetFile.h"
+#include "logicnet/SubNetSplit.h"
 
 #include <opencv2/core.hpp>
 
@@ -46,6 +56,7 @@ namespace inet::designer {
 
 namespace {
 constexpr const char* kNetMime = "application/x-inet-net";
+constexpr const char* kSubNet = "Net/SubNet";
 
 /// `want` if no block has that name, otherwise its stem with the first free number ("load2").
 std::string freeName(const Net& net, const std::string& want) {
@@ -69,11 +80,24 @@ QString demoDirectory() {
 #endif
 }
 
-MainWindow::MainWindow() : net_(std::make_unique<Net>()) {
+MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique<QUndoStack>()) {
+  undoGroup_.addStack(undo_.get());
+  undoGroup_.setActiveStack(undo_.get());
   scene_ = new NetScene(this);
   view_ = new NetView;
   view_->setScene(scene_);
-  setCentralWidget(view_);
+  auto* central = new QWidget;
+  auto* column = new QVBoxLayout(central);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(0);
+  crumbs_ = new QWidget;
+  crumbs_->setObjectName("breadcrumbs");
+  crumbLayout_ = new QHBoxLayout(crumbs_);
+  crumbLayout_->setContentsMargins(6, 2, 6, 2);
+  crumbs_->hide();
+  column->addWidget(crumbs_);
+  column->addWidget(view_, 1);
+  setCentralWidget(central);
   runner_ = new RunController(this);
   buildDocks();
   buildMenus();
@@ -113,7 +137,17 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()) {
   });
   connect(runner_, &RunController::finished, this, [this] { onRunFinished(); });
   connect(runner_, &RunController::logEvent, this, &MainWindow::appendLog);
-  connect(&undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
+  connect(&undoGroup_, &QUndoGroup::cleanChanged, this, [this] { updateTitle(); });
+  connect(scene_, &NetScene::blockDoubleClicked, this, [this](int id) {
+    const Block* b = net_->block(id);
+    if (b && b->type() == kSubNet) QTimer::singleShot(0, this, [this, id] { enterSubNet(id); });
+  });
+  connect(scene_, &NetScene::blockContextMenu, this, [this](int id, QPoint at) {
+    QTimer::singleShot(0, this, [this, id, at] { showBlockMenu(id, at); });
+  });
+  QSettings settings("ImageNets", "Designer");
+  setAutosaveInterval(settings.value("autosaveSeconds", 60).toInt());
+  connect(&autosaveTimer_, &QTimer::timeout, this, [this] { autosaveNow(); });
   runner_->setNet(net_.get());
   scene_->setNet(net_.get());
   resize(1400, 860);
@@ -143,10 +177,12 @@ void MainWindow::buildDocks() {
   });
   dock(tr("Blocks"), palette_, Qt::LeftDockWidgetArea);
   props_ = new PropertyWidget;
+  // Queued: the edit rebuilds the scene and the editors, and an editor that loses the focus
+  // while it goes reports its value once more; that must not start an edit inside this one.
   connect(props_, &PropertyWidget::paramEdited, this, [this](int id, QString p, QString v) {
     QString why = setParam(id, p, v);
     if (!why.isEmpty()) statusBar()->showMessage(why, 8000);
-  });
+  }, Qt::QueuedConnection);
   connect(props_, &PropertyWidget::feedbackEdited, this, [this](FeedbackRule r) {
     Block* b = net_->block(r.block);
     if (!b) return;
@@ -177,6 +213,10 @@ void MainWindow::buildDocks() {
   props_->setBlock(b);
     }
   });
+  connect(props_, &PropertyWidget::exposeRequested, this, [this](int id, QString param) {
+    QString why = exposeParam(id, param);
+    if (!why.isEmpty()) statusBar()->showMessage(why, 8000);
+  }, Qt::QueuedConnection);
   QDockWidget* propDock = dock(tr("Properties"), props_, Qt::RightDockWidgetArea);
   docs_ = new QTextBrowser;
   QDockWidget* docDock = dock(tr("Documentation"), docs_, Qt::RightDockWidgetArea);
@@ -228,12 +268,15 @@ void MainWindow::buildMenus() {
     if (!f.isEmpty()) saveFile(f);
   });
   file->addSeparator();
+  QAction* insert = file->addAction(tr("&Insert net as block..."), this, [this] { insertNetWithDialog(); });
+  insert->setStatusTip(tr("Add a Net/SubNet block that runs an .inet file"));
+  file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, [this] { close(); });
 
   QMenu* editMenu = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undo_.createUndoAction(this, tr("&Undo"));
+  QAction* undo = undoGroup_.createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_.createRedoAction(this, tr("&Redo"));
+  QAction* redo = undoGroup_.createRedoAction(this, tr("&Redo"));
   redo->setShortcut(QKeySequence::Redo);
   editMenu->addAction(undo);
   editMenu->addAction(redo);
@@ -249,6 +292,21 @@ void MainWindow::buildMenus() {
   QAction* del = editMenu->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
   editMenu->addAction(tr("Select &all"), QKeySequence::SelectAll, this, [this] { scene_->selectBlocks(net_->blockIds()); });
   del->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
+  editMenu->addSeparator();
+  QAction* group = editMenu->addAction(tr("&Group into sub-net..."), QKeySequence(Qt::CTRL | Qt::Key_G), this,
+                                       [this] { groupSelectionWithDialog(); });
+  group->setStatusTip(tr("Move the selected blocks into a new net run by one Net/SubNet block"));
+  QAction* enter = editMenu->addAction(tr("&Enter sub-net"), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
+    std::vector<int> ids = scene_->selectedBlocks();
+    if (ids.size() == 1) enterSubNet(ids.front());
+    else statusBar()->showMessage(tr("Select one Net/SubNet block to enter"), 5000);
+  });
+  enter->setStatusTip(tr("Show the net of the selected Net/SubNet block (also: double-click it)"));
+  QAction* up = editMenu->addAction(tr("&Leave sub-net"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), this, [this] {
+    if (depth() > 0) leaveTo(depth() - 1);
+  });
+  up->setStatusTip(tr("Go back to the net that contains this sub-net"));
+  editMenu->addSeparator();
   editMenu->addAction(tr("&Add block at the cursor (Tab on the canvas)"), this, [this] {
     QPoint at = view_->viewport()->mapFromGlobal(QCursor::pos());
     if (!view_->viewport()->rect().contains(at)) at = view_->viewport()->rect().center();
@@ -295,15 +353,27 @@ void MainWindow::buildMenus() {
   tb->addAction(redo);
 }
 
-void MainWindow::newNet() {
+void MainWindow::setNetShown(std::unique_ptr<Net> n) {
   runner_->setNet(nullptr);
-  net_ = std::make_unique<Net>();
-  file_.clear();
+  net_ = std::move(n);
   runner_->setNet(net_.get());
   scene_->setNet(net_.get());
-  undo_.clear();
-  viewer_->clear();
+  props_->setNet(net_.get());
   props_->setBlock(nullptr);
+}
+
+void MainWindow::newNet() {
+  // Unsaved levels were asked about before (maybeSave); their edits go.
+  runner_->setNet(nullptr);
+  outer_.clear();
+  undo_->clear();
+  undoGroup_.setActiveStack(undo_.get());
+  setNetShown(std::make_unique<Net>());
+  file_.clear();
+  label_.clear();
+  viewer_->clear();
+  viewerBlock_ = 0;
+  updateBreadcrumbs();
   updateTitle();
 }
 
@@ -320,14 +390,15 @@ bool MainWindow::openFile(const QString& path, bool quiet) {
     return false;
   }
   runner_->setNet(nullptr);
-  net_ = std::move(n);
+  outer_.clear();  // open replaces every level (maybeSave asked about them before)
+  undoGroup_.setActiveStack(undo_.get());
+  setNetShown(std::move(n));
   file_ = QFileInfo(path).absoluteFilePath();
-  runner_->setNet(net_.get());
-  scene_->setNet(net_.get());
-  undo_.clear();
+  label_.clear();
+  undo_->clear();
   viewer_->clear();
   viewerBlock_ = 0;
-  props_->setBlock(nullptr);
+  updateBreadcrumbs();
   view_->frameAll();
   for (const Problem& p : net_->validate())
     appendLog(static_cast<int>(LogLevel::Warning), p.blockId, {}, QString::fromStdString(p.text));
@@ -344,8 +415,11 @@ bool MainWindow::saveFile(const QString& path) {
     QMessageBox::warning(this, tr("Cannot save the net"), QString::fromStdString(e.what()));
     return false;
   }
+  const QString was = file_;
   file_ = QFileInfo(path).absoluteFilePath();
-  undo_.setClean();
+  undo_->setClean();
+  removeAutosave(was);
+  removeAutosave(file_);
   addRecent(file_);
   updateTitle();
   statusBar()->showMessage(tr("Saved %1").arg(file_), 5000);
@@ -353,7 +427,8 @@ bool MainWindow::saveFile(const QString& path) {
 }
 
 bool MainWindow::maybeSave() {
-  if (undo_.isClean()) return true;
+  if (!leaveTo(0)) return false;
+  if (undo_->isClean()) return true;
   auto r = QMessageBox::question(this, tr("Unsaved changes"), tr("The net has unsaved changes. Save them?"),
                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (r == QMessageBox::Cancel) return false;
@@ -371,6 +446,12 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (qApp->property("inetQuitting").toBool() || maybeSave()) {
     runner_->stop();
     e->accept();
+    // A clean exit: what was autosaved is either saved or given up now.
+    for (const QString& f : autosaved_) {
+      QFile::remove(f);
+      QFile::remove(f + ".source");
+    }
+    autosaved_.clear();
   } else {
     e->ignore();
   }
@@ -393,6 +474,15 @@ void MainWindow::applyText(const std::string& text) {
 }
 
 bool MainWindow::edit(const QString& what, int mergeId, const std::function<void()>& change) {
+  if (editing_) {  // a signal of a widget the edit is taking down; the edit in progress wins
+    statusBar()->showMessage(tr("One edit at a time: '%1' was not done").arg(what), 5000);
+    return false;
+  }
+  struct Editing {
+    bool& flag;
+    explicit Editing(bool& f) : flag(f) { flag = true; }
+    ~Editing() { flag = false; }
+  } editing{editing_};
   if (runner_->isRunning()) {
     statusBar()->showMessage(tr("Stop the run before editing the net"), 5000);
     return false;
@@ -407,7 +497,7 @@ bool MainWindow::edit(const QString& what, int mergeId, const std::function<void
   }
   std::string after = saveNetToString(*net_);
   if (after == before) return false;
-  undo_.push(new NetEditCommand(what, before, after, mergeId, [this](const std::string& t) { applyText(t); }));
+  undo_->push(new NetEditCommand(what, before, after, mergeId, [this](const std::string& t) { applyText(t); }));
   scene_->sync();
   selectionChanged();
   updateTitle();
@@ -729,7 +819,11 @@ void MainWindow::appendLog(int level, int blockId, const QString& block, const Q
 
 void MainWindow::updateTitle() {
   QString name = file_.isEmpty() ? tr("untitled") : QFileInfo(file_).fileName();
-  setWindowTitle(name + (undo_.isClean() ? "" : " *") + " — ImageNet Designer");
+  if (!outer_.empty()) {
+    const QString& root = outer_.front().file;
+    name += tr(" (sub-net of %1)").arg(root.isEmpty() ? tr("untitled") : QFileInfo(root).fileName());
+  }
+  setWindowTitle(name + (undo_->isClean() ? "" : " *") + " — ImageNet Designer");
 }
 
 void MainWindow::addRecent(const QString& path) {
@@ -750,6 +844,459 @@ void MainWindow::refreshRecent() {
     recentMenu_->addAction(p, this, [this, p] {
       if (maybeSave()) openFile(p);
     });
+}
+
+// ---- Sub-nets -------------------------------------------------------------------------------
+
+QString MainWindow::baseDirectory() const { return file_.isEmpty() ? QString() : QFileInfo(file_).absolutePath(); }
+
+QString MainWindow::groupSelection(const QString& file) {
+  auto refuse = [this](const QString& why) {
+    statusBar()->showMessage(why, 10000);
+    return why;
+  };
+  if (runner_->isRunning()) return refuse(tr("Stop the run before editing the net"));
+  std::vector<int> ids = scene_->selectedBlocks();
+  if (ids.empty()) return refuse(tr("Select the blocks to group into a sub-net first"));
+  if (file_.isEmpty()) return refuse(tr("Save the net first: its sub-net is written next to it"));
+  if (file.isEmpty()) return refuse(tr("No file named for the sub-net"));
+  const QString inner = QFileInfo(file).absoluteFilePath();
+  if (inner == file_) return refuse(tr("The sub-net cannot be saved over the net it is made from"));
+  const QString base = baseDirectory();
+  const QString innerDir = QFileInfo(inner).absolutePath();
+  if (!QDir().mkpath(innerDir)) return refuse(tr("Cannot create the folder %1").arg(innerDir));
+  SubNetSplit split;
+  try {
+    split = splitSubNet(*net_, ids, base.toStdString(), innerDir.toStdString());
+    std::string names;
+    for (int id : split.grouped) names += (names.empty() ? "" : ", ") + net_->block(id)->name();
+    split.inner->setDescription("The blocks " + names + " of " + QFileInfo(file_).fileName().toStdString() +
+                                ", grouped into a sub-net.");
+    saveNet(*split.inner, inner.toStdString());
+  } catch (const std::exception& e) {
+    return refuse(QString::fromStdString(e.what()));
+  }
+  const std::string rel = QDir(base).relativeFilePath(inner).toStdString();
+  std::string name = QFileInfo(inner).completeBaseName().toStdString();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  int id = 0;
+  try {
+    if (!edit(tr("Group %n block(s) into a sub-net", nullptr, static_cast<int>(ids.size())), -1,
+              [&] { id = applySubNetSplit(*net_, split, rel, name, base.toStdString()); }))
+      return refuse(tr("Nothing was grouped"));
+  } catch (const std::exception& e) {
+    return refuse(QString::fromStdString(e.what()));
+  }
+  scene_->setNet(net_.get());  // the new block's ports
+  scene_->selectBlocks({id});
+  selectionChanged();
+  statusBar()->showMessage(tr("Grouped %n block(s) into %1 (double-click it to enter)", nullptr, static_cast<int>(ids.size()))
+                               .arg(QString::fromStdString(rel)),
+                           8000);
+  return {};
+}
+
+void MainWindow::groupSelectionWithDialog() {
+  if (scene_->selectedBlocks().empty()) {
+    statusBar()->showMessage(tr("Select the blocks to group into a sub-net first"), 5000);
+    return;
+  }
+  if (file_.isEmpty()) {
+    auto r = QMessageBox::question(this, tr("Save the net first"),
+                                   tr("The sub-net is written next to the net, which was never saved. Save it now?"),
+                                   QMessageBox::Save | QMessageBox::Cancel);
+    if (r != QMessageBox::Save) return;
+    QString f = QFileDialog::getSaveFileName(this, tr("Save net"), QString(), tr("ImageNets nets (*.inet)"));
+    if (f.isEmpty() || !saveFile(f)) return;
+  }
+  QString stem = "group";
+  for (int k = 2; QFileInfo::exists(QDir(baseDirectory()).filePath("subnets/" + stem + ".inet")); ++k) stem = QString("group%1").arg(k);
+  QString f = QFileDialog::getSaveFileName(this, tr("Save the sub-net as"), QDir(baseDirectory()).filePath("subnets/" + stem + ".inet"),
+                                           tr("ImageNets nets (*.inet)"));
+  if (f.isEmpty()) return;
+  if (!f.endsWith(".inet")) f += ".inet";
+  groupSelection(f);
+}
+
+bool MainWindow::enterSubNet(int blockId) {
+  const Block* b = net_->block(blockId);
+  if (!b || b->type() != kSubNet) {
+    statusBar()->showMessage(tr("Only a Net/SubNet block can be entered"), 5000);
+    return false;
+  }
+  if (runner_->isRunning()) {
+    statusBar()->showMessage(tr("Stop the run before entering a sub-net"), 5000);
+    return false;
+  }
+  const std::string rel = b->param<std::string>("net");
+  if (rel.empty()) {
+    statusBar()->showMessage(tr("'%1' names no .inet file").arg(QString::fromStdString(b->name())), 8000);
+    return false;
+  }
+  const QString path = QFileInfo(QString::fromStdString(resolvePath(baseDirectory().toStdString(), rel))).absoluteFilePath();
+  for (const Level& l : outer_)
+    if (l.file == path) {
+      statusBar()->showMessage(tr("%1 is already open above this level").arg(path), 8000);
+      return false;
+    }
+  std::unique_ptr<Net> inner;
+  try {
+    inner = loadNet(path.toStdString());
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Cannot enter the sub-net: ") + QString::fromStdString(e.what()), 10000);
+    return false;
+  }
+  Level up;
+  up.net = std::move(net_);
+  up.file = file_;
+  up.undo = std::move(undo_);
+  up.label = label_;
+  up.blockId = blockId;
+  up.view = view_->transform();
+  up.centre = view_->mapToScene(view_->viewport()->rect().center());
+  label_ = QString::fromStdString(b->name());
+  runner_->setNet(nullptr);
+  outer_.push_back(std::move(up));
+  undo_ = std::make_unique<QUndoStack>();
+  undoGroup_.addStack(undo_.get());
+  undoGroup_.setActiveStack(undo_.get());
+  file_ = path;
+  setNetShown(std::move(inner));
+  viewer_->clear();
+  viewerBlock_ = 0;
+  view_->resetTransform();
+  view_->frameAll();
+  updateBreadcrumbs();
+  updateTitle();
+  statusBar()->showMessage(tr("Editing the sub-net %1; the breadcrumbs above the canvas lead back").arg(path), 8000);
+  return true;
+}
+
+bool MainWindow::leaveTo(int level) {
+  level = std::max(level, 0);
+  while (depth() > level) {
+    if (runner_->isRunning()) {
+      statusBar()->showMessage(tr("Stop the run before leaving the sub-net"), 5000);
+      return false;
+    }
+    if (!undo_->isClean() && !qApp->property("inetQuitting").toBool()) {
+      auto r = QMessageBox::question(this, tr("Unsaved changes"),
+                                     tr("The sub-net %1 has unsaved changes. Save them before going back?").arg(file_),
+                                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+      if (r == QMessageBox::Cancel) return false;
+      if (r == QMessageBox::Save && !saveFile(file_)) return false;
+    }
+    removeAutosave(file_);  // saved, or its changes given up
+    Level up = std::move(outer_.back());
+    outer_.pop_back();
+    runner_->setNet(nullptr);
+    undo_ = std::move(up.undo);  // the inner stack goes (and leaves the group)
+    undoGroup_.setActiveStack(undo_.get());
+    file_ = up.file;
+    label_ = up.label;
+    setNetShown(std::move(up.net));
+    reloadSubNetBlocks();
+    scene_->setNet(net_.get());
+    view_->setTransform(up.view);
+    view_->centerOn(up.centre);
+    viewer_->clear();
+    viewerBlock_ = 0;
+    if (net_->block(up.blockId)) scene_->selectBlocks({up.blockId});
+    selectionChanged();
+  }
+  updateBreadcrumbs();
+  updateTitle();
+  return true;
+}
+
+void MainWindow::reloadSubNetBlocks() {
+  std::vector<int> subnets;
+  for (int id : net_->blockIds())
+    if (net_->block(id)->type() == kSubNet) subnets.push_back(id);
+  if (subnets.empty()) return;
+  auto reload = [this, subnets] {
+    for (int id : subnets) {
+      Block* b = net_->block(id);
+      std::vector<std::pair<std::string, ParamValue>> values;
+      for (const ParamSpec& p : b->params()) values.emplace_back(p.name, b->paramValue(p.name));
+      b->setParam("net", b->paramValue("net"));  // loads the file again: new ports, new parameters
+      for (auto& [name, v] : values)  // the values set on this block go down into the reloaded net
+        if (name != "net" && b->findParam(name)) {
+          try {
+            b->setParam(name, v);
+          } catch (const std::exception&) {
+          }
+        }
+      std::vector<Link> gone;
+      for (const Link& l : net_->links()) {
+        if (l.toBlock == id && b->inputIndex(l.toPort) < 0 && l.toPort != FeedbackInput) gone.push_back(l);
+        if (l.fromBlock == id && b->outputIndex(l.fromPort) < 0 && l.fromPort != HistoryOutput) gone.push_back(l);
+      }
+      for (const Link& l : gone) net_->disconnect(l.toBlock, l.toPort);
+    }
+  };
+  // When the sub-net lost ports, dropping their links is an edit of this level (undoable).
+  try {
+    if (!edit(tr("Reload the sub-nets"), -1, reload)) net_->markAllDirty();
+  } catch (const std::exception& e) {
+    appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
+  }
+}
+
+QStringList MainWindow::breadcrumbs() const {
+  QStringList out;
+  auto label = [](const QString& l, const QString& file) {
+    return !l.isEmpty() ? l : file.isEmpty() ? tr("untitled") : QFileInfo(file).completeBaseName();
+  };
+  for (const Level& l : outer_) out << label(l.label, l.file);
+  out << label(label_, file_);
+  return out;
+}
+
+void MainWindow::updateBreadcrumbs() {
+  while (QLayoutItem* item = crumbLayout_->takeAt(0)) {
+    if (QWidget* w = item->widget()) {
+      w->hide();
+      w->setObjectName(QString());
+      w->deleteLater();
+    }
+    delete item;
+  }
+  QStringList names = breadcrumbs();
+  for (int i = 0; i < names.size(); ++i) {
+    if (i > 0) crumbLayout_->addWidget(new QLabel(QString::fromUtf8("\u203a")));
+    auto* b = new QToolButton;
+    b->setText(names[i]);
+    b->setObjectName(QString("crumb-%1").arg(i));
+    b->setAutoRaise(true);
+    const bool current = i == names.size() - 1;
+    b->setEnabled(!current);
+    b->setToolTip(current ? tr("The net shown") : tr("Go back to %1").arg(names[i]));
+    if (current) {
+      QFont f = b->font();
+      f.setBold(true);
+      b->setFont(f);
+    }
+    connect(b, &QToolButton::clicked, this, [this, i] { QTimer::singleShot(0, this, [this, i] { leaveTo(i); }); });
+    crumbLayout_->addWidget(b);
+  }
+  crumbLayout_->addStretch(1);
+  crumbs_->setVisible(!outer_.empty());
+}
+
+QString MainWindow::exposeParam(int blockId, const QString& param, const QString& as) {
+  Block* b = net_->block(blockId);
+  if (!b) return tr("no such block");
+  if (!b->findParam(param.toStdString())) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
+  std::string name = as.isEmpty() ? param.toStdString() : as.toStdString();
+  if (as.isEmpty()) {
+    auto taken = [this](const std::string& n) {
+      for (const ExposedParam& e : net_->exposedParams())
+        if (e.as == n) return true;
+      return n == "net";  // the sub-net block's own parameter
+    };
+    if (taken(name)) name = b->name() + "_" + param.toStdString();
+    for (int k = 2; taken(name); ++k) name = b->name() + "_" + param.toStdString() + std::to_string(k);
+  }
+  if (name == "net") return tr("'net' is the sub-net block's own parameter; choose another name");
+  QString why;
+  try {
+    edit(tr("Expose %1.%2").arg(QString::fromStdString(b->name()), param), -1, [&] {
+      std::string w = net_->exposeParam({blockId, param.toStdString(), name});
+      if (!w.empty()) throw Error(w);
+    });
+  } catch (const std::exception& e) {
+    why = QString::fromStdString(e.what());
+  }
+  if (why.isEmpty())
+    statusBar()->showMessage(tr("%1.%2 is exposed as '%3': Net/SubNet blocks running this net show it once it is saved")
+                                 .arg(QString::fromStdString(b->name()), param, QString::fromStdString(name)),
+                             8000);
+  return why;
+}
+
+int MainWindow::insertNetBlock(const QString& file, QPointF pos) {
+  const QString abs = QFileInfo(file).absoluteFilePath();
+  if (abs == file_) {
+    statusBar()->showMessage(tr("A net cannot run itself as a block"), 8000);
+    return 0;
+  }
+  try {
+    loadNet(abs.toStdString());
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Cannot insert the net: ") + QString::fromStdString(e.what()), 10000);
+    return 0;
+  }
+  const QString base = baseDirectory();
+  const std::string rel = (base.isEmpty() ? abs : QDir(base).relativeFilePath(abs)).toStdString();
+  std::string name = QFileInfo(abs).completeBaseName().toStdString();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  int id = 0;
+  try {
+    edit(tr("Insert %1 as a block").arg(QFileInfo(abs).fileName()), -1, [&] {
+      id = net_->addBlock(kSubNet, freeName(*net_, name));
+      Block* b = net_->block(id);
+      b->setBaseDir(base.toStdString());
+      b->setParamText("net", rel);
+      net_->setPosition(id, pos.x(), pos.y());
+    });
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
+    return 0;
+  }
+  scene_->setNet(net_.get());
+  scene_->selectBlocks({id});
+  selectionChanged();
+  return id;
+}
+
+void MainWindow::insertNetWithDialog() {
+  QString f = QFileDialog::getOpenFileName(this, tr("Insert net as block"), file_.isEmpty() ? demoDirectory() : baseDirectory(),
+                                           tr("ImageNets nets (*.inet)"));
+  if (f.isEmpty()) return;
+  int id = insertNetBlock(f, freeSpot(view_->mapToScene(view_->viewport()->rect().center()) - QPointF(95, 40)));
+  if (BlockItem* b = scene_->blockItem(id)) view_->ensureVisible(b);
+}
+
+void MainWindow::showBlockMenu(int blockId, QPoint screenPos) {
+  const Block* b = net_->block(blockId);
+  if (!b) return;
+  auto* m = new QMenu(this);
+  m->setAttribute(Qt::WA_DeleteOnClose);
+  if (b->type() == kSubNet) m->addAction(tr("&Enter sub-net"), this, [this, blockId] { enterSubNet(blockId); });
+  m->addAction(tr("&Group into sub-net..."), this, [this] { groupSelectionWithDialog(); });
+  m->addSeparator();
+  m->addAction(tr("&Copy"), this, [this] { copySelection(); });
+  m->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
+  m->popup(screenPos);
+}
+
+// ---- Autosave -------------------------------------------------------------------------------
+
+void MainWindow::setAutosaveInterval(int seconds) {
+  autosaveSeconds_ = std::max(0, seconds);
+  if (autosaveSeconds_ > 0)
+    autosaveTimer_.start(autosaveSeconds_ * 1000);
+  else
+    autosaveTimer_.stop();
+}
+
+QString MainWindow::autosaveDirectory() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
+}
+
+QString MainWindow::autosaveFileFor(const QString& path) {
+  QString key = path.isEmpty() ? QString("untitled")
+                               : QString::fromLatin1(QCryptographicHash::hash(QFileInfo(path).absoluteFilePath().toUtf8(),
+                                                                              QCryptographicHash::Sha1)
+                                                         .toHex()
+                                                         .left(16));
+  return autosaveDirectory() + "/" + key + ".inet";
+}
+
+int MainWindow::autosaveNow() {
+  if (runner_->isRunning()) return 0;  // the net is being read by the run; next time
+  std::vector<std::pair<const Net*, QString>> todo;
+  for (const Level& l : outer_)
+    if (!l.undo->isClean()) todo.emplace_back(l.net.get(), l.file);
+  if (!undo_->isClean()) todo.emplace_back(net_.get(), file_);
+  if (todo.empty()) return 0;
+  if (!QDir().mkpath(autosaveDirectory())) return 0;
+  int written = 0;
+  for (auto& [net, file] : todo) {
+    const QString target = autosaveFileFor(file);
+    QSaveFile out(target), source(target + ".source");
+    if (!out.open(QIODevice::WriteOnly) || !source.open(QIODevice::WriteOnly)) continue;
+    out.write(QByteArray::fromStdString(saveNetToString(*net)));
+    source.write(file.toUtf8());
+    if (source.commit() && out.commit()) {
+      autosaved_.insert(target);
+      ++written;
+    }
+  }
+  if (written) statusBar()->showMessage(tr("Autosaved"), 2000);
+  return written;
+}
+
+void MainWindow::removeAutosave(const QString& path) {
+  const QString f = autosaveFileFor(path);
+  QFile::remove(f);
+  QFile::remove(f + ".source");
+  autosaved_.remove(f);
+}
+
+std::vector<AutosaveCandidate> MainWindow::restoreCandidates() {
+  std::vector<AutosaveCandidate> out;
+  QDir d(autosaveDirectory());
+  for (const QFileInfo& fi : d.entryInfoList({"*.inet"}, QDir::Files, QDir::Time)) {
+    AutosaveCandidate c;
+    c.autosaveFile = fi.absoluteFilePath();
+    c.written = fi.lastModified();
+    QFile source(c.autosaveFile + ".source");
+    if (source.open(QIODevice::ReadOnly)) c.original = QString::fromUtf8(source.readAll());
+    out.push_back(c);
+  }
+  return out;
+}
+
+bool MainWindow::restore(const AutosaveCandidate& c) {
+  QFile in(c.autosaveFile);
+  if (!in.open(QIODevice::ReadOnly)) return false;
+  const std::string text = in.readAll().toStdString();
+  const QString base = c.original.isEmpty() ? QString() : QFileInfo(c.original).absolutePath();
+  std::unique_ptr<Net> n;
+  try {
+    n = loadNetFromString(text, c.autosaveFile.toStdString(), base.toStdString());
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Cannot restore: ") + QString::fromStdString(e.what()), 10000);
+    return false;
+  }
+  runner_->setNet(nullptr);
+  outer_.clear();
+  undoGroup_.setActiveStack(undo_.get());
+  undo_->clear();
+  setNetShown(std::move(n));
+  if (!c.original.isEmpty()) net_->setFileName(c.original.toStdString());
+  file_ = c.original;
+  label_.clear();
+  undo_->resetClean();  // unsaved changes to the original file
+  autosaved_.insert(c.autosaveFile);
+  viewer_->clear();
+  viewerBlock_ = 0;
+  updateBreadcrumbs();
+  view_->frameAll();
+  updateTitle();
+  statusBar()->showMessage(tr("Restored the unsaved work of %1 (autosaved %2)")
+                               .arg(c.original.isEmpty() ? tr("an untitled net") : c.original, c.written.toString("yyyy-MM-dd hh:mm:ss")),
+                           10000);
+  return true;
+}
+
+void MainWindow::offerRestore() {
+  std::vector<AutosaveCandidate> all = restoreCandidates();
+  if (all.empty()) return;
+  const AutosaveCandidate& c = all.front();
+  QMessageBox box(QMessageBox::Question, tr("Restore unsaved work"),
+                  tr("The Designer did not close cleanly. Restore the unsaved changes of %1, autosaved %2?")
+                      .arg(c.original.isEmpty() ? tr("an untitled net") : c.original, c.written.toString("yyyy-MM-dd hh:mm:ss")),
+                  QMessageBox::NoButton, this);
+  QPushButton* yes = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
+  QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+  box.addButton(tr("Not now"), QMessageBox::RejectRole);
+  if (all.size() > 1)
+    box.setInformativeText(tr("%n more autosaved net(s) are kept for the next start; Discard removes them all.", nullptr,
+                              static_cast<int>(all.size() - 1)));
+  box.exec();
+  if (box.clickedButton() == yes) {
+    restore(c);
+  } else if (box.clickedButton() == discard) {
+    for (const AutosaveCandidate& a : all) {
+      QFile::remove(a.autosaveFile);
+      QFile::remove(a.autosaveFile + ".source");
+    }
+  }
 }
 
 }  // namespace inet::designer

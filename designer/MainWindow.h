@@ -1,5 +1,10 @@
 #pragma once
+#include <QDateTime>
 #include <QMainWindow>
+#include <QSet>
+#include <QTimer>
+#include <QTransform>
+#include <QUndoGroup>
 #include <QUndoStack>
 #include <functional>
 #include <memory>
@@ -13,6 +18,7 @@ class QTextBrowser;
 class QAction;
 class QMenu;
 class QCheckBox;
+class QHBoxLayout;
 
 namespace inet::designer {
 
@@ -23,6 +29,13 @@ class PaletteWidget;
 class PropertyWidget;
 class RunController;
 class ViewerWidget;
+
+/// An autosave file left behind (by a Designer that did not close cleanly).
+struct AutosaveCandidate {
+  QString autosaveFile;  ///< the file in the autosave folder
+  QString original;      ///< the net it is a copy of ("" for a net never saved)
+  QDateTime written;
+};
 
 /// The Designer's main window: the canvas, the palette, the property, documentation, viewer
 /// and log docks, the menus. Owns the edited net.
@@ -41,7 +54,10 @@ class MainWindow : public QMainWindow {
   PaletteWidget* palette() const { return palette_; }
   ViewerWidget* viewer() const { return viewer_; }
   RunController* runner() const { return runner_; }
-  QUndoStack* undoStack() { return &undo_; }
+  /// The undo stack of the level shown (each open sub-net level has its own).
+  QUndoStack* undoStack() { return undo_.get(); }
+  /// The file of the level shown ("" while the net was never saved).
+  QString fileName() const { return file_; }
   QTableWidget* logTable() const { return log_; }
   PropertyWidget* properties() const { return props_; }
   BlockSearchPopup* searchPopup() const { return search_; }
@@ -77,6 +93,51 @@ class MainWindow : public QMainWindow {
   /// chosen one is linked to it.
   void openBlockSearch(QPointF scenePos, int fromBlock = 0, const QString& fromPort = {}, const QString& typeId = {});
 
+  // ---- Sub-nets ----
+  /// Moves the selected blocks into a new net saved as `file` and puts one Net/SubNet block
+  /// running it in their place, linked as the blocks were; one undoable edit. Returns "" or
+  /// why it was refused (also shown in the status bar). The net shown must have been saved.
+  QString groupSelection(const QString& file);
+  /// Shows the net of Net/SubNet block `blockId` for editing (one level deeper); false, with
+  /// the reason in the status bar, when it cannot be loaded.
+  bool enterSubNet(int blockId);
+  /// Goes back to level `depth` (0: the outermost net), asking to save each level left that
+  /// has unsaved changes; the Net/SubNet blocks of the level reached reload their nets. False
+  /// when the user cancelled.
+  bool leaveTo(int depth);
+  /// How many sub-net levels deep the view is (0: the outermost net).
+  int depth() const { return static_cast<int>(outer_.size()); }
+  /// The breadcrumb labels, outermost first (the last one is the level shown).
+  QStringList breadcrumbs() const;
+  /// The breadcrumb bar above the canvas (hidden at the outermost level).
+  QWidget* breadcrumbBar() const { return crumbs_; }
+  /// Exposes parameter `param` of block `blockId` of the net shown (as `as`, default: the
+  /// parameter's name made unique), as one undoable edit; returns "" or why not.
+  QString exposeParam(int blockId, const QString& param, const QString& as = {});
+  /// Adds a Net/SubNet block running `file` at `pos` (its path relative to the folder of the
+  /// net shown, absolute while that was never saved), as one undoable edit; returns its id (0,
+  /// with the reason in the status bar, when the file cannot be loaded as a net).
+  int insertNetBlock(const QString& file, QPointF pos);
+
+  // ---- Autosave ----
+  /// Seconds between autosaves (default 60, from the setting "autosaveSeconds"); 0 turns it off.
+  void setAutosaveInterval(int seconds);
+  int autosaveInterval() const { return autosaveSeconds_; }
+  /// Writes every level with unsaved changes to its autosave file now; returns how many.
+  int autosaveNow();
+  /// The folder of the autosave files (AppDataLocation/autosave).
+  static QString autosaveDirectory();
+  /// The autosave file of the net saved as `path` ("" for a net never saved).
+  static QString autosaveFileFor(const QString& path);
+  /// The autosave files left in the folder, newest first.
+  static std::vector<AutosaveCandidate> restoreCandidates();
+  /// Opens the autosaved net of `c` as unsaved changes to its original file; false when it
+  /// cannot be loaded.
+  bool restore(const AutosaveCandidate& c);
+  /// At start: when autosave files are left, asks whether to restore the newest one (the
+  /// others are kept for a later start); "Discard" removes them all.
+  void offerRestore();
+
  public slots:
   void runNet();
   void stopNet();
@@ -103,6 +164,35 @@ class MainWindow : public QMainWindow {
   void refreshRecent();
   void onRunFinished();
   void appendLog(int level, int blockId, const QString& block, const QString& text);
+  /// Replaces the edited net by `n` (the runner, the scene and the docks follow).
+  void setNetShown(std::unique_ptr<Net> n);
+  void updateBreadcrumbs();
+  void groupSelectionWithDialog();
+  void insertNetWithDialog();
+  void showBlockMenu(int blockId, QPoint screenPos);
+  /// Reloads every Net/SubNet block from its file and drops the links to ports it no longer has.
+  void reloadSubNetBlocks();
+  void removeAutosave(const QString& path);
+  QString baseDirectory() const;
+
+  /// A level of sub-nets entered: the net it shows, its file and its own undo stack.
+  struct Level {
+    std::unique_ptr<Net> net;
+    QString file;
+    std::unique_ptr<QUndoStack> undo;
+    QString label;
+    int blockId = 0;  ///< the Net/SubNet block entered from this level
+    QTransform view;
+    QPointF centre;
+  };
+  std::vector<Level> outer_;  // the levels above the one shown, outermost first
+  QString label_;             // the breadcrumb of the level shown
+  QWidget* crumbs_ = nullptr;
+  QHBoxLayout* crumbLayout_ = nullptr;
+  QTimer autosaveTimer_;
+  int autosaveSeconds_ = 60;
+  QSet<QString> autosaved_;  // autosave files this window wrote
+  bool editing_ = false;     // inside edit()
 
   std::unique_ptr<Net> net_;
   QString file_;
@@ -114,7 +204,8 @@ class MainWindow : public QMainWindow {
   ViewerWidget* viewer_;
   QTableWidget* log_;
   RunController* runner_;
-  QUndoStack undo_;
+  QUndoGroup undoGroup_;
+  std::unique_ptr<QUndoStack> undo_;
   QMenu* recentMenu_ = nullptr;
   QAction* runAction_ = nullptr;
   QAction* stopAction_ = nullptr;

@@ -1,5 +1,7 @@
 #include "NetScene.h"
 
+#include <QGraphicsSceneContextMenuEvent>
+
 #include <QGraphicsPathItem>
 #include <QGraphicsSceneMouseEvent>
 #include <QPainter>
@@ -168,6 +170,20 @@ void BlockItem::mouseReleaseEvent(QGraphicsSceneMouseEvent* e) {
     if (auto* b = dynamic_cast<BlockItem*>(it)) moves.emplace_back(b->blockId(), b->pos());
   if (moves.empty()) moves.emplace_back(id_, pos());
   emit s->requestMove(moves);
+}
+
+void BlockItem::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* e) {
+  QGraphicsItem::mouseDoubleClickEvent(e);
+  emit static_cast<NetScene*>(scene())->blockDoubleClicked(id_);
+}
+
+void BlockItem::contextMenuEvent(QGraphicsSceneContextMenuEvent* e) {
+  if (!isSelected()) {
+    scene()->clearSelection();
+    setSelected(true);
+  }
+  emit static_cast<NetScene*>(scene())->blockContextMenu(id_, e->screenPos());
+  e->accept();
 }
 
 // ---- NetScene ------------------------------------------------------------------------------

@@ -59,6 +59,8 @@ class BlockItem : public QGraphicsItem {
  protected:
   QVariant itemChange(GraphicsItemChange change, const QVariant& value) override;
   void mouseReleaseEvent(QGraphicsSceneMouseEvent* e) override;
+  void mouseDoubleClickEvent(QGraphicsSceneMouseEvent* e) override;
+  void contextMenuEvent(QGraphicsSceneContextMenuEvent* e) override;
 
  private:
   int id_;
@@ -98,6 +100,10 @@ class NetScene : public QGraphicsScene {
   void requestMove(std::vector<std::pair<int, QPointF>> moves);
   void portClicked(int blockId, QString port);
   void blockMoved();
+  /// A block was double-clicked (a Net/SubNet block is entered then).
+  void blockDoubleClicked(int blockId);
+  /// The context menu was asked for on a block (it is selected by then).
+  void blockContextMenu(int blockId, QPoint screenPos);
 
  protected:
   void mouseMoveEvent(QGraphicsSceneMouseEvent* e) override;

@@ -9,6 +9,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
@@ -139,9 +140,37 @@ void PropertyWidget::setBlock(const Block* block) {
     editor->setObjectName("param-" + pname);
     auto* label = new QLabel(pname);
     label->setToolTip(tip);
+    label->setObjectName("label-" + pname);
+    // Right-click on the label or the editor: offer the parameter on the sub-net block.
+    for (QWidget* w : {static_cast<QWidget*>(label), editor}) {
+      w->setContextMenuPolicy(Qt::CustomContextMenu);
+      connect(w, &QWidget::customContextMenuRequested, this, [this, w, pname](const QPoint& at) {
+        QMenu* m = paramMenu(pname);
+        m->setAttribute(Qt::WA_DeleteOnClose);
+        m->popup(w->mapToGlobal(at));
+      });
+    }
     form_->addRow(label, editor);
   }
   addFeedbackRows(*block);
+}
+
+QMenu* PropertyWidget::paramMenu(const QString& param) {
+  auto* m = new QMenu(this);
+  m->setObjectName("param-menu-" + param);
+  const int id = blockId_;
+  const ExposedParam* already = nullptr;
+  if (net_)
+    for (const ExposedParam& e : net_->exposedParams())
+      if (e.block == id && e.param == param.toStdString()) already = &e;
+  QAction* a = m->addAction(tr("Expose on the sub-net block"), this, [this, id, param] { emit exposeRequested(id, param); });
+  a->setObjectName("expose");
+  a->setToolTip(tr("A net that runs this net as a sub-net shows this parameter on its Net/SubNet block"));
+  if (already) {
+    a->setEnabled(false);
+    a->setText(tr("Exposed on the sub-net block as '%1'").arg(QString::fromStdString(already->as)));
+  }
+  return m;
 }
 
 namespace {

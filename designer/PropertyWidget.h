@@ -4,6 +4,7 @@
 #include "logicnet/Net.h"
 
 class QFormLayout;
+class QMenu;
 class QLabel;
 
 namespace inet::designer {
@@ -20,6 +21,9 @@ class PropertyWidget : public QWidget {
   void setBlock(const Block* block);
   void setNet(const Net* net) { net_ = net; }
   int blockId() const { return blockId_; }
+  /// The context menu of parameter `param` of the shown block (right-click on its label or
+  /// editor): "Expose on the sub-net block". The caller owns it.
+  QMenu* paramMenu(const QString& param);
 
  signals:
   void paramEdited(int blockId, QString param, QString value);
@@ -27,6 +31,8 @@ class PropertyWidget : public QWidget {
   /// The block's feedback rule as edited (rule.block is the block), or removed.
   void feedbackEdited(FeedbackRule rule);
   void feedbackRemoved(int blockId);
+  /// "Expose on the sub-net block" was chosen for `param` of `blockId`.
+  void exposeRequested(int blockId, QString param);
 
  private:
   void addFeedbackRows(const Block& block);

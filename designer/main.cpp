@@ -85,6 +85,8 @@ int main(int argc, char** argv) {
   } else if (cli.isSet(shot) || batch) {
     QTimer::singleShot(500, &app, finish);
   }
+  // Work left unsaved by a Designer that did not close cleanly (never in batch runs).
+  if (!batch && !cli.isSet(run) && !cli.isSet(shot)) QTimer::singleShot(0, &w, [&] { w.offerRestore(); });
   int rc = app.exec();
   return rc ? rc : exitCode;
 }

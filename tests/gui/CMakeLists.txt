@@ -30,7 +30,13 @@ set(INET_GUI_TESTS
   deleteRemovesBlocksWithLinks
   pasteRefusesForeignText
   tabOpensSearchAtCursor
-  linkDroppedOnCanvasOffersMatchingBlocks)
+  linkDroppedOnCanvasOffersMatchingBlocks
+  groupSelectionIntoSubNet
+  enterEditSaveAndComeBack
+  exposeParameterAndSetItOutside
+  insertNetAsBlock
+  groupingThatCutsAFeedbackLoopIsRefused
+  autosaveWrittenAndRestored)
 foreach(t ${INET_GUI_TESTS})
   add_test(NAME Gui.Designer.${t}
     COMMAND ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh $<TARGET_FILE:inet_designer_gui_tests> ${t})

@@ -12,6 +12,12 @@
 #include <QFile>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QDir>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenu>
+#include <QStandardPaths>
+#include <QToolButton>
 #include <QMimeData>
 #include <QRegularExpression>
 #include <QSignalSpy>
@@ -177,6 +183,82 @@ class DesignerGui : public QObject {
   }
 
   QString status() const { return w_->statusBar()->currentMessage(); }
+
+  /// Writes `text` as `name` into `dir` and returns the path.
+  static QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
+    const QString path = dir.filePath(name);
+    QDir().mkpath(QFileInfo(path).absolutePath());
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) return {};
+    f.write(text);
+    return path;
+  }
+
+  /// load -> gray -> threshold(97) -> count, and gray -> entropy below the threshold.
+  static QByteArray chainNet() {
+    return R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="IO/LoadImage" name="load" x="0" y="0">
+    <param name="path">/usr/share/doc/opencv-doc/examples/data/fruits.jpg</param>
+  </block>
+  <block id="2" type="Color/ConvertColor" name="gray" x="275" y="0"/>
+  <block id="3" type="Segmentation/Threshold" name="threshold" x="550" y="0">
+    <param name="value">97</param>
+  </block>
+  <block id="4" type="Measure/CountNonZero" name="count" x="825" y="0"/>
+  <block id="5" type="Measure/Entropy" name="entropy" x="550" y="260"/>
+  <link from="1" out="image" to="2" in="image"/>
+  <link from="2" out="image" to="3" in="image"/>
+  <link from="3" out="image" to="4" in="image"/>
+  <link from="2" out="image" to="5" in="image"/>
+</inet>
+)";
+  }
+
+  /// The only block of `type` in the net shown (0 when there is none or more than one).
+  int onlyBlock(const std::string& type) const {
+    int found = 0, n = 0;
+    for (int id : w_->net()->blockIds())
+      if (w_->net()->block(id)->type() == type) {
+        found = id;
+        ++n;
+      }
+    return n == 1 ? found : 0;
+  }
+
+  /// The value at block.port of the net shown, as an image (empty when it is not one).
+  cv::Mat imageAt(int block, const std::string& port) const {
+    const Block* b = w_->net()->block(block);
+    if (!b || b->outputIndex(port) < 0) return {};
+    const Value& v = b->output(port);
+    return v.empty() || std::string(v.type()) != type::Image ? cv::Mat() : v.get<cv::Mat>().clone();
+  }
+
+  /// Pixels that differ between two 8-bit images of the same size (-1 when the sizes differ).
+  static int differing(const cv::Mat& a, const cv::Mat& b) {
+    if (a.size() != b.size() || a.type() != b.type() || a.empty()) return -1;
+    cv::Mat d;
+    cv::compare(a, b, d, cv::CMP_NE);
+    return cv::countNonZero(d.reshape(1));
+  }
+
+  /// Opens the chain net saved in `dir`, groups gray and threshold (chosen with a rubber band)
+  /// into subnets/binarize.inet; returns the Net/SubNet block's id.
+  int openAndGroupChain(const QTemporaryDir& dir) {
+    const QString file = writeFile(dir, "chain.inet", chainNet());
+    if (!w_->openFile(file, true)) return 0;
+    key(Qt::Key_F);
+    const Net& n = *w_->net();
+    int gray = n.blockByName("gray")->id(), thr = n.blockByName("threshold")->id();
+    QRectF both = w_->scene()->blockItem(gray)->sceneBoundingRect().united(w_->scene()->blockItem(thr)->sceneBoundingRect());
+    drag(toView(both.topLeft() - QPointF(15, 15)), toView(both.bottomRight() + QPointF(10, 10)));
+    std::vector<int> sel = w_->scene()->selectedBlocks();
+    std::sort(sel.begin(), sel.end());
+    if (sel != std::vector<int>{gray, thr}) return 0;
+    QString why = w_->groupSelection(dir.filePath("subnets/binarize.inet"));
+    if (!why.isEmpty()) qWarning("%s", qPrintable(why));
+    return why.isEmpty() ? onlyBlock("Net/SubNet") : 0;
+  }
 
  private slots:
   void initTestCase() {
@@ -759,6 +841,354 @@ class DesignerGui : public QObject {
     QTest::keyClick(popup->filterEdit(), Qt::Key_Escape);
     settle();
     QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+  }
+  // Sub-nets 1: gray and threshold chosen with the rubber band and grouped; the inner file has
+  // them with a Net/Input and two Net/Outputs, the run gives the same pixels, undo the same text.
+  void groupSelectionIntoSubNet() {
+    QTemporaryDir dir;
+    const QString file = writeFile(dir, "chain.inet", chainNet());
+    QVERIFY(w_->openFile(file, true));
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    const cv::Mat maskBefore = imageAt(w_->net()->blockByName("threshold")->id(), "image");
+    const double countBefore = w_->net()->blockByName("count")->output("count").get<std::int64_t>();
+    const double entropyBefore = w_->net()->blockByName("entropy")->output("entropy").get<double>();
+    cv::Mat gray, ref;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, ref, 97, 255, cv::THRESH_BINARY);
+    QCOMPARE(differing(maskBefore, ref), 0);
+    const std::string before = saveNetToString(*w_->net());
+    const int steps = w_->undoStack()->count();
+
+    const int sub = openAndGroupChain(dir);
+    QVERIFY(sub);
+    const Net& n = *w_->net();
+    QCOMPARE(w_->undoStack()->count(), steps + 1);  // one edit
+    QCOMPARE(n.blockCount(), std::size_t(4));
+    QVERIFY(!n.blockByName("gray") && !n.blockByName("threshold"));
+    const Block* b = n.block(sub);
+    QCOMPARE(b->name(), std::string("binarize"));
+    QCOMPARE(b->param<std::string>("net"), std::string("subnets/binarize.inet"));
+    QCOMPARE(b->inputs().size(), std::size_t(1));
+    QCOMPARE(b->inputs()[0].name, std::string("image"));
+    QCOMPARE(b->inputs()[0].type, std::string("image"));
+    QCOMPARE(b->outputs().size(), std::size_t(2));
+    const Link* in = n.linkInto(sub, "image");
+    QVERIFY(in && in->fromBlock == n.blockByName("load")->id() && in->fromPort == "image");
+    const Link* toCount = n.linkInto(n.blockByName("count")->id(), "image");
+    const Link* toEntropy = n.linkInto(n.blockByName("entropy")->id(), "image");
+    QVERIFY(toCount && toCount->fromBlock == sub && toEntropy && toEntropy->fromBlock == sub);
+    QVERIFY(toCount->fromPort != toEntropy->fromPort);
+    QVERIFY(n.validate().empty());
+    QVERIFY(w_->scene()->blockItem(sub)->port(true, "image"));
+    QVERIFY(w_->scene()->blockItem(sub)->port(false, toCount->fromPort));
+
+    // The inner file: the two blocks with their parameters and link, one input, two outputs.
+    auto inner = loadNet(dir.filePath("subnets/binarize.inet").toStdString());
+    QCOMPARE(inner->blockCount(), std::size_t(5));
+    QVERIFY(inner->blockByName("gray") && inner->blockByName("threshold"));
+    QCOMPARE(formatParam(inner->blockByName("threshold")->paramValue("value")), std::string("97"));
+    int inputs = 0, outputs = 0;
+    for (int id : inner->blockIds()) {
+      const Block* x = inner->block(id);
+      if (x->type() == "Net/Input") {
+        ++inputs;
+        QCOMPARE(x->param<std::string>("name"), std::string("image"));
+        QCOMPARE(x->param<std::string>("type"), std::string("image"));
+        const Link* l = inner->linkInto(inner->blockByName("gray")->id(), "image");
+        QVERIFY(l && l->fromBlock == id);
+      } else if (x->type() == "Net/Output") {
+        ++outputs;
+        const Link* l = inner->linkInto(id, "in");
+        QVERIFY(l);
+        const std::string src = inner->block(l->fromBlock)->name();
+        QCOMPARE(x->param<std::string>("name"), src == "threshold" ? toCount->fromPort : toEntropy->fromPort);
+        QCOMPARE(x->param<std::string>("type"), std::string("image"));
+      }
+    }
+    QCOMPARE(inputs, 1);
+    QCOMPARE(outputs, 2);
+    QCOMPARE(inner->links().size(), std::size_t(4));
+    qInfo("grouped: outer ports in %s, out %s and %s", b->inputs()[0].name.c_str(), toCount->fromPort.c_str(),
+          toEntropy->fromPort.c_str());
+
+    // The same results as before grouping, pixel for pixel.
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    const cv::Mat maskAfter = imageAt(sub, toCount->fromPort);
+    QCOMPARE(differing(maskAfter, maskBefore), 0);
+    QCOMPARE(static_cast<double>(n.blockByName("count")->output("count").get<std::int64_t>()), countBefore);
+    QCOMPARE(n.blockByName("entropy")->output("entropy").get<double>(), entropyBefore);
+    qInfo("after grouping: 0 of %d mask pixels differ, count %g, entropy %g as before", maskAfter.rows * maskAfter.cols,
+          countBefore, entropyBefore);
+
+    // Undo restores the net exactly; redo groups again.
+    const std::string grouped = saveNetToString(n);
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(saveNetToString(*w_->net()), before);
+    QVERIFY(w_->scene()->blockItem(w_->net()->blockByName("threshold")->id()));
+    key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(saveNetToString(*w_->net()), grouped);
+  }
+
+  // Sub-nets 2: enter by double-click, edit inside (a new output), save, back by the breadcrumb:
+  // the outer block has the new port.
+  void enterEditSaveAndComeBack() {
+    QTemporaryDir dir;
+    const int sub = openAndGroupChain(dir);
+    QVERIFY(sub);
+    QUndoStack* outerStack = w_->undoStack();
+    const int outerSteps = outerStack->count();
+    const std::string outerText = saveNetToString(*w_->net());
+    QVERIFY(!w_->breadcrumbBar()->isVisible());
+    QTest::mouseDClick(viewport(), Qt::LeftButton, {}, headerAt(sub));
+    QTRY_COMPARE(w_->depth(), 1);
+    QCOMPARE(w_->breadcrumbs(), (QStringList{"chain", "binarize"}));
+    QVERIFY(w_->breadcrumbBar()->isVisible());
+    QCOMPARE(w_->fileName(), QFileInfo(dir.filePath("subnets/binarize.inet")).absoluteFilePath());
+    QVERIFY(w_->windowTitle().contains("binarize.inet") && w_->windowTitle().contains("chain.inet"));
+    QVERIFY(w_->undoStack() != outerStack);
+    QCOMPARE(w_->undoStack()->count(), 0);
+    QVERIFY(w_->net()->blockByName("threshold"));
+
+    // A new output for the threshold's level, made with the tools of the outer level.
+    const int thr = w_->net()->blockByName("threshold")->id();
+    auto [tx, ty] = w_->net()->position(thr);
+    const int out = w_->addBlock("Net/Output", QPointF(tx + 250, ty + 300));
+    QVERIFY(out);
+    settle();
+    QCOMPARE(w_->properties()->blockId(), out);
+    QVERIFY(editor<QLineEdit>("param-name"));
+    typeInto(editor<QLineEdit>("param-name"), "level");
+    typeInto(editor<QLineEdit>("param-type"), "double");
+    key(Qt::Key_F);
+    drag(portAt(thr, false, "threshold"), portAt(out, true, "in"));
+    const Link* l = w_->net()->linkInto(out, "in");
+    QVERIFY(l && l->fromBlock == thr && l->fromPort == "threshold");
+    QCOMPARE(w_->undoStack()->count(), 3);  // add, its two parameters (one merged step), the link
+    QVERIFY(w_->windowTitle().contains('*'));
+    key(Qt::Key_S, Qt::ControlModifier);  // writes the inner file
+    QVERIFY(!w_->windowTitle().contains('*'));
+    auto saved = loadNet(dir.filePath("subnets/binarize.inet").toStdString());
+    const Block* savedOut = saved->block(out);
+    QVERIFY(savedOut && savedOut->type() == "Net/Output");
+    QCOMPARE(savedOut->param<std::string>("name"), std::string("level"));
+    QVERIFY(saved->linkInto(out, "in"));
+    // Undo inside stays inside: the outer net is untouched.
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(!w_->net()->linkInto(out, "in"));
+    key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    key(Qt::Key_S, Qt::ControlModifier);
+
+    // Back by the breadcrumb.
+    QToolButton* crumb = w_->breadcrumbBar()->findChild<QToolButton*>("crumb-0");
+    QVERIFY(crumb && crumb->isEnabled());
+    QTest::mouseClick(crumb, Qt::LeftButton);
+    QTRY_COMPARE(w_->depth(), 0);
+    QVERIFY(!w_->breadcrumbBar()->isVisible());
+    QCOMPARE(w_->undoStack(), outerStack);
+    QCOMPARE(outerStack->count(), outerSteps);
+    QCOMPARE(saveNetToString(*w_->net()), outerText);
+    const Block* b = w_->net()->block(sub);
+    QVERIFY(b);
+    QCOMPARE(b->outputs().size(), std::size_t(3));
+    QCOMPARE(b->outputIndex("level") >= 0, true);
+    QCOMPARE(b->outputs()[static_cast<std::size_t>(b->outputIndex("level"))].type, std::string("double"));
+    QVERIFY(w_->scene()->blockItem(sub)->port(false, "level"));
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    QCOMPARE(w_->net()->block(sub)->output("level").get<double>(), 97.0);
+  }
+
+  // Sub-nets 3: a parameter exposed in the property dock's menu becomes the outer block's, and
+  // setting it there changes the run.
+  void exposeParameterAndSetItOutside() {
+    QTemporaryDir dir;
+    const int sub = openAndGroupChain(dir);
+    QVERIFY(sub);
+    QVERIFY(w_->enterSubNet(sub));
+    const int thr = w_->net()->blockByName("threshold")->id();
+    key(Qt::Key_F);
+    clickBlock(thr);
+    QCOMPARE(w_->properties()->blockId(), thr);
+    QVERIFY(editor<QLabel>("label-value"));
+    std::unique_ptr<QMenu> menu(w_->properties()->paramMenu("value"));
+    QAction* expose = menu->findChild<QAction*>("expose");
+    QVERIFY(expose && expose->isEnabled());
+    QCOMPARE(expose->text(), QString("Expose on the sub-net block"));
+    expose->trigger();
+    settle();
+    QCOMPARE(w_->net()->exposedParams().size(), std::size_t(1));
+    QCOMPARE(w_->net()->exposedParams()[0].param, std::string("value"));
+    QCOMPARE(w_->net()->exposedParams()[0].as, std::string("value"));
+    QVERIFY(w_->saveFile(w_->fileName()));
+    QVERIFY(w_->leaveTo(0));
+
+    const Block* b = w_->net()->block(sub);
+    QVERIFY(b->findParam("value"));
+    QCOMPARE(formatParam(b->paramValue("value")), std::string("97"));  // the inner value is the default
+    clickBlock(sub);
+    QDoubleSpinBox* value = editor<QDoubleSpinBox>("param-value");
+    QVERIFY(value);
+    typeInto(value, "200");
+    QCOMPARE(formatParam(w_->net()->block(sub)->paramValue("value")), std::string("200"));
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    const Link* toCount = w_->net()->linkInto(w_->net()->blockByName("count")->id(), "image");
+    cv::Mat gray, ref;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, ref, 200, 255, cv::THRESH_BINARY);
+    QCOMPARE(differing(imageAt(sub, toCount->fromPort), ref), 0);
+    QCOMPARE(w_->net()->blockByName("count")->output("count").get<std::int64_t>(), static_cast<std::int64_t>(cv::countNonZero(ref)));
+    qInfo("exposed threshold set to 200 on the sub-net block: %d white pixels, as cv::threshold", cv::countNonZero(ref));
+    // The menu says when a parameter is exposed already.
+    QVERIFY(w_->enterSubNet(sub));
+    clickBlock(w_->net()->blockByName("threshold")->id());
+    std::unique_ptr<QMenu> again(w_->properties()->paramMenu("value"));
+    QVERIFY(!again->findChild<QAction*>("expose")->isEnabled());
+  }
+
+  // Sub-nets 4: File > Insert net as block: a Net/SubNet block with the path relative to the net.
+  void insertNetAsBlock() {
+    QTemporaryDir dir;
+    const QString file = writeFile(dir, "outer.inet", R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="IO/LoadImage" name="load" x="0" y="0">
+    <param name="path">/usr/share/doc/opencv-doc/examples/data/fruits.jpg</param>
+  </block>
+  <block id="2" type="Color/ConvertColor" name="gray" x="275" y="0"/>
+  <link from="1" out="image" to="2" in="image"/>
+</inet>
+)");
+    QFile otsu(INET_SOURCE_DIR "/nets/subnets/otsu-threshold.inet");
+    QVERIFY(otsu.open(QIODevice::ReadOnly));
+    const QString part = writeFile(dir, "parts/otsu.inet", otsu.readAll());
+    QVERIFY(w_->openFile(file, true));
+    const int steps = w_->undoStack()->count();
+    const int id = w_->insertNetBlock(part, QPointF(550, 0));
+    QVERIFY(id);
+    QCOMPARE(w_->undoStack()->count(), steps + 1);
+    const Block* b = w_->net()->block(id);
+    QCOMPARE(b->type(), std::string("Net/SubNet"));
+    QCOMPARE(b->name(), std::string("otsu"));
+    QCOMPARE(b->param<std::string>("net"), std::string("parts/otsu.inet"));
+    QCOMPARE(b->inputs().size(), std::size_t(1));
+    QCOMPARE(b->inputs()[0].name, std::string("image"));
+    QVERIFY(b->outputIndex("mask") >= 0 && b->outputIndex("level") >= 0);
+    QVERIFY(b->findParam("ksize"));
+    QVERIFY(w_->scene()->blockItem(id)->port(true, "image"));
+    key(Qt::Key_F);
+    drag(portAt(w_->net()->blockByName("gray")->id(), false, "image"), portAt(id, true, "image"));
+    QVERIFY(w_->net()->linkInto(id, "image"));
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    // Independent: OpenCV's Otsu level on the same gray image (ksize 1: no smoothing).
+    cv::Mat gray, ref;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    const double otsuLevel = cv::threshold(gray, ref, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+    const double level = w_->net()->block(id)->output("level").get<double>();
+    qInfo("the inserted sub-net chose level %g, cv::threshold(OTSU) %g", level, otsuLevel);
+    QCOMPARE(level, otsuLevel);
+    QCOMPARE(differing(imageAt(id, "mask"), ref), 0);
+    // Saved, the block keeps the relative path; a file that is no net is refused.
+    QVERIFY(w_->saveFile(file));
+    QVERIFY(loadNet(file.toStdString())->blockByName("otsu"));
+    const QString bad = writeFile(dir, "bad.inet", "not a net");
+    QCOMPARE(w_->insertNetBlock(bad, QPointF(0, 300)), 0);
+    QVERIFY2(status().contains("Cannot insert"), qPrintable(status()));
+    key(Qt::Key_Z, Qt::ControlModifier);  // the link
+    key(Qt::Key_Z, Qt::ControlModifier);  // the insertion
+    QVERIFY(!w_->net()->blockByName("otsu"));
+  }
+
+  // Sub-nets 5: a selection that cuts a feedback loop is refused with the reason; nothing changes.
+  void groupingThatCutsAFeedbackLoopIsRefused() {
+    QTemporaryDir dir;
+    QFile goal(INET_SOURCE_DIR "/nets/goal-area.inet");
+    QVERIFY(goal.open(QIODevice::ReadOnly));
+    const QString file = writeFile(dir, "goal.inet", goal.readAll());
+    QVERIFY(w_->openFile(file, true));
+    const std::string before = saveNetToString(*w_->net());
+    const int steps = w_->undoStack()->count();
+    key(Qt::Key_F);
+    clickBlock(w_->net()->blockByName("threshold")->id());
+    const QString why = w_->groupSelection(dir.filePath("subnets/part.inet"));
+    qInfo("refused: %s", qPrintable(why));
+    QVERIFY2(why.contains("feedback loop of 'threshold' crosses the border") && why.contains("'area' (not selected)"),
+             qPrintable(why));
+    QCOMPARE(status(), why);
+    QCOMPARE(saveNetToString(*w_->net()), before);
+    QCOMPARE(w_->undoStack()->count(), steps);
+    QVERIFY(!QFile::exists(dir.filePath("subnets/part.inet")));
+    // The whole loop goes in, with its rule, and the grouped net runs.
+    QVERIFY(run());
+    const double wanted = w_->runner()->lastResult().feedback.at(0).chosen.at(0);
+    clickBlock(w_->net()->blockByName("threshold")->id());
+    clickBlock(w_->net()->blockByName("area")->id(), Qt::ControlModifier);
+    QCOMPARE(w_->groupSelection(dir.filePath("subnets/part.inet")), QString());
+    QVERIFY(w_->net()->feedbackRules().empty());
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    const int sub = onlyBlock("Net/SubNet");
+    QCOMPARE(w_->net()->block(sub)->inputs().size(), std::size_t(1));
+    // No outputs: nothing outside used the loop's results.
+    QVERIFY(w_->net()->block(sub)->outputs().empty());
+    QVERIFY(w_->enterSubNet(sub));
+    QVERIFY(w_->net()->feedback(w_->net()->blockByName("threshold")->id()));
+    QVERIFY(w_->leaveTo(0));
+    auto inner = loadNet(dir.filePath("subnets/part.inet").toStdString());
+    QCOMPARE(inner->feedbackRules().size(), std::size_t(1));
+    QCOMPARE(inner->feedbackRules()[0].strategy, Strategy::Bisect);
+    qInfo("the loop before grouping chose level %g; grouped, the rule is inside", wanted);
+  }
+
+  // Autosave: a change is written to the autosave file within the interval; the next start can
+  // restore it as unsaved changes of the original file; saving removes it, and so does a clean exit.
+  void autosaveWrittenAndRestored() {
+    QStandardPaths::setTestModeEnabled(true);
+    QDir(MainWindow::autosaveDirectory()).removeRecursively();
+    QTemporaryDir dir;
+    const QString file = writeFile(dir, "chain.inet", chainNet());
+    QVERIFY(w_->openFile(file, true));
+    QCOMPARE(w_->autosaveInterval(), 60);  // the default
+    w_->setAutosaveInterval(1);
+    const QString autosave = MainWindow::autosaveFileFor(file);
+    QVERIFY(autosave.startsWith(MainWindow::autosaveDirectory()));
+    QTest::qWait(1300);
+    QVERIFY2(!QFile::exists(autosave), "nothing to autosave while the net is unchanged");
+    const int thr = w_->net()->blockByName("threshold")->id();
+    clickBlock(thr);
+    typeInto(editor<QDoubleSpinBox>("param-value"), "55");
+    const std::string changed = saveNetToString(*w_->net());
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(autosave), 5000);
+    QFile a(autosave);
+    QVERIFY(a.open(QIODevice::ReadOnly));
+    QCOMPARE(a.readAll(), QByteArray::fromStdString(changed));
+    a.close();
+
+    // "The next start" while this window never closed: a second window finds the file.
+    auto next = std::make_unique<MainWindow>();
+    std::vector<AutosaveCandidate> left = MainWindow::restoreCandidates();
+    QCOMPARE(left.size(), std::size_t(1));
+    QCOMPARE(left[0].autosaveFile, autosave);
+    QCOMPARE(left[0].original, QFileInfo(file).absoluteFilePath());
+    QVERIFY(next->restore(left[0]));
+    QCOMPARE(saveNetToString(*next->net()), changed);
+    QCOMPARE(next->fileName(), QFileInfo(file).absoluteFilePath());
+    QVERIFY(next->windowTitle().contains('*'));
+    QCOMPARE(formatParam(next->net()->blockByName("threshold")->paramValue("value")), std::string("55"));
+    QVERIFY(next->saveFile(next->fileName()));
+    QVERIFY(!QFile::exists(autosave));  // saved: the autosave is gone
+    QCOMPARE(loadNet(file.toStdString())->blockByName("threshold")->param<double>("value"), 55.0);
+    next.reset();
+
+    // A clean exit removes what the window autosaved.
+    typeInto(editor<QDoubleSpinBox>("param-value"), "56");
+    QCOMPARE(w_->autosaveNow(), 1);
+    QVERIFY(QFile::exists(autosave));
+    w_->close();
+    QVERIFY(!QFile::exists(autosave));
+    QVERIFY(MainWindow::restoreCandidates().empty());
   }
 };
 
