@@ -28,9 +28,12 @@ void HistogramWidget::setImage(const cv::Mat& image) {
   const int n = std::min(src.channels(), 4);
   for (int c = 0; c < n; ++c) {
     float range[2] = {0.f, 256.f};
-    cv::Mat one, finite;
-    if (n == 1) one = src; else cv::extractChannel(src, one, c);
+    cv::Mat one = src, finite;
+    int channel = c;
     if (src.depth() != CV_8U) {
+      // The range (and the NaN mask) need the channel on its own; 8-bit images are counted in place.
+      if (n > 1) cv::extractChannel(src, one, c);
+      channel = 0;
       if (one.depth() == CV_32F) {
         finite = one == one;  // NaN is the one value that differs from itself; it is not counted
         finite &= cv::abs(one) <= std::numeric_limits<float>::max();
@@ -42,7 +45,7 @@ void HistogramWidget::setImage(const cv::Mat& image) {
       range[1] = hi > lo ? std::nextafter(static_cast<float>(hi), std::numeric_limits<float>::infinity()) : static_cast<float>(lo + 1);
     }
     const float* ranges[] = {range};
-    int channel = 0, bins = kBins;
+    int bins = kBins;
     cv::Mat hist;
     cv::calcHist(&one, 1, &channel, finite, hist, 1, &bins, ranges, true, false);
     std::vector<double> counts(kBins);

@@ -18,9 +18,9 @@ Minimap::Minimap(NetView* main, QWidget* parent) : QGraphicsView(parent), main_(
   setFrameShape(QFrame::Box);
   setToolTip(tr("Overview of the net: click or drag to move the canvas there"));
   setCursor(Qt::PointingHandCursor);
-  // The net changes often while it is edited or run: refit at most every 150 ms.
+  // The net changes often while it is edited or run: refit at most every 250 ms.
   refit_.setSingleShot(true);
-  refit_.setInterval(150);
+  refit_.setInterval(250);
   connect(&refit_, &QTimer::timeout, this, &Minimap::refit);
   if (scene()) connect(scene(), &QGraphicsScene::changed, this, [this] {
       if (!refit_.isActive()) refit_.start();
@@ -44,7 +44,29 @@ void Minimap::refit() {
   r = r.adjusted(-40, -40, 40, 40);
   fitInView(r, Qt::KeepAspectRatio);
   centerOn(r.center());
+  stale_ = true;
   viewport()->update();
+}
+
+void Minimap::paintEvent(QPaintEvent*) {
+  const qreal dpr = viewport()->devicePixelRatioF();
+  const QSize size = viewport()->size() * dpr;
+  if (stale_ || picture_.size() != size) {
+    picture_ = QPixmap(size);
+    picture_.setDevicePixelRatio(dpr);
+    picture_.fill(scene() ? scene()->backgroundBrush().color() : palette().color(QPalette::Base));
+    if (scene()) {
+      QPainter p(&picture_);
+      const QRectF target(QPointF(0, 0), QSizeF(viewport()->size()));
+      scene()->render(&p, target, mapToScene(viewport()->rect()).boundingRect(), Qt::IgnoreAspectRatio);
+    }
+    stale_ = false;
+    ++renders_;
+  }
+  QPainter p(viewport());
+  p.drawPixmap(0, 0, picture_);
+  p.setTransform(viewportTransform());
+  drawForeground(&p, mapToScene(viewport()->rect()).boundingRect());
 }
 
 void Minimap::follow() {

@@ -42,7 +42,7 @@ void PlotWidget::setLabels(const QString& x, const QString& y) {
 QRectF PlotWidget::plotArea() const {
   const QFontMetrics fm(font());
   double left = fm.horizontalAdvance("-0.000000e+00") + 8.0;
-  return QRectF(left, fm.height() + 6.0, std::max(10.0, width() - left - 12.0), std::max(10.0, height() - 2.5 * fm.height() - 14.0));
+  return QRectF(left, fm.height() + 6.0, std::max(10.0, width() - left - 12.0), std::max(10.0, height() - 3.0 * fm.height() - 16.0));
 }
 
 QPointF PlotWidget::pointOf(std::size_t i) const {

@@ -355,6 +355,9 @@ void ColourBar::setRange(int map, double low, double high) {
   cv::applyColorMap(ramp, colours, map);
   cv::cvtColor(colours, rgb, cv::COLOR_BGR2RGB);
   bar_ = rgbToQImage(rgb);
+  const QFontMetrics fm(font());
+  int text = std::max({fm.horizontalAdvance(num(low)), fm.horizontalAdvance(num(high)), fm.horizontalAdvance(num((low + high) / 2))});
+  setFixedWidth(std::max(60, 28 + text + 4));
   update();
 }
 
@@ -365,8 +368,8 @@ void ColourBar::paintEvent(QPaintEvent*) {
   p.drawImage(bar, bar_);
   p.setPen(palette().color(QPalette::Text));
   p.drawRect(bar);
-  p.drawText(QRectF(0, 0, width(), fm.height() + 2), Qt::AlignLeft | Qt::AlignVCenter, num(high_));
-  p.drawText(QRectF(0, bar.bottom() + 2, width(), fm.height() + 2), Qt::AlignLeft | Qt::AlignVCenter, num(low_));
+  p.drawText(QRectF(4, 0, width(), fm.height() + 2), Qt::AlignLeft | Qt::AlignVCenter, num(high_));
+  p.drawText(QRectF(4, bar.bottom() + 2, width(), fm.height() + 2), Qt::AlignLeft | Qt::AlignVCenter, num(low_));
   p.drawText(QRectF(bar.right() + 4, bar.top(), width() - bar.right() - 4, bar.height()), Qt::AlignLeft | Qt::AlignVCenter,
              num((low_ + high_) / 2));
 }
@@ -561,6 +564,11 @@ void ViewerWidget::updateSelectors() {
   mapBox_->setEnabled(image && oneChannel);
   mapBox_->setCurrentIndex(static_cast<int>(map_));
   fit_->setEnabled(!shown_.isNull());
+  // The image tools only where there is an image.
+  const bool picture = page() == Page::Image || page() == Page::Histogram;
+  viewBox_->setVisible(picture);
+  mapBox_->setVisible(picture);
+  fit_->setVisible(picture);
 }
 
 void ViewerWidget::setImageView(ImageView v) {
@@ -746,7 +754,7 @@ void ViewerWidget::showMatrix(const cv::Mat& m, bool history) {
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) table_->setItem(r, c, cell(d.at<double>(r, c)));
   table_->setUpdatesEnabled(true);
-  QString note = tr("%1 x %2 matrix").arg(m.rows).arg(m.cols * m.channels());
+  QString note = tr("%1 rows x %2 columns").arg(m.rows).arg(m.cols * m.channels());
   if (d.rows > rows) note += tr("; the first %1 rows shown").arg(rows);
   if (d.cols > cols) note += tr("; the first %1 columns shown").arg(cols);
   historyPlot_->setVisible(history && d.cols >= 1 && d.rows >= 1);

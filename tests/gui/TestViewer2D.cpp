@@ -212,10 +212,14 @@ class Viewer2DGui : public QObject {
     // Cost on the GUI thread of a 4K colour image (figure printed, not asserted).
     cv::Mat big;
     cv::resize(fruits_, big, cv::Size(3840, 2160));
-    QElapsedTimer t;
-    t.start();
-    h->setImage(big);
-    qInfo("histograms of a 3840x2160 BGR image: %.1f ms", static_cast<double>(t.nsecsElapsed()) / 1e6);
+    double best = 1e9;
+    for (int i = 0; i < 3; ++i) {
+      QElapsedTimer t;
+      t.start();
+      h->setImage(big);
+      best = std::min(best, static_cast<double>(t.nsecsElapsed()) / 1e6);
+    }
+    qInfo("histograms of a 3840x2160 BGR image: %.1f ms (best of 3)", best);
     double sum = 0;
     for (double n : h->counts(2)) sum += n;
     QCOMPARE(sum, 3840.0 * 2160.0);
@@ -519,7 +523,7 @@ class Viewer2DGui : public QObject {
     QTableWidget* t = v_->table();
     QCOMPARE(t->rowCount(), ViewerWidget::kMaxTableRows);
     QCOMPARE(t->columnCount(), 3);
-    QVERIFY(v_->infoLabel()->text().contains("1500 x 3"));
+    QVERIFY(v_->infoLabel()->text().contains("1500 rows x 3 columns"));
     QVERIFY(v_->infoLabel()->text().contains("first 1000 rows"));
     QCOMPARE(t->item(0, 0)->text(), QString::number(static_cast<double>(m.at<float>(0, 0)), 'g', 10));
     for (int r : {0, 1, 499, 999})
@@ -643,6 +647,7 @@ class Viewer2DGui : public QObject {
     qInfo("minimap click at scene (%.1f, %.1f): main view centre (%.1f, %.1f)", target.x(), target.y(), centre.x(), centre.y());
     QVERIFY(std::abs(centre.x() - target.x()) <= tol && std::abs(centre.y() - target.y()) <= tol);
     QVERIFY(std::abs(map->visibleArea().center().x() - target.x()) <= tol);
+    shot(&window, "minimap");
     // A drag follows the cursor.
     QPoint a(map->viewport()->width() / 4, map->viewport()->height() / 3), b(map->viewport()->width() / 2, map->viewport()->height() * 2 / 3);
     QTest::mousePress(map->viewport(), Qt::LeftButton, Qt::NoModifier, a);
@@ -661,7 +666,6 @@ class Viewer2DGui : public QObject {
     net.setPosition(far, 6000, 2000);
     scene.sync();
     QTRY_VERIFY(map->mapToScene(map->viewport()->rect()).boundingRect().contains(scene.blockItem(far)->sceneBoundingRect()));
-    shot(&window, "minimap");
   }
 };
 
