@@ -1,0 +1,312 @@
+// The Designer at scale. A generated net of 500 blocks (25 chains of 20 Test/ blocks, each chain
+// also feeding every fourth block of the next: 595 links) is opened in the canvas (loading the
+// .inet text and NetScene::setNet), and one full redraw of the canvas is timed at several zoom
+// levels, as is a pan step and a redraw of the minimap. Each redraw is compared, in the same
+// run, with a hand-written QPainter drawing of the same boxes, titles and curves into an image of
+// the viewport's size (ratio = canvas / hand-written). The budgets of the brief: opening under
+// 2 s, a redraw under 16 ms (budget counters are measured / budget; below 1 is within budget).
+// Run under Xvfb: tests/gui/xvfb-run.sh build/<preset>/bin/inet_bench_designer
+
+#include <benchmark/benchmark.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QGraphicsItem>
+#include <QPainter>
+#include <QPainterPath>
+#include <QScrollBar>
+#include <cstdio>
+#include <ctime>
+#include <memory>
+
+#include "Minimap.h"
+#include "NetScene.h"
+#include "NetView.h"
+#include "logicnet/BlockRegistry.h"
+#include "logicnet/NetFile.h"
+#include "logicnet/PluginManager.h"
+
+using namespace inet;
+using namespace inet::designer;
+
+namespace {
+constexpr int kChains = 25, kLength = 20;
+constexpr QSize kViewport(1400, 900);
+
+/// The .inet text of the generated net.
+const std::string& bigNetText() {
+  static const std::string text = [] {
+    Net net;
+    std::vector<std::vector<int>> ids(kChains);
+    for (int c = 0; c < kChains; ++c)
+      for (int i = 0; i < kLength; ++i) {
+        int id = net.addBlock(i == 0 ? "Test/Constant" : "Test/Add");
+        net.setPosition(id, i * 240.0, c * 120.0);
+        ids[static_cast<std::size_t>(c)].push_back(id);
+        auto out = [](int ii) { return std::string(ii == 0 ? "value" : "sum"); };
+        if (i > 0) {
+          std::string e = net.connect({ids[static_cast<std::size_t>(c)][static_cast<std::size_t>(i - 1)], out(i - 1), id, "a"});
+          if (!e.empty()) throw std::runtime_error(e);
+        }
+        if (c > 0 && i % 4 == 1) {  // fan-out from the chain above
+          std::string e = net.connect({ids[static_cast<std::size_t>(c - 1)][static_cast<std::size_t>(i)], out(i), id, "b"});
+          if (!e.empty()) throw std::runtime_error(e);
+        }
+      }
+    return saveNetToString(net);
+  }();
+  return text;
+}
+
+/// A window with the canvas on the generated net.
+struct Canvas {
+  std::unique_ptr<Net> net = loadNetFromString(bigNetText(), "generated.inet", ".");
+  NetScene scene;
+  QWidget window;
+  NetView* view = new NetView(&window);
+  Canvas() {
+    scene.setNet(net.get());
+    window.resize(kViewport);
+    view->setScene(&scene);
+    view->setGeometry(QRect(QPoint(0, 0), kViewport));
+    window.show();
+    for (int i = 0; i < 20; ++i) QApplication::processEvents();
+  }
+  void zoom(double z) {
+    view->setTransform(QTransform::fromScale(z, z));
+    view->centerOn(scene.itemsBoundingRect().center());
+    QApplication::processEvents();
+  }
+};
+
+/// The hand-written drawing of what the view shows: each block on screen as a rounded box with
+/// a header and its title, each link on screen as a cubic curve.
+struct HandDrawn {
+  struct Box {
+    QRectF r;
+    QString title;
+  };
+  std::vector<Box> boxes;
+  std::vector<QPainterPath> links;
+  QImage target{kViewport, QImage::Format_ARGB32_Premultiplied};
+  explicit HandDrawn(const Canvas& c) {
+    for (QGraphicsItem* it : c.scene.items()) {
+      if (auto* b = dynamic_cast<BlockItem*>(it)) boxes.push_back({b->sceneBoundingRect(), QString::number(b->blockId())});
+    }
+    for (const Link& l : c.net->links()) {
+      QPointF a = c.scene.blockItem(l.fromBlock)->sceneBoundingRect().center();
+      QPointF b = c.scene.blockItem(l.toBlock)->sceneBoundingRect().center();
+      QPainterPath p(a);
+      p.cubicTo(a + QPointF(60, 0), b - QPointF(60, 0), b);
+      links.push_back(p);
+    }
+  }
+  void draw(const QTransform& t, const QRectF& visibleScene) {
+    QPainter p(&target);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.fillRect(target.rect(), QColor(40, 40, 44));
+    p.setTransform(t);
+    p.setPen(QPen(QColor(120, 200, 120), 2));
+    p.setBrush(Qt::NoBrush);
+    for (const auto& l : links)
+      if (visibleScene.intersects(l.boundingRect())) p.drawPath(l);
+    for (const auto& b : boxes) {
+      if (!visibleScene.intersects(b.r)) continue;
+      p.setPen(QPen(Qt::black, 1));
+      p.setBrush(QColor(70, 70, 76));
+      p.drawRoundedRect(b.r, 6, 6);
+      p.setBrush(QColor(60, 110, 170));
+      p.drawRect(QRectF(b.r.topLeft(), QSizeF(b.r.width(), 22)));
+      p.setPen(Qt::white);
+      p.drawText(b.r.adjusted(6, 2, -6, 0), Qt::AlignLeft | Qt::AlignTop, b.title);
+    }
+  }
+};
+
+/// One canvas for all the redraw benchmarks, made on first use and deleted before the
+/// application object.
+Canvas*& canvasSlot() {
+  static Canvas* c = nullptr;
+  return c;
+}
+Canvas& canvas() {
+  if (!canvasSlot()) canvasSlot() = new Canvas;
+  return *canvasSlot();
+}
+HandDrawn& handDrawn() {
+  static HandDrawn h(canvas());
+  return h;
+}
+
+/// Wall time and this thread's CPU time since construction, in ns (the machine may be shared:
+/// the CPU time is what the drawing itself cost, the wall time what a user would wait).
+struct Clock {
+  QElapsedTimer wallTimer;
+  qint64 cpu0 = cpuNow();
+  Clock() { wallTimer.start(); }
+  static qint64 cpuNow() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<qint64>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+  }
+  qint64 wall() const { return wallTimer.nsecsElapsed(); }
+  qint64 cpu() const { return cpuNow() - cpu0; }
+};
+
+double ms(qint64 ns) { return static_cast<double>(ns) / 1e6; }
+
+void BM_OpenNet(benchmark::State& state) {
+  const std::string& text = bigNetText();
+  qint64 total = 0;
+  std::size_t blocks = 0, links = 0;
+  for (auto _ : state) {
+    QElapsedTimer t;
+    t.start();
+    auto net = loadNetFromString(text, "generated.inet", ".");
+    NetScene scene;
+    scene.setNet(net.get());
+    total += t.nsecsElapsed();
+    blocks = net->blockCount();
+    links = net->links().size();
+    benchmark::DoNotOptimize(scene.items().size());
+  }
+  const double avg = ms(total) / static_cast<double>(state.iterations());
+  state.counters["blocks"] = static_cast<double>(blocks);
+  state.counters["links"] = static_cast<double>(links);
+  state.counters["open_ms"] = avg;
+  state.counters["of_2s_budget"] = avg / 2000.0;
+}
+BENCHMARK(BM_OpenNet)->Unit(benchmark::kMillisecond);
+
+/// One full redraw of the canvas at zoom state.range(0) percent (0: the whole net framed).
+void BM_Redraw(benchmark::State& state) {
+  Canvas& c = canvas();
+  if (state.range(0) == 0) {
+    c.view->frameAll();
+    QApplication::processEvents();
+  } else {
+    c.zoom(static_cast<double>(state.range(0)) / 100.0);
+  }
+  HandDrawn& hand = handDrawn();
+  const QRectF visible = c.view->mapToScene(c.view->viewport()->rect()).boundingRect();
+  const QTransform toView = c.view->viewportTransform();
+  qint64 canvas = 0, baseline = 0, cpu = 0;
+  for (auto _ : state) {
+    Clock t;
+    c.view->viewport()->repaint();
+    canvas += t.wall();
+    cpu += t.cpu();
+    Clock b;
+    hand.draw(toView, visible);
+    baseline += b.wall();
+  }
+  const double n = static_cast<double>(state.iterations());
+  int onScreen = 0;
+  for (QGraphicsItem* it : c.scene.items(visible))
+    if (dynamic_cast<BlockItem*>(it)) ++onScreen;
+  state.counters["blocks_visible"] = onScreen;
+  state.counters["redraw_ms"] = ms(canvas) / n;
+  state.counters["redraw_cpu_ms"] = ms(cpu) / n;
+  state.counters["handdrawn_ms"] = ms(baseline) / n;
+  state.counters["ratio"] = static_cast<double>(canvas) / static_cast<double>(std::max<qint64>(baseline, 1));
+  state.counters["of_16ms_budget"] = ms(canvas) / n / 16.0;
+}
+BENCHMARK(BM_Redraw)->Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
+
+Minimap& minimap();
+
+/// One pan step of 40 pixels with its redraw, at 50 % zoom; with state.range(0) == 1 the minimap
+/// is shown and redrawn (its rectangle moves) as well.
+void BM_PanStep(benchmark::State& state) {
+  Canvas& c = canvas();
+  c.zoom(0.5);
+  Minimap* map = state.range(0) == 1 ? &minimap() : nullptr;
+  HandDrawn& hand = handDrawn();
+  qint64 canvas = 0, baseline = 0, cpu = 0;
+  int dir = 1, steps = 0;
+  for (auto _ : state) {
+    Clock t;
+    QScrollBar* h = c.view->horizontalScrollBar();
+    h->setValue(h->value() + 40 * dir);
+    c.view->viewport()->repaint();
+    if (map) map->viewport()->repaint();
+    canvas += t.wall();
+    cpu += t.cpu();
+    if (++steps % 20 == 0) dir = -dir;
+    const QRectF visible = c.view->mapToScene(c.view->viewport()->rect()).boundingRect();
+    Clock b;
+    hand.draw(c.view->viewportTransform(), visible);
+    baseline += b.wall();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["pan_ms"] = ms(canvas) / n;
+  state.counters["pan_cpu_ms"] = ms(cpu) / n;
+  state.counters["handdrawn_ms"] = ms(baseline) / n;
+  state.counters["ratio"] = static_cast<double>(canvas) / static_cast<double>(std::max<qint64>(baseline, 1));
+  state.counters["of_16ms_budget"] = ms(canvas) / n / 16.0;
+}
+BENCHMARK(BM_PanStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+Minimap& minimap() {
+  static Minimap* map = [] {
+    Canvas& c = canvas();
+    auto* m = new Minimap(c.view, &c.window);
+    m->setGeometry(kViewport.width() - 260, kViewport.height() - 180, 250, 170);
+    m->show();
+    QApplication::processEvents();
+    return m;
+  }();
+  return *map;
+}
+
+/// A redraw of the minimap as on every pan and zoom of the main view (its picture of the net
+/// is kept; the rectangle is drawn on it), or (state.range(0) == 1) after a change of the net
+/// (the whole net drawn again at the minimap's scale). The hand-written drawing draws every
+/// block and link at the minimap's scale.
+void BM_MinimapRedraw(benchmark::State& state) {
+  Canvas& c = canvas();
+  Minimap& map = minimap();
+  c.zoom(1.0);
+  HandDrawn& hand = handDrawn();
+  hand.target = QImage(map.viewport()->size(), QImage::Format_ARGB32_Premultiplied);
+  const QRectF all = c.scene.itemsBoundingRect();
+  const QTransform toMap = map.viewportTransform();
+  const bool rebuild = state.range(0) == 1;
+  const int rendersBefore = map.renders();
+  qint64 canvasNs = 0, baseline = 0, cpu = 0;
+  for (auto _ : state) {
+    Clock t;
+    if (rebuild) map.refit();
+    map.viewport()->repaint();
+    canvasNs += t.wall();
+    cpu += t.cpu();
+    Clock b;
+    hand.draw(toMap, all);
+    baseline += b.wall();
+  }
+  hand.target = QImage(kViewport, QImage::Format_ARGB32_Premultiplied);
+  const double n = static_cast<double>(state.iterations());
+  state.counters["scene_renders"] = map.renders() - rendersBefore;
+  state.counters["minimap_ms"] = ms(canvasNs) / n;
+  state.counters["minimap_cpu_ms"] = ms(cpu) / n;
+  state.counters["handdrawn_ms"] = ms(baseline) / n;
+  state.counters["ratio"] = static_cast<double>(canvasNs) / static_cast<double>(std::max<qint64>(baseline, 1));
+  state.counters["of_16ms_budget"] = ms(canvasNs) / n / 16.0;
+}
+BENCHMARK(BM_MinimapRedraw)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  PluginManager::loadGlobalOnce();
+  if (!BlockRegistry::global().find("Test/Add")) {
+    std::fprintf(stderr, "the test plug-in is not loaded: set INET_PLUGIN_PATH to the folder of inet_testblocks\n");
+    return 1;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  delete canvasSlot();
+  return 0;
+}
