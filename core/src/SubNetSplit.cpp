@@ -20,12 +20,13 @@ std::string nameOf(const Net& net, int id) {
   return b ? "'" + b->name() + "'" : "block " + std::to_string(id);
 }
 
-/// `name`, or `name` with the first free number appended, not in `taken`.
-std::string freeIn(std::set<std::string>& taken, const std::string& name) {
+/// The first of `name`, `alternative`, `alternative_2`, `alternative_3` ... not in `taken`.
+std::string freeIn(std::set<std::string>& taken, const std::string& name, const std::string& alternative) {
   std::string n = isValidBlockName(name) ? name : std::string("port");
+  if (taken.count(n)) n = isValidBlockName(alternative) ? alternative : n;
   if (taken.count(n))
     for (int k = 2;; ++k)
-      if (std::string c = n + std::to_string(k); !taken.count(c)) {
+      if (std::string c = n + "_" + std::to_string(k); !taken.count(c)) {
         n = c;
         break;
       }
@@ -33,11 +34,12 @@ std::string freeIn(std::set<std::string>& taken, const std::string& name) {
   return n;
 }
 
-/// `want` if no block of `net` has that name, otherwise with the first free number appended.
-std::string freeBlockName(const Net& net, const std::string& want) {
+/// The first of `want`, `alternative`, `alternative_2` ... that no block of `net` has.
+std::string freeBlockName(const Net& net, const std::string& want, const std::string& alternative) {
   if (!net.blockByName(want)) return want;
+  if (!net.blockByName(alternative)) return alternative;
   for (int k = 2;; ++k)
-    if (std::string c = want + std::to_string(k); !net.blockByName(c)) return c;
+    if (std::string c = alternative + "_" + std::to_string(k); !net.blockByName(c)) return c;
 }
 
 std::string portType(const Net& net, int block, const std::string& port, bool output) {
@@ -152,8 +154,8 @@ SubNetSplit splitSubNet(const Net& net, const std::vector<int>& ids, const std::
       if (it == inputFor.end()) {
         std::string t = portType(net, l.fromBlock, l.fromPort, true);
         if (t == type::Any) t = portType(net, l.toBlock, l.toPort, false);
-        std::string name = freeIn(inNames, l.toPort);
-        int id = in.addBlock(NetInputType, freeBlockName(in, name));
+        std::string name = freeIn(inNames, l.toPort, net.block(l.toBlock)->name() + "_" + l.toPort);
+        int id = in.addBlock(NetInputType, freeBlockName(in, name, "in_" + name));
         in.block(id)->setParamText("name", name);
         in.block(id)->setParamText("type", t);
         in.setPosition(id, minX - 250, inY);
@@ -172,8 +174,8 @@ SubNetSplit splitSubNet(const Net& net, const std::vector<int>& ids, const std::
       if (it == outputFor.end()) {
         std::string t = portType(net, l.fromBlock, l.fromPort, true);
         if (t == type::Any) t = portType(net, l.toBlock, l.toPort, false);
-        std::string name = freeIn(outNames, l.fromPort);
-        int id = in.addBlock(NetOutputType, freeBlockName(in, name));
+        std::string name = freeIn(outNames, l.fromPort, net.block(l.fromBlock)->name() + "_" + l.fromPort);
+        int id = in.addBlock(NetOutputType, freeBlockName(in, name, "out_" + name));
         in.block(id)->setParamText("name", name);
         in.block(id)->setParamText("type", t);
         in.setPosition(id, maxX + 250, outY);
@@ -195,7 +197,8 @@ int applySubNetSplit(Net& net, const SubNetSplit& split, const std::string& netP
                      const std::string& baseDir) {
   for (int id : split.grouped)
     if (net.block(id)) net.removeBlock(id);
-  int id = net.addBlock(SubNetType, freeBlockName(net, isValidBlockName(name) ? name : std::string("subnet")));
+  const std::string want = isValidBlockName(name) ? name : std::string("subnet");
+  int id = net.addBlock(SubNetType, freeBlockName(net, want, want + "_net"));
   Block* b = net.block(id);
   b->setBaseDir(baseDir);
   b->setParamText("net", netParam);

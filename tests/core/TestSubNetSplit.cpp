@@ -235,6 +235,19 @@ TEST(SubNetSplit, BadSelectionsAreRefusedWithTheirReason) {
   SubNetSplit s = splitSubNet(net2, {a2}, dir.path.string(), dir.file("subnets"));
   ASSERT_EQ(s.inputs.size(), 1u);
   EXPECT_EQ(s.inputs[0].name, "a");
+  // Two outer sources into inputs of the same name: the second is named after its block too.
+  Net net3;
+  int k1 = net3.addBlock("Test/Constant", "k1");
+  int k2 = net3.addBlock("Test/Constant", "k2");
+  int f1 = net3.addBlock("Test/Function", "f1");
+  int f2 = net3.addBlock("Test/Function", "f2");
+  link(net3, k1, "value", f1, "offset");
+  link(net3, k2, "value", f2, "offset");
+  SubNetSplit s3 = splitSubNet(net3, {f1, f2}, dir.path.string(), dir.file("subnets"));
+  ASSERT_EQ(s3.inputs.size(), 2u);
+  EXPECT_EQ(s3.inputs[0].name, "offset");
+  EXPECT_EQ(s3.inputs[1].name, "f2_offset");
+  EXPECT_TRUE(s3.inner->blockByName("offset") && s3.inner->blockByName("f2_offset"));
   EXPECT_EQ(s.inputs[0].outside.size(), 1u);
   EXPECT_EQ(s.inner->links().size(), 2u);
   EXPECT_TRUE(s.outputs.empty());

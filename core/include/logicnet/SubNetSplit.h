@@ -31,8 +31,9 @@ struct SubNetSplit {
 
 /// Splits the blocks `ids` of `net` off into an inner net, without changing `net`.
 ///  - Every outer output that feeds a selected block becomes one Net/Input (typed as that
-///    output, named after the first inner input it feeds, names made unique); every selected
-///    output that feeds an outer block becomes one Net/Output (named after that output).
+///    output, named after the first inner input it feeds: "image", or "blur_image" when
+///    "image" is taken); every selected output that feeds an outer block becomes one
+///    Net/Output (named after that output in the same way).
 ///  - Feedback rules wholly inside the selection go inside; the exposed parameters of
 ///    selected blocks stay exposed inside under the same names.
 ///  - Relative paths in parameters (files, nested sub-nets) are rewritten so that they name
