@@ -32,6 +32,8 @@
 #include <QMenu>
 #include <QPushButton>
 #include <QUndoGroup>
+#include <QRegularExpression>
+#include <QInputDialog>
 
 #include "BlockSearchPopup.h"
 #include "Commands.h"
@@ -67,6 +69,30 @@ std::string freeName(const Net& net, const std::string& want) {
   for (int k = 2;; ++k)
     if (std::string c = stem + std::to_string(k); !net.blockByName(c)) return c;
 }
+/// Loads the canonical net text `text` leaving out the links that can no longer be made (a
+/// sub-net's port that is gone); `dropped` gets one line per link left out.
+std::unique_ptr<Net> loadWithoutBrokenLinks(const std::string& text, const std::string& source, const std::string& base,
+                                            std::vector<std::string>& dropped) {
+  static const QRegularExpression linkLine(
+      R"re(^\s*<link from="(\d+)" out="([^"]*)" to="(\d+)" in="([^"]*)"( feedback="true")?/>\s*$)re");
+  std::string kept;
+  std::vector<Link> links;
+  for (const QString& line : QString::fromStdString(text).split('\n')) {
+    QRegularExpressionMatch m = linkLine.match(line);
+    if (m.hasMatch())
+      links.push_back({m.captured(1).toInt(), m.captured(2).toStdString(), m.captured(3).toInt(), m.captured(4).toStdString(),
+                       m.capturedLength(5) > 0});
+    else
+      kept += line.toStdString() + "\n";
+  }
+  std::unique_ptr<Net> n = loadNetFromString(kept, source, base);
+  for (const Link& l : links)
+    if (std::string why = n->connect(l); !why.empty())
+      dropped.push_back("link " + std::to_string(l.fromBlock) + "." + l.fromPort + " -> " + std::to_string(l.toBlock) + "." +
+                        l.toPort + " left out: " + why);
+  return n;
+}
+
 }  // namespace
 
 QString demoDirectory() {
@@ -268,6 +294,15 @@ void MainWindow::buildMenus() {
     if (!f.isEmpty()) saveFile(f);
   });
   file->addSeparator();
+  QAction* autosave = file->addAction(tr("Auto&save every..."), this, [this] {
+    bool ok = false;
+    int s = QInputDialog::getInt(this, tr("Autosave"), tr("Seconds between autosaves of unsaved changes (0: never)"),
+                                 autosaveSeconds_, 0, 3600, 10, &ok);
+    if (!ok) return;
+    setAutosaveInterval(s);
+    QSettings("ImageNets", "Designer").setValue("autosaveSeconds", s);
+  });
+  autosave->setStatusTip(tr("How often unsaved changes are written to the autosave folder"));
   QAction* insert = file->addAction(tr("&Insert net as block..."), this, [this] { insertNetWithDialog(); });
   insert->setStatusTip(tr("Add a Net/SubNet block that runs an .inet file"));
   file->addSeparator();
@@ -460,11 +495,22 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 void MainWindow::applyText(const std::string& text) {
   std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
   std::unique_ptr<Net> n;
+  const std::string source = file_.isEmpty() ? "untitled.inet" : file_.toStdString();
   try {
-    n = loadNetFromString(text, file_.isEmpty() ? "untitled.inet" : file_.toStdString(), base);
+    n = loadNetFromString(text, source, base);
   } catch (const std::exception& e) {
-    appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
-    return;
+    // A snapshot can name ports a sub-net no longer has (its file was edited since): take the
+    // net without those links rather than not at all.
+    std::vector<std::string> dropped;
+    try {
+      n = loadWithoutBrokenLinks(text, source, base, dropped);
+    } catch (const std::exception&) {
+    }
+    if (!n || dropped.empty()) {
+      appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
+      return;
+    }
+    for (const std::string& d : dropped) appendLog(static_cast<int>(LogLevel::Warning), -1, {}, QString::fromStdString(d));
   }
   runner_->setNet(nullptr);
   net_ = std::move(n);

@@ -36,7 +36,8 @@ set(INET_GUI_TESTS
   exposeParameterAndSetItOutside
   insertNetAsBlock
   groupingThatCutsAFeedbackLoopIsRefused
-  autosaveWrittenAndRestored)
+  autosaveWrittenAndRestored
+  portRemovedInsideDropsItsOuterLink)
 foreach(t ${INET_GUI_TESTS})
   add_test(NAME Gui.Designer.${t}
     COMMAND ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh $<TARGET_FILE:inet_designer_gui_tests> ${t})

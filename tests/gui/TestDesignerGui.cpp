@@ -980,6 +980,10 @@ class DesignerGui : public QObject {
     key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     key(Qt::Key_S, Qt::ControlModifier);
 
+    if (const char* shot = std::getenv("INET_GUI_SCREENSHOT_DIR")) {  // for a person to look at
+      clickBlock(thr);
+      w_->grab().save(QString(shot) + "/designer-subnet.png");
+    }
     // Back by the breadcrumb.
     QToolButton* crumb = w_->breadcrumbBar()->findChild<QToolButton*>("crumb-0");
     QVERIFY(crumb && crumb->isEnabled());
@@ -1189,6 +1193,49 @@ class DesignerGui : public QObject {
     w_->close();
     QVERIFY(!QFile::exists(autosave));
     QVERIFY(MainWindow::restoreCandidates().empty());
+  }
+  // Sub-nets 6: an output removed inside: coming back drops the outer link from it as one
+  // undoable step, and older snapshots that still name the port load without that link.
+  void portRemovedInsideDropsItsOuterLink() {
+    QTemporaryDir dir;
+    const QString file = writeFile(dir, "chain.inet", chainNet());
+    QVERIFY(w_->openFile(file, true));
+    const std::string ungrouped = saveNetToString(*w_->net());
+    const int sub = openAndGroupChain(dir);
+    QVERIFY(sub);
+    const int entropy = w_->net()->blockByName("entropy")->id();
+    const std::string gone = w_->net()->linkInto(entropy, "image")->fromPort;
+    const int steps = w_->undoStack()->count();
+    QVERIFY(w_->enterSubNet(sub));
+    int out = 0;
+    for (int id : w_->net()->blockIds())
+      if (w_->net()->block(id)->type() == "Net/Output" && w_->net()->block(id)->param<std::string>("name") == gone) out = id;
+    QVERIFY(out);
+    key(Qt::Key_F);
+    clickBlock(out);
+    key(Qt::Key_Delete);
+    QVERIFY(!w_->net()->block(out));
+    QVERIFY(w_->saveFile(w_->fileName()));
+    QVERIFY(w_->leaveTo(0));
+    const Net& n = *w_->net();
+    QCOMPARE(n.block(sub)->outputs().size(), std::size_t(1));
+    QVERIFY(!n.linkInto(entropy, "image"));
+    QVERIFY(n.linkInto(n.blockByName("count")->id(), "image"));
+    QCOMPARE(w_->undoStack()->count(), steps + 1);
+    QCOMPARE(w_->undoStack()->text(steps), QString("Reload the sub-nets"));
+    // Undo of that step: the snapshot names the port that is gone; the net loads without it.
+    const int logRows = w_->logTable()->rowCount();
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(w_->net()->block(sub));
+    QVERIFY(!w_->net()->linkInto(entropy, "image"));
+    bool warned = false;
+    for (int r = logRows; r < w_->logTable()->rowCount(); ++r)
+      warned = warned || (w_->logTable()->item(r, 3)->text().contains("left out") &&
+                          w_->logTable()->item(r, 3)->text().contains(QString::fromStdString(gone)));
+    QVERIFY2(warned, "no warning about the link left out");
+    // Undo of the grouping: the net as it was, exactly.
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(saveNetToString(*w_->net()), ungrouped);
   }
 };
 
