@@ -7,6 +7,7 @@
 #include <QCheckBox>
 #include <QClipboard>
 #include <QComboBox>
+#include <QContextMenuEvent>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -1015,13 +1016,19 @@ class DesignerGui : public QObject {
     key(Qt::Key_F);
     clickBlock(thr);
     QCOMPARE(w_->properties()->blockId(), thr);
-    QVERIFY(editor<QLabel>("label-value"));
-    std::unique_ptr<QMenu> menu(w_->properties()->paramMenu("value"));
+    // Right-click on the parameter's label opens its menu; a click on the entry exposes it.
+    QLabel* label = editor<QLabel>("label-value");
+    QVERIFY(label);
+    QPoint at = label->rect().center();
+    QContextMenuEvent right(QContextMenuEvent::Mouse, at, label->mapToGlobal(at));
+    QApplication::sendEvent(label, &right);
+    QMenu* menu = nullptr;
+    QTRY_VERIFY((menu = qobject_cast<QMenu*>(QApplication::activePopupWidget())));
     QAction* expose = menu->findChild<QAction*>("expose");
     QVERIFY(expose && expose->isEnabled());
     QCOMPARE(expose->text(), QString("Expose on the sub-net block"));
-    expose->trigger();
-    settle();
+    QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(expose).center());
+    settle(100);
     QCOMPARE(w_->net()->exposedParams().size(), std::size_t(1));
     QCOMPARE(w_->net()->exposedParams()[0].param, std::string("value"));
     QCOMPARE(w_->net()->exposedParams()[0].as, std::string("value"));
