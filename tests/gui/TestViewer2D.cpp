@@ -32,7 +32,9 @@
 #include "ViewerWidget.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/CameraModel.h"
+#include "logicnet/Executor.h"
 #include "logicnet/Net.h"
+#include "logicnet/NetFile.h"
 #include "logicnet/Payloads.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/Pose.h"
@@ -514,6 +516,52 @@ class Viewer2DGui : public QObject {
     // A plain matrix has no criterion plot.
     v_->show("m.matrix", Value::make<cv::Mat>(type::Matrix, cv::Mat(cv::Mat::eye(3, 3, CV_64F))));
     QVERIFY(!crit->isVisible());
+  }
+
+  void feedbackHistoryOfTheShippedNet() {
+    // The Fig. 6 net: the threshold swept over 0..255, the entropy of the result fed back.
+    PluginManager::loadGlobalOnce();
+    for (const char* t : {"IO/LoadImage", "Color/ConvertColor", "Segmentation/Threshold", "Measure/Entropy", "View/Plot"})
+      if (!BlockRegistry::global().find(t)) QSKIP(qPrintable(QString("%1 is not loaded (INET_PLUGIN_PATH)").arg(t)));
+    auto net = loadNet(INET_SOURCE_DIR "/nets/entropy-threshold.inet");
+    Executor ex(*net, {});
+    const RunResult r = ex.run();
+    QCOMPARE(r.status, RunStatus::Done);
+    QCOMPARE(r.feedback.size(), std::size_t(1));
+    const int thr = net->blockByName("threshold")->id();
+    const Value* h = ex.history(thr);
+    QVERIFY(h && h->is<cv::Mat>());
+    const cv::Mat& m = h->get<cv::Mat>();
+    QVERIFY(m.rows > 200 && m.cols == 2);
+    QVERIFY(v_->show("threshold.history", *h));
+    PlotWidget* crit = nullptr;
+    for (auto* p : v_->findChildren<PlotWidget*>())
+      if (p != v_->plot()) crit = p;
+    QVERIFY(crit && crit->isVisible());
+    QCOMPARE(crit->sampleCount(), static_cast<std::size_t>(m.rows));
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < m.rows; ++i) {
+      const double c = m.at<double>(i, 1), g = crit->series()[static_cast<std::size_t>(i)];
+      QVERIFY(std::isnan(c) ? std::isnan(g) : g == c);
+      if (std::isfinite(c)) {
+        lo = std::min(lo, c);
+        hi = std::max(hi, c);
+      }
+    }
+    QCOMPARE(crit->yMin(), lo);
+    QCOMPARE(crit->yMax(), hi);
+    // The table's row of the chosen level holds the criterion the loop reports.
+    const double chosen = r.feedback[0].chosen.at(0);
+    bool found = false;
+    for (int i = 0; i < v_->table()->rowCount(); ++i)
+      if (v_->table()->item(i, 0)->data(Qt::UserRole).toDouble() == chosen && r.feedback[0].criterion) {
+        QCOMPARE(v_->table()->item(i, 1)->data(Qt::UserRole).toDouble(), *r.feedback[0].criterion);
+        found = true;
+        break;
+      }
+    QVERIFY(found);
+    qInfo("history of %d evaluations, criterion %g .. %g, level %g chosen", m.rows, lo, hi, chosen);
+    shot(v_.get(), "viewer-history-fig6");
   }
 
   void matrixTableCapsRows() {
