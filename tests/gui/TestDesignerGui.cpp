@@ -1041,17 +1041,17 @@ class DesignerGui : public QObject {
     clickBlock(sub);
     QDoubleSpinBox* value = editor<QDoubleSpinBox>("param-value");
     QVERIFY(value);
-    typeInto(value, "200");
-    QCOMPARE(formatParam(w_->net()->block(sub)->paramValue("value")), std::string("200"));
+    typeInto(value, "150");
+    QCOMPARE(formatParam(w_->net()->block(sub)->paramValue("value")), std::string("150"));
     QVERIFY(run());
     QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
     const Link* toCount = w_->net()->linkInto(w_->net()->blockByName("count")->id(), "image");
     cv::Mat gray, ref;
     cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
-    cv::threshold(gray, ref, 200, 255, cv::THRESH_BINARY);
+    cv::threshold(gray, ref, 150, 255, cv::THRESH_BINARY);
     QCOMPARE(differing(imageAt(sub, toCount->fromPort), ref), 0);
     QCOMPARE(w_->net()->blockByName("count")->output("count").get<std::int64_t>(), static_cast<std::int64_t>(cv::countNonZero(ref)));
-    qInfo("exposed threshold set to 200 on the sub-net block: %d white pixels, as cv::threshold", cv::countNonZero(ref));
+    qInfo("exposed threshold set to 150 on the sub-net block: %d white pixels, as cv::threshold", cv::countNonZero(ref));
     // The menu says when a parameter is exposed already.
     QVERIFY(w_->enterSubNet(sub));
     clickBlock(w_->net()->blockByName("threshold")->id());
