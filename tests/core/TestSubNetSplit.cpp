@@ -252,3 +252,23 @@ TEST(SubNetSplit, BadSelectionsAreRefusedWithTheirReason) {
   EXPECT_EQ(s.inner->links().size(), 2u);
   EXPECT_TRUE(s.outputs.empty());
 }
+
+TEST(SubNetSplit, ANestedSubNetKeepsItsFileAndItsOverriddenParameter) {
+  TempDir dir;
+  for (const char* f : {"top.inet", "level1.inet", "level2.inet", "level3.inet"})
+    std::filesystem::copy_file(sourceDir() + "/tests/nets/subnets/" + f, dir.path / f);
+  auto net = loadNet(dir.file("top.inet"));
+  const int sub = group(*net, dir, {net->blockByName("outer")->id()}, "wrap");
+  auto inner = loadNet(dir.file("subnets/wrap.inet"));
+  const Block* nested = inner->blockByName("outer");
+  ASSERT_TRUE(nested);
+  EXPECT_EQ(nested->param<std::string>("net"), "../level1.inet") << "the same file, seen from subnets/";
+  EXPECT_DOUBLE_EQ(nested->param<double>("bias"), 7.0);
+  EXPECT_TRUE(inner->validate().empty()) << allProblems(inner->validate());
+  ASSERT_EQ(net->block(sub)->inputs().size(), 1u);
+  EXPECT_EQ(net->block(sub)->inputs()[0].name, "x");
+  Executor ex(*net, {});
+  RunResult r = ex.run();
+  ASSERT_EQ(r.status, RunStatus::Done) << allProblems(r.failures) << allProblems(r.problems);
+  EXPECT_DOUBLE_EQ(number(*net->blockByName("result"), "out"), 5 + 7 + 100);  // as top.inet's description says
+}
