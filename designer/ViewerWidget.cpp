@@ -16,12 +16,16 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <set>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "HistogramWidget.h"
 #include "PlotWidget.h"
+#include "logicnet/Block.h"
 #include "logicnet/CameraModel.h"
+#include "logicnet/Net.h"
 #include "logicnet/Payloads.h"
 #include "logicnet/Pose.h"
 #include "logicnet/Types.h"
@@ -87,11 +91,6 @@ bool isImage(const Value& v) {
   return t == type::Image || (t != type::Matrix && TypeRegistry::instance().accepts(type::Image, t));
 }
 
-bool isShapes(const Value& v) {
-  return v.is<Points2D>() || v.is<KeyPoints>() || v.is<Contours>() || v.is<Rects>() || v.is<RotatedRects>() || v.is<Circles>() ||
-         v.is<Segments>();
-}
-
 QString num(double v) { return QString::number(v, 'g', 8); }
 
 /// A table cell: the number with 10 significant digits, the exact value as its Qt::UserRole.
@@ -105,6 +104,36 @@ QTableWidgetItem* cell(double v) {
 }  // namespace
 
 // ---- conversions and drawing ----
+
+bool isShapes(const Value& v) {
+  return v.is<Points2D>() || v.is<KeyPoints>() || v.is<Contours>() || v.is<Rects>() || v.is<RotatedRects>() || v.is<Circles>() ||
+         v.is<Segments>();
+}
+
+Value nearestImageUpstream(const Net& net, int blockId, QString* where) {
+  std::deque<int> queue{blockId};
+  std::set<int> seen{blockId};
+  while (!queue.empty()) {
+    const Block* b = net.block(queue.front());
+    queue.pop_front();
+    if (!b) continue;
+    std::vector<int> next;
+    for (const PortSpec& in : b->inputs()) {
+      const Link* l = net.linkInto(b->id(), in.name);
+      if (!l || l->feedback) continue;
+      const Block* from = net.block(l->fromBlock);
+      if (!from || from->outputIndex(l->fromPort) < 0) continue;
+      const Value& v = from->output(l->fromPort);
+      if (isImage(v) && !v.get<cv::Mat>().empty() && v.get<cv::Mat>().dims == 2) {
+        if (where) *where = QString::fromStdString(from->name() + "." + l->fromPort);
+        return v;
+      }
+      if (seen.insert(l->fromBlock).second) next.push_back(l->fromBlock);
+    }
+    queue.insert(queue.end(), next.begin(), next.end());
+  }
+  return {};
+}
 
 cv::Mat toEightBit(const cv::Mat& one, double* low, double* high) {
   if (one.depth() == CV_8U) {
@@ -450,6 +479,12 @@ ViewerWidget::ViewerWidget(QWidget* parent) : QWidget(parent) {
   historyPlot_->setLabels(tr("iteration"), tr("criterion"));
   table_ = new QTableWidget;
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setWordWrap(false);
+  {
+    const QFontMetrics fm(table_->font());
+    table_->horizontalHeader()->setDefaultSectionSize(fm.horizontalAdvance("-0.0001234567891") + 14);
+    table_->verticalHeader()->setDefaultSectionSize(fm.height() + 6);
+  }
   tl->addWidget(historyPlot_, 1);
   tl->addWidget(table_, 1);
   pages_->addWidget(tablePage_);

@@ -34,6 +34,10 @@ class QStackedWidget;
 class QTableWidget;
 class QToolButton;
 
+namespace inet {
+class Net;
+}
+
 namespace inet::designer {
 
 class HistogramWidget;
@@ -241,5 +245,13 @@ cv::Mat toEightBit(const cv::Mat& oneChannel, double* low = nullptr, double* hig
 int drawShapes(cv::Mat& rgb, const Value& shapes, const cv::Scalar& colour, int thickness);
 /// The bounding box of a shapes value's points (empty when it has none).
 cv::Rect2f shapesBounds(const Value& shapes);
+/// True for the values showOverlay() draws (points2d, keypoints, contours, rects, rotatedrects,
+/// circles, segments).
+bool isShapes(const Value& v);
+/// The image that the outputs of `blockId` were found in: the latest value of the nearest
+/// 2-dimensional image output upstream, searching the block's inputs first, then their blocks'
+/// inputs, breadth first, in input order (feedback links are not followed). `where` receives
+/// "block.port" of that output. Empty when there is none (or the net has not run yet).
+Value nearestImageUpstream(const Net& net, int blockId, QString* where = nullptr);
 
 }  // namespace inet::designer

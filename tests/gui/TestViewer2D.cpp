@@ -411,6 +411,41 @@ class Viewer2DGui : public QObject {
     QCOMPARE(differing(v_->image(), wantBig), 0);
   }
 
+  void overlayOnTheNearestImageUpstream() {
+    // nets/count-objects.inet: contours found in the despeckled binary image, then filtered. The
+    // filter has no image input: its contours belong to the image two links up.
+    PluginManager::loadGlobalOnce();
+    for (const char* t : {"IO/LoadImage", "Morphology/Open", "Contours/FindContours", "Contours/FilterContours"})
+      if (!BlockRegistry::global().find(t)) QSKIP(qPrintable(QString("%1 is not loaded (INET_PLUGIN_PATH)").arg(t)));
+    auto net = loadNet(INET_SOURCE_DIR "/nets/count-objects.inet");
+    QString where;
+    const int large = net->blockByName("large")->id();
+    QVERIFY(nearestImageUpstream(*net, large).empty());  // not run yet: no image
+    Executor ex(*net, {});
+    QCOMPARE(ex.run().status, RunStatus::Done);
+    Value base = nearestImageUpstream(*net, large, &where);
+    QCOMPARE(where, QString("despeckle.image"));
+    QCOMPARE(base.identity(), net->blockByName("despeckle")->output("image").identity());
+    QCOMPARE(nearestImageUpstream(*net, net->blockByName("load")->id()).empty(), true);  // a source has none
+    const Value& shapes = net->block(large)->output("contours");
+    QVERIFY(v_->showOverlay("large.contours", shapes, base));
+    // Exactly cv::drawContours on the base image, and every contour point is on a white pixel of
+    // it (outer contours of white regions), so it is the image they were found in.
+    const cv::Mat& bin = base.get<cv::Mat>();
+    cv::Mat want = rgbOf(bin);
+    cv::drawContours(want, shapes.get<Contours>(), -1, cv::Scalar(0, 255, 0), 1);
+    QCOMPARE(differing(v_->image(), want), 0);
+    std::size_t points = 0;
+    for (const auto& c : shapes.get<Contours>())
+      for (const cv::Point& p : c) {
+        QCOMPARE(bin.at<uchar>(p), uchar(255));
+        ++points;
+      }
+    qInfo("%d contours (%d points) drawn on %s", static_cast<int>(shapes.get<Contours>().size()), static_cast<int>(points), qPrintable(where));
+    QVERIFY(shapes.get<Contours>().size() > 3);
+    shot(v_.get(), "viewer-contours");
+  }
+
   void scalarPlotKeepsOneSamplePerShow() {
     const std::vector<double> runs{3.5, -1.25, 8.0, 2.0, 2.0};
     for (double x : runs) QVERIFY(v_->show("entropy.value", Value::make<double>(type::Double, x)));
