@@ -958,11 +958,18 @@ void MainWindow::groupSelectionWithDialog() {
   }
   QString stem = "group";
   for (int k = 2; QFileInfo::exists(QDir(baseDirectory()).filePath("subnets/" + stem + ".inet")); ++k) stem = QString("group%1").arg(k);
-  QString f = QFileDialog::getSaveFileName(this, tr("Save the sub-net as"), QDir(baseDirectory()).filePath("subnets/" + stem + ".inet"),
+  // The dialog opens in subnets/ beside the net; a folder made for it and not used goes again.
+  const QString folder = QDir(baseDirectory()).filePath("subnets");
+  const bool made = !QFileInfo::exists(folder) && QDir().mkpath(folder);
+  QString f = QFileDialog::getSaveFileName(this, tr("Save the sub-net as"), QDir(folder).filePath(stem + ".inet"),
                                            tr("ImageNets nets (*.inet)"));
-  if (f.isEmpty()) return;
+  if (f.isEmpty()) {
+    if (made) QDir().rmdir(folder);
+    return;
+  }
   if (!f.endsWith(".inet")) f += ".inet";
   groupSelection(f);
+  if (made) QDir().rmdir(folder);  // only when it stayed empty
 }
 
 bool MainWindow::enterSubNet(int blockId) {
