@@ -1,6 +1,8 @@
 #include "PlotWidget.h"
 
+#include <QMouseEvent>
 #include <QPainter>
+#include <QToolTip>
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
@@ -10,6 +12,7 @@ namespace inet::designer {
 
 PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent) {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+  setMouseTracking(true);
 }
 
 void PlotWidget::setSeries(std::vector<double> samples) {
@@ -52,6 +55,21 @@ QPointF PlotWidget::pointOf(std::size_t i) const {
   double v = i < samples_.size() ? samples_[i] : lo_;
   double y = a.bottom() - a.height() * (v - lo_) / (hi_ - lo_);
   return {x, y};
+}
+
+int PlotWidget::sampleAt(QPointF p) const {
+  if (samples_.empty()) return -1;
+  if (samples_.size() == 1) return 0;
+  const QRectF a = plotArea();
+  const double n = static_cast<double>(samples_.size() - 1);
+  return static_cast<int>(std::clamp(std::lround((p.x() - a.left()) / a.width() * n), 0L, static_cast<long>(samples_.size() - 1)));
+}
+
+void PlotWidget::mouseMoveEvent(QMouseEvent* e) {
+  const int i = sampleAt(e->position());
+  const QString tip = i < 0 ? QString() : QString("%1 %2: %3").arg(xLabel_).arg(i + 1).arg(samples_[static_cast<std::size_t>(i)], 0, 'g', 8);
+  setToolTip(tip);
+  if (!tip.isEmpty()) QToolTip::showText(e->globalPosition().toPoint(), tip, this);
 }
 
 void PlotWidget::paintEvent(QPaintEvent*) {

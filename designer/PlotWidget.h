@@ -7,7 +7,8 @@ namespace inet::designer {
 
 /// A line plot of a series drawn with QPainter: sample i at x = i + 1 (a run or an iteration),
 /// the y axis from the smallest to the largest finite sample (one unit either side when they
-/// are equal), labelled at both ends. NaN samples are gaps. The last sample is marked.
+/// are equal), labelled at both ends. NaN samples are gaps. The last sample is marked. The
+/// cursor's sample (the nearest in x) is named in the tooltip: "run 3: 0.25".
 class PlotWidget : public QWidget {
   Q_OBJECT
  public:
@@ -22,11 +23,14 @@ class PlotWidget : public QWidget {
   double yMax() const { return hi_; }
   /// The widget point of sample `i` (for tests and tooltips).
   QPointF pointOf(std::size_t i) const;
+  /// The index of the sample nearest in x to widget point `p` (-1 when there are none).
+  int sampleAt(QPointF p) const;
   QSize sizeHint() const override { return {320, 180}; }
   QSize minimumSizeHint() const override { return {120, 80}; }
 
  protected:
   void paintEvent(QPaintEvent*) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
 
  private:
   QRectF plotArea() const;

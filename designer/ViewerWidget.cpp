@@ -567,6 +567,7 @@ void ViewerWidget::addRunSample(const QString& what, double value) {
 
 void ViewerWidget::clearSeries() {
   series_.clear();
+  lastSample_.clear();
   plot_->setSeries({});
 }
 
@@ -752,7 +753,12 @@ bool ViewerWidget::showOverlay(const QString& what, const Value& shapes, const V
 
 void ViewerWidget::showScalar(const QString& what, double x, const Value& v) {
   std::vector<double>& s = series_[what];
-  s.push_back(x);
+  // One sample per new value: showing the same payload again (a click on the port between two
+  // runs) adds none.
+  // The value is kept, so that its payload's address cannot be reused by a newer value.
+  Value& last = lastSample_[what];
+  if (v.identity() != last.identity() || s.empty()) s.push_back(x);
+  last = v;
   const std::string t = v.type();
   big_->setText(t == type::Bool ? (x != 0 ? "true" : "false") : QString::fromStdString(v.describe()));
   plot_->setLabels(tr("run"), what);

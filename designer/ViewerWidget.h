@@ -7,7 +7,9 @@
 // How a main window uses it (every ViewerWidget is self-contained, so any number of them can
 // live in docks side by side):
 //   - show(what, value) after a click on a port and after every run; `what` is "block.port".
-//     Each show() of a number appends one sample to the plot of `what` (its series over runs).
+//     Each show() of a new number value appends one sample to the plot of `what` (its series
+//     over runs); showing the same value again (the same payload, e.g. a second click on the
+//     port before the next run) adds none.
 //   - showOverlay(what, shapes, image) for points2d, keypoints, contours, rects, rotatedrects,
 //     circles and segments values, with the image they belong to (for example the nearest
 //     image input upstream of the block); an empty image draws them on a black canvas.
@@ -126,7 +128,7 @@ class ViewerWidget : public QWidget {
   explicit ViewerWidget(QWidget* parent = nullptr);
 
   /// Shows `v`, titled `what` ("threshold.image"). Numbers (int, double, bool) also append one
-  /// sample to the series of `what`. Returns false (and shows nothing) when the viewer is pinned
+  /// sample to the series of `what` unless `v` is the value (the payload) shown last for it. Returns false (and shows nothing) when the viewer is pinned
   /// to another title.
   bool show(const QString& what, const Value& v);
   /// Shows the shapes value `shapes` (points2d, keypoints, contours, rects, rotatedrects,
@@ -226,6 +228,7 @@ class ViewerWidget : public QWidget {
   ImageView view_ = ImageView::Image;
   ColourMap map_ = ColourMap::None;
   std::map<QString, std::vector<double>> series_;
+  std::map<QString, Value> lastSample_;  // the value last sampled, per title
   bool pinned_ = false;
   int sourceBlock_ = 0;
   QString sourcePort_;

@@ -472,9 +472,20 @@ class Viewer2DGui : public QObject {
     QCOMPARE(v_->plot()->yMin(), 0.0);
     QCOMPARE(v_->plot()->yMax(), 2.0);
     QCOMPARE(v_->series("entropy.value").size(), runs.size());
+    // The same value shown again (a second click before the next run) adds no sample.
+    const Value again = Value::make<double>(type::Double, 9.5);
+    v_->show("entropy.value", again);
+    v_->show("entropy.value", again);
+    QCOMPARE(v_->series("entropy.value").size(), runs.size() + 1);
+    QCOMPARE(v_->plot()->yMax(), 9.5);
+    // The tooltip names the sample under the cursor.
+    PlotWidget* plot = v_->plot();
+    QTest::mouseMove(plot, plot->pointOf(2).toPoint());
+    QCOMPARE(plot->sampleAt(plot->pointOf(2)), 2);
+    QCOMPARE(plot->toolTip(), QString("run 3: 8"));
     // addRunSample appends without showing; clearSeries forgets.
     v_->addRunSample("entropy.value", 100.0);
-    QCOMPARE(v_->series("entropy.value").size(), runs.size() + 1);
+    QCOMPARE(v_->series("entropy.value").size(), runs.size() + 2);
     v_->clearSeries();
     QVERIFY(v_->series("entropy.value").empty());
   }
