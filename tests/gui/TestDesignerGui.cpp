@@ -20,6 +20,8 @@
 #include <QStandardPaths>
 #include <QToolButton>
 #include <QMimeData>
+#include <QMessageBox>
+#include <QAbstractButton>
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -1183,7 +1185,26 @@ class DesignerGui : public QObject {
     QCOMPARE(left.size(), std::size_t(1));
     QCOMPARE(left[0].autosaveFile, autosave);
     QCOMPARE(left[0].original, QFileInfo(file).absoluteFilePath());
-    QVERIFY(next->restore(left[0]));
+    // At start the window offers it in a dialog; "Restore" takes it (restore(), as the API).
+    next->show();
+    QVERIFY(QTest::qWaitForWindowExposed(next.get()));
+    QString asked;
+    bool clicked = false;
+    QTimer::singleShot(300, this, [&] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box) return;
+      asked = box->text();
+      if (const char* shot = std::getenv("INET_GUI_SCREENSHOT_DIR")) box->grab().save(QString(shot) + "/designer-restore.png");
+      for (QAbstractButton* b : box->buttons())
+        if (b->text() == "Restore") {
+          QTest::mouseClick(b, Qt::LeftButton);
+          clicked = true;
+        }
+    });
+    next->offerRestore();
+    QVERIFY2(clicked, "no dialog with a Restore button");
+    qInfo("the dialog asked: %s", qPrintable(asked));
+    QVERIFY(asked.contains(QFileInfo(file).absoluteFilePath()));
     QCOMPARE(saveNetToString(*next->net()), changed);
     QCOMPARE(next->fileName(), QFileInfo(file).absoluteFilePath());
     QVERIFY(next->windowTitle().contains('*'));
