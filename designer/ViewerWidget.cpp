@@ -299,6 +299,21 @@ void ImageCanvas::panBy(QPointF d) {
 QPointF ImageCanvas::toImage(QPointF p) const { return (p - offset_) / zoom_; }
 QPointF ImageCanvas::toWidget(QPointF q) const { return q * zoom_ + offset_; }
 
+bool ImageCanvas::event(QEvent* e) {
+  // The window's single-key shortcuts (F frames the net) must not take the viewer's keys while
+  // it has the keyboard focus.
+  if (e->type() == QEvent::ShortcutOverride) {
+    auto* k = static_cast<QKeyEvent*>(e);
+    static const int keys[] = {Qt::Key_F, Qt::Key_Plus, Qt::Key_Equal, Qt::Key_Minus, Qt::Key_1,
+                               Qt::Key_Left, Qt::Key_Right, Qt::Key_Up, Qt::Key_Down};
+    if (!(k->modifiers() & (Qt::ControlModifier | Qt::AltModifier)) && std::find(std::begin(keys), std::end(keys), k->key()) != std::end(keys)) {
+      e->accept();
+      return true;
+    }
+  }
+  return QWidget::event(e);
+}
+
 void ImageCanvas::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(48, 48, 52));

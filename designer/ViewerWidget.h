@@ -77,6 +77,7 @@ class ImageCanvas : public QWidget {
   void zoomChanged(double zoom);
 
  protected:
+  bool event(QEvent* e) override;
   void paintEvent(QPaintEvent*) override;
   void wheelEvent(QWheelEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;

@@ -4,6 +4,7 @@
 // (cv::cvtColor, cv::extractChannel, cv::calcHist, cv::applyColorMap of cv::normalize, the
 // cv:: drawing functions on a copy); plots, tables and the minimap against the values given.
 
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
@@ -312,8 +313,19 @@ class Viewer2DGui : public QObject {
     QCOMPARE(fit->text(), QString("fit"));
     QTest::mouseClick(fit, Qt::LeftButton);
     QVERIFY(std::abs(c->zoom() - z0) < 1e-9);
-    // Keys: + zooms, 1 is 100 %.
+    // Keys: + zooms, 1 is 100 %, F fits, even when the window has F as a shortcut of its own.
     c->setFocus();
+    QAction frame("frame all");
+    frame.setShortcut(QKeySequence(Qt::Key_F));
+    QSignalSpy framed(&frame, &QAction::triggered);
+    v_->addAction(&frame);
+    v_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(v_.get()));  // window shortcuts act in the active window
+    c->setFocus();
+    c->setZoom(3.0);
+    QTest::keyClick(c, Qt::Key_F);
+    QVERIFY(std::abs(c->zoom() - z0) < 1e-9);
+    QCOMPARE(framed.count(), 0);
     QTest::keyClick(c, Qt::Key_1);
     QCOMPARE(c->zoom(), 1.0);
     QTest::keyClick(c, Qt::Key_Plus);
