@@ -101,7 +101,9 @@ struct HandDrawn {
       links.push_back(p);
     }
   }
-  void draw(const QTransform& t, const QRectF& visibleScene) {
+  /// Draws what is visible; without `text` the titles are left out (what a level-of-detail
+  /// drawing of a far-out view would skip).
+  void draw(const QTransform& t, const QRectF& visibleScene, bool text = true) {
     QPainter p(&target);
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(target.rect(), QColor(40, 40, 44));
@@ -117,6 +119,7 @@ struct HandDrawn {
       p.drawRoundedRect(b.r, 6, 6);
       p.setBrush(QColor(60, 110, 170));
       p.drawRect(QRectF(b.r.topLeft(), QSizeF(b.r.width(), 22)));
+      if (!text) continue;
       p.setPen(Qt::white);
       p.drawText(b.r.adjusted(6, 2, -6, 0), Qt::AlignLeft | Qt::AlignTop, b.title);
     }
@@ -190,7 +193,7 @@ void BM_Redraw(benchmark::State& state) {
   HandDrawn& hand = handDrawn();
   const QRectF visible = c.view->mapToScene(c.view->viewport()->rect()).boundingRect();
   const QTransform toView = c.view->viewportTransform();
-  qint64 canvas = 0, baseline = 0, cpu = 0;
+  qint64 canvas = 0, baseline = 0, cpu = 0, noText = 0;
   for (auto _ : state) {
     Clock t;
     c.view->viewport()->repaint();
@@ -199,8 +202,12 @@ void BM_Redraw(benchmark::State& state) {
     Clock b;
     hand.draw(toView, visible);
     baseline += b.wall();
+    Clock nt;
+    hand.draw(toView, visible, false);
+    noText += nt.wall();
   }
   const double n = static_cast<double>(state.iterations());
+  state.counters["handdrawn_notext_ms"] = ms(noText) / n;
   int onScreen = 0;
   for (QGraphicsItem* it : c.scene.items(visible))
     if (dynamic_cast<BlockItem*>(it)) ++onScreen;
