@@ -123,14 +123,22 @@ View3DWidget::View3DWidget(QWidget* parent) : QOpenGLWidget(parent) {
 }
 
 View3DWidget::~View3DWidget() {
+  if (context()) disconnect(context(), nullptr, this, nullptr);
+  cleanupGL();
+}
+
+void View3DWidget::cleanupGL() {
   if (!initialised_) return;
   makeCurrent();
   for (auto& [k, g] : gpu_) release(g);
+  gpu_.clear();
   releaseBuffer(grid_);
   releaseBuffer(axes_);
+  gridExtent_ = -1;
   colorProg_.reset();
   meshProg_.reset();
   texProg_.reset();
+  initialised_ = false;
   doneCurrent();
 }
 
@@ -168,20 +176,7 @@ void View3DWidget::initializeGL() {
   glEnable(GL_PROGRAM_POINT_SIZE);
   glEnable(GL_DEPTH_TEST);
   initialised_ = true;
-  // Buffers of a previous context (the widget was re-parented) are gone: upload everything again.
-  for (auto& [k, g] : gpu_) g = GpuLayer();
-  grid_ = axes_ = Buffer();
-  gridExtent_ = -1;
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-    makeCurrent();
-    for (auto& [k, g] : gpu_) release(g);
-    gpu_.clear();
-    releaseBuffer(grid_);
-    releaseBuffer(axes_);
-    gridExtent_ = -1;
-    initialised_ = false;
-    doneCurrent();
-  });
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &View3DWidget::cleanupGL, Qt::UniqueConnection);
 }
 
 void View3DWidget::resizeGL(int, int) {}
@@ -319,7 +314,7 @@ void View3DWidget::buildGrid() {
   }
   upload(grid_, lines.data(), lines.size() * sizeof(ColorVertex), static_cast<int>(lines.size()), kColor);
   std::vector<ColorVertex> axes;
-  scene3d::appendFrame(Eigen::Isometry3f::Identity(), step * 2.0f, axes);
+  scene3d::appendFrame(Eigen::Isometry3f::Identity(), step, axes);
   upload(axes_, axes.data(), axes.size() * sizeof(ColorVertex), static_cast<int>(axes.size()), kColor);
 }
 

@@ -95,6 +95,8 @@ class View3DWidget : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
     Buffer points, lines, triangles, transparent, quad;
     unsigned texture = 0;
   };
+  /// Frees every OpenGL object (the context is about to go, or the widget).
+  void cleanupGL();
   void release(GpuLayer& g);
   void releaseBuffer(Buffer& b);
   std::size_t sync();  // uploads changed layers, frees removed ones
