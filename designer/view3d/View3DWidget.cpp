@@ -3,6 +3,7 @@
 #include <QMouseEvent>
 #include <QOpenGLShaderProgram>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -120,6 +121,18 @@ View3DWidget::View3DWidget(QWidget* parent) : QOpenGLWidget(parent) {
   setMinimumSize(160, 120);
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
+  wheelTimer_ = new QTimer(this);
+  wheelTimer_->setSingleShot(true);
+  wheelTimer_->setInterval(250);
+  connect(wheelTimer_, &QTimer::timeout, this, [this] {
+    if (button_ == Qt::NoButton) setMoving(false);
+  });
+}
+
+void View3DWidget::setMoving(bool on) {
+  if (moving_ == on) return;
+  moving_ = on;
+  update();
 }
 
 View3DWidget::~View3DWidget() {
@@ -183,6 +196,7 @@ void View3DWidget::resizeGL(int, int) {}
 
 void View3DWidget::releaseBuffer(Buffer& b) {
   if (b.vbo) glDeleteBuffers(1, &b.vbo);
+  if (b.ebo) glDeleteBuffers(1, &b.ebo);
   if (b.vao) glDeleteVertexArrays(1, &b.vao);
   b = Buffer();
 }
@@ -229,11 +243,23 @@ std::size_t View3DWidget::upload(Buffer& b, const void* bytesIn, std::size_t byt
     }
   }
   glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
-  // Orphan the old storage, then fill: the driver need not wait for frames still using it.
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_STATIC_DRAW);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), bytesIn);
-  glBindVertexArray(0);
+  // New storage each time: the driver need not wait for frames still using the old one.
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), bytesIn, GL_STATIC_DRAW);
   b.count = count;
+  b.sparseCount = 0;
+  if (kind == kColor && count > kMovingBudget) {
+    // Every k-th point, for the frames drawn while the view moves.
+    const int k = (count + kMovingBudget - 1) / kMovingBudget;
+    std::vector<unsigned> idx;
+    idx.reserve(static_cast<std::size_t>(count / k + 1));
+    for (int i = 0; i < count; i += k) idx.push_back(static_cast<unsigned>(i));
+    if (!b.ebo) glGenBuffers(1, &b.ebo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ebo);  // recorded in the vertex array
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)), idx.data(), GL_STATIC_DRAW);
+    b.sparseCount = static_cast<int>(idx.size());
+    bytes += idx.size() * sizeof(unsigned);
+  }
+  glBindVertexArray(0);
   return bytes;
 }
 
@@ -383,7 +409,13 @@ void View3DWidget::paintGL() {
     drawBuffer(gpu_[k].lines, GL_LINES);
     colorProg_->setUniformValue("pointSize", static_cast<float>(l.style.pointSize * dpr));
     colorProg_->setUniformValue("roundPoints", l.style.pointSize >= 4.0f);
-    drawBuffer(gpu_[k].points, GL_POINTS);
+    const Buffer& pts = gpu_[k].points;
+    if (moving_ && pts.sparseCount > 0) {
+      glBindVertexArray(pts.vao);
+      glDrawElements(GL_POINTS, pts.sparseCount, GL_UNSIGNED_INT, nullptr);
+    } else {
+      drawBuffer(pts, GL_POINTS);
+    }
   }
   // Transparent: planes and camera images, blended, without writing depth.
   glEnable(GL_BLEND);
@@ -519,6 +551,7 @@ void View3DWidget::mouseMoveEvent(QMouseEvent* e) {
   QPoint p = e->position().toPoint();
   if ((p - pressAt_).manhattanLength() > 3) dragged_ = true;
   if (!dragged_) return;
+  moving_ = true;
   QPoint d = p - lastAt_;
   lastAt_ = p;
   const bool panning = button_ == Qt::RightButton || button_ == Qt::MiddleButton ||
@@ -541,12 +574,18 @@ void View3DWidget::mouseReleaseEvent(QMouseEvent* e) {
       emit pickMissed();
   }
   button_ = Qt::NoButton;
+  if (moving_) {
+    moving_ = false;
+    update();  // the full cloud again
+  }
 }
 
 void View3DWidget::wheelEvent(QWheelEvent* e) {
   float steps = static_cast<float>(e->angleDelta().y()) / 120.0f;
   if (steps == 0) return;
   camera_.zoom(std::pow(0.85f, steps));
+  moving_ = true;
+  wheelTimer_->start();
   update();
   emit viewChanged();
   e->accept();

@@ -15,6 +15,7 @@
 #include "view3d/Scene3D.h"
 
 class QOpenGLShaderProgram;
+class QTimer;
 
 namespace inet::designer {
 
@@ -65,6 +66,12 @@ class View3DWidget : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   void renderNow();
   /// Uploads the buffers of changed layers now and waits for the GPU; returns the bytes sent.
   std::size_t uploadNow();
+  /// While the view moves (a drag, a turn of the wheel), clouds of more than kMovingBudget points
+  /// are drawn thinned to about that many (every k-th point), so that the view follows the mouse.
+  static constexpr int kMovingBudget = 250000;
+  void setMoving(bool on);
+  bool moving() const { return moving_; }
+
   /// The OpenGL version and renderer string of the context ("" before initialisation).
   QString glInfo() const { return glInfo_; }
 
@@ -89,6 +96,8 @@ class View3DWidget : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   struct Buffer {
     unsigned vao = 0, vbo = 0;
     int count = 0;
+    unsigned ebo = 0;     ///< points: indices of every k-th point, drawn while the view moves
+    int sparseCount = 0;  ///< their number (0: the buffer is drawn whole even while moving)
   };
   struct GpuLayer {
     std::uint64_t version = 0;
@@ -118,6 +127,8 @@ class View3DWidget : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   QPoint pressAt_, lastAt_;
   Qt::MouseButton button_ = Qt::NoButton;
   bool dragged_ = false;
+  bool moving_ = false;
+  QTimer* wheelTimer_ = nullptr;
 };
 
 }  // namespace inet::designer
