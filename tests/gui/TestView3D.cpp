@@ -481,6 +481,36 @@ class View3DGui : public QObject {
           "of cv::projectPoints", wantF.size(), worstF, worstA, worstTip);
   }
 
+  void imageOnTheFarPlaneFillsTheCamerasOwnView() {
+    // Seen from its own camera, the far plane of a frustum is exactly the image: each window pixel
+    // must show the image's pixel (the texture is sampled at the texel centres).
+    const CameraModel cam = testCamera();
+    auto w = bareView(cam);
+    QVERIFY(w);
+    cv::Mat aloe = cv::imread("/usr/share/doc/opencv-doc/examples/data/aloeL.jpg", cv::IMREAD_COLOR);
+    QVERIFY(!aloe.empty());
+    cv::Mat image = aloe(cv::Rect(0, 0, cam.imageSize.width, cam.imageSize.height)).clone();
+    w->scene().setValue("cam", Value::make<CameraModel>(type::Camera, cam));
+    Style s = w->scene().layer("cam")->style;
+    s.opacity = 1.0f;
+    w->scene().setStyle("cam", s);
+    QVERIFY(w->scene().setImage("cam", Value::make<cv::Mat>(type::Image, image)));
+    QVERIFY(w->scene().layer("cam")->geometry.hasQuad);
+    QVERIFY(w->viewFromCamera("cam"));
+    cv::Mat shot = toMat(w->grabFramebuffer());
+    shot.convertTo(shot, CV_8UC3);
+    cv::imwrite(tempPath("image-on-far-plane.png").toStdString(), shot);
+    const cv::Rect inner(3, 3, image.cols - 6, image.rows - 6);  // the frustum's edges lie on the border
+    cv::Mat diff;
+    cv::absdiff(shot(inner), image(inner), diff);
+    double maxDiff = 0;
+    cv::minMaxLoc(diff.reshape(1), nullptr, &maxDiff);
+    const double meanDiff = cv::mean(diff.reshape(1))[0];
+    qInfo("image on the far plane against the image: mean difference %.3f, largest %.0f (of 255)", meanDiff, maxDiff);
+    QVERIFY(meanDiff < 1.0);
+    QVERIFY(maxDiff <= 8);
+  }
+
   void clickPicksThePoint() {
     const CameraModel cam = testCamera();
     auto w = bareView(cam);

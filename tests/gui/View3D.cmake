@@ -17,6 +17,7 @@ set(INET_VIEW3D_TESTS
   robotGeometryOfTheArm
   pointsLandWhereProjectPointsSays
   frustumAndFrameLandWhereProjectPointsSays
+  imageOnTheFarPlaneFillsTheCamerasOwnView
   clickPicksThePoint
   panelKeepsStyleAndFollows
   badInputIsRefusedOrDrawnSafely
