@@ -10,6 +10,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWheelEvent>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -548,6 +549,66 @@ class View3DGui : public QObject {
     QTest::mouseClick(w.get(), Qt::LeftButton, {}, QPoint(5, 475));
     QCOMPARE(missed.count(), 1);
     QCOMPARE(picked.count(), static_cast<int>(pts.size()));
+  }
+
+  void mouseAndStandardViews() {
+    auto w = std::make_unique<View3DWidget>();
+    w->resize(800, 600);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    w->scene().setValue("p", Value::make<Pose>(type::Pose, Pose::Identity()));
+    w->fitView();
+    auto at = [&](float x, float y, float z) {
+      QPointF p;
+      w->project({x, y, z}, p);
+      return p;
+    };
+    // Top: x to the right, y up the screen. Front: x to the right, z up. Side: y to the right, z up.
+    w->viewTop();
+    QVERIFY(at(1, 0, 0).x() > at(0, 0, 0).x() + 10 && std::abs(at(1, 0, 0).y() - at(0, 0, 0).y()) < 0.5);
+    QVERIFY(at(0, 1, 0).y() < at(0, 0, 0).y() - 10 && std::abs(at(0, 1, 0).x() - at(0, 0, 0).x()) < 0.5);
+    w->viewFront();
+    QVERIFY(at(1, 0, 0).x() > at(0, 0, 0).x() + 10 && std::abs(at(1, 0, 0).y() - at(0, 0, 0).y()) < 0.5);
+    QVERIFY(at(0, 0, 1).y() < at(0, 0, 0).y() - 10 && std::abs(at(0, 0, 1).x() - at(0, 0, 0).x()) < 0.5);
+    w->viewSide();
+    QVERIFY(at(0, 1, 0).x() > at(0, 0, 0).x() + 10 && std::abs(at(0, 1, 0).y() - at(0, 0, 0).y()) < 0.5);
+    QVERIFY(at(0, 0, 1).y() < at(0, 0, 0).y() - 10);
+    // Fit: the whole of the bounds is inside the view.
+    const Eigen::AlignedBox3f b = w->scene().bounds();
+    for (int k = 0; k < 8; ++k) {
+      QPointF p = at(k & 1 ? b.max().x() : b.min().x(), k & 2 ? b.max().y() : b.min().y(), k & 4 ? b.max().z() : b.min().z());
+      QVERIFY(p.x() >= 0 && p.y() >= 0 && p.x() < w->width() && p.y() < w->height());
+    }
+    // Left drag orbits: the yaw turns, the distance and the target stay.
+    OrbitCamera& c = w->camera();
+    const float yaw = c.yaw, dist = c.distance;
+    const Eigen::Vector3f target = c.target;
+    QTest::mousePress(w.get(), Qt::LeftButton, {}, QPoint(300, 300));
+    for (int x = 310; x <= 400; x += 10) QTest::mouseMove(w.get(), QPoint(x, 300));
+    QVERIFY(w->moving());
+    QTest::mouseRelease(w.get(), Qt::LeftButton, {}, QPoint(400, 300));
+    QVERIFY(!w->moving());
+    QVERIFY(std::abs(c.yaw - yaw) > 0.3f);
+    QCOMPARE(c.distance, dist);
+    QCOMPARE(c.target, target);
+    // Right drag pans: the target point follows the mouse.
+    const QPointF before = at(c.target.x(), c.target.y(), c.target.z());
+    const Eigen::Vector3f oldTarget = c.target;
+    QTest::mousePress(w.get(), Qt::RightButton, {}, QPoint(400, 300));
+    for (int k = 1; k <= 6; ++k) QTest::mouseMove(w.get(), QPoint(400 + 10 * k, 300 + 5 * k));
+    QTest::mouseRelease(w.get(), Qt::RightButton, {}, QPoint(460, 330));
+    const QPointF after = at(oldTarget.x(), oldTarget.y(), oldTarget.z());
+    // The mouse moved by (60, 30) pixels: so does the point that was under it.
+    QVERIFY2(std::abs(after.x() - before.x() - 60) < 1.0 && std::abs(after.y() - before.y() - 30) < 1.0,
+             qPrintable(QString("moved by (%1, %2)").arg(after.x() - before.x()).arg(after.y() - before.y())));
+    // The wheel zooms.
+    const float d0 = c.distance;
+    QWheelEvent wheel(QPointF(400, 300), w->mapToGlobal(QPointF(400, 300)), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(w.get(), &wheel);
+    QVERIFY(std::abs(c.distance - d0 * 0.85f) < 1e-4f * d0);
+    QVERIFY(w->moving());
+    QTRY_VERIFY(!w->moving());  // the whole cloud again after the wheel stops
   }
 
   void panelKeepsStyleAndFollows() {

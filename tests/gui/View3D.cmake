@@ -19,6 +19,7 @@ set(INET_VIEW3D_TESTS
   frustumAndFrameLandWhereProjectPointsSays
   imageOnTheFarPlaneFillsTheCamerasOwnView
   clickPicksThePoint
+  mouseAndStandardViews
   panelKeepsStyleAndFollows
   badInputIsRefusedOrDrawnSafely
   robotSceneNetShownWhole)
