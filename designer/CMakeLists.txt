@@ -13,6 +13,7 @@ add_library(imagenet_designer_lib STATIC
   ViewerWidget.cpp
   Commands.cpp
   BlockSearchPopup.cpp
+  ResultViews.cpp
 )
 set_target_properties(imagenet_designer_lib PROPERTIES AUTOMOC ON)
 # The 3D viewer (OpenGL core profile): its sources and libraries.

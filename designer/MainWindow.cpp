@@ -41,6 +41,8 @@
 #include "NetView.h"
 #include "PaletteWidget.h"
 #include "PropertyWidget.h"
+#include "Minimap.h"
+#include "ResultViews.h"
 #include "RunController.h"
 #include "ViewerWidget.h"
 #include "logicnet/BlockRegistry.h"
@@ -155,7 +157,7 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
       });
     });
   });
-  connect(scene_, &NetScene::portClicked, this, [this](int id, QString port) { showPort(id, port); });
+  connect(scene_, &NetScene::portClicked, this, [this](int id, QString port) { showPort(id, port, true); });
   connect(scene_, &QGraphicsScene::selectionChanged, this, [this] { selectionChanged(); });
   connect(view_, &NetView::dropBlock, this, [this](QString type, QPointF at) { addBlock(type, at); });
   connect(runner_, &RunController::blockStatus, this, [this](int id, int s, qint64 ns) {
@@ -176,6 +178,7 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   connect(&autosaveTimer_, &QTimer::timeout, this, [this] { autosaveNow(); });
   runner_->setNet(net_.get());
   scene_->setNet(net_.get());
+  results_->setNet(net_.get());
   resize(1400, 860);
   updateTitle();
 }
@@ -252,6 +255,7 @@ void MainWindow::buildDocks() {
   QDockWidget* viewDock = dock(tr("Viewer"), viewer_, Qt::RightDockWidgetArea);
   resizeDocks({propDock, viewDock}, {260, 520}, Qt::Vertical);
   resizeDocks({viewDock}, {460}, Qt::Horizontal);
+  results_ = new ResultViews(this, viewer_, view_, runner_);
   log_ = new QTableWidget(0, 4);
   log_->setHorizontalHeaderLabels({tr("Time"), tr("Level"), tr("Block"), tr("Message")});
   log_->horizontalHeader()->setStretchLastSection(true);
@@ -354,6 +358,14 @@ void MainWindow::buildMenus() {
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   viewMenu->addAction(tr("&Frame all"), QKeySequence(Qt::Key_F), this, [this] { view_->frameAll(); });
+  viewMenu->addSeparator();
+  QAction* overview = viewMenu->addAction(tr("&Overview map"));
+  overview->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
+  overview->setCheckable(true);
+  overview->setChecked(false);  // it covers a corner of the canvas: shown on request
+  connect(overview, &QAction::toggled, results_->minimap(), &QWidget::setVisible);
+  viewMenu->addAction(results_->view3DDock()->toggleViewAction());
+  viewMenu->addAction(tr("New &viewer"), this, [this] { results_->addViewer(); });
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   runAction_ = run->addAction(tr("&Run"), QKeySequence(Qt::Key_F5), this, [this] { runNet(); });
@@ -393,6 +405,7 @@ void MainWindow::setNetShown(std::unique_ptr<Net> n) {
   net_ = std::move(n);
   runner_->setNet(net_.get());
   scene_->setNet(net_.get());
+  results_->setNet(net_.get());
   props_->setNet(net_.get());
   props_->setBlock(nullptr);
 }
@@ -516,6 +529,7 @@ void MainWindow::applyText(const std::string& text) {
   net_ = std::move(n);
   runner_->setNet(net_.get());
   scene_->setNet(net_.get());
+  results_->setNet(net_.get(), true);
   props_->setBlock(nullptr);
 }
 
@@ -781,17 +795,13 @@ void MainWindow::selectionChanged() {
   if (b && !b->outputs().empty()) showPort(b->id(), QString::fromStdString(b->outputs().front().name));
 }
 
-void MainWindow::showPort(int blockId, const QString& port) {
-  Block* b = net_->block(blockId);
-  if (!b) return;
+void MainWindow::showPort(int blockId, const QString& port, bool in3D) {
+  if (!net_->block(blockId)) return;
   viewerBlock_ = blockId;
   viewerPort_ = port;
-  QString what = QString::fromStdString(b->name()) + "." + port;
-  if (b->outputIndex(port.toStdString()) >= 0) {
-    viewer_->show(what, b->output(port.toStdString()));
-  } else if (runner_->executor()) {
-    if (const Value* h = runner_->executor()->history(blockId)) viewer_->show(what, *h);
-  }
+  using Mode = ResultViews::Show3D;
+  Mode mode = !in3D ? Mode::No : (QGuiApplication::keyboardModifiers() & Qt::ShiftModifier) ? Mode::Force : Mode::Spatial;
+  results_->showPort(blockId, port, mode);
 }
 
 void MainWindow::runNet() {
@@ -839,7 +849,7 @@ void MainWindow::onRunFinished() {
       }
     }
   }
-  if (viewerBlock_) showPort(viewerBlock_, viewerPort_);
+  results_->refresh();  // every viewer and 3D layer shows the new value of its port
   // Feedback loops leave their parameters at the chosen values: show them.
   if (!r.feedback.empty()) {
     std::vector<int> ids = scene_->selectedBlocks();

@@ -29,6 +29,7 @@ class PaletteWidget;
 class PropertyWidget;
 class RunController;
 class ViewerWidget;
+class ResultViews;
 
 /// An autosave file left behind (by a Designer that did not close cleanly).
 struct AutosaveCandidate {
@@ -53,6 +54,8 @@ class MainWindow : public QMainWindow {
   NetView* view() const { return view_; }
   PaletteWidget* palette() const { return palette_; }
   ViewerWidget* viewer() const { return viewer_; }
+  /// The viewers, the 3D view and the overview map.
+  ResultViews* results() const { return results_; }
   RunController* runner() const { return runner_; }
   /// The undo stack of the level shown (each open sub-net level has its own).
   QUndoStack* undoStack() { return undo_.get(); }
@@ -70,8 +73,10 @@ class MainWindow : public QMainWindow {
   /// Adds a block of `type` at `pos` with its first input that accepts output `fromPort` of
   /// `fromBlock` linked to it, as one undoable edit; returns its id (0 on failure).
   int addLinkedBlock(const QString& type, QPointF pos, int fromBlock, const QString& fromPort);
-  /// Shows block.port in the viewer.
-  void showPort(int blockId, const QString& port);
+  /// Shows block.port in a viewer (see ResultViews::showPort); with `in3D`, 3D values (point
+  /// clouds, poses, cameras, robots) also go to the 3D view, and with Shift held matrices and
+  /// numbers too.
+  void showPort(int blockId, const QString& port, bool in3D = false);
 
   /// The selected blocks with the links and feedback rules among them, as .inet text ("" when
   /// nothing is selected).
@@ -202,6 +207,7 @@ class MainWindow : public QMainWindow {
   PropertyWidget* props_;
   QTextBrowser* docs_;
   ViewerWidget* viewer_;
+  ResultViews* results_ = nullptr;
   QTableWidget* log_;
   RunController* runner_;
   QUndoGroup undoGroup_;

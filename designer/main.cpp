@@ -1,4 +1,4 @@
-// imagenet-designer [NET] [--run] [--save NAME.PORT=FILE]... [--screenshot FILE] [--quit]
+// imagenet-designer [NET] [--run] [--show NAME.PORT]... [--save NAME.PORT=FILE]... [--screenshot FILE] [--quit]
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -9,7 +9,10 @@
 #include "MainWindow.h"
 #include "NetScene.h"
 #include "NetView.h"
+#include "ResultViews.h"
 #include "RunController.h"
+#include "view3d/View3DPanel.h"
+#include "view3d/View3DWidget.h"
 #include "ValueWriter.h"
 #include "logicnet/PluginManager.h"
 
@@ -26,8 +29,12 @@ int main(int argc, char** argv) {
   QCommandLineOption run("run", "Run the net once it is open.");
   QCommandLineOption shot("screenshot", "Write a screenshot of the main window to FILE (after the run with --run).", "FILE");
   QCommandLineOption save("save", "After the run, write output NAME.PORT to FILE (as inet-run --save).", "NAME.PORT=FILE");
+  QCommandLineOption showPort("show",
+                              "After the run, show output NAME.PORT as a click on it would: in the viewer, and "
+                              "point clouds, poses, cameras and robots in the 3D view too.",
+                              "NAME.PORT");
   QCommandLineOption quit("quit", "Exit after the run and the screenshot.");
-  cli.addOptions({run, shot, save, quit});
+  cli.addOptions({run, shot, showPort, save, quit});
   cli.process(app);
 
   inet::PluginManager& pm = inet::PluginManager::loadGlobalOnce();
@@ -43,6 +50,17 @@ int main(int argc, char** argv) {
   w.show();
 
   auto finish = [&] {
+    for (const QString& s : cli.values(showPort)) {
+      int dot = s.indexOf('.');
+      inet::Block* b = dot > 0 ? w.net()->blockByName(s.left(dot).toStdString()) : nullptr;
+      if (!b || b->outputIndex(s.mid(dot + 1).toStdString()) < 0) {
+        std::cerr << "imagenet-designer: --show: no output " << s.toStdString() << " (NAME.PORT)\n";
+        exitCode = 2;
+        continue;
+      }
+      w.showPort(b->id(), s.mid(dot + 1), true);
+    }
+    if (cli.isSet(showPort) && !w.results()->view3D()->layerKeys().isEmpty()) w.results()->view3D()->view()->fitView();
     for (const QString& s : cli.values(save)) {
       int eq = s.indexOf('=');
       int dot = s.indexOf('.');
@@ -65,7 +83,7 @@ int main(int argc, char** argv) {
       }
     }
     if (cli.isSet(shot)) {
-      QCoreApplication::processEvents();
+      for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();  // shown values drawn
       if (!w.grab().save(cli.value(shot))) {
         std::cerr << "imagenet-designer: cannot write the screenshot " << cli.value(shot).toStdString() << "\n";
         exitCode = 1;

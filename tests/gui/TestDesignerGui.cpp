@@ -124,10 +124,15 @@ class DesignerGui : public QObject {
     return added.size() == 1 ? added.front() : 0;
   }
 
+  /// The visible editor `name` of the property dock. Editors made by an edit are shown by a
+  /// queued event, so this waits for one (up to 2 s) rather than looking once.
   template <class T>
   T* editor(const QString& name) const {
-    for (T* c : w_->properties()->findChildren<T*>(name))
-      if (c->isVisible()) return c;
+    for (int i = 0; i < 200; ++i) {
+      for (T* c : w_->properties()->findChildren<T*>(name))
+        if (c->isVisible()) return c;
+      QTest::qWait(10);
+    }
     return nullptr;
   }
 

@@ -1,0 +1,192 @@
+#include "ResultViews.h"
+
+#include <QDockWidget>
+#include <QEvent>
+#include <QMainWindow>
+#include <QScrollBar>
+#include <cstring>
+
+#include "Minimap.h"
+#include "NetView.h"
+#include "RunController.h"
+#include "ViewerWidget.h"
+#include "logicnet/Net.h"
+#include "logicnet/RobotModel.h"
+#include "logicnet/Types.h"
+#include "view3d/View3DPanel.h"
+
+namespace inet::designer {
+
+bool isShapesType(const std::string& t) {
+  return t == type::Points2D || t == type::KeyPoints || t == type::Contours || t == type::Rects ||
+         t == type::RotatedRects || t == type::Circles || t == type::Segments;
+}
+
+namespace {
+/// Data types that are 3D whatever their value: a click shows them in the 3D view too.
+bool isSpatialType(const char* t) {
+  for (const char* s : {type::PointCloud, type::Pose, type::Camera, type::Robot, "clouds"})
+    if (std::strcmp(t, s) == 0) return true;
+  return false;
+}
+}  // namespace
+
+ResultViews::ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView* canvas, RunController* runner)
+    : QObject(window), window_(window), canvas_(canvas), runner_(runner) {
+  viewers_.push_back(mainViewer);
+  connect(mainViewer, &ViewerWidget::newViewerRequested, this, [this] { addViewer(); });
+
+  view3D_ = new View3DPanel;
+  view3DDock_ = new QDockWidget(tr("3D view"), window);
+  view3DDock_->setObjectName("3D view");
+  view3DDock_->setWidget(view3D_);
+  window->addDockWidget(Qt::RightDockWidgetArea, view3DDock_);
+  if (auto* viewerDock = qobject_cast<QDockWidget*>(mainViewer->parentWidget())) {
+    window->tabifyDockWidget(viewerDock, view3DDock_);
+    viewerDock->raise();
+  }
+  connect(view3D_, &View3DPanel::layersChanged, this, [this] {
+    // Layers removed in the panel are no longer refreshed.
+    QStringList keys = view3D_->layerKeys();
+    for (auto it = layers_.begin(); it != layers_.end();)
+      it = keys.contains(it->first) ? std::next(it) : layers_.erase(it);
+  });
+
+  minimap_ = new Minimap(canvas, canvas);
+  minimap_->setObjectName("overview");
+  minimap_->setToolTip(tr("Overview of the net: click or drag to move the canvas there"));
+  minimap_->hide();  // View > Overview map shows it
+  canvas->viewport()->installEventFilter(this);  // resized after the canvas has laid out its scroll bars
+  placeMinimap();
+}
+
+void ResultViews::setNet(Net* net, bool sameBlocks) {
+  net_ = net;
+  if (sameBlocks) return;
+  for (ViewerWidget* v : viewers_) {
+    v->setPinned(false);
+    v->setSource(0, {});
+    v->clear();
+  }
+  layers_.clear();
+  view3D_->clear();
+}
+
+QString ResultViews::titleOf(int blockId, const QString& port) const {
+  const Block* b = net_ ? net_->block(blockId) : nullptr;
+  return b ? QString::fromStdString(b->name()) + "." + port : QString();
+}
+
+Value ResultViews::valueOf(int blockId, const QString& port) const {
+  const Block* b = net_ ? net_->block(blockId) : nullptr;
+  if (!b) return {};
+  if (b->outputIndex(port.toStdString()) >= 0) return b->output(port.toStdString());
+  if (runner_ && runner_->executor())
+    if (const Value* h = runner_->executor()->history(blockId)) return *h;
+  return {};
+}
+
+Value ResultViews::imageUpstream(int blockId) const { return net_ ? nearestImageUpstream(*net_, blockId) : Value(); }
+
+void ResultViews::show(ViewerWidget* viewer, int blockId, const QString& port) {
+  QString what = titleOf(blockId, port);
+  Value v = valueOf(blockId, port);
+  viewer->setSource(blockId, port);
+  if (!v.empty() && isShapesType(v.type()))
+    viewer->showOverlay(what, v, imageUpstream(blockId));
+  else
+    viewer->show(what, v);
+}
+
+void ResultViews::show3D(int blockId, const QString& port, const Value& v) {
+  QString key = titleOf(blockId, port);
+  view3D_->showValue(key, v);
+  if (!view3D_->layerKeys().contains(key)) return;  // refused: the panel's status line says why
+  layers_[key] = {blockId, port};
+  if (std::strcmp(v.type(), type::Camera) == 0) {
+    Value image = imageUpstream(blockId);
+    if (!image.empty()) view3D_->setLayerImage(key, image);
+  }
+}
+
+void ResultViews::showPort(int blockId, const QString& port, Show3D mode) {
+  if (!net_ || !net_->block(blockId)) return;
+  QString what = titleOf(blockId, port);
+  ViewerWidget* target = nullptr;
+  for (ViewerWidget* v : viewers_)
+    if (v->what() == what) target = v;
+  if (!target)
+    for (ViewerWidget* v : viewers_)
+      if (!v->isPinned()) {
+        target = v;
+        break;
+      }
+  if (!target) target = addViewer();
+  show(target, blockId, port);
+  if (auto* d = qobject_cast<QDockWidget*>(target->parentWidget())) d->raise();
+
+  Value v = valueOf(blockId, port);
+  bool wanted = mode == Show3D::Force || (mode == Show3D::Spatial && isSpatialType(v.type()));
+  if (!v.empty() && wanted && View3DPanel::canShow(v)) {
+    show3D(blockId, port, v);
+    view3DDock_->show();
+    view3DDock_->raise();
+  }
+}
+
+void ResultViews::refresh() {
+  for (ViewerWidget* v : viewers_) {
+    int id = v->sourceBlock();
+    if (!id) continue;
+    if (!net_ || !net_->block(id)) {
+      v->setSource(0, {});
+      v->clear();
+      continue;
+    }
+    show(v, id, v->sourcePort());
+  }
+  auto layers = layers_;  // show3D() may change layers_
+  for (const auto& [key, src] : layers) {
+    if (!net_ || !net_->block(src.first) || titleOf(src.first, src.second) != key) {
+      view3D_->removeLayer(key);
+      layers_.erase(key);
+      continue;
+    }
+    Value v = valueOf(src.first, src.second);
+    if (!v.empty()) show3D(src.first, src.second, v);
+  }
+}
+
+ViewerWidget* ResultViews::addViewer() {
+  auto* viewer = new ViewerWidget;
+  auto* dock = new QDockWidget(tr("Viewer %1").arg(viewers_.size() + 1), window_);
+  dock->setObjectName(QString("Viewer %1").arg(viewers_.size() + 1));
+  dock->setAttribute(Qt::WA_DeleteOnClose);
+  dock->setWidget(viewer);
+  auto* first = qobject_cast<QDockWidget*>(viewers_.front()->parentWidget());
+  if (first) {
+    window_->splitDockWidget(first, dock, Qt::Horizontal);
+  } else {
+    window_->addDockWidget(Qt::RightDockWidgetArea, dock);
+  }
+  connect(viewer, &ViewerWidget::newViewerRequested, this, [this] { addViewer(); });
+  connect(viewer, &QObject::destroyed, this, [this, viewer] { std::erase(viewers_, viewer); });
+  viewers_.push_back(viewer);
+  dock->show();
+  return viewer;
+}
+
+bool ResultViews::eventFilter(QObject* o, QEvent* e) {
+  if (o == canvas_->viewport() && (e->type() == QEvent::Resize || e->type() == QEvent::Show)) placeMinimap();
+  return QObject::eventFilter(o, e);
+}
+
+void ResultViews::placeMinimap() {
+  // Bottom-right corner of the canvas, inside its scroll bars, a fifth of its width.
+  QRect area = canvas_->viewport()->geometry();
+  int w = std::clamp(area.width() / 5, 120, 260), h = w * 2 / 3;
+  minimap_->setGeometry(area.right() - w - 8, area.bottom() - h - 8, w, h);
+  minimap_->raise();
+}
+
+}  // namespace inet::designer

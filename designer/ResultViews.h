@@ -1,0 +1,96 @@
+#pragma once
+// Where the results of a run are seen: the 2D viewers (the main one and any number of pinned
+// ones side by side), the 3D view, and the overview map of the canvas. The main window hands
+// port clicks and the end of every run to this class; it finds each port's latest value, sends
+// it to the right viewer, and after a run refreshes every viewer and 3D layer with the new value
+// of its own port.
+
+#include <QObject>
+#include <QString>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "logicnet/Value.h"
+
+class QDockWidget;
+class QMainWindow;
+
+namespace inet {
+class Net;
+}
+
+namespace inet::designer {
+
+class Minimap;
+class NetView;
+class RunController;
+class View3DPanel;
+class ViewerWidget;
+
+class ResultViews : public QObject {
+  Q_OBJECT
+ public:
+  /// `mainViewer` lives in a dock of `window` already; the 3D view gets its own dock (right,
+  /// tabbed with the viewer), the overview map sits in the bottom-right corner of `canvas`.
+  ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView* canvas, RunController* runner);
+
+  /// The net whose results are shown. Another file, or another level of sub-nets: the viewers
+  /// and 3D layers of the previous one are cleared. With `sameBlocks` (an undo step: the same
+  /// net again, as a new object) they keep their ports and show the new values after a run.
+  void setNet(Net* net, bool sameBlocks = false);
+  /// What goes to the 3D view besides the 2D viewer.
+  enum class Show3D {
+    No,       ///< nothing (selecting a block)
+    Spatial,  ///< point clouds, clusters, poses, camera models, robots (a port click)
+    Force     ///< also matrices (boxes, points) and numbers (a plane) (Shift + click)
+  };
+  /// Shows output `port` of `blockId` (or the feedback history of the block, for its history
+  /// port): in the first viewer that shows it already or is not pinned (a new viewer when all are
+  /// pinned); shapes are drawn on the nearest image upstream. 3D values go to the 3D view as
+  /// `mode` says, camera models with the nearest image upstream on their image plane.
+  void showPort(int blockId, const QString& port, Show3D mode = Show3D::Spatial);
+  /// After a run: every viewer and every 3D layer shows the new value of its port; those whose
+  /// block is gone are cleared.
+  void refresh();
+  /// Opens one more viewer beside the others and returns it.
+  ViewerWidget* addViewer();
+
+  View3DPanel* view3D() const { return view3D_; }
+  QDockWidget* view3DDock() const { return view3DDock_; }
+  Minimap* minimap() const { return minimap_; }
+  std::vector<ViewerWidget*> viewers() const { return viewers_; }
+
+  /// The value of `port` of `blockId` after the last run: an output, or the feedback history of
+  /// the block (port "history" when the block has no such output). Empty when there is none.
+  Value valueOf(int blockId, const QString& port) const;
+  /// The image nearest upstream of `blockId` (see nearestImageUpstream()). Empty when none.
+  Value imageUpstream(int blockId) const;
+  /// "name.port", the title of a port's value.
+  QString titleOf(int blockId, const QString& port) const;
+
+ protected:
+  bool eventFilter(QObject* o, QEvent* e) override;
+
+ private:
+  void show(ViewerWidget* v, int blockId, const QString& port);
+  void show3D(int blockId, const QString& port, const Value& v);
+  void placeMinimap();
+
+  QMainWindow* window_;
+  NetView* canvas_;
+  RunController* runner_;
+  Net* net_ = nullptr;
+  std::vector<ViewerWidget*> viewers_;
+  View3DPanel* view3D_ = nullptr;
+  QDockWidget* view3DDock_ = nullptr;
+  Minimap* minimap_ = nullptr;
+  /// The port each 3D layer shows, by layer key.
+  std::map<QString, std::pair<int, QString>> layers_;
+};
+
+/// True for the data types whose values are shapes drawn on an image (points2d, keypoints,
+/// contours, rects, rotated rects, circles, segments).
+bool isShapesType(const std::string& typeId);
+
+}  // namespace inet::designer
