@@ -12,7 +12,10 @@ set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_designer_gui_tests PRIVATE imagenet_designer_lib Qt6::Test opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inet_set_warnings(inet_designer_gui_tests)
-add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure)
+add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz)
+if(TARGET inet_robot)
+  add_dependencies(inet_designer_gui_tests inet_robot)
+endif()
 
 set(INET_GUI_TESTS
   buildTable4NetWithMouseAndKeyboard
@@ -33,6 +36,7 @@ set(INET_GUI_TESTS
   linkDroppedOnCanvasOffersMatchingBlocks
   groupSelectionIntoSubNet
   enterEditSaveAndComeBack
+  resultsGoToViewersAndThe3DView
   exposeParameterAndSetItOutside
   insertNetAsBlock
   groupingThatCutsAFeedbackLoopIsRefused

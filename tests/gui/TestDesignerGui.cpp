@@ -8,6 +8,7 @@
 #include <QClipboard>
 #include <QComboBox>
 #include <QContextMenuEvent>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -40,6 +41,11 @@
 
 #include "BlockSearchPopup.h"
 #include "MainWindow.h"
+#include "ResultViews.h"
+#include "logicnet/Pose.h"
+#include "view3d/View3DPanel.h"
+#include "view3d/View3DWidget.h"
+#include "view3d/Scene3D.h"
 #include "NetScene.h"
 #include "NetView.h"
 #include "PaletteWidget.h"
@@ -852,6 +858,88 @@ class DesignerGui : public QObject {
   }
   // Sub-nets 1: gray and threshold chosen with the rubber band and grouped; the inner file has
   // them with a Net/Input and two Net/Outputs, the run gives the same pixels, undo the same text.
+  // Port clicks: images to the viewer, 3D values to the 3D view too; after a run every viewer
+  // and every 3D layer shows the new value of its port; a pinned viewer keeps its port and the
+  // next click opens a second viewer beside it.
+  void resultsGoToViewersAndThe3DView() {
+    QTemporaryDir dir;
+    const QByteArray net = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="Robot/LoadRobot" name="robot" x="0" y="300">
+    <param name="path">)" + QByteArray(INET_SOURCE_DIR) + R"(/nets/robots/imagenets-arm.urdf</param>
+  </block>
+  <block id="2" type="Robot/ForwardKinematics" name="kinematics" x="275" y="300">
+    <param name="joints">shoulder_lift=0.6, elbow=0.9</param>
+    <param name="link">gripper_camera</param>
+  </block>
+  <block id="3" type="IO/LoadImage" name="load" x="0" y="0">
+    <param name="path">/usr/share/doc/opencv-doc/examples/data/fruits.jpg</param>
+  </block>
+  <block id="4" type="Color/ConvertColor" name="gray" x="275" y="0"/>
+  <link from="1" out="robot" to="2" in="robot"/>
+  <link from="3" out="image" to="4" in="image"/>
+</inet>
+)";
+    QVERIFY(w_->openFile(writeFile(dir, "results.inet", net), true));
+    key(Qt::Key_F);
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    const Net& n = *w_->net();
+    const int kin = n.blockByName("kinematics")->id(), robot = n.blockByName("robot")->id();
+    const int load = n.blockByName("load")->id(), gray = n.blockByName("gray")->id();
+    ResultViews* r = w_->results();
+    View3DPanel* p3 = r->view3D();
+    QVERIFY(p3->layerKeys().isEmpty());
+
+    // An image port: the viewer only.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(gray, false, "image"));
+    settle();
+    QVERIFY2(w_->viewer()->title().startsWith("gray.image"), qPrintable(w_->viewer()->title()));
+    QVERIFY(p3->layerKeys().isEmpty());
+    // A pose and a robot: the 3D view too, raised; the layers hold the ports' values.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(kin, false, "pose"));
+    settle();
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(robot, false, "robot"));
+    settle();
+    QCOMPARE(p3->layerKeys(), (QStringList{"kinematics.pose", "robot.robot"}));
+    QVERIFY(r->view3DDock()->isVisible());
+    const Pose before = p3->view()->scene().layer("kinematics.pose")->value.get<Pose>();
+    QVERIFY(before.isApprox(n.block(kin)->output("pose").get<Pose>()));
+    // Numbers go to the 3D view only when asked (Shift): the joint values are not a plane.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(kin, false, "joints"));
+    settle();
+    QCOMPARE(p3->layerKeys().size(), 2);
+
+    // A new joint value and a run: the layer follows.
+    QCOMPARE(w_->setParam(kin, "joints", "shoulder_lift=0.2, elbow=0.4"), QString());
+    QVERIFY(run());
+    const Pose after = p3->view()->scene().layer("kinematics.pose")->value.get<Pose>();
+    QVERIFY(after.isApprox(w_->net()->block(kin)->output("pose").get<Pose>()));
+    QVERIFY(!after.isApprox(before));
+
+    // Pinning: the main viewer keeps gray.image; a click elsewhere opens a second viewer.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(gray, false, "image"));
+    settle();
+    w_->viewer()->setPinned(true);
+    QCOMPARE(r->viewers().size(), std::size_t{1});
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(load, false, "image"));
+    settle();
+    QCOMPARE(r->viewers().size(), std::size_t{2});
+    QVERIFY(w_->viewer()->title().startsWith("gray.image"));
+    QVERIFY2(r->viewers()[1]->title().startsWith("load.image"), qPrintable(r->viewers()[1]->title()));
+    QVERIFY(r->viewers()[1]->isVisible());
+    // After a run both still show their own ports, with the new values.
+    QVERIFY(run());
+    QVERIFY(w_->viewer()->title().startsWith("gray.image"));
+    QVERIFY(r->viewers()[1]->title().startsWith("load.image"));
+    QCOMPARE(r->viewers()[1]->image().size(), QSize(512, 480));
+
+    // Another file: the views start empty.
+    QVERIFY(w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
+    QVERIFY(p3->layerKeys().isEmpty());
+    QVERIFY(!w_->viewer()->isPinned());
+  }
+
   void groupSelectionIntoSubNet() {
     QTemporaryDir dir;
     const QString file = writeFile(dir, "chain.inet", chainNet());
