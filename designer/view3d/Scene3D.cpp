@@ -458,7 +458,16 @@ void Scene3D::build(Layer& l) {
     }
   }
   auto grow = [&](float x, float y, float z) { g.bounds.extend(Eigen::Vector3f(x, y, z)); };
-  for (const auto& p : g.points) grow(p.x, p.y, p.z);
+  if (!g.points.empty()) {
+    float lo[3] = {g.points[0].x, g.points[0].y, g.points[0].z}, hi[3] = {lo[0], lo[1], lo[2]};
+    for (const auto& p : g.points) {
+      lo[0] = std::min(lo[0], p.x), hi[0] = std::max(hi[0], p.x);
+      lo[1] = std::min(lo[1], p.y), hi[1] = std::max(hi[1], p.y);
+      lo[2] = std::min(lo[2], p.z), hi[2] = std::max(hi[2], p.z);
+    }
+    grow(lo[0], lo[1], lo[2]);
+    grow(hi[0], hi[1], hi[2]);
+  }
   for (const auto& p : g.lines) grow(p.x, p.y, p.z);
   for (const auto& p : g.triangles) grow(p.x, p.y, p.z);
   for (const auto& p : g.transparent) grow(p.x, p.y, p.z);

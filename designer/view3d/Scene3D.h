@@ -78,7 +78,17 @@ struct Geometry {
   bool hasQuad = false;
   TexturedQuad quad;
   Eigen::AlignedBox3f bounds;  ///< empty when there is nothing to draw
-  void clear() { *this = Geometry(); }
+  /// Empties the geometry, keeping the vectors' memory for the next build (a new result of
+  /// the same size then needs no new allocation).
+  void clear() {
+    points.clear();
+    lines.clear();
+    triangles.clear();
+    transparent.clear();
+    hasQuad = false;
+    quad = TexturedQuad();
+    bounds.setEmpty();
+  }
 };
 
 /// One layer: a value shown in the viewer.

@@ -56,7 +56,8 @@ layout(location = 0) in vec3 pos;
 layout(location = 1) in vec4 col;
 uniform mat4 mvp;
 out vec4 c;
-void main() { gl_Position = mvp * vec4(pos, 1.0); gl_PointSize = 2.0; c = col; })");
+uniform float pointSize;
+void main() { gl_Position = mvp * vec4(pos, 1.0); gl_PointSize = pointSize; c = col; })");
     prog_.addShaderFromSourceCode(QOpenGLShader::Fragment, R"(#version 330 core
 in vec4 c;
 out vec4 frag;
@@ -95,7 +96,7 @@ void main() { frag = c; })");
     count_ = static_cast<int>(verts_.size());
     ctx_.doneCurrent();
   }
-  void frame(const Eigen::Matrix4f& mvp, int count = -1) {
+  void frame(const Eigen::Matrix4f& mvp, int count = -1, float pointSize = 2.0f) {
     ctx_.makeCurrent(&surface_);
     fbo_->bind();
     glViewport(0, 0, kW, kH);
@@ -105,6 +106,7 @@ void main() { frag = c; })");
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     prog_.bind();
     glUniformMatrix4fv(prog_.uniformLocation("mvp"), 1, GL_FALSE, mvp.data());
+    prog_.setUniformValue("pointSize", pointSize);
     glBindVertexArray(vao_);
     glDrawArrays(GL_POINTS, 0, count < 0 ? count_ : std::min(count, count_));
     glFinish();
@@ -124,19 +126,25 @@ void main() { frag = c; })");
 View3DWidget* gView = nullptr;
 Baseline* gBase = nullptr;
 
+/// A frame at rest: range(1) is the point size in pixels.
 void BM_Frame(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const float size = static_cast<float>(state.range(1));
   PointCloud pc = makeCloud(n, 1);
   gView->scene().clear();
   gView->scene().setValue("cloud", Value::make<PointCloud>(type::PointCloud, pc));
+  Style st = gView->scene().layer("cloud")->style;
+  st.pointSize = size;
+  gView->scene().setStyle("cloud", st);
   gView->fitView();
   gView->uploadNow();
   gView->renderNow();
   gBase->upload(pc);
   const Eigen::Matrix4f mvp = gView->camera().projection(kW, kH) * gView->camera().view();
   inet::bench::compare(
-      state, [&] { gView->renderNow(); }, [&] { gBase->frame(mvp); }, static_cast<double>(n));
+      state, [&] { gView->renderNow(); }, [&] { gBase->frame(mvp, -1, size); }, static_cast<double>(n));
   state.counters["points"] = static_cast<double>(n);
+  state.counters["point_size"] = size;
 }
 
 /// A frame while the view moves (orbit, pan, zoom): the cloud thinned to View3DWidget::kMovingBudget
@@ -177,7 +185,7 @@ void BM_Upload(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(n);
 }
 
-BENCHMARK(BM_Frame)->Arg(1000000)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame)->Args({1000000, 1})->Args({1000000, 2})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrameMoving)->Arg(1000000)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Upload)->Arg(1000000)->UseManualTime()->Unit(benchmark::kMillisecond);
 }  // namespace
