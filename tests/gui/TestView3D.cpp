@@ -5,10 +5,13 @@
 #include <QApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QListWidget>
+#include <QMenu>
+#include <QToolButton>
 #include <QImage>
 #include <QSignalSpy>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QWheelEvent>
 #include <cmath>
@@ -136,9 +139,11 @@ Value loadArm() {
   return net.block(id)->output("robot");
 }
 
+/// Where the tests leave their pictures for a person to look at (a folder of the build tree,
+/// overwritten by each run).
 QString tempPath(const QString& name) {
-  static QTemporaryDir dir;
-  dir.setAutoRemove(false);
+  QDir dir(INET_VIEW3D_OUT_DIR);
+  dir.mkpath(".");
   return dir.filePath(name);
 }
 }  // namespace
@@ -651,6 +656,55 @@ class View3DGui : public QObject {
     QVERIFY(panel.view()->scene().bounds().isEmpty());
     panel.removeLayer("a.cloud");
     QVERIFY(panel.layerKeys().isEmpty());
+  }
+
+  void styleEditorsAndCameraMenu() {
+    View3DPanel panel;
+    panel.resize(900, 600);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    const CameraModel cam = testCamera();
+    panel.showValue("dots", cloudValue(testPoints(cam), kColours));
+    panel.showValue("cam", Value::make<CameraModel>(type::Camera, cam));
+    panel.selectLayer("dots");
+    QCOMPARE(panel.selectedLayer(), QString("dots"));
+    auto* size = panel.findChild<QDoubleSpinBox*>("view3d-pointSize");
+    auto* mode = panel.findChild<QComboBox*>("view3d-colorMode");
+    auto* depth = panel.findChild<QDoubleSpinBox*>("view3d-frustumDepth");
+    QVERIFY(size && mode && depth);
+    QVERIFY(size->isVisible() && !depth->isVisible());  // a cloud's editors only
+    size->setValue(6);
+    QCOMPARE(panel.view()->scene().layer("dots")->style.pointSize, 6.0f);
+    mode->setCurrentText("Height");
+    const Layer& dots = *panel.view()->scene().layer("dots");
+    QCOMPARE(dots.style.colorMode, ColorMode::Height);
+    // The highest point now has the colour map's last colour.
+    cv::Mat ramp = (cv::Mat_<uchar>(1, 1) << 255), turbo;
+    cv::applyColorMap(ramp, turbo, cv::COLORMAP_TURBO);
+    auto top = std::max_element(dots.geometry.points.begin(), dots.geometry.points.end(),
+                                [](auto& a, auto& b) { return a.z < b.z; });
+    QCOMPARE(int(top->r), int(turbo.at<cv::Vec3b>(0, 0)[2]));
+    // The camera's editors, and its frustum depth.
+    panel.selectLayer("cam");
+    QVERIFY(depth->isVisible() && !size->isVisible());
+    depth->setValue(0.75);
+    QCOMPARE(panel.view()->scene().layer("cam")->style.frustumDepth, 0.75f);
+    // "From camera" lists the camera layers; choosing one takes its view.
+    auto* button = panel.findChild<QToolButton*>("view3d-from-camera");
+    QVERIFY(button && button->menu());
+    QMetaObject::invokeMethod(button->menu(), "aboutToShow");
+    const QList<QAction*> actions = button->menu()->actions();
+    QCOMPARE(actions.size(), 1);
+    QCOMPARE(actions.front()->text(), QString("cam"));
+    actions.front()->trigger();
+    QVERIFY(panel.view()->camera().fromCamera());
+    // Clicking a point fills the status line.
+    panel.view()->camera().setFromCamera(cam);
+    QTest::qWait(30);
+    QPointF at;
+    QVERIFY(panel.view()->project(testPoints(cam)[2], at));
+    QTest::mouseClick(panel.view(), Qt::LeftButton, {}, at.toPoint());
+    QVERIFY2(panel.statusText().startsWith("dots: x "), qPrintable(panel.statusText()));
   }
 
   void badInputIsRefusedOrDrawnSafely() {

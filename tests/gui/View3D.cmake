@@ -7,7 +7,8 @@ add_executable(inet_view3d_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestView3D.
 set_target_properties(inet_view3d_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_view3d_gui_tests PRIVATE imagenet_designer_lib LogicNetPointCloud Qt6::Test
   opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
-target_compile_definitions(inet_view3d_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(inet_view3d_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INET_VIEW3D_OUT_DIR="${PROJECT_BINARY_DIR}/tests/gui/view3d")
 inet_set_warnings(inet_view3d_gui_tests)
 add_dependencies(inet_view3d_gui_tests inet_io inet_imgproc inet_robot inet_pointcloud inet_stereo)
 
@@ -21,6 +22,7 @@ set(INET_VIEW3D_TESTS
   clickPicksThePoint
   mouseAndStandardViews
   panelKeepsStyleAndFollows
+  styleEditorsAndCameraMenu
   badInputIsRefusedOrDrawnSafely
   robotSceneNetShownWhole)
 foreach(t ${INET_VIEW3D_TESTS})
