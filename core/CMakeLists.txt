@@ -8,6 +8,7 @@ add_library(LogicNet SHARED
   src/Events.cpp
   src/Executor.cpp
   src/FeedbackController.cpp
+  src/Memory.cpp
   src/Net.cpp
   src/NetFile.cpp
   src/Param.cpp

@@ -14,11 +14,13 @@
 #include "view3d/View3DPanel.h"
 #include "view3d/View3DWidget.h"
 #include "ValueWriter.h"
+#include "logicnet/Memory.h"
 #include "logicnet/PluginManager.h"
 
 using namespace inet::designer;
 
 int main(int argc, char** argv) {
+  inet::keepFreedMemory();  // runs reuse their buffers instead of faulting in fresh pages
   QApplication app(argc, argv);
   QApplication::setApplicationName("ImageNet Designer");
   QApplication::setOrganizationName("ImageNets");

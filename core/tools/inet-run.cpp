@@ -14,6 +14,7 @@
 
 #include "ValueWriter.h"
 #include "logicnet/Executor.h"
+#include "logicnet/Memory.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/Session.h"
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
   // First of all: a SIGINT while the plug-ins load must cancel the run too, not be lost.
   std::signal(SIGINT, onSigint);
   std::signal(SIGTERM, onSigint);
+  inet::keepFreedMemory();  // passes reuse their buffers instead of faulting in fresh pages
   Args a;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {

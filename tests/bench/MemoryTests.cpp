@@ -8,7 +8,12 @@
 #include <iostream>
 #include <new>
 
+#include <sys/resource.h>
+
+#include <thread>
+
 #include "logicnet/Executor.h"
+#include "logicnet/Memory.h"
 #include "logicnet/Net.h"
 #include "logicnet/PluginManager.h"
 
@@ -83,4 +88,43 @@ int main(int argc, char** argv) {
   if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
   PluginManager::loadGlobalOnce();
   return RUN_ALL_TESTS();
+}
+
+namespace {
+long minorFaults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+/// On a thread of its own (as a block on an executor thread): an 8 MiB buffer is written and
+/// freed, then another one of the same size is written; returns the page faults of the second.
+long faultsOfTheSecondBuffer() {
+  long faults = 0;
+  std::thread t([&] {
+    const std::size_t n = 8u << 20;
+    // volatile: the compiler must not drop the writes to memory that is freed afterwards
+    volatile char* a = static_cast<volatile char*>(std::malloc(n));
+    for (std::size_t i = 0; i < n; i += 4096) a[i] = 1;
+    std::free(const_cast<char*>(a));
+    long before = minorFaults();
+    volatile char* b = static_cast<volatile char*>(std::malloc(n));
+    for (std::size_t i = 0; i < n; i += 4096) b[i] = 2;
+    faults = minorFaults() - before;
+    std::free(const_cast<char*>(b));
+  });
+  t.join();
+  return faults;
+}
+}  // namespace
+
+// With keepFreedMemory() a buffer freed on a thread is reused there: the next one of the same
+// size costs no fresh pages (2048 page faults of some 10 us each on a virtual machine otherwise).
+TEST(Memory, KeepFreedMemoryReusesFreedBuffersWithoutPageFaults) {
+  const long before = faultsOfTheSecondBuffer();
+  std::cout << "page faults of a second 8 MiB buffer with the allocator's defaults: " << before << "\n";
+  ASSERT_TRUE(inet::keepFreedMemory());
+  faultsOfTheSecondBuffer();  // the thread's heap grows to its size once
+  const long after = faultsOfTheSecondBuffer();
+  std::cout << "with keepFreedMemory(): " << after << "\n";
+  EXPECT_LT(after, 64) << "the freed buffer was not reused";
 }

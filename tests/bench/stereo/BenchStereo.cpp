@@ -17,6 +17,7 @@
 
 #include "Compare.h"
 #include "logicnet/BlockRegistry.h"
+#include "logicnet/Memory.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/PointCloud.h"
@@ -202,6 +203,18 @@ BENCHMARK(StereoNetFiles)->Name("StereoNet/files")->UseManualTime()->Unit(benchm
 BENCHMARK(StereoNetMemory)->Name("StereoNet/memory")->UseManualTime()->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
+  // As inet-run and the Designer do (both sides of every comparison run in this process);
+  // --default-malloc keeps glibc's defaults, to see what they cost.
+  bool defaultMalloc = false;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--default-malloc") {
+      defaultMalloc = true;
+      for (int k = i; k + 1 < argc; ++k) argv[k] = argv[k + 1];
+      --argc;
+      break;
+    }
+  if (!defaultMalloc) inet::keepFreedMemory();
+  std::cout << "allocator: " << (defaultMalloc ? "glibc defaults" : "keepFreedMemory()") << "\n";
   if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
   inet::PluginManager::loadGlobalOnce();
   if (!inet::BlockRegistry::global().find("Stereo/BlockMatching")) {
