@@ -14,6 +14,9 @@ namespace inet::designer {
 namespace {
 constexpr double kPortRadius = 5.5;
 constexpr double kHeader = 22;
+/// Below this zoom (scene units per pixel above 2.5) text is unreadable: blocks are drawn as
+/// their boxes and status badge only, ports not at all (a redraw of 500 blocks stays in a frame).
+constexpr double kDetailZoom = 0.4;
 constexpr double kRow = 18;
 
 QColor categoryColour(const std::string& category) {
@@ -54,6 +57,7 @@ PortItem::PortItem(BlockItem* block, bool input, int index, const PortSpec& spec
 QRectF PortItem::boundingRect() const { return {-kPortRadius - 2, -kPortRadius - 2, 2 * kPortRadius + 4, 2 * kPortRadius + 4}; }
 
 void PortItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
+  if (QStyleOptionGraphicsItem::levelOfDetailFromTransform(p->worldTransform()) < kDetailZoom) return;
   p->setRenderHint(QPainter::Antialiasing);
   QColor c = NetScene::typeColour(type_);
   QPen pen(highlight_ > 0 ? QColor("#ffffff") : QColor("#202020"), highlight_ > 0 ? 2.5 : 1);
@@ -103,9 +107,17 @@ BlockItem::BlockItem(const Block& block, bool hasFeedback)
 QRectF BlockItem::boundingRect() const { return {-8, -4, width_ + 16, height_ + 8}; }
 
 void BlockItem::paint(QPainter* p, const QStyleOptionGraphicsItem* opt, QWidget*) {
-  p->setRenderHint(QPainter::Antialiasing);
   QRectF body(0, 0, width_, height_);
   bool selected = opt->state & QStyle::State_Selected;
+  if (QStyleOptionGraphicsItem::levelOfDetailFromTransform(p->worldTransform()) < kDetailZoom) {
+    p->setPen(selected ? QPen(QColor("#ffd54f"), 0) : Qt::NoPen);
+    p->setBrush(QColor("#2b2b2b"));
+    p->drawRect(body);
+    p->fillRect(QRectF(0, 0, width_, kHeader), designerOnly_ ? colour_.darker(140) : colour_);
+    p->fillRect(QRectF(width_ - 18, 4, 14, 14), statusColour(status_));
+    return;
+  }
+  p->setRenderHint(QPainter::Antialiasing);
   p->setPen(QPen(selected ? QColor("#ffd54f") : QColor("#101010"), selected ? 2.5 : 1));
   p->setBrush(QColor("#2b2b2b"));
   p->drawRoundedRect(body, 6, 6);
