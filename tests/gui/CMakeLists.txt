@@ -55,3 +55,7 @@ file(CHMOD ${INET_GUI_TEST_DIR}/runtime PERMISSIONS OWNER_READ OWNER_WRITE OWNER
 include(${PROJECT_SOURCE_DIR}/tests/gui/View3D.cmake OPTIONAL)
 # The 2D viewer's and the minimap's tests (their own executable).
 include(${PROJECT_SOURCE_DIR}/tests/gui/Viewer2D.cmake OPTIONAL)
+# Feedback loops over several blocks edited in the property dock (their own executable).
+include(${PROJECT_SOURCE_DIR}/tests/gui/DesignerFeedback.cmake OPTIONAL)
+# The event log dock's tests (their own executable).
+include(${PROJECT_SOURCE_DIR}/tests/gui/EventLog.cmake OPTIONAL)
