@@ -173,6 +173,7 @@ EventLogWidget::EventLogWidget(QWidget* parent) : QWidget(parent) {
     if (QTableWidgetItem* b = table_->item(row, 2)) emit blockActivated(b->data(Qt::UserRole).toInt());
   });
   connect(table_->horizontalHeader(), &QHeaderView::sectionClicked, this, [this](int column) {
+    flush();
     sortAscending_ = column == sortColumn_ ? !sortAscending_ : true;
     sortColumn_ = column;
     const Qt::SortOrder order = sortAscending_ ? Qt::AscendingOrder : Qt::DescendingOrder;
@@ -203,46 +204,90 @@ void EventLogWidget::append(int level, int blockId, const QString& block, const 
   ++entry.count;
   if (newBlock) addBlockChoice(blockId);
 
-  auto* time = new LogItem(QTime::currentTime().toString(QStringLiteral("hh:mm:ss.zzz")));
-  time->setData(kSortKey, ++sequence_);
-  auto* lv = new LogItem(QString::fromLatin1(toString(static_cast<LogLevel>(level))));
-  lv->setData(kSortKey, level);
-  auto* b = new LogItem(block.isEmpty() ? (blockId < 0 ? QString() : QStringLiteral("#%1").arg(blockId)) : block);
-  b->setData(Qt::UserRole, blockId);
-  auto* msg = new LogItem(text);
-  if (level >= static_cast<int>(LogLevel::Warning)) {
-    const QColor c = level == static_cast<int>(LogLevel::Error) ? kErrorColour : kWarningColour;
-    for (QTableWidgetItem* i : {static_cast<QTableWidgetItem*>(time), static_cast<QTableWidgetItem*>(lv),
-                                static_cast<QTableWidgetItem*>(b), static_cast<QTableWidgetItem*>(msg)})
-      i->setForeground(c);
-  }
-
-  // In arrival order the row goes to the end; sorted by another column, to its place (after
-  // the rows that compare equal, as the stable sort of a header click puts them).
-  int row = table_->rowCount();
-  if (sortColumn_ != 0 || !sortAscending_) {
-    QTableWidgetItem* key = sortColumn_ == 0 ? time : sortColumn_ == 1 ? lv : sortColumn_ == 2 ? b : msg;
-    int lo = 0, hi = row;
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      const QTableWidgetItem* there = table_->item(mid, sortColumn_);
-      const bool before = sortAscending_ ? (*key < *there) : (*there < *key);
-      if (before) hi = mid;
-      else lo = mid + 1;
-    }
-    row = lo;
-  }
-  table_->insertRow(row);
-  table_->setItem(row, 0, time);
-  table_->setItem(row, 1, lv);
-  table_->setItem(row, 2, b);
-  table_->setItem(row, 3, msg);
-  arrival_.push_back(time);
-  if (!accepts(row)) table_->setRowHidden(row, true);
-  // Over the cap: the oldest rows go, a hundredth of the cap at a time.
-  if (table_->rowCount() > maxRows_) dropOldest(table_->rowCount() - maxRows_ + std::max(1, maxRows_ / 100) - 1);
   updateDiagram();
-  if (sortColumn_ == 0 && sortAscending_) scheduleScroll();
+
+  Row row{{}, level, blockId, block.isEmpty() ? (blockId < 0 ? QString() : QStringLiteral("#%1").arg(blockId)) : block, text,
+          ++sequence_};
+  row.time = QTime::currentTime().toString(QStringLiteral("hh:mm:ss.zzz"));
+  // With no row hidden and this one shown, the row is added now. Otherwise it waits for the
+  // next turn of the event loop with the others that come meanwhile: the table spends time in
+  // proportion to its hidden rows on every insertion, so a burst is inserted in one go.
+  if (pending_.empty() && hiddenRows_ == 0 && accepts(level, blockId, row.block, text)) {
+    pending_.push_back(std::move(row));
+    flush();
+    return;
+  }
+  pending_.push_back(std::move(row));
+  if (!flushScheduled_) {
+    flushScheduled_ = true;
+    QTimer::singleShot(0, this, [this] { flush(); });
+  }
+}
+
+std::array<QTableWidgetItem*, 4> EventLogWidget::itemsOf(const Row& m) {
+  auto* time = new LogItem(m.time);
+  time->setData(kSortKey, m.sequence);
+  auto* lv = new LogItem(QString::fromLatin1(toString(static_cast<LogLevel>(m.level))));
+  lv->setData(kSortKey, m.level);
+  auto* b = new LogItem(m.block);
+  b->setData(Qt::UserRole, m.blockId);
+  auto* msg = new LogItem(m.text);
+  std::array<QTableWidgetItem*, 4> items{time, lv, b, msg};
+  if (m.level >= static_cast<int>(LogLevel::Warning)) {
+    const QColor c = m.level == static_cast<int>(LogLevel::Error) ? kErrorColour : kWarningColour;
+    for (QTableWidgetItem* i : items) i->setForeground(c);
+  }
+  return items;
+}
+
+void EventLogWidget::flush() {
+  flushScheduled_ = false;
+  if (pending_.empty()) return;
+  const bool inArrivalOrder = sortColumn_ == 0 && sortAscending_;
+  if (inArrivalOrder) {
+    // At the end, all in one insertion.
+    const int first = table_->rowCount();
+    table_->model()->insertRows(first, static_cast<int>(pending_.size()));
+    for (std::size_t k = 0; k < pending_.size(); ++k) {
+      const int r = first + static_cast<int>(k);
+      const auto items = itemsOf(pending_[k]);
+      for (int c = 0; c < 4; ++c) table_->setItem(r, c, items[static_cast<std::size_t>(c)]);
+      arrival_.push_back(items[0]);
+      if (!accepts(r)) {
+        table_->setRowHidden(r, true);
+        ++hiddenRows_;
+      }
+    }
+  } else {
+    // Sorted by another column: each row to its place (after the rows that compare equal, as
+    // the stable sort of a header click puts them).
+    for (const Row& m : pending_) {
+      const auto items = itemsOf(m);
+      const QTableWidgetItem* key = items[static_cast<std::size_t>(sortColumn_)];
+      int lo = 0, hi = table_->rowCount();
+      while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        const QTableWidgetItem* there = table_->item(mid, sortColumn_);
+        const bool before = sortAscending_ ? (*key < *there) : (*there < *key);
+        if (before) hi = mid;
+        else lo = mid + 1;
+      }
+      table_->insertRow(lo);
+      for (int c = 0; c < 4; ++c) table_->setItem(lo, c, items[static_cast<std::size_t>(c)]);
+      arrival_.push_back(items[0]);
+      if (!accepts(lo)) {
+        table_->setRowHidden(lo, true);
+        ++hiddenRows_;
+      }
+    }
+  }
+  pending_.clear();
+  // Over the cap: the oldest rows go, a hundredth of the cap at a time.
+  if (table_->rowCount() > maxRows_) {
+    dropOldest(table_->rowCount() - maxRows_ + std::max(1, maxRows_ / 100) - 1);
+    updateDiagram();
+  }
+  if (inArrivalOrder) scheduleScroll();
 }
 
 void EventLogWidget::dropOldest(int n) {
@@ -255,6 +300,7 @@ void EventLogWidget::dropOldest(int n) {
     const int row = inArrivalOrder ? k : table_->row(oldest);
     const int level = table_->item(row, 1)->data(kSortKey).toInt();
     const int id = table_->item(row, 2)->data(Qt::UserRole).toInt();
+    if (table_->isRowHidden(row)) --hiddenRows_;
     --counts_[static_cast<std::size_t>(level)];
     auto it = blocks_.find(id);
     if (it != blocks_.end() && --it->count == 0) emptied.push_back(id);
@@ -269,7 +315,9 @@ void EventLogWidget::dropOldest(int n) {
 }
 
 void EventLogWidget::clear() {
+  pending_.clear();
   table_->setRowCount(0);
+  hiddenRows_ = 0;
   arrival_.clear();
   counts_ = {};
   const int keep = blockFilter();
@@ -300,6 +348,7 @@ void EventLogWidget::removeBlockChoice(int blockId) {
 }
 
 void EventLogWidget::setMaxRows(int n) {
+  flush();
   maxRows_ = std::max(1, n);
   if (table_->rowCount() > maxRows_) {
     dropOldest(table_->rowCount() - maxRows_);
@@ -328,26 +377,32 @@ int EventLogWidget::blockFilter() const { return block_->currentData().toInt(); 
 
 void EventLogWidget::setTextFilter(const QString& text) { text_->setText(text); }
 
-bool EventLogWidget::accepts(int row) const {
+bool EventLogWidget::accepts(int level, int blockId, const QString& block, const QString& text) const {
   const int minimum = levelFilter() == All                 ? static_cast<int>(LogLevel::Debug)
                       : levelFilter() == InfoAndAbove      ? static_cast<int>(LogLevel::Info)
                       : levelFilter() == WarningsAndErrors ? static_cast<int>(LogLevel::Warning)
                                                            : static_cast<int>(LogLevel::Error);
-  if (table_->item(row, 1)->data(kSortKey).toInt() < minimum) return false;
+  if (level < minimum) return false;
   const int wanted = blockFilter();
-  const QTableWidgetItem* b = table_->item(row, 2);
-  if (wanted != allBlocks && b->data(Qt::UserRole).toInt() != wanted) return false;
-  if (!textFilter_.isEmpty() && !table_->item(row, 3)->text().contains(textFilter_, Qt::CaseInsensitive) &&
-      !b->text().contains(textFilter_, Qt::CaseInsensitive))
+  if (wanted != allBlocks && blockId != wanted) return false;
+  if (!textFilter_.isEmpty() && !text.contains(textFilter_, Qt::CaseInsensitive) && !block.contains(textFilter_, Qt::CaseInsensitive))
     return false;
   return true;
 }
 
+bool EventLogWidget::accepts(int row) const {
+  const QTableWidgetItem* b = table_->item(row, 2);
+  return accepts(table_->item(row, 1)->data(kSortKey).toInt(), b->data(Qt::UserRole).toInt(), b->text(), table_->item(row, 3)->text());
+}
+
 void EventLogWidget::applyFilters() {
+  flush();
   table_->setUpdatesEnabled(false);
+  hiddenRows_ = 0;
   for (int r = 0; r < table_->rowCount(); ++r) {
     const bool hide = !accepts(r);
     if (table_->isRowHidden(r) != hide) table_->setRowHidden(r, hide);
+    hiddenRows_ += hide ? 1 : 0;
   }
   table_->setUpdatesEnabled(true);
 }

@@ -71,10 +71,16 @@ class EventLogWidget : public QWidget {
 
   /// Adds a message. `level` is an inet::LogLevel (Debug 0, Info 1, Warning 2, Error 3; other
   /// values are clamped to that range), `blockId` -1 for the whole net; `block` is the block's
-  /// name (when empty, "#id" is shown).
+  /// name (when empty, "#id" is shown). The counters and the diagram count it at once. Its row
+  /// is added at once too while no row is hidden and the filters show it; otherwise (a filter
+  /// hides rows) it is added at the next turn of the event loop together with the messages that
+  /// arrive meanwhile, or by flush(): the table spends time in proportion to its hidden rows on
+  /// every insertion, so a burst is inserted in one go.
   void append(int level, int blockId, const QString& block, const QString& text);
   /// Removes every row and zeroes the counters.
   void clear();
+  /// Adds the rows of the messages that wait for the next turn of the event loop (see append()).
+  void flush();
 
   /// The table (columns Time, Level, Block, Message; column 2 has the block id in Qt::UserRole).
   QTableWidget* table() const { return table_; }
@@ -100,7 +106,7 @@ class EventLogWidget : public QWidget {
   void setMaxRows(int n);
   int maxRows() const { return maxRows_; }
 
-  /// The number of messages of a level in the table (hidden or not).
+  /// The number of messages of a level in the log (hidden or not, and those still waiting).
   long long count(int level) const;
   /// The number of messages of a block in the table.
   long long blockCount(int blockId) const;
@@ -122,7 +128,17 @@ class EventLogWidget : public QWidget {
     QString name;
     long long count = 0;
   };
+  struct Row {
+    QString time;
+    int level;
+    int blockId;
+    QString block;  ///< as shown in the Block column
+    QString text;
+    long long sequence;
+  };
   bool accepts(int row) const;
+  bool accepts(int level, int blockId, const QString& block, const QString& text) const;
+  static std::array<QTableWidgetItem*, 4> itemsOf(const Row& m);
   void applyFilters();
   void dropOldest(int n);
   void addBlockChoice(int blockId);
@@ -140,6 +156,9 @@ class EventLogWidget : public QWidget {
   QHash<int, BlockEntry> blocks_;
   /// The Time items in arrival order, to find the oldest row when sorted by another column.
   std::deque<QTableWidgetItem*> arrival_;
+  std::vector<Row> pending_;
+  int hiddenRows_ = 0;
+  bool flushScheduled_ = false;
   long long sequence_ = 0;
   int maxRows_ = 50000;
   int sortColumn_ = 0;

@@ -112,6 +112,12 @@ class EventLogGui : public QObject {
     log.setLevelFilter(EventLogWidget::ErrorsOnly);
     log.append(1, 2, "Blobs", "later info");
     log.append(3, 2, "Blobs", "later error");
+    // With rows hidden, new rows wait for the next turn of the event loop (counted at once).
+    QCOMPARE(log.count(3), static_cast<long long>(std::count_if(ms.begin(), ms.end(), [](const Message& m) { return m.level == 3; })) + 1);
+    QCOMPARE(log.table()->rowCount(), 400);
+    QApplication::processEvents();
+    QCOMPARE(log.table()->rowCount(), 402);
+    QCOMPARE(log.table()->item(401, 3)->text(), QString("later error"));
     QVERIFY(log.table()->isRowHidden(400));
     QVERIFY(!log.table()->isRowHidden(401));
     QCOMPARE(log.levelFilterBox()->currentText(), QString("Errors only"));
@@ -364,8 +370,10 @@ class EventLogGui : public QObject {
     QTableWidget* t = log.table();
     for (std::size_t i = 0; i < ms.size(); ++i) {
       log.append(ms[i].level, ms[i].blockId, ms[i].block, ms[i].text);
+      if (i % 97 == 0) QApplication::processEvents();  // bursts of 97 messages
       QVERIFY(t->rowCount() <= 1000);
     }
+    log.flush();
     // Dropped 10 at a time: between 991 and 1000 rows, the newest ones, in order.
     const int rows = t->rowCount();
     QVERIFY2(rows >= 991, qPrintable(QString::number(rows)));
@@ -487,6 +495,8 @@ class EventLogGui : public QObject {
     QCOMPARE(log.blockFilter(), 2);
     log.append(1, 2, "Blobs", "after");
     log.append(1, 3, "Measure", "after");
+    log.flush();
+    QCOMPARE(log.table()->rowCount(), 2);
     QCOMPARE(shownRows(log.table()), 1);
     QCOMPARE(log.count(1), 2LL);
     QCOMPARE(log.blockFilterBox()->count(), 3);
@@ -564,31 +574,41 @@ class EventLogGui : public QObject {
     timer.restart();
     feed(log, first);
     const double cappedMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
-    QCOMPARE(log.table()->rowCount(), 10000);
-    QCOMPARE(log.table()->item(0, 3)->text(), first.front().text);
+    // Dropped 100 at a time: 9901..10000 rows, the newest.
+    QVERIFY(log.table()->rowCount() >= 9901 && log.table()->rowCount() <= 10000);
+    QCOMPARE(log.table()->item(0, 3)->text(), first[static_cast<std::size_t>(10000 - log.table()->rowCount())].text);
     log.setLevelFilter(EventLogWidget::ErrorsOnly);
     const auto more = mix(10000, 17);
     timer.restart();
     feed(log, more);
+    log.flush();
     const double cappedFilteredMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
-    QCOMPARE(log.table()->rowCount(), 10000);
+    const int rows = log.table()->rowCount();
+    QVERIFY(rows >= 9901 && rows <= 10000);
     long long errors = 0;
-    for (const Message& m : more) errors += m.level == 3 ? 1 : 0;
+    for (std::size_t i = 10000 - static_cast<std::size_t>(rows); i < more.size(); ++i) errors += more[i].level == 3 ? 1 : 0;
     QCOMPARE(log.count(3), errors);
     QCOMPARE(shownRows(log.table()), static_cast<int>(errors));
-    QCOMPARE(log.table()->item(0, 3)->text(), more.front().text);
+    QCOMPARE(log.table()->item(0, 3)->text(), more[static_cast<std::size_t>(10000 - rows)].text);
     timer.restart();
     log.clear();
     const double clearMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     // 10 000 into an empty log with that filter on (no cap reached).
     log.setMaxRows(50000);
     timer.restart();
-    feed(log, more);
+    for (std::size_t i = 0; i < more.size(); ++i) {
+      log.append(more[i].level, more[i].blockId, more[i].block, more[i].text);
+      if (i % 100 == 99) QApplication::processEvents();  // bursts of 100 messages
+    }
+    log.flush();
     const double filteredMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
-    QCOMPARE(shownRows(log.table()), static_cast<int>(errors));
+    const long long allErrors = std::count_if(more.begin(), more.end(), [](const Message& m) { return m.level == 3; });
+    QCOMPARE(log.table()->rowCount(), 10000);
+    QCOMPARE(log.count(3), allErrors);
+    QCOMPARE(shownRows(log.table()), static_cast<int>(allErrors));
     qInfo("10000 appends %.1f ms (%.1f with the repaint), filter %.1f ms, unfilter %.1f ms, "
           "10000 appends at the cap %.1f ms, with a filter %.1f ms, clear %.1f ms, "
-          "10000 appends with a filter %.1f ms",
+          "10000 appends with a filter in bursts of 100 %.1f ms",
           appendMs, withPaintMs, filterMs, unfilterMs, cappedMs, cappedFilteredMs, clearMs, filteredMs);
   }
 };
