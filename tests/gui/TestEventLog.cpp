@@ -5,8 +5,10 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QHeaderView>
+#include <QHelpEvent>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -14,7 +16,9 @@
 #include <QTableWidget>
 #include <QTest>
 #include <QTime>
+#include <QToolTip>
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <random>
@@ -81,6 +85,14 @@ int pixelsNear(const QImage& img, const QRect& r, const QColor& want, int tol) {
                : 0;
     }
   return n;
+}
+
+/// A picture of the widget in INET_GUI_SCREENSHOT_DIR, when that is set.
+void shot(QWidget* w, const QString& name) {
+  const char* dir = std::getenv("INET_GUI_SCREENSHOT_DIR");
+  if (!dir || !*dir) return;
+  QDir().mkpath(dir);
+  w->grab().save(QString(dir) + "/" + name + ".png");
 }
 
 }  // namespace
@@ -190,6 +202,8 @@ class EventLogGui : public QObject {
     }));
     QVERIFY(want > 0);
     QCOMPARE(shownRows(log.table()), want);
+    QApplication::processEvents();
+    shot(&log, "eventlog-filtered");
     for (int r = 0; r < 500; ++r) {
       const Message& m = ms[static_cast<std::size_t>(r)];
       QCOMPARE(log.table()->isRowHidden(r), !(m.level >= 2 && m.blockId == 1 && has(m, "frame")));
@@ -237,6 +251,16 @@ class EventLogGui : public QObject {
       at = here;
     }
     QCOMPARE(static_cast<int>(tip.count("<br>")), 6);  // the heading and five blocks
+    // The diagram shows that text as its tooltip.
+    log.resize(900, 300);
+    log.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&log));
+    const QPoint at2(log.diagram()->width() / 2, log.diagram()->height() / 2);
+    QHelpEvent help(QEvent::ToolTip, at2, log.diagram()->mapToGlobal(at2));
+    QApplication::sendEvent(log.diagram(), &help);
+    QTRY_VERIFY(QToolTip::isVisible());
+    QCOMPARE(QToolTip::text(), tip);
+    QToolTip::hideText();
   }
 
   void diagramBarsAreProportional() {
@@ -294,6 +318,7 @@ class EventLogGui : public QObject {
     const auto ms = mix(60, 3);
     feed(log, ms);
     QApplication::processEvents();  // the scroll to the newest row
+    shot(&log, "eventlog");
     QSignalSpy spy(&log, &EventLogWidget::blockActivated);
     for (int r : {0, 7, 23, 41, 59}) {
       QTableWidgetItem* it = log.table()->item(r, 3);
