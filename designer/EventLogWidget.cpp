@@ -106,7 +106,7 @@ void LogCountDiagram::paintEvent(QPaintEvent*) {
 
 bool LogCountDiagram::event(QEvent* e) {
   if (e->type() == QEvent::ToolTip && tipSource_) {
-    QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(), tipSource_(tipOwner_), this);
+    QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(), tipSource_(), this);
     return true;
   }
   return QWidget::event(e);
@@ -132,7 +132,7 @@ EventLogWidget::EventLogWidget(QWidget* parent) : QWidget(parent) {
   clearButton_ = new QPushButton(tr("Clear"));
   clearButton_->setToolTip(tr("Remove every message from the log"));
   diagram_ = new LogCountDiagram;
-  diagram_->setTooltipSource(this, [](const void* self) { return static_cast<const EventLogWidget*>(self)->countsTooltip(); });
+  diagram_->setTooltipSource([this] { return countsTooltip(); });
 
   auto* bar = new QHBoxLayout;
   bar->setContentsMargins(0, 0, 0, 0);

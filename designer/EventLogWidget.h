@@ -7,6 +7,7 @@
 #include <QWidget>
 #include <array>
 #include <deque>
+#include <functional>
 #include <vector>
 
 class QComboBox;
@@ -35,12 +36,8 @@ class LogCountDiagram : public QWidget {
   int fullHeight() const;
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override { return sizeHint(); }
-  /// The text of the tooltip, made when the tooltip is asked for.
-  using TooltipSource = QString (*)(const void*);
-  void setTooltipSource(const void* owner, TooltipSource source) {
-    tipOwner_ = owner;
-    tipSource_ = source;
-  }
+  /// Makes the text of the tooltip when it is asked for (rich text).
+  void setTooltipSource(std::function<QString()> source) { tipSource_ = std::move(source); }
   /// The bar colours: info, warning, error.
   static QColor colour(int bar);
 
@@ -51,8 +48,7 @@ class LogCountDiagram : public QWidget {
  private:
   QRect barArea(int bar) const;
   std::array<long long, 3> counts_{};
-  const void* tipOwner_ = nullptr;
-  TooltipSource tipSource_ = nullptr;
+  std::function<QString()> tipSource_;
 };
 
 /// The event log: a table with the columns Time (hh:mm:ss.zzz, stamped on arrival), Level,

@@ -216,6 +216,10 @@ class EventLogGui : public QObject {
     log.setLevelFilter(EventLogWidget::All);
     log.setBlockFilter(EventLogWidget::allBlocks);
     QCOMPARE(shownRows(log.table()), 500);
+    // No row hidden any more: a new message gets its row at once again.
+    log.append(2, 3, "Measure", "right away");
+    QCOMPARE(log.table()->rowCount(), 501);
+    QCOMPARE(log.table()->item(500, 3)->text(), QString("right away"));
   }
 
   void countersAndTooltipEqualTheMessages() {
