@@ -164,6 +164,7 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
     scene_->setStatus(id, static_cast<BlockStatus>(s), ns);
   });
   connect(runner_, &RunController::finished, this, [this] { onRunFinished(); });
+  connect(runner_, &RunController::continuousEnded, this, [this] { onContinuousEnded(); });
   connect(runner_, &RunController::logEvent, this, &MainWindow::appendLog);
   connect(&undoGroup_, &QUndoGroup::cleanChanged, this, [this] { updateTitle(); });
   connect(scene_, &NetScene::blockDoubleClicked, this, [this](int id) {
@@ -366,11 +367,28 @@ void MainWindow::buildMenus() {
   connect(overview, &QAction::toggled, results_->minimap(), &QWidget::setVisible);
   viewMenu->addAction(results_->view3DDock()->toggleViewAction());
   viewMenu->addAction(tr("New &viewer"), this, [this] { results_->addViewer(); });
+  viewMenu->addSeparator();
+  thumbnailsAction_ = viewMenu->addAction(tr("Block &thumbnails"));
+  thumbnailsAction_->setCheckable(true);
+  thumbnailsAction_->setStatusTip(tr("Show a small picture of each block's image output under its ports, made after each run"));
+  thumbnailsAction_->setChecked(QSettings("ImageNets", "Designer").value("thumbnails", false).toBool());
+  scene_->setThumbnails(thumbnailsAction_->isChecked());
+  connect(thumbnailsAction_, &QAction::toggled, this, [this](bool on) {
+    QSettings("ImageNets", "Designer").setValue("thumbnails", on);
+    scene_->setThumbnails(on);
+    if (on && !runner_->isRunning()) updateThumbnails();
+  });
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   runAction_ = run->addAction(tr("&Run"), QKeySequence(Qt::Key_F5), this, [this] { runNet(); });
   stopAction_ = run->addAction(tr("&Stop"), QKeySequence(Qt::SHIFT | Qt::Key_F5), this, [this] { stopNet(); });
   stopAction_->setEnabled(false);
+  continuousAction_ = run->addAction(tr("Run &continuously"));
+  continuousAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_F5));
+  continuousAction_->setCheckable(true);
+  continuousAction_->setToolTip(tr("Run pass after pass (a video frame by frame) until Stop, a failure or the end of the stream"));
+  continuousAction_->setStatusTip(continuousAction_->toolTip());
+  connect(continuousAction_, &QAction::toggled, this, [this](bool on) { runContinuously(on); });
 
   QMenu* demos = menuBar()->addMenu(tr("&Demos"));
   QDir d(demoDirectory());
@@ -391,6 +409,7 @@ void MainWindow::buildMenus() {
   QToolBar* tb = addToolBar(tr("Run"));
   tb->setObjectName("RunToolBar");
   tb->addAction(runAction_);
+  tb->addAction(continuousAction_);
   tb->addAction(stopAction_);
   live_ = new QCheckBox(tr("Live"));
   live_->setToolTip(tr("Re-run the blocks a parameter change affects as soon as you change it"));
@@ -547,6 +566,10 @@ bool MainWindow::edit(const QString& what, int mergeId, const std::function<void
     statusBar()->showMessage(tr("Stop the run before editing the net"), 5000);
     return false;
   }
+  if (runner_->isContinuous() && !paramEdit_) {
+    statusBar()->showMessage(tr("Stop the continuous run before changing the net (parameters can be changed while it runs)"), 5000);
+    return false;
+  }
   std::string before = saveNetToString(*net_);
   try {
     change();
@@ -592,14 +615,30 @@ QString MainWindow::link(const Link& l) {
 QString MainWindow::setParam(int blockId, const QString& param, const QString& value) {
   Block* b = net_->block(blockId);
   if (!b) return tr("no such block");
+  if (runner_->isContinuous() && runner_->isRunning()) {
+    // A pass is reading the net: the edit waits for its end (checked now, applied then).
+    const std::vector<ParamSpec>& specs = b->params();
+    auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == param.toStdString(); });
+    if (spec == specs.end()) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
+    std::string error;
+    std::optional<ParamValue> v = spec->parse(value.toStdString(), error);
+    if (v) error = spec->check(*v);
+    if (!error.empty()) return QString::fromStdString(b->name() + "." + spec->name + ": " + error + "; allowed: " + spec->rangeText());
+    queued_.push_back({blockId, param, value});
+    statusBar()->showMessage(tr("%1.%2 = %3 from the next pass on").arg(QString::fromStdString(b->name()), param, value), 3000);
+    return {};
+  }
   QString why;
+  paramEdit_ = true;
   try {
     edit(tr("Set %1.%2").arg(QString::fromStdString(b->name()), param), 1000 + blockId,
          [&] { b->setParamText(param.toStdString(), value.toStdString()); });
   } catch (const std::exception& e) {
     why = QString::fromStdString(e.what());
   }
-  if (why.isEmpty() && live_ && live_->isChecked()) runNet();
+  paramEdit_ = false;
+  // Live: the blocks the change affects run again (a continuous run does that with its next pass).
+  if (why.isEmpty() && live_ && live_->isChecked() && !runner_->isContinuous()) runNet();
   return why;
 }
 
@@ -805,7 +844,7 @@ void MainWindow::showPort(int blockId, const QString& port, bool in3D) {
 }
 
 void MainWindow::runNet() {
-  if (runner_->isRunning()) return;
+  if (runner_->isRunning() || runner_->isContinuous()) return;
   scene_->clearStatus();
   runAction_->setEnabled(false);
   stopAction_->setEnabled(true);
@@ -813,11 +852,88 @@ void MainWindow::runNet() {
   runner_->run();
 }
 
-void MainWindow::stopNet() { runner_->stop(); }
+void MainWindow::stopNet() {
+  if (runner_->isContinuous()) endedHow_ = tr("stopped");
+  runner_->stop();
+}
+
+bool MainWindow::hasStreamSource() const {
+  for (int id : net_->blockIds())
+    if (net_->block(id)->info().has(Stream)) return true;
+  return false;
+}
+
+void MainWindow::runContinuously(bool on) {
+  if (!on) {
+    if (runner_->isContinuous()) stopNet();
+    return;
+  }
+  if (runner_->isContinuous()) return;
+  if (runner_->isRunning()) {  // a single pass is going on
+    QSignalBlocker block(continuousAction_);
+    continuousAction_->setChecked(false);
+    statusBar()->showMessage(tr("Wait for the pass to end (or stop it) before running continuously"), 5000);
+    return;
+  }
+  // A net without a stream source gives the same result every pass until a parameter changes:
+  // at most 50 passes a second then, so that it does not keep a core busy for nothing.
+  runner_->setMinimumPeriod(hasStreamSource() ? 0 : 20);
+  endedHow_.clear();
+  queued_.clear();
+  scene_->clearStatus();
+  runAction_->setEnabled(false);
+  stopAction_->setEnabled(true);
+  {
+    QSignalBlocker block(continuousAction_);
+    continuousAction_->setChecked(true);
+  }
+  undoGroup_.setActiveStack(nullptr);  // undo and redo replace the net: not while it runs
+  statusBar()->showMessage(tr("Running continuously..."));
+  runner_->startContinuous();
+}
+
+void MainWindow::applyQueuedEdits() {
+  std::vector<QueuedEdit> edits;
+  edits.swap(queued_);
+  for (const QueuedEdit& e : edits) {
+    QString why = setParam(e.block, e.param, e.value);
+    if (!why.isEmpty()) statusBar()->showMessage(why, 8000);
+  }
+}
+
+void MainWindow::onContinuousEnded() {
+  {
+    QSignalBlocker block(continuousAction_);
+    continuousAction_->setChecked(false);
+  }
+  if (!runner_->isRunning()) {
+    runAction_->setEnabled(true);
+    stopAction_->setEnabled(false);
+  }
+  undoGroup_.setActiveStack(undo_.get());
+  applyQueuedEdits();  // edits made during the last pass
+  const RunResult& r = runner_->lastResult();
+  const int n = runner_->passes();
+  QString how = endedHow_;
+  if (how.isEmpty()) {
+    if (r.endOfStream && r.status == RunStatus::Done)
+      how = tr("end of stream");
+    else if (r.status == RunStatus::Failed && !r.failures.empty()) {
+      const Block* b = net_->block(r.failures.front().blockId);
+      how = tr("failed in '%1'").arg(b ? QString::fromStdString(b->name()) : QString::number(r.failures.front().blockId));
+    } else
+      how = toString(r.status);
+  }
+  endedHow_.clear();
+  statusBar()->showMessage(tr("Continuous run: %1 after %2 (%3 passes/s)")
+                               .arg(how, n == 1 ? tr("1 pass") : tr("%1 passes").arg(n))
+                               .arg(runner_->passesPerSecond(), 0, 'f', 1));
+}
 
 void MainWindow::onRunFinished() {
-  runAction_->setEnabled(true);
-  stopAction_->setEnabled(false);
+  const bool continuous = runner_->isContinuous();
+  runAction_->setEnabled(!continuous);
+  stopAction_->setEnabled(continuous);
   const RunResult& r = runner_->lastResult();
   for (const Problem& p : r.problems) appendLog(static_cast<int>(LogLevel::Error), p.blockId, {}, QString::fromStdString(p.text));
   for (const auto& f : r.feedback) {
@@ -833,11 +949,17 @@ void MainWindow::onRunFinished() {
   } else if (runner_->executor()) {
     for (int id : net_->blockIds()) scene_->setStatus(id, runner_->executor()->status(id), runner_->executor()->duration(id).count());
   }
-  statusBar()->showMessage(tr("Run %1: %2 blocks ran in %3 ms")
-                               .arg(toString(r.status))
-                               .arg(r.blocksRun)
-                               .arg(static_cast<double>(r.duration.count()) / 1e6, 0, 'f', 1),
-                           10000);
+  if (continuous)
+    statusBar()->showMessage(tr("Running continuously: %1 passes, %2 passes/s, last pass %3 ms")
+                                 .arg(runner_->passes())
+                                 .arg(runner_->passesPerSecond(), 0, 'f', 1)
+                                 .arg(static_cast<double>(r.duration.count()) / 1e6, 0, 'f', 1));
+  else
+    statusBar()->showMessage(tr("Run %1: %2 blocks ran in %3 ms")
+                                 .arg(toString(r.status))
+                                 .arg(r.blocksRun)
+                                 .arg(static_cast<double>(r.duration.count()) / 1e6, 0, 'f', 1),
+                             10000);
   if (!viewerBlock_) {
     // Nothing chosen yet: show the last block whose first output is an image, the net's result.
     const std::vector<int> ids = net_->blockIds();
@@ -850,6 +972,8 @@ void MainWindow::onRunFinished() {
     }
   }
   results_->refresh();  // every viewer and 3D layer shows the new value of its port
+  updateThumbnails();
+  if (continuous) applyQueuedEdits();  // between two passes: the next one uses them
   // Feedback loops leave their parameters at the chosen values: show them.
   if (!r.feedback.empty()) {
     std::vector<int> ids = scene_->selectedBlocks();
@@ -857,6 +981,19 @@ void MainWindow::onRunFinished() {
     props_->setBlock(ids.size() == 1 ? net_->block(ids.front()) : nullptr);
   }
   emit runFinished();
+}
+
+void MainWindow::updateThumbnails() {
+  if (!scene_->thumbnails()) return;
+  for (int id : net_->blockIds()) {
+    const Block* b = net_->block(id);
+    cv::Mat m;
+    if (!b->outputs().empty()) {
+      const Value& v = b->outputValues()[0];
+      if (!v.empty() && std::string(v.type()) == type::Image) m = v.get<cv::Mat>();
+    }
+    scene_->setThumbnail(id, m.empty() ? QImage() : makeThumbnail(m));
+  }
 }
 
 void MainWindow::appendLog(int level, int blockId, const QString& block, const QString& text) {

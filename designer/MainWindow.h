@@ -143,9 +143,19 @@ class MainWindow : public QMainWindow {
   /// others are kept for a later start); "Discard" removes them all.
   void offerRestore();
 
+  // ---- Running ----
+  /// Run > Run continuously (Ctrl+F5), checkable: on starts pass after pass, off stops.
+  QAction* runContinuouslyAction() const { return continuousAction_; }
+  /// View > Block thumbnails, checkable (setting "thumbnails", off by default).
+  QAction* thumbnailsAction() const { return thumbnailsAction_; }
+  /// Parameter edits made during a pass of a continuous run, applied when it ends.
+  int queuedEdits() const { return static_cast<int>(queued_.size()); }
+
  public slots:
   void runNet();
   void stopNet();
+  /// Starts (true) or stops (false) running continuously; see RunController::startContinuous().
+  void runContinuously(bool on);
 
  signals:
   void runFinished();
@@ -168,6 +178,13 @@ class MainWindow : public QMainWindow {
   void addRecent(const QString& path);
   void refreshRecent();
   void onRunFinished();
+  void onContinuousEnded();
+  /// Applies the parameter edits queued during the pass that just ended.
+  void applyQueuedEdits();
+  /// True when a block of the net shown has the Stream flag (a video, a camera).
+  bool hasStreamSource() const;
+  /// Makes the blocks' thumbnails from their outputs (when thumbnails are on).
+  void updateThumbnails();
   void appendLog(int level, int blockId, const QString& block, const QString& text);
   /// Replaces the edited net by `n` (the runner, the scene and the docks follow).
   void setNetShown(std::unique_ptr<Net> n);
@@ -215,6 +232,15 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QAction* runAction_ = nullptr;
   QAction* stopAction_ = nullptr;
+  QAction* continuousAction_ = nullptr;
+  QAction* thumbnailsAction_ = nullptr;
+  struct QueuedEdit {
+    int block;
+    QString param, value;
+  };
+  std::vector<QueuedEdit> queued_;
+  bool paramEdit_ = false;  // inside setParam(): the one edit a continuous run allows
+  QString endedHow_;        // why the continuous run ended, for the status bar
   QCheckBox* live_ = nullptr;
   int viewerBlock_ = 0;
   QString viewerPort_;

@@ -7,6 +7,11 @@
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "ViewerWidget.h"
 #include "logicnet/Types.h"
 
 namespace inet::designer {
@@ -43,6 +48,18 @@ QColor statusColour(BlockStatus s) {
 
 QColor NetScene::typeColour(const std::string& typeId) {
   return QColor(QString::fromStdString(TypeRegistry::instance().info(typeId).color));
+}
+
+QImage makeThumbnail(const cv::Mat& m) {
+  if (m.empty() || m.dims != 2 || m.cols <= 0 || m.rows <= 0) return {};
+  const double scale = std::min({1.0, static_cast<double>(kThumbnailWidth) / m.cols, static_cast<double>(kThumbnailHeight) / m.rows});
+  const cv::Size size(std::max(1, static_cast<int>(std::lround(m.cols * scale))), std::max(1, static_cast<int>(std::lround(m.rows * scale))));
+  cv::Mat small;
+  if (size == m.size())
+    small = m;
+  else
+    cv::resize(m, small, size, 0, 0, cv::INTER_AREA);
+  return toQImage(small);
 }
 
 // ---- PortItem ------------------------------------------------------------------------------
@@ -91,7 +108,7 @@ BlockItem::BlockItem(const Block& block, bool hasFeedback)
   std::vector<PortSpec> outs = block.outputs();
   if (hasFeedback) outs.push_back({HistoryOutput, type::Matrix, "The feedback loop's history"});
   std::size_t rows = std::max(ins.size(), outs.size());
-  height_ = kHeader + 8 + static_cast<double>(std::max<std::size_t>(rows, 1)) * kRow + 14;
+  height_ = bodyHeight_ = kHeader + 8 + static_cast<double>(std::max<std::size_t>(rows, 1)) * kRow + 14;
   for (std::size_t i = 0; i < ins.size(); ++i) {
     auto* pi = new PortItem(this, true, static_cast<int>(i), ins[i]);
     pi->setPos(0, kHeader + 8 + (static_cast<double>(i) + 0.5) * kRow);
@@ -102,6 +119,21 @@ BlockItem::BlockItem(const Block& block, bool hasFeedback)
     po->setPos(width_, kHeader + 8 + (static_cast<double>(i) + 0.5) * kRow);
     ports_.push_back(po);
   }
+}
+
+QRectF BlockItem::thumbnailRect() const {
+  if (thumbnail_.isNull()) return {};
+  // Centred under the ports, above the footer line.
+  const double top = bodyHeight_ - 14 + 2;
+  return {(width_ - thumbnail_.width()) / 2.0, top, static_cast<double>(thumbnail_.width()), static_cast<double>(thumbnail_.height())};
+}
+
+void BlockItem::setThumbnail(const QImage& image) {
+  const double h = image.isNull() ? bodyHeight_ : bodyHeight_ + image.height() + 6;
+  if (h != height_) prepareGeometryChange();
+  thumbnail_ = image;
+  height_ = h;
+  update();
 }
 
 QRectF BlockItem::boundingRect() const { return {-8, -4, width_ + 16, height_ + 8}; }
@@ -146,6 +178,13 @@ void BlockItem::paint(QPainter* p, const QStyleOptionGraphicsItem* opt, QWidget*
                                : QRectF(width_ / 2 - 10, at.y() - kRow / 2, width_ / 2, kRow);
     p->drawText(r, Qt::AlignVCenter | (port->isInput() ? Qt::AlignLeft : Qt::AlignRight),
                 QString::fromStdString(port->name()));
+  }
+  if (!thumbnail_.isNull()) {
+    const QRectF r = thumbnailRect();
+    p->drawImage(r, thumbnail_);
+    p->setPen(QPen(QColor("#101010"), 1));
+    p->setBrush(Qt::NoBrush);
+    p->drawRect(r);
   }
   p->setPen(QColor("#9e9e9e"));
   QString foot = type_;
@@ -212,6 +251,7 @@ void NetScene::setNet(const Net* net) {
   links_.clear();
   blocks_.clear();
   clear();
+  if (net != net_) thumbs_.clear();  // another net: its pictures are not this one's
   net_ = net;
   if (!net_) return;
   for (int id : net_->blockIds()) {
@@ -220,6 +260,7 @@ void NetScene::setNet(const Net* net) {
     item->setPos(x, y);
     addItem(item);
     blocks_[id] = item;
+    if (auto t = thumbs_.find(id); t != thumbs_.end()) item->setThumbnail(t->second);
   }
   drawLinks();
 }
@@ -254,6 +295,22 @@ void NetScene::setStatus(int id, BlockStatus s, qint64 ns) {
 
 void NetScene::clearStatus() {
   for (auto& [id, b] : blocks_) b->setStatus(BlockStatus::Idle, 0);
+}
+
+void NetScene::setThumbnails(bool on) {
+  thumbnails_ = on;
+  if (on) return;
+  thumbs_.clear();
+  for (auto& [id, b] : blocks_) b->setThumbnail({});
+}
+
+void NetScene::setThumbnail(int id, const QImage& image) {
+  if (!thumbnails_) return;
+  if (image.isNull())
+    thumbs_.erase(id);
+  else
+    thumbs_[id] = image;
+  if (BlockItem* b = blockItem(id)) b->setThumbnail(image);
 }
 
 void NetScene::drawLinks() {

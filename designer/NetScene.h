@@ -4,14 +4,26 @@
 
 #include <QGraphicsItem>
 #include <QGraphicsScene>
+#include <QImage>
 #include <map>
 
 #include "logicnet/Events.h"
 #include "logicnet/Net.h"
 
+namespace cv {
+class Mat;
+}
+
 namespace inet::designer {
 
 class BlockItem;
+
+/// The largest size of a block's thumbnail, in pixels (the aspect ratio is kept).
+constexpr int kThumbnailWidth = 96, kThumbnailHeight = 72;
+/// A block's thumbnail of image `m`: shrunk with cv::resize (INTER_AREA) to fit in
+/// kThumbnailWidth x kThumbnailHeight (never enlarged), then converted as the viewer converts
+/// images (toQImage). Null for an empty image.
+QImage makeThumbnail(const cv::Mat& m);
 
 /// One port of a block on the canvas.
 class PortItem : public QGraphicsItem {
@@ -55,6 +67,11 @@ class BlockItem : public QGraphicsItem {
   QPointF badgeCentre() const;
   PortItem* port(bool input, const std::string& name) const;
   const std::vector<PortItem*>& ports() const { return ports_; }
+  /// The picture under the ports (null: none); the block grows to make room for it.
+  void setThumbnail(const QImage& image);
+  const QImage& thumbnail() const { return thumbnail_; }
+  /// Where the thumbnail is drawn, in item coordinates (empty without one).
+  QRectF thumbnailRect() const;
 
  protected:
   QVariant itemChange(GraphicsItemChange change, const QVariant& value) override;
@@ -68,6 +85,8 @@ class BlockItem : public QGraphicsItem {
   QColor colour_;
   bool designerOnly_;
   double width_ = 190, height_ = 60;
+  double bodyHeight_ = 60;  // without the thumbnail
+  QImage thumbnail_;
   std::vector<PortItem*> ports_;
   BlockStatus status_ = BlockStatus::Idle;
   qint64 ns_ = 0;
@@ -87,6 +106,12 @@ class NetScene : public QGraphicsScene {
   std::vector<int> selectedBlocks() const;
   void setStatus(int id, BlockStatus s, qint64 ns);
   void clearStatus();
+  /// Thumbnails on blocks: off removes them (the blocks get their size back).
+  void setThumbnails(bool on);
+  bool thumbnails() const { return thumbnails_; }
+  /// Gives block `id` the thumbnail `image` (null: none). Ignored while thumbnails are off.
+  /// Kept when the items are rebuilt after an edit.
+  void setThumbnail(int id, const QImage& image);
   /// Starts dragging a new link from `port`.
   void beginLink(PortItem* port);
   /// The colour of a data type's ports and links.
@@ -116,6 +141,8 @@ class NetScene : public QGraphicsScene {
   const Net* net_ = nullptr;
   std::map<int, BlockItem*> blocks_;
   std::vector<QGraphicsPathItem*> links_;
+  bool thumbnails_ = false;
+  std::map<int, QImage> thumbs_;  // by block id, while thumbnails are on
   PortItem* dragFrom_ = nullptr;
   QGraphicsPathItem* dragLine_ = nullptr;
 };

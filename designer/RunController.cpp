@@ -1,6 +1,8 @@
 #include "RunController.h"
 
+#include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
 
 namespace inet::designer {
 
@@ -23,7 +25,18 @@ class RunController::Observer : public ExecutionObserver {
 RunController::RunController(QObject* parent) : QObject(parent), observer_(std::make_unique<Observer>(this)) {
   connect(&watcher_, &QFutureWatcher<RunResult>::finished, this, [this] {
     last_ = watcher_.result();
+    if (last_.status != RunStatus::Cancelled) ++passes_;
+    const bool again = continuous_ && last_.status == RunStatus::Done && !last_.endOfStream;
+    if (!again) continuous_ = false;
     emit finished();
+    if (again && continuous_) {
+      // Through the event loop: the viewers repaint and input is handled between two passes.
+      const qint64 wait = std::max<qint64>(0, passStarted_ + minPeriodMs_ - clock_.elapsed());
+      QTimer::singleShot(static_cast<int>(wait), this, [this] { nextPass(); });
+    } else if (!again && wasContinuous_) {
+      wasContinuous_ = false;
+      emit continuousEnded();
+    }
   });
   log_.subscribe([this](const Event& e) {
     QMetaObject::invokeMethod(this, "logEvent", Qt::QueuedConnection, Q_ARG(int, static_cast<int>(e.level)),
@@ -33,12 +46,14 @@ RunController::RunController(QObject* parent) : QObject(parent), observer_(std::
 }
 
 RunController::~RunController() {
+  wasContinuous_ = false;
   stop();
   watcher_.waitForFinished();
 }
 
 void RunController::setNet(Net* net) {
   if (isRunning()) return;
+  continuous_ = false;  // a continuous run ends with the net it ran (continuousEnded() follows)
   net_ = net;
   executor_.reset();
   if (net_) {
@@ -54,12 +69,47 @@ bool RunController::isRunning() const { return watcher_.isRunning(); }
 
 void RunController::run() {
   if (!executor_ || isRunning()) return;
+  if (!continuous_) passes_ = 0;
+  if (!clock_.isValid()) clock_.start();
+  passStarted_ = clock_.elapsed();
   emit started();
   Executor* ex = executor_.get();
   watcher_.setFuture(QtConcurrent::run([ex] { return ex->run(); }));
 }
 
+void RunController::startContinuous() {
+  if (!executor_ || isRunning()) return;
+  passes_ = 0;
+  continuous_ = true;
+  wasContinuous_ = true;
+  clock_.start();
+  run();
+}
+
+void RunController::nextPass() {
+  if (!continuous_) {  // stopped between two passes
+    if (wasContinuous_) {
+      wasContinuous_ = false;
+      emit continuousEnded();
+    }
+    return;
+  }
+  if (!executor_) {
+    continuous_ = wasContinuous_ = false;
+    emit continuousEnded();
+    return;
+  }
+  run();
+}
+
+double RunController::passesPerSecond() const {
+  if (!clock_.isValid() || passes_ == 0) return 0;
+  const double s = static_cast<double>(clock_.nsecsElapsed()) / 1e9;
+  return s > 0 ? passes_ / s : 0;
+}
+
 void RunController::stop() {
+  continuous_ = false;
   if (executor_) executor_->cancel();
 }
 

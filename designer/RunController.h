@@ -1,6 +1,7 @@
 #pragma once
 // Runs the net on the core executor off the GUI thread and reports block status back to it.
 
+#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QObject>
 #include <memory>
@@ -26,15 +27,33 @@ class RunController : public QObject {
   Executor* executor() { return executor_.get(); }
   const RunResult& lastResult() const { return last_; }
 
+  /// Running continuously: pass after pass, the next one started from the GUI thread's event
+  /// loop once the last one has finished (and finished() was handled), until stop(), a pass
+  /// that does not end Done, or the end of a stream.
+  bool isContinuous() const { return continuous_; }
+  /// Passes finished (not cancelled) since startContinuous() (or since the last single run()).
+  int passes() const { return passes_; }
+  /// Passes per second since startContinuous() (0 before the first pass has finished).
+  double passesPerSecond() const;
+  /// The shortest time between the starts of two continuous passes, in milliseconds (0: none,
+  /// the next pass starts as soon as the last one ended). For nets without a stream source.
+  void setMinimumPeriod(int ms) { minPeriodMs_ = ms; }
+  int minimumPeriod() const { return minPeriodMs_; }
+
  public slots:
   /// Starts one pass (incremental: only dirty blocks run). Ignored while running.
   void run();
+  /// Starts running continuously (see isContinuous()). Ignored while running.
+  void startContinuous();
+  /// Ends a continuous run (the pass going on is cancelled) or cancels the single pass.
   void stop();
 
  signals:
   void started();
   void blockStatus(int blockId, int status, qint64 nanoseconds);
   void finished();
+  /// A continuous run ended (after the finished() of its last pass).
+  void continuousEnded();
   void logEvent(int level, int blockId, QString block, QString text);
 
  private:
@@ -45,6 +64,13 @@ class RunController : public QObject {
   std::unique_ptr<Executor> executor_;
   QFutureWatcher<RunResult> watcher_;
   RunResult last_;
+  bool continuous_ = false;
+  bool wasContinuous_ = false;  // continuousEnded() is still to come
+  int passes_ = 0;
+  int minPeriodMs_ = 0;
+  QElapsedTimer clock_;     // since startContinuous()
+  qint64 passStarted_ = 0;  // clock_ at the start of the last pass, ms
+  void nextPass();
 };
 
 }  // namespace inet::designer

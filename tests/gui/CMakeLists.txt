@@ -9,7 +9,7 @@ set(INET_GUI_TEST_DIR ${PROJECT_BINARY_DIR}/tests/gui)
 
 add_executable(inet_designer_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerGui.cpp)
 set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(inet_designer_gui_tests PRIVATE imagenet_designer_lib Qt6::Test opencv_imgproc opencv_imgcodecs)
+target_link_libraries(inet_designer_gui_tests PRIVATE imagenet_designer_lib Qt6::Test opencv_imgproc opencv_imgcodecs opencv_videoio)
 target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inet_set_warnings(inet_designer_gui_tests)
 add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz)
@@ -41,7 +41,10 @@ set(INET_GUI_TESTS
   insertNetAsBlock
   groupingThatCutsAFeedbackLoopIsRefused
   autosaveWrittenAndRestored
-  portRemovedInsideDropsItsOuterLink)
+  portRemovedInsideDropsItsOuterLink
+  runContinuouslyFollowsTheVideo
+  runContinuouslyEndsWithTheStream
+  blockThumbnails)
 foreach(t ${INET_GUI_TESTS})
   add_test(NAME Gui.Designer.${t}
     COMMAND ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh $<TARGET_FILE:inet_designer_gui_tests> ${t})

@@ -24,6 +24,7 @@
 #include <QMessageBox>
 #include <QAbstractButton>
 #include <QRegularExpression>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -35,9 +36,11 @@
 #include <QTreeWidgetItemIterator>
 #include <QUndoStack>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "BlockSearchPopup.h"
 #include "MainWindow.h"
@@ -63,6 +66,17 @@ using namespace inet::designer;
 
 namespace {
 const QString kFruits = "/usr/share/doc/opencv-doc/examples/data/fruits.jpg";
+const QString kVideo = "/usr/share/doc/opencv-doc/examples/data/vtest.avi";
+
+/// Rows of `img` (RGB888) that differ from the 8-bit RGB `rgb` (-1 when the sizes differ).
+int differingRows(const QImage& img, const cv::Mat& rgb) {
+  if (img.format() != QImage::Format_RGB888 || img.width() != rgb.cols || img.height() != rgb.rows || rgb.type() != CV_8UC3)
+    return -1;
+  int n = 0;
+  for (int r = 0; r < rgb.rows; ++r)
+    n += std::memcmp(img.constScanLine(r), rgb.ptr(r), static_cast<std::size_t>(rgb.cols) * 3) != 0;
+  return n;
+}
 
 /// Ids of `net` that are not in `before`.
 std::vector<int> newIds(const Net& net, const std::vector<int>& before) {
@@ -229,6 +243,27 @@ class DesignerGui : public QObject {
 )";
   }
 
+  /// video -> gray -> threshold(97), and video -> a Test/Sleep of `sleepMs` (each pass lasts that long).
+  static QByteArray videoNet(int sleepMs) {
+    return R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="IO/VideoFile" name="video" x="0" y="0">
+    <param name="path">)" + kVideo.toUtf8() + R"(</param>
+  </block>
+  <block id="2" type="Color/ConvertColor" name="gray" x="275" y="0"/>
+  <block id="3" type="Segmentation/Threshold" name="threshold" x="550" y="0">
+    <param name="value">97</param>
+  </block>
+  <block id="4" type="Test/Sleep" name="sleep" x="275" y="260">
+    <param name="ms">)" + QByteArray::number(sleepMs) + R"(</param>
+  </block>
+  <link from="1" out="image" to="2" in="image"/>
+  <link from="2" out="image" to="3" in="image"/>
+  <link from="1" out="image" to="4" in="in"/>
+</inet>
+)";
+  }
+
   /// The only block of `type` in the net shown (0 when there is none or more than one).
   int onlyBlock(const std::string& type) const {
     int found = 0, n = 0;
@@ -286,6 +321,7 @@ class DesignerGui : public QObject {
   }
 
   void init() {
+    QSettings("ImageNets", "Designer").remove("thumbnails");  // the default: off
     w_ = std::make_unique<MainWindow>();
     w_->show();
     QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
@@ -507,6 +543,250 @@ class DesignerGui : public QObject {
     QVERIFY(ms >= 1450);
     QVERIFY(ticks > 50);
     QVERIFY2(worst < 50'000'000, "the event loop stalled for 50 ms or more");
+  }
+
+  // Run continuously (Ctrl+F5) on a video: pass after pass, each pass the next frame as
+  // cv::VideoCapture reads it, in the viewer pixel for pixel; a parameter edit made during a
+  // pass applies from a later pass on; structural edits are refused; Stop (Shift+F5) ends it;
+  // the event loop keeps ticking.
+  void runContinuouslyFollowsTheVideo() {
+    QVERIFY(QFile::exists(kVideo));
+    QTemporaryDir dir;
+    QVERIFY(w_->openFile(writeFile(dir, "video.inet", videoNet(40)), true));
+    key(Qt::Key_F);
+    const Net& n = *w_->net();
+    const int video = n.blockByName("video")->id(), thr = n.blockByName("threshold")->id();
+    w_->showPort(video, "image");
+    w_->viewer()->setPinned(true);  // selecting a block later must not change what it shows
+    QAction* cont = w_->runContinuouslyAction();
+    QVERIFY(cont && cont->isCheckable() && !cont->isChecked());
+    QCOMPARE(cont->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_F5));
+
+    struct Pass {
+      std::int64_t index;
+      QImage shown;
+      cv::Mat mask;
+      double value;  // threshold.value when the pass started
+    };
+    std::vector<Pass> passes;
+    double valueAtStart = -1;
+    QMetaObject::Connection c1 = connect(w_->runner(), &RunController::started, this,
+                                         [&] { valueAtStart = n.block(thr)->param<double>("value"); });
+    QMetaObject::Connection c2 = connect(w_.get(), &MainWindow::runFinished, this, [&] {
+      if (w_->runner()->lastResult().status != RunStatus::Done) return;
+      passes.push_back({n.block(video)->output("index").get<std::int64_t>(), w_->viewer()->image().copy(),
+                        imageAt(thr, "image"), valueAtStart});
+    });
+    // The event loop's gaps while only the run goes on (not while the test clicks and types).
+    QElapsedTimer clock;
+    qint64 last = 0, worst = 0;
+    int ticks = 0;
+    bool measuring = false;
+    QTimer timer;
+    timer.setTimerType(Qt::PreciseTimer);
+    connect(&timer, &QTimer::timeout, this, [&] {
+      qint64 now = clock.nsecsElapsed();
+      if (measuring) {
+        worst = std::max(worst, now - last);
+        ++ticks;
+      }
+      last = now;
+    });
+    QSignalSpy ended(w_->runner(), &RunController::continuousEnded);
+    clock.start();
+    timer.start(10);
+    QTest::keyClick(w_.get(), Qt::Key_F5, Qt::ControlModifier);
+    QVERIFY(cont->isChecked());
+    QVERIFY(w_->runner()->isContinuous());
+    // From the third pass on: the video is open, the viewer has laid out its first picture.
+    QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= 2, 20000);
+    measuring = true;
+    QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= 8, 20000);
+    measuring = false;
+    QVERIFY2(status().contains("passes/s"), qPrintable(status()));
+    // A structural edit is refused while it runs.
+    clickBlock(thr);
+    QSignalSpy messages(w_->statusBar(), &QStatusBar::messageChanged);
+    key(Qt::Key_Delete);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(4));
+    bool refused = false;  // the next pass's figures soon replace the message
+    for (const QList<QVariant>& m : messages) refused = refused || m.at(0).toString().startsWith("Stop the");
+    QVERIFY2(refused, "no message that the edit was refused");
+    // A parameter edit during a pass waits for its end.
+    QTRY_VERIFY_WITH_TIMEOUT(w_->runner()->isRunning(), 5000);
+    const std::size_t editedDuring = passes.size();  // the index of this pass: it and those before use 97
+    QCOMPARE(w_->setParam(thr, "value", "200"), QString());
+    QCOMPARE(w_->queuedEdits(), 1);
+    QCOMPARE(n.block(thr)->param<double>("value"), 97.0);
+    // A value out of range is refused at once.
+    QVERIFY(!w_->setParam(thr, "value", "300").isEmpty());
+    QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= editedDuring + 1, 20000);
+    measuring = true;
+    QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= editedDuring + 8, 20000);
+    measuring = false;
+    QCOMPARE(w_->queuedEdits(), 0);
+    QCOMPARE(n.block(thr)->param<double>("value"), 200.0);
+    QCOMPARE(w_->undoStack()->text(w_->undoStack()->index() - 1), QString("Set threshold.value"));
+    // Stop.
+    QTest::keyClick(w_.get(), Qt::Key_F5, Qt::ShiftModifier);
+    QVERIFY(ended.wait(10000) || ended.size() == 1);
+    timer.stop();
+    const std::size_t stoppedAt = passes.size();
+    settle(300);
+    QCOMPARE(passes.size(), stoppedAt);
+    QVERIFY(!w_->runner()->isRunning());
+    QVERIFY(!w_->runner()->isContinuous());
+    QVERIFY(!cont->isChecked());
+    QVERIFY2(status().contains(QString("stopped after %1 passes").arg(stoppedAt)), qPrintable(status()));
+    QCOMPARE(w_->runner()->passes(), static_cast<int>(stoppedAt));  // the pass cancelled does not count
+    qInfo("%s; %d ticks of 10 ms while it ran, largest gap of the event loop %.1f ms", qPrintable(status()), ticks,
+          static_cast<double>(worst) / 1e6);
+    disconnect(c1);
+    disconnect(c2);
+
+    // Every pass: the next frame, shown as OpenCV reads it; the mask of the level of its pass.
+    cv::VideoCapture cap(kVideo.toStdString(), cv::CAP_FFMPEG);
+    QVERIFY(cap.isOpened());
+    int changed = 0, at200 = 0;
+    for (std::size_t k = 0; k < passes.size(); ++k) {
+      const Pass& p = passes[k];
+      QCOMPARE(p.index, static_cast<std::int64_t>(k));
+      cv::Mat frame, rgb, gray, ref;
+      QVERIFY(cap.read(frame));
+      cv::cvtColor(frame, rgb, cv::COLOR_BGR2RGB);
+      QCOMPARE(differingRows(p.shown, rgb), 0);
+      cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+      cv::threshold(gray, ref, p.value, 255, cv::THRESH_BINARY);
+      QCOMPARE(differing(p.mask, ref), 0);
+      QCOMPARE(p.value, k <= editedDuring ? 97.0 : 200.0);
+      at200 += p.value == 200.0;
+      if (k > 0) changed += p.shown != passes[k - 1].shown;
+    }
+    qInfo("%zu passes, %d with the new level, the picture changed %d times", passes.size(), at200, changed);
+    QVERIFY(at200 >= 3);
+    QCOMPARE(changed, static_cast<int>(passes.size()) - 1);
+    QVERIFY(ticks > 20);
+    QVERIFY2(worst < 50'000'000, "the event loop stalled for 50 ms or more");
+    // Editing works again.
+    QVERIFY(w_->undoStack()->canUndo());
+    QVERIFY(w_->scene()->blockItem(thr));
+  }
+
+  // The end of the stream ends a continuous run by itself, and so does a failure (naming the block).
+  void runContinuouslyEndsWithTheStream() {
+    QTemporaryDir dir;
+    const QByteArray frames = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="Test/Frames" name="frames" x="0" y="0">
+    <param name="width">64</param>
+    <param name="height">48</param>
+    <param name="count">5</param>
+  </block>
+  <block id="2" type="Measure/CountNonZero" name="count" x="275" y="0"/>
+  <link from="1" out="image" to="2" in="image"/>
+</inet>
+)";
+    QVERIFY(w_->openFile(writeFile(dir, "frames.inet", frames), true));
+    QSignalSpy passes(w_.get(), &MainWindow::runFinished);
+    QSignalSpy ended(w_->runner(), &RunController::continuousEnded);
+    w_->runContinuouslyAction()->trigger();
+    QVERIFY(ended.wait(20000));
+    QCOMPARE(passes.size(), 5);
+    QCOMPARE(w_->runner()->passes(), 5);
+    QVERIFY(w_->runner()->lastResult().endOfStream);
+    QVERIFY2(status().startsWith("Continuous run: end of stream after 5 passes"), qPrintable(status()));
+    QVERIFY(!w_->runContinuouslyAction()->isChecked());
+    settle(200);
+    QCOMPARE(passes.size(), 5);
+
+    // A failing block ends it after its first pass; the status bar and the event log name it.
+    const QByteArray failing = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="IO/LoadImage" name="load" x="0" y="0">
+    <param name="path">/no/such/folder/missing.png</param>
+  </block>
+</inet>
+)";
+    QVERIFY(w_->openFile(writeFile(dir, "failing.inet", failing), true));
+    passes.clear();
+    ended.clear();
+    const int logRows = w_->logTable()->rowCount();
+    QTest::keyClick(w_.get(), Qt::Key_F5, Qt::ControlModifier);
+    QVERIFY(ended.wait(20000));
+    QCOMPARE(passes.size(), 1);
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Failed);
+    QVERIFY2(status().startsWith("Continuous run: failed in 'load' after 1 pass"), qPrintable(status()));
+    bool logged = false;
+    for (int r = logRows; r < w_->logTable()->rowCount(); ++r)
+      logged = logged || (w_->logTable()->item(r, 3)->text().contains("missing.png") && w_->logTable()->item(r, 2)->data(Qt::UserRole).toInt() == 1);
+    QVERIFY2(logged, "no error naming the block in the event log");
+    QVERIFY(!w_->runContinuouslyAction()->isChecked());
+  }
+
+  // View > Block thumbnails: after a run, each block whose first output is an image shows it
+  // shrunk (INTER_AREA) under its ports, and is taller; off again, the blocks are as before.
+  void blockThumbnails() {
+    QTemporaryDir dir;
+    QVERIFY(w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
+    key(Qt::Key_F);
+    const Net& n = *w_->net();
+    const int load = n.blockByName("load")->id(), thr = n.blockByName("threshold")->id(), count = n.blockByName("count")->id();
+    QAction* thumbs = w_->thumbnailsAction();
+    QVERIFY(thumbs && thumbs->isCheckable() && !thumbs->isChecked());
+    auto height = [&](int id) { return w_->scene()->blockItem(id)->boundingRect().height(); };
+    const double hLoad = height(load), hThr = height(thr), hCount = height(count);
+    QVERIFY(run());
+    QVERIFY(w_->scene()->blockItem(thr)->thumbnail().isNull());  // off by default
+    thumbs->trigger();
+    QVERIFY(QSettings("ImageNets", "Designer").value("thumbnails").toBool());
+    QVERIFY(run());
+    cv::Mat gray, mask, small, colour;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, mask, 97, 255, cv::THRESH_BINARY);
+    // 512 x 480 fits 96 x 72 at 0.15: 77 x 72.
+    cv::resize(mask, small, cv::Size(77, 72), 0, 0, cv::INTER_AREA);
+    cv::cvtColor(small, colour, cv::COLOR_GRAY2RGB);
+    const QImage t = w_->scene()->blockItem(thr)->thumbnail();
+    QCOMPARE(t.size(), QSize(77, 72));
+    QCOMPARE(differingRows(t.convertToFormat(QImage::Format_RGB888), colour), 0);
+    cv::resize(cv::imread(kFruits.toStdString()), small, cv::Size(77, 72), 0, 0, cv::INTER_AREA);
+    cv::cvtColor(small, colour, cv::COLOR_BGR2RGB);
+    QCOMPARE(differingRows(w_->scene()->blockItem(load)->thumbnail().convertToFormat(QImage::Format_RGB888), colour), 0);
+    QVERIFY(w_->scene()->blockItem(count)->thumbnail().isNull());  // a number, no picture
+    QCOMPARE(height(thr), hThr + 72 + 6);
+    QCOMPARE(height(load), hLoad + 72 + 6);
+    QCOMPARE(height(count), hCount);
+    // On the screen: the thumbnail's centre pixel is the mask's there.
+    settle(100);
+    BlockItem* item = w_->scene()->blockItem(thr);
+    const QImage screen = viewport()->grab().toImage();
+    QDir().mkpath("/tmp/shots-subnets");
+    screen.save("/tmp/shots-subnets/thumbnails.png");
+    const QRectF tr = item->thumbnailRect();
+    int agree = 0, tried = 0;
+    for (double fx : {0.2, 0.5, 0.8})
+      for (double fy : {0.2, 0.5, 0.8}) {
+        QPointF at(tr.left() + fx * tr.width(), tr.top() + fy * tr.height());
+        QPoint s = toView(item->mapToScene(at)) * screen.devicePixelRatio();
+        const int expected = small.empty() ? 0 : cv::Mat(mask).at<uchar>(static_cast<int>(fy * 480), static_cast<int>(fx * 512));
+        const int seen = qGray(screen.pixel(s));
+        ++tried;
+        agree += (expected > 127) == (seen > 127);
+      }
+    qInfo("thumbnail %dx%d; %d of %d sampled screen pixels agree with the mask", t.width(), t.height(), agree, tried);
+    QVERIFY(agree >= tried - 2);  // samples on an edge may fall either side
+    // An edit rebuilds the items: the thumbnails stay until the next run.
+    QCOMPARE(w_->setParam(thr, "value", "150"), QString());
+    QVERIFY(!w_->scene()->blockItem(thr)->thumbnail().isNull());
+    // Off: gone, the sizes back.
+    thumbs->trigger();
+    QVERIFY(!QSettings("ImageNets", "Designer").value("thumbnails").toBool());
+    QVERIFY(w_->scene()->blockItem(thr)->thumbnail().isNull());
+    QVERIFY(w_->scene()->blockItem(load)->thumbnail().isNull());
+    QCOMPARE(height(thr), hThr);
+    QCOMPARE(height(load), hLoad);
+    QVERIFY(run());
+    QVERIFY(w_->scene()->blockItem(thr)->thumbnail().isNull());
   }
 
   // 3. Ctrl+C / Ctrl+V: the selected blocks and the link between them, as .inet text.
