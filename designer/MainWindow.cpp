@@ -151,10 +151,11 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
       bool changed = false;
       for (auto& [id, p] : moves) changed = changed || (net_->block(id) && net_->position(id) != std::pair{p.x(), p.y()});
       if (!changed) return;
-      edit(tr("Move"), 1, [&] {
+      const bool moved = edit(tr("Move"), 1, [&] {
         for (auto& [id, p] : moves)
           if (net_->block(id)) net_->setPosition(id, p.x(), p.y());
       });
+      if (!moved && !editing_) scene_->sync();  // refused (a run): the blocks go back where the net has them
     });
   });
   connect(scene_, &NetScene::portClicked, this, [this](int id, QString port) { showPort(id, port, true); });

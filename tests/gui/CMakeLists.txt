@@ -44,6 +44,7 @@ set(INET_GUI_TESTS
   portRemovedInsideDropsItsOuterLink
   runContinuouslyFollowsTheVideo
   runContinuouslyEndsWithTheStream
+  runContinuouslyWithoutAStream
   blockThumbnails)
 foreach(t ${INET_GUI_TESTS})
   add_test(NAME Gui.Designer.${t}

@@ -723,6 +723,57 @@ class DesignerGui : public QObject {
     QVERIFY(!w_->runContinuouslyAction()->isChecked());
   }
 
+  // A net without a stream source runs continuously too, at most 50 passes a second; a
+  // parameter change shows in a later pass; unchecking the action stops it; a block dragged
+  // meanwhile goes back.
+  void runContinuouslyWithoutAStream() {
+    QTemporaryDir dir;
+    QVERIFY(w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
+    key(Qt::Key_F);
+    const Net& n = *w_->net();
+    const int thr = n.blockByName("threshold")->id(), count = n.blockByName("count")->id();
+    QSignalSpy passes(w_.get(), &MainWindow::runFinished);
+    QSignalSpy ended(w_->runner(), &RunController::continuousEnded);
+    QElapsedTimer clock;
+    clock.start();
+    w_->runContinuouslyAction()->setChecked(true);
+    QVERIFY(w_->runner()->isContinuous());
+    QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= 5, 20000);
+    settle(400);
+    const qint64 ms = clock.elapsed();
+    const int seen = static_cast<int>(passes.size());
+    qInfo("%d passes in %lld ms", seen, static_cast<long long>(ms));
+    QVERIFY2(seen <= ms / 20 + 1, "more than one pass in 20 ms");
+    // The level: the masks of later passes follow it.
+    QTRY_VERIFY_WITH_TIMEOUT(!w_->runner()->isRunning(), 5000);
+    QCOMPARE(w_->setParam(thr, "value", "150"), QString());
+    const int at = static_cast<int>(passes.size());
+    QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= at + 2, 20000);
+    cv::Mat gray, ref;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, ref, 150, 255, cv::THRESH_BINARY);
+    QCOMPARE(differing(imageAt(thr, "image"), ref), 0);
+    QCOMPARE(n.block(count)->output("count").get<std::int64_t>(), static_cast<std::int64_t>(cv::countNonZero(ref)));
+    // A block dragged while it runs is put back: the net is not changed.
+    const QPointF before = w_->scene()->blockItem(count)->pos();
+    drag(headerAt(count), headerAt(count) + QPoint(0, 120));
+    settle(100);
+    QCOMPARE(w_->scene()->blockItem(count)->pos(), before);
+    QCOMPARE(n.position(count), (std::pair<double, double>{before.x(), before.y()}));
+    // Unchecked: it stops.
+    w_->runContinuouslyAction()->setChecked(false);
+    QVERIFY(ended.wait(10000) || ended.size() == 1);
+    QVERIFY(!w_->runner()->isContinuous());
+    QVERIFY2(status().startsWith("Continuous run: stopped after"), qPrintable(status()));
+    const int stopped = static_cast<int>(passes.size());
+    settle(200);
+    QCOMPARE(static_cast<int>(passes.size()), stopped);
+    // Editing works again, with undo.
+    QVERIFY(w_->undoStack()->canUndo());
+    key(Qt::Key_Z, Qt::ControlModifier);  // (the undo replaces the net: `n` is gone)
+    QCOMPARE(w_->net()->block(w_->net()->blockByName("threshold")->id())->param<double>("value"), 97.0);
+  }
+
   // View > Block thumbnails: after a run, each block whose first output is an image shows it
   // shrunk (INTER_AREA) under its ports, and is taller; off again, the blocks are as before.
   void blockThumbnails() {
