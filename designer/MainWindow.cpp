@@ -431,6 +431,10 @@ void MainWindow::setNetShown(std::unique_ptr<Net> n) {
 }
 
 void MainWindow::newNet() {
+  if (runner_->isRunning() || runner_->isContinuous()) {
+    statusBar()->showMessage(tr("Stop the run before starting a new net"), 5000);
+    return;
+  }
   // Unsaved levels were asked about before (maybeSave); their edits go.
   runner_->setNet(nullptr);
   outer_.clear();
@@ -446,6 +450,10 @@ void MainWindow::newNet() {
 }
 
 bool MainWindow::openFile(const QString& path, bool quiet) {
+  if (runner_->isRunning() || runner_->isContinuous()) {  // the run reads the net shown
+    statusBar()->showMessage(tr("Stop the run before opening another net"), 5000);
+    return false;
+  }
   std::unique_ptr<Net> n;
   try {
     n = loadNet(path.toStdString());

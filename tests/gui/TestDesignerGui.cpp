@@ -558,6 +558,7 @@ class DesignerGui : public QObject {
     const int video = n.blockByName("video")->id(), thr = n.blockByName("threshold")->id();
     w_->showPort(video, "image");
     w_->viewer()->setPinned(true);  // selecting a block later must not change what it shows
+    w_->thumbnailsAction()->setChecked(true);  // made every pass too
     QAction* cont = w_->runContinuouslyAction();
     QVERIFY(cont && cont->isCheckable() && !cont->isChecked());
     QCOMPARE(cont->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_F5));
@@ -620,6 +621,9 @@ class DesignerGui : public QObject {
     QCOMPARE(n.block(thr)->param<double>("value"), 97.0);
     // A value out of range is refused at once.
     QVERIFY(!w_->setParam(thr, "value", "300").isEmpty());
+    // Another net is not opened while it runs.
+    QVERIFY(!w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
+    QCOMPARE(w_->net(), &n);
     QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= editedDuring + 1, 20000);
     measuring = true;
     QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= editedDuring + 8, 20000);
@@ -637,6 +641,8 @@ class DesignerGui : public QObject {
     QVERIFY(!w_->runner()->isRunning());
     QVERIFY(!w_->runner()->isContinuous());
     QVERIFY(!cont->isChecked());
+    QDir().mkpath("/tmp/shots-subnets");
+    w_->grab().save("/tmp/shots-subnets/continuous.png");
     QVERIFY2(status().contains(QString("stopped after %1 passes").arg(stoppedAt)), qPrintable(status()));
     QCOMPARE(w_->runner()->passes(), static_cast<int>(stoppedAt));  // the pass cancelled does not count
     qInfo("%s; %d ticks of 10 ms while it ran, largest gap of the event loop %.1f ms", qPrintable(status()), ticks,
@@ -664,6 +670,20 @@ class DesignerGui : public QObject {
     }
     qInfo("%zu passes, %d with the new level, the picture changed %d times", passes.size(), at200, changed);
     QVERIFY(at200 >= 3);
+    // The thumbnail of the video block is that of the frame it holds now (the pass cancelled by
+    // Stop may have read one more).
+    {
+      cv::Mat lastFrame, small, rgb;
+      cv::VideoCapture again(kVideo.toStdString(), cv::CAP_FFMPEG);
+      const std::int64_t index = n.block(video)->output("index").get<std::int64_t>();
+      QVERIFY(index + 1 >= static_cast<std::int64_t>(passes.size()));
+      for (std::int64_t k = 0; k <= index; ++k) QVERIFY(again.read(lastFrame));
+      cv::resize(lastFrame, small, cv::Size(96, 72), 0, 0, cv::INTER_AREA);  // 768 x 576 at 0.125
+      cv::cvtColor(small, rgb, cv::COLOR_BGR2RGB);
+      const QImage t = w_->scene()->blockItem(video)->thumbnail().convertToFormat(QImage::Format_RGB888);
+      QCOMPARE(t.size(), QSize(96, 72));
+      QCOMPARE(differingRows(t, rgb), 0);
+    }
     QCOMPARE(changed, static_cast<int>(passes.size()) - 1);
     QVERIFY(ticks > 20);
     QVERIFY2(worst < 50'000'000, "the event loop stalled for 50 ms or more");
