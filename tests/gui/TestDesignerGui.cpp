@@ -559,6 +559,8 @@ class DesignerGui : public QObject {
     w_->showPort(video, "image");
     w_->viewer()->setPinned(true);  // selecting a block later must not change what it shows
     w_->thumbnailsAction()->setChecked(true);  // made every pass too
+    for (QWidget* p = w_->viewer(); p; p = p->parentWidget())  // the viewer's tab in front
+      if (auto* d = qobject_cast<QDockWidget*>(p)) d->raise();
     QAction* cont = w_->runContinuouslyAction();
     QVERIFY(cont && cont->isCheckable() && !cont->isChecked());
     QCOMPARE(cont->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_F5));
