@@ -258,7 +258,9 @@ std::string Net::setFeedback(const FeedbackRule& rule) {
   }
   if (rule.maxIterations <= 0)
     return "feedback rule on '" + b->name() + "' has no iteration bound: set max-iterations to at least 1";
-  removeFeedback(rule.block);
+  // A new rule for the block replaces its old one; the feedback link into the block stays.
+  rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == rule.block; }),
+               rules_.end());
   rules_.push_back(rule);
   std::sort(rules_.begin(), rules_.end(), [](auto& a, auto& c) { return a.block < c.block; });
   ++version_;

@@ -353,6 +353,38 @@ TEST(Feedback, NelderMeadTunesParametersOfSeveralBlocks) {
   EXPECT_EQ(again->feedback(f1)->params.size(), 1u);
 }
 
+TEST(Feedback, ReplacingARuleKeepsTheFeedbackLink) {
+  // Editing a rule (a new objective, one more driven parameter) must not cut its loop; removing
+  // the rule removes the link.
+  Net net;
+  int f1 = net.addBlock("Test/Function", "f1"), f2 = net.addBlock("Test/Function", "f2");
+  int sum = net.addBlock("Test/Add", "sum");
+  net.block(f1)->setParam("a", 3.0);
+  net.block(f2)->setParam("a", -4.0);
+  link(net, f1, "y", sum, "a");
+  link(net, f2, "y", sum, "b");
+  FeedbackRule r;
+  r.block = f1;
+  r.objective = Objective::Minimize;
+  r.strategy = Strategy::NelderMead;
+  r.params = {{"x", -20, 20, 0.5, {}, 0}};
+  r.maxIterations = 300;
+  ASSERT_EQ(net.setFeedback(r), "");
+  link(net, sum, "sum", f1, FeedbackInput, true);
+  r.params.push_back({"x", -20, 20, 0.5, {}, f2});
+  ASSERT_EQ(net.setFeedback(r), "");
+  const Link* l = net.linkInto(f1, FeedbackInput);
+  ASSERT_TRUE(l);
+  EXPECT_EQ(l->fromBlock, sum);
+  ASSERT_EQ(allProblems(net.validate()), "");
+  Executor ex(net, {});
+  RunResult res = ex.run();
+  ASSERT_EQ(res.status, RunStatus::Done) << allProblems(res.failures);
+  EXPECT_EQ(res.feedback.at(0).chosen, (std::vector<double>{3, -4}));
+  net.removeFeedback(f1);
+  EXPECT_FALSE(net.linkInto(f1, FeedbackInput));
+}
+
 TEST(Feedback, NelderMeadStopsInTheGoalRange) {
   Loop l(10, 0);
   FeedbackRule r;

@@ -127,8 +127,10 @@ class Net {
   /// Why `link` would be refused, "" if it is fine (does not check for an existing link).
   std::string checkLink(const Link& link) const;
 
-  /// Sets (replaces) the feedback rule of a block. Returns "" or the reason it is refused.
+  /// Sets (replaces) the feedback rule of a block; a feedback link into the block stays.
+  /// Returns "" or the reason it is refused.
   std::string setFeedback(const FeedbackRule& rule);
+  /// Removes the block's rule and the feedback link into it.
   void removeFeedback(int block);
   const FeedbackRule* feedback(int block) const;
   const std::vector<FeedbackRule>& feedbackRules() const { return rules_; }
