@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <set>
 
 namespace inet::designer {
 
@@ -361,27 +362,57 @@ void PropertyWidget::addFeedbackRows(const Block& block) {
     label->setToolTip(tr("from, to, step, initial value"));
     form_->addRow(label, row);
   }
-  // Another parameter of this block to drive (nelder-mead tunes several at once).
-  auto* more = new QComboBox;
+  // Another parameter to drive (nelder-mead tunes several at once): of this block, or of a
+  // block upstream of the evaluator whose criterion comes back into this block's 'feedback'
+  // input (the loop must reach it; the evaluator itself defines the criterion and is not
+  // offered), listed as "block.parameter". A menu: it acts only on a choice, not while a
+  // keyboard walks through the items.
+  auto* more = new QPushButton(tr("drive another parameter…"));
   more->setObjectName("feedback-add-param");
-  more->addItem(tr("drive another parameter…"));
-  for (const ParamSpec* p : numeric) {
-    bool driven = false;
-    for (const auto& fp : rule.params) driven |= (fp.block == 0 || fp.block == id) && fp.name == p->name;
-    if (!driven) more->addItem(QString::fromStdString(p->name));
+  more->setToolTip(tr("Tune one more parameter in the same loop (strategy nelder-mead)"));
+  auto* menu = new QMenu(more);
+  menu->setObjectName("feedback-add-param-menu");
+  more->setMenu(menu);
+  auto isDriven = [&rule, id](int owner, const std::string& name) {
+    for (const auto& fp : rule.params)
+      if ((fp.block ? fp.block : id) == owner && fp.name == name) return true;
+    return false;
+  };
+  auto offer = [this, menu, rule, changed](const QString& text, int owner, const std::string& param) {
+    QAction* a = menu->addAction(text);
+    a->setObjectName("drive-" + text);
+    connect(a, &QAction::triggered, this, [this, rule, changed, owner, param] {
+      const Block* ob = net_ ? net_->block(owner) : nullptr;
+      const ParamSpec* spec = ob ? ob->findParam(param) : nullptr;
+      if (!spec) return;
+      FeedbackRule r = rule;
+      FeedbackParam fp = wholeRange(*spec);
+      fp.block = owner == r.block ? 0 : owner;
+      r.params.push_back(fp);
+      if (r.params.size() > 1 && r.strategy != Strategy::NelderMead) r.strategy = Strategy::NelderMead;
+      if (r.strategy == Strategy::NelderMead && r.objective == Objective::None) r.objective = Objective::Minimize;
+      changed(r);
+    });
+  };
+  for (const ParamSpec* p : numeric)
+    if (!isDriven(id, p->name)) offer(QString::fromStdString(p->name), id, p->name);
+  std::set<int> upstream, evaluators;  // the blocks the criterion depends on
+  for (const Link& l : net_->links())
+    if (l.feedback && l.toBlock == id) evaluators.insert(l.fromBlock);
+  std::vector<int> todo(evaluators.begin(), evaluators.end());
+  while (!todo.empty()) {
+    int b = todo.back();
+    todo.pop_back();
+    for (const Link& in : net_->links())
+      if (!in.feedback && in.toBlock == b && upstream.insert(in.fromBlock).second) todo.push_back(in.fromBlock);
   }
-  connect(more, &QComboBox::activated, this, [rule, changed, more, numeric](int index) {
-    if (index <= 0) return;
-    for (const ParamSpec* p : numeric)
-      if (QString::fromStdString(p->name) == more->itemText(index)) {
-        FeedbackRule r = rule;
-        r.params.push_back(wholeRange(*p));
-        if (r.params.size() > 1 && r.strategy != Strategy::NelderMead) r.strategy = Strategy::NelderMead;
-        if (r.strategy == Strategy::NelderMead && r.objective == Objective::None) r.objective = Objective::Minimize;
-        changed(r);
-      }
-  });
-  if (more->count() > 1) form_->addRow(QString(), more);
+  for (int other : net_->blockIds()) {
+    if (other == id || !upstream.count(other) || evaluators.count(other)) continue;
+    const Block* ob = net_->block(other);
+    for (const ParamSpec& p : ob->params())
+      if (drivable(p) && !isDriven(other, p.name)) offer(QString::fromStdString(ob->name() + "." + p.name), other, p.name);
+  }
+  if (!menu->isEmpty()) form_->addRow(QString(), more);
 }
 
 QString blockDocumentationHtml(const BlockInfo& info) {

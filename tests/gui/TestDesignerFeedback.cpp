@@ -1,0 +1,190 @@
+// Feedback loops that drive parameters of several blocks, made in the Designer's property dock:
+// the criterion y1 + y2 = (x1 - 3)^2 + 2 + (x2 + 4)^2 + 5 of two Test/Function blocks, whose
+// minimum 7 at x1 = 3, x2 = -4 is known in closed form.
+
+#include <QApplication>
+#include <QMenu>
+#include <QPushButton>
+#include <QTimer>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+#include <memory>
+
+#include "MainWindow.h"
+#include "NetScene.h"
+#include "NetView.h"
+#include "PropertyWidget.h"
+#include "RunController.h"
+#include "logicnet/BlockRegistry.h"
+#include "logicnet/NetFile.h"
+#include "logicnet/PluginManager.h"
+
+using namespace inet;
+using namespace inet::designer;
+
+namespace {
+
+// f1 and f2 feed 'sum', whose value comes back into f1's feedback input; the rule on f1 drives
+// f1's x only. 'side' is not upstream of the criterion.
+const char* kNet = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="Test/Function" name="f1" x="0" y="0">
+    <param name="a">3</param>
+    <param name="b">2</param>
+  </block>
+  <block id="2" type="Test/Function" name="f2" x="0" y="200">
+    <param name="a">-4</param>
+    <param name="b">5</param>
+  </block>
+  <block id="3" type="Test/Add" name="sum" x="300" y="100"/>
+  <block id="4" type="Test/Function" name="side" x="300" y="300"/>
+  <link from="1" out="y" to="3" in="a"/>
+  <link from="2" out="y" to="3" in="b"/>
+  <link from="3" out="sum" to="1" in="feedback" feedback="true"/>
+  <feedback block="1" objective="minimize" strategy="nelder-mead" max-iterations="300">
+    <param name="x" from="-20" to="20" step="0.5"/>
+  </feedback>
+</inet>
+)";
+
+}  // namespace
+
+class DesignerFeedbackGui : public QObject {
+  Q_OBJECT
+  std::unique_ptr<MainWindow> w_;
+  QTemporaryDir dir_;
+
+  /// The visible editor `name` of the property dock; editors made by an edit are shown by a
+  /// queued event, so this waits for one.
+  template <class T>
+  T* editor(const QString& name) const {
+    for (int i = 0; i < 200; ++i) {
+      for (T* c : w_->properties()->findChildren<T*>(name))
+        if (c->isVisible()) return c;
+      QTest::qWait(10);
+    }
+    return nullptr;
+  }
+  bool open() {
+    const QString file = dir_.filePath("two-blocks.inet");
+    QFile f(file);
+    if (!f.open(QIODevice::WriteOnly)) return false;
+    f.write(kNet);
+    f.close();
+    return w_->openFile(file, true);
+  }
+  void select(int id) {
+    w_->scene()->selectBlocks({id});
+    QTest::qWait(30);
+  }
+  /// The entries of the "drive another parameter" menu.
+  QStringList offered() const {
+    QStringList out;
+    auto* button = editor<QPushButton>("feedback-add-param");
+    if (button && button->menu())
+      for (QAction* a : button->menu()->actions()) out << a->text();
+    return out;
+  }
+  /// Opens the "drive another parameter" menu with a click and clicks its entry `text`.
+  bool chooseDriven(const QString& text) {
+    auto* button = editor<QPushButton>("feedback-add-param");
+    if (!button || !button->menu()) return false;
+    bool clicked = false;
+    QTimer::singleShot(200, this, [&] {  // the menu runs its own event loop once open
+      auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+      if (!menu) return;
+      for (QAction* a : menu->actions())
+        if (a->text() == text) {
+          QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(a).center());
+          clicked = true;
+          return;
+        }
+      menu->close();
+    });
+    QTest::mouseClick(button, Qt::LeftButton);
+    QTest::qWait(300);
+    return clicked;
+  }
+  bool run() {
+    QSignalSpy done(w_.get(), &MainWindow::runFinished);
+    QTest::keyClick(w_.get(), Qt::Key_F5);
+    return done.wait(60000);
+  }
+
+ private slots:
+  void initTestCase() {
+    QApplication::setApplicationName("ImageNet Designer tests");
+    QApplication::setOrganizationName("ImageNets");
+    qApp->setProperty("inetQuitting", true);  // closing never asks to save
+    PluginManager::loadGlobalOnce();
+    QVERIFY2(BlockRegistry::global().find("Test/Function"), "the test plug-in is not loaded (INET_PLUGIN_PATH)");
+    QVERIFY(dir_.isValid());
+  }
+  void init() {
+    w_ = std::make_unique<MainWindow>();
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+    w_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+  }
+  void cleanup() {
+    if (w_) {
+      w_->runner()->stop();
+      w_->close();
+      w_.reset();
+    }
+  }
+
+  void ruleDrivesAParameterOfAnotherBlock() {
+    QVERIFY(open());
+    const Net& n = *w_->net();
+    const int f1 = n.blockByName("f1")->id(), f2 = n.blockByName("f2")->id();
+    select(f1);
+    const int undoBefore = w_->undoStack()->index();
+    QVERIFY2(chooseDriven("f2.x"), qPrintable("f2.x is not offered: " + offered().join(", ")));
+    QTRY_COMPARE(w_->net()->feedback(f1)->params.size(), std::size_t{2});
+    const FeedbackParam& added = w_->net()->feedback(f1)->params[1];
+    QCOMPARE(added.block, f2);
+    QCOMPARE(added.name, std::string("x"));
+    QCOMPARE(w_->undoStack()->index(), undoBefore + 1);  // one edit
+    // The dock lists it with the other block's name, and its range is editable like the first.
+    QVERIFY(editor<QWidget>("feedback-from-f2.x"));
+    QVERIFY2(w_->net()->linkInto(f1, "feedback"), "the edit cut the loop's feedback link");
+
+    QVERIFY(run());
+    const RunResult& r = w_->runner()->lastResult();
+    QString problems;
+    for (const Problem& p : r.problems) problems += QString::fromStdString(p.text) + "; ";
+    for (const Problem& p : r.failures) problems += QString::fromStdString(p.text) + "; ";
+    QVERIFY2(r.status == RunStatus::Done, qPrintable(problems));
+    QCOMPARE(r.feedback.size(), std::size_t{1});
+    QCOMPARE(r.feedback[0].outcome, FeedbackOutcome::Converged);
+    QCOMPARE(r.feedback[0].chosen, (std::vector<double>{3, -4}));  // the closed-form minimum
+    QCOMPARE(r.feedback[0].criterion.value_or(-1), 7.0);
+    QCOMPARE(w_->net()->block(f2)->param<double>("x"), -4.0);
+
+    // Saved as the core writes it: the other block's parameter by its block id.
+    const std::string text = saveNetToString(*w_->net());
+    QVERIFY2(text.find("<param block=\"" + std::to_string(f2) + "\" name=\"x\"") != std::string::npos, text.c_str());
+    // Undo takes the driven parameter away again.
+    while (w_->undoStack()->index() > undoBefore) QTest::keyClick(w_->view(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(w_->net()->feedback(f1)->params.size(), std::size_t{1});
+  }
+
+  void onlyBlocksTheCriterionDependsOnAreOffered() {
+    QVERIFY(open());
+    select(w_->net()->blockByName("f1")->id());
+    const QStringList items = offered();
+    // f1's own other numeric parameters, then f2's; never 'side' (the loop does not reach it),
+    // nor the evaluator 'sum' (it defines the criterion), nor f1's x, which is driven already.
+    QVERIFY2(items.contains("f2.x") && items.contains("f2.a"), qPrintable(items.join(", ")));
+    QVERIFY2(items.contains("a") && !items.contains("x"), qPrintable(items.join(", ")));
+    for (const QString& i : items) QVERIFY2(!i.startsWith("side.") && !i.startsWith("sum."), qPrintable(i));
+  }
+};
+
+QTEST_MAIN(DesignerFeedbackGui)
+#include "TestDesignerFeedback.moc"
