@@ -41,6 +41,7 @@
 #include "NetView.h"
 #include "PaletteWidget.h"
 #include "PropertyWidget.h"
+#include "EventLogWidget.h"
 #include "Minimap.h"
 #include "ResultViews.h"
 #include "RunController.h"
@@ -258,20 +259,15 @@ void MainWindow::buildDocks() {
   resizeDocks({propDock, viewDock}, {260, 520}, Qt::Vertical);
   resizeDocks({viewDock}, {460}, Qt::Horizontal);
   results_ = new ResultViews(this, viewer_, view_, runner_);
-  log_ = new QTableWidget(0, 4);
-  log_->setHorizontalHeaderLabels({tr("Time"), tr("Level"), tr("Block"), tr("Message")});
-  log_->horizontalHeader()->setStretchLastSection(true);
-  log_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  log_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  connect(log_, &QTableWidget::cellClicked, this, [this](int row, int) {
-    int id = log_->item(row, 2)->data(Qt::UserRole).toInt();
+  eventLog_ = new EventLogWidget;
+  connect(eventLog_, &EventLogWidget::blockActivated, this, [this](int id) {
     if (BlockItem* b = scene_->blockItem(id)) {
       scene_->clearSelection();
       b->setSelected(true);
       view_->centerOn(b);
     }
   });
-  dock(tr("Event log"), log_, Qt::BottomDockWidgetArea);
+  dock(tr("Event log"), eventLog_, Qt::BottomDockWidgetArea);
 }
 
 void MainWindow::buildMenus() {
@@ -1005,18 +1001,10 @@ void MainWindow::updateThumbnails() {
   }
 }
 
+QTableWidget* MainWindow::logTable() const { return eventLog_->table(); }
+
 void MainWindow::appendLog(int level, int blockId, const QString& block, const QString& text) {
-  int row = log_->rowCount();
-  log_->insertRow(row);
-  log_->setItem(row, 0, new QTableWidgetItem(QDateTime::currentDateTime().toString("hh:mm:ss.zzz")));
-  log_->setItem(row, 1, new QTableWidgetItem(toString(static_cast<LogLevel>(level))));
-  auto* b = new QTableWidgetItem(block);
-  b->setData(Qt::UserRole, blockId);
-  log_->setItem(row, 2, b);
-  log_->setItem(row, 3, new QTableWidgetItem(text));
-  if (level >= static_cast<int>(LogLevel::Warning))
-    for (int c = 0; c < 4; ++c) log_->item(row, c)->setForeground(level == static_cast<int>(LogLevel::Error) ? QColor("#e53935") : QColor("#fb8c00"));
-  log_->scrollToBottom();
+  eventLog_->append(level, blockId, block, text);
 }
 
 void MainWindow::updateTitle() {

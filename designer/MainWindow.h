@@ -30,6 +30,7 @@ class PropertyWidget;
 class RunController;
 class ViewerWidget;
 class ResultViews;
+class EventLogWidget;
 
 /// An autosave file left behind (by a Designer that did not close cleanly).
 struct AutosaveCandidate {
@@ -61,7 +62,8 @@ class MainWindow : public QMainWindow {
   QUndoStack* undoStack() { return undo_.get(); }
   /// The file of the level shown ("" while the net was never saved).
   QString fileName() const { return file_; }
-  QTableWidget* logTable() const { return log_; }
+  QTableWidget* logTable() const;
+  EventLogWidget* eventLog() const { return eventLog_; }
   PropertyWidget* properties() const { return props_; }
   BlockSearchPopup* searchPopup() const { return search_; }
   /// Adds a block of `type` at `pos` as one undoable edit; returns its id (0 on failure).
@@ -225,7 +227,7 @@ class MainWindow : public QMainWindow {
   QTextBrowser* docs_;
   ViewerWidget* viewer_;
   ResultViews* results_ = nullptr;
-  QTableWidget* log_;
+  EventLogWidget* eventLog_ = nullptr;
   RunController* runner_;
   QUndoGroup undoGroup_;
   std::unique_ptr<QUndoStack> undo_;
