@@ -853,6 +853,7 @@ void MainWindow::runNet() {
   scene_->clearStatus();
   runAction_->setEnabled(false);
   stopAction_->setEnabled(true);
+  undoGroup_.setActiveStack(nullptr);  // undo and redo replace the net: not while it runs
   statusBar()->showMessage(tr("Running..."));
   runner_->run();
 }
@@ -939,6 +940,7 @@ void MainWindow::onRunFinished() {
   const bool continuous = runner_->isContinuous();
   runAction_->setEnabled(!continuous);
   stopAction_->setEnabled(continuous);
+  if (!continuous) undoGroup_.setActiveStack(undo_.get());
   const RunResult& r = runner_->lastResult();
   for (const Problem& p : r.problems) appendLog(static_cast<int>(LogLevel::Error), p.blockId, {}, QString::fromStdString(p.text));
   for (const auto& f : r.feedback) {

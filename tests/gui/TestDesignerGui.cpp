@@ -512,6 +512,7 @@ class DesignerGui : public QObject {
   void guiStaysResponsiveDuringLongRun() {
     int sleep = addFromPalette("Test/Sleep");
     QVERIFY(sleep);
+    const std::string shortSleep = formatParam(w_->net()->block(sleep)->paramValue("ms"));
     typeInto(editor<QSpinBox>("param-ms"), "1500");
     QCOMPARE(formatParam(w_->net()->block(sleep)->paramValue("ms")), std::string("1500"));
     QElapsedTimer clock, total;
@@ -531,10 +532,13 @@ class DesignerGui : public QObject {
     total.start();
     QTest::keyClick(w_.get(), Qt::Key_F5);
     QVERIFY(w_->runner()->isRunning());
-    // Editing is refused while the run goes on.
+    // Editing is refused while the run goes on, and so are undo and redo (they replace the net).
     clickBlock(sleep);
     key(Qt::Key_Delete);
     QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+    const std::string during = saveNetToString(*w_->net());
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(saveNetToString(*w_->net()), during);
     QVERIFY(done.wait(30000));
     timer.stop();
     double ms = static_cast<double>(total.nsecsElapsed()) / 1e6;
@@ -543,6 +547,8 @@ class DesignerGui : public QObject {
     QVERIFY(ms >= 1450);
     QVERIFY(ticks > 50);
     QVERIFY2(worst < 50'000'000, "the event loop stalled for 50 ms or more");
+    key(Qt::Key_Z, Qt::ControlModifier);  // after the run undo works again: the 1500 ms go
+    QCOMPARE(formatParam(w_->net()->block(sleep)->paramValue("ms")), shortSleep);
   }
 
   // Run continuously (Ctrl+F5) on a video: pass after pass, each pass the next frame as
