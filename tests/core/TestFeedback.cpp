@@ -307,25 +307,40 @@ TEST(Feedback, NelderMeadTunesTwoParametersOfOneBlock) {
   EXPECT_EQ(m.cols, 3) << "x, k, criterion";
 }
 
-TEST(Feedback, NelderMeadTunesParametersOfSeveralBlocks) {
-  // Two blocks, one parameter each, one criterion: y1 + y2 = (x1 - 3)^2 + 2 + (x2 + 4)^2 + 5.
+namespace {
+/// Two blocks, one parameter each, one criterion: y1 + y2 = (x1 - 3)^2 + 2 + (x2 + 4)^2 + 5,
+/// minimal (7) at x1 = 3, x2 = -4. The rule on f1 drives f1's x, and f2's x when `both`.
+struct TwoFunctions {
   Net net;
-  int f1 = net.addBlock("Test/Function", "f1"), f2 = net.addBlock("Test/Function", "f2");
-  int sum = net.addBlock("Test/Add", "sum");
-  net.block(f1)->setParam("a", 3.0);
-  net.block(f1)->setParam("b", 2.0);
-  net.block(f2)->setParam("a", -4.0);
-  net.block(f2)->setParam("b", 5.0);
-  link(net, f1, "y", sum, "a");
-  link(net, f2, "y", sum, "b");
-  FeedbackRule r;
-  r.block = f1;
-  r.objective = Objective::Minimize;
-  r.strategy = Strategy::NelderMead;
-  r.params = {{"x", -20, 20, 0.5, {}, 0}, {"x", -20, 20, 0.5, {}, f2}};
-  r.maxIterations = 300;
-  ASSERT_EQ(net.setFeedback(r), "");
-  link(net, sum, "sum", f1, FeedbackInput, true);
+  int f1 = 0, f2 = 0, sum = 0;
+  FeedbackRule rule;
+  explicit TwoFunctions(bool both) {
+    f1 = net.addBlock("Test/Function", "f1");
+    f2 = net.addBlock("Test/Function", "f2");
+    sum = net.addBlock("Test/Add", "sum");
+    net.block(f1)->setParam("a", 3.0);
+    net.block(f1)->setParam("b", 2.0);
+    net.block(f2)->setParam("a", -4.0);
+    net.block(f2)->setParam("b", 5.0);
+    link(net, f1, "y", sum, "a");
+    link(net, f2, "y", sum, "b");
+    rule.block = f1;
+    rule.objective = Objective::Minimize;
+    rule.strategy = Strategy::NelderMead;
+    rule.params = {{"x", -20, 20, 0.5, {}, 0}};
+    if (both) rule.params.push_back({"x", -20, 20, 0.5, {}, f2});
+    rule.maxIterations = 300;
+    EXPECT_EQ(net.setFeedback(rule), "");
+    link(net, sum, "sum", f1, FeedbackInput, true);
+  }
+};
+}  // namespace
+
+TEST(Feedback, NelderMeadTunesParametersOfSeveralBlocks) {
+  TwoFunctions t(true);
+  Net& net = t.net;
+  const int f1 = t.f1, f2 = t.f2;
+  const FeedbackRule& r = t.rule;
   ASSERT_EQ(allProblems(net.validate()), "");
 
   // The rule survives a save and a load, with the other block's parameter named by its id.
@@ -354,35 +369,22 @@ TEST(Feedback, NelderMeadTunesParametersOfSeveralBlocks) {
 }
 
 TEST(Feedback, ReplacingARuleKeepsTheFeedbackLink) {
-  // Editing a rule (a new objective, one more driven parameter) must not cut its loop; removing
-  // the rule removes the link.
-  Net net;
-  int f1 = net.addBlock("Test/Function", "f1"), f2 = net.addBlock("Test/Function", "f2");
-  int sum = net.addBlock("Test/Add", "sum");
-  net.block(f1)->setParam("a", 3.0);
-  net.block(f2)->setParam("a", -4.0);
-  link(net, f1, "y", sum, "a");
-  link(net, f2, "y", sum, "b");
-  FeedbackRule r;
-  r.block = f1;
-  r.objective = Objective::Minimize;
-  r.strategy = Strategy::NelderMead;
-  r.params = {{"x", -20, 20, 0.5, {}, 0}};
-  r.maxIterations = 300;
-  ASSERT_EQ(net.setFeedback(r), "");
-  link(net, sum, "sum", f1, FeedbackInput, true);
-  r.params.push_back({"x", -20, 20, 0.5, {}, f2});
-  ASSERT_EQ(net.setFeedback(r), "");
-  const Link* l = net.linkInto(f1, FeedbackInput);
+  // Editing a rule (one more driven parameter) must not cut its loop; removing the rule removes
+  // the link.
+  TwoFunctions t(false);
+  FeedbackRule r = t.rule;
+  r.params.push_back({"x", -20, 20, 0.5, {}, t.f2});
+  ASSERT_EQ(t.net.setFeedback(r), "");
+  const Link* l = t.net.linkInto(t.f1, FeedbackInput);
   ASSERT_TRUE(l);
-  EXPECT_EQ(l->fromBlock, sum);
-  ASSERT_EQ(allProblems(net.validate()), "");
-  Executor ex(net, {});
+  EXPECT_EQ(l->fromBlock, t.sum);
+  ASSERT_EQ(allProblems(t.net.validate()), "");
+  Executor ex(t.net, {});
   RunResult res = ex.run();
   ASSERT_EQ(res.status, RunStatus::Done) << allProblems(res.failures);
   EXPECT_EQ(res.feedback.at(0).chosen, (std::vector<double>{3, -4}));
-  net.removeFeedback(f1);
-  EXPECT_FALSE(net.linkInto(f1, FeedbackInput));
+  t.net.removeFeedback(t.f1);
+  EXPECT_FALSE(t.net.linkInto(t.f1, FeedbackInput));
 }
 
 TEST(Feedback, NelderMeadStopsInTheGoalRange) {

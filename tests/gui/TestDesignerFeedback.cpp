@@ -13,6 +13,7 @@
 #include <QUndoStack>
 #include <memory>
 
+#include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "NetScene.h"
 #include "NetView.h"
@@ -57,16 +58,9 @@ class DesignerFeedbackGui : public QObject {
   std::unique_ptr<MainWindow> w_;
   QTemporaryDir dir_;
 
-  /// The visible editor `name` of the property dock; editors made by an edit are shown by a
-  /// queued event, so this waits for one.
   template <class T>
   T* editor(const QString& name) const {
-    for (int i = 0; i < 200; ++i) {
-      for (T* c : w_->properties()->findChildren<T*>(name))
-        if (c->isVisible()) return c;
-      QTest::qWait(10);
-    }
-    return nullptr;
+    return test::visibleChild<T>(w_->properties(), name);
   }
   bool open() {
     const QString file = dir_.filePath("two-blocks.inet");
@@ -125,10 +119,7 @@ class DesignerFeedbackGui : public QObject {
   }
   void init() {
     w_ = std::make_unique<MainWindow>();
-    w_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
-    w_->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+    QVERIFY(test::showAndActivate(w_.get()));
   }
   void cleanup() {
     if (w_) {
