@@ -1620,10 +1620,13 @@ class DesignerGui : public QObject {
     typeInto(editor<QDoubleSpinBox>("param-value"), "55");
     const std::string changed = saveNetToString(*w_->net());
     QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(autosave), 5000);
-    QFile a(autosave);
-    QVERIFY(a.open(QIODevice::ReadOnly));
-    QCOMPARE(a.readAll(), QByteArray::fromStdString(changed));
-    a.close();
+    // Within an interval or two the file holds the net's exact text (a tick may have come while
+    // the edit was on its way; the next one writes it again).
+    auto autosaved = [&] {
+      QFile a(autosave);
+      return a.open(QIODevice::ReadOnly) ? a.readAll() : QByteArray();
+    };
+    QTRY_COMPARE_WITH_TIMEOUT(autosaved(), QByteArray::fromStdString(changed), 5000);
 
     // "The next start" while this window never closed: a second window finds the file.
     auto next = std::make_unique<MainWindow>();
