@@ -17,11 +17,6 @@
 
 namespace inet::designer {
 
-bool isShapesType(const std::string& t) {
-  return t == type::Points2D || t == type::KeyPoints || t == type::Contours || t == type::Rects ||
-         t == type::RotatedRects || t == type::Circles || t == type::Segments;
-}
-
 namespace {
 /// Data types that are 3D whatever their value: a click shows them in the 3D view too.
 bool isSpatialType(const char* t) {
@@ -92,7 +87,7 @@ void ResultViews::show(ViewerWidget* viewer, int blockId, const QString& port) {
   QString what = titleOf(blockId, port);
   Value v = valueOf(blockId, port);
   viewer->setSource(blockId, port);
-  if (!v.empty() && isShapesType(v.type()))
+  if (isShapes(v))
     viewer->showOverlay(what, v, imageUpstream(blockId));
   else
     viewer->show(what, v);

@@ -89,8 +89,4 @@ class ResultViews : public QObject {
   std::map<QString, std::pair<int, QString>> layers_;
 };
 
-/// True for the data types whose values are shapes drawn on an image (points2d, keypoints,
-/// contours, rects, rotated rects, circles, segments).
-bool isShapesType(const std::string& typeId);
-
 }  // namespace inet::designer

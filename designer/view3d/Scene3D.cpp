@@ -497,6 +497,8 @@ bool Scene3D::setValue(const std::string& key, const Value& v) {
     it->second.kind = k;
     it->second.style = defaultStyle(k);
     it->second.image = Value();
+  } else if (it->second.value.identity() == v.identity()) {
+    return true;  // the same payload again (a block reused by the run): its geometry stands
   }
   it->second.value = v;
   rebuild(it->second);
@@ -507,6 +509,7 @@ bool Scene3D::setImage(const std::string& key, const Value& image) {
   Layer* l = layer(key);
   if (!l || l->kind != LayerKind::Camera) return false;
   if (!image.empty() && !image.is<cv::Mat>()) return false;
+  if (l->image.identity() == image.identity()) return true;  // the texture stands
   l->image = image;
   rebuild(*l);
   return true;

@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the Designer's QTest GUI tests.
 
+#include <QSignalSpy>
 #include <QString>
 #include <QTest>
 #include <QWidget>
@@ -25,6 +26,14 @@ inline bool showAndActivate(QWidget* w) {
   if (!QTest::qWaitForWindowExposed(w)) return false;
   w->activateWindow();
   return QTest::qWaitForWindowActive(w);
+}
+
+/// Presses F5 in `w` (a MainWindow) and waits for the end of the run; false after 60 s.
+template <class Window>
+bool runAndWait(Window* w) {
+  QSignalSpy done(w, &Window::runFinished);
+  QTest::keyClick(w, Qt::Key_F5);
+  return done.wait(60000);
 }
 
 }  // namespace inet::designer::test

@@ -102,11 +102,7 @@ class DesignerFeedbackGui : public QObject {
     QTest::qWait(300);
     return clicked;
   }
-  bool run() {
-    QSignalSpy done(w_.get(), &MainWindow::runFinished);
-    QTest::keyClick(w_.get(), Qt::Key_F5);
-    return done.wait(60000);
-  }
+  bool run() { return test::runAndWait(w_.get()); }
 
  private slots:
   void initTestCase() {

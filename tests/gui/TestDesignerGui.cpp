@@ -198,11 +198,7 @@ class DesignerGui : public QObject {
     return t;
   }
 
-  bool run() {
-    QSignalSpy done(w_.get(), &MainWindow::runFinished);
-    QTest::keyClick(w_.get(), Qt::Key_F5);
-    return done.wait(60000);
-  }
+  bool run() { return test::runAndWait(w_.get()); }
 
   QString status() const { return w_->statusBar()->currentMessage(); }
 

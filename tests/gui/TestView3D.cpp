@@ -163,6 +163,17 @@ class View3DGui : public QObject {
     return w;
   }
 
+  /// The test points as 9-pixel dots ("dots"), seen from the hidden camera layer "cam".
+  bool showDotsFrom(View3DWidget& w, const CameraModel& cam, const std::vector<Eigen::Vector3f>& pts) {
+    w.scene().setValue("dots", cloudValue(pts, kColours));
+    Style s = w.scene().layer("dots")->style;
+    s.pointSize = 9;
+    w.scene().setStyle("dots", s);
+    w.scene().setValue("cam", Value::make<CameraModel>(type::Camera, cam));
+    w.scene().setVisible("cam", false);
+    return w.viewFromCamera("cam");
+  }
+
   const std::vector<cv::Vec3b> kColours{{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 0}, {255, 0, 255}, {0, 255, 255}};
 
   std::vector<Eigen::Vector3f> testPoints(const CameraModel& cam) {
@@ -366,13 +377,7 @@ class View3DGui : public QObject {
     auto w = bareView(cam);
     QVERIFY(w);
     const auto pts = testPoints(cam);
-    w->scene().setValue("dots", cloudValue(pts, kColours));
-    Style s = w->scene().layer("dots")->style;
-    s.pointSize = 9;
-    w->scene().setStyle("dots", s);
-    w->scene().setValue("cam", Value::make<CameraModel>(type::Camera, cam));
-    w->scene().setVisible("cam", false);
-    QVERIFY(w->viewFromCamera("cam"));
+    QVERIFY(showDotsFrom(*w, cam, pts));
     QImage shot = w->grabFramebuffer();
     QCOMPARE(shot.size(), QSize(cam.imageSize.width, cam.imageSize.height));
     shot.save(tempPath("points.png"));
@@ -522,13 +527,7 @@ class View3DGui : public QObject {
     auto w = bareView(cam);
     QVERIFY(w);
     const auto pts = testPoints(cam);
-    w->scene().setValue("dots", cloudValue(pts, kColours));
-    Style s = w->scene().layer("dots")->style;
-    s.pointSize = 9;
-    w->scene().setStyle("dots", s);
-    w->scene().setValue("cam", Value::make<CameraModel>(type::Camera, cam));
-    w->scene().setVisible("cam", false);
-    QVERIFY(w->viewFromCamera("cam"));
+    QVERIFY(showDotsFrom(*w, cam, pts));
     w->update();
     QTest::qWait(50);
     const auto want = project(cam, pts);
