@@ -620,13 +620,18 @@ QString MainWindow::link(const Link& l) {
 QString MainWindow::setParam(int blockId, const QString& param, const QString& value) {
   Block* b = net_->block(blockId);
   if (!b) return tr("no such block");
+  const std::vector<ParamSpec>& specs = b->params();
+  auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == param.toStdString(); });
+  if (spec == specs.end()) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
+  std::string error;
+  std::optional<ParamValue> v = spec->parse(value.toStdString(), error);
+  // An editor that reports the value the parameter already has (it lost the focus, or Return
+  // was pressed twice) is not an edit: no undo step, and a default is not written out.
+  const bool queuedBefore = std::any_of(queued_.begin(), queued_.end(),
+                                        [&](const auto& q) { return q.block == blockId && q.param == param; });
+  if (v && *v == b->paramValue(spec->name) && !queuedBefore) return {};
   if (runner_->isContinuous() && runner_->isRunning()) {
     // A pass is reading the net: the edit waits for its end (checked now, applied then).
-    const std::vector<ParamSpec>& specs = b->params();
-    auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == param.toStdString(); });
-    if (spec == specs.end()) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
-    std::string error;
-    std::optional<ParamValue> v = spec->parse(value.toStdString(), error);
     if (v) error = spec->check(*v);
     if (!error.empty()) return QString::fromStdString(b->name() + "." + spec->name + ": " + error + "; allowed: " + spec->rangeText());
     queued_.push_back({blockId, param, value});

@@ -41,6 +41,7 @@ set(INET_GUI_TESTS
   insertNetAsBlock
   groupingThatCutsAFeedbackLoopIsRefused
   autosaveWrittenAndRestored
+  editorsPassingTheFocusChangeNothing
   portRemovedInsideDropsItsOuterLink
   runContinuouslyFollowsTheVideo
   runContinuouslyEndsWithTheStream

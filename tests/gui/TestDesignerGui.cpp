@@ -1667,6 +1667,37 @@ class DesignerGui : public QObject {
     QVERIFY(!QFile::exists(autosave));
     QVERIFY(MainWindow::restoreCandidates().empty());
   }
+  // An editor that reports the value its parameter already has (Return again, or the focus
+  // passing through it) is no edit: no undo step, and a default is not written to the file.
+  void editorsPassingTheFocusChangeNothing() {
+    QTemporaryDir dir;
+    QVERIFY(w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
+    const Block* thr = w_->net()->blockByName("threshold");
+    clickBlock(thr->id());
+    const int steps = w_->undoStack()->count();
+    typeInto(editor<QDoubleSpinBox>("param-value"), "55");
+    QCOMPARE(w_->undoStack()->count(), steps + 1);
+    const std::string edited = saveNetToString(*w_->net());
+    QWidget* valueEditor = editor<QDoubleSpinBox>("param-value");
+    typeInto(valueEditor, "55");
+    // The focus goes through every editor of the property dock, with Return in each.
+    QWidget* dockWidget = valueEditor->parentWidget();
+    while (dockWidget->parentWidget() && !qobject_cast<QDockWidget*>(dockWidget)) dockWidget = dockWidget->parentWidget();
+    int passed = 0;
+    for (QWidget* f = QApplication::focusWidget(); f && dockWidget->isAncestorOf(f) && passed < 20; ++passed) {
+      QTest::keyClick(f, Qt::Key_Tab);
+      settle();
+      f = QApplication::focusWidget();
+      if (f && dockWidget->isAncestorOf(f)) QTest::keyClick(f, Qt::Key_Return);
+      settle();
+      f = QApplication::focusWidget();
+    }
+    QVERIFY(passed >= 3);  // max, type, method at least
+    QCOMPARE(w_->undoStack()->count(), steps + 1);
+    QCOMPARE(saveNetToString(*w_->net()), edited);
+    for (const ParamSpec& p : thr->params())
+      QVERIFY2(p.name == "value" || !thr->isParamSet(p.name), p.name.c_str());
+  }
   // Sub-nets 6: an output removed inside: coming back drops the outer link from it as one
   // undoable step, and older snapshots that still name the port load without that link.
   void portRemovedInsideDropsItsOuterLink() {
