@@ -15,6 +15,7 @@ add_library(LogicNet SHARED
   src/PluginManager.cpp
   src/Session.cpp
   src/SubNetSplit.cpp
+  src/Threads.cpp
   src/Types.cpp
   src/Value.cpp
 )

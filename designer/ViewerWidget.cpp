@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <optional>
 #include <set>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -42,8 +43,27 @@ cv::Mat finiteMask(const cv::Mat& one) {
   return mask & bounded;
 }
 
-/// Any image as 8-bit RGB (OpenCV channel order BGR/BGRA becomes RGB).
-cv::Mat toRgb(const cv::Mat& m) {
+/// An 8-bit RGB picture: a QImage and a cv::Mat header on its pixels, so that OpenCV writes the
+/// picture straight into the image the viewer paints (no second buffer, no copy).
+struct RgbPicture {
+  QImage image;
+  cv::Mat mat;
+  RgbPicture(int width, int height) : image(width, height, QImage::Format_RGB888) {
+    mat = cv::Mat(height, width, CV_8UC3, image.bits(), static_cast<std::size_t>(image.bytesPerLine()));
+  }
+  /// The QImage, with what was written into `mat` (should an OpenCV call have reallocated it).
+  QImage done() {
+    if (mat.data != image.constBits()) {
+      cv::Mat target(image.height(), image.width(), CV_8UC3, image.bits(), static_cast<std::size_t>(image.bytesPerLine()));
+      mat.copyTo(target);
+    }
+    return image;
+  }
+};
+
+/// Writes any image into `rgb` (same size, CV_8UC3) as 8-bit RGB; OpenCV's channel order
+/// BGR/BGRA becomes RGB.
+void toRgb(const cv::Mat& m, cv::Mat& rgb) {
   cv::Mat eight;
   if (m.depth() == CV_8U) {
     eight = m;
@@ -64,7 +84,6 @@ cv::Mat toRgb(const cv::Mat& m) {
     double scale = hi > lo ? 255.0 * (1.0 / (hi - lo)) : 1.0;
     clean.convertTo(eight, CV_8U, scale, hi > lo ? -lo * scale : -lo);
   }
-  cv::Mat rgb;
   switch (eight.channels()) {
     case 1: cv::cvtColor(eight, rgb, cv::COLOR_GRAY2RGB); break;
     case 3: cv::cvtColor(eight, rgb, cv::COLOR_BGR2RGB); break;
@@ -75,12 +94,12 @@ cv::Mat toRgb(const cv::Mat& m) {
       cv::cvtColor(first, rgb, cv::COLOR_GRAY2RGB);
     }
   }
-  return rgb;
 }
 
 QImage rgbToQImage(const cv::Mat& rgb) {
-  QImage img(rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step), QImage::Format_RGB888);
-  return img.copy();  // owns its pixels
+  RgbPicture p(rgb.cols, rgb.rows);
+  rgb.copyTo(p.mat);
+  return p.done();
 }
 
 cv::Point px(const cv::Point2f& p) { return {cvRound(p.x), cvRound(p.y)}; }
@@ -156,7 +175,9 @@ cv::Mat toEightBit(const cv::Mat& one, double* low, double* high) {
 
 QImage toQImage(const cv::Mat& m) {
   if (m.empty() || m.dims != 2) return {};
-  return rgbToQImage(toRgb(m));
+  RgbPicture p(m.cols, m.rows);
+  toRgb(m, p.mat);
+  return p.done();
 }
 
 QImage toQImage(const Value& v) {
@@ -647,10 +668,11 @@ void ViewerWidget::renderImage() {
 
 void ViewerWidget::renderImageOrThrow() {
   const bool haveImage = value_.is<cv::Mat>() && !value_.get<cv::Mat>().empty();
-  cv::Mat rgb;
   bar_->hide();
+  std::optional<RgbPicture> picture;
   if (haveImage) {
     const cv::Mat& m = value_.get<cv::Mat>();
+    picture.emplace(m.cols, m.rows);
     cv::Mat src = m;
     const int k = static_cast<int>(view_) - static_cast<int>(ImageView::Channel0);
     if (k >= 0 && k < 4 && k < m.channels() && m.channels() > 1) cv::extractChannel(m, src, k);
@@ -658,27 +680,28 @@ void ViewerWidget::renderImageOrThrow() {
       double lo = 0, hi = 0;
       cv::Mat eight = toEightBit(src, &lo, &hi), colours;
       cv::applyColorMap(eight, colours, cvColourMap(map_));
-      cv::cvtColor(colours, rgb, cv::COLOR_BGR2RGB);
+      cv::cvtColor(colours, picture->mat, cv::COLOR_BGR2RGB);
       bar_->setRange(cvColourMap(map_), lo, hi);
       bar_->show();
     } else {
-      rgb = toRgb(src);
-      if (rgb.data == m.data) rgb = rgb.clone();  // never draw into the value's pixels
+      toRgb(src, picture->mat);  // its own pixels: the overlay never draws into the value's
     }
   } else {
     // Shapes without an image: a black canvas that holds them.
     cv::Rect2f b = shapesBounds(shapes_);
     int w = std::clamp(static_cast<int>(std::ceil(b.x + b.width)) + 10, 64, 8192);
     int h = std::clamp(static_cast<int>(std::ceil(b.y + b.height)) + 10, 64, 8192);
-    rgb = cv::Mat::zeros(h, w, CV_8UC3);
+    picture.emplace(w, h);
+    picture->mat.setTo(cv::Scalar::all(0));
   }
   overlayNote_.clear();
   if (!shapes_.empty()) {
     QColor c = overlayColour();
+    cv::Mat& rgb = picture->mat;
     int n = drawShapes(rgb, shapes_, cv::Scalar(c.red(), c.green(), c.blue()), overlayThickness(QSize(rgb.cols, rgb.rows)));
     overlayNote_ = tr("   %1 %2 drawn%3").arg(n).arg(QString(shapes_.type())).arg(haveImage ? QString() : tr(" (no image)"));
   }
-  shown_ = rgbToQImage(rgb);
+  shown_ = picture->done();
   canvas_->setImage(shown_);
   if (view_ == ImageView::Histogram && haveImage) {
     histogram_->setImage(value_.get<cv::Mat>());
@@ -708,6 +731,12 @@ bool ViewerWidget::show(const QString& what, const Value& v) {
   if (!accepts(what)) return false;
   const std::string t = v.type();
   if (isShapes(v)) return showOverlay(what, v, Value());
+  // The picture of this very payload is on the screen already (a refresh after a pass in which
+  // its block did not run, or a port shown again): a full-HD image costs milliseconds to draw.
+  // The viewer holds the payload, so no newer value can have its address.
+  if (isImage(v) && what == what_ && v.identity() == value_.identity() && shapes_.empty() && !shown_.isNull() &&
+      pages_->currentWidget() != message_)
+    return true;
   value_ = v;
   shapes_ = Value();
   shown_ = QImage();
@@ -756,6 +785,8 @@ bool ViewerWidget::show(const QString& what, const Value& v) {
 bool ViewerWidget::showOverlay(const QString& what, const Value& shapes, const Value& image) {
   if (!accepts(what)) return false;
   if (!isShapes(shapes)) return false;
+  if (what == what_ && shapes.identity() == shapes_.identity() && image.identity() == value_.identity() && !shown_.isNull())
+    return true;  // drawn already (see show())
   value_ = image.is<cv::Mat>() ? image : Value();
   shapes_ = shapes;
   QString desc = QString::fromStdString(shapes.describe());

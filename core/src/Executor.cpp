@@ -5,6 +5,7 @@
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
+#include <tbb/task_scheduler_observer.h>
 
 #include <algorithm>
 #include <map>
@@ -14,6 +15,7 @@
 #include "CoreBlocks.h"
 #include "FeedbackController.h"
 #include "RunState.h"
+#include "logicnet/Threads.h"
 
 namespace inet {
 
@@ -96,8 +98,32 @@ struct Executor::Plan {
   std::uint64_t shapes = 0;
   bool timing = true;
 
-  std::shared_ptr<tbb::task_arena> arena;
+  /// The worker threads of a run, and what makes them nicer when they join (RunOptions::niceness).
+  struct Arena {
+    class Nicer : public tbb::task_scheduler_observer {
+     public:
+      Nicer(tbb::task_arena& a, int niceness) : tbb::task_scheduler_observer(a), niceness_(niceness) { observe(true); }
+      ~Nicer() override { observe(false); }
+      void on_scheduler_entry(bool worker) override {
+        if (worker) lowerThisThreadPriority(niceness_);
+      }
+
+     private:
+      int niceness_;
+    };
+    tbb::task_arena arena;
+    std::unique_ptr<Nicer> nicer;
+    Arena(int threads, int niceness) : arena(threads) {
+      if (niceness > 0) {
+        arena.initialize();
+        nicer = std::make_unique<Nicer>(arena, niceness);
+      }
+    }
+    ~Arena() { nicer.reset(); }
+  };
+  std::shared_ptr<Arena> arena;
   int threads = 0;
+  int niceness = 0;
   RunState state;
   std::vector<char> inSet, need;
   std::vector<int> list, roots, localRoots;
@@ -284,7 +310,7 @@ void execList(Executor::Plan& p, const std::vector<int>& list) {
   };
   handOver();
   if (p.arena)
-    p.arena->execute(body);
+    p.arena->arena.execute(body);
   else
     body();
   takeOver();
@@ -481,12 +507,13 @@ RunResult Executor::run() {
     // A recompiled plan keeps the arena: a new oneTBB arena gets its worker threads only some
     // 0.1 s after another arena was used, so the first passes after each edit of the net would
     // otherwise run on one thread.
-    std::shared_ptr<tbb::task_arena> arena;
-    int arenaThreads = 0;
-    if (plan_) arena = std::move(plan_->arena), arenaThreads = plan_->threads;
+    std::shared_ptr<Plan::Arena> arena;
+    int arenaThreads = 0, arenaNiceness = 0;
+    if (plan_) arena = std::move(plan_->arena), arenaThreads = plan_->threads, arenaNiceness = plan_->niceness;
     plan_ = compile(net_, options_);
     plan_->arena = std::move(arena);
     plan_->threads = arenaThreads;
+    plan_->niceness = arenaNiceness;
     net_.markAllDirty();
   }
   Plan& p = *plan_;
@@ -499,9 +526,10 @@ RunResult Executor::run() {
   if (threads >= 0) {
     // More threads than the machine has are not created (oneTBB would refuse them anyway).
     if (threads == 0 || threads > tbb::info::default_concurrency()) threads = tbb::info::default_concurrency();
-    if (!p.arena || p.threads != threads) {
-      p.arena = std::make_shared<tbb::task_arena>(threads);
+    if (!p.arena || p.threads != threads || p.niceness != options_.niceness) {
+      p.arena = std::make_shared<Plan::Arena>(threads, options_.niceness);
       p.threads = threads;
+      p.niceness = options_.niceness;
     }
   } else {
     p.arena.reset();  // run in the caller's arena (a sub-net inside an outer run)

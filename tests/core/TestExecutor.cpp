@@ -1,9 +1,18 @@
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <tbb/info.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <functional>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <thread>
 
 #include "TestUtil.h"
+#include "logicnet/Threads.h"
 
 using namespace inet;
 using namespace inet::test;
@@ -333,4 +342,79 @@ TEST_P(Scheduler, EveryBlockRunsExactlyOncePerPass) {
     for (int id : roots) ASSERT_EQ(ex.runCount(id), 1) << "pass " << pass;
     ASSERT_EQ(r.blocksRun, n + 1);
   }
+}
+
+// RunOptions::niceness: every worker thread that runs a block of the run gets at least that
+// niceness; the caller's thread keeps its own; without the option nothing changes.
+TEST(Scheduler, NicenessLowersTheWorkerThreadsOnly) {
+  if (tbb::info::default_concurrency() < 2) GTEST_SKIP() << "one core: no worker threads";
+  const auto threadNice = [] {
+    errno = 0;
+    return getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)));
+  };
+  const auto tid = [] { return static_cast<long>(syscall(SYS_gettid)); };
+  const int base = threadNice();
+  ASSERT_LT(base, 12) << "the tests run too nice already";
+  struct Seen : ExecutionObserver {
+    std::function<int()> nice;
+    std::function<long()> tid;
+    std::mutex m;
+    std::vector<std::pair<long, int>> runs;  // thread, its niceness when the block started
+    void blockStarted(const Block&) override {
+      std::lock_guard lock(m);
+      runs.emplace_back(tid(), nice());
+    }
+  } seen;
+  seen.nice = threadNice;
+  seen.tid = tid;
+  Net net;
+  for (int k = 0; k < 8; ++k) net.block(net.addBlock("Test/Sleep"))->setParam("ms", std::int64_t{25});
+
+  RunOptions o;
+  o.observer = &seen;
+  {
+    Executor plain(net, o);
+    ASSERT_EQ(plain.run().status, RunStatus::Done);
+  }
+  ASSERT_EQ(seen.runs.size(), 8u);
+  for (auto [thread, nice] : seen.runs) EXPECT_EQ(nice, base) << "thread " << thread;
+
+  seen.runs.clear();
+  o.niceness = 12;
+  Executor nicer(net, o);
+  net.markAllDirty();
+  ASSERT_EQ(nicer.run().status, RunStatus::Done);
+  ASSERT_EQ(seen.runs.size(), 8u);
+  int onWorkers = 0;
+  for (auto [thread, nice] : seen.runs) {
+    if (thread == tid()) {
+      EXPECT_EQ(nice, base) << "the caller's thread";
+    } else {
+      EXPECT_GE(nice, 12) << "worker thread " << thread;
+      ++onWorkers;
+    }
+  }
+  EXPECT_GT(onWorkers, 0) << "every block ran on the caller's thread";
+  EXPECT_EQ(threadNice(), base);
+}
+
+// lowerThisThreadPriority() makes a thread nicer, never less nice, and only that thread.
+TEST(Scheduler, LowerThisThreadPriorityTouchesOneThread) {
+  const auto threadNice = [] {
+    errno = 0;
+    return getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)));
+  };
+  const int base = threadNice();
+  ASSERT_LT(base, 10);
+  int inside = -100, after = -100;
+  std::thread t([&] {
+    EXPECT_TRUE(lowerThisThreadPriority(10));
+    inside = threadNice();
+    EXPECT_TRUE(lowerThisThreadPriority(3));  // less nice: refused quietly, stays at 10
+    after = threadNice();
+  });
+  t.join();
+  EXPECT_EQ(inside, 10);
+  EXPECT_EQ(after, 10);
+  EXPECT_EQ(threadNice(), base);
 }

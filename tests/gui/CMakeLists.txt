@@ -25,6 +25,7 @@ set(INET_GUI_TESTS
   linkDroppedOnBlockBodyTakesFirstFreeInput
   failingBlockShowsMessageAndBadge
   guiStaysResponsiveDuringLongRun
+  guiStaysResponsiveDuringHeavyRun
   copyPasteKeepsInnerLinks
   copyPasteOfFeedbackLoopRuns
   feedbackLoopMadeInThePropertyDock
@@ -54,7 +55,8 @@ foreach(t ${INET_GUI_TESTS})
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins;XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config;XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime")
 endforeach()
 # The tests that measure the event loop's gaps run alone, not beside other tests on the cores.
-set_tests_properties(Gui.Designer.guiStaysResponsiveDuringLongRun Gui.Designer.runContinuouslyFollowsTheVideo
+set_tests_properties(Gui.Designer.guiStaysResponsiveDuringLongRun Gui.Designer.guiStaysResponsiveDuringHeavyRun
+  Gui.Designer.runContinuouslyFollowsTheVideo
   PROPERTIES RUN_SERIAL TRUE)
 file(MAKE_DIRECTORY ${INET_GUI_TEST_DIR}/runtime)
 file(CHMOD ${INET_GUI_TEST_DIR}/runtime PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)

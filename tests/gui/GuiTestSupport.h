@@ -1,10 +1,16 @@
 #pragma once
 // Shared by the Designer's QTest GUI tests.
 
+#include <QDir>
+#include <QElapsedTimer>
+#include <QImage>
 #include <QSignalSpy>
 #include <QString>
 #include <QTest>
+#include <QTimer>
 #include <QWidget>
+#include <algorithm>
+#include <cstdlib>
 
 namespace inet::designer::test {
 
@@ -19,6 +25,16 @@ T* visibleChild(const QWidget* parent, const QString& name) {
   }
   return nullptr;
 }
+
+/// Saves `picture` as NAME.png in the folder INET_GUI_SCREENSHOT_DIR names, when that is set
+/// (pictures for a person to look at, and for the documentation).
+inline void saveShot(const QImage& picture, const QString& name) {
+  const char* dir = std::getenv("INET_GUI_SCREENSHOT_DIR");
+  if (!dir || !*dir) return;
+  QDir().mkpath(dir);
+  picture.save(QString(dir) + "/" + name + ".png");
+}
+inline void shot(QWidget* w, const QString& name) { saveShot(w->grab().toImage(), name); }
 
 /// Shows `w` and waits until it is on the screen and active (keyboard events go to it).
 inline bool showAndActivate(QWidget* w) {
@@ -35,5 +51,32 @@ bool runAndWait(Window* w) {
   QTest::keyClick(w, Qt::Key_F5);
   return done.wait(60000);
 }
+
+/// Measures how late the GUI thread's event loop answers: a precise 10 ms timer whose largest
+/// gap between two ticks is the worst latency a click or a repaint would have seen. Ticks
+/// count only while `measuring` is true.
+struct EventLoopGaps {
+  QElapsedTimer clock;
+  QTimer timer;
+  qint64 last = 0, worst = 0, worstAt = 0;  // worstAt: when the largest gap ended, ns after the start
+  int ticks = 0;
+  bool measuring = true;
+  EventLoopGaps() {
+    timer.setTimerType(Qt::PreciseTimer);
+    QObject::connect(&timer, &QTimer::timeout, [this] {
+      const qint64 now = clock.nsecsElapsed();
+      if (measuring) {
+        if (now - last > worst) worst = now - last, worstAt = now;
+        ++ticks;
+      }
+      last = now;
+    });
+    clock.start();
+    timer.start(10);
+  }
+  void stop() { timer.stop(); }
+  double worstMs() const { return static_cast<double>(worst) / 1e6; }
+  double worstAtMs() const { return static_cast<double>(worstAt) / 1e6; }
+};
 
 }  // namespace inet::designer::test

@@ -9,6 +9,7 @@
 #include <QComboBox>
 #include <QContextMenuEvent>
 #include <QDockWidget>
+#include <ctime>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -44,6 +45,7 @@
 
 #include "BlockSearchPopup.h"
 #include "GuiTestSupport.h"
+#include "logicnet/Memory.h"
 #include "MainWindow.h"
 #include "ResultViews.h"
 #include "logicnet/Pose.h"
@@ -64,6 +66,7 @@
 
 using namespace inet;
 using namespace inet::designer;
+using namespace inet::designer::test;
 
 namespace {
 const QString kFruits = "/usr/share/doc/opencv-doc/examples/data/fruits.jpg";
@@ -147,7 +150,7 @@ class DesignerGui : public QObject {
 
   template <class T>
   T* editor(const QString& name) const {
-    return test::visibleChild<T>(w_->properties(), name);
+    return visibleChild<T>(w_->properties(), name);
   }
 
   /// Clicks into `e`, replaces its text by `text` and presses Enter.
@@ -301,6 +304,7 @@ class DesignerGui : public QObject {
 
  private slots:
   void initTestCase() {
+    inet::keepFreedMemory();  // as the Designer's main() does
     QApplication::setApplicationName("ImageNet Designer tests");
     QApplication::setOrganizationName("ImageNets");
     qApp->setProperty("inetQuitting", true);  // closing never asks to save
@@ -502,20 +506,9 @@ class DesignerGui : public QObject {
     const std::string shortSleep = formatParam(w_->net()->block(sleep)->paramValue("ms"));
     typeInto(editor<QSpinBox>("param-ms"), "1500");
     QCOMPARE(formatParam(w_->net()->block(sleep)->paramValue("ms")), std::string("1500"));
-    QElapsedTimer clock, total;
-    qint64 last = 0, worst = 0;
-    int ticks = 0;
-    QTimer timer;
-    timer.setTimerType(Qt::PreciseTimer);
-    connect(&timer, &QTimer::timeout, this, [&] {
-      qint64 now = clock.nsecsElapsed();
-      worst = std::max(worst, now - last);
-      last = now;
-      ++ticks;
-    });
+    QElapsedTimer total;
     QSignalSpy done(w_.get(), &MainWindow::runFinished);
-    clock.start();
-    timer.start(10);
+    EventLoopGaps gaps;
     total.start();
     QTest::keyClick(w_.get(), Qt::Key_F5);
     QVERIFY(w_->runner()->isRunning());
@@ -527,15 +520,59 @@ class DesignerGui : public QObject {
     key(Qt::Key_Z, Qt::ControlModifier);
     QCOMPARE(saveNetToString(*w_->net()), during);
     QVERIFY(done.wait(30000));
-    timer.stop();
+    gaps.stop();
     double ms = static_cast<double>(total.nsecsElapsed()) / 1e6;
-    qInfo("run %.0f ms, %d ticks of 10 ms, largest gap of the event loop %.1f ms", ms, ticks, static_cast<double>(worst) / 1e6);
+    qInfo("run %.0f ms, %d ticks of 10 ms, largest gap of the event loop %.1f ms", ms, gaps.ticks, gaps.worstMs());
     QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
     QVERIFY(ms >= 1450);
-    QVERIFY(ticks > 50);
-    QVERIFY2(worst < 50'000'000, "the event loop stalled for 50 ms or more");
+    QVERIFY(gaps.ticks > 50);
+    QVERIFY2(gaps.worstMs() < 50, "the event loop stalled for 50 ms or more");
     key(Qt::Key_Z, Qt::ControlModifier);  // after the run undo works again: the 1500 ms go
     QCOMPARE(formatParam(w_->net()->block(sleep)->paramValue("ms")), shortSleep);
+  }
+
+  // A CPU-heavy net (four chains of two bilateral filters on a full-HD image, most of a second of
+  // work for both cores): the event loop keeps answering while the run takes the cores, and the
+  // full-HD result shown at the end costs it only milliseconds.
+  void guiStaysResponsiveDuringHeavyRun() {
+    QByteArray net = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="Test/MakeImage" name="image" x="0" y="0"/>
+)";
+    for (int k = 0; k < 4; ++k) {
+      const QByteArray a = QByteArray::number(2 + 2 * k), b = QByteArray::number(3 + 2 * k), y = QByteArray::number(200 * k);
+      net += "  <block id=\"" + a + "\" type=\"Filter/Bilateral\" name=\"first" + a + "\" x=\"275\" y=\"" + y +
+             "\"><param name=\"d\">17</param></block>\n";
+      net += "  <block id=\"" + b + "\" type=\"Filter/Bilateral\" name=\"second" + b + "\" x=\"550\" y=\"" + y +
+             "\"><param name=\"d\">17</param></block>\n";
+      net += "  <link from=\"1\" out=\"image\" to=\"" + a + "\" in=\"image\"/>\n";
+      net += "  <link from=\"" + a + "\" out=\"image\" to=\"" + b + "\" in=\"image\"/>\n";
+    }
+    net += "</inet>\n";
+    QTemporaryDir dir;
+    QVERIFY(w_->openFile(writeFile(dir, "heavy.inet", net), true));
+    QCOMPARE(w_->net()->blockCount(), std::size_t(9));
+    settle(300);
+    QSignalSpy done(w_.get(), &MainWindow::runFinished);
+    timespec cpu0{}, cpu1{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu0);
+    QElapsedTimer wall;
+    wall.start();
+    EventLoopGaps gaps;
+    QTest::keyClick(w_.get(), Qt::Key_F5);
+    QVERIFY(w_->runner()->isRunning());
+    QVERIFY(done.wait(60000));
+    gaps.stop();
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu1);
+    const double ms = static_cast<double>(wall.nsecsElapsed()) / 1e6;
+    const double cpuMs = (cpu1.tv_sec - cpu0.tv_sec) * 1e3 + (cpu1.tv_nsec - cpu0.tv_nsec) / 1e6;
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    qInfo("heavy run %.0f ms, %.2f cores busy on average, %d ticks of 10 ms, largest gap of the event loop %.1f ms "
+          "(ending %.0f ms after the start)", ms, cpuMs / ms, gaps.ticks, gaps.worstMs(), gaps.worstAtMs());
+    QVERIFY2(ms > 500, "the net is not heavy enough to show anything");
+    QVERIFY2(cpuMs > 0.9 * ms, "the run did not keep a core busy");
+    QVERIFY(gaps.ticks > 30);
+    QVERIFY2(gaps.worstMs() < 50, "the event loop stalled for 50 ms or more");
   }
 
   // Run continuously (Ctrl+F5) on a video: pass after pass, each pass the next frame as
@@ -574,31 +611,17 @@ class DesignerGui : public QObject {
                         imageAt(thr, "image"), valueAtStart});
     });
     // The event loop's gaps while only the run goes on (not while the test clicks and types).
-    QElapsedTimer clock;
-    qint64 last = 0, worst = 0;
-    int ticks = 0;
-    bool measuring = false;
-    QTimer timer;
-    timer.setTimerType(Qt::PreciseTimer);
-    connect(&timer, &QTimer::timeout, this, [&] {
-      qint64 now = clock.nsecsElapsed();
-      if (measuring) {
-        worst = std::max(worst, now - last);
-        ++ticks;
-      }
-      last = now;
-    });
+    EventLoopGaps gaps;
+    gaps.measuring = false;
     QSignalSpy ended(w_->runner(), &RunController::continuousEnded);
-    clock.start();
-    timer.start(10);
     QTest::keyClick(w_.get(), Qt::Key_F5, Qt::ControlModifier);
     QVERIFY(cont->isChecked());
     QVERIFY(w_->runner()->isContinuous());
     // From the third pass on: the video is open, the viewer has laid out its first picture.
     QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= 2, 20000);
-    measuring = true;
+    gaps.measuring = true;
     QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= 8, 20000);
-    measuring = false;
+    gaps.measuring = false;
     QVERIFY2(status().contains("passes/s"), qPrintable(status()));
     // A structural edit is refused while it runs.
     clickBlock(thr);
@@ -620,28 +643,27 @@ class DesignerGui : public QObject {
     QVERIFY(!w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
     QCOMPARE(w_->net(), &n);
     QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= editedDuring + 1, 20000);
-    measuring = true;
+    gaps.measuring = true;
     QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= editedDuring + 8, 20000);
-    measuring = false;
+    gaps.measuring = false;
     QCOMPARE(w_->queuedEdits(), 0);
     QCOMPARE(n.block(thr)->param<double>("value"), 200.0);
     QCOMPARE(w_->undoStack()->text(w_->undoStack()->index() - 1), QString("Set threshold.value"));
     // Stop.
     QTest::keyClick(w_.get(), Qt::Key_F5, Qt::ShiftModifier);
     QVERIFY(ended.wait(10000) || ended.size() == 1);
-    timer.stop();
+    gaps.stop();
     const std::size_t stoppedAt = passes.size();
     settle(300);
     QCOMPARE(passes.size(), stoppedAt);
     QVERIFY(!w_->runner()->isRunning());
     QVERIFY(!w_->runner()->isContinuous());
     QVERIFY(!cont->isChecked());
-    QDir().mkpath("/tmp/shots-subnets");
-    w_->grab().save("/tmp/shots-subnets/continuous.png");
+    shot(w_.get(), "designer-continuous");
     QVERIFY2(status().contains(QString("stopped after %1 passes").arg(stoppedAt)), qPrintable(status()));
     QCOMPARE(w_->runner()->passes(), static_cast<int>(stoppedAt));  // the pass cancelled does not count
-    qInfo("%s; %d ticks of 10 ms while it ran, largest gap of the event loop %.1f ms", qPrintable(status()), ticks,
-          static_cast<double>(worst) / 1e6);
+    qInfo("%s; %d ticks of 10 ms while it ran, largest gap of the event loop %.1f ms", qPrintable(status()), gaps.ticks,
+          gaps.worstMs());
     disconnect(c1);
     disconnect(c2);
 
@@ -680,7 +702,7 @@ class DesignerGui : public QObject {
       QCOMPARE(differingRows(t, rgb), 0);
     }
     QCOMPARE(changed, static_cast<int>(passes.size()) - 1);
-    QVERIFY(ticks > 20);
+    QVERIFY(gaps.ticks > 20);
     // Printed above, not asserted: while the net keeps both cores busy (decoding, thresholding)
     // the GUI thread competes with the executor's threads, and on 2 loaded cores its largest gap
     // reaches 60 ms (28 to 46 ms on a quiet machine). guiStaysResponsiveDuringLongRun asserts the
@@ -829,8 +851,7 @@ class DesignerGui : public QObject {
     settle(100);
     BlockItem* item = w_->scene()->blockItem(thr);
     const QImage screen = viewport()->grab().toImage();
-    QDir().mkpath("/tmp/shots-subnets");
-    screen.save("/tmp/shots-subnets/thumbnails.png");
+    saveShot(screen, "designer-thumbnails");
     const QRectF tr = item->thumbnailRect();
     int agree = 0, tried = 0;
     for (double fx : {0.2, 0.5, 0.8})

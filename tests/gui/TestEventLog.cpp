@@ -25,10 +25,12 @@
 #include <vector>
 
 #include "EventLogWidget.h"
+#include "GuiTestSupport.h"
 #include "logicnet/Events.h"
 
 using namespace inet;
 using namespace inet::designer;
+using inet::designer::test::shot;
 
 namespace {
 
@@ -85,14 +87,6 @@ int pixelsNear(const QImage& img, const QRect& r, const QColor& want, int tol) {
                : 0;
     }
   return n;
-}
-
-/// A picture of the widget in INET_GUI_SCREENSHOT_DIR, when that is set.
-void shot(QWidget* w, const QString& name) {
-  const char* dir = std::getenv("INET_GUI_SCREENSHOT_DIR");
-  if (!dir || !*dir) return;
-  QDir().mkpath(dir);
-  w->grab().save(QString(dir) + "/" + name + ".png");
 }
 
 }  // namespace

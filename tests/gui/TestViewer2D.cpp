@@ -37,12 +37,14 @@
 #include "logicnet/Net.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/Payloads.h"
+#include "GuiTestSupport.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/Pose.h"
 #include "logicnet/Types.h"
 
 using namespace inet;
 using namespace inet::designer;
+using inet::designer::test::shot;
 
 namespace {
 const std::string kData = "/usr/share/doc/opencv-doc/examples/data/";
@@ -69,13 +71,6 @@ cv::Mat rgbOf(const cv::Mat& bgr) {
 }
 
 Value image(const cv::Mat& m) { return Value::make<cv::Mat>(type::Image, m); }
-
-void shot(QWidget* w, const QString& name) {
-  const char* dir = std::getenv("INET_GUI_SCREENSHOT_DIR");
-  if (!dir || !*dir) return;
-  QDir().mkpath(dir);
-  w->grab().save(QString(dir) + "/" + name + ".png");
-}
 
 /// The gray level of every pixel of an RGB picture whose three channels agree, or an empty Mat.
 cv::Mat grayOf(const QImage& q) {
