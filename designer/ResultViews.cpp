@@ -24,6 +24,11 @@ bool isSpatialType(const char* t) {
     if (std::strcmp(t, s) == 0) return true;
   return false;
 }
+bool isScalarType(const char* t) {
+  for (const char* s : {type::Int, type::Double, type::Bool})
+    if (std::strcmp(t, s) == 0) return true;
+  return false;
+}
 }  // namespace
 
 ResultViews::ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView* canvas, RunController* runner)
@@ -46,6 +51,18 @@ ResultViews::ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView*
     for (auto it = layers_.begin(); it != layers_.end();)
       it = keys.contains(it->first) ? std::next(it) : layers_.erase(it);
   });
+
+  liveTimer_.setSingleShot(true);
+  connect(&liveTimer_, &QTimer::timeout, this, [this] { showLive(); });
+  if (runner_) {
+    // Before each pass starts (a direct connection: the run's threads have not started yet).
+    connect(runner_, &RunController::started, this, [this] {
+      live_.clear();
+      pending_.clear();
+      updateWatched();
+    });
+    connect(runner_, &RunController::blockResult, this, &ResultViews::blockResult);
+  }
 
   minimap_ = new Minimap(canvas, canvas);
   minimap_->setObjectName("overview");
@@ -72,21 +89,44 @@ QString ResultViews::titleOf(int blockId, const QString& port) const {
   return b ? QString::fromStdString(b->name()) + "." + port : QString();
 }
 
+bool ResultViews::running() const { return runner_ && runner_->isRunning(); }
+
+Value ResultViews::liveValue(int blockId, const std::string& port) const {
+  const Block* b = net_ ? net_->block(blockId) : nullptr;
+  auto it = live_.find(blockId);
+  if (!b || it == live_.end()) return {};
+  const int k = b->outputIndex(port);
+  return k >= 0 && static_cast<std::size_t>(k) < it->second.size() ? it->second[static_cast<std::size_t>(k)] : Value();
+}
+
 Value ResultViews::valueOf(int blockId, const QString& port) const {
   const Block* b = net_ ? net_->block(blockId) : nullptr;
   if (!b) return {};
+  if (running()) return liveValue(blockId, port.toStdString());
   if (b->outputIndex(port.toStdString()) >= 0) return b->output(port.toStdString());
   if (runner_ && runner_->executor())
     if (const Value* h = runner_->executor()->history(blockId)) return *h;
   return {};
 }
 
-Value ResultViews::imageUpstream(int blockId) const { return net_ ? nearestImageUpstream(*net_, blockId) : Value(); }
+Value ResultViews::imageUpstream(int blockId) const {
+  if (!net_) return {};
+  if (!running()) return nearestImageUpstream(*net_, blockId);
+  // The run's threads write the outputs: the image output found before the pass, as far as
+  // the pass has come.
+  auto it = imageSource_.find(blockId);
+  return it == imageSource_.end() || !it->second.first ? Value() : liveValue(it->second.first, it->second.second);
+}
 
 void ResultViews::show(ViewerWidget* viewer, int blockId, const QString& port) {
   QString what = titleOf(blockId, port);
   Value v = valueOf(blockId, port);
   viewer->setSource(blockId, port);
+  if (v.empty() && running()) {
+    viewer->showNote(what, tr("The net is running: the value appears when %1 has run.").arg(titleOf(blockId, {}).chopped(1)));
+    updateWatched();
+    return;
+  }
   if (isShapes(v))
     viewer->showOverlay(what, v, imageUpstream(blockId));
   else
@@ -129,7 +169,77 @@ void ResultViews::showPort(int blockId, const QString& port, Show3D mode) {
   }
 }
 
+void ResultViews::updateWatched() {
+  if (!runner_) return;
+  std::set<int> ids;
+  if (!running()) imageSource_.clear();  // found again from the values of the last run
+  auto add = [&](int id) {
+    if (!net_ || !net_->block(id)) return;
+    ids.insert(id);
+    if (!running()) imageSource_[id] = nearestImageOutput(*net_, id);
+    auto it = imageSource_.find(id);
+    if (it != imageSource_.end() && it->second.first) ids.insert(it->second.first);
+  };
+  for (ViewerWidget* v : viewers_)
+    if (v->sourceBlock()) add(v->sourceBlock());
+  for (const auto& [key, src] : layers_) add(src.first);
+  runner_->setWatched(std::move(ids));
+}
+
+void ResultViews::blockResult(int blockId, const std::vector<Value>& outputs) {
+  if (!net_ || !net_->block(blockId) || !running()) return;
+  live_[blockId] = outputs;
+  pending_.insert(blockId);
+  if (!liveTimer_.isActive()) liveTimer_.start(kLiveInterval);
+}
+
+void ResultViews::showLive() {
+  if (!running()) {  // the refresh after the run shows everything
+    pending_.clear();
+    return;
+  }
+  auto changed = [this](int id) { return pending_.count(id) > 0; };
+  auto imageOf = [this](int id) {
+    auto it = imageSource_.find(id);
+    return it == imageSource_.end() ? std::pair<int, std::string>{0, {}} : it->second;
+  };
+  for (ViewerWidget* v : viewers_) {
+    const int id = v->sourceBlock();
+    if (!id || !net_->block(id)) continue;
+    const auto image = imageOf(id);
+    const bool own = changed(id), base = image.first && changed(image.first);
+    if (!own && !base) continue;
+    const QString what = titleOf(id, v->sourcePort());
+    Value value = own ? liveValue(id, v->sourcePort().toStdString()) : v->shapes();
+    if (value.empty()) continue;
+    if (isShapes(value)) {
+      Value on = image.first ? liveValue(image.first, image.second) : Value();
+      v->showOverlay(what, value, on.empty() ? v->value() : on);
+    } else if (own && !isScalarType(value.type())) {
+      // Numbers wait for the end of the run: their plot has one sample per run, and a
+      // feedback loop's iterations have a plot of their own (the history port).
+      v->show(what, value);
+    }
+  }
+  for (const auto& [key, src] : layers_) {
+    if (!net_->block(src.first)) continue;
+    if (changed(src.first)) {
+      Value value = liveValue(src.first, src.second.toStdString());
+      if (!value.empty()) view3D_->showValue(key, value);
+    }
+    const auto image = imageOf(src.first);
+    if (image.first && changed(image.first)) {
+      Value on = liveValue(image.first, image.second);
+      if (!on.empty() && view3D_->layerKeys().contains(key)) view3D_->setLayerImage(key, on);
+    }
+  }
+  pending_.clear();
+}
+
 void ResultViews::refresh() {
+  live_.clear();
+  pending_.clear();
+  liveTimer_.stop();
   for (ViewerWidget* v : viewers_) {
     int id = v->sourceBlock();
     if (!id) continue;

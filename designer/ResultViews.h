@@ -2,12 +2,15 @@
 // Where the results of a run are seen: the 2D viewers (the main one and any number of pinned
 // ones side by side), the 3D view, and the overview map of the canvas. The main window hands
 // port clicks and the end of every run to this class; it finds each port's latest value, sends
-// it to the right viewer, and after a run refreshes every viewer and 3D layer with the new value
-// of its own port.
+// it to the right viewer, shows the results of the blocks it watches as they arrive during a run,
+// and after a run refreshes every viewer and 3D layer with the new value of its own port.
 
 #include <QObject>
 #include <QString>
+#include <QTimer>
 #include <map>
+#include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -53,6 +56,14 @@ class ResultViews : public QObject {
   /// After a run: every viewer and every 3D layer shows the new value of its port; those whose
   /// block is gone are cleared.
   void refresh();
+  /// During a run: the outputs of a block the views watch, as the run left them (see
+  /// RunController::blockResult()). The views that show them, or draw on them, are updated
+  /// within kLiveInterval ms (results that come faster are shown at that pace).
+  void blockResult(int blockId, const std::vector<Value>& outputs);
+  /// Tells the runner which blocks the views want while a run goes on: the blocks of every
+  /// viewer and 3D layer, and the blocks of the images their shapes and cameras are drawn on.
+  void updateWatched();
+  static constexpr int kLiveInterval = 40;
   /// Opens one more viewer beside the others and returns it.
   ViewerWidget* addViewer();
 
@@ -63,6 +74,8 @@ class ResultViews : public QObject {
 
   /// The value of `port` of `blockId` after the last run: an output, or the feedback history of
   /// the block (port "history" when the block has no such output). Empty when there is none.
+  /// While a run goes on: the value the run has given it so far (its threads write the blocks'
+  /// outputs, so they are not read then), empty when it has given none yet.
   Value valueOf(int blockId, const QString& port) const;
   /// The image nearest upstream of `blockId` (see nearestImageUpstream()). Empty when none.
   Value imageUpstream(int blockId) const;
@@ -76,6 +89,10 @@ class ResultViews : public QObject {
   void show(ViewerWidget* v, int blockId, const QString& port);
   void show3D(int blockId, const QString& port, const Value& v);
   void placeMinimap();
+  void showLive();
+  bool running() const;
+  /// The output of the run going on: its value so far, empty when none.
+  Value liveValue(int blockId, const std::string& port) const;
 
   QMainWindow* window_;
   NetView* canvas_;
@@ -87,6 +104,14 @@ class ResultViews : public QObject {
   Minimap* minimap_ = nullptr;
   /// The port each 3D layer shows, by layer key.
   std::map<QString, std::pair<int, QString>> layers_;
+  /// The run going on: the outputs of the watched blocks that have finished, the blocks whose
+  /// views are still to be updated, the timer that does it.
+  std::map<int, std::vector<Value>> live_;
+  std::set<int> pending_;
+  QTimer liveTimer_;
+  /// The image output the shapes and cameras of each watched block are drawn on, by block id
+  /// ({0, ""}: none): found from the values before the run, used while it goes on.
+  std::map<int, std::pair<int, std::string>> imageSource_;
 };
 
 }  // namespace inet::designer

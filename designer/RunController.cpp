@@ -16,6 +16,17 @@ class RunController::Observer : public ExecutionObserver {
   void blockFinished(const Block& b, BlockStatus s, std::chrono::nanoseconds d) override {
     QMetaObject::invokeMethod(c_, "blockStatus", Qt::QueuedConnection, Q_ARG(int, b.id()),
                               Q_ARG(int, static_cast<int>(s)), Q_ARG(qint64, static_cast<qint64>(d.count())));
+    if (s != BlockStatus::Done) return;
+    {
+      std::lock_guard lock(c_->watchedMutex_);
+      if (!c_->watched_.count(b.id())) return;
+    }
+    // On the block's own thread, right after its process(): nothing writes its outputs now, so
+    // the copies are consistent; they keep the payloads alive until the GUI has shown them.
+    std::vector<Value> outputs = b.outputValues();
+    RunController* c = c_;
+    QMetaObject::invokeMethod(
+        c_, [c, id = b.id(), outputs = std::move(outputs)] { emit c->blockResult(id, outputs); }, Qt::QueuedConnection);
   }
 
  private:
@@ -66,6 +77,16 @@ void RunController::setNet(Net* net) {
 }
 
 bool RunController::isRunning() const { return watcher_.isRunning(); }
+
+void RunController::setWatched(std::set<int> blockIds) {
+  std::lock_guard lock(watchedMutex_);
+  watched_ = std::move(blockIds);
+}
+
+std::set<int> RunController::watched() const {
+  std::lock_guard lock(watchedMutex_);
+  return watched_;
+}
 
 void RunController::run() {
   if (!executor_ || isRunning()) return;

@@ -5,6 +5,9 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <memory>
+#include <mutex>
+#include <set>
+#include <vector>
 
 #include "logicnet/Events.h"
 #include "logicnet/Executor.h"
@@ -39,6 +42,11 @@ class RunController : public QObject {
   /// the next pass starts as soon as the last one ended). For nets without a stream source.
   void setMinimumPeriod(int ms) { minPeriodMs_ = ms; }
   int minimumPeriod() const { return minPeriodMs_; }
+  /// The blocks whose results the views want as they come: when one of them finishes (feedback
+  /// re-runs included), blockResult() brings its outputs to the GUI thread while the run goes on.
+  /// May be called at any time, also during a run.
+  void setWatched(std::set<int> blockIds);
+  std::set<int> watched() const;
 
  public slots:
   /// Starts one pass (incremental: only dirty blocks run). Ignored while running.
@@ -51,6 +59,9 @@ class RunController : public QObject {
  signals:
   void started();
   void blockStatus(int blockId, int status, qint64 nanoseconds);
+  /// A watched block has finished: its outputs as the run left them (copies of the values,
+  /// which share their payloads), safe to read on the GUI thread while the run goes on.
+  void blockResult(int blockId, const std::vector<inet::Value>& outputs);
   void finished();
   /// A continuous run ended (after the finished() of its last pass).
   void continuousEnded();
@@ -68,6 +79,8 @@ class RunController : public QObject {
   bool wasContinuous_ = false;  // continuousEnded() is still to come
   int passes_ = 0;
   int minPeriodMs_ = 0;
+  mutable std::mutex watchedMutex_;
+  std::set<int> watched_;   // read by the run's threads (Observer), under watchedMutex_
   QElapsedTimer clock_;     // since startContinuous()
   qint64 passStarted_ = 0;  // clock_ at the start of the last pass, ms
   void nextPass();

@@ -129,7 +129,7 @@ bool isShapes(const Value& v) {
          v.is<Segments>();
 }
 
-Value nearestImageUpstream(const Net& net, int blockId, QString* where) {
+std::pair<int, std::string> nearestImageOutput(const Net& net, int blockId) {
   std::deque<int> queue{blockId};
   std::set<int> seen{blockId};
   while (!queue.empty()) {
@@ -143,15 +143,20 @@ Value nearestImageUpstream(const Net& net, int blockId, QString* where) {
       const Block* from = net.block(l->fromBlock);
       if (!from || from->outputIndex(l->fromPort) < 0) continue;
       const Value& v = from->output(l->fromPort);
-      if (isImage(v) && !v.get<cv::Mat>().empty() && v.get<cv::Mat>().dims == 2) {
-        if (where) *where = QString::fromStdString(from->name() + "." + l->fromPort);
-        return v;
-      }
+      if (isImage(v) && !v.get<cv::Mat>().empty() && v.get<cv::Mat>().dims == 2) return {from->id(), l->fromPort};
       if (seen.insert(l->fromBlock).second) next.push_back(l->fromBlock);
     }
     queue.insert(queue.end(), next.begin(), next.end());
   }
-  return {};
+  return {0, {}};
+}
+
+Value nearestImageUpstream(const Net& net, int blockId, QString* where) {
+  auto [id, port] = nearestImageOutput(net, blockId);
+  const Block* from = id ? net.block(id) : nullptr;
+  if (!from) return {};
+  if (where) *where = QString::fromStdString(from->name() + "." + port);
+  return from->output(port);
 }
 
 cv::Mat toEightBit(const cv::Mat& one, double* low, double* high) {
@@ -778,6 +783,19 @@ bool ViewerWidget::show(const QString& what, const Value& v) {
     pages_->setCurrentWidget(message_);
     info_->clear();
   }
+  updateSelectors();
+  return true;
+}
+
+bool ViewerWidget::showNote(const QString& what, const QString& note) {
+  if (!accepts(what)) return false;
+  value_ = Value();
+  shapes_ = Value();
+  shown_ = QImage();
+  setTitle(what, tr("waiting"));
+  message_->setText(note);
+  pages_->setCurrentWidget(message_);
+  info_->clear();
   updateSelectors();
   return true;
 }

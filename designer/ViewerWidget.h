@@ -24,6 +24,7 @@
 #include <QImage>
 #include <QWidget>
 #include <map>
+#include <utility>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -138,6 +139,9 @@ class ViewerWidget : public QWidget {
   bool showOverlay(const QString& what, const Value& shapes, const Value& image);
   /// Appends a sample to the series of `what` without showing it.
   void addRunSample(const QString& what, double value);
+  /// Shows `what` with a note instead of a value (the value is not there yet). False when pinned
+  /// to another port.
+  bool showNote(const QString& what, const QString& note);
   /// Forgets the value shown (the series over runs are kept; clearSeries() forgets them).
   void clear();
   void clearSeries();
@@ -147,6 +151,9 @@ class ViewerWidget : public QWidget {
   QString what() const { return what_; }
   /// The displayed image (8-bit RGB: the image view, channel, colour map or overlay as shown).
   const QImage& image() const { return shown_; }
+  /// The value shown (for shapes: the image they are drawn on), and the shapes (empty if none).
+  const Value& value() const { return value_; }
+  const Value& shapes() const { return shapes_; }
 
   // Pinning and the port shown.
   void setPinned(bool pinned);
@@ -257,5 +264,7 @@ bool isShapes(const Value& v);
 /// inputs, breadth first, in input order (feedback links are not followed). `where` receives
 /// "block.port" of that output. Empty when there is none (or the net has not run yet).
 Value nearestImageUpstream(const Net& net, int blockId, QString* where = nullptr);
+/// The output nearestImageUpstream() finds: {block id, port}, or {0, ""} when there is none.
+std::pair<int, std::string> nearestImageOutput(const Net& net, int blockId);
 
 }  // namespace inet::designer

@@ -9,13 +9,16 @@ set(INET_GUI_TEST_DIR ${PROJECT_BINARY_DIR}/tests/gui)
 
 add_executable(inet_designer_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerGui.cpp)
 set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(inet_designer_gui_tests PRIVATE imagenet_designer_lib Qt6::Test opencv_imgproc opencv_imgcodecs opencv_videoio)
+target_link_libraries(inet_designer_gui_tests PRIVATE imagenet_designer_lib Qt6::Test opencv_imgproc opencv_imgcodecs opencv_videoio
+  opencv_features2d)
 target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inet_set_warnings(inet_designer_gui_tests)
-add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz)
-if(TARGET inet_robot)
-  add_dependencies(inet_designer_gui_tests inet_robot)
-endif()
+add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz inet_features)
+foreach(p inet_robot inet_pointcloud)
+  if(TARGET ${p})
+    add_dependencies(inet_designer_gui_tests ${p})
+  endif()
+endforeach()
 
 set(INET_GUI_TESTS
   buildTable4NetWithMouseAndKeyboard
@@ -26,6 +29,7 @@ set(INET_GUI_TESTS
   failingBlockShowsMessageAndBadge
   guiStaysResponsiveDuringLongRun
   guiStaysResponsiveDuringHeavyRun
+  viewsFollowResultsDuringTheRun
   copyPasteKeepsInnerLinks
   copyPasteOfFeedbackLoopRuns
   feedbackLoopMadeInThePropertyDock

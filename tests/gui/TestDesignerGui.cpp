@@ -39,6 +39,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -573,6 +574,101 @@ class DesignerGui : public QObject {
     QVERIFY2(cpuMs > 0.9 * ms, "the run did not keep a core busy");
     QVERIFY(gaps.ticks > 30);
     QVERIFY2(gaps.worstMs() < 50, "the event loop stalled for 50 ms or more");
+  }
+
+  // Views follow the results as they come: while a slow branch (a 1.5 s sleep) still runs, the
+  // viewer of the threshold shows the new mask and the viewer of FAST's corners draws the new
+  // corners on the gray image, both as OpenCV computes them; a port clicked during the run whose
+  // block has not run yet says so, and shows its value when the run is over.
+  void viewsFollowResultsDuringTheRun() {
+    const QByteArray net = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="IO/LoadImage" name="load" x="0" y="0">
+    <param name="path">)" + kFruits.toUtf8() + R"(</param>
+  </block>
+  <block id="2" type="Color/ConvertColor" name="gray" x="275" y="0"/>
+  <block id="3" type="Segmentation/Threshold" name="threshold" x="550" y="0"/>
+  <block id="4" type="Features/FAST" name="fast" x="550" y="200"/>
+  <block id="5" type="Test/Sleep" name="sleep" x="550" y="400">
+    <param name="ms">0</param>
+  </block>
+  <block id="6" type="PointCloud/LoadCloud" name="cloud" x="0" y="400">
+    <param name="path">three.ply</param>
+  </block>
+  <link from="1" out="image" to="2" in="image"/>
+  <link from="2" out="image" to="3" in="image"/>
+  <link from="2" out="image" to="4" in="image"/>
+  <link from="2" out="image" to="5" in="in"/>
+</inet>
+)";
+    QTemporaryDir dir;
+    auto ply = [](int n) {
+      QByteArray t = "ply\nformat ascii 1.0\nelement vertex " + QByteArray::number(n) +
+                     "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+      for (int k = 0; k < n; ++k) t += QByteArray::number(k) + " 0 1\n";
+      return t;
+    };
+    writeFile(dir, "three.ply", ply(3));
+    writeFile(dir, "five.ply", ply(5));
+    QVERIFY(w_->openFile(writeFile(dir, "live.inet", net), true));
+    QVERIFY(run());
+    const Net& n = *w_->net();
+    const int thr = n.blockByName("threshold")->id(), fast = n.blockByName("fast")->id(), sleep = n.blockByName("sleep")->id();
+    const int cloud = n.blockByName("cloud")->id();
+    w_->showPort(cloud, "cloud", true);
+    const Scene3D& scene = w_->results()->view3D()->view()->scene();
+    QVERIFY(scene.layer("cloud.cloud"));
+    QCOMPARE(scene.layer("cloud.cloud")->geometry.points.size(), std::size_t(3));
+    w_->showPort(thr, "image");
+    ViewerWidget* masks = w_->viewer();
+    masks->setPinned(true);
+    w_->showPort(fast, "keypoints");
+    QCOMPARE(w_->results()->viewers().size(), std::size_t(2));
+    ViewerWidget* corners = w_->results()->viewers().back();
+    QVERIFY(corners->title().startsWith("fast.keypoints"));
+    corners->setPinned(true);
+
+    cv::Mat gray, mask;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, mask, 150, 255, cv::THRESH_BINARY);
+    std::vector<cv::KeyPoint> kp;
+    cv::FAST(gray, kp, 40, true);
+    cv::Mat maskRgb;
+    cv::cvtColor(mask, maskRgb, cv::COLOR_GRAY2RGB);
+    QVERIFY(differingRows(masks->image(), maskRgb) > 0);  // the mask of 97 is shown now
+
+    QVERIFY(w_->setParam(thr, "value", "150").isEmpty());
+    QVERIFY(w_->setParam(fast, "threshold", "40").isEmpty());
+    QVERIFY(w_->setParam(sleep, "ms", "1500").isEmpty());
+    QVERIFY(w_->setParam(cloud, "path", "five.ply").isEmpty());
+    QSignalSpy done(w_.get(), &MainWindow::runFinished);
+    QElapsedTimer clock;
+    clock.start();
+    QTest::keyClick(w_.get(), Qt::Key_F5);
+    QVERIFY(w_->runner()->isRunning());
+    QTRY_VERIFY_WITH_TIMEOUT(differingRows(masks->image(), maskRgb) == 0, 1200);
+    const double maskAfter = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    QVERIFY2(w_->runner()->isRunning(), "the mask was shown only at the end of the run");
+    const QString drawn = QString("   %1 keypoints drawn").arg(kp.size());
+    QTRY_VERIFY_WITH_TIMEOUT(corners->infoLabel()->text().endsWith(drawn), 1200);
+    QVERIFY(w_->runner()->isRunning());
+    QCOMPARE(corners->value().get<cv::Mat>().size(), gray.size());  // drawn on the gray image
+    QTRY_COMPARE_WITH_TIMEOUT(scene.layer("cloud.cloud")->geometry.points.size(), std::size_t(5), 1200);
+    QVERIFY(w_->runner()->isRunning());
+    qInfo("the new mask was shown %.0f ms after F5, the run lasted 1500 ms; %zu corners drawn", maskAfter, kp.size());
+
+    // The sleep has not finished: its port says so until the run is over.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(sleep, false, "out"));
+    settle();
+    ViewerWidget* third = w_->results()->viewers().back();
+    QVERIFY(third != masks && third != corners);
+    QVERIFY2(third->title().startsWith("sleep.out"), qPrintable(third->title()));
+    QCOMPARE(third->page(), ViewerWidget::Page::Message);
+    QVERIFY(w_->runner()->isRunning());
+    QVERIFY(done.wait(10000));
+    QCOMPARE(third->page(), ViewerWidget::Page::Scalar);
+    QCOMPARE(third->valueLabel()->text(), QString("1"));
+    QCOMPARE(differingRows(masks->image(), maskRgb), 0);  // and after the run, the same
   }
 
   // Run continuously (Ctrl+F5) on a video: pass after pass, each pass the next frame as
