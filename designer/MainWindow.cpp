@@ -472,8 +472,7 @@ bool MainWindow::openFile(const QString& path, bool quiet) {
   viewerBlock_ = 0;
   updateBreadcrumbs();
   view_->frameAll();
-  for (const Problem& p : net_->validate())
-    appendLog(static_cast<int>(LogLevel::Warning), p.blockId, {}, QString::fromStdString(p.text));
+  for (const Problem& p : net_->validate()) logProblem(LogLevel::Warning, p);
   addRecent(file_);
   updateTitle();
   statusBar()->showMessage(QString::fromStdString(net_->description()), 15000);
@@ -853,14 +852,40 @@ void MainWindow::showPort(int blockId, const QString& port, bool in3D) {
   results_->showPort(blockId, port, mode);
 }
 
-void MainWindow::runNet() {
-  if (runner_->isRunning() || runner_->isContinuous()) return;
+void MainWindow::logProblem(LogLevel level, const Problem& p, const QString& prefix) {
+  const Block* b = p.blockId > 0 ? net_->block(p.blockId) : nullptr;
+  appendLog(static_cast<int>(level), p.blockId, b ? QString::fromStdString(b->name()) : QString(),
+            prefix + QString::fromStdString(p.text));
+}
+
+bool MainWindow::checkBeforeRun() {
+  const std::vector<Problem> problems = net_->validate();
+  if (problems.empty()) return true;
+  // Nothing would run: say why now, on the blocks and in the log, instead of starting a run.
+  scene_->clearStatus();
+  for (const Problem& p : problems) {
+    logProblem(LogLevel::Warning, p, tr("Not run: "));
+    if (p.blockId > 0) scene_->setStatus(p.blockId, BlockStatus::Failed, 0);
+  }
+  statusBar()->showMessage(problems.size() == 1
+                               ? tr("Not run: %1").arg(QString::fromStdString(problems.front().text))
+                               : tr("Not run: %1 problems, the first: %2 (see the event log)")
+                                     .arg(problems.size())
+                                     .arg(QString::fromStdString(problems.front().text)),
+                           15000);
+  return false;
+}
+
+bool MainWindow::runNet() {
+  if (runner_->isRunning() || runner_->isContinuous()) return false;
+  if (!checkBeforeRun()) return false;
   scene_->clearStatus();
   runAction_->setEnabled(false);
   stopAction_->setEnabled(true);
   undoGroup_.setActiveStack(nullptr);  // undo and redo replace the net: not while it runs
   statusBar()->showMessage(tr("Running..."));
   runner_->run();
+  return true;
 }
 
 void MainWindow::stopNet() {
@@ -884,6 +909,11 @@ void MainWindow::runContinuously(bool on) {
     QSignalBlocker block(continuousAction_);
     continuousAction_->setChecked(false);
     statusBar()->showMessage(tr("Wait for the pass to end (or stop it) before running continuously"), 5000);
+    return;
+  }
+  if (!checkBeforeRun()) {
+    QSignalBlocker block(continuousAction_);
+    continuousAction_->setChecked(false);
     return;
   }
   // A net without a stream source gives the same result every pass until a parameter changes:
@@ -947,7 +977,7 @@ void MainWindow::onRunFinished() {
   stopAction_->setEnabled(continuous);
   if (!continuous) undoGroup_.setActiveStack(undo_.get());
   const RunResult& r = runner_->lastResult();
-  for (const Problem& p : r.problems) appendLog(static_cast<int>(LogLevel::Error), p.blockId, {}, QString::fromStdString(p.text));
+  for (const Problem& p : r.problems) logProblem(LogLevel::Error, p);
   for (const auto& f : r.feedback) {
     QString line = QString("feedback %1: %2 after %3 iterations (%4)")
                        .arg(QString::fromStdString(f.blockName), toString(f.outcome))

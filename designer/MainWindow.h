@@ -154,7 +154,9 @@ class MainWindow : public QMainWindow {
   int queuedEdits() const { return static_cast<int>(queued_.size()); }
 
  public slots:
-  void runNet();
+  /// Starts one pass (F5). False when it did not start: a run goes on, or the net has
+  /// problems (said in the event log, on the blocks and in the status bar).
+  bool runNet();
   void stopNet();
   /// Starts (true) or stops (false) running continuously; see RunController::startContinuous().
   void runContinuously(bool on);
@@ -183,6 +185,11 @@ class MainWindow : public QMainWindow {
   void onContinuousEnded();
   /// Applies the parameter edits queued during the pass that just ended.
   void applyQueuedEdits();
+  /// Validates the net before a run; with problems, says them (log, badges, status bar) and
+  /// returns false: the run does not start.
+  bool checkBeforeRun();
+  /// A problem of the net in the event log, with the name of its block.
+  void logProblem(LogLevel level, const Problem& p, const QString& prefix = {});
   /// True when a block of the net shown has the Stream flag (a video, a camera).
   bool hasStreamSource() const;
   /// Makes the blocks' thumbnails from their outputs (when thumbnails are on).

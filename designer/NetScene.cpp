@@ -17,7 +17,6 @@
 namespace inet::designer {
 
 namespace {
-constexpr double kPortRadius = 5.5;
 constexpr double kHeader = 22;
 /// Below this zoom (scene units per pixel above 2.5) text is unreadable: blocks are drawn as
 /// their boxes and status badge only, ports not at all (a redraw of 500 blocks stays in a frame).
@@ -65,13 +64,27 @@ QImage makeThumbnail(const cv::Mat& m) {
 // ---- PortItem ------------------------------------------------------------------------------
 
 PortItem::PortItem(BlockItem* block, bool input, int index, const PortSpec& spec)
-    : QGraphicsItem(block), block_(block), input_(input), index_(index), name_(spec.name), type_(spec.type) {
+    : QGraphicsItem(block),
+      block_(block),
+      input_(input),
+      index_(index),
+      name_(spec.name),
+      type_(spec.type),
+      tip_(QString::fromStdString(spec.name + " (" + spec.type + (input && spec.optional ? ", optional" : "") + ")\n" + spec.doc)),
+      optional_(input && spec.optional) {
   setAcceptHoverEvents(true);
-  setToolTip(QString::fromStdString(spec.name + " (" + spec.type + ")\n" + spec.doc));
+  setToolTip(tip_);
   setCursor(Qt::CrossCursor);
 }
 
-QRectF PortItem::boundingRect() const { return {-kPortRadius - 2, -kPortRadius - 2, 2 * kPortRadius + 4, 2 * kPortRadius + 4}; }
+void PortItem::setMissing(bool missing) {
+  if (missing == missing_) return;
+  missing_ = missing;
+  setToolTip(missing ? tip_ + QObject::tr("\n\nNot linked: the block cannot run until an output is linked here.") : tip_);
+  update();
+}
+
+QRectF PortItem::boundingRect() const { return {-kPortRadius - 3, -kPortRadius - 3, 2 * kPortRadius + 6, 2 * kPortRadius + 6}; }
 
 void PortItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
   if (QStyleOptionGraphicsItem::levelOfDetailFromTransform(p->worldTransform()) < kDetailZoom) return;
@@ -81,6 +94,11 @@ void PortItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) {
   p->setPen(pen);
   p->setBrush(highlight_ < 0 ? c.darker(300) : c);
   p->drawEllipse(QPointF(0, 0), kPortRadius, kPortRadius);
+  if (missing_ && highlight_ == 0) {
+    p->setPen(QPen(NetScene::missingColour(), 2));
+    p->setBrush(Qt::NoBrush);
+    p->drawEllipse(QPointF(0, 0), kPortRadius + 1.5, kPortRadius + 1.5);
+  }
 }
 
 void PortItem::mousePressEvent(QGraphicsSceneMouseEvent* e) {
@@ -189,7 +207,8 @@ void BlockItem::paint(QPainter* p, const QStyleOptionGraphicsItem* opt, QWidget*
   p->setPen(QColor("#9e9e9e"));
   QString foot = type_;
   if (designerOnly_) foot += "  (designer only)";
-  if (status_ == BlockStatus::Done || status_ == BlockStatus::Failed)
+  // A failure before the block ran (the net did not validate) has no time.
+  if (status_ == BlockStatus::Done || (status_ == BlockStatus::Failed && ns_ > 0))
     foot += QString("  %1 ms").arg(static_cast<double>(ns_) / 1e6, 0, 'f', ns_ < 10000000 ? 2 : 0);
   p->drawText(QRectF(8, height_ - 15, width_ - 16, 13), Qt::AlignLeft | Qt::AlignVCenter, foot);
 }
@@ -261,6 +280,8 @@ void NetScene::setNet(const Net* net) {
     addItem(item);
     blocks_[id] = item;
     if (auto t = thumbs_.find(id); t != thumbs_.end()) item->setThumbnail(t->second);
+    for (PortItem* port : item->ports())
+      if (port->isInput()) port->setMissing(!port->isOptional() && !net_->linkInto(id, port->name()));
   }
   drawLinks();
 }

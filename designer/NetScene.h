@@ -25,6 +25,9 @@ constexpr int kThumbnailWidth = 96, kThumbnailHeight = 72;
 /// images (toQImage). Null for an empty image.
 QImage makeThumbnail(const cv::Mat& m);
 
+/// The radius of a port's circle, in scene units (a missing link's ring is 1.5 further out).
+constexpr double kPortRadius = 5.5;
+
 /// One port of a block on the canvas.
 class PortItem : public QGraphicsItem {
  public:
@@ -42,6 +45,10 @@ class PortItem : public QGraphicsItem {
   }
   /// While a link is dragged: 1 this input can take it, -1 it cannot, 0 no drag.
   int highlight() const { return highlight_; }
+  /// A required input without a link: drawn with a warning ring (the block cannot run).
+  void setMissing(bool missing);
+  bool isMissing() const { return missing_; }
+  bool isOptional() const { return optional_; }
 
  protected:
   void mousePressEvent(QGraphicsSceneMouseEvent* e) override;
@@ -51,6 +58,8 @@ class PortItem : public QGraphicsItem {
   bool input_;
   int index_;
   std::string name_, type_;
+  QString tip_;
+  bool optional_ = false, missing_ = false;
   int highlight_ = 0;  // 1 compatible, -1 not
 };
 
@@ -116,6 +125,8 @@ class NetScene : public QGraphicsScene {
   void beginLink(PortItem* port);
   /// The colour of a data type's ports and links.
   static QColor typeColour(const std::string& typeId);
+  /// The ring around a required input without a link.
+  static QColor missingColour() { return QColor(255, 159, 26); }
 
  signals:
   void requestLink(Link link);

@@ -101,7 +101,13 @@ int main(int argc, char** argv) {
       if (w.runner()->lastResult().status != inet::RunStatus::Done) exitCode = 1;
       QTimer::singleShot(300, &app, finish);
     });
-    QTimer::singleShot(200, &w, [&] { w.runNet(); });
+    QTimer::singleShot(200, &w, [&] {
+      if (w.runNet()) return;
+      // The net has problems (the event log has them): nothing ran.
+      for (const inet::Problem& p : w.net()->validate()) std::cerr << "imagenet-designer: not run: " << p.text << "\n";
+      exitCode = 1;
+      QTimer::singleShot(300, &app, finish);
+    });
   } else if (cli.isSet(shot) || batch) {
     QTimer::singleShot(500, &app, finish);
   }

@@ -47,6 +47,8 @@ set(INET_GUI_TESTS
   groupingThatCutsAFeedbackLoopIsRefused
   autosaveWrittenAndRestored
   editorsPassingTheFocusChangeNothing
+  missingInputsAreMarkedAndTheRunSaysWhy
+  paletteEntryDroppedOnTheCanvas
   portRemovedInsideDropsItsOuterLink
   runContinuouslyFollowsTheVideo
   runContinuouslyEndsWithTheStream

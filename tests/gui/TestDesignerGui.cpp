@@ -1784,6 +1784,103 @@ class DesignerGui : public QObject {
     QVERIFY(!QFile::exists(autosave));
     QVERIFY(MainWindow::restoreCandidates().empty());
   }
+  // A required input without a link is ringed on the canvas (its tooltip says why) from the
+  // moment the block is added; F5 then does not start a run: the event log and the status bar
+  // say what is missing, the block's badge is red. Linked, the ring goes and the run works.
+  void missingInputsAreMarkedAndTheRunSaysWhy() {
+    const int thr = addFromPalette("Segmentation/Threshold");
+    QVERIFY(thr);
+    PortItem* in = w_->scene()->blockItem(thr)->port(true, "image");
+    QVERIFY(in && in->isMissing());
+    QVERIFY(in->toolTip().contains("Not linked"));
+    for (PortItem* p : w_->scene()->blockItem(thr)->ports()) QVERIFY(!p->isMissing() || p == in);
+    // The ring as drawn on the screen.
+    settle(100);
+    const QImage screen = viewport()->grab().toImage();
+    const QPointF ringAt = in->anchor() + QPointF(kPortRadius + 1.5, 0);
+    const QColor ring = screen.pixelColor(toView(ringAt) * screen.devicePixelRatio());
+    qInfo("ring pixel %s", qPrintable(ring.name()));
+    const QColor want = NetScene::missingColour();
+    QVERIFY2(std::abs(ring.red() - want.red()) < 40 && std::abs(ring.green() - want.green()) < 40 && std::abs(ring.blue() - want.blue()) < 40,
+             qPrintable(ring.name()));
+
+    const int rows = w_->logTable()->rowCount();
+    QTest::keyClick(w_.get(), Qt::Key_F5);
+    settle();
+    QVERIFY(!w_->runner()->isRunning());
+    QVERIFY2(status().startsWith("Not run:") && status().contains("image"), qPrintable(status()));
+    QTableWidget* log = w_->logTable();
+    QVERIFY(log->rowCount() > rows);
+    bool named = false;
+    for (int r = rows; r < log->rowCount(); ++r)
+      named = named || (log->item(r, 1)->text() == "warning" && log->item(r, 3)->text().startsWith("Not run:") &&
+                        log->item(r, 3)->text().contains("image") && log->item(r, 2)->data(Qt::UserRole).toInt() == thr);
+    QVERIFY2(named, "no warning naming the block and its input in the event log");
+    QCOMPARE(w_->scene()->blockItem(thr)->status(), BlockStatus::Failed);
+    // Continuous runs are refused the same way, and the action does not stay checked.
+    QTest::keyClick(w_.get(), Qt::Key_F5, Qt::ControlModifier);
+    settle();
+    QVERIFY(!w_->runner()->isContinuous());
+    QVERIFY(!w_->runContinuouslyAction()->isChecked());
+
+    const int load = addFromPalette("IO/LoadImage");
+    QVERIFY(load);
+    typeInto(editor<QLineEdit>("param-path"), kFruits);
+    const int gray = addFromPalette("Color/ConvertColor");
+    QVERIFY(gray);
+    key(Qt::Key_F);
+    drag(portAt(load, false, "image"), portAt(gray, true, "image"));
+    QVERIFY(!w_->scene()->blockItem(gray)->port(true, "image")->isMissing());
+    QVERIFY(w_->scene()->blockItem(thr)->port(true, "image")->isMissing());
+    drag(portAt(gray, false, "image"), portAt(thr, true, "image"));
+    QVERIFY(!w_->scene()->blockItem(thr)->port(true, "image")->isMissing());
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    // Undo of the link: the ring is back.
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(w_->scene()->blockItem(thr)->port(true, "image")->isMissing());
+  }
+
+  // A palette entry dragged onto the canvas: the canvas takes the palette's own drag data and
+  // adds the block where it is dropped, as one undoable step; other data is not taken.
+  void paletteEntryDroppedOnTheCanvas() {
+    QTreeWidget* tree = w_->palette()->tree();
+    QTreeWidgetItem* entry = nullptr;
+    for (QTreeWidgetItemIterator it(tree); *it; ++it)
+      if ((*it)->data(0, Qt::UserRole).toString() == "Filter/GaussianBlur") entry = *it;
+    QVERIFY(entry);
+    std::unique_ptr<QMimeData> mime(tree->model()->mimeData({tree->indexFromItem(entry)}));
+    QVERIFY(mime && mime->hasFormat("application/x-inet-block"));
+    const QPoint at = viewport()->rect().center() + QPoint(60, 40);
+    auto send = [&](const QMimeData* data) {
+      QDragEnterEvent enter(at, Qt::CopyAction, data, Qt::LeftButton, {});
+      QApplication::sendEvent(viewport(), &enter);
+      if (!enter.isAccepted()) return false;
+      QDragMoveEvent move(at, Qt::CopyAction, data, Qt::LeftButton, {});
+      QApplication::sendEvent(viewport(), &move);
+      QDropEvent drop(at, Qt::CopyAction, data, Qt::LeftButton, {});
+      QApplication::sendEvent(viewport(), &drop);
+      settle();
+      return true;
+    };
+    QMimeData text;
+    text.setText("Filter/GaussianBlur");
+    QVERIFY(!send(&text));  // plain text is not a palette entry
+    QCOMPARE(w_->net()->blockCount(), std::size_t(0));
+    const int steps = w_->undoStack()->count();
+    QVERIFY(send(mime.get()));
+    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+    const Block* b = w_->net()->block(w_->net()->blockIds().front());
+    QCOMPARE(b->type(), std::string("Filter/GaussianBlur"));
+    auto [x, y] = w_->net()->position(b->id());
+    const QPointF dropped = w_->view()->mapToScene(at);
+    qInfo("dropped at scene (%.0f, %.0f), the block at (%.0f, %.0f)", dropped.x(), dropped.y(), x, y);
+    QVERIFY(w_->scene()->blockItem(b->id())->sceneBoundingRect().adjusted(-20, -20, 20, 20).contains(dropped));
+    QCOMPARE(w_->undoStack()->count(), steps + 1);
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(0));
+  }
+
   // An editor that reports the value its parameter already has (Return again, or the focus
   // passing through it) is no edit: no undo step, and a default is not written to the file.
   void editorsPassingTheFocusChangeNothing() {
