@@ -32,7 +32,6 @@
 #include <QMenu>
 #include <QPushButton>
 #include <QUndoGroup>
-#include <QRegularExpression>
 #include <QInputDialog>
 
 #include "BlockSearchPopup.h"
@@ -71,29 +70,6 @@ std::string freeName(const Net& net, const std::string& want) {
   if (stem.empty()) stem = want;
   for (int k = 2;; ++k)
     if (std::string c = stem + std::to_string(k); !net.blockByName(c)) return c;
-}
-/// Loads the canonical net text `text` leaving out the links that can no longer be made (a
-/// sub-net's port that is gone); `dropped` gets one line per link left out.
-std::unique_ptr<Net> loadWithoutBrokenLinks(const std::string& text, const std::string& source, const std::string& base,
-                                            std::vector<std::string>& dropped) {
-  static const QRegularExpression linkLine(
-      R"re(^\s*<link from="(\d+)" out="([^"]*)" to="(\d+)" in="([^"]*)"( feedback="true")?/>\s*$)re");
-  std::string kept;
-  std::vector<Link> links;
-  for (const QString& line : QString::fromStdString(text).split('\n')) {
-    QRegularExpressionMatch m = linkLine.match(line);
-    if (m.hasMatch())
-      links.push_back({m.captured(1).toInt(), m.captured(2).toStdString(), m.captured(3).toInt(), m.captured(4).toStdString(),
-                       m.capturedLength(5) > 0});
-    else
-      kept += line.toStdString() + "\n";
-  }
-  std::unique_ptr<Net> n = loadNetFromString(kept, source, base);
-  for (const Link& l : links)
-    if (std::string why = n->connect(l); !why.empty())
-      dropped.push_back("link " + std::to_string(l.fromBlock) + "." + l.fromPort + " -> " + std::to_string(l.toBlock) + "." +
-                        l.toPort + " left out: " + why);
-  return n;
 }
 
 }  // namespace
@@ -247,6 +223,10 @@ void MainWindow::buildDocks() {
   });
   connect(props_, &PropertyWidget::exposeRequested, this, [this](int id, QString param) {
     QString why = exposeParam(id, param);
+    if (!why.isEmpty()) statusBar()->showMessage(why, 8000);
+  }, Qt::QueuedConnection);
+  connect(props_, &PropertyWidget::unexposeRequested, this, [this](int id, QString param) {
+    QString why = unexposeParam(id, param);
     if (!why.isEmpty()) statusBar()->showMessage(why, 8000);
   }, Qt::QueuedConnection);
   QDockWidget* propDock = dock(tr("Properties"), props_, Qt::RightDockWidgetArea);
@@ -518,11 +498,11 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     runner_->stop();
     e->accept();
     // A clean exit: what was autosaved is either saved or given up now.
-    for (const QString& f : autosaved_) {
+    for (const auto& [f, lock] : autosaved_) {
       QFile::remove(f);
       QFile::remove(f + ".source");
     }
-    autosaved_.clear();
+    autosaved_.clear();  // and the locks
   } else {
     e->ignore();
   }
@@ -532,22 +512,16 @@ void MainWindow::applyText(const std::string& text) {
   std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
   std::unique_ptr<Net> n;
   const std::string source = file_.isEmpty() ? "untitled.inet" : file_.toStdString();
+  // A snapshot can name parameters and ports a sub-net no longer has (its file was edited
+  // since): take the net without them rather than not at all.
+  std::vector<std::string> leftOut;
   try {
-    n = loadNetFromString(text, source, base);
+    n = loadNetFromStringKeepingWhatFits(text, source, base, leftOut);
   } catch (const std::exception& e) {
-    // A snapshot can name ports a sub-net no longer has (its file was edited since): take the
-    // net without those links rather than not at all.
-    std::vector<std::string> dropped;
-    try {
-      n = loadWithoutBrokenLinks(text, source, base, dropped);
-    } catch (const std::exception&) {
-    }
-    if (!n || dropped.empty()) {
-      appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
-      return;
-    }
-    for (const std::string& d : dropped) appendLog(static_cast<int>(LogLevel::Warning), -1, {}, QString::fromStdString(d));
+    appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
+    return;
   }
+  for (const std::string& d : leftOut) appendLog(static_cast<int>(LogLevel::Warning), -1, {}, QString::fromStdString(d));
   runner_->setNet(nullptr);
   net_ = std::move(n);
   runner_->setNet(net_.get());
@@ -1350,6 +1324,21 @@ QString MainWindow::exposeParam(int blockId, const QString& param, const QString
   return why;
 }
 
+QString MainWindow::unexposeParam(int blockId, const QString& param) {
+  Block* b = net_->block(blockId);
+  if (!b) return tr("no such block");
+  QString as;
+  for (const ExposedParam& e : net_->exposedParams())
+    if (e.block == blockId && e.param == param.toStdString()) as = QString::fromStdString(e.as);
+  if (as.isEmpty()) return tr("%1.%2 is not exposed").arg(QString::fromStdString(b->name()), param);
+  edit(tr("Stop exposing %1.%2").arg(QString::fromStdString(b->name()), param), -1,
+       [&] { net_->unexposeParam(blockId, param.toStdString()); });
+  statusBar()->showMessage(tr("%1.%2 is no longer exposed: Net/SubNet blocks running this net lose '%3' once it is saved")
+                               .arg(QString::fromStdString(b->name()), param, as),
+                           8000);
+  return {};
+}
+
 int MainWindow::insertNetBlock(const QString& file, QPointF pos) {
   const QString abs = QFileInfo(file).absoluteFilePath();
   if (abs == file_) {
@@ -1446,7 +1435,7 @@ int MainWindow::autosaveNow() {
     out.write(QByteArray::fromStdString(saveNetToString(*net)));
     source.write(file.toUtf8());
     if (source.commit() && out.commit()) {
-      autosaved_.insert(target);
+      if (!autosaved_.count(target)) autosaved_[target] = lockAutosave(target);
       ++written;
     }
   }
@@ -1458,13 +1447,29 @@ void MainWindow::removeAutosave(const QString& path) {
   const QString f = autosaveFileFor(path);
   QFile::remove(f);
   QFile::remove(f + ".source");
-  autosaved_.remove(f);
+  autosaved_.erase(f);
 }
+
+std::unique_ptr<QLockFile> MainWindow::lockAutosave(const QString& autosaveFile) {
+  auto lock = std::make_unique<QLockFile>(autosaveFile + ".lock");
+  lock->setStaleLockTime(0);  // stale only when its process is gone, however old
+  if (!lock->tryLock(0)) return nullptr;
+  return lock;
+}
+
+void MainWindow::abandonAutosaves() { autosaved_.clear(); }
 
 std::vector<AutosaveCandidate> MainWindow::restoreCandidates() {
   std::vector<AutosaveCandidate> out;
   QDir d(autosaveDirectory());
   for (const QFileInfo& fi : d.entryInfoList({"*.inet"}, QDir::Files, QDir::Time)) {
+    {
+      // A Designer that is running holds the lock; one that died left a stale lock, which
+      // tryLock() takes over (and the lock object lets go of at once).
+      QLockFile probe(fi.absoluteFilePath() + ".lock");
+      probe.setStaleLockTime(0);
+      if (!probe.tryLock(0)) continue;
+    }
     AutosaveCandidate c;
     c.autosaveFile = fi.absoluteFilePath();
     c.written = fi.lastModified();
@@ -1496,7 +1501,7 @@ bool MainWindow::restore(const AutosaveCandidate& c) {
   file_ = c.original;
   label_.clear();
   undo_->resetClean();  // unsaved changes to the original file
-  autosaved_.insert(c.autosaveFile);
+  if (!autosaved_.count(c.autosaveFile)) autosaved_[c.autosaveFile] = lockAutosave(c.autosaveFile);
   viewer_->clear();
   viewerBlock_ = 0;
   updateBreadcrumbs();

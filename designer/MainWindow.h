@@ -1,5 +1,6 @@
 #pragma once
 #include <QDateTime>
+#include <QLockFile>
 #include <QMainWindow>
 #include <QSet>
 #include <QTimer>
@@ -7,6 +8,7 @@
 #include <QUndoGroup>
 #include <QUndoStack>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -121,6 +123,8 @@ class MainWindow : public QMainWindow {
   /// Exposes parameter `param` of block `blockId` of the net shown (as `as`, default: the
   /// parameter's name made unique), as one undoable edit; returns "" or why not.
   QString exposeParam(int blockId, const QString& param, const QString& as = {});
+  /// Takes that exposure back, as one undoable edit; returns "" or why not.
+  QString unexposeParam(int blockId, const QString& param);
   /// Adds a Net/SubNet block running `file` at `pos` (its path relative to the folder of the
   /// net shown, absolute while that was never saved), as one undoable edit; returns its id (0,
   /// with the reason in the status bar, when the file cannot be loaded as a net).
@@ -136,8 +140,14 @@ class MainWindow : public QMainWindow {
   static QString autosaveDirectory();
   /// The autosave file of the net saved as `path` ("" for a net never saved).
   static QString autosaveFileFor(const QString& path);
-  /// The autosave files left in the folder, newest first.
+  /// The autosave files left in the folder by Designers that did not close cleanly, newest
+  /// first. A window holds a lock on every autosave file it writes (a QLockFile beside it, with
+  /// its process id), so the files of a Designer that is still running are not offered; the
+  /// lock of a process that died is stale and does not count.
   static std::vector<AutosaveCandidate> restoreCandidates();
+  /// Lets go of the locks on this window's autosave files and forgets them, leaving the files
+  /// as a process that dies leaves them (for tests of the restore).
+  void abandonAutosaves();
   /// Opens the autosaved net of `c` as unsaved changes to its original file; false when it
   /// cannot be loaded.
   bool restore(const AutosaveCandidate& c);
@@ -222,7 +232,9 @@ class MainWindow : public QMainWindow {
   QHBoxLayout* crumbLayout_ = nullptr;
   QTimer autosaveTimer_;
   int autosaveSeconds_ = 60;
-  QSet<QString> autosaved_;  // autosave files this window wrote
+  std::map<QString, std::unique_ptr<QLockFile>> autosaved_;  // autosave files this window wrote, and its lock on each
+  /// A lock on `autosaveFile` (null when another running Designer holds it).
+  static std::unique_ptr<QLockFile> lockAutosave(const QString& autosaveFile);
   bool editing_ = false;     // inside edit()
 
   std::unique_ptr<Net> net_;

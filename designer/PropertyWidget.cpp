@@ -170,6 +170,10 @@ QMenu* PropertyWidget::paramMenu(const QString& param) {
   if (already) {
     a->setEnabled(false);
     a->setText(tr("Exposed on the sub-net block as '%1'").arg(QString::fromStdString(already->as)));
+    QAction* back = m->addAction(tr("Stop exposing it"), this, [this, id, param] { emit unexposeRequested(id, param); });
+    back->setObjectName("unexpose");
+    back->setToolTip(tr("Sub-net blocks running this net lose the parameter '%1' (and a value set there) once it is saved")
+                         .arg(QString::fromStdString(already->as)));
   }
   return m;
 }

@@ -33,6 +33,8 @@ class PropertyWidget : public QWidget {
   void feedbackRemoved(int blockId);
   /// "Expose on the sub-net block" was chosen for `param` of `blockId`.
   void exposeRequested(int blockId, QString param);
+  /// The user took an exposure back ("Stop exposing" in the parameter's menu).
+  void unexposeRequested(int blockId, QString param);
 
  private:
   void addFeedbackRows(const Block& block);

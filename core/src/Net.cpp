@@ -297,6 +297,14 @@ std::string Net::exposeParam(const ExposedParam& e) {
   return {};
 }
 
+bool Net::unexposeParam(int block, std::string_view param) {
+  auto it = std::find_if(exposed_.begin(), exposed_.end(), [&](const ExposedParam& e) { return e.block == block && e.param == param; });
+  if (it == exposed_.end()) return false;
+  exposed_.erase(it);
+  ++version_;
+  return true;
+}
+
 void Net::setParamText(std::string_view blockDotParam, std::string_view text) {
   auto dot = blockDotParam.find('.');
   if (dot == std::string_view::npos)

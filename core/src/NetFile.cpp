@@ -56,8 +56,18 @@ thread_local std::vector<std::string> includeStack;
 struct Reader {
   std::string file;
   std::vector<std::string> errors;
+  std::vector<std::string>* leftOut = nullptr;  // loadNetFromStringKeepingWhatFits()
   void error(int line, const std::string& text) { errors.push_back(file + ":" + std::to_string(line) + ": " + text); }
+  /// Something a sub-net block no longer has: left out when the caller allows it, else an error.
+  void stale(int line, const std::string& text) {
+    if (leftOut)
+      leftOut->push_back(file + ":" + std::to_string(line) + ": " + text + " (left out)");
+    else
+      error(line, text);
+  }
 };
+
+bool isSubNetBlock(const Block* b) { return b && b->type() == "Net/SubNet"; }
 
 std::optional<long long> toInt(const char* s) {
   if (!s) return std::nullopt;
@@ -133,8 +143,9 @@ std::string xmlError(const tinyxml2::XMLDocument& doc) {
 }
 
 std::unique_ptr<Net> parse(const std::string& xml, const std::string& source, const std::string& baseDir,
-                           const BlockRegistry& registry, const LoadLimits& limits) {
-  Reader rd{source, {}};
+                           const BlockRegistry& registry, const LoadLimits& limits,
+                           std::vector<std::string>* leftOut = nullptr) {
+  Reader rd{source, {}, leftOut};
   if (xml.size() > limits.maxFileBytes)
     throw LoadError(source + ":1: file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes");
   tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
@@ -259,7 +270,10 @@ std::unique_ptr<Net> parse(const std::string& xml, const std::string& source, co
         try {
           raw->setParamText(c->Attribute("name"), text(c));
         } catch (const Error& err) {
-          rd.error(c->GetLineNum(), err.what());
+          if (isSubNetBlock(raw) && !raw->findParam(c->Attribute("name")))
+            rd.stale(c->GetLineNum(), err.what());
+          else
+            rd.error(c->GetLineNum(), err.what());
         }
       }
     } else {
@@ -391,8 +405,17 @@ std::unique_ptr<Net> parse(const std::string& xml, const std::string& source, co
     if (auto* ph = dynamic_cast<PlaceholderBlock*>(net->block(l.fromBlock))) ph->ensureOutput(l.fromPort);
     if (auto* ph = dynamic_cast<PlaceholderBlock*>(net->block(l.toBlock))) ph->ensureInput(l.toPort);
     std::string why = net->connect(l);
-    if (!why.empty())
-      rd.error(line, "link " + nameOf(l.fromBlock) + "." + l.fromPort + " -> " + nameOf(l.toBlock) + "." + l.toPort + ": " + why);
+    if (!why.empty()) {
+      const Block* src = net->block(l.fromBlock);
+      const Block* dst = net->block(l.toBlock);
+      const bool portGone = (isSubNetBlock(src) && src->outputIndex(l.fromPort) < 0 && l.fromPort != HistoryOutput) ||
+                            (isSubNetBlock(dst) && dst->inputIndex(l.toPort) < 0 && l.toPort != FeedbackInput);
+      const std::string text = "link " + nameOf(l.fromBlock) + "." + l.fromPort + " -> " + nameOf(l.toBlock) + "." + l.toPort + ": " + why;
+      if (portGone)
+        rd.stale(line, text);
+      else
+        rd.error(line, text);
+    }
   }
 
   for (const tinyxml2::XMLElement* e : exposes) {
@@ -425,6 +448,13 @@ bool isPlaceholder(const Block& block) { return dynamic_cast<const PlaceholderBl
 std::unique_ptr<Net> loadNetFromString(const std::string& xml, const std::string& sourceName, const std::string& baseDir,
                                        const BlockRegistry& registry, const LoadLimits& limits) {
   return parse(xml, sourceName, baseDir, registry, limits);
+}
+
+std::unique_ptr<Net> loadNetFromStringKeepingWhatFits(const std::string& xml, const std::string& sourceName,
+                                                      const std::string& baseDir, std::vector<std::string>& leftOut,
+                                                      const BlockRegistry& registry, const LoadLimits& limits) {
+  leftOut.clear();
+  return parse(xml, sourceName, baseDir, registry, limits, &leftOut);
 }
 
 std::unique_ptr<Net> loadNet(const std::string& path, const BlockRegistry& registry, const LoadLimits& limits) {

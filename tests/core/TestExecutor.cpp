@@ -344,66 +344,75 @@ TEST_P(Scheduler, EveryBlockRunsExactlyOncePerPass) {
   }
 }
 
-// RunOptions::niceness: every worker thread that runs a block of the run gets at least that
-// niceness; the caller's thread keeps its own; without the option nothing changes.
-TEST(Scheduler, NicenessLowersTheWorkerThreadsOnly) {
-  if (tbb::info::default_concurrency() < 2) GTEST_SKIP() << "one core: no worker threads";
-  const auto threadNice = [] {
-    errno = 0;
-    return getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)));
-  };
-  const auto tid = [] { return static_cast<long>(syscall(SYS_gettid)); };
-  const int base = threadNice();
-  ASSERT_LT(base, 12) << "the tests run too nice already";
+namespace {
+int threadNice() {
+  errno = 0;
+  return getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)));
+}
+long threadId() { return static_cast<long>(syscall(SYS_gettid)); }
+
+/// Runs eight 25 ms sleeps in parallel with `niceness`, pass after pass until one of them ran on
+/// a worker thread (a new arena gets its workers only after a while, later still on a loaded
+/// machine; at most 20 passes), and returns {thread, its niceness} for every block started.
+std::vector<std::pair<long, int>> runsOnThreads(int niceness) {
   struct Seen : ExecutionObserver {
-    std::function<int()> nice;
-    std::function<long()> tid;
     std::mutex m;
-    std::vector<std::pair<long, int>> runs;  // thread, its niceness when the block started
+    std::vector<std::pair<long, int>> runs;
     void blockStarted(const Block&) override {
       std::lock_guard lock(m);
-      runs.emplace_back(tid(), nice());
+      runs.emplace_back(threadId(), threadNice());
     }
   } seen;
-  seen.nice = threadNice;
-  seen.tid = tid;
   Net net;
   for (int k = 0; k < 8; ++k) net.block(net.addBlock("Test/Sleep"))->setParam("ms", std::int64_t{25});
-
   RunOptions o;
   o.observer = &seen;
-  {
-    Executor plain(net, o);
-    ASSERT_EQ(plain.run().status, RunStatus::Done);
+  o.niceness = niceness;
+  Executor ex(net, o);
+  const long caller = threadId();
+  for (int pass = 0; pass < 20; ++pass) {
+    net.markAllDirty();
+    EXPECT_EQ(ex.run().status, RunStatus::Done);
+    if (std::any_of(seen.runs.begin(), seen.runs.end(), [&](const auto& r) { return r.first != caller; })) break;
   }
-  ASSERT_EQ(seen.runs.size(), 8u);
-  for (auto [thread, nice] : seen.runs) EXPECT_EQ(nice, base) << "thread " << thread;
+  return seen.runs;
+}
+}  // namespace
 
-  seen.runs.clear();
-  o.niceness = 12;
-  Executor nicer(net, o);
-  net.markAllDirty();
-  ASSERT_EQ(nicer.run().status, RunStatus::Done);
-  ASSERT_EQ(seen.runs.size(), 8u);
+// Without the option the worker threads run at the process's niceness. (Before the test below:
+// worker threads made nicer stay so for the rest of the process.)
+TEST(Scheduler, WithoutNicenessWorkersKeepTheirPriority) {
+  if (tbb::info::default_concurrency() < 2) GTEST_SKIP() << "one core: no worker threads";
+  const int base = threadNice();
   int onWorkers = 0;
-  for (auto [thread, nice] : seen.runs) {
-    if (thread == tid()) {
+  for (auto [thread, nice] : runsOnThreads(0)) {
+    EXPECT_EQ(nice, base) << "thread " << thread;
+    onWorkers += thread != threadId();
+  }
+  EXPECT_GT(onWorkers, 0) << "every block ran on the caller's thread in 20 passes";
+}
+
+// RunOptions::niceness: every worker thread that runs a block of the run gets at least that
+// niceness; the caller's thread keeps its own.
+TEST(Scheduler, NicenessLowersTheWorkerThreadsOnly) {
+  if (tbb::info::default_concurrency() < 2) GTEST_SKIP() << "one core: no worker threads";
+  const int base = threadNice();
+  ASSERT_LT(base, 12) << "the tests run too nice already";
+  int onWorkers = 0;
+  for (auto [thread, nice] : runsOnThreads(12)) {
+    if (thread == threadId()) {
       EXPECT_EQ(nice, base) << "the caller's thread";
     } else {
       EXPECT_GE(nice, 12) << "worker thread " << thread;
       ++onWorkers;
     }
   }
-  EXPECT_GT(onWorkers, 0) << "every block ran on the caller's thread";
+  EXPECT_GT(onWorkers, 0) << "every block ran on the caller's thread in 20 passes";
   EXPECT_EQ(threadNice(), base);
 }
 
 // lowerThisThreadPriority() makes a thread nicer, never less nice, and only that thread.
 TEST(Scheduler, LowerThisThreadPriorityTouchesOneThread) {
-  const auto threadNice = [] {
-    errno = 0;
-    return getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)));
-  };
   const int base = threadNice();
   ASSERT_LT(base, 10);
   int inside = -100, after = -100;

@@ -42,6 +42,58 @@ TEST(SubNet, PortsAndParametersComeFromTheInnerNet) {
   EXPECT_THROW(outer.setParam("bias", 1e12), ParamError) << "the inner range holds";
 }
 
+// An exposure taken back: the inner file no longer has it, a sub-net block that loads the file
+// again has no such parameter, and a value set there is refused by name.
+TEST(SubNet, AnUnexposedParameterLeavesTheSubNetBlock) {
+  TempDir dir;
+  auto inner = loadNet(nets() + "subnets/level3.inet");
+  const int bias = inner->exposedParams().front().block;
+  EXPECT_FALSE(inner->unexposeParam(bias, "no_such"));
+  EXPECT_FALSE(inner->unexposeParam(bias + 1000, "bias"));
+  ASSERT_EQ(inner->exposedParams().size(), 1u);
+  const std::string innerFile = dir.file("inner.inet");
+  saveNet(*inner, innerFile);
+  Net outer;
+  const int sub = outer.addBlock("Net/SubNet", "sub");
+  outer.block(sub)->setParam("net", innerFile);
+  ASSERT_TRUE(outer.block(sub)->findParam("bias"));
+  outer.block(sub)->setParam("bias", 3.0);
+  const std::string written = saveNetToString(outer);  // names sub.bias
+
+  const std::uint64_t before = inner->structureVersion();
+  EXPECT_TRUE(inner->unexposeParam(bias, "bias"));
+  EXPECT_TRUE(inner->exposedParams().empty());
+  EXPECT_GT(inner->structureVersion(), before);
+  EXPECT_FALSE(inner->unexposeParam(bias, "bias"));  // once only
+  saveNet(*inner, innerFile);
+  EXPECT_FALSE(contains(saveNetToString(*inner), "<expose"));
+  outer.block(sub)->setParam("net", innerFile);  // loads it again
+  EXPECT_FALSE(outer.block(sub)->findParam("bias"));
+  try {
+    outer.block(sub)->setParam("bias", 3.0);
+    ADD_FAILURE() << "a parameter that is gone was set";
+  } catch (const ParamError& e) {
+    EXPECT_TRUE(contains(e.what(), "bias")) << e.what();
+  }
+  // The text written before: a plain load fails naming the parameter; the load that keeps what
+  // fits leaves it out and says so; any other problem still fails.
+  try {
+    loadNetFromString(written, "outer.inet", dir.path.string());
+    ADD_FAILURE() << "a parameter the sub-net no longer has was loaded";
+  } catch (const LoadError& e) {
+    EXPECT_TRUE(contains(e.what(), "outer.inet:") && contains(e.what(), "bias")) << e.what();
+  }
+  std::vector<std::string> leftOut;
+  auto kept = loadNetFromStringKeepingWhatFits(written, "outer.inet", dir.path.string(), leftOut);
+  ASSERT_TRUE(kept);
+  ASSERT_EQ(leftOut.size(), 1u);
+  EXPECT_TRUE(contains(leftOut[0], "bias") && contains(leftOut[0], "(left out)")) << leftOut[0];
+  EXPECT_FALSE(kept->blockByName("sub")->findParam("bias"));
+  std::string broken = written;
+  broken.replace(broken.find("<inet version=\"1\">"), 19, "<inet version=\"1\">\n  <block id=\"9\" type=\"Test/Constant\" name=\"c\" x=\"0\" y=\"0\"><param name=\"nope\">1</param></block>");
+  EXPECT_THROW(loadNetFromStringKeepingWhatFits(broken, "outer.inet", dir.path.string(), leftOut), LoadError);
+}
+
 TEST(SubNet, StandAloneTheInnerNetRunsItsOwnSourceAndTail) {
   auto net = loadNet(nets() + "subnets/level3.inet");
   Executor ex(*net, {});

@@ -46,6 +46,7 @@ set(INET_GUI_TESTS
   insertNetAsBlock
   groupingThatCutsAFeedbackLoopIsRefused
   autosaveWrittenAndRestored
+  autosaveLockOfAnotherProcess
   editorsPassingTheFocusChangeNothing
   missingInputsAreMarkedAndTheRunSaysWhy
   paletteEntryDroppedOnTheCanvas

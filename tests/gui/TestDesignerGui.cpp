@@ -10,6 +10,9 @@
 #include <QContextMenuEvent>
 #include <QDockWidget>
 #include <ctime>
+#include <unistd.h>
+#include <sys/wait.h>
+#include <csignal>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -21,6 +24,7 @@
 #include <QMenu>
 #include <QStandardPaths>
 #include <QToolButton>
+#include <QLockFile>
 #include <QMimeData>
 #include <QMessageBox>
 #include <QAbstractButton>
@@ -1618,6 +1622,36 @@ class DesignerGui : public QObject {
     clickBlock(w_->net()->blockByName("threshold")->id());
     std::unique_ptr<QMenu> again(w_->properties()->paramMenu("value"));
     QVERIFY(!again->findChild<QAction*>("expose")->isEnabled());
+
+    // "Stop exposing it": one undoable step inside; saved and back outside, the block has no
+    // such parameter, its value of 150 is dropped as one undoable step, and the run thresholds
+    // at the inner 97 again.
+    QAction* unexpose = again->findChild<QAction*>("unexpose");
+    QVERIFY(unexpose && unexpose->isEnabled());
+    const int steps = w_->undoStack()->count();
+    unexpose->trigger();
+    settle(100);
+    QVERIFY(w_->net()->exposedParams().empty());
+    QCOMPARE(w_->undoStack()->count(), steps + 1);
+    std::unique_ptr<QMenu> third(w_->properties()->paramMenu("value"));
+    QVERIFY(third->findChild<QAction*>("expose")->isEnabled());
+    QVERIFY(!third->findChild<QAction*>("unexpose"));
+    QVERIFY(w_->saveFile(w_->fileName()));
+    QVERIFY(w_->leaveTo(0));
+    QVERIFY(!w_->net()->block(sub)->findParam("value"));
+    QVERIFY(!QString::fromStdString(saveNetToString(*w_->net())).contains("\"value\">150"));
+    QVERIFY(run());
+    cv::threshold(gray, ref, 97, 255, cv::THRESH_BINARY);
+    QCOMPARE(differing(imageAt(sub, toCount->fromPort), ref), 0);
+    // Undo of that outer step: its text names a parameter the sub-net no longer has; the net
+    // loads without it and the event log says what was left out.
+    const int rows = w_->logTable()->rowCount();
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(!w_->net()->block(sub)->findParam("value"));
+    bool said = false;
+    for (int r = rows; r < w_->logTable()->rowCount(); ++r)
+      said = said || (w_->logTable()->item(r, 3)->text().contains("value") && w_->logTable()->item(r, 3)->text().contains("(left out)"));
+    QVERIFY2(said, "the event log does not say that the old value was left out");
   }
 
   // Sub-nets 4: File > Insert net as block: a Net/SubNet block with the path relative to the net.
@@ -1741,7 +1775,12 @@ class DesignerGui : public QObject {
     };
     QTRY_COMPARE_WITH_TIMEOUT(autosaved(), QByteArray::fromStdString(changed), 5000);
 
-    // "The next start" while this window never closed: a second window finds the file.
+    // While this window runs, its autosave is not offered to another Designer: it holds a lock.
+    QVERIFY(QFile::exists(autosave + ".lock"));
+    QVERIFY(MainWindow::restoreCandidates().empty());
+    // "The next start" after this window's process died: the lock is let go of (a dead
+    // process's lock is stale), the file stays, and a second window finds it.
+    w_->abandonAutosaves();
     auto next = std::make_unique<MainWindow>();
     std::vector<AutosaveCandidate> left = MainWindow::restoreCandidates();
     QCOMPARE(left.size(), std::size_t(1));
@@ -1771,8 +1810,11 @@ class DesignerGui : public QObject {
     QCOMPARE(next->fileName(), QFileInfo(file).absoluteFilePath());
     QVERIFY(next->windowTitle().contains('*'));
     QCOMPARE(formatParam(next->net()->blockByName("threshold")->paramValue("value")), std::string("55"));
+    QVERIFY(QFile::exists(autosave + ".lock"));  // the window that restored it holds it now
+    QVERIFY(MainWindow::restoreCandidates().empty());
     QVERIFY(next->saveFile(next->fileName()));
     QVERIFY(!QFile::exists(autosave));  // saved: the autosave is gone
+    QVERIFY(!QFile::exists(autosave + ".lock"));
     QCOMPARE(loadNet(file.toStdString())->blockByName("threshold")->param<double>("value"), 55.0);
     next.reset();
 
@@ -1782,6 +1824,7 @@ class DesignerGui : public QObject {
     QVERIFY(QFile::exists(autosave));
     w_->close();
     QVERIFY(!QFile::exists(autosave));
+    QVERIFY(!QFile::exists(autosave + ".lock"));
     QVERIFY(MainWindow::restoreCandidates().empty());
   }
   // A required input without a link is ringed on the canvas (its tooltip says why) from the
@@ -1912,6 +1955,52 @@ class DesignerGui : public QObject {
     for (const ParamSpec& p : thr->params())
       QVERIFY2(p.name == "value" || !thr->isParamSet(p.name), p.name.c_str());
   }
+  // Across processes: another process holding the lock of an autosave (a Designer that runs)
+  // hides it from restoreCandidates(); once that process has died, its lock is stale and the
+  // file is offered. The other process is a child that takes the lock and then waits, or
+  // exits without letting go of it.
+  void autosaveLockOfAnotherProcess() {
+    QStandardPaths::setTestModeEnabled(true);
+    QDir(MainWindow::autosaveDirectory()).removeRecursively();
+    QVERIFY(QDir().mkpath(MainWindow::autosaveDirectory()));
+    const QString autosave = MainWindow::autosaveFileFor("/somewhere/net.inet");
+    {
+      QFile f(autosave), src(autosave + ".source");
+      QVERIFY(f.open(QIODevice::WriteOnly) && src.open(QIODevice::WriteOnly));
+      f.write(chainNet());
+      src.write("/somewhere/net.inet");
+    }
+    QCOMPARE(MainWindow::restoreCandidates().size(), std::size_t(1));  // no lock: offered
+    int ready[2];
+    QCOMPARE(pipe(ready), 0);
+    const pid_t child = fork();
+    QVERIFY(child >= 0);
+    if (child == 0) {
+      QLockFile lock(autosave + ".lock");
+      lock.setStaleLockTime(0);
+      const char ok = lock.tryLock(0) ? 1 : 0;
+      if (write(ready[1], &ok, 1) != 1) _exit(3);
+      if (!ok) _exit(2);
+      pause();  // "running" until killed: the lock file stays behind
+      _exit(0);
+    }
+    char ok = 0;
+    QCOMPARE(read(ready[0], &ok, 1), ssize_t(1));
+    close(ready[0]);
+    close(ready[1]);
+    QCOMPARE(int(ok), 1);
+    QVERIFY(QFile::exists(autosave + ".lock"));
+    QVERIFY2(MainWindow::restoreCandidates().empty(), "the autosave of a running Designer was offered");
+    QCOMPARE(kill(child, SIGKILL), 0);
+    int status = 0;
+    QCOMPARE(waitpid(child, &status, 0), child);
+    QVERIFY(QFile::exists(autosave + ".lock"));  // left behind, stale now
+    std::vector<AutosaveCandidate> left = MainWindow::restoreCandidates();
+    QCOMPARE(left.size(), std::size_t(1));
+    QCOMPARE(left[0].original, QString("/somewhere/net.inet"));
+    QDir(MainWindow::autosaveDirectory()).removeRecursively();
+  }
+
   // Sub-nets 6: an output removed inside: coming back drops the outer link from it as one
   // undoable step, and older snapshots that still name the port load without that link.
   void portRemovedInsideDropsItsOuterLink() {

@@ -135,7 +135,13 @@ class Net {
   const FeedbackRule* feedback(int block) const;
   const std::vector<FeedbackRule>& feedbackRules() const { return rules_; }
 
+  /// Offers inner parameter `e.param` of `e.block` as parameter `e.as` of the sub-net blocks
+  /// that run this net. Returns "" or the reason it is refused.
   std::string exposeParam(const ExposedParam& e);
+  /// Takes the exposure of `param` of `block` back; false when it was not exposed. Sub-net
+  /// blocks that run this net lose the parameter when they load it again (a value set there
+  /// is then dropped).
+  bool unexposeParam(int block, std::string_view param);
   const std::vector<ExposedParam>& exposedParams() const { return exposed_; }
 
   /// Sets a parameter by "blockName.param" text (as in --set); throws ParamError.

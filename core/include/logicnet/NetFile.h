@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "logicnet/Net.h"
 
@@ -29,6 +30,15 @@ std::unique_ptr<Net> loadNetFromString(const std::string& xml, const std::string
                                        const std::string& baseDir,
                                        const BlockRegistry& registry = BlockRegistry::global(),
                                        const LoadLimits& limits = {});
+
+/// As loadNetFromString(), for text written before a sub-net's file changed (an undo step, an
+/// autosave): a parameter or a linked port of a Net/SubNet block that its sub-net no longer has
+/// is left out and described in `leftOut` ("file:line: ... (left out)") instead of failing the
+/// load. Every other problem still throws LoadError.
+std::unique_ptr<Net> loadNetFromStringKeepingWhatFits(const std::string& xml, const std::string& sourceName,
+                                                      const std::string& baseDir, std::vector<std::string>& leftOut,
+                                                      const BlockRegistry& registry = BlockRegistry::global(),
+                                                      const LoadLimits& limits = {});
 
 /// The canonical text of a net: blocks by id, parameters in declaration order, links by
 /// target. Loading a canonical file and saving it reproduces it byte for byte.
