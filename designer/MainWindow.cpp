@@ -1155,6 +1155,10 @@ bool MainWindow::enterSubNet(int blockId) {
     statusBar()->showMessage(tr("Cannot enter the sub-net: ") + QString::fromStdString(e.what()), 10000);
     return false;
   }
+  // The blocks inside show what they computed in the outer net's last run (until this level
+  // runs on its own).
+  const Net* ran = subNetInner(*b);
+  const int adopted = ran ? inner->adoptOutputs(*ran) : 0;
   Level up;
   up.net = std::move(net_);
   up.file = file_;
@@ -1177,7 +1181,12 @@ bool MainWindow::enterSubNet(int blockId) {
   view_->frameAll();
   updateBreadcrumbs();
   updateTitle();
-  statusBar()->showMessage(tr("Editing the sub-net %1; the breadcrumbs above the canvas lead back").arg(path), 8000);
+  updateThumbnails();
+  statusBar()->showMessage(adopted ? tr("Editing the sub-net %1; its blocks show the values of the outer net's last run (F5 runs it on "
+                                        "its own); the breadcrumbs above the canvas lead back")
+                                         .arg(path)
+                                   : tr("Editing the sub-net %1; the breadcrumbs above the canvas lead back").arg(path),
+                           8000);
   return true;
 }
 

@@ -96,6 +96,11 @@ BlockInfo SubNetBlock::describe() {
                  .withDoc("The .inet file to run, relative to the folder of the net that contains this block"));
 }
 
+const Net* subNetInner(const Block& block) {
+  const auto* s = dynamic_cast<const SubNetBlock*>(&block);
+  return s ? s->inner() : nullptr;
+}
+
 SubNetBlock::SubNetBlock() : params_(describe().params) {}
 SubNetBlock::~SubNetBlock() = default;
 

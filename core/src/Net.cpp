@@ -8,6 +8,7 @@
 #include <set>
 
 #include "logicnet/NetFile.h"
+#include "BlockAccess.h"
 
 namespace inet {
 
@@ -295,6 +296,24 @@ std::string Net::exposeParam(const ExposedParam& e) {
   exposed_.push_back(e);
   ++version_;
   return {};
+}
+
+int Net::adoptOutputs(const Net& other) {
+  int n = 0;
+  for (auto& [id, node] : nodes_) {
+    Block* b = node.block.get();
+    const Block* o = other.block(id);
+    if (!o || o->type() != b->type() || o->outputValues().size() != b->outputValues().size()) continue;
+    Value* out = BlockAccess::outputs(*b);
+    bool any = false;
+    for (std::size_t i = 0; i < o->outputValues().size(); ++i) {
+      out[i] = o->outputValues()[i];
+      any = any || !out[i].empty();
+    }
+    b->markDirty();
+    n += any;
+  }
+  return n;
 }
 
 bool Net::unexposeParam(int block, std::string_view param) {

@@ -94,6 +94,39 @@ TEST(SubNet, AnUnexposedParameterLeavesTheSubNetBlock) {
   EXPECT_THROW(loadNetFromStringKeepingWhatFits(broken, "outer.inet", dir.path.string(), leftOut), LoadError);
 }
 
+// After the outer net ran, a sub-net block's inner net holds the values of that run; a fresh
+// copy of the sub-net file takes them over block by block (same id and type), stays dirty,
+// and its own run computes them again.
+TEST(SubNet, TheInnerNetsValuesOfTheOuterRunCanBeAdopted) {
+  auto net = loadNet(nets() + "subnets/top.inet");
+  Executor ex(*net, {});
+  ASSERT_EQ(ex.run().status, RunStatus::Done);
+  const Net* ran = subNetInner(*net->blockByName("outer"));
+  ASSERT_TRUE(ran);
+  EXPECT_FALSE(subNetInner(*net->blockByName("five")));
+  EXPECT_DOUBLE_EQ(number(*ran->blockByName("y"), "out"), 5 + 7 + 100);
+
+  auto fresh = loadNet(nets() + "subnets/level1.inet");
+  EXPECT_TRUE(fresh->blockByName("y")->output("out").empty());
+  EXPECT_EQ(fresh->adoptOutputs(*ran), 3);
+  for (const char* name : {"x", "middle", "y"})
+    for (const PortSpec& p : fresh->blockByName(name)->outputs())
+      EXPECT_EQ(fresh->blockByName(name)->output(p.name).identity(), ran->blockByName(name)->output(p.name).identity())
+          << name << "." << p.name << " is not the outer run's value";
+  EXPECT_DOUBLE_EQ(number(*fresh->blockByName("x"), "out"), 5);
+  EXPECT_DOUBLE_EQ(number(*fresh->blockByName("y"), "out"), 112);
+  for (int id : fresh->blockIds()) EXPECT_TRUE(fresh->block(id)->isDirty());
+
+  // A block whose type differs (the file was edited) takes nothing.
+  std::string text = saveNetToString(*fresh);
+  text.replace(text.find("type=\"Net/Output\""), 17, "type=\"Test/Pass\" ");
+  text.replace(text.find("<param name=\"name\">y</param>"), 27, "");
+  text.replace(text.find("<param name=\"type\">double</param>", text.find("Test/Pass")), 33, "");
+  auto edited = loadNetFromString(text, "edited.inet", sourceDir() + "/tests/nets/subnets");
+  EXPECT_EQ(edited->adoptOutputs(*ran), 2);
+  EXPECT_TRUE(edited->blockByName("y")->output("out").empty());
+}
+
 TEST(SubNet, StandAloneTheInnerNetRunsItsOwnSourceAndTail) {
   auto net = loadNet(nets() + "subnets/level3.inet");
   Executor ex(*net, {});

@@ -51,6 +51,7 @@ set(INET_GUI_TESTS
   missingInputsAreMarkedAndTheRunSaysWhy
   paletteEntryDroppedOnTheCanvas
   portRemovedInsideDropsItsOuterLink
+  enteredSubNetShowsTheOuterRunsValues
   runContinuouslyFollowsTheVideo
   runContinuouslyEndsWithTheStream
   runContinuouslyWithoutAStream

@@ -2001,6 +2001,32 @@ class DesignerGui : public QObject {
     QDir(MainWindow::autosaveDirectory()).removeRecursively();
   }
 
+  // Entering a sub-net after the outer net ran: its blocks hold what they computed in that
+  // run (the threshold's mask is cv::threshold(97) of the gray fruits) and show it in the
+  // viewer at a click, before the level runs on its own.
+  void enteredSubNetShowsTheOuterRunsValues() {
+    QTemporaryDir dir;
+    const int sub = openAndGroupChain(dir);
+    QVERIFY(sub);
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    QVERIFY(w_->enterSubNet(sub));
+    QVERIFY2(status().contains("values of the outer net's last run"), qPrintable(status()));
+    const int thr = w_->net()->blockByName("threshold")->id();
+    cv::Mat gray, ref;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, ref, 97, 255, cv::THRESH_BINARY);
+    QCOMPARE(differing(imageAt(thr, "image"), ref), 0);
+    QVERIFY(w_->net()->block(thr)->isDirty());  // its own run computes it again
+    key(Qt::Key_F);
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(thr, false, "image"));
+    settle();
+    QVERIFY2(w_->viewer()->title().startsWith("threshold.image"), qPrintable(w_->viewer()->title()));
+    cv::Mat rgb;
+    cv::cvtColor(ref, rgb, cv::COLOR_GRAY2RGB);
+    QCOMPARE(differingRows(w_->viewer()->image(), rgb), 0);
+  }
+
   // Sub-nets 6: an output removed inside: coming back drops the outer link from it as one
   // undoable step, and older snapshots that still name the port load without that link.
   void portRemovedInsideDropsItsOuterLink() {

@@ -82,6 +82,11 @@ struct Problem {
   std::string text;
 };
 
+class Net;
+/// The net a Net/SubNet block runs (its blocks hold the outputs of the last run of the net
+/// around it); nullptr for any other block, or when its file could not be loaded.
+const Net* subNetInner(const Block& block);
+
 /// A net of blocks. Owns its blocks. Not thread-safe: edit it only while it does not run.
 ///
 ///   Net net;
@@ -142,6 +147,12 @@ class Net {
   /// blocks that run this net lose the parameter when they load it again (a value set there
   /// is then dropped).
   bool unexposeParam(int block, std::string_view param);
+
+  /// Gives each block the outputs of the block with the same id and type in `other` (the inner
+  /// net of a sub-net block after the net around it ran: subNetInner()), to show them before
+  /// this net runs. The blocks stay dirty: the next run computes them again. Returns how many
+  /// blocks got outputs.
+  int adoptOutputs(const Net& other);
   const std::vector<ExposedParam>& exposedParams() const { return exposed_; }
 
   /// Sets a parameter by "blockName.param" text (as in --set); throws ParamError.
