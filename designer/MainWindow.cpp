@@ -593,9 +593,8 @@ QString MainWindow::link(const Link& l) {
 QString MainWindow::setParam(int blockId, const QString& param, const QString& value) {
   Block* b = net_->block(blockId);
   if (!b) return tr("no such block");
-  const std::vector<ParamSpec>& specs = b->params();
-  auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == param.toStdString(); });
-  if (spec == specs.end()) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
+  const ParamSpec* spec = b->findParam(param.toStdString());
+  if (!spec) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
   std::string error;
   std::optional<ParamValue> v = spec->parse(value.toStdString(), error);
   // An editor that reports the value the parameter already has (it lost the focus, or Return
@@ -879,15 +878,17 @@ void MainWindow::runContinuously(bool on) {
     return;
   }
   if (runner_->isContinuous()) return;
-  if (runner_->isRunning()) {  // a single pass is going on
+  auto showChecked = [this](bool checked) {  // without coming back here
     QSignalBlocker block(continuousAction_);
-    continuousAction_->setChecked(false);
+    continuousAction_->setChecked(checked);
+  };
+  if (runner_->isRunning()) {  // a single pass is going on
+    showChecked(false);
     statusBar()->showMessage(tr("Wait for the pass to end (or stop it) before running continuously"), 5000);
     return;
   }
   if (!checkBeforeRun()) {
-    QSignalBlocker block(continuousAction_);
-    continuousAction_->setChecked(false);
+    showChecked(false);
     return;
   }
   // A net without a stream source gives the same result every pass until a parameter changes:
@@ -898,10 +899,7 @@ void MainWindow::runContinuously(bool on) {
   scene_->clearStatus();
   runAction_->setEnabled(false);
   stopAction_->setEnabled(true);
-  {
-    QSignalBlocker block(continuousAction_);
-    continuousAction_->setChecked(true);
-  }
+  showChecked(true);
   undoGroup_.setActiveStack(nullptr);  // undo and redo replace the net: not while it runs
   statusBar()->showMessage(tr("Running continuously..."));
   runner_->startContinuous();

@@ -24,11 +24,6 @@ bool isSpatialType(const char* t) {
     if (std::strcmp(t, s) == 0) return true;
   return false;
 }
-bool isScalarType(const char* t) {
-  for (const char* s : {type::Int, type::Double, type::Bool})
-    if (std::strcmp(t, s) == 0) return true;
-  return false;
-}
 }  // namespace
 
 ResultViews::ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView* canvas, RunController* runner)
@@ -123,7 +118,7 @@ void ResultViews::show(ViewerWidget* viewer, int blockId, const QString& port) {
   Value v = valueOf(blockId, port);
   viewer->setSource(blockId, port);
   if (v.empty() && running()) {
-    viewer->showNote(what, tr("The net is running: the value appears when %1 has run.").arg(titleOf(blockId, {}).chopped(1)));
+    viewer->showNote(what, tr("The net is running: the value appears when %1 has run.").arg(QString::fromStdString(net_->block(blockId)->name())));
     updateWatched();
     return;
   }
@@ -199,23 +194,23 @@ void ResultViews::showLive() {
     return;
   }
   auto changed = [this](int id) { return pending_.count(id) > 0; };
-  auto imageOf = [this](int id) {
+  auto imageBlock = [this](int id) {  // the block of the image drawn under id's shapes or camera
     auto it = imageSource_.find(id);
-    return it == imageSource_.end() ? std::pair<int, std::string>{0, {}} : it->second;
+    return it == imageSource_.end() ? 0 : it->second.first;
   };
   for (ViewerWidget* v : viewers_) {
     const int id = v->sourceBlock();
     if (!id || !net_->block(id)) continue;
-    const auto image = imageOf(id);
-    const bool own = changed(id), base = image.first && changed(image.first);
+    const int image = imageBlock(id);
+    const bool own = changed(id), base = image && changed(image);
     if (!own && !base) continue;
     const QString what = titleOf(id, v->sourcePort());
     Value value = own ? liveValue(id, v->sourcePort().toStdString()) : v->shapes();
     if (value.empty()) continue;
     if (isShapes(value)) {
-      Value on = image.first ? liveValue(image.first, image.second) : Value();
+      Value on = imageUpstream(id);
       v->showOverlay(what, value, on.empty() ? v->value() : on);
-    } else if (own && !isScalarType(value.type())) {
+    } else if (own && !isScalar(value)) {
       // Numbers wait for the end of the run: their plot has one sample per run, and a
       // feedback loop's iterations have a plot of their own (the history port).
       v->show(what, value);
@@ -227,9 +222,9 @@ void ResultViews::showLive() {
       Value value = liveValue(src.first, src.second.toStdString());
       if (!value.empty()) view3D_->showValue(key, value);
     }
-    const auto image = imageOf(src.first);
-    if (image.first && changed(image.first)) {
-      Value on = liveValue(image.first, image.second);
+    const int image = imageBlock(src.first);
+    if (image && changed(image)) {
+      Value on = imageUpstream(src.first);
       if (!on.empty() && view3D_->layerKeys().contains(key)) view3D_->setLayerImage(key, on);
     }
   }

@@ -124,6 +124,11 @@ QTableWidgetItem* cell(double v) {
 
 // ---- conversions and drawing ----
 
+bool isScalar(const Value& v) {
+  const std::string t = v.type();
+  return t == type::Int || t == type::Double || t == type::Bool;
+}
+
 bool isShapes(const Value& v) {
   return v.is<Points2D>() || v.is<KeyPoints>() || v.is<Contours>() || v.is<Rects>() || v.is<RotatedRects>() || v.is<Circles>() ||
          v.is<Segments>();
@@ -763,7 +768,7 @@ bool ViewerWidget::show(const QString& what, const Value& v) {
     }
   } else if (v.is<cv::Mat>()) {
     showMatrix(v.get<cv::Mat>(), what.endsWith(".history"));
-  } else if ((t == type::Int || t == type::Double || t == type::Bool) && v.toDouble(x)) {
+  } else if (isScalar(v) && v.toDouble(x)) {
     showScalar(what, x, v);
   } else if (v.is<Numbers>()) {
     showNumbers(v);

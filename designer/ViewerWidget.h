@@ -259,6 +259,8 @@ cv::Rect2f shapesBounds(const Value& shapes);
 /// True for the values showOverlay() draws (points2d, keypoints, contours, rects, rotatedrects,
 /// circles, segments).
 bool isShapes(const Value& v);
+/// True for the values shown as a number with a plot over runs (int, double, bool).
+bool isScalar(const Value& v);
 /// The image that the outputs of `blockId` were found in: the latest value of the nearest
 /// 2-dimensional image output upstream, searching the block's inputs first, then their blocks'
 /// inputs, breadth first, in input order (feedback links are not followed). `where` receives

@@ -111,19 +111,17 @@ struct Executor::Plan {
      private:
       int niceness_;
     };
+    const int threads, niceness;
     tbb::task_arena arena;
-    std::unique_ptr<Nicer> nicer;
-    Arena(int threads, int niceness) : arena(threads) {
+    std::unique_ptr<Nicer> nicer;  // declared after the arena: it stops observing first
+    Arena(int t, int n) : threads(t), niceness(n), arena(t) {
       if (niceness > 0) {
         arena.initialize();
         nicer = std::make_unique<Nicer>(arena, niceness);
       }
     }
-    ~Arena() { nicer.reset(); }
   };
   std::shared_ptr<Arena> arena;
-  int threads = 0;
-  int niceness = 0;
   RunState state;
   std::vector<char> inSet, need;
   std::vector<int> list, roots, localRoots;
@@ -507,13 +505,9 @@ RunResult Executor::run() {
     // A recompiled plan keeps the arena: a new oneTBB arena gets its worker threads only some
     // 0.1 s after another arena was used, so the first passes after each edit of the net would
     // otherwise run on one thread.
-    std::shared_ptr<Plan::Arena> arena;
-    int arenaThreads = 0, arenaNiceness = 0;
-    if (plan_) arena = std::move(plan_->arena), arenaThreads = plan_->threads, arenaNiceness = plan_->niceness;
+    std::shared_ptr<Plan::Arena> arena = plan_ ? std::move(plan_->arena) : nullptr;
     plan_ = compile(net_, options_);
     plan_->arena = std::move(arena);
-    plan_->threads = arenaThreads;
-    plan_->niceness = arenaNiceness;
     net_.markAllDirty();
   }
   Plan& p = *plan_;
@@ -526,11 +520,8 @@ RunResult Executor::run() {
   if (threads >= 0) {
     // More threads than the machine has are not created (oneTBB would refuse them anyway).
     if (threads == 0 || threads > tbb::info::default_concurrency()) threads = tbb::info::default_concurrency();
-    if (!p.arena || p.threads != threads || p.niceness != options_.niceness) {
+    if (!p.arena || p.arena->threads != threads || p.arena->niceness != options_.niceness)
       p.arena = std::make_shared<Plan::Arena>(threads, options_.niceness);
-      p.threads = threads;
-      p.niceness = options_.niceness;
-    }
   } else {
     p.arena.reset();  // run in the caller's arena (a sub-net inside an outer run)
   }

@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the Designer's QTest GUI tests.
 
+#include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QImage>
@@ -11,6 +12,10 @@
 #include <QWidget>
 #include <algorithm>
 #include <cstdlib>
+#include <memory>
+
+#include "logicnet/Memory.h"
+#include "logicnet/PluginManager.h"
 
 namespace inet::designer::test {
 
@@ -24,6 +29,26 @@ T* visibleChild(const QWidget* parent, const QString& name) {
     QTest::qWait(10);
   }
   return nullptr;
+}
+
+/// The start of a Designer GUI test program (initTestCase()): the application's names (its
+/// settings), closing never asks to save, the plug-ins loaded, and freed memory kept for reuse
+/// as the Designer's main() does.
+inline void startDesignerTests() {
+  keepFreedMemory();
+  QApplication::setApplicationName("ImageNet Designer tests");
+  QApplication::setOrganizationName("ImageNets");
+  qApp->setProperty("inetQuitting", true);
+  PluginManager::loadGlobalOnce();
+}
+
+/// Stops the run of window `w` (a MainWindow), closes it and lets it go (cleanup()).
+template <class Window>
+void closeWindow(std::unique_ptr<Window>& w) {
+  if (!w) return;
+  w->runner()->stop();
+  w->close();
+  w.reset();
 }
 
 /// Saves `picture` as NAME.png in the folder INET_GUI_SCREENSHOT_DIR names, when that is set

@@ -106,10 +106,7 @@ class DesignerFeedbackGui : public QObject {
 
  private slots:
   void initTestCase() {
-    QApplication::setApplicationName("ImageNet Designer tests");
-    QApplication::setOrganizationName("ImageNets");
-    qApp->setProperty("inetQuitting", true);  // closing never asks to save
-    PluginManager::loadGlobalOnce();
+    test::startDesignerTests();
     QVERIFY2(BlockRegistry::global().find("Test/Function"), "the test plug-in is not loaded (INET_PLUGIN_PATH)");
     QVERIFY(dir_.isValid());
   }
@@ -117,13 +114,7 @@ class DesignerFeedbackGui : public QObject {
     w_ = std::make_unique<MainWindow>();
     QVERIFY(test::showAndActivate(w_.get()));
   }
-  void cleanup() {
-    if (w_) {
-      w_->runner()->stop();
-      w_->close();
-      w_.reset();
-    }
-  }
+  void cleanup() { test::closeWindow(w_); }
 
   void ruleDrivesAParameterOfAnotherBlock() {
     QVERIFY(open());

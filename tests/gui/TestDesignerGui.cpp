@@ -50,7 +50,6 @@
 
 #include "BlockSearchPopup.h"
 #include "GuiTestSupport.h"
-#include "logicnet/Memory.h"
 #include "MainWindow.h"
 #include "ResultViews.h"
 #include "logicnet/Pose.h"
@@ -309,11 +308,7 @@ class DesignerGui : public QObject {
 
  private slots:
   void initTestCase() {
-    inet::keepFreedMemory();  // as the Designer's main() does
-    QApplication::setApplicationName("ImageNet Designer tests");
-    QApplication::setOrganizationName("ImageNets");
-    qApp->setProperty("inetQuitting", true);  // closing never asks to save
-    PluginManager::loadGlobalOnce();
+    startDesignerTests();
     QVERIFY2(BlockRegistry::global().find("IO/LoadImage"), "the io plug-in is not loaded");
     QVERIFY2(BlockRegistry::global().find("Test/Sleep"), "the test plug-in is not loaded (INET_PLUGIN_PATH)");
     QVERIFY(QFile::exists(kFruits));
@@ -326,11 +321,7 @@ class DesignerGui : public QObject {
   }
 
   void cleanup() {
-    if (w_) {
-      w_->runner()->stop();
-      w_->close();
-      w_.reset();
-    }
+    closeWindow(w_);
     QApplication::clipboard()->clear();
   }
 
