@@ -7,6 +7,10 @@ add_library(LogicNet SHARED
   src/CoreBlocks.cpp
   src/Events.cpp
   src/Executor.cpp
+  src/FeedbackDriver.cpp
+  src/Plan.cpp
+  src/RunData.cpp
+  src/Scheduler.cpp
   src/FeedbackController.cpp
   src/Memory.cpp
   src/Net.cpp

@@ -1,8 +1,8 @@
 #include "RunController.h"
 
-#include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
+#include <future>
 
 namespace inet::designer {
 
@@ -33,21 +33,38 @@ class RunController::Observer : public ExecutionObserver {
   RunController* c_;
 };
 
+// The GUI thread's turn between two passes of a continuous run: each pass's end is handed to
+// it, and the next pass waits until it has been handled (or the run is stopped meanwhile).
+class RunController::PassHandshake : public PassObserver {
+ public:
+  PassHandshake(RunController* c, std::atomic<bool>* stop) : c_(c), stop_(stop) {}
+  bool afterPass(std::uint64_t, const RunResult& r) override {
+    auto handled = std::make_shared<std::promise<bool>>();
+    std::future<bool> again = handled->get_future();
+    QMetaObject::invokeMethod(
+        c_, [c = c_, r, handled] { handled->set_value(c->passEnded(r)); }, Qt::QueuedConnection);
+    // A stop() while the GUI thread is busy ends the wait: the pass's end is still shown.
+    while (again.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready)
+      if (stop_->load()) return false;
+    return again.get();
+  }
+
+ private:
+  RunController* c_;
+  std::atomic<bool>* stop_;
+};
+
 RunController::RunController(QObject* parent) : QObject(parent), observer_(std::make_unique<Observer>(this)) {
   connect(&watcher_, &QFutureWatcher<RunResult>::finished, this, [this] {
+    if (wasContinuous_) {  // each pass was handled by passEnded() already
+      betweenPasses_ = false;
+      continuous_ = wasContinuous_ = false;
+      emit continuousEnded();
+      return;
+    }
     last_ = watcher_.result();
     if (last_.status != RunStatus::Cancelled) ++passes_;
-    const bool again = continuous_ && last_.status == RunStatus::Done && !last_.endOfStream;
-    if (!again) continuous_ = false;
     emit finished();
-    if (again && continuous_) {
-      // Through the event loop: the viewers repaint and input is handled between two passes.
-      const qint64 wait = std::max<qint64>(0, passStarted_ + minPeriodMs_ - clock_.elapsed());
-      QTimer::singleShot(static_cast<int>(wait), this, [this] { nextPass(); });
-    } else if (!again && wasContinuous_) {
-      wasContinuous_ = false;
-      emit continuousEnded();
-    }
   });
   log_.subscribe([this](const Event& e) {
     QMetaObject::invokeMethod(this, "logEvent", Qt::QueuedConnection, Q_ARG(int, static_cast<int>(e.level)),
@@ -64,6 +81,10 @@ RunController::~RunController() {
 
 void RunController::setNet(Net* net) {
   if (isRunning()) return;
+  if (watcher_.isRunning()) {  // a continuous run between two passes: it ends with its net
+    stop();
+    watcher_.waitForFinished();
+  }
   continuous_ = false;  // a continuous run ends with the net it ran (continuousEnded() follows)
   net_ = net;
   executor_.reset();
@@ -76,7 +97,7 @@ void RunController::setNet(Net* net) {
   }
 }
 
-bool RunController::isRunning() const { return watcher_.isRunning(); }
+bool RunController::isRunning() const { return watcher_.isRunning() && !betweenPasses_; }
 
 void RunController::setWatched(std::set<int> blockIds) {
   std::lock_guard lock(watchedMutex_);
@@ -89,38 +110,42 @@ std::set<int> RunController::watched() const {
 }
 
 void RunController::run() {
-  if (!executor_ || isRunning()) return;
-  if (!continuous_) passes_ = 0;
+  if (!executor_ || watcher_.isRunning()) return;
+  passes_ = 0;
   if (!clock_.isValid()) clock_.start();
-  passStarted_ = clock_.elapsed();
   emit started();
   Executor* ex = executor_.get();
   watcher_.setFuture(QtConcurrent::run([ex] { return ex->run(); }));
 }
 
 void RunController::startContinuous() {
-  if (!executor_ || isRunning()) return;
+  if (!executor_ || watcher_.isRunning()) return;
   passes_ = 0;
   continuous_ = true;
   wasContinuous_ = true;
+  stopRequested_.store(false);
   clock_.start();
-  run();
+  emit started();
+  Executor* ex = executor_.get();
+  Passes passes = Passes::untilCancelled();
+  passes.minPeriod = std::chrono::milliseconds(minPeriodMs_);
+  watcher_.setFuture(QtConcurrent::run([this, ex, passes] {
+    PassHandshake handshake(this, &stopRequested_);
+    return ex->run(passes, &handshake);
+  }));
 }
 
-void RunController::nextPass() {
-  if (!continuous_) {  // stopped between two passes
-    if (wasContinuous_) {
-      wasContinuous_ = false;
-      emit continuousEnded();
-    }
-    return;
-  }
-  if (!executor_) {
-    continuous_ = wasContinuous_ = false;
-    emit continuousEnded();
-    return;
-  }
-  run();
+bool RunController::passEnded(const RunResult& r) {
+  betweenPasses_ = true;
+  last_ = r;
+  if (r.status != RunStatus::Cancelled) ++passes_;
+  bool again = continuous_ && r.status == RunStatus::Done && !r.endOfStream;
+  if (!again) continuous_ = false;
+  emit finished();
+  again = again && continuous_;  // finished()'s handlers may have stopped the run
+  betweenPasses_ = false;
+  if (again) emit started();  // the worker starts the next pass once this returns
+  return again;
 }
 
 double RunController::passesPerSecond() const {
@@ -131,6 +156,7 @@ double RunController::passesPerSecond() const {
 
 void RunController::stop() {
   continuous_ = false;
+  stopRequested_.store(true);
   if (executor_) executor_->cancel();
 }
 

@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QObject>
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -15,8 +16,11 @@
 namespace inet::designer {
 
 /// Owns the executor of the edited net. run() returns at once; the GUI hears about every block
-/// through blockStatus() (queued, so slots run on the GUI thread) and about the end through
-/// finished(). The net must not be edited while isRunning().
+/// through blockStatus() (queued, so slots run on the GUI thread) and about the end of each pass
+/// through finished(). A continuous run is the core's pass loop (Executor::run(Passes)) on a
+/// thread of its own: after each pass it waits until the GUI thread has handled finished(), so
+/// between two passes the GUI thread has the net to itself (isRunning() is false then). The net
+/// must not be edited while isRunning().
 class RunController : public QObject {
   Q_OBJECT
  public:
@@ -30,9 +34,9 @@ class RunController : public QObject {
   Executor* executor() { return executor_.get(); }
   const RunResult& lastResult() const { return last_; }
 
-  /// Running continuously: pass after pass, the next one started from the GUI thread's event
-  /// loop once the last one has finished (and finished() was handled), until stop(), a pass
-  /// that does not end Done, or the end of a stream.
+  /// Running continuously: pass after pass, the next one started once the last one has finished
+  /// and finished() was handled, until stop(), a pass that does not end Done, or the end of a
+  /// stream.
   bool isContinuous() const { return continuous_; }
   /// Passes finished (not cancelled) since startContinuous() (or since the last single run()).
   int passes() const { return passes_; }
@@ -69,6 +73,7 @@ class RunController : public QObject {
 
  private:
   class Observer;
+  class PassHandshake;
   Net* net_ = nullptr;
   EventLog log_;
   std::unique_ptr<Observer> observer_;
@@ -82,8 +87,10 @@ class RunController : public QObject {
   mutable std::mutex watchedMutex_;
   std::set<int> watched_;   // read by the run's threads (Observer), under watchedMutex_
   QElapsedTimer clock_;     // since startContinuous()
-  qint64 passStarted_ = 0;  // clock_ at the start of the last pass, ms
-  void nextPass();
+  std::atomic<bool> stopRequested_{false};  // read by the continuous run's thread
+  bool betweenPasses_ = false;  // a continuous run waits for the GUI thread to handle its pass
+  /// On the GUI thread after each pass of a continuous run: true when the next one may start.
+  bool passEnded(const RunResult& r);
 };
 
 }  // namespace inet::designer

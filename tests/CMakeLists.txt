@@ -16,6 +16,7 @@ add_executable(inet_core_tests
   core/TestNetFile.cpp
   core/TestMalformed.cpp
   core/TestExecutor.cpp
+  core/TestPasses.cpp
   core/TestFeedback.cpp
   core/TestSubNet.cpp
   core/TestSubNetSplit.cpp

@@ -48,6 +48,7 @@ void Session::setInput(std::string_view input, Value value) {
 }
 
 RunResult Session::run() { return executor_->run(); }
+RunResult Session::run(const Passes& passes, PassObserver* observer) { return executor_->run(passes, observer); }
 
 const Value& Session::output(std::string_view blockDotPort) const {
   auto [name, port] = splitBlockDot(blockDotPort);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -186,7 +187,6 @@ int main(int argc, char** argv) {
 
   bool hasStream = false;
   for (int id : net->blockIds()) hasStream = hasStream || net->block(id)->info().has(inet::Stream);
-  long frames = a.frames > 0 ? a.frames : (hasStream ? -1 : 1);
 
   inet::EventLog log;
   log.subscribe([&](const inet::Event& e) {
@@ -262,15 +262,16 @@ int main(int argc, char** argv) {
     return o ? "" : "cannot write";
   };
   int exitCode = 0;
-  std::uint64_t frame = 0;
-  auto wall0 = std::chrono::steady_clock::now();
-  for (; frames < 0 || static_cast<long>(frame) < frames; ++frame) {
-    inet::RunResult r = ex.run();
-    if (r.status == inet::RunStatus::Invalid) {
-      std::cerr << "inet-run: " << a.net << " is not valid:\n";
-      for (const auto& p : r.problems) std::cerr << "  " << p.text << "\n";
-      return 2;
-    }
+  // One file name per --save unless more than one pass can come.
+  const bool single = a.frames == 1 || (a.frames <= 0 && !hasStream);
+  // After each pass: the profile, the loops, and the values to save and print.
+  struct Reporter : inet::PassObserver {
+    std::function<bool(std::uint64_t, const inet::RunResult&)> after;
+    bool afterPass(std::uint64_t pass, const inet::RunResult& r) override { return after(pass, r); }
+  } reporter;
+  std::uint64_t cancelledIn = 0;  // the pass a SIGINT stopped, from 1
+  reporter.after = [&](std::uint64_t frame, const inet::RunResult& r) -> bool {
+    if (r.status == inet::RunStatus::Invalid) return false;
     for (int id : net->blockIds()) {
       auto& t = prof[id];
       t.total += ex.totalDuration(id);
@@ -290,13 +291,12 @@ int main(int argc, char** argv) {
       }
     }
     if (r.status == inet::RunStatus::Cancelled) {
-      std::cerr << "inet-run: cancelled during pass " << frame + 1 << "\n";
-      return 3;
+      cancelledIn = frame + 1;
+      return false;
     }
     if (r.status == inet::RunStatus::Failed) exitCode = 1;
-    bool streamEnded = r.endOfStream;
     for (const auto& [k, pattern] : a.saves) {
-      std::string file = frames == 1 ? pattern : frameName(pattern, frame);
+      std::string file = single ? pattern : frameName(pattern, frame);
       if (isLoop(k)) {
         std::string err = writeLoop(k, file);
         if (!err.empty()) {
@@ -331,11 +331,25 @@ int main(int argc, char** argv) {
       const inet::Value* v = valueAt(k);
       std::cout << k << " = " << (v ? v->describe() : "(no value)") << "\n";
     }
-    if (streamEnded) {
-      ++frame;
-      break;
-    }
+    return true;
+  };
+  auto wall0 = std::chrono::steady_clock::now();
+  const inet::RunResult last =
+      ex.run(a.frames > 0 ? inet::Passes::count(static_cast<std::uint64_t>(a.frames)) : inet::Passes::untilEndOfStream(),
+             &reporter);
+  if (last.status == inet::RunStatus::Invalid) {
+    std::cerr << "inet-run: " << a.net << " is not valid:\n";
+    for (const auto& p : last.problems) std::cerr << "  " << p.text << "\n";
+    return 2;
   }
+  if (last.status == inet::RunStatus::Cancelled) {
+    if (cancelledIn)
+      std::cerr << "inet-run: cancelled during pass " << cancelledIn << "\n";
+    else
+      std::cerr << "inet-run: cancelled after pass " << last.passes << "\n";
+    return 3;
+  }
+  const std::uint64_t frame = last.passes;
   auto wall = std::chrono::steady_clock::now() - wall0;
   if (!a.quiet)
     std::cout << a.net << ": " << frame << (frame == 1 ? " pass" : " passes") << " of " << net->blockCount()

@@ -54,6 +54,7 @@ struct RunResult {
   std::vector<FeedbackResult> feedback;
   int blocksRun = 0;               ///< process() calls in this pass, feedback re-runs included
   std::chrono::nanoseconds duration{0};
+  std::uint64_t passes = 1;        ///< passes made by the run() call this result ends
 };
 
 struct RunOptions {
@@ -70,13 +71,52 @@ struct RunOptions {
   EventLog* log = nullptr;   ///< where blocks' messages and failures go
 };
 
-/// Executes a net. Build it once, then call run() for each pass (frame); the plan is
-/// recompiled only when the net's structure changed. Only one run at a time per executor;
-/// cancel() and isRunning() may be called from any thread.
+struct Plan;
+struct RunData;
+class WorkerArena;
+
+/// How many passes Executor::run(Passes) makes. Every kind also ends on cancel(), on a pass
+/// whose net is invalid, and after the pass in which a stream source ended.
+///
+///   ex.run(Passes::count(100));          // 100 frames, or fewer if the video ends
+///   ex.run(Passes::untilEndOfStream());  // the whole video; one pass for a net without a stream
+///   ex.run(Passes::untilCancelled());    // until cancel() (a GUI's "run continuously")
+struct Passes {
+  std::uint64_t limit = 1;      ///< at most this many passes; 0 = no limit
+  bool stopOnFailure = false;   ///< end after a pass that failed (else go on with the next frame)
+  /// The shortest time from the start of one pass to the start of the next (0: at once).
+  std::chrono::milliseconds minPeriod{0};
+
+  static Passes once() { return {}; }
+  static Passes count(std::uint64_t n) { return {.limit = n}; }
+  /// Until a stream source ends; a net without a stream source runs once.
+  static Passes untilEndOfStream() { return {.limit = 0}; }
+  /// Until cancel() (or a stream's end).
+  static Passes untilCancelled() { return {.limit = 0, .unbounded = true}; }
+
+  bool unbounded = false;       ///< with limit 0: also for a net without a stream source
+};
+
+/// Hears about each pass of Executor::run(Passes), on the thread that runs them.
+class PassObserver {
+ public:
+  virtual ~PassObserver() = default;
+  /// Before pass `pass` (counted from 0 in this call), while no block runs: the place to
+  /// change the net between two passes. Return false to make no more passes.
+  virtual bool beforePass(std::uint64_t /*pass*/) { return true; }
+  /// After each pass with its result. Return false to make no more passes.
+  virtual bool afterPass(std::uint64_t /*pass*/, const RunResult& /*result*/) { return true; }
+};
+
+/// Executes a net. Compiling the net gives an immutable plan (recompiled only when the net's
+/// structure changed); each run has its own state. run() makes one pass, run(Passes) as many
+/// as asked. Only one run at a time per executor; cancel() and isRunning() may be called from
+/// any thread.
 ///
 ///   Executor ex(net, {.threads = 2});
 ///   RunResult r = ex.run();
 ///   if (r.status == RunStatus::Failed) for (auto& f : r.failures) std::cerr << f.text;
+///   ex.run(Passes::untilEndOfStream());
 class Executor {
  public:
   explicit Executor(Net& net, RunOptions options = {});
@@ -86,6 +126,9 @@ class Executor {
 
   /// One pass of Algorithm 2. Blocks until done. Thread-safe with respect to cancel().
   RunResult run();
+  /// Pass after pass as `passes` says, telling `observer` (may be null) about each. Returns
+  /// the result of the last pass; its `passes` says how many were made.
+  RunResult run(const Passes& passes, PassObserver* observer = nullptr);
   /// run() on a thread of its own.
   std::future<RunResult> runAsync();
   /// Stops the current run as soon as possible: no block starts after this; blocks that
@@ -101,6 +144,8 @@ class Executor {
   /// Passes run so far (the ProcessContext::pass() of the next run).
   std::uint64_t passes() const { return pass_; }
   void resetPasses() { pass_ = 0; }
+  /// True when the compiled net has a stream source that runs (after the first run).
+  bool hasStream() const;
 
   /// Status and duration of a block in the last pass.
   BlockStatus status(int blockId) const;
@@ -111,12 +156,15 @@ class Executor {
   /// The history matrix of the feedback loop on a block (see HistoryOutput), or nullptr.
   const Value* history(int blockId) const;
 
-  struct Plan;
-
  private:
+  RunResult runPass(std::chrono::steady_clock::time_point start);
+  void prepare();
+
   Net& net_;
   RunOptions options_;
-  std::unique_ptr<Plan> plan_;
+  std::shared_ptr<const Plan> plan_;
+  std::unique_ptr<RunData> data_;
+  std::shared_ptr<WorkerArena> arena_;
   std::atomic<bool> ownCancel_{false};
   std::atomic<bool>* cancel_;
   std::atomic<bool> running_{false};

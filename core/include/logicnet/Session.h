@@ -37,6 +37,9 @@ class Session {
   void setInput(std::string_view input, Value value);
   /// One pass.
   RunResult run();
+  /// Pass after pass (Passes::count(n), untilEndOfStream(), untilCancelled()), telling
+  /// `observer` about each: the place to feed the next frame or read the outputs.
+  RunResult run(const Passes& passes, PassObserver* observer = nullptr);
   void cancel() { executor_->cancel(); }
   /// The value at "block.port" after the last run; throws Error for an unknown name.
   const Value& output(std::string_view blockDotPort) const;

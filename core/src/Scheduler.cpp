@@ -1,0 +1,217 @@
+#include "Scheduler.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
+
+#include "BlockAccess.h"
+#include "logicnet/Threads.h"
+
+namespace inet {
+
+// oneTBB is not built with ThreadSanitizer, so TSan cannot see the ordering its task queues
+// give. These annotations state it: everything before a spawn (or a wait) happens before the
+// spawned task (or what follows the wait). They compile to nothing in other builds.
+#if defined(__SANITIZE_THREAD__)
+#include <sanitizer/tsan_interface.h>
+namespace {
+char g_tsanOrder;
+inline void handOver() { __tsan_release(&g_tsanOrder); }
+inline void takeOver() { __tsan_acquire(&g_tsanOrder); }
+}  // namespace
+#else
+namespace {
+inline void handOver() {}
+inline void takeOver() {}
+}  // namespace
+#endif
+
+class WorkerArena::Nicer : public tbb::task_scheduler_observer {
+ public:
+  Nicer(tbb::task_arena& a, int niceness) : tbb::task_scheduler_observer(a), niceness_(niceness) { observe(true); }
+  ~Nicer() override { observe(false); }
+  void on_scheduler_entry(bool worker) override {
+    if (worker) lowerThisThreadPriority(niceness_);
+  }
+
+ private:
+  int niceness_;
+};
+
+WorkerArena::WorkerArena(int threads, int niceness) : threads_(threads), niceness_(niceness), arena_(threads) {
+  if (niceness_ > 0) {
+    arena_.initialize();
+    nicer_ = std::make_unique<Nicer>(arena_, niceness_);
+  }
+}
+WorkerArena::~WorkerArena() = default;
+
+namespace {
+
+using Clock = RunData::Clock;
+
+std::size_t at(int n) { return static_cast<std::size_t>(n); }
+
+// Runs one block. `clock` holds the time it starts (the previous block's end on this worker,
+// so a chain reads the clock once per block) and receives the time it ended.
+void execNode(RunData& r, int n, Clock::time_point& clock) {
+  RunData::Node& node = r.node(n);
+  Block& b = *r.plan->node(n).block;
+  if (r.context.cancel->load(std::memory_order_relaxed)) {
+    node.status = BlockStatus::Cancelled;
+    node.ok = false;
+    return;
+  }
+  for (int s : node.inSrc) {
+    if (s >= 0 && isBad(r.node(s).status)) {
+      node.status = BlockStatus::Skipped;
+      node.ok = false;
+      BlockAccess::clearOutputs(b);
+      return;
+    }
+  }
+  node.status = BlockStatus::Running;
+  BlockAccess::clean(b);
+  // Drop the previous outputs first, so their memory is free for the new ones.
+  BlockAccess::clearOutputs(b);
+  if (r.observer) r.observer->blockStarted(b);
+  std::string error;
+  try {
+    ProcessContext ctx(b, node.in.data(), BlockAccess::outputs(b), &r.context);
+    b.process(ctx);
+  } catch (const std::exception& e) {
+    error = e.what();
+    if (error.empty()) error = "failed without a message";
+  } catch (...) {
+    error = "threw something that is not a std::exception";
+  }
+  if (r.timing) {
+    const Clock::time_point end = Clock::now();
+    node.dur = end - clock;
+    node.total += node.dur;
+    node.timed = true;
+    clock = end;
+  }
+  ++node.runs;
+  if (error.empty()) {
+    node.status = BlockStatus::Done;
+    node.ok = true;
+  } else {
+    node.status = BlockStatus::Failed;
+    node.ok = false;
+    b.markDirty();
+    BlockAccess::clearOutputs(b);
+    node.error = "block '" + b.name() + "' (" + b.type() + ") failed: " + error;
+    if (r.log) r.log->add(LogLevel::Error, b.id(), b.name(), node.error);
+  }
+  if (r.observer) r.observer->blockFinished(b, node.status, node.dur);
+}
+
+constexpr std::size_t kWideFanOut = 16;
+
+// A block whose last run took less than this is run on the worker that made it ready rather
+// than handed to another: waking a worker and moving the data costs more than the block.
+constexpr std::chrono::nanoseconds kCheapBlock{20000};
+bool isCheap(const RunData& r, int n) {
+  const RunData::Node& node = r.node(n);
+  return r.timing && node.timed && node.dur < kCheapBlock;
+}
+void startChain(RunData& r, tbb::task_group& tg, int n);
+
+// Runs `n`, then whichever successor it made ready, on this thread; further ready successors
+// go to the task group. So a chain never leaves its worker and never wakes another.
+void runChain(RunData& r, tbb::task_group& tg, int n, Clock::time_point& clock) {
+  while (true) {
+    execNode(r, n, clock);
+    const std::vector<int>& succ = r.plan->node(n).succ;
+    if (succ.size() > kWideFanOut) {
+      // A wide fan-out: split the successors recursively, so idle workers steal halves of
+      // the range instead of one tiny task at a time.
+      handOver();
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, succ.size(), 8), [&](const tbb::blocked_range<std::size_t>& range) {
+        takeOver();
+        Clock::time_point c{};
+        if (r.timing) c = Clock::now();
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          const int s = succ[i];
+          if (r.inSet[at(s)] && r.node(s).pending.fetch_sub(1, std::memory_order_acq_rel) == 1) runChain(r, tg, s, c);
+        }
+        handOver();
+      });
+      takeOver();
+      return;
+    }
+    int next = -1;
+    for (int s : succ) {
+      if (!r.inSet[at(s)]) continue;
+      if (r.node(s).pending.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+        if (next < 0) {
+          next = s;
+        } else if (isCheap(r, s)) {
+          runChain(r, tg, s, clock);  // cheaper to run here than to wake a worker for it
+        } else {
+          handOver();
+          tg.run([&r, &tg, s] {
+            takeOver();
+            startChain(r, tg, s);
+            handOver();
+          });
+        }
+      }
+    }
+    if (next < 0) return;
+    n = next;
+  }
+}
+
+void startChain(RunData& r, tbb::task_group& tg, int n) {
+  Clock::time_point clock{};
+  if (r.timing) clock = Clock::now();
+  runChain(r, tg, n, clock);
+}
+
+}  // namespace
+
+void runBlocks(RunData& r, const std::vector<int>& list, WorkerArena* arena) {
+  if (list.empty()) return;
+  for (int n : list) r.inSet[at(n)] = 1;
+  r.roots.clear();
+  for (int n : list) {
+    int c = 0;
+    for (int pr : r.plan->node(n).preds) c += r.inSet[at(pr)];
+    r.node(n).pending.store(c, std::memory_order_relaxed);
+    if (c == 0) r.roots.push_back(n);
+  }
+  auto body = [&] {
+    tbb::task_group tg;
+    // Decide once which roots run here: a spawned root may finish (and become "cheap")
+    // before this loop ends, and must not run twice.
+    r.localRoots.clear();
+    for (std::size_t i = 1; i < r.roots.size(); ++i) {
+      const int root = r.roots[i];
+      if (isCheap(r, root)) {
+        r.localRoots.push_back(root);
+        continue;
+      }
+      handOver();
+      tg.run([&r, &tg, root] {
+        takeOver();
+        startChain(r, tg, root);
+        handOver();
+      });
+    }
+    for (int root : r.localRoots) startChain(r, tg, root);
+    startChain(r, tg, r.roots.front());
+    tg.wait();
+    takeOver();
+  };
+  handOver();
+  if (arena)
+    arena->arena().execute(body);
+  else
+    body();
+  takeOver();
+  for (int n : list) r.inSet[at(n)] = 0;
+}
+
+}  // namespace inet
