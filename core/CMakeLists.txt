@@ -8,6 +8,7 @@ add_library(LogicNet SHARED
   src/Events.cpp
   src/Executor.cpp
   src/FeedbackDriver.cpp
+  src/NetMirror.cpp
   src/Plan.cpp
   src/RunData.cpp
   src/Scheduler.cpp

@@ -522,12 +522,19 @@ void MainWindow::applyText(const std::string& text) {
     return;
   }
   for (const std::string& d : leftOut) appendLog(static_cast<int>(LogLevel::Warning), -1, {}, QString::fromStdString(d));
-  runner_->setNet(nullptr);
-  net_ = std::move(n);
-  runner_->setNet(net_.get());
+  // In place: the run (if one goes on) takes the net restored with its next pass, and blocks
+  // the step did not change keep their results.
+  net_->assign(std::move(*n));
   scene_->setNet(net_.get());
   results_->setNet(net_.get(), true);
   props_->setBlock(nullptr);
+  // Live: an undo or redo is an edit like any other, and what it changed runs again.
+  if (live_ && live_->isChecked() && !runner_->isContinuous()) {
+    if (runner_->isRunning())
+      runner_->restart();
+    else
+      runNet();
+  }
 }
 
 bool MainWindow::edit(const QString& what, int mergeId, const std::function<void()>& change) {
@@ -540,14 +547,8 @@ bool MainWindow::edit(const QString& what, int mergeId, const std::function<void
     explicit Editing(bool& f) : flag(f) { flag = true; }
     ~Editing() { flag = false; }
   } editing{editing_};
-  if (runner_->isRunning()) {
-    statusBar()->showMessage(tr("Stop the run before editing the net"), 5000);
-    return false;
-  }
-  if (runner_->isContinuous() && !paramEdit_) {
-    statusBar()->showMessage(tr("Stop the continuous run before changing the net (parameters can be changed while it runs)"), 5000);
-    return false;
-  }
+  // A run goes on with the net as it was when its pass began: the edit reaches the run when
+  // the pass ends (the next one has it).
   std::string before = saveNetToString(*net_);
   try {
     change();
@@ -599,28 +600,25 @@ QString MainWindow::setParam(int blockId, const QString& param, const QString& v
   std::optional<ParamValue> v = spec->parse(value.toStdString(), error);
   // An editor that reports the value the parameter already has (it lost the focus, or Return
   // was pressed twice) is not an edit: no undo step, and a default is not written out.
-  const bool queuedBefore = std::any_of(queued_.begin(), queued_.end(),
-                                        [&](const auto& q) { return q.block == blockId && q.param == param; });
-  if (v && *v == b->paramValue(spec->name) && !queuedBefore) return {};
-  if (runner_->isContinuous() && runner_->isRunning()) {
-    // A pass is reading the net: the edit waits for its end (checked now, applied then).
-    if (v) error = spec->check(*v);
-    if (!error.empty()) return QString::fromStdString(b->name() + "." + spec->name + ": " + error + "; allowed: " + spec->rangeText());
-    queued_.push_back({blockId, param, value});
-    statusBar()->showMessage(tr("%1.%2 = %3 from the next pass on").arg(QString::fromStdString(b->name()), param, value), 3000);
-    return {};
-  }
+  if (v && *v == b->paramValue(spec->name)) return {};
   QString why;
-  paramEdit_ = true;
+  bool done = false;
   try {
-    edit(tr("Set %1.%2").arg(QString::fromStdString(b->name()), param), 1000 + blockId,
-         [&] { b->setParamText(param.toStdString(), value.toStdString()); });
+    done = edit(tr("Set %1.%2").arg(QString::fromStdString(b->name()), param), 1000 + blockId,
+                [&] { b->setParamText(param.toStdString(), value.toStdString()); });
   } catch (const std::exception& e) {
     why = QString::fromStdString(e.what());
   }
-  paramEdit_ = false;
-  // Live: the blocks the change affects run again (a continuous run does that with its next pass).
-  if (why.isEmpty() && live_ && live_->isChecked() && !runner_->isContinuous()) runNet();
+  if (done && runner_->isRunning())
+    statusBar()->showMessage(tr("%1.%2 = %3 from the next pass on").arg(QString::fromStdString(b->name()), param, value), 3000);
+  // Live: the blocks the change affects run again; a single pass going on is cancelled and
+  // started again with the new value (a continuous run takes it with its next pass).
+  if (done && live_ && live_->isChecked() && !runner_->isContinuous()) {
+    if (runner_->isRunning())
+      runner_->restart();
+    else
+      runNet();
+  }
   return why;
 }
 
@@ -744,10 +742,6 @@ void MainWindow::copySelection() {
 }
 
 void MainWindow::cutSelection() {
-  if (runner_->isRunning()) {
-    statusBar()->showMessage(tr("Stop the run before editing the net"), 5000);
-    return;
-  }
   std::vector<int> ids = scene_->selectedBlocks();
   copySelection();
   if (ids.empty()) return;
@@ -787,10 +781,6 @@ void MainWindow::duplicateSelection() {
 }
 
 void MainWindow::openBlockSearch(QPointF scenePos, int fromBlock, const QString& fromPort, const QString& typeId) {
-  if (runner_->isRunning()) {
-    statusBar()->showMessage(tr("Stop the run before editing the net"), 5000);
-    return;
-  }
   searchAt_ = scenePos;
   searchFromBlock_ = fromBlock;
   searchFromPort_ = fromPort;
@@ -855,7 +845,6 @@ bool MainWindow::runNet() {
   scene_->clearStatus();
   runAction_->setEnabled(false);
   stopAction_->setEnabled(true);
-  undoGroup_.setActiveStack(nullptr);  // undo and redo replace the net: not while it runs
   statusBar()->showMessage(tr("Running..."));
   runner_->run();
   return true;
@@ -895,23 +884,12 @@ void MainWindow::runContinuously(bool on) {
   // at most 50 passes a second then, so that it does not keep a core busy for nothing.
   runner_->setMinimumPeriod(hasStreamSource() ? 0 : 20);
   endedHow_.clear();
-  queued_.clear();
   scene_->clearStatus();
   runAction_->setEnabled(false);
   stopAction_->setEnabled(true);
   showChecked(true);
-  undoGroup_.setActiveStack(nullptr);  // undo and redo replace the net: not while it runs
   statusBar()->showMessage(tr("Running continuously..."));
   runner_->startContinuous();
-}
-
-void MainWindow::applyQueuedEdits() {
-  std::vector<QueuedEdit> edits;
-  edits.swap(queued_);
-  for (const QueuedEdit& e : edits) {
-    QString why = setParam(e.block, e.param, e.value);
-    if (!why.isEmpty()) statusBar()->showMessage(why, 8000);
-  }
 }
 
 void MainWindow::onContinuousEnded() {
@@ -923,8 +901,6 @@ void MainWindow::onContinuousEnded() {
     runAction_->setEnabled(true);
     stopAction_->setEnabled(false);
   }
-  undoGroup_.setActiveStack(undo_.get());
-  applyQueuedEdits();  // edits made during the last pass
   const RunResult& r = runner_->lastResult();
   const int n = runner_->passes();
   QString how = endedHow_;
@@ -947,7 +923,6 @@ void MainWindow::onRunFinished() {
   const bool continuous = runner_->isContinuous();
   runAction_->setEnabled(!continuous);
   stopAction_->setEnabled(continuous);
-  if (!continuous) undoGroup_.setActiveStack(undo_.get());
   const RunResult& r = runner_->lastResult();
   for (const Problem& p : r.problems) logProblem(LogLevel::Error, p);
   for (const auto& f : r.feedback) {
@@ -987,7 +962,6 @@ void MainWindow::onRunFinished() {
   }
   results_->refresh();  // every viewer and 3D layer shows the new value of its port
   updateThumbnails();
-  if (continuous) applyQueuedEdits();  // between two passes: the next one uses them
   // Feedback loops leave their parameters at the chosen values: show them.
   if (!r.feedback.empty()) {
     std::vector<int> ids = scene_->selectedBlocks();
@@ -1054,7 +1028,6 @@ QString MainWindow::groupSelection(const QString& file) {
     statusBar()->showMessage(why, 10000);
     return why;
   };
-  if (runner_->isRunning()) return refuse(tr("Stop the run before editing the net"));
   std::vector<int> ids = scene_->selectedBlocks();
   if (ids.empty()) return refuse(tr("Select the blocks to group into a sub-net first"));
   if (file_.isEmpty()) return refuse(tr("Save the net first: its sub-net is written next to it"));
@@ -1427,7 +1400,6 @@ QString MainWindow::autosaveFileFor(const QString& path) {
 }
 
 int MainWindow::autosaveNow() {
-  if (runner_->isRunning()) return 0;  // the net is being read by the run; next time
   std::vector<std::pair<const Net*, QString>> todo;
   for (const Level& l : outer_)
     if (!l.undo->isClean()) todo.emplace_back(l.net.get(), l.file);

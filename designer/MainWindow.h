@@ -160,8 +160,6 @@ class MainWindow : public QMainWindow {
   QAction* runContinuouslyAction() const { return continuousAction_; }
   /// View > Block thumbnails, checkable (setting "thumbnails", off by default).
   QAction* thumbnailsAction() const { return thumbnailsAction_; }
-  /// Parameter edits made during a pass of a continuous run, applied when it ends.
-  int queuedEdits() const { return static_cast<int>(queued_.size()); }
 
  public slots:
   /// Starts one pass (F5). False when it did not start: a run goes on, or the net has
@@ -193,8 +191,6 @@ class MainWindow : public QMainWindow {
   void refreshRecent();
   void onRunFinished();
   void onContinuousEnded();
-  /// Applies the parameter edits queued during the pass that just ended.
-  void applyQueuedEdits();
   /// Validates the net before a run; with problems, says them (log, badges, status bar) and
   /// returns false: the run does not start.
   bool checkBeforeRun();
@@ -255,12 +251,6 @@ class MainWindow : public QMainWindow {
   QAction* stopAction_ = nullptr;
   QAction* continuousAction_ = nullptr;
   QAction* thumbnailsAction_ = nullptr;
-  struct QueuedEdit {
-    int block;
-    QString param, value;
-  };
-  std::vector<QueuedEdit> queued_;
-  bool paramEdit_ = false;  // inside setParam(): the one edit a continuous run allows
   QString endedHow_;        // why the continuous run ended, for the status bar
   QCheckBox* live_ = nullptr;
   int viewerBlock_ = 0;

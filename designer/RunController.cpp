@@ -62,8 +62,14 @@ RunController::RunController(QObject* parent) : QObject(parent), observer_(std::
       emit continuousEnded();
       return;
     }
+    if (restartPending_) {  // cancelled for an edit: the next pass shows its results
+      restartPending_ = false;
+      run();
+      return;
+    }
     last_ = watcher_.result();
     if (last_.status != RunStatus::Cancelled) ++passes_;
+    if (executor_) executor_->publish();
     emit finished();
   });
   log_.subscribe([this](const Event& e) {
@@ -91,6 +97,7 @@ void RunController::setNet(Net* net) {
   if (net_) {
     RunOptions o;
     o.designer = true;
+    o.detached = true;
     o.observer = observer_.get();
     o.log = &log_;
     executor_ = std::make_unique<Executor>(*net_, o);
@@ -113,6 +120,7 @@ void RunController::run() {
   if (!executor_ || watcher_.isRunning()) return;
   passes_ = 0;
   if (!clock_.isValid()) clock_.start();
+  executor_->update();  // the net as it is now; problems make the pass Invalid, with them
   emit started();
   Executor* ex = executor_.get();
   watcher_.setFuture(QtConcurrent::run([ex] { return ex->run(); }));
@@ -125,6 +133,7 @@ void RunController::startContinuous() {
   wasContinuous_ = true;
   stopRequested_.store(false);
   clock_.start();
+  executor_->update();
   emit started();
   Executor* ex = executor_.get();
   Passes passes = Passes::untilCancelled();
@@ -135,14 +144,25 @@ void RunController::startContinuous() {
   }));
 }
 
+void RunController::restart() {
+  if (!watcher_.isRunning()) {
+    run();
+  } else if (!wasContinuous_) {
+    restartPending_ = true;
+    if (executor_) executor_->cancel();
+  }
+}
+
 bool RunController::passEnded(const RunResult& r) {
   betweenPasses_ = true;
+  if (executor_) executor_->publish();
   last_ = r;
   if (r.status != RunStatus::Cancelled) ++passes_;
   bool again = continuous_ && r.status == RunStatus::Done && !r.endOfStream;
   if (!again) continuous_ = false;
   emit finished();
   again = again && continuous_;  // finished()'s handlers may have stopped the run
+  if (again && executor_) executor_->update();  // the edits made during the pass: the next one has them
   betweenPasses_ = false;
   if (again) emit started();  // the worker starts the next pass once this returns
   return again;
@@ -156,6 +176,7 @@ double RunController::passesPerSecond() const {
 
 void RunController::stop() {
   continuous_ = false;
+  restartPending_ = false;
   stopRequested_.store(true);
   if (executor_) executor_->cancel();
 }

@@ -15,12 +15,14 @@
 
 namespace inet::designer {
 
-/// Owns the executor of the edited net. run() returns at once; the GUI hears about every block
-/// through blockStatus() (queued, so slots run on the GUI thread) and about the end of each pass
-/// through finished(). A continuous run is the core's pass loop (Executor::run(Passes)) on a
-/// thread of its own: after each pass it waits until the GUI thread has handled finished(), so
-/// between two passes the GUI thread has the net to itself (isRunning() is false then). The net
-/// must not be edited while isRunning().
+/// Owns the executor of the edited net. The executor is detached: it runs a copy of the net, so
+/// the net may be edited at any time; a pass takes the net as it was when the pass started, and
+/// its results reach the net's blocks on the GUI thread before finished(). run() returns at
+/// once; the GUI hears about every block through blockStatus() (queued, so slots run on the GUI
+/// thread) and about the end of each pass through finished(). A continuous run is the core's
+/// pass loop (Executor::run(Passes)) on a thread of its own: after each pass it waits until the
+/// GUI thread has handled finished() and the edits made meanwhile were taken (isRunning() is
+/// false then).
 class RunController : public QObject {
   Q_OBJECT
  public:
@@ -55,6 +57,9 @@ class RunController : public QObject {
  public slots:
   /// Starts one pass (incremental: only dirty blocks run). Ignored while running.
   void run();
+  /// A single pass going on is cancelled and started again once it has ended (Live mode: an
+  /// edit made during the pass); otherwise run().
+  void restart();
   /// Starts running continuously (see isContinuous()). Ignored while running.
   void startContinuous();
   /// Ends a continuous run (the pass going on is cancelled) or cancels the single pass.
@@ -88,7 +93,8 @@ class RunController : public QObject {
   std::set<int> watched_;   // read by the run's threads (Observer), under watchedMutex_
   QElapsedTimer clock_;     // since startContinuous()
   std::atomic<bool> stopRequested_{false};  // read by the continuous run's thread
-  bool betweenPasses_ = false;  // a continuous run waits for the GUI thread to handle its pass
+  bool betweenPasses_ = false;
+  bool restartPending_ = false;  // restart(): run again when the cancelled pass has ended  // a continuous run waits for the GUI thread to handle its pass
   /// On the GUI thread after each pass of a continuous run: true when the next one may start.
   bool passEnded(const RunResult& r);
 };

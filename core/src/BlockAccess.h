@@ -15,6 +15,14 @@ struct BlockAccess {
     b.paramChanged(b.params()[static_cast<std::size_t>(index)].name);
   }
   static const ParamValue& value(const Block& b, int index) { return b.values_[static_cast<std::size_t>(index)]; }
+  static const std::string& baseDir(const Block& b) { return b.baseDir_; }
+  /// Sets a parameter the way a run left it, without making the block dirty: a feedback
+  /// loop's chosen value handed back to the net the run copied.
+  static void setQuietly(Block& b, int index, ParamValue v) {
+    const bool wasDirty = b.isDirty();
+    setParam(b, index, std::move(v));
+    if (!wasDirty) clean(b);
+  }
 };
 
 }  // namespace inet

@@ -25,6 +25,7 @@ class NetInputBlock : public Block {
   void validate(std::vector<std::string>& problems) const override;
   /// The value the enclosing sub-net block (or the Session) feeds in; empty to clear.
   void inject(Value v);
+  const Value& injected() const { return injected_; }
   std::string portName() const { return param<std::string>("name"); }
   std::string portType() const { return param<std::string>("type"); }
 

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "FeedbackDriver.h"
+#include "NetMirror.h"
 #include "Plan.h"
 #include "RunData.h"
 #include "Scheduler.h"
@@ -108,7 +109,9 @@ RunResult alreadyRunning() {
 
 }  // namespace
 
-Executor::Executor(Net& net, RunOptions options) : net_(net), options_(options), cancel_(&ownCancel_) {}
+Executor::Executor(Net& net, RunOptions options) : net_(net), options_(options), cancel_(&ownCancel_) {
+  if (options_.detached) mirror_ = std::make_unique<NetMirror>(net_);
+}
 Executor::~Executor() = default;
 
 void Executor::setCancelFlag(std::atomic<bool>* flag) { cancel_ = flag ? flag : &ownCancel_; }
@@ -117,10 +120,11 @@ void Executor::cancel() { cancel_->store(true); }
 
 // Compiles the net when its structure changed, and makes the worker threads the options ask for.
 void Executor::prepare() {
-  if (!plan_ || !plan_->current(net_)) {
-    plan_ = compilePlan(net_, options_);
+  Net& net = mirror_ ? mirror_->copy() : net_;
+  if (!plan_ || !plan_->current(net)) {
+    plan_ = compilePlan(net, options_);
     data_ = plan_->problems.empty() ? std::make_unique<RunData>(plan_) : nullptr;
-    net_.markAllDirty();
+    net.markAllDirty();
   }
   int threads = options_.threads;
   if (threads < 0) {
@@ -135,6 +139,11 @@ void Executor::prepare() {
 
 RunResult Executor::runPass(Clock::time_point t0) {
   RunResult result;
+  if (!updateProblems_.empty()) {
+    result.status = RunStatus::Invalid;
+    result.problems = updateProblems_;
+    return result;
+  }
   prepare();
   if (!plan_->problems.empty()) {
     result.status = RunStatus::Invalid;
@@ -199,6 +208,16 @@ std::future<RunResult> Executor::runAsync() {
 }
 
 bool Executor::hasStream() const { return plan_ && plan_->hasStream; }
+
+std::vector<Problem> Executor::update() {
+  if (!mirror_) return {};
+  updateProblems_ = mirror_->take();
+  return updateProblems_;
+}
+
+void Executor::publish() {
+  if (mirror_ && data_) mirror_->give(*data_);
+}
 
 namespace {
 const RunData::Node* findNode(const RunData* d, int id) {

@@ -316,6 +316,43 @@ int Net::adoptOutputs(const Net& other) {
   return n;
 }
 
+void Net::assign(Net&& other) {
+  if (&other == this) return;
+  for (auto& [id, node] : other.nodes_) {
+    auto it = nodes_.find(id);
+    if (it == nodes_.end()) continue;
+    const Block& old = *it->second.block;
+    Block& b = *node.block;
+    if (old.type() != b.type() || old.outputs_.size() != b.outputs_.size() || old.values_.size() != b.values_.size())
+      continue;
+    bool same = true;
+    for (std::size_t i = 0; i < b.values_.size() && same; ++i)
+      same = old.values_[i] == b.values_[i] && old.params()[i].name == b.params()[i].name;
+    if (!same) continue;
+    b.outputs_ = old.outputs_;
+    if (!old.isDirty()) b.dirty_.store(false, std::memory_order_release);
+  }
+  nodes_ = std::move(other.nodes_);
+  names_ = std::move(other.names_);
+  nextSuffix_ = std::move(other.nextSuffix_);
+  links_ = std::move(other.links_);
+  into_ = std::move(other.into_);
+  rules_ = std::move(other.rules_);
+  exposed_ = std::move(other.exposed_);
+  description_ = std::move(other.description_);
+  designerState_ = std::move(other.designerState_);
+  fileName_ = std::move(other.fileName_);
+  version_ = std::max(version_, other.version_) + 1;
+  other.nodes_.clear();
+  other.names_.clear();
+  other.nextSuffix_.clear();
+  other.links_.clear();
+  other.into_.clear();
+  other.rules_.clear();
+  other.exposed_.clear();
+  ++other.version_;
+}
+
 bool Net::unexposeParam(int block, std::string_view param) {
   auto it = std::find_if(exposed_.begin(), exposed_.end(), [&](const ExposedParam& e) { return e.block == block && e.param == param; });
   if (it == exposed_.end()) return false;

@@ -77,3 +77,5 @@ include(${PROJECT_SOURCE_DIR}/tests/gui/Viewer2D.cmake OPTIONAL)
 include(${PROJECT_SOURCE_DIR}/tests/gui/DesignerFeedback.cmake OPTIONAL)
 # The event log dock's tests (their own executable).
 include(${PROJECT_SOURCE_DIR}/tests/gui/EventLog.cmake OPTIONAL)
+# Editing while the net runs continuously (its own executable).
+include(${PROJECT_SOURCE_DIR}/tests/gui/DesignerRunEdits.cmake OPTIONAL)

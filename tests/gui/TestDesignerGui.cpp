@@ -508,13 +508,14 @@ class DesignerGui : public QObject {
     total.start();
     QTest::keyClick(w_.get(), Qt::Key_F5);
     QVERIFY(w_->runner()->isRunning());
-    // Editing is refused while the run goes on, and so are undo and redo (they replace the net).
+    // Editing goes on while the run goes on, undo too: the run has a copy of the net of its own.
+    const std::string before = saveNetToString(*w_->net());
     clickBlock(sleep);
     key(Qt::Key_Delete);
-    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
-    const std::string during = saveNetToString(*w_->net());
+    QCOMPARE(w_->net()->blockCount(), std::size_t(0));
     key(Qt::Key_Z, Qt::ControlModifier);
-    QCOMPARE(saveNetToString(*w_->net()), during);
+    QCOMPARE(saveNetToString(*w_->net()), before);
+    QVERIFY(w_->runner()->isRunning());  // the pass went on meanwhile
     QVERIFY(done.wait(30000));
     gaps.stop();
     double ms = static_cast<double>(total.nsecsElapsed()) / 1e6;
@@ -523,7 +524,7 @@ class DesignerGui : public QObject {
     QVERIFY(ms >= 1450);
     QVERIFY(gaps.ticks > 50);
     QVERIFY2(gaps.worstMs() < 50, "the event loop stalled for 50 ms or more");
-    key(Qt::Key_Z, Qt::ControlModifier);  // after the run undo works again: the 1500 ms go
+    key(Qt::Key_Z, Qt::ControlModifier);  // one step further back: the 1500 ms go
     QCOMPARE(formatParam(w_->net()->block(sleep)->paramValue("ms")), shortSleep);
   }
 
@@ -668,8 +669,9 @@ class DesignerGui : public QObject {
 
   // Run continuously (Ctrl+F5) on a video: pass after pass, each pass the next frame as
   // cv::VideoCapture reads it, in the viewer pixel for pixel; a parameter edit made during a
-  // pass applies from a later pass on; structural edits are refused; Stop (Shift+F5) ends it;
-  // the event loop keeps ticking.
+  // pass is the net's at once and the run's from the next pass on; a block deleted during the
+  // run and brought back by undo: the run goes on without it and then with it, the video where
+  // it was; Stop (Shift+F5) ends it; the event loop keeps ticking.
   void runContinuouslyFollowsTheVideo() {
     QVERIFY(QFile::exists(kVideo));
     QTemporaryDir dir;
@@ -694,10 +696,13 @@ class DesignerGui : public QObject {
     };
     std::vector<Pass> passes;
     double valueAtStart = -1;
-    QMetaObject::Connection c1 = connect(w_->runner(), &RunController::started, this,
-                                         [&] { valueAtStart = n.block(thr)->param<double>("value"); });
+    QMetaObject::Connection c1 = connect(w_->runner(), &RunController::started, this, [&] {
+      const Block* b = n.block(thr);
+      valueAtStart = b ? b->param<double>("value") : -1;
+    });
     QMetaObject::Connection c2 = connect(w_.get(), &MainWindow::runFinished, this, [&] {
-      if (w_->runner()->lastResult().status != RunStatus::Done) return;
+      // Passes that ran without the threshold, or whose threshold was deleted meanwhile, are not kept.
+      if (w_->runner()->lastResult().status != RunStatus::Done || valueAtStart < 0 || !n.block(thr)) return;
       passes.push_back({n.block(video)->output("index").get<std::int64_t>(), w_->viewer()->image().copy(),
                         imageAt(thr, "image"), valueAtStart});
     });
@@ -714,20 +719,26 @@ class DesignerGui : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= 8, 20000);
     gaps.measuring = false;
     QVERIFY2(status().contains("passes/s"), qPrintable(status()));
-    // A structural edit is refused while it runs.
+    // A structural edit while it runs: the threshold is deleted from the net at once; the run
+    // takes that when its pass ends and goes on without it. Undo brings it back, the same way.
     clickBlock(thr);
-    QSignalSpy messages(w_->statusBar(), &QStatusBar::messageChanged);
     key(Qt::Key_Delete);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(3));
+    QVERIFY(w_->runner()->isContinuous());
+    const int passesBefore = w_->runner()->passes();
+    QTRY_VERIFY_WITH_TIMEOUT(w_->runner()->passes() >= passesBefore + 3, 20000);  // without the threshold
+    QVERIFY(w_->runner()->isContinuous());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    w_->undoStack()->undo();
     QCOMPARE(w_->net()->blockCount(), std::size_t(4));
-    bool refused = false;  // the next pass's figures soon replace the message
-    for (const QList<QVariant>& m : messages) refused = refused || m.at(0).toString().startsWith("Stop the");
-    QVERIFY2(refused, "no message that the edit was refused");
-    // A parameter edit during a pass waits for its end.
+    QCOMPARE(w_->net(), &n);  // the same net, restored in place
+    const std::size_t recordedBefore = passes.size();
+    QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= recordedBefore + 2, 20000);  // with it again
+    // A parameter edit during a pass is the net's at once, the run's from the next pass on.
     QTRY_VERIFY_WITH_TIMEOUT(w_->runner()->isRunning(), 5000);
     const std::size_t editedDuring = passes.size();  // the index of this pass: it and those before use 97
     QCOMPARE(w_->setParam(thr, "value", "200"), QString());
-    QCOMPARE(w_->queuedEdits(), 1);
-    QCOMPARE(n.block(thr)->param<double>("value"), 97.0);
+    QCOMPARE(n.block(thr)->param<double>("value"), 200.0);
     // A value out of range is refused at once.
     QVERIFY(!w_->setParam(thr, "value", "300").isEmpty());
     // Another net is not opened while it runs.
@@ -737,7 +748,6 @@ class DesignerGui : public QObject {
     gaps.measuring = true;
     QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= editedDuring + 8, 20000);
     gaps.measuring = false;
-    QCOMPARE(w_->queuedEdits(), 0);
     QCOMPARE(n.block(thr)->param<double>("value"), 200.0);
     QCOMPARE(w_->undoStack()->text(w_->undoStack()->index() - 1), QString("Set threshold.value"));
     // Stop.
@@ -745,14 +755,16 @@ class DesignerGui : public QObject {
     QVERIFY(ended.wait(10000) || ended.size() == 1);
     gaps.stop();
     const std::size_t stoppedAt = passes.size();
+    const int passesMade = w_->runner()->passes();  // with those not recorded (no threshold)
     settle(300);
     QCOMPARE(passes.size(), stoppedAt);
     QVERIFY(!w_->runner()->isRunning());
     QVERIFY(!w_->runner()->isContinuous());
     QVERIFY(!cont->isChecked());
     shot(w_.get(), "designer-continuous");
-    QVERIFY2(status().contains(QString("stopped after %1 passes").arg(stoppedAt)), qPrintable(status()));
-    QCOMPARE(w_->runner()->passes(), static_cast<int>(stoppedAt));  // the pass cancelled does not count
+    QVERIFY2(status().contains(QString("stopped after %1 passes").arg(passesMade)), qPrintable(status()));
+    QCOMPARE(w_->runner()->passes(), passesMade);  // the pass cancelled does not count
+    QVERIFY(passesMade >= static_cast<int>(stoppedAt) + 3);
     qInfo("%s; %d ticks of 10 ms while it ran, largest gap of the event loop %.1f ms", qPrintable(status()), gaps.ticks,
           gaps.worstMs());
     disconnect(c1);
@@ -761,12 +773,18 @@ class DesignerGui : public QObject {
     // Every pass: the next frame, shown as OpenCV reads it; the mask of the level of its pass.
     cv::VideoCapture cap(kVideo.toStdString(), cv::CAP_FFMPEG);
     QVERIFY(cap.isOpened());
-    int changed = 0, at200 = 0;
+    int changed = 0, at200 = 0, skipped = 0;
+    std::int64_t frameIndex = -1;
     for (std::size_t k = 0; k < passes.size(); ++k) {
       const Pass& p = passes[k];
-      QCOMPARE(p.index, static_cast<std::int64_t>(k));
+      // Passes without the threshold were not recorded: the video went on meanwhile.
+      QVERIFY(p.index > frameIndex);
       cv::Mat frame, rgb, gray, ref;
-      QVERIFY(cap.read(frame));
+      while (frameIndex < p.index) {
+        QVERIFY(cap.read(frame));
+        ++frameIndex;
+      }
+      skipped += static_cast<int>(k > 0 && p.index > passes[k - 1].index + 1);
       cv::cvtColor(frame, rgb, cv::COLOR_BGR2RGB);
       QCOMPARE(differingRows(p.shown, rgb), 0);
       cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
@@ -778,6 +796,7 @@ class DesignerGui : public QObject {
     }
     qInfo("%zu passes, %d with the new level, the picture changed %d times", passes.size(), at200, changed);
     QVERIFY(at200 >= 3);
+    QCOMPARE(skipped, 1);  // one run of passes without the threshold, and the video went on
     // The thumbnail of the video block is that of the frame it holds now (the pass cancelled by
     // Stop may have read one more).
     {
@@ -855,8 +874,8 @@ class DesignerGui : public QObject {
   }
 
   // A net without a stream source runs continuously too, at most 50 passes a second; a
-  // parameter change shows in a later pass; unchecking the action stops it; a block dragged
-  // meanwhile goes back.
+  // parameter change shows in a later pass; a block dragged meanwhile moves (an edit like any
+  // other) and the run goes on; unchecking the action stops it.
   void runContinuouslyWithoutAStream() {
     QTemporaryDir dir;
     QVERIFY(w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
@@ -876,7 +895,6 @@ class DesignerGui : public QObject {
     qInfo("%d passes in %lld ms", seen, static_cast<long long>(ms));
     QVERIFY2(seen <= ms / 20 + 1, "more than one pass in 20 ms");
     // The level: the masks of later passes follow it.
-    QTRY_VERIFY_WITH_TIMEOUT(!w_->runner()->isRunning(), 5000);
     QCOMPARE(w_->setParam(thr, "value", "150"), QString());
     const int at = static_cast<int>(passes.size());
     QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= at + 2, 20000);
@@ -885,12 +903,16 @@ class DesignerGui : public QObject {
     cv::threshold(gray, ref, 150, 255, cv::THRESH_BINARY);
     QCOMPARE(differing(imageAt(thr, "image"), ref), 0);
     QCOMPARE(n.block(count)->output("count").get<std::int64_t>(), static_cast<std::int64_t>(cv::countNonZero(ref)));
-    // A block dragged while it runs is put back: the net is not changed.
+    // A block dragged while it runs moves, and the run goes on.
     const QPointF before = w_->scene()->blockItem(count)->pos();
+    const int movedAt = static_cast<int>(passes.size());
     drag(headerAt(count), headerAt(count) + QPoint(0, 120));
     settle(100);
-    QCOMPARE(w_->scene()->blockItem(count)->pos(), before);
-    QCOMPARE(n.position(count), (std::pair<double, double>{before.x(), before.y()}));
+    const QPointF after = w_->scene()->blockItem(count)->pos();
+    QVERIFY2(after.y() > before.y() + 60, qPrintable(QString("%1 -> %2").arg(before.y()).arg(after.y())));
+    QCOMPARE(n.position(count), (std::pair<double, double>{after.x(), after.y()}));
+    QTRY_VERIFY_WITH_TIMEOUT(passes.size() >= movedAt + 2, 20000);
+    QVERIFY(w_->runner()->isContinuous());
     // Unchecked: it stops.
     w_->runContinuouslyAction()->setChecked(false);
     QVERIFY(ended.wait(10000) || ended.size() == 1);
@@ -899,10 +921,12 @@ class DesignerGui : public QObject {
     const int stopped = static_cast<int>(passes.size());
     settle(200);
     QCOMPARE(static_cast<int>(passes.size()), stopped);
-    // Editing works again, with undo.
+    // Undo takes back the move, then the level (the net is restored in place: `n` stays).
     QVERIFY(w_->undoStack()->canUndo());
-    key(Qt::Key_Z, Qt::ControlModifier);  // (the undo replaces the net: `n` is gone)
-    QCOMPARE(w_->net()->block(w_->net()->blockByName("threshold")->id())->param<double>("value"), 97.0);
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(n.position(count), (std::pair<double, double>{before.x(), before.y()}));
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(n.block(thr)->param<double>("value"), 97.0);
   }
 
   // View > Block thumbnails: after a run, each block whose first output is an image shows it

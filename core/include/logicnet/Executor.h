@@ -67,6 +67,12 @@ struct RunOptions {
   /// the run's arena gets at least this niceness (lowerThisThreadPriority()), so that a thread
   /// that must answer at once (a GUI's) gets a core whenever it wants one. The threads keep it.
   int niceness = 0;
+  /// The executor runs a copy of the net of its own, never the net itself, so the net may be
+  /// edited while a pass runs (a GUI, a remote client). The copy takes the net's changes in
+  /// Executor::update() and hands its results back in Executor::publish(): call both on the
+  /// thread that edits the net, while no pass runs. Off: the executor runs the net itself, and
+  /// the net must not be edited during a run.
+  bool detached = false;
   ExecutionObserver* observer = nullptr;
   EventLog* log = nullptr;   ///< where blocks' messages and failures go
 };
@@ -74,6 +80,7 @@ struct RunOptions {
 struct Plan;
 struct RunData;
 class WorkerArena;
+class NetMirror;
 
 /// How many passes Executor::run(Passes) makes. Every kind also ends on cancel(), on a pass
 /// whose net is invalid, and after the pass in which a stream source ended.
@@ -147,6 +154,23 @@ class Executor {
   /// True when the compiled net has a stream source that runs (after the first run).
   bool hasStream() const;
 
+  /// Detached executors (RunOptions::detached): the copy they run takes every change of the
+  /// net since the last update(): edits of parameters apply from the next pass, structural
+  /// edits (blocks, links, rules) too, and blocks kept keep their state. Returns the net's
+  /// problems when it does not validate (the next run is then Invalid with them). Call on the
+  /// thread that edits the net, while no pass runs (not during run(Passes): between two passes,
+  /// PassObserver::beforePass() is such a time). Does nothing for other executors.
+  ///
+  ///   Executor ex(net, {.detached = true});
+  ///   ex.update();                    // GUI thread
+  ///   auto f = ex.runAsync();         // the GUI goes on editing `net` meanwhile
+  ///   f.get(); ex.publish();          // GUI thread: outputs and chosen values into `net`
+  std::vector<Problem> update();
+  /// Detached executors: hands the results of the last pass to the net: the outputs of the
+  /// blocks that ran and the values feedback loops chose (unless the parameter was edited
+  /// meanwhile). Same thread rules as update(). Does nothing for other executors.
+  void publish();
+
   /// Status and duration of a block in the last pass.
   BlockStatus status(int blockId) const;
   std::chrono::nanoseconds duration(int blockId) const;
@@ -162,6 +186,8 @@ class Executor {
 
   Net& net_;
   RunOptions options_;
+  std::unique_ptr<NetMirror> mirror_;  // detached: the copy that runs
+  std::vector<Problem> updateProblems_;
   std::shared_ptr<const Plan> plan_;
   std::unique_ptr<RunData> data_;
   std::shared_ptr<WorkerArena> arena_;

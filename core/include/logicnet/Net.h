@@ -155,6 +155,13 @@ class Net {
   int adoptOutputs(const Net& other);
   const std::vector<ExposedParam>& exposedParams() const { return exposed_; }
 
+  /// Takes over all that `other` holds (blocks, links, rules, exposed parameters, layout,
+  /// description, Designer state, file name) and leaves it empty; this stays the object that
+  /// executors and views know. A block of `other` with the id, type, ports and parameter
+  /// values of a block of this net takes that block's outputs and its dirty flag, so a net
+  /// restored as it was (an undo) keeps the results of the blocks it did not change.
+  void assign(Net&& other);
+
   /// Sets a parameter by "blockName.param" text (as in --set); throws ParamError.
   void setParamText(std::string_view blockDotParam, std::string_view text);
 
