@@ -45,7 +45,9 @@ std::vector<Problem> NetMirror::take() {
     structure_ = 0;
     return {{-1, e.what()}};
   }
-  if (changed || structure_ != source_.structureVersion()) takeStructure();
+  // A new structure version with the same links, rules and exposed parameters (an undo that
+  // restored the net as it was) leaves the copy as it is: no recompilation, nothing to rerun.
+  if (changed || (structure_ != source_.structureVersion() && !sameStructure())) takeStructure();
   structure_ = source_.structureVersion();
   shapes_ = Block::shapeEpoch();
   return {};
@@ -115,6 +117,11 @@ void NetMirror::takeParams(const Block& from, Block& to, Synced& synced, bool fr
     if (fresh && !from.isParamSet(specs[i].name)) continue;  // the default, as made
     BlockAccess::setParam(to, k, v);
   }
+}
+
+bool NetMirror::sameStructure() const {
+  return copy_->links() == source_.links() && copy_->feedbackRules() == source_.feedbackRules() &&
+         copy_->exposedParams() == source_.exposedParams();
 }
 
 void NetMirror::takeStructure() {

@@ -45,6 +45,7 @@ class NetMirror {
   /// Blocks added, removed or replaced; true when the copy's structure changed.
   bool takeBlocks();
   void takeStructure();
+  bool sameStructure() const;
   void takeParams(const Block& from, Block& to, Synced& synced, bool fresh);
 
   Net& source_;

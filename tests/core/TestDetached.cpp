@@ -308,3 +308,29 @@ TEST(Detached, RenamesAndSwappedNamesReachTheRun) {
   EXPECT_TRUE(contains(r.failures[0].text, "block 'q'")) << r.failures[0].text;
   EXPECT_TRUE(contains(r.failures[0].text, "again")) << r.failures[0].text;
 }
+
+TEST(Detached, AnAssignedNetKeepsTheResultsOfTheBlocksItDidNotChange) {
+  SlowNet s;
+  s.net.block(s.slow)->setParam("ms", std::int64_t{0});
+  Executor ex(s.net, detached());
+  ASSERT_TRUE(ex.update().empty());
+  ASSERT_EQ(ex.run().status, RunStatus::Done);
+  ex.publish();
+  const std::string before = saveNetToString(s.net);
+  s.net.block(s.a)->setParam("bias", 3.0);
+  s.net.setPosition(s.k, 500, 40);
+  // An undo: the text from before, loaded and assigned in place.
+  s.net.assign(std::move(*loadNetFromString(before, "undo.inet", "")));
+  EXPECT_EQ(saveNetToString(s.net), before);
+  EXPECT_EQ(s.net.block(s.a)->param<double>("bias"), 0.0);
+  // Unchanged blocks kept their outputs and are not dirty; the executor reuses them.
+  EXPECT_EQ(number(*s.net.block(s.tail), "out"), 2);
+  EXPECT_FALSE(s.net.block(s.tail)->isDirty());
+  ASSERT_TRUE(ex.update().empty());
+  RunResult r = ex.run();
+  ASSERT_EQ(r.status, RunStatus::Done);
+  EXPECT_EQ(ex.status(s.k), BlockStatus::Cached);
+  EXPECT_EQ(r.blocksRun, 3) << "the bias went back to 0: 'a' and what follows it ran";
+  ex.publish();
+  EXPECT_EQ(number(*s.net.block(s.tail), "out"), 2);
+}
