@@ -1,16 +1,25 @@
 # QTest GUI tests of the Designer: real widgets driven by mouse and keyboard events, under Xvfb
-# (the offscreen platform cannot create OpenGL widgets). One ctest test per test function.
+# (the offscreen platform cannot create OpenGL widgets). One ctest test per test function, learnt
+# from the programs themselves (inet_discover_qtests).
 # Read with include() from tests/CMakeLists.txt.
 if(TARGET inet_designer_gui_tests OR NOT TARGET imagenet_designer_lib)
   return()
 endif()
-find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
 set(INET_GUI_TEST_DIR ${PROJECT_BINARY_DIR}/tests/gui)
+
+# main() of every GUI test program: QTest's options over all the classes a program registers,
+# and the listing of its test functions that inet_discover_qtests() reads (GuiTestMain.h).
+add_library(inet_gui_test_main STATIC ${PROJECT_SOURCE_DIR}/tests/gui/GuiTestMain.cpp)
+target_link_libraries(inet_gui_test_main PUBLIC Qt6::Test Qt6::Widgets)
+target_include_directories(inet_gui_test_main PUBLIC ${PROJECT_SOURCE_DIR}/tests/gui)
+inet_set_warnings(inet_gui_test_main)
+include(InetQtTests)
 
 add_executable(inet_designer_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerGui.cpp)
 set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(inet_designer_gui_tests PRIVATE imagenet_designer_lib Qt6::Test opencv_imgproc opencv_imgcodecs opencv_videoio
-  opencv_features2d)
+target_link_libraries(inet_designer_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test opencv_imgproc
+  opencv_imgcodecs opencv_videoio opencv_features2d)
 target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inet_set_warnings(inet_designer_gui_tests)
 add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz inet_features)
@@ -19,53 +28,12 @@ foreach(p inet_robot inet_pointcloud)
     add_dependencies(inet_designer_gui_tests ${p})
   endif()
 endforeach()
-
-set(INET_GUI_TESTS
-  buildTable4NetWithMouseAndKeyboard
-  undoEverythingThenRedoEverything
-  saveReopenIsByteForByte
-  refusedLinkSaysWhy
-  linkDroppedOnBlockBodyTakesFirstFreeInput
-  failingBlockShowsMessageAndBadge
-  guiStaysResponsiveDuringLongRun
-  guiStaysResponsiveDuringHeavyRun
-  viewsFollowResultsDuringTheRun
-  copyPasteKeepsInnerLinks
-  copyPasteOfFeedbackLoopRuns
-  feedbackLoopMadeInThePropertyDock
-  cutPasteRestores
-  duplicateLeavesClipboard
-  deleteRemovesBlocksWithLinks
-  pasteRefusesForeignText
-  tabOpensSearchAtCursor
-  linkDroppedOnCanvasOffersMatchingBlocks
-  groupSelectionIntoSubNet
-  enterEditSaveAndComeBack
-  resultsGoToViewersAndThe3DView
-  exposeParameterAndSetItOutside
-  insertNetAsBlock
-  groupingThatCutsAFeedbackLoopIsRefused
-  autosaveWrittenAndRestored
-  autosaveLockOfAnotherProcess
-  editorsPassingTheFocusChangeNothing
-  missingInputsAreMarkedAndTheRunSaysWhy
-  paletteEntryDroppedOnTheCanvas
-  portRemovedInsideDropsItsOuterLink
-  enteredSubNetShowsTheOuterRunsValues
-  runContinuouslyFollowsTheVideo
-  runContinuouslyEndsWithTheStream
-  runContinuouslyWithoutAStream
-  blockThumbnails)
-foreach(t ${INET_GUI_TESTS})
-  add_test(NAME Gui.Designer.${t}
-    COMMAND ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh $<TARGET_FILE:inet_designer_gui_tests> ${t})
-  set_tests_properties(Gui.Designer.${t} PROPERTIES TIMEOUT 180
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins;XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config;XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime")
-endforeach()
-# The tests that measure the event loop's gaps run alone, not beside other tests on the cores.
-set_tests_properties(Gui.Designer.guiStaysResponsiveDuringLongRun Gui.Designer.guiStaysResponsiveDuringHeavyRun
-  Gui.Designer.runContinuouslyFollowsTheVideo
-  PROPERTIES RUN_SERIAL TRUE)
+# One ctest test Gui.Designer.<function> per test function; those tagged INET_RUN_SERIAL (they
+# measure the event loop's gaps) run alone, not beside other tests on the cores.
+inet_discover_qtests(inet_designer_gui_tests PREFIX Gui.Designer.
+  LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
+  ENVIRONMENT QT_QPA_PLATFORM=xcb INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins
+              XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime)
 file(MAKE_DIRECTORY ${INET_GUI_TEST_DIR}/runtime)
 file(CHMOD ${INET_GUI_TEST_DIR}/runtime PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 

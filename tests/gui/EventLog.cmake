@@ -1,32 +1,16 @@
 # GUI tests of the Designer's event log widget (filters, counters, the count diagram, row
 # clicks, the row cap, colours, a large log): their own executable, one ctest test per test
-# function, under Xvfb like the Designer's tests. Read with include() from tests/gui/CMakeLists.txt.
+# function (learnt from the program), under Xvfb like the Designer's tests. Read with include()
+# from tests/gui/CMakeLists.txt.
 if(TARGET inet_eventlog_gui_tests OR NOT TARGET imagenet_designer_lib)
   return()
 endif()
 add_executable(inet_eventlog_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestEventLog.cpp)
 set_target_properties(inet_eventlog_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(inet_eventlog_gui_tests PRIVATE imagenet_designer_lib Qt6::Test)
+target_link_libraries(inet_eventlog_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test)
 inet_set_warnings(inet_eventlog_gui_tests)
 
-set(INET_EVENTLOG_TESTS
-  levelFilterHidesExactlyTheRightRows
-  blockFilterListsEveryBlockAndHidesTheOthers
-  textFilterAndCombinedFilters
-  countersAndTooltipEqualTheMessages
-  diagramBarsAreProportional
-  rowClickEmitsTheBlockId
-  capDropsTheOldest
-  largeCapDropsAHundredthAtOnce
-  errorRowsRedWarningsOrange
-  headerClickSortsAndTimeGoesBack
-  clearButtonEmptiesTheLog
-  timeStampedOnArrival
-  levelsOutOfRangeAreClamped
-  tenThousandMessages)
-foreach(t ${INET_EVENTLOG_TESTS})
-  add_test(NAME Gui.EventLog.${t}
-    COMMAND ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh $<TARGET_FILE:inet_eventlog_gui_tests> ${t})
-  set_tests_properties(Gui.EventLog.${t} PROPERTIES TIMEOUT 180
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${PROJECT_BINARY_DIR}/tests/gui/config;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/gui/runtime")
-endforeach()
+inet_discover_qtests(inet_eventlog_gui_tests PREFIX Gui.EventLog.
+  LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
+  ENVIRONMENT QT_QPA_PLATFORM=xcb XDG_CONFIG_HOME=${PROJECT_BINARY_DIR}/tests/gui/config
+              XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/gui/runtime)

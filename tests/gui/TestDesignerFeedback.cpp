@@ -13,6 +13,7 @@
 #include <QUndoStack>
 #include <memory>
 
+#include "GuiTestMain.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "NetScene.h"
@@ -164,5 +165,5 @@ class DesignerFeedbackGui : public QObject {
   }
 };
 
-QTEST_MAIN(DesignerFeedbackGui)
+INET_GUI_TEST_CLASS(DesignerFeedbackGui)
 #include "TestDesignerFeedback.moc"

@@ -49,6 +49,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "BlockSearchPopup.h"
+#include "GuiTestMain.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "ResultViews.h"
@@ -496,7 +497,7 @@ class DesignerGui : public QObject {
   }
 
   // f. A run of 1.5 s (Test/Sleep) off the GUI thread: the event loop keeps ticking every 10 ms.
-  void guiStaysResponsiveDuringLongRun() {
+  INET_RUN_SERIAL void guiStaysResponsiveDuringLongRun() {
     int sleep = addFromPalette("Test/Sleep");
     QVERIFY(sleep);
     const std::string shortSleep = formatParam(w_->net()->block(sleep)->paramValue("ms"));
@@ -530,7 +531,7 @@ class DesignerGui : public QObject {
   // A CPU-heavy net (four chains of two bilateral filters on a full-HD image, most of a second of
   // work for both cores): the event loop keeps answering while the run takes the cores, and the
   // full-HD result shown at the end costs it only milliseconds.
-  void guiStaysResponsiveDuringHeavyRun() {
+  INET_RUN_SERIAL void guiStaysResponsiveDuringHeavyRun() {
     QByteArray net = R"(<?xml version="1.0" encoding="UTF-8"?>
 <inet version="1">
   <block id="1" type="Test/MakeImage" name="image" x="0" y="0"/>
@@ -670,7 +671,7 @@ class DesignerGui : public QObject {
   // cv::VideoCapture reads it, in the viewer pixel for pixel; a parameter edit made during a
   // pass applies from a later pass on; structural edits are refused; Stop (Shift+F5) ends it;
   // the event loop keeps ticking.
-  void runContinuouslyFollowsTheVideo() {
+  INET_RUN_SERIAL void runContinuouslyFollowsTheVideo() {
     QVERIFY(QFile::exists(kVideo));
     QTemporaryDir dir;
     QVERIFY(w_->openFile(writeFile(dir, "video.inet", videoNet(40)), true));
@@ -2063,5 +2064,5 @@ class DesignerGui : public QObject {
   }
 };
 
-QTEST_MAIN(DesignerGui)
+INET_GUI_TEST_CLASS(DesignerGui)
 #include "TestDesignerGui.moc"

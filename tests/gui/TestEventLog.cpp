@@ -24,6 +24,7 @@
 #include <random>
 #include <vector>
 
+#include "GuiTestMain.h"
 #include "EventLogWidget.h"
 #include "GuiTestSupport.h"
 #include "logicnet/Events.h"
@@ -636,5 +637,5 @@ class EventLogGui : public QObject {
   }
 };
 
-QTEST_MAIN(EventLogGui)
+INET_GUI_TEST_CLASS(EventLogGui)
 #include "TestEventLog.moc"

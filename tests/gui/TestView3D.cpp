@@ -25,6 +25,7 @@
 #include <set>
 #include <sstream>
 
+#include "GuiTestMain.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/CameraModel.h"
 #include "logicnet/Executor.h"
@@ -844,5 +845,5 @@ class View3DGui : public QObject {
   }
 };
 
-QTEST_MAIN(View3DGui)
+INET_GUI_TEST_CLASS(View3DGui)
 #include "TestView3D.moc"

@@ -25,6 +25,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "GuiTestMain.h"
 #include "HistogramWidget.h"
 #include "Minimap.h"
 #include "NetScene.h"
@@ -770,5 +771,5 @@ class Viewer2DGui : public QObject {
   }
 };
 
-QTEST_MAIN(Viewer2DGui)
+INET_GUI_TEST_CLASS(Viewer2DGui)
 #include "TestViewer2D.moc"

@@ -6,30 +6,12 @@ if(TARGET inet_viewer2d_gui_tests OR NOT TARGET imagenet_designer_lib)
 endif()
 add_executable(inet_viewer2d_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestViewer2D.cpp)
 set_target_properties(inet_viewer2d_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(inet_viewer2d_gui_tests PRIVATE imagenet_designer_lib Qt6::Test opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(inet_viewer2d_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(inet_viewer2d_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inet_set_warnings(inet_viewer2d_gui_tests)
 add_dependencies(inet_viewer2d_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz inet_shape)
 
-set(INET_VIEWER2D_TESTS
-  imageViewEqualsTheImage
-  channelViewEqualsExtractChannel
-  histogramCountsEqualCalcHist
-  colourMapEqualsApplyColorMap
-  zoomPanAndPixelUnderCursor
-  overlaysDrawnAtTheRightPixels
-  overlayOnTheNearestImageUpstream
-  scalarPlotKeepsOneSamplePerShow
-  numbersAndTextAndBadValues
-  feedbackHistoryPlotsTheCriterion
-  feedbackHistoryOfTheShippedNet
-  matrixTableCapsRows
-  cameraAndPoseTables
-  pinnedViewerKeepsItsPort
-  minimapClickMovesTheMainView)
-foreach(t ${INET_VIEWER2D_TESTS})
-  add_test(NAME Gui.Viewer2D.${t}
-    COMMAND ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh $<TARGET_FILE:inet_viewer2d_gui_tests> ${t})
-  set_tests_properties(Gui.Viewer2D.${t} PROPERTIES TIMEOUT 180
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins;XDG_CONFIG_HOME=${PROJECT_BINARY_DIR}/tests/gui/config;XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/gui/runtime")
-endforeach()
+inet_discover_qtests(inet_viewer2d_gui_tests PREFIX Gui.Viewer2D.
+  LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
+  ENVIRONMENT QT_QPA_PLATFORM=xcb INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins
+              XDG_CONFIG_HOME=${PROJECT_BINARY_DIR}/tests/gui/config XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/gui/runtime)
