@@ -16,7 +16,16 @@ target_include_directories(inet_gui_test_main PUBLIC ${PROJECT_SOURCE_DIR}/tests
 inet_set_warnings(inet_gui_test_main)
 include(InetQtTests)
 
-add_executable(inet_designer_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerGui.cpp)
+# The Designer's main window, one QTest class per area over one fixture, in one executable (one
+# link of the Designer library, not one per area).
+add_executable(inet_designer_gui_tests
+  ${PROJECT_SOURCE_DIR}/tests/gui/DesignerFixture.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerEditing.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerClipboard.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerRuns.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerContinuous.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerSubNets.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerAutosave.cpp)
 set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_designer_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test opencv_imgproc
   opencv_imgcodecs opencv_videoio opencv_features2d)

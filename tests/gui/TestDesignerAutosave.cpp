@@ -1,0 +1,164 @@
+// The Designer's autosave: written within the interval, offered and restored by the next start,
+// removed by a save and a clean exit; locked by the window (and the process) that writes it, so a
+// running Designer's work is never offered, and a dead one's stale lock hides nothing.
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileInfo>
+#include <QLockFile>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <csignal>
+#include <cstdlib>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "DesignerFixture.h"
+#include "GuiTestMain.h"
+#include "NetScene.h"
+#include "NetView.h"
+#include "logicnet/NetFile.h"
+
+using namespace inet;
+using namespace inet::designer;
+using namespace inet::designer::test;
+
+class DesignerAutosaveGui : public DesignerFixture {
+  Q_OBJECT
+
+ private slots:
+  // Autosave: a change is written to the autosave file within the interval; the next start can
+  // restore it as unsaved changes of the original file; saving removes it, and so does a clean exit.
+  void autosaveWrittenAndRestored() {
+    QStandardPaths::setTestModeEnabled(true);
+    QDir(MainWindow::autosaveDirectory()).removeRecursively();
+    QTemporaryDir dir;
+    const QString file = writeFile(dir, "chain.inet", chainNet());
+    QVERIFY(w_->openFile(file, true));
+    QCOMPARE(w_->autosaveInterval(), 60);  // the default
+    w_->setAutosaveInterval(1);
+    const QString autosave = MainWindow::autosaveFileFor(file);
+    QVERIFY(autosave.startsWith(MainWindow::autosaveDirectory()));
+    QTest::qWait(1300);
+    QVERIFY2(!QFile::exists(autosave), "nothing to autosave while the net is unchanged");
+    const int thr = w_->net()->blockByName("threshold")->id();
+    clickBlock(thr);
+    typeInto(editor<QDoubleSpinBox>("param-value"), "55");
+    const std::string changed = saveNetToString(*w_->net());
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(autosave), 5000);
+    // Within an interval or two the file holds the net's exact text (a tick may have come while
+    // the edit was on its way; the next one writes it again).
+    auto autosaved = [&] {
+      QFile a(autosave);
+      return a.open(QIODevice::ReadOnly) ? a.readAll() : QByteArray();
+    };
+    QTRY_COMPARE_WITH_TIMEOUT(autosaved(), QByteArray::fromStdString(changed), 5000);
+
+    // While this window runs, its autosave is not offered to another Designer: it holds a lock.
+    QVERIFY(QFile::exists(autosave + ".lock"));
+    QVERIFY(MainWindow::restoreCandidates().empty());
+    // "The next start" after this window's process died: the lock is let go of (a dead
+    // process's lock is stale), the file stays, and a second window finds it.
+    w_->abandonAutosaves();
+    auto next = std::make_unique<MainWindow>();
+    std::vector<AutosaveCandidate> left = MainWindow::restoreCandidates();
+    QCOMPARE(left.size(), std::size_t(1));
+    QCOMPARE(left[0].autosaveFile, autosave);
+    QCOMPARE(left[0].original, QFileInfo(file).absoluteFilePath());
+    // At start the window offers it in a dialog; "Restore" takes it (restore(), as the API).
+    next->show();
+    QVERIFY(QTest::qWaitForWindowExposed(next.get()));
+    QString asked;
+    bool clicked = false;
+    QTimer::singleShot(300, this, [&] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box) return;
+      asked = box->text();
+      if (const char* shot = std::getenv("INET_GUI_SCREENSHOT_DIR")) box->grab().save(QString(shot) + "/designer-restore.png");
+      for (QAbstractButton* b : box->buttons())
+        if (b->text() == "Restore") {
+          QTest::mouseClick(b, Qt::LeftButton);
+          clicked = true;
+        }
+    });
+    next->offerRestore();
+    QVERIFY2(clicked, "no dialog with a Restore button");
+    qInfo("the dialog asked: %s", qPrintable(asked));
+    QVERIFY(asked.contains(QFileInfo(file).absoluteFilePath()));
+    QCOMPARE(saveNetToString(*next->net()), changed);
+    QCOMPARE(next->fileName(), QFileInfo(file).absoluteFilePath());
+    QVERIFY(next->windowTitle().contains('*'));
+    QCOMPARE(formatParam(next->net()->blockByName("threshold")->paramValue("value")), std::string("55"));
+    QVERIFY(QFile::exists(autosave + ".lock"));  // the window that restored it holds it now
+    QVERIFY(MainWindow::restoreCandidates().empty());
+    QVERIFY(next->saveFile(next->fileName()));
+    QVERIFY(!QFile::exists(autosave));  // saved: the autosave is gone
+    QVERIFY(!QFile::exists(autosave + ".lock"));
+    QCOMPARE(loadNet(file.toStdString())->blockByName("threshold")->param<double>("value"), 55.0);
+    next.reset();
+
+    // A clean exit removes what the window autosaved.
+    typeInto(editor<QDoubleSpinBox>("param-value"), "56");
+    QCOMPARE(w_->autosaveNow(), 1);
+    QVERIFY(QFile::exists(autosave));
+    w_->close();
+    QVERIFY(!QFile::exists(autosave));
+    QVERIFY(!QFile::exists(autosave + ".lock"));
+    QVERIFY(MainWindow::restoreCandidates().empty());
+  }
+
+  // Across processes: another process holding the lock of an autosave (a Designer that runs)
+  // hides it from restoreCandidates(); once that process has died, its lock is stale and the
+  // file is offered. The other process is a child that takes the lock and then waits, or
+  // exits without letting go of it.
+  void autosaveLockOfAnotherProcess() {
+    QStandardPaths::setTestModeEnabled(true);
+    QDir(MainWindow::autosaveDirectory()).removeRecursively();
+    QVERIFY(QDir().mkpath(MainWindow::autosaveDirectory()));
+    const QString autosave = MainWindow::autosaveFileFor("/somewhere/net.inet");
+    {
+      QFile f(autosave), src(autosave + ".source");
+      QVERIFY(f.open(QIODevice::WriteOnly) && src.open(QIODevice::WriteOnly));
+      f.write(chainNet());
+      src.write("/somewhere/net.inet");
+    }
+    QCOMPARE(MainWindow::restoreCandidates().size(), std::size_t(1));  // no lock: offered
+    int ready[2];
+    QCOMPARE(pipe(ready), 0);
+    const pid_t child = fork();
+    QVERIFY(child >= 0);
+    if (child == 0) {
+      QLockFile lock(autosave + ".lock");
+      lock.setStaleLockTime(0);
+      const char ok = lock.tryLock(0) ? 1 : 0;
+      if (write(ready[1], &ok, 1) != 1) _exit(3);
+      if (!ok) _exit(2);
+      pause();  // "running" until killed: the lock file stays behind
+      _exit(0);
+    }
+    char ok = 0;
+    QCOMPARE(read(ready[0], &ok, 1), ssize_t(1));
+    close(ready[0]);
+    close(ready[1]);
+    QCOMPARE(int(ok), 1);
+    QVERIFY(QFile::exists(autosave + ".lock"));
+    QVERIFY2(MainWindow::restoreCandidates().empty(), "the autosave of a running Designer was offered");
+    QCOMPARE(kill(child, SIGKILL), 0);
+    int status = 0;
+    QCOMPARE(waitpid(child, &status, 0), child);
+    QVERIFY(QFile::exists(autosave + ".lock"));  // left behind, stale now
+    std::vector<AutosaveCandidate> left = MainWindow::restoreCandidates();
+    QCOMPARE(left.size(), std::size_t(1));
+    QCOMPARE(left[0].original, QString("/somewhere/net.inet"));
+    QDir(MainWindow::autosaveDirectory()).removeRecursively();
+  }
+};
+
+INET_GUI_TEST_CLASS(DesignerAutosaveGui)
+#include "TestDesignerAutosave.moc"

@@ -1,0 +1,391 @@
+// The Designer's runs and what they show: a failing block's message and badge, the event loop
+// kept responsive by long and CPU-heavy runs (RUN_SERIAL: they measure its gaps), the viewers and
+// the 3D view following the results, block thumbnails. Pictures are checked against plain OpenCV.
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <ctime>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "DesignerFixture.h"
+#include "GuiTestMain.h"
+#include "NetScene.h"
+#include "NetView.h"
+#include "ResultViews.h"
+#include "RunController.h"
+#include "ViewerWidget.h"
+#include "logicnet/NetFile.h"
+#include "logicnet/Pose.h"
+#include "view3d/Scene3D.h"
+#include "view3d/View3DPanel.h"
+#include "view3d/View3DWidget.h"
+
+using namespace inet;
+using namespace inet::designer;
+using namespace inet::designer::test;
+
+class DesignerRunsGui : public DesignerFixture {
+  Q_OBJECT
+
+ private slots:
+  // e. LoadImage of a missing file: its message in the event log, the red badge on its block.
+  void failingBlockShowsMessageAndBadge() {
+    int load = addFromPalette("LoadImage");
+    QVERIFY(load);
+    const QString missing = "/no/such/folder/missing.png";
+    typeInto(editor<QLineEdit>("param-path"), missing);
+    QCOMPARE(formatParam(w_->net()->block(load)->paramValue("path")), missing.toStdString());
+    QVERIFY(run());
+    settle(100);
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Failed);
+    BlockItem* item = w_->scene()->blockItem(load);
+    QCOMPARE(item->status(), BlockStatus::Failed);
+    QTableWidget* log = w_->logTable();
+    int found = -1;
+    for (int r = 0; r < log->rowCount(); ++r)
+      if (log->item(r, 3)->text().contains(missing) && log->item(r, 1)->text() == "error") found = r;
+    QVERIFY2(found >= 0, "no error naming the file in the event log");
+    qInfo("event log: [%s] %s: %s", qPrintable(log->item(found, 1)->text()), qPrintable(log->item(found, 2)->text()),
+          qPrintable(log->item(found, 3)->text()));
+    QCOMPARE(log->item(found, 2)->data(Qt::UserRole).toInt(), load);
+    // The badge as drawn on the screen is red.
+    QImage screen = viewport()->grab().toImage();
+    QPoint badge = toView(item->mapToScene(item->badgeCentre())) * screen.devicePixelRatio();
+    QColor c = screen.pixelColor(badge);
+    qInfo("badge pixel %s", qPrintable(c.name()));
+    QColor red("#e53935");
+    QVERIFY2(std::abs(c.red() - red.red()) < 12 && std::abs(c.green() - red.green()) < 12 && std::abs(c.blue() - red.blue()) < 12,
+             qPrintable(c.name()));
+  }
+
+  // f. A run of 1.5 s (Test/Sleep) off the GUI thread: the event loop keeps ticking every 10 ms.
+  INET_RUN_SERIAL void guiStaysResponsiveDuringLongRun() {
+    int sleep = addFromPalette("Test/Sleep");
+    QVERIFY(sleep);
+    const std::string shortSleep = formatParam(w_->net()->block(sleep)->paramValue("ms"));
+    typeInto(editor<QSpinBox>("param-ms"), "1500");
+    QCOMPARE(formatParam(w_->net()->block(sleep)->paramValue("ms")), std::string("1500"));
+    QElapsedTimer total;
+    QSignalSpy done(w_.get(), &MainWindow::runFinished);
+    EventLoopGaps gaps;
+    total.start();
+    QTest::keyClick(w_.get(), Qt::Key_F5);
+    QVERIFY(w_->runner()->isRunning());
+    // Editing is refused while the run goes on, and so are undo and redo (they replace the net).
+    clickBlock(sleep);
+    key(Qt::Key_Delete);
+    QCOMPARE(w_->net()->blockCount(), std::size_t(1));
+    const std::string during = saveNetToString(*w_->net());
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(saveNetToString(*w_->net()), during);
+    QVERIFY(done.wait(30000));
+    gaps.stop();
+    double ms = static_cast<double>(total.nsecsElapsed()) / 1e6;
+    qInfo("run %.0f ms, %d ticks of 10 ms, largest gap of the event loop %.1f ms", ms, gaps.ticks, gaps.worstMs());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    QVERIFY(ms >= 1450);
+    QVERIFY(gaps.ticks > 50);
+    QVERIFY2(gaps.worstMs() < 50, "the event loop stalled for 50 ms or more");
+    key(Qt::Key_Z, Qt::ControlModifier);  // after the run undo works again: the 1500 ms go
+    QCOMPARE(formatParam(w_->net()->block(sleep)->paramValue("ms")), shortSleep);
+  }
+
+  // A CPU-heavy net (four chains of two bilateral filters on a full-HD image, most of a second of
+  // work for both cores): the event loop keeps answering while the run takes the cores, and the
+  // full-HD result shown at the end costs it only milliseconds.
+  INET_RUN_SERIAL void guiStaysResponsiveDuringHeavyRun() {
+    QByteArray net = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="Test/MakeImage" name="image" x="0" y="0"/>
+)";
+    for (int k = 0; k < 4; ++k) {
+      const QByteArray a = QByteArray::number(2 + 2 * k), b = QByteArray::number(3 + 2 * k), y = QByteArray::number(200 * k);
+      net += "  <block id=\"" + a + "\" type=\"Filter/Bilateral\" name=\"first" + a + "\" x=\"275\" y=\"" + y +
+             "\"><param name=\"d\">17</param></block>\n";
+      net += "  <block id=\"" + b + "\" type=\"Filter/Bilateral\" name=\"second" + b + "\" x=\"550\" y=\"" + y +
+             "\"><param name=\"d\">17</param></block>\n";
+      net += "  <link from=\"1\" out=\"image\" to=\"" + a + "\" in=\"image\"/>\n";
+      net += "  <link from=\"" + a + "\" out=\"image\" to=\"" + b + "\" in=\"image\"/>\n";
+    }
+    net += "</inet>\n";
+    QTemporaryDir dir;
+    QVERIFY(w_->openFile(writeFile(dir, "heavy.inet", net), true));
+    QCOMPARE(w_->net()->blockCount(), std::size_t(9));
+    settle(300);
+    QSignalSpy done(w_.get(), &MainWindow::runFinished);
+    timespec cpu0{}, cpu1{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu0);
+    QElapsedTimer wall;
+    wall.start();
+    EventLoopGaps gaps;
+    QTest::keyClick(w_.get(), Qt::Key_F5);
+    QVERIFY(w_->runner()->isRunning());
+    QVERIFY(done.wait(60000));
+    gaps.stop();
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu1);
+    const double ms = static_cast<double>(wall.nsecsElapsed()) / 1e6;
+    const double cpuMs = (cpu1.tv_sec - cpu0.tv_sec) * 1e3 + (cpu1.tv_nsec - cpu0.tv_nsec) / 1e6;
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    qInfo("heavy run %.0f ms, %.2f cores busy on average, %d ticks of 10 ms, largest gap of the event loop %.1f ms "
+          "(ending %.0f ms after the start)", ms, cpuMs / ms, gaps.ticks, gaps.worstMs(), gaps.worstAtMs());
+    QVERIFY2(ms > 500, "the net is not heavy enough to show anything");
+    QVERIFY2(cpuMs > 0.9 * ms, "the run did not keep a core busy");
+    QVERIFY(gaps.ticks > 30);
+    QVERIFY2(gaps.worstMs() < 50, "the event loop stalled for 50 ms or more");
+  }
+
+  // Views follow the results as they come: while a slow branch (a 1.5 s sleep) still runs, the
+  // viewer of the threshold shows the new mask and the viewer of FAST's corners draws the new
+  // corners on the gray image, both as OpenCV computes them; a port clicked during the run whose
+  // block has not run yet says so, and shows its value when the run is over.
+  void viewsFollowResultsDuringTheRun() {
+    const QByteArray net = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="IO/LoadImage" name="load" x="0" y="0">
+    <param name="path">)" + kFruits.toUtf8() + R"(</param>
+  </block>
+  <block id="2" type="Color/ConvertColor" name="gray" x="275" y="0"/>
+  <block id="3" type="Segmentation/Threshold" name="threshold" x="550" y="0"/>
+  <block id="4" type="Features/FAST" name="fast" x="550" y="200"/>
+  <block id="5" type="Test/Sleep" name="sleep" x="550" y="400">
+    <param name="ms">0</param>
+  </block>
+  <block id="6" type="PointCloud/LoadCloud" name="cloud" x="0" y="400">
+    <param name="path">three.ply</param>
+  </block>
+  <link from="1" out="image" to="2" in="image"/>
+  <link from="2" out="image" to="3" in="image"/>
+  <link from="2" out="image" to="4" in="image"/>
+  <link from="2" out="image" to="5" in="in"/>
+</inet>
+)";
+    QTemporaryDir dir;
+    auto ply = [](int n) {
+      QByteArray t = "ply\nformat ascii 1.0\nelement vertex " + QByteArray::number(n) +
+                     "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+      for (int k = 0; k < n; ++k) t += QByteArray::number(k) + " 0 1\n";
+      return t;
+    };
+    writeFile(dir, "three.ply", ply(3));
+    writeFile(dir, "five.ply", ply(5));
+    QVERIFY(w_->openFile(writeFile(dir, "live.inet", net), true));
+    QVERIFY(run());
+    const Net& n = *w_->net();
+    const int thr = n.blockByName("threshold")->id(), fast = n.blockByName("fast")->id(), sleep = n.blockByName("sleep")->id();
+    const int cloud = n.blockByName("cloud")->id();
+    w_->showPort(cloud, "cloud", true);
+    const Scene3D& scene = w_->results()->view3D()->view()->scene();
+    QVERIFY(scene.layer("cloud.cloud"));
+    QCOMPARE(scene.layer("cloud.cloud")->geometry.points.size(), std::size_t(3));
+    w_->showPort(thr, "image");
+    ViewerWidget* masks = w_->viewer();
+    masks->setPinned(true);
+    w_->showPort(fast, "keypoints");
+    QCOMPARE(w_->results()->viewers().size(), std::size_t(2));
+    ViewerWidget* corners = w_->results()->viewers().back();
+    QVERIFY(corners->title().startsWith("fast.keypoints"));
+    corners->setPinned(true);
+
+    cv::Mat gray, mask;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, mask, 150, 255, cv::THRESH_BINARY);
+    std::vector<cv::KeyPoint> kp;
+    cv::FAST(gray, kp, 40, true);
+    cv::Mat maskRgb;
+    cv::cvtColor(mask, maskRgb, cv::COLOR_GRAY2RGB);
+    QVERIFY(differingRows(masks->image(), maskRgb) > 0);  // the mask of 97 is shown now
+
+    QVERIFY(w_->setParam(thr, "value", "150").isEmpty());
+    QVERIFY(w_->setParam(fast, "threshold", "40").isEmpty());
+    QVERIFY(w_->setParam(sleep, "ms", "1500").isEmpty());
+    QVERIFY(w_->setParam(cloud, "path", "five.ply").isEmpty());
+    QSignalSpy done(w_.get(), &MainWindow::runFinished);
+    QElapsedTimer clock;
+    clock.start();
+    QTest::keyClick(w_.get(), Qt::Key_F5);
+    QVERIFY(w_->runner()->isRunning());
+    QTRY_VERIFY_WITH_TIMEOUT(differingRows(masks->image(), maskRgb) == 0, 1200);
+    const double maskAfter = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    QVERIFY2(w_->runner()->isRunning(), "the mask was shown only at the end of the run");
+    const QString drawn = QString("   %1 keypoints drawn").arg(kp.size());
+    QTRY_VERIFY_WITH_TIMEOUT(corners->infoLabel()->text().endsWith(drawn), 1200);
+    QVERIFY(w_->runner()->isRunning());
+    QCOMPARE(corners->value().get<cv::Mat>().size(), gray.size());  // drawn on the gray image
+    QTRY_COMPARE_WITH_TIMEOUT(scene.layer("cloud.cloud")->geometry.points.size(), std::size_t(5), 1200);
+    QVERIFY(w_->runner()->isRunning());
+    qInfo("the new mask was shown %.0f ms after F5, the run lasted 1500 ms; %zu corners drawn", maskAfter, kp.size());
+
+    // The sleep has not finished: its port says so until the run is over.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(sleep, false, "out"));
+    settle();
+    ViewerWidget* third = w_->results()->viewers().back();
+    QVERIFY(third != masks && third != corners);
+    QVERIFY2(third->title().startsWith("sleep.out"), qPrintable(third->title()));
+    QCOMPARE(third->page(), ViewerWidget::Page::Message);
+    QVERIFY(w_->runner()->isRunning());
+    QVERIFY(done.wait(10000));
+    QCOMPARE(third->page(), ViewerWidget::Page::Scalar);
+    QCOMPARE(third->valueLabel()->text(), QString("1"));
+    QCOMPARE(differingRows(masks->image(), maskRgb), 0);  // and after the run, the same
+  }
+
+  // Port clicks: images to the viewer, 3D values to the 3D view too; after a run every viewer
+  // and every 3D layer shows the new value of its port; a pinned viewer keeps its port and the
+  // next click opens a second viewer beside it.
+  void resultsGoToViewersAndThe3DView() {
+    QTemporaryDir dir;
+    const QByteArray net = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="Robot/LoadRobot" name="robot" x="0" y="300">
+    <param name="path">)" + QByteArray(INET_SOURCE_DIR) + R"(/nets/robots/imagenets-arm.urdf</param>
+  </block>
+  <block id="2" type="Robot/ForwardKinematics" name="kinematics" x="275" y="300">
+    <param name="joints">shoulder_lift=0.6, elbow=0.9</param>
+    <param name="link">gripper_camera</param>
+  </block>
+  <block id="3" type="IO/LoadImage" name="load" x="0" y="0">
+    <param name="path">/usr/share/doc/opencv-doc/examples/data/fruits.jpg</param>
+  </block>
+  <block id="4" type="Color/ConvertColor" name="gray" x="275" y="0"/>
+  <link from="1" out="robot" to="2" in="robot"/>
+  <link from="3" out="image" to="4" in="image"/>
+</inet>
+)";
+    QVERIFY(w_->openFile(writeFile(dir, "results.inet", net), true));
+    key(Qt::Key_F);
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    const Net& n = *w_->net();
+    const int kin = n.blockByName("kinematics")->id(), robot = n.blockByName("robot")->id();
+    const int load = n.blockByName("load")->id(), gray = n.blockByName("gray")->id();
+    ResultViews* r = w_->results();
+    View3DPanel* p3 = r->view3D();
+    QVERIFY(p3->layerKeys().isEmpty());
+
+    // An image port: the viewer only.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(gray, false, "image"));
+    settle();
+    QVERIFY2(w_->viewer()->title().startsWith("gray.image"), qPrintable(w_->viewer()->title()));
+    QVERIFY(p3->layerKeys().isEmpty());
+    // A pose and a robot: the 3D view too, raised; the layers hold the ports' values.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(kin, false, "pose"));
+    settle();
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(robot, false, "robot"));
+    settle();
+    QCOMPARE(p3->layerKeys(), (QStringList{"kinematics.pose", "robot.robot"}));
+    QVERIFY(r->view3DDock()->isVisible());
+    const Pose before = p3->view()->scene().layer("kinematics.pose")->value.get<Pose>();
+    QVERIFY(before.isApprox(n.block(kin)->output("pose").get<Pose>()));
+    // Numbers go to the 3D view only when asked (Shift): the joint values are not a plane.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(kin, false, "joints"));
+    settle();
+    QCOMPARE(p3->layerKeys().size(), 2);
+
+    // A new joint value and a run: the layer follows.
+    QCOMPARE(w_->setParam(kin, "joints", "shoulder_lift=0.2, elbow=0.4"), QString());
+    QVERIFY(run());
+    const Pose after = p3->view()->scene().layer("kinematics.pose")->value.get<Pose>();
+    QVERIFY(after.isApprox(w_->net()->block(kin)->output("pose").get<Pose>()));
+    QVERIFY(!after.isApprox(before));
+
+    // Pinning: the main viewer keeps gray.image; a click elsewhere opens a second viewer.
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(gray, false, "image"));
+    settle();
+    w_->viewer()->setPinned(true);
+    QCOMPARE(r->viewers().size(), std::size_t{1});
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(load, false, "image"));
+    settle();
+    QCOMPARE(r->viewers().size(), std::size_t{2});
+    QVERIFY(w_->viewer()->title().startsWith("gray.image"));
+    QVERIFY2(r->viewers()[1]->title().startsWith("load.image"), qPrintable(r->viewers()[1]->title()));
+    QVERIFY(r->viewers()[1]->isVisible());
+    // After a run both still show their own ports, with the new values.
+    QVERIFY(run());
+    QVERIFY(w_->viewer()->title().startsWith("gray.image"));
+    QVERIFY(r->viewers()[1]->title().startsWith("load.image"));
+    QCOMPARE(r->viewers()[1]->image().size(), QSize(512, 480));
+
+    // Another file: the views start empty.
+    QVERIFY(w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
+    QVERIFY(p3->layerKeys().isEmpty());
+    QVERIFY(!w_->viewer()->isPinned());
+  }
+
+  // View > Block thumbnails: after a run, each block whose first output is an image shows it
+  // shrunk (INTER_AREA) under its ports, and is taller; off again, the blocks are as before.
+  void blockThumbnails() {
+    QTemporaryDir dir;
+    QVERIFY(w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
+    key(Qt::Key_F);
+    const Net& n = *w_->net();
+    const int load = n.blockByName("load")->id(), thr = n.blockByName("threshold")->id(), count = n.blockByName("count")->id();
+    QAction* thumbs = w_->thumbnailsAction();
+    QVERIFY(thumbs && thumbs->isCheckable() && !thumbs->isChecked());
+    auto height = [&](int id) { return w_->scene()->blockItem(id)->boundingRect().height(); };
+    const double hLoad = height(load), hThr = height(thr), hCount = height(count);
+    QVERIFY(run());
+    QVERIFY(w_->scene()->blockItem(thr)->thumbnail().isNull());  // off by default
+    thumbs->trigger();
+    QVERIFY(QSettings("ImageNets", "Designer").value("thumbnails").toBool());
+    QVERIFY(run());
+    cv::Mat gray, mask, small, colour;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
+    cv::threshold(gray, mask, 97, 255, cv::THRESH_BINARY);
+    // 512 x 480 fits 96 x 72 at 0.15: 77 x 72.
+    cv::resize(mask, small, cv::Size(77, 72), 0, 0, cv::INTER_AREA);
+    cv::cvtColor(small, colour, cv::COLOR_GRAY2RGB);
+    const QImage t = w_->scene()->blockItem(thr)->thumbnail();
+    QCOMPARE(t.size(), QSize(77, 72));
+    QCOMPARE(differingRows(t.convertToFormat(QImage::Format_RGB888), colour), 0);
+    cv::resize(cv::imread(kFruits.toStdString()), small, cv::Size(77, 72), 0, 0, cv::INTER_AREA);
+    cv::cvtColor(small, colour, cv::COLOR_BGR2RGB);
+    QCOMPARE(differingRows(w_->scene()->blockItem(load)->thumbnail().convertToFormat(QImage::Format_RGB888), colour), 0);
+    QVERIFY(w_->scene()->blockItem(count)->thumbnail().isNull());  // a number, no picture
+    QCOMPARE(height(thr), hThr + 72 + 6);
+    QCOMPARE(height(load), hLoad + 72 + 6);
+    QCOMPARE(height(count), hCount);
+    // On the screen: the thumbnail's centre pixel is the mask's there.
+    settle(100);
+    BlockItem* item = w_->scene()->blockItem(thr);
+    const QImage screen = viewport()->grab().toImage();
+    saveShot(screen, "designer-thumbnails");
+    const QRectF tr = item->thumbnailRect();
+    int agree = 0, tried = 0;
+    for (double fx : {0.2, 0.5, 0.8})
+      for (double fy : {0.2, 0.5, 0.8}) {
+        QPointF at(tr.left() + fx * tr.width(), tr.top() + fy * tr.height());
+        QPoint s = toView(item->mapToScene(at)) * screen.devicePixelRatio();
+        const int expected = small.empty() ? 0 : cv::Mat(mask).at<uchar>(static_cast<int>(fy * 480), static_cast<int>(fx * 512));
+        const int seen = qGray(screen.pixel(s));
+        ++tried;
+        agree += (expected > 127) == (seen > 127);
+      }
+    qInfo("thumbnail %dx%d; %d of %d sampled screen pixels agree with the mask", t.width(), t.height(), agree, tried);
+    QVERIFY(agree >= tried - 2);  // samples on an edge may fall either side
+    // An edit rebuilds the items: the thumbnails stay until the next run.
+    QCOMPARE(w_->setParam(thr, "value", "150"), QString());
+    QVERIFY(!w_->scene()->blockItem(thr)->thumbnail().isNull());
+    // Off: gone, the sizes back.
+    thumbs->trigger();
+    QVERIFY(!QSettings("ImageNets", "Designer").value("thumbnails").toBool());
+    QVERIFY(w_->scene()->blockItem(thr)->thumbnail().isNull());
+    QVERIFY(w_->scene()->blockItem(load)->thumbnail().isNull());
+    QCOMPARE(height(thr), hThr);
+    QCOMPARE(height(load), hLoad);
+    QVERIFY(run());
+    QVERIFY(w_->scene()->blockItem(thr)->thumbnail().isNull());
+  }
+};
+
+INET_GUI_TEST_CLASS(DesignerRunsGui)
+#include "TestDesignerRuns.moc"
