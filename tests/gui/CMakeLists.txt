@@ -15,6 +15,21 @@ target_link_libraries(inet_gui_test_main PUBLIC Qt6::Test Qt6::Widgets)
 target_include_directories(inet_gui_test_main PUBLIC ${PROJECT_SOURCE_DIR}/tests/gui)
 inet_set_warnings(inet_gui_test_main)
 include(InetQtTests)
+# What the discovery relies on (the listing, the runs of chosen functions, the refusals), checked
+# on two small programs of the GUI test main's own.
+add_executable(inet_qtestmain_classes ${PROJECT_SOURCE_DIR}/tests/gui/qtestmain/QtTestMainClasses.cpp)
+add_executable(inet_qtestmain_shared_name ${PROJECT_SOURCE_DIR}/tests/gui/qtestmain/QtTestMainSharedName.cpp)
+foreach(t inet_qtestmain_classes inet_qtestmain_shared_name)
+  set_target_properties(${t} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${t} PRIVATE inet_gui_test_main)
+  inet_set_warnings(${t})
+endforeach()
+add_test(NAME TestTools.QtTestMainListsRunsAndRefuses
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/gui/qtestmain/check-qtest-main.sh $<TARGET_FILE:inet_qtestmain_classes>
+          $<TARGET_FILE:inet_qtestmain_shared_name> ${CMAKE_COMMAND} ${INET_QTEST_FUNCTIONS_SCRIPT}
+          ${CMAKE_CURRENT_BINARY_DIR}/qtestmain)
+set_tests_properties(TestTools.QtTestMainListsRunsAndRefuses PROPERTIES TIMEOUT 60
+  ENVIRONMENT "XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime")
 
 # The Designer's main window, one QTest class per area over one fixture, in one executable (one
 # link of the Designer library, not one per area).
