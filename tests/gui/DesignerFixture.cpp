@@ -27,7 +27,8 @@
 namespace inet::designer::test {
 
 int differingRows(const QImage& img, const cv::Mat& rgb) {
-  if (img.format() != QImage::Format_RGB888 || img.width() != rgb.cols || img.height() != rgb.rows || rgb.type() != CV_8UC3)
+  if (img.format() != QImage::Format_RGB888 || img.width() != rgb.cols || img.height() != rgb.rows ||
+      rgb.type() != CV_8UC3)
     return -1;
   int n = 0;
   for (int r = 0; r < rgb.rows; ++r)

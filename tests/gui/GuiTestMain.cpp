@@ -53,10 +53,11 @@ bool hasFunction(const QMetaObject& meta, const QByteArray& name) {
 
 /// QTest's options that take the next argument as their value.
 bool takesValue(const char* option) {
-  static const char* const withValue[] = {"-o",          "-eventdelay", "-keydelay", "-mousedelay", "-maxwarnings",
-                                          "-seed",       "-iterations", "-median",   "-minimumvalue",
-                                          "-minimumtotal", "-perfcounter", "-repeat"};
-  return std::any_of(std::begin(withValue), std::end(withValue), [&](const char* o) { return std::strcmp(o, option) == 0; });
+  static const char* const withValue[] = {"-o",           "-eventdelay", "-keydelay", "-mousedelay",   "-maxwarnings",
+                                          "-seed",        "-iterations", "-median",   "-minimumvalue", "-minimumtotal",
+                                          "-perfcounter", "-repeat"};
+  return std::any_of(std::begin(withValue), std::end(withValue),
+                     [&](const char* o) { return std::strcmp(o, option) == 0; });
 }
 
 /// Prints the test functions of every class ("name()" a line, as QTest's -functions); only the
@@ -67,8 +68,8 @@ int listFunctions(const std::vector<TestClass>& classes, bool serialOnly) {
   for (const TestClass& c : classes)
     for (const QMetaMethod& m : functionsOf(*c.meta)) {
       if (std::find(seen.begin(), seen.end(), m.name()) != seen.end()) {
-        std::fprintf(stderr, "Test function %s() of %s is also in another class of this program\n", m.name().constData(),
-                     c.meta->className());
+        std::fprintf(stderr, "Test function %s() of %s is also in another class of this program\n",
+                     m.name().constData(), c.meta->className());
         return 1;
       }
       seen.push_back(m.name());
@@ -88,18 +89,19 @@ bool registerTestClass(const QMetaObject& meta, std::unique_ptr<QObject> (*make)
 
 int main(int argc, char** argv) {
   using namespace inet::designer::test;
-  QApplication app(argc, argv);  // takes its own options (-platform ...) out of argv
+  QApplication app(argc, argv);                       // takes its own options (-platform ...) out of argv
   QApplication::setAttribute(Qt::AA_Use96Dpi, true);  // as QTEST_MAIN
   std::vector<TestClass> classes = testClasses();
   // Static initialisers register in link order: sort, so that a full run has one order.
-  std::sort(classes.begin(), classes.end(),
-            [](const TestClass& a, const TestClass& b) { return std::strcmp(a.meta->className(), b.meta->className()) < 0; });
+  std::sort(classes.begin(), classes.end(), [](const TestClass& a, const TestClass& b) {
+    return std::strcmp(a.meta->className(), b.meta->className()) < 0;
+  });
   if (classes.empty()) {
     std::fprintf(stderr, "%s: no test class registered (INET_GUI_TEST_CLASS)\n", argv[0]);
     return 1;
   }
 
-  std::vector<char*> options;                      // for every class
+  std::vector<char*> options;                              // for every class
   std::vector<std::vector<char*>> chosen(classes.size());  // function names (name or name:tag), by class
   bool any = false;
   for (int i = 1; i < argc; ++i) {

@@ -33,8 +33,8 @@ bool registerTestClass(const QMetaObject& meta, std::unique_ptr<QObject> (*make)
 
 /// Registers class T (a QObject whose private slots are QTest functions) with the program's main().
 /// Write it at file scope, after the class and without a semicolon, as QTEST_MAIN.
-#define INET_GUI_TEST_CLASS(T)                                                        \
-  namespace {                                                                         \
-  [[maybe_unused]] const bool inetRegistered##T = inet::designer::test::registerTestClass(            \
+#define INET_GUI_TEST_CLASS(T)                                                                  \
+  namespace {                                                                                   \
+  [[maybe_unused]] const bool inetRegistered##T = inet::designer::test::registerTestClass(      \
       T::staticMetaObject, []() -> std::unique_ptr<QObject> { return std::make_unique<T>(); }); \
   }
