@@ -8,6 +8,12 @@ if(NOT EXECUTABLE OR NOT OUTPUT)
   message(FATAL_ERROR "usage: cmake -D EXECUTABLE=program -D OUTPUT=file -P ${CMAKE_CURRENT_LIST_FILE}")
 endif()
 set(ENV{QT_QPA_PLATFORM} offscreen)
+# In a sanitizer build, what a listing leaks at exit (Qt's start) is no reason to fail the build.
+if(DEFINED ENV{ASAN_OPTIONS} AND NOT "$ENV{ASAN_OPTIONS}" STREQUAL "")
+  set(ENV{ASAN_OPTIONS} "$ENV{ASAN_OPTIONS}:detect_leaks=0")
+else()
+  set(ENV{ASAN_OPTIONS} "detect_leaks=0")
+endif()
 
 # The functions `EXECUTABLE option` prints, one "name()" a line, into the variable `out`.
 function(inet_list_functions option out)
