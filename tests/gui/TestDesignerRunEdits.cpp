@@ -11,6 +11,7 @@
 #include <memory>
 #include <random>
 
+#include "GuiTestMain.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "NetScene.h"
@@ -157,5 +158,5 @@ class DesignerRunEditsGui : public QObject {
   }
 };
 
-QTEST_MAIN(DesignerRunEditsGui)
+INET_GUI_TEST_CLASS(DesignerRunEditsGui)
 #include "TestDesignerRunEdits.moc"
