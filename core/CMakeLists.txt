@@ -31,15 +31,31 @@ set_target_properties(LogicNet PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
   EXPORT_NAME LogicNet)
 inet_set_warnings(LogicNet)
 
-# The point-cloud payload type and its files (PCD, PLY), for the code that uses clouds.
+# The point-cloud payload type, for the code that uses clouds (a header: PCL's common module).
 find_package(PCL 1.13 QUIET COMPONENTS common)
 if(PCL_FOUND)
-  add_library(LogicNetPointCloud STATIC src/CloudFiles.cpp)
+  add_library(LogicNetPointCloud INTERFACE)
   add_library(ImageNets::PointCloud ALIAS LogicNetPointCloud)
-  set_target_properties(LogicNetPointCloud PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(LogicNetPointCloud PUBLIC LogicNet ${PCL_COMMON_LIBRARIES})
-  target_include_directories(LogicNetPointCloud SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-  inet_set_warnings(LogicNetPointCloud)
+  target_link_libraries(LogicNetPointCloud INTERFACE LogicNet ${PCL_COMMON_LIBRARIES})
+  target_include_directories(LogicNetPointCloud SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+
+  # Point cloud files (PCD, PLY) through PCL's io module, for the code that reads or writes
+  # them (the point cloud plug-in, inet-run --save): libpcl_io brings VTK (but no Qt) into the
+  # process, so the payload above does not link it. PCL's CMake package would add VTK's targets
+  # and Qt5::Core with them for 'io'; the library itself needs neither, so it is linked by file.
+  find_library(INET_PCL_IO pcl_io REQUIRED)
+  add_library(LogicNetCloudFiles STATIC
+    src/CloudFiles.cpp
+    src/cloud/CloudFromBlob.cpp
+    src/cloud/CloudText.cpp
+    src/cloud/PcdCheck.cpp
+    src/cloud/PlyCheck.cpp
+    src/cloud/QuietPclConsole.cpp)
+  add_library(ImageNets::CloudFiles ALIAS LogicNetCloudFiles)
+  set_target_properties(LogicNetCloudFiles PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(LogicNetCloudFiles PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(LogicNetCloudFiles PUBLIC LogicNetPointCloud PRIVATE ${INET_PCL_IO})
+  inet_set_warnings(LogicNetCloudFiles)
 endif()
 
 install(TARGETS LogicNet EXPORT ImageNetsTargets

@@ -34,11 +34,11 @@ bool writeCsv(const cv::Mat& m, const std::string& path) {
   return static_cast<bool>(o);
 }
 #ifdef INET_HAVE_PCL
-// PCD or PLY, binary, by the shared writer of LogicNetPointCloud; its messages start with the path.
+// PCD or PLY, binary, by the shared writer of LogicNetCloudFiles; its messages start with the path.
 std::string writeCloud(const PointCloud& pc, const std::string& path) {
   if (pc.empty()) return "the point cloud is empty";
   try {
-    writeCloudFile(pc, path, true);
+    writeCloudFile(pc, path, CloudData::Binary);
   } catch (const std::exception& e) {
     std::string m = e.what();
     return m.rfind(path + ": ", 0) == 0 ? m.substr(path.size() + 2) : m;

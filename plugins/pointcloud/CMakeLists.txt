@@ -1,6 +1,6 @@
-# The point cloud plug-in: PCL's filters, features, segmentation and search, without its io
-# (which pulls in VTK) and without visualization. PCD and PLY files are read and written by
-# the project's own code (core/src/CloudFiles.cpp, part of LogicNetPointCloud).
+# The point cloud plug-in: PCL's filters, features, segmentation and search, without
+# visualization. PCD and PLY files are read and written through PCL's io module by
+# LogicNetCloudFiles (core/src/CloudFiles.cpp).
 #
 # PCL's CMake package resolves the optional VTK dependency of its 'features' and
 # 'segmentation' components (through the header-only '2d'), and Debian's VTK brings Qt5::Core
@@ -11,8 +11,8 @@ find_library(INET_PCL_FEATURES pcl_features REQUIRED)
 find_library(INET_PCL_SEGMENTATION pcl_segmentation REQUIRED)
 set(INET_PCL_LIBS ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${INET_PCL_FEATURES} ${INET_PCL_SEGMENTATION}
-  CACHE INTERNAL "PCL libraries of the point cloud plug-in (no io, no visualization)")
+  CACHE INTERNAL "PCL libraries of the point cloud plug-in (io comes with LogicNetCloudFiles)")
 inet_add_plugin(inet_pointcloud
   SOURCES PointCloudPlugin.cpp FileBlocks.cpp FilterBlocks.cpp SegmentBlocks.cpp SceneBlocks.cpp
-  LIBRARIES LogicNetPointCloud opencv_core opencv_imgproc opencv_calib3d ${INET_PCL_LIBS})
+  LIBRARIES LogicNetCloudFiles opencv_core opencv_imgproc opencv_calib3d ${INET_PCL_LIBS})
 target_include_directories(inet_pointcloud SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

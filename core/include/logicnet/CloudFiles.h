@@ -1,6 +1,8 @@
 #pragma once
-// Point cloud files: PCD and PLY, read and written by the project's own code (PCL's io module
-// would bring VTK into every process). Part of the LogicNetPointCloud library.
+// Point cloud files: PCD and PLY, read and written with PCL's io module (pcl::PCDReader,
+// pcl::PLYReader and their writers), after checks of the project's own that refuse a
+// malformed file with a clear message. Part of the LogicNetCloudFiles library; PCL's io
+// headers stay in its sources.
 
 #include <string>
 
@@ -8,11 +10,29 @@
 
 namespace inet {
 
-/// Reads a PCD (ascii or binary) or PLY (ascii or binary_little_endian) file, chosen by the
-/// extension. Throws Error naming the file and the line or field that is wrong.
+/// How writeCloudFile() stores the points.
+enum class CloudData {
+  Ascii,             ///< text: PCD "ascii", PLY "ascii"
+  Binary,            ///< PCD "binary", PLY "binary_little_endian"
+  BinaryCompressed,  ///< PCD "binary_compressed" (LZF); PLY has no such form
+};
+
+/// Reads a PCD (DATA ascii, binary or binary_compressed) or PLY (ascii, binary_little_endian or
+/// binary_big_endian) file, chosen by the extension, whatever fields it has besides x y z.
+/// Colour comes from rgb/rgba, else from red/green/blue, else from intensity (as gray), else
+/// the points are white; see cloud::cloudFromBlob() for the exact rules. Organized clouds keep
+/// their width and height; the PCD viewpoint becomes the sensor origin and orientation.
+/// Throws Error naming the file and the line or field that is wrong.
+///
+///     inet::PointCloud c = inet::readCloudFile("scans/table.pcd");
 PointCloud readCloudFile(const std::string& path);
-/// Writes a PCD or PLY file, chosen by the extension; `binary` selects binary data (PCD
-/// "binary", PLY "binary_little_endian") over ascii. Throws Error naming the file.
-void writeCloudFile(const PointCloud& cloud, const std::string& path, bool binary);
+
+/// Writes a PCD (fields x y z rgb, as PCL writes a PointXYZRGB cloud, with the sensor pose as
+/// VIEWPOINT) or a PLY file (float x y z, uchar red green blue), chosen by the extension.
+/// Ascii keeps every float exactly (9 significant digits). Throws Error naming the file when
+/// the cloud is empty, the extension or `data` does not fit, or the file cannot be written.
+///
+///     inet::writeCloudFile(cloud, "out/cloud.pcd", inet::CloudData::BinaryCompressed);
+void writeCloudFile(const PointCloud& cloud, const std::string& path, CloudData data);
 
 }  // namespace inet

@@ -1,5 +1,5 @@
-// The plug-in's own PCD and PLY code (PointCloud/LoadCloud, PointCloud/SaveCloud) against PCL's
-// io module: files written by one are read by the other, in ascii and binary, point for point.
+// PointCloud/LoadCloud and PointCloud/SaveCloud against PCL's io module called directly: files
+// written by one are read by the other, in every data form, point for point.
 
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
@@ -7,119 +7,80 @@
 
 #include <cmath>
 #include <fstream>
-#include <random>
+#include <iterator>
 
-#include "BlockHarness.h"
-#include "CloudCommon.h"
-#include "TestUtil.h"
+#include "CloudFileHelpers.h"
 
 using namespace inet;
 using namespace inet::test;
 
-namespace {
+// One way of storing the points: the extension and the DATA form.
+struct Form {
+  const char* ext;
+  CloudData data;
+};
 
-PointCloud randomCloud(std::size_t n, unsigned seed) {
-  std::mt19937 g(seed);
-  std::uniform_real_distribution<float> u(-2.f, 2.f);
-  std::uniform_int_distribution<int> c(0, 255);
-  PointCloud pc;
-  for (std::size_t i = 0; i < n; ++i) {
-    pcl::PointXYZRGB p;
-    p.x = u(g);
-    p.y = u(g);
-    p.z = u(g) * 1e-3f + 1.f;
-    p.r = static_cast<std::uint8_t>(c(g));
-    p.g = static_cast<std::uint8_t>(c(g));
-    p.b = static_cast<std::uint8_t>(c(g));
-    pc.push_back(p);
-  }
-  return pc;
+int pclSave(const PointCloud& pc, const std::string& path, CloudData data) {
+  if (std::string(path).ends_with(".ply")) return pcl::io::savePLYFile(path, pc, data != CloudData::Ascii);
+  if (data == CloudData::Ascii) return pcl::io::savePCDFileASCII(path, pc);
+  if (data == CloudData::Binary) return pcl::io::savePCDFileBinary(path, pc);
+  return pcl::io::savePCDFileBinaryCompressed(path, pc);
 }
 
-void expectSame(const PointCloud& a, const PointCloud& b, bool colour = true) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].x, b[i].x) << "point " << i;
-    ASSERT_EQ(a[i].y, b[i].y) << "point " << i;
-    ASSERT_EQ(a[i].z, b[i].z) << "point " << i;
-    if (colour) {
-      ASSERT_EQ(int(a[i].r), int(b[i].r)) << "point " << i;
-      ASSERT_EQ(int(a[i].g), int(b[i].g)) << "point " << i;
-      ASSERT_EQ(int(a[i].b), int(b[i].b)) << "point " << i;
-    }
-  }
+int pclLoad(const std::string& path, PointCloud& pc) {
+  return path.ends_with(".ply") ? pcl::io::loadPLYFile(path, pc) : pcl::io::loadPCDFile(path, pc);
 }
 
-void save(const PointCloud& pc, const std::string& path, bool binary) {
-  Harness h("PointCloud/SaveCloud");
-  h.set("path", path).set("binary", binary).input("cloud", pc);
-  ASSERT_TRUE(h.run()) << h.error();
-  EXPECT_EQ(h.out<std::string>("path"), path);
-}
-
-PointCloud load(const std::string& path) {
-  Harness h("PointCloud/LoadCloud");
-  h.set("path", path);
-  EXPECT_TRUE(h.run()) << h.error();
-  if (!h.output("cloud")) return {};
-  EXPECT_EQ(h.number("points"), static_cast<double>(h.out<PointCloud>("cloud").size()));
-  return h.out<PointCloud>("cloud");
-}
-
-std::string loadError(const std::string& path) {
-  Harness h("PointCloud/LoadCloud");
-  h.set("path", path);
-  EXPECT_FALSE(h.run());
-  return h.error();
-}
-
-}  // namespace
-
-class CloudFileFormats : public ::testing::TestWithParam<std::tuple<const char*, bool>> {};
+class CloudFileFormats : public ::testing::TestWithParam<Form> {};
 
 TEST_P(CloudFileFormats, SavedFilesLoadInPclAndBack) {
-  auto [ext, binary] = GetParam();
+  auto [ext, data] = GetParam();
   TempDir dir;
   PointCloud pc = randomCloud(1000, 3);
   std::string path = dir.file(std::string("cloud") + ext);
-  save(pc, path, binary);
+  save(pc, path, data != CloudData::Ascii, data == CloudData::BinaryCompressed);
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  if (std::string(ext) == ".pcd") {
+    const char* form[] = {"DATA ascii\n", "DATA binary\n", "DATA binary_compressed\n"};
+    EXPECT_TRUE(contains(text, form[static_cast<int>(data)])) << text.substr(0, 300);
+  }
 
   PointCloud viaPcl;
-  int rc = std::string(ext) == ".pcd" ? pcl::io::loadPCDFile(path, viaPcl) : pcl::io::loadPLYFile(path, viaPcl);
-  ASSERT_EQ(rc, 0) << "PCL could not read " << path;
-  expectSame(pc, viaPcl);
+  ASSERT_EQ(pclLoad(path, viaPcl), 0) << "PCL could not read " << path;
+  expectSame(pc, viaPcl);  // ascii too: the writer keeps 9 significant digits
   expectSame(pc, load(path));
 }
 
 TEST_P(CloudFileFormats, PclFilesLoad) {
-  auto [ext, binary] = GetParam();
+  auto [ext, data] = GetParam();
   TempDir dir;
   PointCloud pc = randomCloud(777, 5);
   std::string path = dir.file(std::string("pcl") + ext);
-  int rc = std::string(ext) == ".pcd" ? pcl::io::savePCDFile(path, pc, binary) : pcl::io::savePLYFile(path, pc, binary);
-  ASSERT_EQ(rc, 0);
+  ASSERT_EQ(pclSave(pc, path, data), 0);
   PointCloud got = load(path);
-  if (!binary && std::string(ext) == ".pcd") {
-    // PCL's ascii PCD writer prints 8 significant digits: compare to what PCL reads back.
-    PointCloud ref;
-    ASSERT_EQ(pcl::io::loadPCDFile(path, ref), 0);
-    expectSame(ref, got);
+  PointCloud ref;
+  ASSERT_EQ(pclLoad(path, ref), 0);
+  expectSame(ref, got);
+  if (data == CloudData::Ascii) {
+    // PCL's ascii writers print 8 significant digits.
+    ASSERT_EQ(got.size(), pc.size());
     for (std::size_t i = 0; i < pc.size(); ++i) ASSERT_NEAR(got[i].x, pc[i].x, 1e-6);
-  } else if (!binary) {
-    PointCloud ref;
-    ASSERT_EQ(pcl::io::loadPLYFile(path, ref), 0);
-    expectSame(ref, got);
   } else {
     expectSame(pc, got);
   }
 }
 
+std::string formName(const ::testing::TestParamInfo<Form>& info) {
+  static const char* const kData[] = {"Ascii", "Binary", "BinaryCompressed"};
+  return std::string(info.param.ext + 1) + kData[static_cast<int>(info.param.data)];
+}
+
 INSTANTIATE_TEST_SUITE_P(PointCloud, CloudFileFormats,
-                         ::testing::Values(std::make_tuple(".pcd", true), std::make_tuple(".pcd", false),
-                                           std::make_tuple(".ply", true), std::make_tuple(".ply", false)),
-                         [](const ::testing::TestParamInfo<std::tuple<const char*, bool>>& p) {
-                           return std::string(std::get<0>(p.param) + 1) + (std::get<1>(p.param) ? "Binary" : "Ascii");
-                         });
+                         ::testing::Values(Form{".pcd", CloudData::Binary}, Form{".pcd", CloudData::Ascii},
+                                           Form{".pcd", CloudData::BinaryCompressed}, Form{".ply", CloudData::Binary},
+                                           Form{".ply", CloudData::Ascii}),
+                         formName);
 
 TEST(CloudFiles, XyzOnlyPcdFromPclLoadsWhite) {
   TempDir dir;
@@ -219,16 +180,16 @@ TEST(CloudFiles, MissingAndMalformedFilesNameFileAndLine) {
   EXPECT_TRUE(contains(e, cut) && contains(e, "of 100 points")) << e;
 
   std::string compressed = dir.write("c.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nPOINTS 1\nDATA binary_compressed\n");
-  e = loadError(compressed);
-  EXPECT_TRUE(contains(e, "binary_compressed")) << e;
+  e = loadError(compressed);  // read now, but this one has no data
+  EXPECT_TRUE(contains(e, compressed) && contains(e, "binary_compressed data ends")) << e;
 
   std::string notPly = dir.write("x.ply", "PLY\nformat ascii 1.0\n");
   e = loadError(notPly);
   EXPECT_TRUE(contains(e, "line 1") && contains(e, "'ply'")) << e;
 
   std::string bigEndian = dir.write("be.ply", "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nend_header\n");
-  e = loadError(bigEndian);
-  EXPECT_TRUE(contains(e, "line 2") && contains(e, "big_endian")) << e;
+  e = loadError(bigEndian);  // big endian is read now, but this vertex has no y
+  EXPECT_TRUE(contains(e, bigEndian) && contains(e, "no property y")) << e;
 
   std::string plyBadValue = dir.write(
       "v.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
