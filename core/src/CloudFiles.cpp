@@ -27,7 +27,9 @@ namespace {
 // Enough significant digits for a float to read back as the same float.
 constexpr int kFloatDigits = 9;
 
-PointCloud readWithPcl(const std::string& path, bool pcd) {
+// `pcd` tells the reader; `compressed` that the PCD data is binary_compressed, whose only
+// failure that the checks cannot foresee is damaged LZF data.
+PointCloud readWithPcl(const std::string& path, bool pcd, bool compressed) {
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
@@ -41,6 +43,8 @@ PointCloud readWithPcl(const std::string& path, bool pcd) {
   } catch (const std::exception& e) {
     throw Error(path + ": PCL could not read the file: " + e.what());
   }
+  if (rc < 0 && compressed)
+    throw Error(path + ": the binary_compressed data is damaged: it does not unpack to what its sizes announce");
   if (rc < 0) throw Error(path + ": PCL's " + (pcd ? "PCD" : "PLY") + " reader could not read the file");
   PointCloud cloud = cloud::cloudFromBlob(blob, path);
   cloud.sensor_origin_ = origin;
@@ -79,11 +83,12 @@ PointCloud readCloudFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": cannot open the file (does it exist?)");
   cloud::QuietPclConsole quiet;
   if (ext == ".pcd") {
-    if (cloud::checkPcdFile(path).points == 0) return PointCloud();  // PCL's binary readers need data
-    return readWithPcl(path, true);
+    const cloud::PcdHeader header = cloud::checkPcdFile(path);
+    if (header.points == 0) return PointCloud();  // PCL's binary readers need data
+    return readWithPcl(path, true, header.data == "binary_compressed");
   }
   cloud::checkPlyFile(path);
-  return readWithPcl(path, false);
+  return readWithPcl(path, false, false);
 }
 
 void writeCloudFile(const PointCloud& cloud, const std::string& path, CloudData data) {

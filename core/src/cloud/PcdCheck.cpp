@@ -1,7 +1,6 @@
 #include "PcdCheck.h"
 
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <vector>

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <fstream>
 #include <vector>
 
@@ -23,7 +22,6 @@ struct Scalar {
 
 struct Property {
   std::string name;
-  std::string typeName;
   Scalar type;
   bool list = false;
   Scalar countType;
@@ -141,11 +139,9 @@ class PlyChecker {
       p.list = true;
       if (!scalarType(t[2], p.countType) || !p.countType.integer) throw fail("unknown list count type '" + t[2] + "'");
       if (!scalarType(t[3], p.type)) throw fail("unknown property type '" + t[3] + "'");
-      p.typeName = t[3];
       p.name = t[4];
     } else if (t.size() == 3) {
       if (!scalarType(t[1], p.type)) throw fail("unknown property type '" + t[1] + "'");
-      p.typeName = t[1];
       p.name = t[2];
     } else {
       throw fail("'property' needs a type and a name");

@@ -6,6 +6,7 @@
 #include <pcl/io/ply_io.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -109,15 +110,20 @@ TEST(CloudFiles, OrganizedCloudWithNaNKeepsShape) {
   pc.height = 3;
   pc[5].x = pc[5].y = pc[5].z = std::numeric_limits<float>::quiet_NaN();
   pc.is_dense = false;
-  for (bool binary : {true, false}) {
-    std::string path = dir.file(binary ? "o.pcd" : "oa.pcd");
-    save(pc, path, binary);
+  for (Form f : {Form{".pcd", CloudData::Binary}, Form{".pcd", CloudData::Ascii}, Form{".pcd", CloudData::BinaryCompressed},
+                 Form{".ply", CloudData::Binary}, Form{".ply", CloudData::Ascii}}) {
+    std::string path = dir.file(std::string("o") + std::to_string(static_cast<int>(f.data)) + f.ext);
+    SCOPED_TRACE(path);
+    save(pc, path, f.data != CloudData::Ascii, f.data == CloudData::BinaryCompressed);
     PointCloud ref;
-    ASSERT_EQ(pcl::io::loadPCDFile(path, ref), 0);
+    ASSERT_EQ(pclLoad(path, ref), 0);
     PointCloud got = load(path);
     EXPECT_EQ(got.width, 4u);
     EXPECT_EQ(got.height, 3u);
     EXPECT_EQ(ref.width, 4u);
+    EXPECT_EQ(ref.height, 3u);
+    ASSERT_EQ(got.size(), 12u);
+    ASSERT_EQ(ref.size(), 12u);
     EXPECT_TRUE(std::isnan(got[5].x));
     EXPECT_TRUE(std::isnan(ref[5].x));
     EXPECT_FALSE(got.is_dense);
@@ -234,6 +240,32 @@ TEST(CloudFiles, SavingAnEmptyCloudFails) {
   EXPECT_TRUE(contains(bad.error(), ".pcd or .ply")) << bad.error();
 }
 
+TEST(CloudFiles, SaveCloudRefusesWhatCannotBeWritten) {
+  TempDir dir;
+  auto error = [&](const std::string& path, bool binary, bool compressed) {
+    Harness h("PointCloud/SaveCloud");
+    h.set("path", path).set("binary", binary).set("compressed", compressed).input("cloud", randomCloud(3, 1));
+    EXPECT_FALSE(h.run()) << path;
+    return h.error();
+  };
+  std::string ply = dir.file("c.ply");
+  std::string e = error(ply, true, true);
+  EXPECT_TRUE(contains(e, ply) && contains(e, "PLY has no compressed form")) << e;
+  e = error(dir.file("c.pcd"), false, true);
+  EXPECT_TRUE(contains(e, "'compressed' needs 'binary'")) << e;
+  // A folder where the file should be: PCL cannot open it, for any form.
+  std::filesystem::create_directories(dir.file("taken.pcd"));
+  std::filesystem::create_directories(dir.file("taken.ply"));
+  for (const char* name : {"taken.pcd", "taken.ply"})
+    for (bool binary : {true, false}) {
+      std::string path = dir.file(name);
+      e = error(path, binary, false);
+      EXPECT_TRUE(contains(e, path) && contains(e, "cannot write the file")) << e;
+    }
+  e = error(dir.file("taken.pcd"), true, true);
+  EXPECT_TRUE(contains(e, "cannot write the file")) << e;
+}
+
 TEST(CloudFiles, CloudsSavedByInetRunLoad) {
   // inet-run --save writes clouds with its own writer (core/tools/ValueWriter.cpp).
   TempDir dir;
@@ -246,4 +278,23 @@ TEST(CloudFiles, CloudsSavedByInetRunLoad) {
   ASSERT_GT(ref.size(), 1000u);
   expectSame(ref, load(pcd));
   expectSame(ref, load(ply));
+}
+
+TEST(CloudFiles, BinaryCompressedAtLzfsBestRatioLoads) {
+  // Equal points compress as well as LZF can (about 88:1): the size checks must let them in.
+  TempDir dir;
+  PointCloud pc;
+  pcl::PointXYZRGB p;
+  p.x = 0.5f;
+  p.y = -1.f;
+  p.z = 2.f;
+  p.r = 10;
+  p.g = 20;
+  p.b = 30;
+  pc.resize(200000, p);
+  std::string path = dir.file("same.pcd");
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(path, pc), 0);
+  auto bytes = std::filesystem::file_size(path);
+  EXPECT_LT(bytes, pc.size() * 16 / 50) << "the file should be highly compressed";
+  expectSame(pc, load(path));
 }

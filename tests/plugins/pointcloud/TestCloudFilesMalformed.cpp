@@ -7,9 +7,12 @@
 #include <pcl/io/ply_io.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iterator>
+#include <random>
+#include <vector>
 
 #include "CloudFileHelpers.h"
 
@@ -85,6 +88,10 @@ TEST(CloudFilesMalformed, BinaryCompressedSizesThatLie) {
   std::uint32_t huge = 0xfffffff0u;
   std::memcpy(&big[data + 4], &huge, 4);  // the unpacked size
   expectRefused(dir.write("unpacked.pcd", big), "unpacks to 4294967280 bytes");
+  // Sizes right, compressed bytes damaged: PCL's LZF decoder finds it.
+  std::string damaged = bytes;
+  for (std::size_t i = data + 8; i < damaged.size(); i += 7) damaged[i] = static_cast<char>(0xe0);
+  expectRefused(dir.write("damaged.pcd", damaged), "the binary_compressed data is damaged");
   // POINTS and WIDTH raised to match a forged unpacked size: more than LZF can make of the data.
   std::string lie = replaced(replaced(bytes, "WIDTH 500\n", "WIDTH 250000000\n"), "POINTS 500\n", "POINTS 250000000\n");
   std::size_t at = lie.find("DATA binary_compressed\n") + 23;
@@ -174,4 +181,73 @@ TEST(CloudFilesMalformed, LayoutsPclWouldMisread) {
                 "line 4: VIEWPOINT needs 7 numbers");
   expectRefused(dir.write("nopoints.pcd", std::string(kXyzHeader) + "WIDTH 1\nDATA ascii\n1 2 3\n"),
                 "the header has no POINTS");
+}
+
+TEST(CloudFilesMalformed, RandomlyDamagedFilesLoadOrFailCleanly) {
+  // Files of every form with bytes changed, lines dropped or the end cut, 150 of each from a
+  // fixed seed: each one loads or fails with an Error that names it; none may crash, hang or
+  // allocate without bound.
+  TempDir dir;
+  PointCloud pc = randomCloud(40, 31);
+  pc.width = 8;
+  pc.height = 5;
+  std::vector<std::string> originals;
+  for (const char* name : {"a.pcd", "b.pcd", "c.pcd", "a.ply", "b.ply"}) {
+    std::string path = dir.file(name);
+    std::string n = name;
+    int rc = n == "a.pcd"   ? pcl::io::savePCDFileASCII(path, pc)
+             : n == "b.pcd" ? pcl::io::savePCDFileBinary(path, pc)
+             : n == "c.pcd" ? pcl::io::savePCDFileBinaryCompressed(path, pc)
+                            : pcl::io::savePLYFile(path, pc, n == "b.ply");
+    ASSERT_EQ(rc, 0);
+    originals.push_back(path);
+  }
+  std::mt19937 g(7);
+  int loaded = 0, refused = 0;
+  long before = peakKiB();
+  for (const auto& original : originals) {
+    const std::string bytes = readAll(original);
+    const std::size_t header = bytes.find(original.ends_with(".ply") ? "end_header\n" : "DATA ") + 12;
+    for (int k = 0; k < 150; ++k) {
+      std::string damaged = bytes;
+      std::uniform_int_distribution<int> kind(0, 3);
+      switch (kind(g)) {
+        case 0:  // a few bytes of the header replaced by digits, letters or blanks
+          for (int j = 0; j < 3; ++j) {
+            std::uniform_int_distribution<std::size_t> at(0, std::min(header, damaged.size()) - 1);
+            static const char kChars[] = "0123456789 9xF-\n.";
+            damaged[at(g)] = kChars[std::uniform_int_distribution<int>(0, sizeof kChars - 2)(g)];
+          }
+          break;
+        case 1:  // any bytes changed
+          for (int j = 0; j < 8; ++j)
+            damaged[std::uniform_int_distribution<std::size_t>(0, damaged.size() - 1)(g)] =
+                static_cast<char>(std::uniform_int_distribution<int>(0, 255)(g));
+          break;
+        case 2:  // cut anywhere
+          damaged.resize(std::uniform_int_distribution<std::size_t>(0, damaged.size() - 1)(g));
+          break;
+        default: {  // a line dropped
+          std::size_t at = std::uniform_int_distribution<std::size_t>(0, damaged.size() - 1)(g);
+          std::size_t start = damaged.rfind('\n', at);
+          std::size_t end = damaged.find('\n', at);
+          start = start == std::string::npos ? 0 : start + 1;
+          if (end != std::string::npos) damaged.erase(start, end + 1 - start);
+        }
+      }
+      std::string path = dir.write("damaged" + std::to_string(k) + original.substr(original.size() - 4), damaged);
+      Harness h("PointCloud/LoadCloud");
+      h.set("path", path);
+      if (h.run()) {
+        ++loaded;
+        EXPECT_LE(h.out<PointCloud>("cloud").size(), 40u) << path;
+      } else {
+        ++refused;
+        EXPECT_TRUE(contains(h.error(), path)) << h.error();
+      }
+    }
+  }
+  EXPECT_GT(refused, 100);
+  EXPECT_GT(loaded, 20);
+  EXPECT_LT(peakKiB() - before, 200 * 1024);
 }
