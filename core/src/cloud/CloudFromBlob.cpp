@@ -67,11 +67,18 @@ class Converter {
     cloud.resize(n);
     cloud.width = blob_.width;
     cloud.height = blob_.height;
+    const bool floats = std::all_of(xyz, xyz + 3, [](const Field* f) { return f->datatype == Field::FLOAT32; });
     for (std::uint64_t i = 0; i < n; ++i) {
       auto& p = cloud.points[i];
-      p.x = static_cast<float>(value(i, *xyz[0]));
-      p.y = static_cast<float>(value(i, *xyz[1]));
-      p.z = static_cast<float>(value(i, *xyz[2]));
+      if (floats) {  // the common case, without the per-value type switch
+        std::memcpy(&p.x, at(i, *xyz[0]), 4);
+        std::memcpy(&p.y, at(i, *xyz[1]), 4);
+        std::memcpy(&p.z, at(i, *xyz[2]), 4);
+      } else {
+        p.x = static_cast<float>(value(i, *xyz[0]));
+        p.y = static_cast<float>(value(i, *xyz[1]));
+        p.z = static_cast<float>(value(i, *xyz[2]));
+      }
       p.rgba = 0xffffffffu;
     }
     colour(cloud);

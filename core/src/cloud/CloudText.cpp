@@ -19,7 +19,7 @@ std::vector<std::string> splitWords(const std::string& line) {
   return words;
 }
 
-bool isNumber(const std::string& s) {
+bool isNumber(std::string_view s) {
   const char* b = s.data();
   const char* e = b + s.size();
   if (b != e && *b == '+') ++b;

@@ -212,15 +212,31 @@ class PcdChecker {
                     " points (line " + std::to_string(line_ + 1) + ")");
       ++line_;
       if (line.empty()) continue;  // PCL skips empty lines; a line of blanks is a point to it
-      auto t = splitWords(line);
-      if (t.size() != values_)
-        throw fail("expected " + std::to_string(values_) + " values, got " + std::to_string(t.size()));
-      std::size_t k = 0;
-      for (const auto& f : fields_)
-        for (std::uint64_t c = 0; c < f.count; ++c, ++k)
-          if (!isNumber(t[k])) throw fail("'" + t[k] + "' in field '" + f.name + "' is not a number");
+      checkAsciiLine(line);
       ++i;
     }
+  }
+
+  // One line of ascii data: as many numbers as the fields have values. Reads the words in
+  // place (no copies): this runs once per point.
+  void checkAsciiLine(const std::string& line) const {
+    std::size_t pos = 0, k = 0;
+    auto field = fields_.begin();
+    std::uint64_t inField = 0;
+    for (;;) {
+      pos = line.find_first_not_of(" \t\r", pos);
+      if (pos == std::string::npos) break;
+      std::size_t end = line.find_first_of(" \t\r", pos);
+      if (end == std::string::npos) end = line.size();
+      if (k < values_) {
+        std::string_view word(line.data() + pos, end - pos);
+        if (!isNumber(word)) throw fail("'" + std::string(word) + "' in field '" + field->name + "' is not a number");
+        if (++inField == field->count) ++field, inField = 0;
+      }
+      ++k;
+      pos = end;
+    }
+    if (k != values_) throw fail("expected " + std::to_string(values_) + " values, got " + std::to_string(k));
   }
 
   std::string file_;
