@@ -19,9 +19,11 @@ enum class CloudData {
 
 /// Reads a PCD (DATA ascii, binary or binary_compressed) or PLY (ascii, binary_little_endian or
 /// binary_big_endian) file, chosen by the extension, whatever fields it has besides x y z.
-/// Colour comes from rgb/rgba, else from red/green/blue, else from intensity (as gray), else
-/// the points are white; see cloud::cloudFromBlob() for the exact rules. Organized clouds keep
-/// their width and height; the PCD viewpoint becomes the sensor origin and orientation.
+/// Colour comes from a packed rgb/rgba field, else from red/green/blue (integers clamped to
+/// 0..255, floats taken as 0..1), else from intensity as gray (0..255 clamped; 16-bit unsigned
+/// scaled from 0..65535; floats that all lie in 0..1 scaled by 255), else the points are white.
+/// Other fields (normals, curvature, ...) are dropped. Organized clouds keep their width and
+/// height; the PCD viewpoint becomes the sensor origin and orientation.
 /// Throws Error naming the file and the line or field that is wrong.
 ///
 ///     inet::PointCloud c = inet::readCloudFile("scans/table.pcd");
