@@ -1,125 +1,87 @@
-// The plug-in's own PCD and PLY code (PointCloud/LoadCloud, PointCloud/SaveCloud) against PCL's
-// io module: files written by one are read by the other, in ascii and binary, point for point.
+// PointCloud/LoadCloud and PointCloud/SaveCloud against PCL's io module called directly: files
+// written by one are read by the other, in every data form, point for point.
 
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <random>
+#include <iterator>
 
-#include "BlockHarness.h"
-#include "CloudCommon.h"
-#include "TestUtil.h"
+#include "CloudFileHelpers.h"
 
 using namespace inet;
 using namespace inet::test;
 
-namespace {
+// One way of storing the points: the extension and the DATA form.
+struct Form {
+  const char* ext;
+  CloudData data;
+};
 
-PointCloud randomCloud(std::size_t n, unsigned seed) {
-  std::mt19937 g(seed);
-  std::uniform_real_distribution<float> u(-2.f, 2.f);
-  std::uniform_int_distribution<int> c(0, 255);
-  PointCloud pc;
-  for (std::size_t i = 0; i < n; ++i) {
-    pcl::PointXYZRGB p;
-    p.x = u(g);
-    p.y = u(g);
-    p.z = u(g) * 1e-3f + 1.f;
-    p.r = static_cast<std::uint8_t>(c(g));
-    p.g = static_cast<std::uint8_t>(c(g));
-    p.b = static_cast<std::uint8_t>(c(g));
-    pc.push_back(p);
-  }
-  return pc;
+int pclSave(const PointCloud& pc, const std::string& path, CloudData data) {
+  if (std::string(path).ends_with(".ply")) return pcl::io::savePLYFile(path, pc, data != CloudData::Ascii);
+  if (data == CloudData::Ascii) return pcl::io::savePCDFileASCII(path, pc);
+  if (data == CloudData::Binary) return pcl::io::savePCDFileBinary(path, pc);
+  return pcl::io::savePCDFileBinaryCompressed(path, pc);
 }
 
-void expectSame(const PointCloud& a, const PointCloud& b, bool colour = true) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].x, b[i].x) << "point " << i;
-    ASSERT_EQ(a[i].y, b[i].y) << "point " << i;
-    ASSERT_EQ(a[i].z, b[i].z) << "point " << i;
-    if (colour) {
-      ASSERT_EQ(int(a[i].r), int(b[i].r)) << "point " << i;
-      ASSERT_EQ(int(a[i].g), int(b[i].g)) << "point " << i;
-      ASSERT_EQ(int(a[i].b), int(b[i].b)) << "point " << i;
-    }
-  }
+int pclLoad(const std::string& path, PointCloud& pc) {
+  return path.ends_with(".ply") ? pcl::io::loadPLYFile(path, pc) : pcl::io::loadPCDFile(path, pc);
 }
 
-void save(const PointCloud& pc, const std::string& path, bool binary) {
-  Harness h("PointCloud/SaveCloud");
-  h.set("path", path).set("binary", binary).input("cloud", pc);
-  ASSERT_TRUE(h.run()) << h.error();
-  EXPECT_EQ(h.out<std::string>("path"), path);
-}
-
-PointCloud load(const std::string& path) {
-  Harness h("PointCloud/LoadCloud");
-  h.set("path", path);
-  EXPECT_TRUE(h.run()) << h.error();
-  if (!h.output("cloud")) return {};
-  EXPECT_EQ(h.number("points"), static_cast<double>(h.out<PointCloud>("cloud").size()));
-  return h.out<PointCloud>("cloud");
-}
-
-std::string loadError(const std::string& path) {
-  Harness h("PointCloud/LoadCloud");
-  h.set("path", path);
-  EXPECT_FALSE(h.run());
-  return h.error();
-}
-
-}  // namespace
-
-class CloudFileFormats : public ::testing::TestWithParam<std::tuple<const char*, bool>> {};
+class CloudFileFormats : public ::testing::TestWithParam<Form> {};
 
 TEST_P(CloudFileFormats, SavedFilesLoadInPclAndBack) {
-  auto [ext, binary] = GetParam();
+  auto [ext, data] = GetParam();
   TempDir dir;
   PointCloud pc = randomCloud(1000, 3);
   std::string path = dir.file(std::string("cloud") + ext);
-  save(pc, path, binary);
+  save(pc, path, data != CloudData::Ascii, data == CloudData::BinaryCompressed);
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  if (std::string(ext) == ".pcd") {
+    const char* form[] = {"DATA ascii\n", "DATA binary\n", "DATA binary_compressed\n"};
+    EXPECT_TRUE(contains(text, form[static_cast<int>(data)])) << text.substr(0, 300);
+  }
 
   PointCloud viaPcl;
-  int rc = std::string(ext) == ".pcd" ? pcl::io::loadPCDFile(path, viaPcl) : pcl::io::loadPLYFile(path, viaPcl);
-  ASSERT_EQ(rc, 0) << "PCL could not read " << path;
-  expectSame(pc, viaPcl);
+  ASSERT_EQ(pclLoad(path, viaPcl), 0) << "PCL could not read " << path;
+  expectSame(pc, viaPcl);  // ascii too: the writer keeps 9 significant digits
   expectSame(pc, load(path));
 }
 
 TEST_P(CloudFileFormats, PclFilesLoad) {
-  auto [ext, binary] = GetParam();
+  auto [ext, data] = GetParam();
   TempDir dir;
   PointCloud pc = randomCloud(777, 5);
   std::string path = dir.file(std::string("pcl") + ext);
-  int rc = std::string(ext) == ".pcd" ? pcl::io::savePCDFile(path, pc, binary) : pcl::io::savePLYFile(path, pc, binary);
-  ASSERT_EQ(rc, 0);
+  ASSERT_EQ(pclSave(pc, path, data), 0);
   PointCloud got = load(path);
-  if (!binary && std::string(ext) == ".pcd") {
-    // PCL's ascii PCD writer prints 8 significant digits: compare to what PCL reads back.
-    PointCloud ref;
-    ASSERT_EQ(pcl::io::loadPCDFile(path, ref), 0);
-    expectSame(ref, got);
+  PointCloud ref;
+  ASSERT_EQ(pclLoad(path, ref), 0);
+  expectSame(ref, got);
+  if (data == CloudData::Ascii) {
+    // PCL's ascii writers print 8 significant digits.
+    ASSERT_EQ(got.size(), pc.size());
     for (std::size_t i = 0; i < pc.size(); ++i) ASSERT_NEAR(got[i].x, pc[i].x, 1e-6);
-  } else if (!binary) {
-    PointCloud ref;
-    ASSERT_EQ(pcl::io::loadPLYFile(path, ref), 0);
-    expectSame(ref, got);
   } else {
     expectSame(pc, got);
   }
 }
 
+std::string formName(const ::testing::TestParamInfo<Form>& info) {
+  static const char* const kData[] = {"Ascii", "Binary", "BinaryCompressed"};
+  return std::string(info.param.ext + 1) + kData[static_cast<int>(info.param.data)];
+}
+
 INSTANTIATE_TEST_SUITE_P(PointCloud, CloudFileFormats,
-                         ::testing::Values(std::make_tuple(".pcd", true), std::make_tuple(".pcd", false),
-                                           std::make_tuple(".ply", true), std::make_tuple(".ply", false)),
-                         [](const ::testing::TestParamInfo<std::tuple<const char*, bool>>& p) {
-                           return std::string(std::get<0>(p.param) + 1) + (std::get<1>(p.param) ? "Binary" : "Ascii");
-                         });
+                         ::testing::Values(Form{".pcd", CloudData::Binary}, Form{".pcd", CloudData::Ascii},
+                                           Form{".pcd", CloudData::BinaryCompressed}, Form{".ply", CloudData::Binary},
+                                           Form{".ply", CloudData::Ascii}),
+                         formName);
 
 TEST(CloudFiles, XyzOnlyPcdFromPclLoadsWhite) {
   TempDir dir;
@@ -148,15 +110,20 @@ TEST(CloudFiles, OrganizedCloudWithNaNKeepsShape) {
   pc.height = 3;
   pc[5].x = pc[5].y = pc[5].z = std::numeric_limits<float>::quiet_NaN();
   pc.is_dense = false;
-  for (bool binary : {true, false}) {
-    std::string path = dir.file(binary ? "o.pcd" : "oa.pcd");
-    save(pc, path, binary);
+  for (Form f : {Form{".pcd", CloudData::Binary}, Form{".pcd", CloudData::Ascii}, Form{".pcd", CloudData::BinaryCompressed},
+                 Form{".ply", CloudData::Binary}, Form{".ply", CloudData::Ascii}}) {
+    std::string path = dir.file(std::string("o") + std::to_string(static_cast<int>(f.data)) + f.ext);
+    SCOPED_TRACE(path);
+    save(pc, path, f.data != CloudData::Ascii, f.data == CloudData::BinaryCompressed);
     PointCloud ref;
-    ASSERT_EQ(pcl::io::loadPCDFile(path, ref), 0);
+    ASSERT_EQ(pclLoad(path, ref), 0);
     PointCloud got = load(path);
     EXPECT_EQ(got.width, 4u);
     EXPECT_EQ(got.height, 3u);
     EXPECT_EQ(ref.width, 4u);
+    EXPECT_EQ(ref.height, 3u);
+    ASSERT_EQ(got.size(), 12u);
+    ASSERT_EQ(ref.size(), 12u);
     EXPECT_TRUE(std::isnan(got[5].x));
     EXPECT_TRUE(std::isnan(ref[5].x));
     EXPECT_FALSE(got.is_dense);
@@ -219,16 +186,16 @@ TEST(CloudFiles, MissingAndMalformedFilesNameFileAndLine) {
   EXPECT_TRUE(contains(e, cut) && contains(e, "of 100 points")) << e;
 
   std::string compressed = dir.write("c.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nPOINTS 1\nDATA binary_compressed\n");
-  e = loadError(compressed);
-  EXPECT_TRUE(contains(e, "binary_compressed")) << e;
+  e = loadError(compressed);  // read now, but this one has no data
+  EXPECT_TRUE(contains(e, compressed) && contains(e, "binary_compressed data ends")) << e;
 
   std::string notPly = dir.write("x.ply", "PLY\nformat ascii 1.0\n");
   e = loadError(notPly);
   EXPECT_TRUE(contains(e, "line 1") && contains(e, "'ply'")) << e;
 
   std::string bigEndian = dir.write("be.ply", "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nend_header\n");
-  e = loadError(bigEndian);
-  EXPECT_TRUE(contains(e, "line 2") && contains(e, "big_endian")) << e;
+  e = loadError(bigEndian);  // big endian is read now, but this vertex has no y
+  EXPECT_TRUE(contains(e, bigEndian) && contains(e, "no property y")) << e;
 
   std::string plyBadValue = dir.write(
       "v.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
@@ -273,6 +240,32 @@ TEST(CloudFiles, SavingAnEmptyCloudFails) {
   EXPECT_TRUE(contains(bad.error(), ".pcd or .ply")) << bad.error();
 }
 
+TEST(CloudFiles, SaveCloudRefusesWhatCannotBeWritten) {
+  TempDir dir;
+  auto error = [&](const std::string& path, bool binary, bool compressed) {
+    Harness h("PointCloud/SaveCloud");
+    h.set("path", path).set("binary", binary).set("compressed", compressed).input("cloud", randomCloud(3, 1));
+    EXPECT_FALSE(h.run()) << path;
+    return h.error();
+  };
+  std::string ply = dir.file("c.ply");
+  std::string e = error(ply, true, true);
+  EXPECT_TRUE(contains(e, ply) && contains(e, "PLY has no compressed form")) << e;
+  e = error(dir.file("c.pcd"), false, true);
+  EXPECT_TRUE(contains(e, "'compressed' needs 'binary'")) << e;
+  // A folder where the file should be: PCL cannot open it, for any form.
+  std::filesystem::create_directories(dir.file("taken.pcd"));
+  std::filesystem::create_directories(dir.file("taken.ply"));
+  for (const char* name : {"taken.pcd", "taken.ply"})
+    for (bool binary : {true, false}) {
+      std::string path = dir.file(name);
+      e = error(path, binary, false);
+      EXPECT_TRUE(contains(e, path) && contains(e, "cannot write the file")) << e;
+    }
+  e = error(dir.file("taken.pcd"), true, true);
+  EXPECT_TRUE(contains(e, "cannot write the file")) << e;
+}
+
 TEST(CloudFiles, CloudsSavedByInetRunLoad) {
   // inet-run --save writes clouds with its own writer (core/tools/ValueWriter.cpp).
   TempDir dir;
@@ -285,4 +278,23 @@ TEST(CloudFiles, CloudsSavedByInetRunLoad) {
   ASSERT_GT(ref.size(), 1000u);
   expectSame(ref, load(pcd));
   expectSame(ref, load(ply));
+}
+
+TEST(CloudFiles, BinaryCompressedAtLzfsBestRatioLoads) {
+  // Equal points compress as well as LZF can (about 88:1): the size checks must let them in.
+  TempDir dir;
+  PointCloud pc;
+  pcl::PointXYZRGB p;
+  p.x = 0.5f;
+  p.y = -1.f;
+  p.z = 2.f;
+  p.r = 10;
+  p.g = 20;
+  p.b = 30;
+  pc.resize(200000, p);
+  std::string path = dir.file("same.pcd");
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(path, pc), 0);
+  auto bytes = std::filesystem::file_size(path);
+  EXPECT_LT(bytes, pc.size() * 16 / 50) << "the file should be highly compressed";
+  expectSame(pc, load(path));
 }
