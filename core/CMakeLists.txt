@@ -8,6 +8,12 @@ add_library(LogicNet SHARED
   src/Events.cpp
   src/Executor.cpp
   src/FeedbackController.cpp
+  src/feedback/BisectStrategy.cpp
+  src/feedback/FeedbackStrategy.cpp
+  src/feedback/FeedbackStrategyRegistry.cpp
+  src/feedback/GoldenStrategy.cpp
+  src/feedback/NelderMeadStrategy.cpp
+  src/feedback/SweepStrategy.cpp
   src/Memory.cpp
   src/Net.cpp
   src/NetFile.cpp

@@ -18,6 +18,8 @@
 #include <optional>
 #include <set>
 
+#include "logicnet/FeedbackStrategyRegistry.h"
+
 namespace inet::designer {
 
 PropertyWidget::PropertyWidget(QWidget* parent) : QWidget(parent) {
@@ -201,6 +203,25 @@ QDoubleSpinBox* numberBox(double lo, double hi, double value, const QString& nam
   s->setToolTip(tip);
   return s;
 }
+
+// A rule that now drives more parameters than its strategy can takes the first registered
+// strategy that can (nelder-mead among the built-ins), preferring one that supports its
+// objective; an objective the strategy does not support becomes minimize.
+void fitStrategy(FeedbackRule& r) {
+  const auto& registry = FeedbackStrategyRegistry::global();
+  auto strategy = registry.find(r.strategy);
+  if (!strategy || strategy->maxParameters() < r.params.size()) {
+    std::shared_ptr<const FeedbackStrategy> pick, fits;
+    for (const auto& s : registry.all()) {
+      if (s->maxParameters() < r.params.size()) continue;
+      if (!pick) pick = s;
+      if (!fits && s->supports(r.objective)) fits = s;
+    }
+    strategy = fits ? fits : pick;
+    if (strategy) r.strategy = strategy->name();
+  }
+  if (strategy && !strategy->supports(r.objective)) r.objective = Objective::Minimize;
+}
 }  // namespace
 
 // The block's feedback loop (docs/feedback.md): a check box makes or removes the rule; its
@@ -257,15 +278,23 @@ void PropertyWidget::addFeedbackRows(const Block& block) {
   });
   form_->addRow(tr("objective"), objective);
 
+  // Every registered strategy, a plug-in's as well; each item's tooltip is its description.
   auto* strategy = new QComboBox;
   strategy->setObjectName("feedback-strategy");
-  for (auto s : {Strategy::Sweep, Strategy::Bisect, Strategy::Golden, Strategy::NelderMead}) strategy->addItem(toString(s));
-  strategy->setCurrentText(toString(rule.strategy));
-  strategy->setToolTip(tr("sweep: every value; bisect: toward a goal, for a monotonic criterion; golden: the optimum "
-                          "of a single-peaked criterion; nelder-mead: several parameters at once"));
+  QStringList tips;
+  for (const auto& s : FeedbackStrategyRegistry::global().all()) {
+    const QString name = QString::fromStdString(s->name()), what = QString::fromStdString(s->description());
+    strategy->addItem(name);
+    strategy->setItemData(strategy->count() - 1, what, Qt::ToolTipRole);
+    tips << name + ": " + what;
+  }
+  if (strategy->findText(QString::fromStdString(rule.strategy)) < 0)  // shown as it is, not as another
+    strategy->addItem(QString::fromStdString(rule.strategy));
+  strategy->setCurrentText(QString::fromStdString(rule.strategy));
+  strategy->setToolTip(tips.join("; "));
   connect(strategy, &QComboBox::currentTextChanged, this, [rule, changed](const QString& t) {
     FeedbackRule r = rule;
-    r.strategy = strategyFromString(t.toStdString()).value_or(r.strategy);
+    r.strategy = t.toStdString();
     changed(r);
   });
   form_->addRow(tr("strategy"), strategy);
@@ -393,8 +422,7 @@ void PropertyWidget::addFeedbackRows(const Block& block) {
       FeedbackParam fp = wholeRange(*spec);
       fp.block = owner == r.block ? 0 : owner;
       r.params.push_back(fp);
-      if (r.params.size() > 1 && r.strategy != Strategy::NelderMead) r.strategy = Strategy::NelderMead;
-      if (r.strategy == Strategy::NelderMead && r.objective == Objective::None) r.objective = Objective::Minimize;
+      fitStrategy(r);
       changed(r);
     });
   };

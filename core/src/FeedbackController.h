@@ -1,25 +1,33 @@
 #pragma once
 // Internal: the decision part of Algorithm 2 for one feedback rule. It proposes parameter
-// values, is told the criterion each produced, and decides when the loop ends.
+// values, is told the criterion each produced, and decides when the loop ends. What it keeps
+// is common to every strategy (grid, values tried, bounds, history, outcome); where to look
+// next is the named strategy's search (FeedbackStrategyRegistry).
 
 #include <chrono>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "logicnet/Executor.h"
+#include "logicnet/FeedbackLoop.h"
+#include "logicnet/FeedbackSearch.h"
+#include "logicnet/FeedbackStrategy.h"
 #include "logicnet/Net.h"
 
 namespace inet {
 
-class FeedbackController {
+class FeedbackController : private FeedbackLoop {
  public:
   using Clock = std::chrono::steady_clock;
 
-  /// `current` holds the values the first pass ran with.
+  /// `current` holds the values the first pass ran with. A rule whose strategy is not
+  /// registered leaves the loop finished with outcome Failed.
   FeedbackController(const FeedbackRule& rule, std::vector<const ParamSpec*> specs, std::vector<double> current,
                      Clock::time_point start);
+  ~FeedbackController() override;
 
   /// The criterion produced by the values last proposed (the first pass's on the first call);
   /// nullopt when the evaluator produced no number.
@@ -45,25 +53,23 @@ class FeedbackController {
   std::vector<std::string> takeWarnings() { return std::move(warnings_); }
 
  private:
-  using Point = std::vector<double>;
-  double snap(std::size_t k, double x) const;
-  Point snap(const Point& x) const;
+  // FeedbackLoop: what the strategy's search reads.
+  const FeedbackRule& rule() const override { return rule_; }
+  const Point& first() const override { return first_; }
+  double snap(std::size_t k, double x) const override;
+  std::optional<double> score(const Point& x) const override;
+  std::optional<double> criterion(const Point& x) const override;
+  Point best() const override;
+  const std::vector<FeedbackStep>& history() const override { return result_.history; }
+  std::string paramName(std::size_t k) const override;
+  std::string who() const override;  // "'threshold'"
+  void warn(std::string text) override;
+
   bool inGoal(double c) const;
   bool isIgnored(double c) const;
   /// Lower is better; +inf for ignored or missing values.
-  double score(const FeedbackStep& s) const;
-  /// The score at a grid point evaluated before, or nullopt.
-  std::optional<double> cached(const Point& x) const;
-  std::optional<double> cached(double x) const { return cached(Point{x}); }
-  std::optional<double> criterionAt(double x) const;
-  std::optional<Point> propose();
-  std::optional<Point> proposeNelderMead();
+  double stepScore(const FeedbackStep& s) const;
   void finish(FeedbackOutcome outcome, Point chosen, std::string message);
-  Point best() const;
-  void warn(std::string text);
-  void checkUnimodal();
-  std::string who() const;        // "'threshold'"
-  std::string paramName(std::size_t k) const;
 
   FeedbackRule rule_;
   std::vector<const ParamSpec*> specs_;
@@ -74,27 +80,8 @@ class FeedbackController {
   int iterations_ = 0;
   bool finished_ = false;
   std::vector<std::string> warnings_;
-  bool warnedShape_ = false;
-
-  // sweep, bisection, golden section (one parameter)
-  long sweepIndex_ = 0, sweepCount_ = 0;
-  int phase_ = 0;
-  double lo_ = 0, hi_ = 0, mid_ = 0, c_ = 0, d_ = 0;
-  bool haveMid_ = false, haveC_ = false, haveD_ = false;
-  std::vector<double> grid_;
-  std::size_t gridIndex_ = 0;
-  bool gridPhase_ = false;
-
-  // Nelder-Mead over the continuous simplex; points are evaluated where they snap to the grid
-  enum class Nm { Start, Fill, Order, Reflect, Expand, Contract, Polish, Done };
-  Nm nm_ = Nm::Start;
-  std::vector<Point> simplex_;
-  std::vector<std::optional<double>> fs_;
-  Point centroid_, xr_, xe_, xc_, polish_;
-  double fr_ = 0;
-  bool inside_ = false;
-  std::size_t polishDim_ = 0;
-  int polishSign_ = 0;
+  std::shared_ptr<const FeedbackStrategy> strategy_;  // alive while the loop runs
+  std::unique_ptr<FeedbackSearch> search_;
 };
 
 }  // namespace inet

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "logicnet/FeedbackStrategyRegistry.h"
 #include "logicnet/NetFile.h"
 #include "BlockAccess.h"
 
@@ -22,24 +23,8 @@ const char* toString(Objective o) {
   return "?";
 }
 
-const char* toString(Strategy s) {
-  switch (s) {
-    case Strategy::Sweep: return "sweep";
-    case Strategy::Bisect: return "bisect";
-    case Strategy::Golden: return "golden";
-    case Strategy::NelderMead: return "nelder-mead";
-  }
-  return "?";
-}
-
 std::optional<Objective> objectiveFromString(std::string_view s) {
   for (auto o : {Objective::None, Objective::Goal, Objective::Minimize, Objective::Maximize})
-    if (s == toString(o)) return o;
-  return std::nullopt;
-}
-
-std::optional<Strategy> strategyFromString(std::string_view s) {
-  for (auto o : {Strategy::Sweep, Strategy::Bisect, Strategy::Golden, Strategy::NelderMead})
     if (s == toString(o)) return o;
   return std::nullopt;
 }
@@ -259,6 +244,8 @@ std::string Net::setFeedback(const FeedbackRule& rule) {
   }
   if (rule.maxIterations <= 0)
     return "feedback rule on '" + b->name() + "' has no iteration bound: set max-iterations to at least 1";
+  if (!FeedbackStrategyRegistry::global().find(rule.strategy))
+    return "feedback rule on '" + b->name() + "': " + FeedbackStrategyRegistry::global().unknown(rule.strategy);
   // A new rule for the block replaces its old one; the feedback link into the block stays.
   rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == rule.block; }),
                rules_.end());
@@ -511,15 +498,11 @@ std::vector<Problem> Net::validate() const {
                                   formatParam(r.goalMax)});
     if (r.objective == Objective::Goal && (!std::isfinite(r.goalMin) || !std::isfinite(r.goalMax)))
       out.push_back({r.block, pre + ": the goal range must be finite"});
-    if (r.strategy == Strategy::Bisect && (r.objective != Objective::Goal || r.params.size() != 1))
-      out.push_back({r.block, pre + ": bisection needs a goal range and exactly one parameter"});
-    if (r.strategy == Strategy::Golden &&
-        ((r.objective != Objective::Minimize && r.objective != Objective::Maximize) || r.params.size() != 1))
-      out.push_back({r.block, pre + ": golden-section search needs minimize or maximize and exactly one parameter"});
-    if (r.strategy == Strategy::Sweep && r.params.size() != 1)
-      out.push_back({r.block, pre + ": a sweep drives exactly one parameter (use nelder-mead for several)"});
-    if (r.strategy == Strategy::NelderMead && r.objective == Objective::None)
-      out.push_back({r.block, pre + ": nelder-mead needs an objective (minimize, maximize or goal)"});
+    if (auto strategy = FeedbackStrategyRegistry::global().find(r.strategy)) {
+      if (std::string why = strategy->check(r); !why.empty()) out.push_back({r.block, pre + ": " + why});
+    } else {
+      out.push_back({r.block, pre + ": " + FeedbackStrategyRegistry::global().unknown(r.strategy)});
+    }
     const Link* fl = linkInto(r.block, FeedbackInput);
     if (r.objective != Objective::None && !fl)
       out.push_back({r.block, pre + ": objective " + toString(r.objective) + " needs a feedback link into its 'feedback' input"});

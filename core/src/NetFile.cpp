@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "BlockAccess.h"
+#include "logicnet/FeedbackStrategyRegistry.h"
 
 namespace fs = std::filesystem;
 
@@ -304,9 +305,11 @@ std::unique_ptr<Net> parse(const std::string& xml, const std::string& source, co
     if (!o) rd.error(line, who + ": unknown objective '" + std::string(obj) + "' (none, goal, minimize, maximize)");
     else r.objective = *o;
     const char* st = e->Attribute("strategy");
-    auto s = strategyFromString(st ? st : "sweep");
-    if (!s) rd.error(line, who + ": unknown strategy '" + std::string(st) + "' (sweep, bisect, golden, nelder-mead)");
-    else r.strategy = *s;
+    r.strategy = st ? st : Strategy::Sweep;
+    if (!FeedbackStrategyRegistry::global().find(r.strategy)) {
+      rd.error(line, who + ": " + FeedbackStrategyRegistry::global().unknown(r.strategy));
+      r.strategy = Strategy::Sweep;  // the rest of the rule is still checked
+    }
     if (!e->Attribute("max-iterations")) {
       rd.error(line, who + " has no max-iterations: every loop needs a bound");
       continue;
@@ -536,7 +539,7 @@ std::string saveNetToString(const Net& net) {
   }
   for (const FeedbackRule& r : net.feedbackRules()) {
     o << "  <feedback block=\"" << r.block << "\" objective=\"" << toString(r.objective) << "\" strategy=\""
-      << toString(r.strategy) << "\" max-iterations=\"" << r.maxIterations << "\"";
+      << esc(r.strategy, true) << "\" max-iterations=\"" << r.maxIterations << "\"";
     if (r.timeLimit > 0) o << " time-limit=\"" << num(r.timeLimit) << "\"";
     if (r.objective == Objective::Goal) o << " goal-min=\"" << num(r.goalMin) << "\" goal-max=\"" << num(r.goalMax) << "\"";
     if (!r.ignore.empty()) {

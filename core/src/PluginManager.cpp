@@ -10,6 +10,8 @@
 #include <mutex>
 #include <set>
 
+#include "logicnet/FeedbackStrategyRegistry.h"
+
 #ifndef INET_LIBDIR
 #define INET_LIBDIR "lib"
 #endif
@@ -111,6 +113,9 @@ const PluginRecord& PluginManager::load(const std::string& path) {
   if (!plugin) return fail("does not implement inet::Plugin");
 
   registry_.setCurrentPlugin(rec.name);
+  // A plug-in may register feedback strategies too; one that throws leaves none of them.
+  FeedbackStrategyRegistry& strategies = FeedbackStrategyRegistry::global();
+  const std::vector<std::string> strategiesBefore = strategies.names();
   std::string error;
   try {
     plugin->registerBlocks(registry_);
@@ -122,6 +127,8 @@ const PluginRecord& PluginManager::load(const std::string& path) {
   registry_.setCurrentPlugin({});
   if (!error.empty()) {
     registry_.removePlugin(rec.name);
+    for (const std::string& n : strategies.names())
+      if (std::find(strategiesBefore.begin(), strategiesBefore.end(), n) == strategiesBefore.end()) strategies.remove(n);
     return fail("threw while registering its blocks: " + error);
   }
   for (const BlockInfo* i : registry_.fromPlugin(rec.name)) rec.blocks.push_back(i->type);

@@ -33,17 +33,21 @@ inline constexpr const char* FeedbackInput = "feedback";
 inline constexpr const char* HistoryOutput = "history";
 
 enum class Objective { None, Goal, Minimize, Maximize };
-/// How a feedback loop chooses the next values to try.
+/// The names of the built-in strategies, for FeedbackRule::strategy (docs/feedback.md):
 ///  - Sweep: every value of one parameter from `from` to `to` in steps of `step`.
 ///  - Bisect: halves [from, to] toward a goal range; assumes a monotonic criterion.
 ///  - Golden: golden-section search for a minimum or maximum; assumes a unimodal criterion.
 ///  - NelderMead: the downhill simplex over one or more parameters (of one or several
 ///    blocks), on the grid their steps define, inside their ranges.
-enum class Strategy { Sweep, Bisect, Golden, NelderMead };
+/// A rule may name any strategy registered in FeedbackStrategyRegistry, a plug-in's as well.
+namespace Strategy {
+inline constexpr const char* Sweep = "sweep";
+inline constexpr const char* Bisect = "bisect";
+inline constexpr const char* Golden = "golden";
+inline constexpr const char* NelderMead = "nelder-mead";
+}  // namespace Strategy
 const char* toString(Objective o);
-const char* toString(Strategy s);
 std::optional<Objective> objectiveFromString(std::string_view s);
-std::optional<Strategy> strategyFromString(std::string_view s);
 
 /// A parameter a feedback rule drives, over [from, to] in steps of `step`.
 struct FeedbackParam {
@@ -60,7 +64,7 @@ struct FeedbackRule {
   int block = 0;
   std::vector<FeedbackParam> params;
   Objective objective = Objective::None;
-  Strategy strategy = Strategy::Sweep;
+  std::string strategy = Strategy::Sweep;  ///< a name in FeedbackStrategyRegistry
   double goalMin = 0, goalMax = 0;  ///< Objective::Goal: stop once the criterion is inside
   std::vector<double> ignore;       ///< criterion values that never count (the paper ignores 0)
   int maxIterations = 0;            ///< mandatory bound on re-runs, > 0
