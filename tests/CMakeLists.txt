@@ -17,6 +17,7 @@ add_executable(inet_core_tests
   core/TestMalformed.cpp
   core/TestExecutor.cpp
   core/TestFeedback.cpp
+  core/TestFeedbackStrategies.cpp
   core/TestSubNet.cpp
   core/TestSubNetSplit.cpp
   core/TestPlugins.cpp

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "TestUtil.h"
+#include "logicnet/FeedbackStrategyRegistry.h"
 #include "logicnet/PluginManager.h"
 
 using namespace inet;
@@ -44,6 +45,7 @@ TEST(Plugins, BrokenPluginsAreReportedWithPathAndReasonAndOthersStillLoad) {
   EXPECT_FALSE(throws->loaded);
   EXPECT_EQ(throws->error, "threw while registering its blocks: the calibration table is missing");
   EXPECT_FALSE(reg.find("Broken/Half")) << "a plug-in that throws leaves no half-registered blocks";
+  EXPECT_FALSE(FeedbackStrategyRegistry::global().find("broken-half")) << "nor feedback strategies";
 
   const PluginRecord* good = find(pm, "libinet_testblocks");
   ASSERT_TRUE(good);

@@ -11,6 +11,7 @@ add_dependencies(inet_designer_feedback_gui_tests inet_testblocks)
 
 set(INET_DESIGNER_FEEDBACK_TESTS
   ruleDrivesAParameterOfAnotherBlock
+  strategyBoxListsEveryRegisteredStrategy
   onlyBlocksTheCriterionDependsOnAreOffered)
 foreach(t ${INET_DESIGNER_FEEDBACK_TESTS})
   add_test(NAME Gui.DesignerFeedback.${t}

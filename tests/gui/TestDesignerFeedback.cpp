@@ -3,6 +3,7 @@
 // minimum 7 at x1 = 3, x2 = -4 is known in closed form.
 
 #include <QApplication>
+#include <QComboBox>
 #include <QMenu>
 #include <QPushButton>
 #include <QTimer>
@@ -20,6 +21,7 @@
 #include "PropertyWidget.h"
 #include "RunController.h"
 #include "logicnet/BlockRegistry.h"
+#include "logicnet/FeedbackStrategyRegistry.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/PluginManager.h"
 
@@ -50,6 +52,39 @@ const char* kNet = R"(<?xml version="1.0" encoding="UTF-8"?>
   </feedback>
 </inet>
 )";
+
+// A strategy of the test's own (the example of docs/feedback.md): from the best point so far,
+// one grid step down and up along each parameter, until no neighbour is new.
+class Compass : public FeedbackStrategy {
+ public:
+  std::string name() const override { return "compass"; }
+  std::string description() const override { return "grid neighbours of the best point"; }
+  bool supports(Objective o) const override { return o != Objective::None; }
+  std::size_t maxParameters() const override { return 16; }
+  std::unique_ptr<FeedbackSearch> start(FeedbackLoop& loop) const override { return std::make_unique<Search>(loop); }
+
+ private:
+  struct Search : FeedbackSearch {
+    FeedbackLoop& loop;
+    explicit Search(FeedbackLoop& l) : loop(l) {}
+    std::optional<FeedbackLoop::Point> propose() override {
+      const auto& params = loop.rule().params;
+      for (std::size_t k = 0; k < 2 * params.size(); ++k) {
+        FeedbackLoop::Point x = loop.best();
+        x[k / 2] += (k % 2 ? 1 : -1) * params[k / 2].step;
+        x = loop.snap(x);
+        if (!loop.score(x)) return x;
+      }
+      return std::nullopt;
+    }
+  };
+};
+
+/// Registers Compass for the scope of a test.
+struct CompassRegistered {
+  CompassRegistered() { FeedbackStrategyRegistry::global().add(std::make_shared<Compass>()); }
+  ~CompassRegistered() { FeedbackStrategyRegistry::global().remove("compass"); }
+};
 
 }  // namespace
 
@@ -150,6 +185,51 @@ class DesignerFeedbackGui : public QObject {
     // Undo takes the driven parameter away again.
     while (w_->undoStack()->index() > undoBefore) QTest::keyClick(w_->view(), Qt::Key_Z, Qt::ControlModifier);
     QCOMPARE(w_->net()->feedback(f1)->params.size(), std::size_t{1});
+  }
+
+  // The strategy box lists the registry: a strategy registered here is offered, chosen, run
+  // and saved with no edit of the Designer.
+  void strategyBoxListsEveryRegisteredStrategy() {
+    CompassRegistered compass;
+    QVERIFY(open());
+    const int f1 = w_->net()->blockByName("f1")->id(), f2 = w_->net()->blockByName("f2")->id();
+    select(f1);
+    auto* box = editor<QComboBox>("feedback-strategy");
+    QVERIFY(box);
+    QStringList items, registered;
+    for (int i = 0; i < box->count(); ++i) items << box->itemText(i);
+    for (const std::string& n : FeedbackStrategyRegistry::global().names()) registered << QString::fromStdString(n);
+    QCOMPARE(items, registered);
+    QCOMPARE(items, (QStringList{"sweep", "bisect", "golden", "nelder-mead", "compass"}));
+    QCOMPARE(box->currentText(), QString("nelder-mead"));
+    QCOMPARE(box->itemData(items.indexOf("compass"), Qt::ToolTipRole).toString(),
+             QString("grid neighbours of the best point"));
+
+    const int undoBefore = w_->undoStack()->index();
+    box->setCurrentText("compass");
+    QTRY_COMPARE(w_->net()->feedback(f1)->strategy, std::string("compass"));
+    QCOMPARE(w_->undoStack()->index(), undoBefore + 1);  // one edit
+    QVERIFY(run());
+    const RunResult& r = w_->runner()->lastResult();
+    QVERIFY(r.status == RunStatus::Done);
+    QCOMPARE(r.feedback.size(), std::size_t{1});
+    QCOMPARE(r.feedback[0].outcome, FeedbackOutcome::Converged);
+    QCOMPARE(r.feedback[0].chosen, (std::vector<double>{3}));  // x1 = 3; f2's x stays 0
+    QCOMPARE(r.feedback[0].criterion.value_or(-1), 2.0 + 16.0 + 5.0);
+    const std::string text = saveNetToString(*w_->net());
+    QVERIFY2(text.find("strategy=\"compass\"") != std::string::npos, text.c_str());
+
+    // A second driven parameter keeps a strategy that can drive it (nelder-mead is not forced).
+    select(f1);
+    QVERIFY2(chooseDriven("f2.x"), qPrintable("f2.x is not offered: " + offered().join(", ")));
+    QTRY_COMPARE(w_->net()->feedback(f1)->params.size(), std::size_t{2});
+    QCOMPARE(w_->net()->feedback(f1)->strategy, std::string("compass"));
+    QVERIFY(run());
+    const RunResult& r2 = w_->runner()->lastResult();
+    QCOMPARE(r2.feedback.size(), std::size_t{1});
+    QCOMPARE(r2.feedback[0].chosen, (std::vector<double>{3, -4}));  // the closed-form minimum
+    QCOMPARE(r2.feedback[0].criterion.value_or(-1), 7.0);
+    QCOMPARE(w_->net()->block(f2)->param<double>("x"), -4.0);
   }
 
   void onlyBlocksTheCriterionDependsOnAreOffered() {

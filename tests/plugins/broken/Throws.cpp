@@ -1,7 +1,9 @@
-// A plug-in that registers one block, then throws: the block must not stay registered.
+// A plug-in that registers one block and one feedback strategy, then throws: neither may stay
+// registered.
 #include <QObject>
 #include <stdexcept>
 
+#include "logicnet/FeedbackStrategyRegistry.h"
 #include "logicnet/PluginManager.h"
 
 namespace {
@@ -9,6 +11,14 @@ class Half : public inet::Block {
  public:
   static inet::BlockInfo describe() { return inet::BlockInfo("Broken/Half", "Registered before the throw."); }
   void process(inet::ProcessContext&) override {}
+};
+
+class HalfStrategy : public inet::FeedbackStrategy {
+ public:
+  std::string name() const override { return "broken-half"; }
+  std::string description() const override { return "registered before the throw; never runs"; }
+  bool supports(inet::Objective) const override { return true; }
+  std::unique_ptr<inet::FeedbackSearch> start(inet::FeedbackLoop&) const override { return nullptr; }
 };
 }  // namespace
 
@@ -19,6 +29,7 @@ class ThrowsPlugin : public QObject, public inet::Plugin {
  public:
   void registerBlocks(inet::BlockRegistry& r) override {
     r.add<Half>();
+    inet::FeedbackStrategyRegistry::global().add(std::make_shared<HalfStrategy>());
     throw std::runtime_error("the calibration table is missing");
   }
 };
