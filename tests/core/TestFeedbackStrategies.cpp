@@ -65,8 +65,10 @@ class CoordinateDescent : public FeedbackStrategy {
         std::optional<double> s = loop_.score(cand);
         if (!s) return cand;  // asked again once it is evaluated, with the same candidate
         if (*s < loop_.score(centre_).value_or(kInf)) centre_ = cand, moved_ = true;
-        if (sign_ < 0) sign_ = 1;
-        else sign_ = -1, ++dim_;
+        if (sign_ < 0)
+          sign_ = 1;
+        else
+          sign_ = -1, ++dim_;
       }
     }
     void observe(const FeedbackStep& step) override {
@@ -105,8 +107,8 @@ class Compass : public inet::FeedbackStrategy {
       for (std::size_t k = 0; k < 2 * params.size(); ++k) {
         inet::FeedbackLoop::Point x = loop.best();
         x[k / 2] += (k % 2 ? 1 : -1) * params[k / 2].step;
-        x = loop.snap(x);                // on the grid, inside [from, to]
-        if (!loop.score(x)) return x;    // not tried yet: evaluate it
+        x = loop.snap(x);              // on the grid, inside [from, to]
+        if (!loop.score(x)) return x;  // not tried yet: evaluate it
       }
       return std::nullopt;  // every neighbour of the best point was tried: a grid optimum
     }
@@ -131,7 +133,8 @@ std::string twoParameterNet(const std::string& strategy, const std::string& obje
     <param name="a">12.5</param><param name="ka">-7</param><param name="b">1</param>
   </block>
   <block id="2" type="Test/Add" name="eval" x="0" y="0"/>
-  <feedback block="1" objective=")" + objective + R"(" strategy=")" + strategy + R"(" max-iterations="500">
+  <feedback block="1" objective=")" +
+         objective + R"(" strategy=")" + strategy + R"(" max-iterations="500">
     <param name="x" from="-50" to="50" step="0.5"/>
     <param name="k" from="-50" to="50" step="1" initial="30"/>
   </feedback>
@@ -224,7 +227,8 @@ TEST(FeedbackStrategies, AStrategyRegisteredByATestRunsANetThatNamesIt) {
       EXPECT_DOUBLE_EQ(std::round(s.params[0] * 2) / 2, s.params[0]);
       EXPECT_DOUBLE_EQ(std::round(s.params[1]), s.params[1]);
       ASSERT_TRUE(s.valid);
-      EXPECT_DOUBLE_EQ(s.criterion, (s.params[0] - 12.5) * (s.params[0] - 12.5) + (s.params[1] + 7) * (s.params[1] + 7) + 1);
+      EXPECT_DOUBLE_EQ(s.criterion,
+                       (s.params[0] - 12.5) * (s.params[0] - 12.5) + (s.params[1] + 7) * (s.params[1] + 7) + 1);
     }
   }
   // The file keeps the strategy's name on the way back.
@@ -263,7 +267,8 @@ TEST(FeedbackStrategies, ARegisteredStrategyChecksTheRulesThatNameIt) {
   r.objective = Objective::Minimize;
   for (int i = 0; i < 7; ++i) r.params.push_back({"x", -1, 1, 1, {}, 0});
   ASSERT_EQ(net->setFeedback(r), "");
-  EXPECT_TRUE(contains(allProblems(net->validate()), "strategy coordinate-descent drives at most 8 parameters, the rule has 9"))
+  EXPECT_TRUE(
+      contains(allProblems(net->validate()), "strategy coordinate-descent drives at most 8 parameters, the rule has 9"))
       << allProblems(net->validate());
   Executor ex(*net, {});
   EXPECT_EQ(ex.run().status, RunStatus::Invalid);
@@ -278,7 +283,8 @@ TEST(FeedbackStrategies, AnUnknownStrategyInAFileIsALoadErrorNamingFileLineAndKn
   } catch (const LoadError& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind(path + ":7: ", 0), 0u) << m;
-    EXPECT_TRUE(contains(m, "feedback on 'f': unknown strategy 'simulated-annealing' (known: sweep, bisect, golden, nelder-mead)"))
+    EXPECT_TRUE(contains(
+        m, "feedback on 'f': unknown strategy 'simulated-annealing' (known: sweep, bisect, golden, nelder-mead)"))
         << m;
   }
   // Registered, the same name loads; the known names in the message come from the registry.
@@ -330,7 +336,8 @@ TEST(FeedbackStrategies, TheRegistryRefusesBadNamesAndDuplicates) {
     std::size_t maxParameters() const override { return most; }
   };
   EXPECT_TRUE(contains(message(std::make_shared<Named>("sweep")), "feedback strategy 'sweep' is already registered"));
-  EXPECT_TRUE(contains(message(std::make_shared<Named>("two words")), "a name is 1 to 64 letters, digits, '-' and '_'"));
+  EXPECT_TRUE(
+      contains(message(std::make_shared<Named>("two words")), "a name is 1 to 64 letters, digits, '-' and '_'"));
   EXPECT_TRUE(contains(message(std::make_shared<Named>("")), "a name is 1 to 64"));
   EXPECT_TRUE(contains(message(std::make_shared<Named>("none", 0)), "drives no parameter"));
   EXPECT_TRUE(contains(message(nullptr), "null strategy"));

@@ -13,8 +13,14 @@ class BisectSearch : public FeedbackSearch {
       : loop_(loop), lo_(loop.rule().params.front().from), hi_(loop.rule().params.front().to) {}
 
   std::optional<FeedbackLoop::Point> propose() override {
-    if (phase_ == 0) { phase_ = 1; return FeedbackLoop::Point{lo_}; }
-    if (phase_ == 1) { phase_ = 2; return FeedbackLoop::Point{hi_}; }
+    if (phase_ == 0) {
+      phase_ = 1;
+      return FeedbackLoop::Point{lo_};
+    }
+    if (phase_ == 1) {
+      phase_ = 2;
+      return FeedbackLoop::Point{hi_};
+    }
     auto flo = at(lo_), fhi = at(hi_);
     if (!flo || !fhi) return std::nullopt;
     const FeedbackRule& rule = loop_.rule();
@@ -40,7 +46,10 @@ class BisectSearch : public FeedbackSearch {
                    "); bisection assumes it is: use strategy sweep or nelder-mead");
       }
       bool below = *fm < rule.goalMin;
-      if (below == increasing) lo_ = mid_; else hi_ = mid_;
+      if (below == increasing)
+        lo_ = mid_;
+      else
+        hi_ = mid_;
       haveMid_ = false;
     }
     double m = loop_.snap(0, (lo_ + hi_) / 2);

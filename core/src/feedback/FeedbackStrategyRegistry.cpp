@@ -36,8 +36,7 @@ FeedbackStrategyRegistry& FeedbackStrategyRegistry::global() {
 void FeedbackStrategyRegistry::add(std::shared_ptr<const FeedbackStrategy> strategy) {
   if (!strategy) throw Error("feedback strategy: cannot register a null strategy");
   std::string name = strategy->name();
-  if (!validName(name))
-    throw Error("feedback strategy '" + name + "': a name is 1 to 64 letters, digits, '-' and '_'");
+  if (!validName(name)) throw Error("feedback strategy '" + name + "': a name is 1 to 64 letters, digits, '-' and '_'");
   if (strategy->maxParameters() < 1) throw Error("feedback strategy '" + name + "' drives no parameter");
   std::lock_guard lock(mutex_);
   for (const Entry& e : entries_)

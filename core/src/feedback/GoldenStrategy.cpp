@@ -12,8 +12,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 class GoldenSearch : public FeedbackSearch {
  public:
-  explicit GoldenSearch(FeedbackLoop& loop)
-      : loop_(loop), p_(loop.rule().params.front()), lo_(p_.from), hi_(p_.to) {}
+  explicit GoldenSearch(FeedbackLoop& loop) : loop_(loop), p_(loop.rule().params.front()), lo_(p_.from), hi_(p_.to) {}
 
   std::optional<FeedbackLoop::Point> propose() override {
     if (!gridPhase_ && (hi_ - lo_) <= 3 * p_.step + 1e-12) startGrid();
@@ -21,8 +20,16 @@ class GoldenSearch : public FeedbackSearch {
       if (gridIndex_ < grid_.size()) return FeedbackLoop::Point{grid_[gridIndex_++]};
       return std::nullopt;
     }
-    if (!haveC_) { c_ = loop_.snap(0, hi_ - (hi_ - lo_) * kInvPhi); haveC_ = true; return FeedbackLoop::Point{c_}; }
-    if (!haveD_) { d_ = loop_.snap(0, lo_ + (hi_ - lo_) * kInvPhi); haveD_ = true; return FeedbackLoop::Point{d_}; }
+    if (!haveC_) {
+      c_ = loop_.snap(0, hi_ - (hi_ - lo_) * kInvPhi);
+      haveC_ = true;
+      return FeedbackLoop::Point{c_};
+    }
+    if (!haveD_) {
+      d_ = loop_.snap(0, lo_ + (hi_ - lo_) * kInvPhi);
+      haveD_ = true;
+      return FeedbackLoop::Point{d_};
+    }
     if (c_ >= d_) {  // snapping collapsed the bracket
       startGrid();
       return propose();
@@ -57,8 +64,8 @@ class GoldenSearch : public FeedbackSearch {
     }
     if (dir == -1) ++valleys;  // still falling at the top end
     if (valleys > 1)
-      loop_.warn("feedback on " + loop_.who() + ": the criterion is not unimodal over '" + loop_.paramName(0) +
-                 "' (" + std::to_string(valleys) + " separate " +
+      loop_.warn("feedback on " + loop_.who() + ": the criterion is not unimodal over '" + loop_.paramName(0) + "' (" +
+                 std::to_string(valleys) + " separate " +
                  (loop_.rule().objective == Objective::Maximize ? "maxima" : "minima") +
                  " among the values tried); golden-section search may miss the best value: use strategy sweep");
   }
