@@ -19,6 +19,7 @@ add_executable(inet_core_tests
   core/TestPasses.cpp
   core/TestDetached.cpp
   core/TestFeedback.cpp
+  core/TestFeedbackStrategies.cpp
   core/TestSubNet.cpp
   core/TestSubNetSplit.cpp
   core/TestPlugins.cpp
