@@ -528,6 +528,9 @@ void MainWindow::applyText(const std::string& text) {
   scene_->setNet(net_.get());
   results_->setNet(net_.get(), true);
   props_->setBlock(nullptr);
+  // No viewer goes on showing a value the restored net does not have: a block the step changed
+  // has none until it runs again ("No value yet"); one it removed has its viewer cleared.
+  if (!runner_->isRunning()) results_->refresh();
   // Live: an undo or redo is an edit like any other, and what it changed runs again.
   if (live_ && live_->isChecked() && !runner_->isContinuous()) {
     if (runner_->isRunning())

@@ -160,6 +160,8 @@ class MainWindow : public QMainWindow {
   QAction* runContinuouslyAction() const { return continuousAction_; }
   /// View > Block thumbnails, checkable (setting "thumbnails", off by default).
   QAction* thumbnailsAction() const { return thumbnailsAction_; }
+  /// The tool bar's Live check box: on, every edit re-runs what it changed at once.
+  QCheckBox* liveCheckBox() const { return live_; }
 
  public slots:
   /// Starts one pass (F5). False when it did not start: a run goes on, or the net has

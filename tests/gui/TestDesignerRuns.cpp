@@ -2,6 +2,7 @@
 // kept responsive by long and CPU-heavy runs (RUN_SERIAL: they measure its gaps), the viewers and
 // the 3D view following the results, block thumbnails. Pictures are checked against plain OpenCV.
 
+#include <QCheckBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -66,6 +67,57 @@ class DesignerRunsGui : public DesignerFixture {
     QColor red("#e53935");
     QVERIFY2(std::abs(c.red() - red.red()) < 12 && std::abs(c.green() - red.green()) < 12 && std::abs(c.blue() - red.blue()) < 12,
              qPrintable(c.name()));
+  }
+
+  // Live mode, then an undo and a redo (the paper's Table 4 net): each is an edit like any
+  // other and re-runs only what it changed, the other blocks keep their results, and the viewer
+  // shows the threshold at the level the net has, pixel for pixel as OpenCV computes it.
+  void liveUndoAndRedoRunWhatTheyChanged() {
+    QVERIFY(w_->openFile(QString(INET_SOURCE_DIR) + "/nets/gray-threshold.inet", true));
+    QVERIFY(run());
+    const Net& n = *w_->net();
+    const int load = n.blockByName("load")->id(), gray = n.blockByName("gray")->id();
+    const int thr = n.blockByName("threshold")->id();
+    w_->showPort(thr, "image");
+    cv::Mat g, at128, at60, rgb128, rgb60;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), g, cv::COLOR_BGR2GRAY);
+    cv::threshold(g, at128, 128, 255, cv::THRESH_BINARY);
+    cv::threshold(g, at60, 60, 255, cv::THRESH_BINARY);
+    cv::cvtColor(at128, rgb128, cv::COLOR_GRAY2RGB);
+    cv::cvtColor(at60, rgb60, cv::COLOR_GRAY2RGB);
+    QCOMPARE(differingRows(w_->viewer()->image(), rgb128), 0);
+    w_->liveCheckBox()->setChecked(true);
+    auto onlyThresholdRan = [&] {
+      Executor* ex = w_->runner()->executor();
+      return ex->runCount(load) == 0 && ex->runCount(gray) == 0 && ex->runCount(thr) == 1 &&
+             ex->status(load) == BlockStatus::Cached && ex->status(gray) == BlockStatus::Cached;
+    };
+    QSignalSpy done(w_.get(), &MainWindow::runFinished);
+    QCOMPARE(w_->setParam(thr, "value", "60"), QString());
+    QTRY_VERIFY_WITH_TIMEOUT(done.size() == 1, 20000);  // (the run may end within key())
+    QVERIFY(onlyThresholdRan());
+    QCOMPARE(differingRows(w_->viewer()->image(), rgb60), 0);
+    done.clear();
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(n.block(thr)->param<double>("value"), 128.0);
+    QTRY_VERIFY_WITH_TIMEOUT(done.size() == 1, 20000);  // (the run may end within key())
+    QVERIFY2(onlyThresholdRan(), "the undo re-ran more than the threshold");
+    QCOMPARE(differingRows(w_->viewer()->image(), rgb128), 0);
+    QVERIFY(!n.block(gray)->output("image").empty());  // the untouched blocks kept their results
+    done.clear();
+    w_->undoStack()->redo();
+    QCOMPARE(n.block(thr)->param<double>("value"), 60.0);
+    QTRY_VERIFY_WITH_TIMEOUT(done.size() == 1, 20000);  // (the run may end within key())
+    QVERIFY(onlyThresholdRan());
+    QCOMPARE(differingRows(w_->viewer()->image(), rgb60), 0);
+    // Without Live, an undo leaves the threshold without a value: its viewer says so instead
+    // of showing the picture of the level undone.
+    w_->liveCheckBox()->setChecked(false);
+    key(Qt::Key_Z, Qt::ControlModifier);
+    settle(100);
+    QCOMPARE(w_->viewer()->page(), ViewerWidget::Page::Message);
+    QVERIFY(run());
+    QCOMPARE(differingRows(w_->viewer()->image(), rgb128), 0);
   }
 
   // f. A run of 1.5 s (Test/Sleep) off the GUI thread: the event loop keeps ticking every 10 ms.
