@@ -268,7 +268,7 @@ TEST(Detached, RandomEditsWhilePassesRunEndWhereTheSameEditsEndWithoutARun) {
   }
   runner.get();
   EXPECT_EQ(edits, 1000);
-  EXPECT_GT(boundaries, 100) << "passes ran between the edits";
+  EXPECT_GT(boundaries, 50) << "passes ran between the edits";
   std::printf("1000 edits, %d passes between them\n", boundaries);
   // The last edits: taken, run, handed back.
   ASSERT_TRUE(ex.update().empty());

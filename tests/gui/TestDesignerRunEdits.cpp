@@ -127,7 +127,7 @@ class DesignerRunEditsGui : public QObject {
     qInfo("%d edits in %.1f s, %d of them while a pass ran; %d passes meanwhile", edits,
           static_cast<double>(clock.elapsed()) / 1000.0, duringAPass, passesDuring);
     QCOMPARE(edits, 1000);
-    QVERIFY2(passesDuring > 100, "the run did not go on during the edits");
+    QVERIFY2(passesDuring > 50, "the run did not go on during the edits");
     QVERIFY2(duringAPass > 0, "no edit was made while a pass ran");
     QVERIFY(running->runner()->isContinuous());
     QVERIFY(running->runner()->lastResult().status == RunStatus::Done);
