@@ -531,13 +531,7 @@ void MainWindow::applyText(const std::string& text) {
   // No viewer goes on showing a value the restored net does not have: a block the step changed
   // has none until it runs again ("No value yet"); one it removed has its viewer cleared.
   if (!runner_->isRunning()) results_->refresh();
-  // Live: an undo or redo is an edit like any other, and what it changed runs again.
-  if (live_ && live_->isChecked() && !runner_->isContinuous()) {
-    if (runner_->isRunning())
-      runner_->restart();
-    else
-      runNet();
-  }
+  runLive();  // an undo or redo is an edit like any other
 }
 
 bool MainWindow::edit(const QString& what, int mergeId, const std::function<void()>& change) {
@@ -614,14 +608,7 @@ QString MainWindow::setParam(int blockId, const QString& param, const QString& v
   }
   if (done && runner_->isRunning())
     statusBar()->showMessage(tr("%1.%2 = %3 from the next pass on").arg(QString::fromStdString(b->name()), param, value), 3000);
-  // Live: the blocks the change affects run again; a single pass going on is cancelled and
-  // started again with the new value (a continuous run takes it with its next pass).
-  if (done && live_ && live_->isChecked() && !runner_->isContinuous()) {
-    if (runner_->isRunning())
-      runner_->restart();
-    else
-      runNet();
-  }
+  if (done) runLive();
   return why;
 }
 
@@ -851,6 +838,16 @@ bool MainWindow::runNet() {
   statusBar()->showMessage(tr("Running..."));
   runner_->run();
   return true;
+}
+
+void MainWindow::runLive() {
+  // Live: the blocks an edit affects run again at once; a single pass going on is cancelled and
+  // started again with the edit (a continuous run takes it with its next pass).
+  if (!live_ || !live_->isChecked() || runner_->isContinuous()) return;
+  if (runner_->isRunning())
+    runner_->restart();
+  else
+    runNet();
 }
 
 void MainWindow::stopNet() {

@@ -196,6 +196,8 @@ class MainWindow : public QMainWindow {
   /// Validates the net before a run; with problems, says them (log, badges, status bar) and
   /// returns false: the run does not start.
   bool checkBeforeRun();
+  /// In Live mode, re-runs what the edit just made changed (see MainWindow.cpp).
+  void runLive();
   /// A problem of the net in the event log, with the name of its block.
   void logProblem(LogLevel level, const Problem& p, const QString& prefix = {});
   /// True when a block of the net shown has the Stream flag (a video, a camera).

@@ -177,18 +177,14 @@ RunResult Executor::run(const Passes& passes, PassObserver* observer) {
   std::uint64_t made = 0;
   Clock::time_point next = Clock::now();
   for (std::uint64_t k = 0; passes.limit == 0 || k < passes.limit; ++k) {
+    // The period is waited for in slices, so that a cancel() is heard at once.
+    while (k > 0 && Clock::now() < next && !cancel_->load())
+      std::this_thread::sleep_for(std::min<Clock::duration>(next - Clock::now(), std::chrono::milliseconds(5)));
     if (k > 0 && cancel_->load()) {
       last.status = RunStatus::Cancelled;  // between two passes: the run as a whole was
       break;
     }
     if (observer && !observer->beforePass(k)) break;
-    // The period is waited for in slices, so that a cancel() is heard at once.
-    while (k > 0 && Clock::now() < next && !cancel_->load())
-      std::this_thread::sleep_for(std::min<Clock::duration>(next - Clock::now(), std::chrono::milliseconds(5)));
-    if (k > 0 && cancel_->load()) {
-      last.status = RunStatus::Cancelled;
-      break;
-    }
     const Clock::time_point start = Clock::now();
     next = start + passes.minPeriod;
     last = runPass(start);

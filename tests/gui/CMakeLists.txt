@@ -31,6 +31,15 @@ add_test(NAME TestTools.QtTestMainListsRunsAndRefuses
 set_tests_properties(TestTools.QtTestMainListsRunsAndRefuses PROPERTIES TIMEOUT 60
   ENVIRONMENT "XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime")
 
+# One ctest test PREFIX<function> per test function of GUI test program `target`, run under Xvfb
+# with the test plug-ins and a configuration and runtime folder of the tests' own.
+function(inet_discover_gui_tests target prefix)
+  inet_discover_qtests(${target} PREFIX ${prefix}
+    LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
+    ENVIRONMENT QT_QPA_PLATFORM=xcb INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins
+                XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime)
+endfunction()
+
 # The Designer's main window, one QTest class per area over one fixture, in one executable (one
 # link of the Designer library, not one per area).
 add_executable(inet_designer_gui_tests
@@ -54,10 +63,7 @@ foreach(p inet_robot inet_pointcloud)
 endforeach()
 # One ctest test Gui.Designer.<function> per test function; those tagged INET_RUN_SERIAL (they
 # measure the event loop's gaps) run alone, not beside other tests on the cores.
-inet_discover_qtests(inet_designer_gui_tests PREFIX Gui.Designer.
-  LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
-  ENVIRONMENT QT_QPA_PLATFORM=xcb INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins
-              XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime)
+inet_discover_gui_tests(inet_designer_gui_tests Gui.Designer.)
 file(MAKE_DIRECTORY ${INET_GUI_TEST_DIR}/runtime)
 file(CHMOD ${INET_GUI_TEST_DIR}/runtime PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 

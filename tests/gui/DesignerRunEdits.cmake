@@ -10,7 +10,4 @@ target_link_libraries(inet_designer_runedits_gui_tests PRIVATE inet_gui_test_mai
 inet_set_warnings(inet_designer_runedits_gui_tests)
 add_dependencies(inet_designer_runedits_gui_tests inet_testblocks)
 
-inet_discover_qtests(inet_designer_runedits_gui_tests PREFIX Gui.DesignerRunEdits.
-  LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
-  ENVIRONMENT QT_QPA_PLATFORM=xcb INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins
-              XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime)
+inet_discover_gui_tests(inet_designer_runedits_gui_tests Gui.DesignerRunEdits.)

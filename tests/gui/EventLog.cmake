@@ -10,7 +10,4 @@ set_target_properties(inet_eventlog_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_eventlog_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test)
 inet_set_warnings(inet_eventlog_gui_tests)
 
-inet_discover_qtests(inet_eventlog_gui_tests PREFIX Gui.EventLog.
-  LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
-  ENVIRONMENT QT_QPA_PLATFORM=xcb XDG_CONFIG_HOME=${PROJECT_BINARY_DIR}/tests/gui/config
-              XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/gui/runtime)
+inet_discover_gui_tests(inet_eventlog_gui_tests Gui.EventLog.)

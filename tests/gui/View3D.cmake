@@ -13,7 +13,4 @@ target_compile_definitions(inet_view3d_gui_tests PRIVATE INET_SOURCE_DIR="${PROJ
 inet_set_warnings(inet_view3d_gui_tests)
 add_dependencies(inet_view3d_gui_tests inet_io inet_imgproc inet_robot inet_pointcloud inet_stereo)
 
-inet_discover_qtests(inet_view3d_gui_tests PREFIX Gui.View3D.
-  LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
-  ENVIRONMENT QT_QPA_PLATFORM=xcb INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins
-              XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime)
+inet_discover_gui_tests(inet_view3d_gui_tests Gui.View3D.)

@@ -11,7 +11,4 @@ target_compile_definitions(inet_viewer2d_gui_tests PRIVATE INET_SOURCE_DIR="${PR
 inet_set_warnings(inet_viewer2d_gui_tests)
 add_dependencies(inet_viewer2d_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz inet_shape)
 
-inet_discover_qtests(inet_viewer2d_gui_tests PREFIX Gui.Viewer2D.
-  LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
-  ENVIRONMENT QT_QPA_PLATFORM=xcb INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins
-              XDG_CONFIG_HOME=${PROJECT_BINARY_DIR}/tests/gui/config XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/gui/runtime)
+inet_discover_gui_tests(inet_viewer2d_gui_tests Gui.Viewer2D.)

@@ -93,6 +93,7 @@ struct Passes {
   bool stopOnFailure = false;   ///< end after a pass that failed (else go on with the next frame)
   /// The shortest time from the start of one pass to the start of the next (0: at once).
   std::chrono::milliseconds minPeriod{0};
+  bool unbounded = false;       ///< with limit 0: also for a net without a stream source
 
   static Passes once() { return {}; }
   static Passes count(std::uint64_t n) { return {.limit = n}; }
@@ -100,8 +101,6 @@ struct Passes {
   static Passes untilEndOfStream() { return {.limit = 0}; }
   /// Until cancel() (or a stream's end).
   static Passes untilCancelled() { return {.limit = 0, .unbounded = true}; }
-
-  bool unbounded = false;       ///< with limit 0: also for a net without a stream source
 };
 
 /// Hears about each pass of Executor::run(Passes), on the thread that runs them.
