@@ -12,7 +12,7 @@
 #include "ResultViews.h"
 #include "RunController.h"
 #include "view3d/View3DPanel.h"
-#include "view3d/View3DWidget.h"
+#include "view3d/View3DWindow.h"
 #include "ValueWriter.h"
 #include "logicnet/Memory.h"
 #include "logicnet/PluginManager.h"
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     }
     if (cli.isSet(shot)) {
       for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();  // shown values drawn
-      if (!w.grab().save(cli.value(shot))) {
+      if (!View3DPanel::grabWithViews(&w).save(cli.value(shot))) {
         std::cerr << "imagenet-designer: cannot write the screenshot " << cli.value(shot).toStdString() << "\n";
         exitCode = 1;
       }

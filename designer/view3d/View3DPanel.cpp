@@ -10,13 +10,15 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMenu>
+#include <QPainter>
+#include <QPixmap>
 #include <QPushButton>
 #include <QSplitter>
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include "view3d/View3DWidget.h"
+#include "view3d/View3DWindow.h"
 
 namespace inet::designer {
 
@@ -46,14 +48,18 @@ View3DPanel::View3DPanel(QWidget* parent) : QWidget(parent) {
 
   auto* bar = new QToolBar;
   bar->setObjectName("view3d-toolbar");
-  view_ = new View3DWidget;
+  view_ = new View3DWindow;
   view_->setObjectName("view3d-gl");
-  QAction* fit = bar->addAction(tr("Fit"), view_, &View3DWidget::fitView);
+  viewBox_ = QWidget::createWindowContainer(view_, nullptr);  // owns the window
+  viewBox_->setObjectName("view3d-box");
+  viewBox_->setMinimumSize(160, 120);
+  viewBox_->setFocusPolicy(Qt::StrongFocus);
+  QAction* fit = bar->addAction(tr("Fit"), view_, &View3DWindow::fitView);
   fit->setObjectName("view3d-fit");
   fit->setToolTip(tr("Fit the view to the visible layers"));
-  bar->addAction(tr("Top"), view_, &View3DWidget::viewTop)->setToolTip(tr("Look down the z axis, x to the right"));
-  bar->addAction(tr("Front"), view_, &View3DWidget::viewFront)->setToolTip(tr("Look along +y, x to the right, z up"));
-  bar->addAction(tr("Side"), view_, &View3DWidget::viewSide)->setToolTip(tr("Look along -x (from the +x side), y to the right, z up"));
+  bar->addAction(tr("Top"), view_, &View3DWindow::viewTop)->setToolTip(tr("Look down the z axis, x to the right"));
+  bar->addAction(tr("Front"), view_, &View3DWindow::viewFront)->setToolTip(tr("Look along +y, x to the right, z up"));
+  bar->addAction(tr("Side"), view_, &View3DWindow::viewSide)->setToolTip(tr("Look along -x (from the +x side), y to the right, z up"));
   auto* camButton = new QToolButton;
   camButton->setObjectName("view3d-from-camera");
   camButton->setText(tr("From camera"));
@@ -136,7 +142,7 @@ View3DPanel::View3DPanel(QWidget* parent) : QWidget(parent) {
   note_->setWordWrap(true);
   sideLayout->addWidget(note_);
   split->addWidget(side);
-  split->addWidget(view_);
+  split->addWidget(viewBox_);
   split->setStretchFactor(0, 0);
   split->setStretchFactor(1, 1);
   split->setSizes({200, 600});
@@ -167,7 +173,7 @@ View3DPanel::View3DPanel(QWidget* parent) : QWidget(parent) {
     if (!c.isValid()) return;
     edit([&](Style& s) { s.color = Eigen::Vector3f(c.redF(), c.greenF(), c.blueF()); });
   });
-  connect(view_, &View3DWidget::pointPicked, this, [this](const QString& layer, const QVector3D& p, const QColor& c) {
+  connect(view_, &View3DWindow::pointPicked, this, [this](const QString& layer, const QVector3D& p, const QColor& c) {
     setStatus(tr("%1: x %2 m, y %3 m, z %4 m; colour R %5 G %6 B %7")
                   .arg(layer)
                   .arg(p.x(), 0, 'f', 4)
@@ -177,7 +183,7 @@ View3DPanel::View3DPanel(QWidget* parent) : QWidget(parent) {
                   .arg(c.green())
                   .arg(c.blue()));
   });
-  connect(view_, &View3DWidget::pickMissed, this, [this] { setStatus(tr("No point near the click")); });
+  connect(view_, &View3DWindow::pickMissed, this, [this] { setStatus(tr("No point near the click")); });
   showStyle();
 }
 
@@ -227,6 +233,19 @@ void View3DPanel::clear() {
   refreshList();
   view_->update();
   emit layersChanged();
+}
+
+QImage View3DPanel::grabWithViews(QWidget* w) {
+  QImage whole = w->grab().toImage();
+  QList<View3DPanel*> panels = w->findChildren<View3DPanel*>();
+  if (auto* self = qobject_cast<View3DPanel*>(w)) panels.prepend(self);
+  QPainter p(&whole);
+  for (View3DPanel* panel : panels) {
+    if (!panel->viewBox_->isVisible()) continue;
+    const QImage frame = panel->view_->grabFramebuffer();
+    if (!frame.isNull()) p.drawImage(QRect(panel->viewBox_->mapTo(w, QPoint(0, 0)), panel->viewBox_->size()), frame);
+  }
+  return whole;
 }
 
 QStringList View3DPanel::layerKeys() const {

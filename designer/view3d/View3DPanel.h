@@ -3,6 +3,7 @@
 // follow results, grid), the list of layers with the style of the selected one, the OpenGL
 // view and a status line with the picked point.
 
+#include <QImage>
 #include <QStringList>
 #include <functional>
 #include <QWidget>
@@ -23,7 +24,7 @@ class QToolButton;
 
 namespace inet::designer {
 
-class View3DWidget;
+class View3DWindow;
 struct Style;
 
 class View3DPanel : public QWidget {
@@ -43,7 +44,14 @@ class View3DPanel : public QWidget {
   void removeLayer(const QString& key);
   void clear();
   QStringList layerKeys() const;
-  View3DWidget* view() { return view_; }
+  View3DWindow* view() { return view_; }
+  /// The widget that holds the view's window in the panel.
+  QWidget* viewBox() const { return viewBox_; }
+  /// The panel as it looks: the widgets with the 3D view's frame drawn into its place (a widget's
+  /// grab() leaves the place of a window empty).
+  QImage snapshot() { return grabWithViews(this); }
+  /// `w` as it looks (w->grab()), with the frame of every visible 3D view inside it drawn in.
+  static QImage grabWithViews(QWidget* w);
 
   /// Follow results: the view is fitted when the first layer arrives.
   void setFollow(bool on);
@@ -66,7 +74,8 @@ class View3DPanel : public QWidget {
   void setStatus(const QString& text);
   void edit(const std::function<void(Style&)>& change);
 
-  View3DWidget* view_ = nullptr;
+  View3DWindow* view_ = nullptr;
+  QWidget* viewBox_ = nullptr;
   QListWidget* list_ = nullptr;
   QLabel* status_ = nullptr;
   QLabel* note_ = nullptr;

@@ -16,6 +16,7 @@
 
 #include "logicnet/Memory.h"
 #include "logicnet/PluginManager.h"
+#include "view3d/View3DPanel.h"
 
 namespace inet::designer::test {
 
@@ -59,7 +60,7 @@ inline void saveShot(const QImage& picture, const QString& name) {
   QDir().mkpath(dir);
   picture.save(QString(dir) + "/" + name + ".png");
 }
-inline void shot(QWidget* w, const QString& name) { saveShot(w->grab().toImage(), name); }
+inline void shot(QWidget* w, const QString& name) { saveShot(View3DPanel::grabWithViews(w), name); }
 
 /// Shows `w` and waits until it is on the screen and active (keyboard events go to it).
 inline bool showAndActivate(QWidget* w) {

@@ -202,9 +202,8 @@ class DesignerContinuousGui : public DesignerFixture {
     QCOMPARE(changed, static_cast<int>(passes.size()) - 1);
     QVERIFY(gaps.ticks > 20);
     // Printed above, not asserted: while the net keeps both cores busy (decoding, thresholding)
-    // the GUI thread competes with the executor's threads, and on 2 loaded cores its largest gap
-    // reaches 60 ms (28 to 46 ms on a quiet machine). guiStaysResponsiveDuringLongRun asserts the
-    // 50 ms for a run that does not take the cores.
+    // the GUI thread competes with the executor's threads for them. guiStaysResponsiveDuringLongRun
+    // and guiStaysResponsiveDuringHeavyRun assert the 50 ms.
     // Editing works again.
     QVERIFY(w_->undoStack()->canUndo());
     QVERIFY(w_->scene()->blockItem(thr));

@@ -29,7 +29,7 @@
 #include "logicnet/Pose.h"
 #include "view3d/Scene3D.h"
 #include "view3d/View3DPanel.h"
-#include "view3d/View3DWidget.h"
+#include "view3d/View3DWindow.h"
 
 using namespace inet;
 using namespace inet::designer;

@@ -38,7 +38,7 @@
 #include "logicnet/Types.h"
 #include "view3d/Scene3D.h"
 #include "view3d/View3DPanel.h"
-#include "view3d/View3DWidget.h"
+#include "view3d/View3DWindow.h"
 
 using namespace inet;
 using namespace inet::designer;
@@ -153,9 +153,9 @@ class View3DGui : public QObject {
   Q_OBJECT
 
   /// A bare view of the camera's image size, black, without grid and axes.
-  std::unique_ptr<View3DWidget> bareView(const CameraModel& cam) {
-    auto w = std::make_unique<View3DWidget>();
-    w->setFixedSize(cam.imageSize.width, cam.imageSize.height);
+  std::unique_ptr<View3DWindow> bareView(const CameraModel& cam) {
+    auto w = std::make_unique<View3DWindow>();
+    w->resize(cam.imageSize.width, cam.imageSize.height);
     w->setShowGrid(false);
     w->setShowAxes(false);
     w->setBackground(Qt::black);
@@ -165,7 +165,7 @@ class View3DGui : public QObject {
   }
 
   /// The test points as 9-pixel dots ("dots"), seen from the hidden camera layer "cam".
-  bool showDotsFrom(View3DWidget& w, const CameraModel& cam, const std::vector<Eigen::Vector3f>& pts) {
+  bool showDotsFrom(View3DWindow& w, const CameraModel& cam, const std::vector<Eigen::Vector3f>& pts) {
     w.scene().setValue("dots", cloudValue(pts, kColours));
     Style s = w.scene().layer("dots")->style;
     s.pointSize = 9;
@@ -184,7 +184,7 @@ class View3DGui : public QObject {
 
  private slots:
   void initTestCase() {
-    QSurfaceFormat::setDefaultFormat(View3DWidget::requestedFormat());
+    QSurfaceFormat::setDefaultFormat(View3DWindow::requestedFormat());
     PluginManager::loadGlobalOnce();
     QVERIFY2(BlockRegistry::global().find("Robot/LoadRobot"), "the robot plug-in is not loaded (INET_PLUGIN_PATH)");
   }
@@ -532,8 +532,8 @@ class View3DGui : public QObject {
     w->update();
     QTest::qWait(50);
     const auto want = project(cam, pts);
-    QSignalSpy picked(w.get(), &View3DWidget::pointPicked);
-    QSignalSpy missed(w.get(), &View3DWidget::pickMissed);
+    QSignalSpy picked(w.get(), &View3DWindow::pointPicked);
+    QSignalSpy missed(w.get(), &View3DWindow::pickMissed);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       // Click one pixel off the centre: still the point.
       QPoint at(static_cast<int>(std::lround(want[i].x)) + 1, static_cast<int>(std::lround(want[i].y)));
@@ -557,7 +557,7 @@ class View3DGui : public QObject {
   }
 
   void mouseAndStandardViews() {
-    auto w = std::make_unique<View3DWidget>();
+    auto w = std::make_unique<View3DWindow>();
     w->resize(800, 600);
     w->show();
     QVERIFY(QTest::qWaitForWindowExposed(w.get()));
@@ -783,7 +783,7 @@ class View3DGui : public QObject {
     panel.setLayerImage("camera", left);
     QVERIFY(panel.view()->scene().layer("camera")->geometry.hasQuad);
     QCOMPARE(panel.layerKeys().size(), 4);
-    View3DWidget* v = panel.view();
+    View3DWindow* v = panel.view();
     Style cs = v->scene().layer("camera")->style;
     cs.frustumDepth = 0.6f;
     v->scene().setStyle("camera", cs);
@@ -808,7 +808,7 @@ class View3DGui : public QObject {
     v->setShowAxes(true);
     QImage shot = v->grabFramebuffer();
     QVERIFY(shot.save(tempPath("robot-scene-view.png")));
-    QImage whole = panel.grab().toImage();
+    QImage whole = panel.snapshot();
     QVERIFY(whole.save(tempPath("designer-robot-scene.png")));
     if (const char* dir = std::getenv("INET_GUI_SCREENSHOT_DIR"))  // for the documentation
       QVERIFY(whole.save(QString(dir) + "/designer-robot-scene.png"));

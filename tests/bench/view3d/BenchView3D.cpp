@@ -17,7 +17,7 @@
 #include "Compare.h"
 #include "logicnet/PointCloud.h"
 #include "logicnet/Types.h"
-#include "view3d/View3DWidget.h"
+#include "view3d/View3DWindow.h"
 
 using namespace inet;
 using namespace inet::designer;
@@ -42,7 +42,7 @@ PointCloud makeCloud(std::size_t n, unsigned seed) {
 class Baseline : protected QOpenGLFunctions_3_3_Core {
  public:
   Baseline() {
-    ctx_.setFormat(View3DWidget::requestedFormat());
+    ctx_.setFormat(View3DWindow::requestedFormat());
     ctx_.create();
     surface_.setFormat(ctx_.format());
     surface_.create();
@@ -123,7 +123,7 @@ void main() { frag = c; })");
   std::vector<ColorVertex> verts_;
 };
 
-View3DWidget* gView = nullptr;
+View3DWindow* gView = nullptr;
 Baseline* gBase = nullptr;
 
 /// A frame at rest: range(1) is the point size in pixels.
@@ -147,7 +147,7 @@ void BM_Frame(benchmark::State& state) {
   state.counters["point_size"] = size;
 }
 
-/// A frame while the view moves (orbit, pan, zoom): the cloud thinned to View3DWidget::kMovingBudget
+/// A frame while the view moves (orbit, pan, zoom): the cloud thinned to View3DWindow::kMovingBudget
 /// points; the baseline draws as many points of the same buffer.
 void BM_FrameMoving(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
@@ -159,7 +159,7 @@ void BM_FrameMoving(benchmark::State& state) {
   gView->setMoving(true);
   gView->renderNow();
   gBase->upload(pc);
-  const int k = static_cast<int>((n + View3DWidget::kMovingBudget - 1) / View3DWidget::kMovingBudget);
+  const int k = static_cast<int>((n + View3DWindow::kMovingBudget - 1) / View3DWindow::kMovingBudget);
   const int drawn = static_cast<int>((n + static_cast<std::size_t>(k) - 1) / static_cast<std::size_t>(k));
   const Eigen::Matrix4f mvp = gView->camera().projection(kW, kH) * gView->camera().view();
   inet::bench::compare(
@@ -191,11 +191,11 @@ BENCHMARK(BM_Upload)->Arg(1000000)->UseManualTime()->Unit(benchmark::kMillisecon
 }  // namespace
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(View3DWidget::requestedFormat());
+  QSurfaceFormat::setDefaultFormat(View3DWindow::requestedFormat());
   QApplication app(argc, argv);
   benchmark::Initialize(&argc, argv);
-  View3DWidget view;
-  view.setFixedSize(kW, kH);
+  View3DWindow view;
+  view.resize(kW, kH);
   view.show();
   if (!QTest::qWaitForWindowExposed(&view)) {
     std::fprintf(stderr, "the 3D view could not be shown (no display?)\n");

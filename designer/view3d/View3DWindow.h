@@ -2,10 +2,16 @@
 // The OpenGL view of the 3D viewer: OpenGL 3.3 core profile, shaders, vertex buffers. Draws
 // the layers of a Scene3D (points, lines, lit triangles, textured quads), a grid in the z = 0
 // plane and the world axes; orbit, pan and zoom with the mouse; picking of points by a click.
+//
+// A window of its own (a QOpenGLWindow, shown in the panel by a window container), not a
+// QOpenGLWidget: a QOpenGLWidget makes Qt compose the whole main window with OpenGL, so that
+// every repaint of every widget (the canvas, the viewers, the log) goes through the GPU, or
+// through the CPU where OpenGL is software (virtual machines, remote desktops), which made the
+// GUI thread busy for most of a continuous run with the 3D view merely docked.
 
 #include <QColor>
 #include <QOpenGLFunctions_3_3_Core>
-#include <QOpenGLWidget>
+#include <QOpenGLWindow>
 #include <QVector3D>
 #include <map>
 #include <memory>
@@ -29,11 +35,11 @@ struct PickResult {
   float pixelDistance = 0;        ///< from the click to the drawn point's centre, in pixels
 };
 
-class View3DWidget : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
+class View3DWindow : public QOpenGLWindow, protected QOpenGLFunctions_3_3_Core {
   Q_OBJECT
  public:
-  explicit View3DWidget(QWidget* parent = nullptr);
-  ~View3DWidget() override;
+  View3DWindow();
+  ~View3DWindow() override;
 
   /// The surface format the view asks for: OpenGL 3.3 core profile, 24-bit depth, no multisampling.
   static QSurfaceFormat requestedFormat();
@@ -56,14 +62,18 @@ class View3DWidget : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   /// Looks through camera layer `key`; false if there is no such layer.
   bool viewFromCamera(const std::string& key);
 
-  /// The nearest drawn point within `radius` pixels of `at` (widget coordinates).
+  /// The nearest drawn point within `radius` pixels of `at` (window coordinates).
   PickResult pick(QPoint at, float radius = 6.0f) const;
-  /// Where a world point is drawn, in widget coordinates (false if behind the eye).
+  /// Where a world point is drawn, in window coordinates (false if behind the eye).
   bool project(const Eigen::Vector3f& world, QPointF& at) const;
 
-  /// Renders one frame now into the widget's framebuffer and waits for the GPU (glFinish):
-  /// for measurements. The widget must be shown.
+  /// Renders one frame now into the window's framebuffer and waits for the GPU (glFinish):
+  /// for measurements. The window must be exposed.
   void renderNow();
+  /// Renders the scene as it is now and returns the picture (a null image before the window was
+  /// first exposed). Unlike QOpenGLWindow::grabFramebuffer, which reads a back buffer that a
+  /// swap has left undefined, this draws the frame it reads.
+  QImage grabFramebuffer();
   /// Uploads the buffers of changed layers now and waits for the GPU; returns the bytes sent.
   std::size_t uploadNow();
   /// While the view moves (a drag, a turn of the wheel), clouds of more than kMovingBudget points
@@ -104,7 +114,7 @@ class View3DWidget : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
     Buffer points, lines, triangles, transparent, quad;
     unsigned texture = 0;
   };
-  /// Frees every OpenGL object (the context is about to go, or the widget).
+  /// Frees every OpenGL object (the context is about to go, or the window).
   void cleanupGL();
   void release(GpuLayer& g);
   void releaseBuffer(Buffer& b);

@@ -1,5 +1,6 @@
-#include "view3d/View3DWidget.h"
+#include "view3d/View3DWindow.h"
 
+#include <QImage>
 #include <QMouseEvent>
 #include <QOpenGLShaderProgram>
 #include <QSurfaceFormat>
@@ -106,7 +107,7 @@ std::unique_ptr<QOpenGLShaderProgram> makeProgram(const char* vs, const char* fs
 
 }  // namespace
 
-QSurfaceFormat View3DWidget::requestedFormat() {
+QSurfaceFormat View3DWindow::requestedFormat() {
   QSurfaceFormat f;
   f.setRenderableType(QSurfaceFormat::OpenGL);
   f.setVersion(3, 3);
@@ -116,11 +117,9 @@ QSurfaceFormat View3DWidget::requestedFormat() {
   return f;
 }
 
-View3DWidget::View3DWidget(QWidget* parent) : QOpenGLWidget(parent) {
+View3DWindow::View3DWindow() : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate) {
   setFormat(requestedFormat());
-  setMinimumSize(160, 120);
-  setFocusPolicy(Qt::StrongFocus);
-  setMouseTracking(false);
+  setMinimumSize(QSize(160, 120));
   wheelTimer_ = new QTimer(this);
   wheelTimer_->setSingleShot(true);
   wheelTimer_->setInterval(250);
@@ -129,18 +128,18 @@ View3DWidget::View3DWidget(QWidget* parent) : QOpenGLWidget(parent) {
   });
 }
 
-void View3DWidget::setMoving(bool on) {
+void View3DWindow::setMoving(bool on) {
   if (moving_ == on) return;
   moving_ = on;
   update();
 }
 
-View3DWidget::~View3DWidget() {
+View3DWindow::~View3DWindow() {
   if (context()) disconnect(context(), nullptr, this, nullptr);
   cleanupGL();
 }
 
-void View3DWidget::cleanupGL() {
+void View3DWindow::cleanupGL() {
   if (!initialised_) return;
   makeCurrent();
   for (auto& [k, g] : gpu_) release(g);
@@ -155,20 +154,20 @@ void View3DWidget::cleanupGL() {
   doneCurrent();
 }
 
-void View3DWidget::setShowGrid(bool on) {
+void View3DWindow::setShowGrid(bool on) {
   showGrid_ = on;
   update();
 }
-void View3DWidget::setShowAxes(bool on) {
+void View3DWindow::setShowAxes(bool on) {
   showAxes_ = on;
   update();
 }
-void View3DWidget::setBackground(const QColor& c) {
+void View3DWindow::setBackground(const QColor& c) {
   background_ = c;
   update();
 }
 
-void View3DWidget::initializeGL() {
+void View3DWindow::initializeGL() {
   if (!initializeOpenGLFunctions()) {
     glInfo_ = "OpenGL 3.3 core profile is not available";
     qWarning("3D view: %s", qPrintable(glInfo_));
@@ -189,19 +188,19 @@ void View3DWidget::initializeGL() {
   glEnable(GL_PROGRAM_POINT_SIZE);
   glEnable(GL_DEPTH_TEST);
   initialised_ = true;
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &View3DWidget::cleanupGL, Qt::UniqueConnection);
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &View3DWindow::cleanupGL, Qt::UniqueConnection);
 }
 
-void View3DWidget::resizeGL(int, int) {}
+void View3DWindow::resizeGL(int, int) {}
 
-void View3DWidget::releaseBuffer(Buffer& b) {
+void View3DWindow::releaseBuffer(Buffer& b) {
   if (b.vbo) glDeleteBuffers(1, &b.vbo);
   if (b.ebo) glDeleteBuffers(1, &b.ebo);
   if (b.vao) glDeleteVertexArrays(1, &b.vao);
   b = Buffer();
 }
 
-void View3DWidget::release(GpuLayer& g) {
+void View3DWindow::release(GpuLayer& g) {
   releaseBuffer(g.points);
   releaseBuffer(g.lines);
   releaseBuffer(g.triangles);
@@ -211,7 +210,7 @@ void View3DWidget::release(GpuLayer& g) {
   g.texture = 0;
 }
 
-std::size_t View3DWidget::upload(Buffer& b, const void* bytesIn, std::size_t bytes, int count, int kind) {
+std::size_t View3DWindow::upload(Buffer& b, const void* bytesIn, std::size_t bytes, int count, int kind) {
   if (count == 0) {
     releaseBuffer(b);
     return 0;
@@ -263,7 +262,7 @@ std::size_t View3DWidget::upload(Buffer& b, const void* bytesIn, std::size_t byt
   return bytes;
 }
 
-std::size_t View3DWidget::sync() {
+std::size_t View3DWindow::sync() {
   std::size_t sent = 0;
   for (auto it = gpu_.begin(); it != gpu_.end();) {
     if (!scene_.layer(it->first)) {
@@ -314,7 +313,7 @@ std::size_t View3DWidget::sync() {
   return sent;
 }
 
-void View3DWidget::buildGrid() {
+void View3DWindow::buildGrid() {
   Eigen::AlignedBox3f b = scene_.bounds();
   float extent = 1.0f;
   if (!b.isEmpty()) {
@@ -344,7 +343,7 @@ void View3DWidget::buildGrid() {
   upload(axes_, axes.data(), axes.size() * sizeof(ColorVertex), static_cast<int>(axes.size()), kColor);
 }
 
-void View3DWidget::updateClip() {
+void View3DWindow::updateClip() {
   Eigen::AlignedBox3f b = scene_.bounds();
   if (b.isEmpty()) b = Eigen::AlignedBox3f(Eigen::Vector3f(-1, -1, -1), Eigen::Vector3f(1, 1, 1));
   b.extend(Eigen::Vector3f(-gridExtent_, -gridExtent_, 0));
@@ -356,18 +355,18 @@ void View3DWidget::updateClip() {
   camera_.setClip(std::max(nearZ, 1e-3f), farZ);
 }
 
-Eigen::Matrix4f View3DWidget::viewProjection() const {
+Eigen::Matrix4f View3DWindow::viewProjection() const {
   return camera_.projection(width(), height()) * camera_.view();
 }
 
-void View3DWidget::paintGL() {
+void View3DWindow::paintGL() {
   glClearColor(background_.redF(), background_.greenF(), background_.blueF(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!initialised_) return;
   sync();
   buildGrid();
   updateClip();
-  const qreal dpr = devicePixelRatioF();
+  const qreal dpr = devicePixelRatio();
   glViewport(0, 0, static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
@@ -444,7 +443,8 @@ void View3DWidget::paintGL() {
   texProg_->release();
 }
 
-void View3DWidget::renderNow() {
+void View3DWindow::renderNow() {
+  if (!isValid()) return;
   makeCurrent();
   glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
   paintGL();
@@ -452,7 +452,23 @@ void View3DWidget::renderNow() {
   doneCurrent();
 }
 
-std::size_t View3DWidget::uploadNow() {
+QImage View3DWindow::grabFramebuffer() {
+  if (!isValid()) return {};
+  makeCurrent();
+  glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+  paintGL();
+  const qreal dpr = devicePixelRatio();
+  const int w = static_cast<int>(width() * dpr), h = static_cast<int>(height() * dpr);
+  QImage img(w, h, QImage::Format_RGBA8888);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.bits());
+  doneCurrent();
+  img = img.mirrored();  // OpenGL's rows go up
+  img.setDevicePixelRatio(dpr);
+  return img.convertToFormat(QImage::Format_RGB32);
+}
+
+std::size_t View3DWindow::uploadNow() {
   if (!initialised_) return 0;
   makeCurrent();
   std::size_t n = sync();
@@ -461,7 +477,7 @@ std::size_t View3DWidget::uploadNow() {
   return n;
 }
 
-bool View3DWidget::project(const Eigen::Vector3f& world, QPointF& at) const {
+bool View3DWindow::project(const Eigen::Vector3f& world, QPointF& at) const {
   Eigen::Vector4f c = viewProjection() * world.homogeneous();
   if (!(c.w() > 0)) return false;
   float x = c.x() / c.w(), y = c.y() / c.w();
@@ -470,7 +486,7 @@ bool View3DWidget::project(const Eigen::Vector3f& world, QPointF& at) const {
   return true;
 }
 
-PickResult View3DWidget::pick(QPoint at, float radius) const {
+PickResult View3DWindow::pick(QPoint at, float radius) const {
   PickResult best;
   const Eigen::Matrix4f M = viewProjection();
   const float W = static_cast<float>(width()), H = static_cast<float>(height());
@@ -507,30 +523,30 @@ PickResult View3DWidget::pick(QPoint at, float radius) const {
   return best;
 }
 
-void View3DWidget::fitView() {
+void View3DWindow::fitView() {
   Eigen::AlignedBox3f b = scene_.bounds();
   if (b.isEmpty()) b = Eigen::AlignedBox3f(Eigen::Vector3f(-0.5f, -0.5f, 0), Eigen::Vector3f(0.5f, 0.5f, 0.5f));
   camera_.fit(b, static_cast<float>(width()) / static_cast<float>(std::max(height(), 1)));
   update();
   emit viewChanged();
 }
-void View3DWidget::viewTop() {
+void View3DWindow::viewTop() {
   camera_.viewTop();
   update();
   emit viewChanged();
 }
-void View3DWidget::viewFront() {
+void View3DWindow::viewFront() {
   camera_.viewFront();
   update();
   emit viewChanged();
 }
-void View3DWidget::viewSide() {
+void View3DWindow::viewSide() {
   camera_.viewSide();
   update();
   emit viewChanged();
 }
 
-bool View3DWidget::viewFromCamera(const std::string& key) {
+bool View3DWindow::viewFromCamera(const std::string& key) {
   const Layer* l = scene_.layer(key);
   if (!l || l->kind != LayerKind::Camera) return false;
   camera_.setFromCamera(l->value.get<CameraModel>());
@@ -539,14 +555,14 @@ bool View3DWidget::viewFromCamera(const std::string& key) {
   return true;
 }
 
-void View3DWidget::mousePressEvent(QMouseEvent* e) {
+void View3DWindow::mousePressEvent(QMouseEvent* e) {
   pressAt_ = lastAt_ = e->position().toPoint();
   button_ = e->button();
   dragged_ = false;
   e->accept();
 }
 
-void View3DWidget::mouseMoveEvent(QMouseEvent* e) {
+void View3DWindow::mouseMoveEvent(QMouseEvent* e) {
   if (button_ == Qt::NoButton) return;
   QPoint p = e->position().toPoint();
   if ((p - pressAt_).manhattanLength() > 3) dragged_ = true;
@@ -564,7 +580,7 @@ void View3DWidget::mouseMoveEvent(QMouseEvent* e) {
   emit viewChanged();
 }
 
-void View3DWidget::mouseReleaseEvent(QMouseEvent* e) {
+void View3DWindow::mouseReleaseEvent(QMouseEvent* e) {
   if (button_ == Qt::LeftButton && !dragged_) {
     PickResult r = pick(e->position().toPoint());
     if (r.hit)
@@ -580,7 +596,7 @@ void View3DWidget::mouseReleaseEvent(QMouseEvent* e) {
   }
 }
 
-void View3DWidget::wheelEvent(QWheelEvent* e) {
+void View3DWindow::wheelEvent(QWheelEvent* e) {
   float steps = static_cast<float>(e->angleDelta().y()) / 120.0f;
   if (steps == 0) return;
   camera_.zoom(std::pow(0.85f, steps));
