@@ -33,7 +33,7 @@ bool blockMatches(const BlockInfo& b, const QString& f) {
   if (f.startsWith("in:") || f.startsWith("out:")) {
     bool in = f.startsWith("in:");
     QString t = f.mid(in ? 3 : 4);
-    for (const auto& p : in ? b.inputs : b.outputs)
+    for (const auto& p : in ? b.documentedInputs() : b.outputs)
       if (QString::fromStdString(p.type).compare(t, Qt::CaseInsensitive) == 0) return true;
     return false;
   }
@@ -51,7 +51,7 @@ int matchRank(const BlockInfo& b, const QString& f) {
 }
 
 bool hasInputAccepting(const BlockInfo& b, const std::string& typeId) {
-  for (const PortSpec& p : b.inputs)
+  for (const PortSpec& p : b.documentedInputs())
     if (TypeRegistry::instance().accepts(p.type, typeId)) return true;
   return false;
 }

@@ -456,7 +456,7 @@ QString blockDocumentationHtml(const BlockInfo& info) {
     for (const auto& p : ps) h += QString("<li><b>%1</b> (%2) %3</li>").arg(esc(p.name), esc(p.type), esc(p.doc));
     h += "</ul>";
   };
-  ports("Inputs", info.inputs);
+  ports("Inputs", info.documentedInputs());
   ports("Outputs", info.outputs);
   if (!info.params.empty()) {
     h += "<p><b>Parameters</b></p><ul>";

@@ -1,8 +1,10 @@
 #include "logicnet/Block.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "RunState.h"
+#include "logicnet/Net.h"
 
 namespace inet {
 
@@ -98,6 +100,86 @@ void Block::setParamUnchecked(int index, ParamValue v) {
   values_[i] = std::move(v);
   set_[i] = 1;
   markDirty();
+  if (!info_->inputGroups.empty()) {
+    const std::string& name = params()[i].name;
+    for (const PortGroup& g : info_->inputGroups)
+      if (g.countParam == name) {
+        if (rebuildGroups()) refreshInstance();
+        break;
+      }
+  }
+}
+
+namespace {
+// "a, b ,c" -> {"a", "b", "c"}; an empty text names no port. Throws for a bad or repeated name.
+std::vector<std::string> portNames(const std::string& param, const std::string& text) {
+  std::vector<std::string> out;
+  if (text.find_first_not_of(" \t") == std::string::npos) return out;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    std::size_t to = std::min(text.find(',', from), text.size());
+    const std::string item = text.substr(from, to - from);
+    auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    std::string name = b == std::string::npos ? "" : item.substr(b, e - b + 1);
+    if (!isValidBlockName(name))
+      throw Error("parameter '" + param + "': '" + name + "' is not a port name (letters, digits, '_' and '-')");
+    for (const auto& o : out)
+      if (o == name) throw Error("parameter '" + param + "': '" + name + "' is named twice");
+    out.push_back(std::move(name));
+    from = to + 1;
+  }
+  return out;
+}
+}  // namespace
+
+bool Block::rebuildGroups() {
+  std::vector<PortSpec> ports = info_->inputs;
+  std::vector<int> counts;
+  try {
+    for (const PortGroup& g : info_->inputGroups) {
+      const int k = paramIndex(g.countParam);
+      const ParamValue* v = k < 0 ? nullptr : &values_[static_cast<std::size_t>(k)];
+      if (const auto* number = v ? std::get_if<std::int64_t>(v) : nullptr) {
+        counts.push_back(static_cast<int>(std::max<std::int64_t>(*number, 0)));
+        for (int i = 0; i < counts.back(); ++i) ports.push_back(g.port(i));
+      } else if (const auto* text = v ? std::get_if<std::string>(v) : nullptr) {
+        const std::vector<std::string> names = portNames(g.countParam, *text);
+        counts.push_back(static_cast<int>(names.size()));
+        for (const std::string& n : names) {
+          for (const PortSpec& p : ports)
+            if (p.name == n) throw Error("parameter '" + g.countParam + "': '" + n + "' is the name of another input");
+          PortSpec p = g.port(0);
+          p.name = n;
+          p.doc = g.doc;
+          for (std::size_t at = p.doc.find("{}"); at != std::string::npos; at = p.doc.find("{}", at + n.size()))
+            p.doc.replace(at, 2, n);
+          ports.push_back(std::move(p));
+        }
+      } else {
+        counts.push_back(0);
+      }
+    }
+  } catch (const Error& e) {
+    portsProblem_ = e.what();  // the ports stay as they were
+    return false;
+  }
+  portsProblem_.clear();
+  bool same = ports.size() == groupedInputs_.size();
+  for (std::size_t i = 0; same && i < ports.size(); ++i) same = ports[i].name == groupedInputs_[i].name;
+  groupCounts_ = std::move(counts);
+  groupedInputs_ = std::move(ports);
+  return !same;
+}
+
+int Block::groupCount(int g) const {
+  return g >= 0 && static_cast<std::size_t>(g) < groupCounts_.size() ? groupCounts_[static_cast<std::size_t>(g)] : 0;
+}
+
+int Block::groupStart(int g) const {
+  if (g < 0 || static_cast<std::size_t>(g) >= groupCounts_.size()) return -1;
+  int start = static_cast<int>(info_->inputs.size());
+  for (int k = 0; k < g; ++k) start += groupCounts_[static_cast<std::size_t>(k)];
+  return start;
 }
 
 void Block::setParamText(std::string_view name, std::string_view text) {
@@ -170,6 +252,26 @@ std::string resolveOutputPath(const std::string& base, const std::string& path) 
 }
 
 // ---- ProcessContext ---------------------------------------------------------------------
+
+int ProcessContext::count(InGroup g) const { return block_.groupCount(g.order); }
+
+int ProcessContext::index(InGroup::Item port) const {
+  const int start = block_.groupStart(port.group);
+  if (start < 0)
+    throw Error(block_.name() + ": " + block_.type() + " has no repeated inputs number " + std::to_string(port.group));
+  const int n = block_.groupCount(port.group);
+  if (port.k < 0 || port.k >= n) {
+    const std::string& name = block_.info().inputGroups[static_cast<std::size_t>(port.group)].name;
+    throw Error(block_.name() + ": " + block_.type() + " has no input '" + name + std::to_string(port.k) + "' (it has " +
+                (n == 0 ? std::string("none of them") : name + "0 .. " + name + std::to_string(n - 1)) + ")");
+  }
+  return start + port.k;
+}
+
+bool ProcessContext::has(InGroup::Item port) const {
+  if (port.k < 0 || port.k >= block_.groupCount(port.group)) return false;
+  return has(index(port));
+}
 
 bool ProcessContext::has(std::string_view port) const {
   int i = inputIndex(port);

@@ -14,6 +14,69 @@ BlockInfo&& BlockInfo::out(std::string n, std::string typeId, std::string doc) &
   return std::move(*this);
 }
 
+namespace {
+std::string handleText(const char* kind, int index, const char* name) {
+  return std::string(kind) + " handle {" + std::to_string(index) + ", \"" + (name ? name : "") + "\"}";
+}
+}  // namespace
+
+BlockInfo&& BlockInfo::in(In h, std::string typeId, std::string doc, bool optional) && {
+  if (handleProblem.empty()) {
+    if (!h.name || !*h.name)
+      handleProblem = handleText("input", h.index, h.name) + " has no name";
+    else if (!inputGroups.empty())
+      handleProblem = "input '" + std::string(h.name) + "' is declared after repeated inputs; fixed inputs come first";
+    else if (h.index != static_cast<int>(inputs.size()))
+      handleProblem = handleText("input", h.index, h.name) + " is declared as input " + std::to_string(inputs.size());
+  }
+  return std::move(*this).in(std::string(h.name ? h.name : ""), std::move(typeId), std::move(doc), optional);
+}
+
+BlockInfo&& BlockInfo::out(Out h, std::string typeId, std::string doc) && {
+  if (handleProblem.empty()) {
+    if (!h.name || !*h.name)
+      handleProblem = handleText("output", h.index, h.name) + " has no name";
+    else if (h.index != static_cast<int>(outputs.size()))
+      handleProblem = handleText("output", h.index, h.name) + " is declared as output " + std::to_string(outputs.size());
+  }
+  return std::move(*this).out(std::string(h.name ? h.name : ""), std::move(typeId), std::move(doc));
+}
+
+BlockInfo&& BlockInfo::repeatedIn(InGroup g, std::string typeId, std::string doc, std::string countParam, bool optional) && {
+  if (handleProblem.empty()) {
+    if (!g.name || !*g.name)
+      handleProblem = "group handle {" + std::to_string(g.order) + "} has no name";
+    else if (g.order != static_cast<int>(inputGroups.size()))
+      handleProblem = "group handle {" + std::to_string(g.order) + ", \"" + g.name + "\"} is declared as group " +
+                      std::to_string(inputGroups.size());
+  }
+  inputGroups.push_back({std::string(g.name ? g.name : ""), std::move(typeId), std::move(doc), std::move(countParam), optional});
+  return std::move(*this);
+}
+
+PortSpec PortGroup::port(int k) const {
+  const std::string n = std::to_string(k);
+  std::string d = doc;
+  for (std::size_t at = d.find("{}"); at != std::string::npos; at = d.find("{}", at + n.size())) d.replace(at, 2, n);
+  return {name + n, type, std::move(d), optional};
+}
+
+std::vector<PortSpec> BlockInfo::documentedInputs() const {
+  std::vector<PortSpec> v = inputs;
+  for (const PortGroup& g : inputGroups) {
+    const ParamSpec* count = findParam(g.countParam);
+    const bool named = count && count->kind != ParamKind::Int;
+    PortSpec p = g.port(0);
+    p.name = named ? "(one per name in '" + g.countParam + "')" : g.name + "0 .. " + g.name + "N-1";
+    p.doc = g.doc;
+    for (std::size_t at = p.doc.find("{}"); at != std::string::npos; at = p.doc.find("{}", at + 1))
+      p.doc.replace(at, 2, named ? "NAME" : "k");
+    if (!named) p.doc += " (N = parameter '" + g.countParam + "')";
+    v.push_back(std::move(p));
+  }
+  return v;
+}
+
 BlockInfo&& BlockInfo::param(ParamSpec spec) && {
   params.push_back(std::move(spec));
   return std::move(*this);

@@ -32,6 +32,7 @@ std::string checkInfo(const BlockInfo& info) {
   if (info.type.empty() || info.category().empty() || info.name().empty())
     return "type name '" + info.type + "' must be 'Category/Name'";
   if (info.description.empty()) return info.type + ": has no description";
+  if (!info.handleProblem.empty()) return info.type + ": " + info.handleProblem;
   std::set<std::string> seen;
   for (const auto& p : info.inputs)
     if (p.name == FeedbackInput)
@@ -46,6 +47,24 @@ std::string checkInfo(const BlockInfo& info) {
   for (const auto& p : info.outputs) {
     if (!seen.insert("out:" + p.name).second) return info.type + ": duplicate output '" + p.name + "'";
     if (!types.contains(p.type)) return info.type + ": output '" + p.name + "' has unknown data type '" + p.type + "'";
+  }
+  for (const PortGroup& g : info.inputGroups) {
+    const ParamSpec* count = info.findParam(g.countParam);
+    if (!count || (count->kind != ParamKind::Int && count->kind != ParamKind::String))
+      return info.type + ": repeated inputs '" + g.name + "' need an integer or text parameter '" + g.countParam + "'";
+    if (count->kind == ParamKind::Int && count->min < 0)
+      return info.type + "." + g.countParam + ": a number of inputs cannot be negative";
+    if (!types.contains(g.type)) return info.type + ": inputs '" + g.name + "' have unknown data type '" + g.type + "'";
+    if (!seen.insert("group:" + g.name).second) return info.type + ": duplicate repeated inputs '" + g.name + "'";
+    auto numbered = [&](const std::string& n) {  // n is g.name followed by digits
+      return n.size() > g.name.size() && n.compare(0, g.name.size(), g.name) == 0 &&
+             n.find_first_not_of("0123456789", g.name.size()) == std::string::npos;
+    };
+    for (const auto& p : info.inputs)
+      if (numbered(p.name)) return info.type + ": input '" + p.name + "' clashes with the repeated inputs '" + g.name + "'";
+    for (const PortGroup& h : info.inputGroups)
+      if (&h != &g && numbered(h.name))
+        return info.type + ": repeated inputs '" + h.name + "' clash with the repeated inputs '" + g.name + "'";
   }
   for (const auto& p : info.params) {
     if (p.name.empty() || !seen.insert("param:" + p.name).second)
@@ -129,6 +148,7 @@ void initBlock(Block& block, const BlockInfo& info, const BlockRegistry* registr
   block.info_ = &info;
   block.registry_ = registry;
   block.rebuildSlots();  // a new block is in no compiled plan: no need to bump the shape epoch
+  if (!info.inputGroups.empty()) block.rebuildGroups();
 }
 
 const BlockRegistry* registryOf(const Block& block) { return block.registry_; }

@@ -428,6 +428,7 @@ std::vector<Problem> Net::validate() const {
       continue;
     }
     std::vector<std::string> own;
+    if (!b.portsProblem().empty()) own.push_back(b.portsProblem());
     b.validate(own);
     for (auto& t : own) out.push_back({id, who(id) + ": " + t});
     for (const auto& in : b.inputs())

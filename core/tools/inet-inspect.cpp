@@ -53,8 +53,9 @@ void printBlock(std::ostream& o, const inet::BlockInfo& i) {
   o << "  plug-in: " << (i.plugin.empty() ? "-" : i.plugin);
   if (auto f = flagsText(i); !f.empty()) o << "; flags: " << f;
   o << "\n";
-  o << "  inputs:" << (i.inputs.empty() ? " none" : "") << "\n";
-  for (const auto& p : i.inputs)
+  const std::vector<inet::PortSpec> inputs = i.documentedInputs();
+  o << "  inputs:" << (inputs.empty() ? " none" : "") << "\n";
+  for (const auto& p : inputs)
     o << "    " << p.name << " (" << p.type << (p.optional ? ", optional" : "") << ")  " << p.doc << "\n";
   o << "  outputs:" << (i.outputs.empty() ? " none" : "") << "\n";
   for (const auto& p : i.outputs) o << "    " << p.name << " (" << p.type << ")  " << p.doc << "\n";
@@ -82,9 +83,9 @@ std::string md(const std::string& s) {
 void writeBlockMarkdown(std::ostream& o, const inet::BlockInfo& i) {
   o << "<a id=\"" << i.referenceAnchor() << "\"></a>\n\n## " << i.type << "\n\n" << i.description << "\n\n";
   if (auto f = flagsText(i); !f.empty()) o << "Flags: " << f << ".\n\n";
-  if (!i.inputs.empty()) {
+  if (const std::vector<inet::PortSpec> inputs = i.documentedInputs(); !inputs.empty()) {
     o << "| Input | Type | Description |\n|---|---|---|\n";
-    for (const auto& p : i.inputs) o << "| `" << p.name << "` | " << p.type << (p.optional ? " (optional)" : "") << " | " << md(p.doc) << " |\n";
+    for (const auto& p : inputs) o << "| `" << p.name << "` | " << p.type << (p.optional ? " (optional)" : "") << " | " << md(p.doc) << " |\n";
     o << "\n";
   }
   if (!i.outputs.empty()) {

@@ -9,10 +9,12 @@ namespace inet::io {
 
 /// IO/WriteCSV: one row of numbers per pass (per video frame), or a whole matrix, to a CSV file.
 class WriteCsv : public Block {
+  static constexpr In kMatrix{0, "matrix"};
+  static constexpr InGroup kColumns{0, "column"};
+  static constexpr Out kRows{0, "rows"};
+
  public:
   static BlockInfo describe();
-  WriteCsv();
-  const std::vector<PortSpec>& inputs() const override { return inputs_; }
   void process(ProcessContext& ctx) override;
   void reset() override;
   void validate(std::vector<std::string>& problems) const override;
@@ -21,10 +23,7 @@ class WriteCsv : public Block {
   void paramChanged(std::string_view name) override;
 
  private:
-  void rebuild(std::vector<std::string> columns);
-  std::vector<PortSpec> inputs_;
-  std::vector<std::string> columns_;
-  std::string columnsError_;  // why the 'columns' text cannot be used, or ""
+  std::vector<std::string> columns() const;  // the names of the column inputs
   std::ofstream file_;
   std::string openPath_;
   long rows_ = 0;

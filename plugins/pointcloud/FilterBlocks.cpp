@@ -59,8 +59,8 @@ void PassThrough::process(ProcessContext& ctx) {
   PointCloud out;
   f.filter(out);
   auto n = static_cast<std::int64_t>(out.size());
-  ctx.out(0, std::move(out));
-  ctx.out<std::int64_t>(1, n);
+  ctx.out(kCloud, std::move(out));
+  ctx.out<std::int64_t>(kPoints, n);
 }
 
 // ---- CropBox -------------------------------------------------------------------------------
@@ -234,33 +234,21 @@ BlockInfo MergeClouds::describe() {
   return BlockInfo("PointCloud/MergeClouds",
                    "Concatenates the points of several clouds (in0, in1, ...) into one unorganized cloud, in input "
                    "order. Unlinked inputs are skipped; at least one input needs a cloud.")
-      .out("cloud", inet::type::PointCloud, "All points of all inputs")
-      .out("points", inet::type::Int, "Number of points")
+      .repeatedIn(kIn, inet::type::PointCloud, "A cloud to append", "count", true)
+      .out(kCloud, inet::type::PointCloud, "All points of all inputs")
+      .out(kPoints, inet::type::Int, "Number of points")
       .param(ParamSpec::integer("count", 2, 1, 64).withDoc("Number of inputs in0 .. in<count-1>, in [1, 64]"));
-}
-
-void MergeClouds::rebuild(int n) {
-  ins_.clear();
-  for (int i = 0; i < n; ++i) ins_.push_back({"in" + std::to_string(i), inet::type::PointCloud, "A cloud to append", true});
-}
-
-void MergeClouds::paramChanged(std::string_view name) {
-  if (name == "count") {
-    rebuild(param<int>("count"));
-    refreshInstance();
-  }
 }
 
 void MergeClouds::process(ProcessContext& ctx) {
   PointCloud out;
   int used = 0;
-  for (std::size_t i = 0; i < ins_.size(); ++i) {
-    int k = static_cast<int>(i);
-    if (!ctx.has(k)) continue;
-    out += ctx.in<PointCloud>(k);
+  for (int k = 0; k < ctx.count(kIn); ++k) {
+    if (!ctx.has(kIn[k])) continue;
+    out += ctx.in<PointCloud>(kIn[k]);
     ++used;
   }
-  if (used == 0) throw Error("none of the inputs in0 .. in" + std::to_string(ins_.size() - 1) + " has a cloud");
+  if (used == 0) throw Error("none of the inputs in0 .. in" + std::to_string(ctx.count(kIn) - 1) + " has a cloud");
   unorganized(out);
   out.is_dense = allFinite(out);
   auto n = static_cast<std::int64_t>(out.size());

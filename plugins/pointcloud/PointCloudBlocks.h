@@ -40,18 +40,12 @@ INET_CLOUD_BLOCK(SyntheticTableScene);
 
 /// PointCloud/MergeClouds: 'count' cloud inputs in0, in1, ... concatenated in order.
 class MergeClouds : public Block {
+  static constexpr InGroup kIn{0, "in"};
+  static constexpr Out kCloud{0, "cloud"}, kPoints{1, "points"};
+
  public:
   static BlockInfo describe();
-  MergeClouds() { rebuild(2); }
-  const std::vector<PortSpec>& inputs() const override { return ins_; }
   void process(ProcessContext& ctx) override;
-
- protected:
-  void paramChanged(std::string_view name) override;
-
- private:
-  void rebuild(int n);
-  std::vector<PortSpec> ins_;
 };
 
 }  // namespace inet::pointcloud

@@ -10,6 +10,7 @@
 #include "logicnet/BlockInfo.h"
 #include "logicnet/Error.h"
 #include "logicnet/Events.h"
+#include "logicnet/Ports.h"
 #include "logicnet/Types.h"
 #include "logicnet/Value.h"
 
@@ -31,6 +32,15 @@ class ProcessContext {
   /// True when input `i` is linked and carries a value.
   bool has(int i) const { return inputs_[i] && !inputs_[i]->empty(); }
   bool has(std::string_view port) const;
+  /// Repeated inputs (Ports.h): how many the group has, the k-th one's index (throws an Error
+  /// naming the port when k is outside the group), and the accessors by group member.
+  int count(InGroup g) const;
+  int index(InGroup::Item port) const;
+  bool has(InGroup::Item port) const;
+  const Value& value(InGroup::Item port) const { return value(index(port)); }
+  template <class T>
+  const T& in(InGroup::Item port) const { return in<T>(index(port)); }
+  double number(InGroup::Item port) const { return number(index(port)); }
   /// The value at input `i`; throws an Error naming block and port when it is missing.
   const Value& value(int i) const;
   const Value& value(std::string_view port) const;
@@ -123,12 +133,20 @@ class Block {
 
   /// Instance ports and parameters: the static ones, unless the block derives them from its
   /// configuration (a sub-net block takes them from its inner net).
-  virtual const std::vector<PortSpec>& inputs() const { return info_->inputs; }
+  virtual const std::vector<PortSpec>& inputs() const {
+    return info_->inputGroups.empty() ? info_->inputs : groupedInputs_;
+  }
   virtual const std::vector<PortSpec>& outputs() const { return info_->outputs; }
   virtual const std::vector<ParamSpec>& params() const { return info_->params; }
   int inputIndex(std::string_view port) const;
   int outputIndex(std::string_view port) const;
   int paramIndex(std::string_view name) const;
+  /// Repeated inputs (BlockInfo::repeatedIn): the number of ports group `g` has now, and the
+  /// index of its first port (0 and -1 for a group the block does not have).
+  int groupCount(int g) const;
+  int groupStart(int g) const;
+  /// Why the repeated inputs could not follow their parameter (a bad name in a list), or "".
+  const std::string& portsProblem() const { return portsProblem_; }
   const ParamSpec* findParam(std::string_view name) const;
 
   /// The current value; throws ParamError for an unknown name.
@@ -183,6 +201,7 @@ class Block {
   friend const BlockRegistry* registryOf(const Block&);
   void setParamUnchecked(int index, ParamValue v);
   void rebuildSlots();  // parameter values and output slots for the current params()/outputs()
+  bool rebuildGroups();  // the repeated inputs for the current counts; true when they changed
 
   const BlockInfo* info_ = nullptr;
   int id_ = 0;
@@ -193,6 +212,9 @@ class Block {
   std::vector<Value> outputs_;
   std::vector<const char*> outputTypes_;  // interned output type ids
   std::vector<std::string> oldNames_;     // parameter names values_ belongs to
+  std::vector<PortSpec> groupedInputs_;   // fixed and repeated inputs, when the class has groups
+  std::vector<int> groupCounts_;
+  std::string portsProblem_;
   const BlockRegistry* registry_ = nullptr;
   unsigned shapeVersion_ = 0;
   std::atomic<bool> dirty_{true};

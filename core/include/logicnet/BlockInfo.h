@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "logicnet/Param.h"
+#include "logicnet/Ports.h"
 
 namespace inet {
 
@@ -15,6 +16,18 @@ struct PortSpec {
   std::string type;  ///< a data type id, e.g. type::Image
   std::string doc;
   bool optional = false;  ///< inputs only: the block runs without a link here
+};
+
+/// Repeated inputs `name`0 .. `name`N-1, N the value of integer parameter `countParam`; or, when
+/// `countParam` is a text parameter, one input per comma-separated name in it.
+struct PortGroup {
+  std::string name;
+  std::string type;
+  std::string doc;  ///< "{}" in it is replaced by the port's number
+  std::string countParam;
+  bool optional = false;
+  /// The k-th port of the group.
+  PortSpec port(int k) const;
 };
 
 /// Block flags.
@@ -36,9 +49,12 @@ enum BlockFlags : unsigned {
 struct BlockInfo {
   std::string type;         ///< unique "Category/Name"; the category may have several levels
   std::string description;  ///< what it does, in a sentence or a paragraph
-  std::vector<PortSpec> inputs;
+  std::vector<PortSpec> inputs;  ///< the fixed inputs
   std::vector<PortSpec> outputs;
   std::vector<ParamSpec> params;
+  std::vector<PortGroup> inputGroups;  ///< repeated inputs, after the fixed ones
+  /// A port handle that does not match its place (see Ports.h): the registry refuses the block.
+  std::string handleProblem;
   unsigned flags = NoFlags;
   std::string plugin;  ///< filled in by the registry: the plug-in that provides it
 
@@ -47,6 +63,15 @@ struct BlockInfo {
 
   BlockInfo&& in(std::string name, std::string typeId, std::string doc, bool optional = false) &&;
   BlockInfo&& out(std::string name, std::string typeId, std::string doc) &&;
+  /// The port of handle `h`; `h` must be declared at the place this port takes.
+  BlockInfo&& in(In h, std::string typeId, std::string doc, bool optional = false) &&;
+  BlockInfo&& out(Out h, std::string typeId, std::string doc) &&;
+  /// Repeated inputs g.name0 .. g.nameN-1 after the fixed inputs, N = integer parameter
+  /// `countParam` (declared with param()); "{}" in `doc` becomes the port's number. With a text
+  /// parameter, one input for each comma-separated name in it ("{}" becomes the name; a bad or
+  /// repeated name leaves the ports as they were and is a problem of the block).
+  BlockInfo&& repeatedIn(InGroup g, std::string typeId, std::string doc, std::string countParam,
+                         bool optional = false) &&;
   BlockInfo&& param(ParamSpec spec) &&;
   BlockInfo&& flag(unsigned f) && { flags |= f; return std::move(*this); }
 
@@ -61,6 +86,9 @@ struct BlockInfo {
   std::string referenceAnchor() const;
 
   const ParamSpec* findParam(std::string_view n) const;
+  /// The inputs as the documentation lists them: the fixed ones, then one entry per group
+  /// ("view0 .. viewN-1", N = the count parameter).
+  std::vector<PortSpec> documentedInputs() const;
 };
 
 }  // namespace inet

@@ -199,36 +199,23 @@ class Frames : public Block {
   std::int64_t n_ = 0;
 };
 
-// Inputs made at run time: 'count' inputs named in0, in1, ... (a fan-in of any width).
+// Repeated inputs: 'count' inputs named in0, in1, ... (a fan-in of any width).
 class Gather : public Block {
+  static constexpr InGroup kIn{0, "in"};
+  static constexpr Out kCount{0, "count"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Gather", "Counts how many of its 'count' inputs carry a value.")
-        .out("count", type::Int, "Inputs with a value")
+        .repeatedIn(kIn, type::Any, "A value", "count", true)
+        .out(kCount, type::Int, "Inputs with a value")
         .param(ParamSpec::integer("count", 2, 1, 1000000).withDoc("Number of inputs in0 .. in<count-1>"));
   }
-  Gather() { rebuild(2); }
-  const std::vector<PortSpec>& inputs() const override { return ins_; }
   void process(ProcessContext& ctx) override {
     std::int64_t n = 0;
-    for (std::size_t i = 0; i < ins_.size(); ++i) n += ctx.has(static_cast<int>(i));
-    ctx.out<std::int64_t>(0, n);
+    for (int k = 0; k < ctx.count(kIn); ++k) n += ctx.has(kIn[k]);
+    ctx.out<std::int64_t>(kCount, n);
   }
-
- protected:
-  void paramChanged(std::string_view name) override {
-    if (name == "count") {
-      rebuild(param<int>("count"));
-      refreshInstance();
-    }
-  }
-
- private:
-  void rebuild(int n) {
-    ins_.clear();
-    for (int i = 0; i < n; ++i) ins_.push_back({"in" + std::to_string(i), type::Any, "A value", true});
-  }
-  std::vector<PortSpec> ins_;
 };
 
 class Show : public Block {
