@@ -11,6 +11,7 @@ set(INET_TEST_ENV
 add_executable(inet_core_tests
   core/TestMain.cpp
   core/TestParam.cpp
+  core/TestPorts.cpp
   core/TestTypes.cpp
   core/TestNet.cpp
   core/TestNetFile.cpp
@@ -47,6 +48,9 @@ add_test(NAME Deps.NoBinaryLoadsQt5
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-no-qt5.sh ${PROJECT_BINARY_DIR})
 add_test(NAME Deps.CoreLinksNoQtGuiOrWidgets
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-core-deps.sh $<TARGET_FILE:LogicNet>)
+
+add_test(NAME Deps.BlocksAddressPortsByHandle
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-port-handles.sh ${PROJECT_SOURCE_DIR})
 
 # The tools, as a user calls them.
 add_test(NAME Tools.InspectListsBlocks COMMAND inet-inspect)

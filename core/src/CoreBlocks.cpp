@@ -8,6 +8,12 @@
 
 namespace inet {
 
+namespace {
+// The ports of Net/Input and Net/Output (their types follow the 'type' parameter).
+constexpr In kIn{0, "in"};
+constexpr Out kOut{0, "out"};
+}  // namespace
+
 void registerCoreBlocks(BlockRegistry& r) {
   r.add<SubNetBlock>();
   r.add<NetInputBlock>();
@@ -22,15 +28,15 @@ BlockInfo NetInputBlock::describe() {
                    "port of the sub-net block and outputs what flows into that port; everything before "
                    "it is then ignored. When the net runs on its own it passes on its own 'in' input, "
                    "so a net can be tested stand-alone with a loader in front of it.")
-      .in("in", type::Any, "Stand-alone only: the value to use when nothing is fed in", true)
-      .out("out", type::Any, "The value fed in")
+      .in(kIn, type::Any, "Stand-alone only: the value to use when nothing is fed in", true)
+      .out(kOut, type::Any, "The value fed in")
       .param(ParamSpec::text("name", "input").withDoc("Port name on the sub-net block"))
       .param(ParamSpec::text("type", type::Any).withDoc("Data type id of the port (image, double, ...)"));
 }
 
 void NetInputBlock::paramChanged(std::string_view name) {
   if (name == "type") {
-    outs_[0].type = portType();
+    outs_[kOut].type = portType();
     refreshInstance();
   }
 }
@@ -47,9 +53,9 @@ void NetInputBlock::inject(Value v) {
 
 void NetInputBlock::process(ProcessContext& ctx) {
   if (!injected_.empty()) {
-    ctx.setOutput(0, injected_);
-  } else if (ctx.has(0)) {
-    ctx.setOutput(0, ctx.value(0));
+    ctx.setOutput(kOut, injected_);
+  } else if (ctx.has(kIn)) {
+    ctx.setOutput(kOut, ctx.value(kIn));
   } else {
     throw Error("net input '" + portName() + "' has no value: link the sub-net block's input '" + portName() +
                 "', or when running the net on its own, this block's 'in'");
@@ -62,16 +68,16 @@ BlockInfo NetOutputBlock::describe() {
   return BlockInfo(NetOutputType,
                    "An output of the net. When the net runs as a sub-net, this block becomes an output "
                    "port of the sub-net block; everything after it is then ignored.")
-      .in("in", type::Any, "The result to hand out")
-      .out("out", type::Any, "The same value, for blocks after the output (ignored in a sub-net)")
+      .in(kIn, type::Any, "The result to hand out")
+      .out(kOut, type::Any, "The same value, for blocks after the output (ignored in a sub-net)")
       .param(ParamSpec::text("name", "output").withDoc("Port name on the sub-net block"))
       .param(ParamSpec::text("type", type::Any).withDoc("Data type id of the port (image, double, ...)"));
 }
 
 void NetOutputBlock::paramChanged(std::string_view name) {
   if (name == "type") {
-    ins_[0].type = param<std::string>("type");
-    outs_[0].type = ins_[0].type;
+    ins_[kIn].type = param<std::string>("type");
+    outs_[kOut].type = ins_[kIn].type;
     refreshInstance();
   }
 }
@@ -82,7 +88,7 @@ void NetOutputBlock::validate(std::vector<std::string>& problems) const {
   if (!isValidBlockName(portName())) problems.push_back("port name '" + portName() + "' is not valid");
 }
 
-void NetOutputBlock::process(ProcessContext& ctx) { ctx.setOutput(0, ctx.value(0)); }
+void NetOutputBlock::process(ProcessContext& ctx) { ctx.setOutput(kOut, ctx.value(kIn)); }
 
 // ---- Net/SubNet ---------------------------------------------------------------------------
 

@@ -59,8 +59,8 @@ void PassThrough::process(ProcessContext& ctx) {
   PointCloud out;
   f.filter(out);
   auto n = static_cast<std::int64_t>(out.size());
-  ctx.out(kCloud, std::move(out));
-  ctx.out<std::int64_t>(kPoints, n);
+  ctx.out(0, std::move(out));
+  ctx.out<std::int64_t>(1, n);
 }
 
 // ---- CropBox -------------------------------------------------------------------------------
@@ -252,8 +252,8 @@ void MergeClouds::process(ProcessContext& ctx) {
   unorganized(out);
   out.is_dense = allFinite(out);
   auto n = static_cast<std::int64_t>(out.size());
-  ctx.out(0, std::move(out));
-  ctx.out<std::int64_t>(1, n);
+  ctx.out(kCloud, std::move(out));
+  ctx.out<std::int64_t>(kPoints, n);
 }
 
 // ---- CloudInfo -----------------------------------------------------------------------------

@@ -6,19 +6,23 @@
 namespace example {
 
 class Invert : public inet::Block {
+  // Each port once: its place and its name. describe() checks the place; process() uses them.
+  static constexpr inet::In kImageIn{0, "image"};
+  static constexpr inet::Out kImageOut{0, "image"};
+
  public:
   static inet::BlockInfo describe() {
     return inet::BlockInfo("Example/Invert", "Inverts an 8-bit image: max - pixel.")
-        .in("image", inet::type::Image, "8-bit image")
-        .out("image", inet::type::Image, "Inverted image")
+        .in(kImageIn, inet::type::Image, "8-bit image")
+        .out(kImageOut, inet::type::Image, "Inverted image")
         .param(inet::ParamSpec::integer("max", 255, 0, 255).withDoc("The value pixels are subtracted from"));
   }
   void process(inet::ProcessContext& ctx) override {
-    const cv::Mat& in = ctx.in<cv::Mat>("image");
+    const cv::Mat& in = ctx.in<cv::Mat>(kImageIn);
     if (in.depth() != CV_8U) throw inet::Error("needs an 8-bit image, got " + cv::typeToString(in.type()));
     cv::Mat out;
     cv::subtract(cv::Scalar::all(param<int>("max")), in, out);
-    ctx.out("image", std::move(out));
+    ctx.out(kImageOut, std::move(out));
   }
 };
 

@@ -22,15 +22,17 @@ void sleepFor(ProcessContext& ctx, std::int64_t ms) {
 }  // namespace
 
 class Counter : public Block {
+  static constexpr Out kCount{0, "count"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Counter", "Outputs 0, 1, 2, ... one number per pass; ends the stream at 'limit'.")
-        .out("count", type::Int, "The pass count of this block")
+        .out(kCount, type::Int, "The pass count of this block")
         .param(ParamSpec::integer("limit", 0, 0, 1000000000).withDoc("Frames before the end of the stream; 0 = endless"))
         .flag(Source | Stream);
   }
   void process(ProcessContext& ctx) override {
-    ctx.out<std::int64_t>(0, n_++);
+    ctx.out<std::int64_t>(kCount, n_++);
     auto limit = param<std::int64_t>("limit");
     if (limit > 0 && n_ >= limit) ctx.endOfStream();
   }
@@ -41,45 +43,53 @@ class Counter : public Block {
 };
 
 class Constant : public Block {
+  static constexpr Out kValue{0, "value"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Constant", "Outputs its parameter.")
-        .out("value", type::Double, "The value")
+        .out(kValue, type::Double, "The value")
         .param(ParamSpec::real("value", 0, -1e9, 1e9).withDoc("The value"))
         .flag(Source);
   }
-  void process(ProcessContext& ctx) override { ctx.out(0, param<double>("value")); }
+  void process(ProcessContext& ctx) override { ctx.out(kValue, param<double>("value")); }
 };
 
 class Delay : public Block {
+  static constexpr In kA{0, "a"}, kB{1, "b"};
+  static constexpr Out kOut{0, "out"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Delay", "Waits, then passes its inputs' count on.")
-        .in("a", type::Any, "Anything", true)
-        .in("b", type::Any, "Anything", true)
-        .out("out", type::Int, "How many inputs had a value")
+        .in(kA, type::Any, "Anything", true)
+        .in(kB, type::Any, "Anything", true)
+        .out(kOut, type::Int, "How many inputs had a value")
         .param(ParamSpec::integer("ms", 10, 0, 600000).withDoc("Milliseconds to wait"));
   }
   void process(ProcessContext& ctx) override {
     sleepFor(ctx, param<std::int64_t>("ms"));
-    ctx.out<std::int64_t>(0, std::int64_t{ctx.has(0)} + std::int64_t{ctx.has(1)});
+    ctx.out<std::int64_t>(kOut, std::int64_t{ctx.has(kA)} + std::int64_t{ctx.has(kB)});
   }
 };
 
 class Throw : public Block {
+  static constexpr In kIn{0, "in"};
+  static constexpr Out kOut{0, "out"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Throw", "Fails with its message (always, or when its number exceeds 'above').")
-        .in("in", type::Any, "Anything", true)
-        .out("out", type::Any, "The input, when it did not fail")
+        .in(kIn, type::Any, "Anything", true)
+        .out(kOut, type::Any, "The input, when it did not fail")
         .param(ParamSpec::text("message", "deliberate failure").withDoc("The exception's message"))
         .param(ParamSpec::real("above", -1e9, -1e9, 1e9)
                    .withDoc("Fails only when the input is a number above this; passes it on otherwise"));
   }
   void process(ProcessContext& ctx) override {
     double x = 0;
-    if (ctx.has(0) && ctx.value(0).toDouble(x) && x <= param<double>("above")) {
-      ctx.setOutput(0, ctx.value(0));
+    if (ctx.has(kIn) && ctx.value(kIn).toDouble(x) && x <= param<double>("above")) {
+      ctx.setOutput(kOut, ctx.value(kIn));
       return;
     }
     throw Error(param<std::string>("message"));
@@ -87,32 +97,41 @@ class Throw : public Block {
 };
 
 class Nop : public Block {
+  static constexpr In kIn{0, "in"};
+  static constexpr Out kOut{0, "out"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Nop", "Does nothing: the empty block of the scheduler benchmarks.")
-        .in("in", type::Any, "Ignored", true)
-        .out("out", type::Any, "Never set");
+        .in(kIn, type::Any, "Ignored", true)
+        .out(kOut, type::Any, "Never set");
   }
   void process(ProcessContext&) override {}
 };
 
 class Pass : public Block {
+  static constexpr In kIn{0, "in"};
+  static constexpr Out kOut{0, "out"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Pass", "Passes its input on unchanged (the same payload, no copy).")
-        .in("in", type::Any, "Anything")
-        .out("out", type::Any, "The same value");
+        .in(kIn, type::Any, "Anything")
+        .out(kOut, type::Any, "The same value");
   }
-  void process(ProcessContext& ctx) override { ctx.setOutput(0, ctx.value(0)); }
+  void process(ProcessContext& ctx) override { ctx.setOutput(kOut, ctx.value(kIn)); }
 };
 
 class Function : public Block {
+  static constexpr In kOffset{0, "offset"};
+  static constexpr Out kY{0, "y"}, kX{1, "x"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Function", "y = (x - a)^2 + b + offset, with x a parameter; a test criterion for feedback.")
-        .in("offset", type::Double, "Added to y", true)
-        .out("y", type::Double, "The function value")
-        .out("x", type::Double, "The x used")
+        .in(kOffset, type::Double, "Added to y", true)
+        .out(kY, type::Double, "The function value")
+        .out(kX, type::Double, "The x used")
         .param(ParamSpec::real("x", 0, -1000, 1000, 0.5).withDoc("The variable"))
         .param(ParamSpec::integer("k", 0, -1000000, 1000000).withDoc("An integer variable; y adds (k - ka)^2"))
         .param(ParamSpec::real("a", 0, -1000, 1000).withDoc("Where the minimum is"))
@@ -126,45 +145,53 @@ class Function : public Block {
     double k = param<double>("k"), ka = param<double>("ka");
     double y = param<bool>("linear") ? x - a + b : (x - a) * (x - a) + (k - ka) * (k - ka) + b;
     y += param<double>("ripple") * std::cos(x);
-    if (ctx.has(0)) y += ctx.number(0);
-    ctx.out(0, y);
-    ctx.out(1, x);
+    if (ctx.has(kOffset)) y += ctx.number(kOffset);
+    ctx.out(kY, y);
+    ctx.out(kX, x);
   }
 };
 
 class Add : public Block {
+  static constexpr In kA{0, "a"}, kB{1, "b"};
+  static constexpr Out kSum{0, "sum"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Add", "a + b.")
-        .in("a", type::Double, "First term")
-        .in("b", type::Double, "Second term", true)
-        .out("sum", type::Double, "a + b")
+        .in(kA, type::Double, "First term")
+        .in(kB, type::Double, "Second term", true)
+        .out(kSum, type::Double, "a + b")
         .param(ParamSpec::real("bias", 0, -1e9, 1e9).withDoc("Added too"));
   }
   void process(ProcessContext& ctx) override {
-    ctx.out(0, ctx.number(0) + (ctx.has(1) ? ctx.number(1) : 0.0) + param<double>("bias"));
+    ctx.out(kSum, ctx.number(kA) + (ctx.has(kB) ? ctx.number(kB) : 0.0) + param<double>("bias"));
   }
 };
 
 class Sleep : public Block {
+  static constexpr In kIn{0, "in"};
+  static constexpr Out kOut{0, "out"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Sleep", "Sleeps a long time, returning early when the run is cancelled.")
-        .in("in", type::Any, "Anything", true)
-        .out("out", type::Int, "1")
+        .in(kIn, type::Any, "Anything", true)
+        .out(kOut, type::Int, "1")
         .param(ParamSpec::integer("ms", 60000, 0, 3600000).withDoc("Milliseconds"));
   }
   void process(ProcessContext& ctx) override {
     sleepFor(ctx, param<std::int64_t>("ms"));
-    ctx.out<std::int64_t>(0, 1);
+    ctx.out<std::int64_t>(kOut, 1);
   }
 };
 
 class MakeImage : public Block {
+  static constexpr Out kImage{0, "image"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/MakeImage", "A gray ramp image of the given size.")
-        .out("image", type::Image, "8-bit gray image")
+        .out(kImage, type::Image, "8-bit gray image")
         .param(ParamSpec::integer("width", 1920, 1, 20000))
         .param(ParamSpec::integer("height", 1080, 1, 20000))
         .flag(Source);
@@ -173,15 +200,17 @@ class MakeImage : public Block {
     cv::Mat m(param<int>("height"), param<int>("width"), CV_8UC1);
     for (int r = 0; r < m.rows; ++r)
       for (int c = 0; c < m.cols; ++c) m.at<uchar>(r, c) = static_cast<uchar>((r + c) & 255);
-    ctx.out(0, std::move(m));
+    ctx.out(kImage, std::move(m));
   }
 };
 
 class Frames : public Block {
+  static constexpr Out kImage{0, "image"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Frames", "A stream of gray images, a new one each pass; ends after 'count' frames.")
-        .out("image", type::Image, "8-bit gray frame")
+        .out(kImage, type::Image, "8-bit gray frame")
         .param(ParamSpec::integer("width", 1920, 1, 20000))
         .param(ParamSpec::integer("height", 1080, 1, 20000))
         .param(ParamSpec::integer("count", 0, 0, 1000000000).withDoc("0 = endless"))
@@ -190,7 +219,7 @@ class Frames : public Block {
   void process(ProcessContext& ctx) override {
     cv::Mat m(param<int>("height"), param<int>("width"), CV_8UC1);
     cv::randu(m, cv::Scalar(0), cv::Scalar(256));
-    ctx.out(0, std::move(m));
+    ctx.out(kImage, std::move(m));
     if (param<std::int64_t>("count") > 0 && ++n_ >= param<std::int64_t>("count")) ctx.endOfStream();
   }
   void reset() override { n_ = 0; }
@@ -219,14 +248,17 @@ class Gather : public Block {
 };
 
 class Show : public Block {
+  static constexpr In kIn{0, "in"};
+  static constexpr Out kSeen{0, "seen"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Test/Show", "A designer-only sink.")
-        .in("in", type::Any, "Anything")
-        .out("seen", type::Int, "1 once it ran")
+        .in(kIn, type::Any, "Anything")
+        .out(kSeen, type::Int, "1 once it ran")
         .flag(DesignerOnly);
   }
-  void process(ProcessContext& ctx) override { ctx.out<std::int64_t>(0, 1); }
+  void process(ProcessContext& ctx) override { ctx.out<std::int64_t>(kSeen, 1); }
 };
 
 class TestBlocksPlugin : public QObject, public Plugin {
