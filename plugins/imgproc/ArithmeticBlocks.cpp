@@ -5,19 +5,23 @@
 namespace inet::imgproc {
 
 namespace {
+// The ports of the blocks built on binaryInfo().
+constexpr In kA{0, "a"}, kB{1, "b"};
+constexpr Out kResult{0, "image"};
+
 // Two images of the same size and type in, one out.
 BlockInfo binaryInfo(const char* type, const std::string& desc, const char* outDoc) {
   return BlockInfo(type, desc)
-      .in("a", type::Image, "First image, any depth and 1 to 4 channels")
-      .in("b", type::Image, "Second image, same size and type as 'a'")
-      .out("image", type::Image, outDoc);
+      .in(kA, type::Image, "First image, any depth and 1 to 4 channels")
+      .in(kB, type::Image, "Second image, same size and type as 'a'")
+      .out(kResult, type::Image, outDoc);
 }
 
 // Checks the inputs of a two-image block and returns them.
 std::pair<const cv::Mat&, const cv::Mat&> twoImages(const ProcessContext& ctx) {
-  const cv::Mat& a = requireImage(ctx, 0);
-  const cv::Mat& b = requireImage(ctx, 1);
-  requireSameSizeAndType(ctx, 0, 1);
+  const cv::Mat& a = requireImage(ctx, kA);
+  const cv::Mat& b = requireImage(ctx, kB);
+  requireSameSizeAndType(ctx, kA, kB);
   return {a, b};
 }
 
@@ -35,7 +39,7 @@ void Add::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::add(a, b, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo Subtract::describe() {
@@ -48,7 +52,7 @@ void Subtract::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::subtract(a, b, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo AbsDiff::describe() {
@@ -62,7 +66,7 @@ void AbsDiff::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::absdiff(a, b, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo Multiply::describe() {
@@ -77,7 +81,7 @@ void Multiply::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::multiply(a, b, out, param<double>("scale"));
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo AddWeighted::describe() {
@@ -93,7 +97,7 @@ void AddWeighted::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::addWeighted(a, param<double>("alpha"), b, param<double>("beta"), param<double>("gamma"), out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo Min::describe() {
@@ -105,7 +109,7 @@ void Min::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::min(a, b, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo Max::describe() {
@@ -117,7 +121,7 @@ void Max::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::max(a, b, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo Normalize::describe() {
@@ -125,9 +129,9 @@ BlockInfo Normalize::describe() {
                    "Scales and shifts an image's values (cv::normalize): with 'minmax' so that they span "
                    "[alpha, beta]; with a norm so that the image's norm becomes alpha. With a mask, only the "
                    "masked pixels are measured and written; the others are 0.")
-      .in("image", type::Image, "Input image, any depth; one channel when a mask is linked with 'minmax'")
-      .in("mask", type::Image, "8-bit single-channel mask, same size: nonzero pixels take part", true)
-      .out("image", type::Image, "Normalized image, same size, depth as 'depth' says")
+      .in(kImage, type::Image, "Input image, any depth; one channel when a mask is linked with 'minmax'")
+      .in(kMask, type::Image, "8-bit single-channel mask, same size: nonzero pixels take part", true)
+      .out(kResult, type::Image, "Normalized image, same size, depth as 'depth' says")
       .param(ParamSpec::choice("norm", {"minmax", "inf", "l1", "l2"}, "minmax")
                  .withDoc("What is normalized")
                  .withChoiceDocs({"the range: min becomes alpha, max becomes beta", "the largest absolute value",
@@ -139,21 +143,21 @@ BlockInfo Normalize::describe() {
 }
 
 void Normalize::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   static const int norms[] = {cv::NORM_MINMAX, cv::NORM_INF, cv::NORM_L1, cv::NORM_L2};
   int norm = norms[param<int>("norm")];
   cv::Mat mask;
-  if (ctx.has(1)) {
-    mask = requireImage(ctx, 1);
+  if (ctx.has(kMask)) {
+    mask = requireImage(ctx, kMask);
     if (mask.type() != CV_8UC1)
       throw Error("input 'mask' must be 8-bit single-channel, got " + cv::typeToString(mask.type()));
-    requireSameSize(ctx, 0, 1);
+    requireSameSize(ctx, kImage, kMask);
     if (norm == cv::NORM_MINMAX && in.channels() != 1)
       throw Error("'minmax' with a mask needs a single-channel image, got " + cv::typeToString(in.type()));
   }
   cv::Mat out;
   cv::normalize(in, out, param<double>("alpha"), param<double>("beta"), norm, depthFlag(*this, "depth"), mask);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo ConvertDepth::describe() {
@@ -161,49 +165,49 @@ BlockInfo ConvertDepth::describe() {
                    "Converts an image to another depth, computing alpha * pixel + beta "
                    "(cv::Mat::convertTo); e.g. 8-bit to float in 0..1 with alpha = 1/255. Results saturate "
                    "to the target depth and are rounded for integer depths.")
-      .in("image", type::Image, "Input image, any depth and channel count")
-      .out("image", type::Image, "Converted image, same size and channel count")
+      .in(kImage, type::Image, "Input image, any depth and channel count")
+      .out(kResult, type::Image, "Converted image, same size and channel count")
       .param(depthParam("depth", false, "32f").withDoc("Depth of the output"))
       .param(ParamSpec::real("alpha", 1, -1e9, 1e9, 0.001).withDoc("Factor applied to every pixel"))
       .param(ParamSpec::real("beta", 0, -1e9, 1e9, 1).withDoc("Added after scaling, in output units"));
 }
 
 void ConvertDepth::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   int depth = depthFlag(*this, "depth");
   double alpha = param<double>("alpha"), beta = param<double>("beta");
   if (depth == in.depth() && alpha == 1 && beta == 0) {
-    ctx.out(0, in);  // nothing changes: share the pixels
+    ctx.out(kResult, in);  // nothing changes: share the pixels
     return;
   }
   cv::Mat out;
   in.convertTo(out, depth, alpha, beta);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo ApplyMask::describe() {
   return BlockInfo("Arithmetic/ApplyMask",
                    "Keeps the pixels of an image where a mask is nonzero and sets the others to a "
                    "background value (cv::Mat::copyTo with a mask).")
-      .in("image", type::Image, "Input image, any depth and channel count")
-      .in("mask", type::Image,
+      .in(kImage, type::Image, "Input image, any depth and channel count")
+      .in(kMask, type::Image,
           "8-bit mask, same size; single-channel, or as many channels as the image to mask each channel")
-      .out("image", type::Image, "Masked image, same size and type")
+      .out(kResult, type::Image, "Masked image, same size and type")
       .param(ParamSpec::real("background", 0, -1e9, 1e9, 1)
                  .withDoc("Value (every channel) of the pixels outside the mask"));
 }
 
 void ApplyMask::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  const cv::Mat& mask = requireImage(ctx, 1);
-  requireDepth(ctx, 1, {CV_8U});
+  const cv::Mat& in = requireImage(ctx, kImage);
+  const cv::Mat& mask = requireImage(ctx, kMask);
+  requireDepth(ctx, kMask, {CV_8U});
   if (mask.channels() != 1 && mask.channels() != in.channels())
     throw Error("input 'mask' must have 1 channel or as many as 'image' (" + std::to_string(in.channels()) + "), got " +
                 cv::typeToString(mask.type()));
-  requireSameSize(ctx, 0, 1);
+  requireSameSize(ctx, kImage, kMask);
   cv::Mat out(in.size(), in.type(), cv::Scalar::all(param<double>("background")));
   in.copyTo(out, mask);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 namespace {
@@ -221,7 +225,7 @@ void BitwiseAnd::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::bitwise_and(a, b, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo BitwiseOr::describe() {
@@ -234,7 +238,7 @@ void BitwiseOr::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::bitwise_or(a, b, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo BitwiseXor::describe() {
@@ -249,7 +253,7 @@ void BitwiseXor::run(ProcessContext& ctx) {
   auto [a, b] = twoImages(ctx);
   cv::Mat out;
   cv::bitwise_xor(a, b, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo BitwiseNot::describe() {
@@ -257,15 +261,15 @@ BlockInfo BitwiseNot::describe() {
                    std::string("Inverts every bit of an image (cv::bitwise_not): 255 - pixel for 8-bit, so a "
                                "mask's foreground and background swap.") +
                        kBitwise)
-      .in("image", type::Image, "Input image, any depth and channel count")
-      .out("image", type::Image, "NOT image, same size and type");
+      .in(kImage, type::Image, "Input image, any depth and channel count")
+      .out(kResult, type::Image, "NOT image, same size and type");
 }
 
 void BitwiseNot::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   cv::Mat out;
   cv::bitwise_not(in, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 }  // namespace inet::imgproc

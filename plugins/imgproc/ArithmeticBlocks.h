@@ -19,11 +19,13 @@ INET_IMGPROC_BLOCK(Min);
 /// Arithmetic/Max: cv::max.
 INET_IMGPROC_BLOCK(Max);
 /// Arithmetic/Normalize: cv::normalize.
-INET_IMGPROC_BLOCK(Normalize);
+INET_IMGPROC_BLOCK(Normalize, static constexpr In kImage{0, "image"}, kMask{1, "mask"};
+                   static constexpr Out kResult{0, "image"};);
 /// Arithmetic/ConvertDepth: cv::Mat::convertTo.
-INET_IMGPROC_BLOCK(ConvertDepth);
+INET_IMGPROC_BLOCK(ConvertDepth, static constexpr In kImage{0, "image"}; static constexpr Out kResult{0, "image"};);
 /// Arithmetic/ApplyMask: cv::Mat::copyTo with a mask onto a constant background.
-INET_IMGPROC_BLOCK(ApplyMask);
+INET_IMGPROC_BLOCK(ApplyMask, static constexpr In kImage{0, "image"}, kMask{1, "mask"};
+                   static constexpr Out kResult{0, "image"};);
 /// Arithmetic/BitwiseAnd: cv::bitwise_and.
 INET_IMGPROC_BLOCK(BitwiseAnd);
 /// Arithmetic/BitwiseOr: cv::bitwise_or.
@@ -31,6 +33,6 @@ INET_IMGPROC_BLOCK(BitwiseOr);
 /// Arithmetic/BitwiseXor: cv::bitwise_xor.
 INET_IMGPROC_BLOCK(BitwiseXor);
 /// Arithmetic/BitwiseNot: cv::bitwise_not.
-INET_IMGPROC_BLOCK(BitwiseNot);
+INET_IMGPROC_BLOCK(BitwiseNot, static constexpr In kImage{0, "image"}; static constexpr Out kResult{0, "image"};);
 
 }  // namespace inet::imgproc

@@ -39,13 +39,13 @@ BlockInfo ConvertColor::describe() {
     docs.emplace_back(c.doc);
   }
   return BlockInfo("Color/ConvertColor", "Converts an image between colour spaces (cv::cvtColor).")
-      .in("image", type::Image, "Input image, 8-bit, 16-bit or float")
-      .out("image", type::Image, "Converted image")
+      .in(kImage, type::Image, "Input image, 8-bit, 16-bit or float")
+      .out(kResult, type::Image, "Converted image")
       .param(ParamSpec::choice("conversion", names, "bgr2gray").withDoc("Which conversion").withChoiceDocs(docs));
 }
 
 void ConvertColor::process(ProcessContext& ctx) {
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  const cv::Mat& in = ctx.in<cv::Mat>(kImage);
   const Conversion& c = kConversions[param<int>("conversion")];
   if (in.empty()) throw Error("input image is empty");
   if (in.depth() != CV_8U && in.depth() != CV_16U && in.depth() != CV_32F)
@@ -68,65 +68,67 @@ void ConvertColor::process(ProcessContext& ctx) {
                   "-channel input, got " + std::to_string(in.channels()) + " channels");
     cv::cvtColor(in, out, c.code);
   }
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo SplitChannels::describe() {
   return BlockInfo("Color/SplitChannels",
                    "Splits an image into its channels (cv::split): c0 is the first channel (blue of a BGR "
                    "image), c1 the second and so on. Outputs beyond the image's channel count stay empty.")
-      .in("image", type::Image, "Image with 1 to 4 channels, any depth")
-      .out("c0", type::Image, "Channel 0, single-channel, same size and depth")
-      .out("c1", type::Image, "Channel 1 (empty for a 1-channel image)")
-      .out("c2", type::Image, "Channel 2 (empty for fewer than 3 channels)")
-      .out("c3", type::Image, "Channel 3, alpha of BGRA (empty for fewer than 4 channels)");
+      .in(kImage, type::Image, "Image with 1 to 4 channels, any depth")
+      .out(kC0, type::Image, "Channel 0, single-channel, same size and depth")
+      .out(kC1, type::Image, "Channel 1 (empty for a 1-channel image)")
+      .out(kC2, type::Image, "Channel 2 (empty for fewer than 3 channels)")
+      .out(kC3, type::Image, "Channel 3, alpha of BGRA (empty for fewer than 4 channels)");
 }
 
 void SplitChannels::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireChannels(ctx, 0, {1, 2, 3, 4});
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireChannels(ctx, kImage, {1, 2, 3, 4});
   if (in.channels() == 1) {
-    ctx.out(0, in);  // nothing to split: share the pixels
+    ctx.out(kC0, in);  // nothing to split: share the pixels
     return;
   }
   std::vector<cv::Mat> channels;
   cv::split(in, channels);
-  for (std::size_t c = 0; c < channels.size(); ++c) ctx.out(static_cast<int>(c), std::move(channels[c]));
+  const Out ports[] = {kC0, kC1, kC2, kC3};
+  for (std::size_t c = 0; c < channels.size(); ++c) ctx.out(ports[c], std::move(channels[c]));
 }
 
 BlockInfo MergeChannels::describe() {
   return BlockInfo("Color/MergeChannels",
                    "Merges single-channel images into one multi-channel image (cv::merge), c0 first. Link "
                    "c0 and then c1, c2, c3 in order; the number of linked inputs is the channel count.")
-      .in("c0", type::Image, "Channel 0 (blue of a BGR image), single-channel")
-      .in("c1", type::Image, "Channel 1, same size and depth as c0", true)
-      .in("c2", type::Image, "Channel 2, same size and depth as c0", true)
-      .in("c3", type::Image, "Channel 3 (alpha of BGRA), same size and depth as c0", true)
-      .out("image", type::Image, "Image with as many channels as linked inputs");
+      .in(kC0, type::Image, "Channel 0 (blue of a BGR image), single-channel")
+      .in(kC1, type::Image, "Channel 1, same size and depth as c0", true)
+      .in(kC2, type::Image, "Channel 2, same size and depth as c0", true)
+      .in(kC3, type::Image, "Channel 3 (alpha of BGRA), same size and depth as c0", true)
+      .out(kImage, type::Image, "Image with as many channels as linked inputs");
 }
 
 void MergeChannels::run(ProcessContext& ctx) {
+  const In ports[] = {kC0, kC1, kC2, kC3};
   std::vector<cv::Mat> channels;
   for (int i = 0; i < 4; ++i) {
-    if (i > 0 && !ctx.has(i)) {
+    if (i > 0 && !ctx.has(ports[i])) {
       for (int j = i + 1; j < 4; ++j)
-        if (ctx.has(j))
-          throw Error("input '" + inputName(ctx, j) + "' has a value but '" + inputName(ctx, i) +
+        if (ctx.has(ports[j]))
+          throw Error("input '" + inputName(ctx, ports[j]) + "' has a value but '" + inputName(ctx, ports[i]) +
                       "' has none; link the channels in order");
       break;
     }
-    const cv::Mat& c = requireImage(ctx, i);
-    requireChannels(ctx, i, {1});
-    if (i > 0) requireSameSizeAndType(ctx, 0, i);
+    const cv::Mat& c = requireImage(ctx, ports[i]);
+    requireChannels(ctx, ports[i], {1});
+    if (i > 0) requireSameSizeAndType(ctx, kC0, ports[i]);
     channels.push_back(c);
   }
   if (channels.size() == 1) {
-    ctx.out(0, channels.front());
+    ctx.out(kImage, channels.front());
     return;
   }
   cv::Mat out;
   cv::merge(channels, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kImage, std::move(out));
 }
 
 BlockInfo InRange::describe() {
@@ -135,8 +137,8 @@ BlockInfo InRange::describe() {
                  "range in HSV (for 8-bit HSV, hue is 0..179, saturation and value 0..255). Bounds beyond "
                  "the image's channel count are ignored.");
   std::move(info)
-      .in("image", type::Image, "Image with 1 to 4 channels, any depth (often HSV from Color/ConvertColor)")
-      .out("mask", type::Image, "8-bit mask: 255 where every channel is within its range, else 0");
+      .in(kImage, type::Image, "Image with 1 to 4 channels, any depth (often HSV from Color/ConvertColor)")
+      .out(kMask, type::Image, "8-bit mask: 255 where every channel is within its range, else 0");
   for (int c = 0; c < 4; ++c) {
     std::string n = std::to_string(c);
     std::move(info)
@@ -149,8 +151,8 @@ BlockInfo InRange::describe() {
 }
 
 void InRange::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireChannels(ctx, 0, {1, 2, 3, 4});
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireChannels(ctx, kImage, {1, 2, 3, 4});
   cv::Scalar low, high;
   for (int c = 0; c < 4; ++c) {
     low[c] = param<double>("low" + std::to_string(c));
@@ -158,7 +160,7 @@ void InRange::run(ProcessContext& ctx) {
   }
   cv::Mat mask;
   cv::inRange(in, low, high, mask);
-  ctx.out(0, std::move(mask));
+  ctx.out(kMask, std::move(mask));
 }
 
 BlockInfo EqualizeHist::describe() {
@@ -166,26 +168,26 @@ BlockInfo EqualizeHist::describe() {
                    "Spreads the gray levels of an 8-bit gray image over 0..255 so that its histogram becomes "
                    "flat, which raises the contrast (cv::equalizeHist). For colour, equalize the luminance "
                    "channel (e.g. Y of YCrCb) or use Color/CLAHE.")
-      .in("image", type::Image, "8-bit single-channel image")
-      .out("image", type::Image, "Equalized image, same size and type");
+      .in(kImage, type::Image, "8-bit single-channel image")
+      .out(kResult, type::Image, "Equalized image, same size and type");
 }
 
 void EqualizeHist::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   if (in.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
   cv::Mat out;
   cv::equalizeHist(in, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo Clahe::describe() {
   return BlockInfo("Color/CLAHE",
                    "Contrast-limited adaptive histogram equalization (cv::CLAHE): equalizes each tile of a "
                    "grid on its own, clipping the histogram to limit how much noise is amplified.")
-      .in("image", type::Image, "8-bit or 16-bit single-channel image")
-      .out("image", type::Image, "Equalized image, same size and type")
+      .in(kImage, type::Image, "8-bit or 16-bit single-channel image")
+      .out(kResult, type::Image, "Equalized image, same size and type")
       .param(ParamSpec::real("clip", 2.0, 0, 1000, 0.1)
                  .withDoc("Clip limit, relative to a flat histogram (1 = no contrast gain); 0 disables clipping"))
       .param(ParamSpec::integer("tiles_x", 8, 1, 256).withDoc("Number of tiles across"))
@@ -193,9 +195,9 @@ BlockInfo Clahe::describe() {
 }
 
 void Clahe::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireChannels(ctx, 0, {1});
-  requireDepth(ctx, 0, {CV_8U, CV_16U});
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireChannels(ctx, kImage, {1});
+  requireDepth(ctx, kImage, {CV_8U, CV_16U});
   cv::Size tiles(param<int>("tiles_x"), param<int>("tiles_y"));
   if (tiles.width > in.cols || tiles.height > in.rows)
     throw Error("a " + std::to_string(tiles.width) + "x" + std::to_string(tiles.height) + " tile grid does not fit a " +
@@ -203,24 +205,24 @@ void Clahe::run(ProcessContext& ctx) {
   cv::Ptr<cv::CLAHE> clahe = cv::createCLAHE(param<double>("clip"), tiles);
   cv::Mat out;
   clahe->apply(in, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo GammaLut::describe() {
   return BlockInfo("Color/GammaLUT",
                    "Applies a gamma curve out = 255 * (in / 255)^gamma to every channel of an 8-bit image "
                    "through a look-up table (cv::LUT). A gamma below 1 brightens dark tones, above 1 darkens.")
-      .in("image", type::Image, "8-bit image, 1 to 4 channels")
-      .out("image", type::Image, "Corrected image, same size and type")
+      .in(kImage, type::Image, "8-bit image, 1 to 4 channels")
+      .out(kResult, type::Image, "Corrected image, same size and type")
       .param(ParamSpec::real("gamma", 1.0, 0.01, 10, 0.01).withDoc("Exponent of the curve (> 0); 1 leaves the image"));
 }
 
 void GammaLut::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireDepth(ctx, 0, {CV_8U});
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireDepth(ctx, kImage, {CV_8U});
   cv::Mat out;
   cv::LUT(in, gammaTable(param<double>("gamma")), out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo WhiteBalance::describe() {
@@ -228,15 +230,15 @@ BlockInfo WhiteBalance::describe() {
                    "Gray-world white balance: assumes the scene averages to gray and scales the blue, green "
                    "and red channels so that their means become equal (to the mean of the three). Removes "
                    "a colour cast of the illumination. An alpha channel is kept unchanged.")
-      .in("image", type::Image, "BGR or BGRA image, 8-bit, 16-bit or 32-bit float")
-      .out("image", type::Image, "Balanced image, same size and type (saturating)");
+      .in(kImage, type::Image, "BGR or BGRA image, 8-bit, 16-bit or 32-bit float")
+      .out(kResult, type::Image, "Balanced image, same size and type (saturating)");
 }
 
 void WhiteBalance::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireChannels(ctx, 0, {3, 4});
-  requireDepth(ctx, 0, {CV_8U, CV_16U, CV_32F});
-  ctx.out(0, grayWorld(in));
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireChannels(ctx, kImage, {3, 4});
+  requireDepth(ctx, kImage, {CV_8U, CV_16U, CV_32F});
+  ctx.out(kResult, grayWorld(in));
 }
 
 }  // namespace inet::imgproc

@@ -37,8 +37,8 @@ cv::Mat transformInput(const ProcessContext& ctx, int i, int rows, int cols) {
 
 BlockInfo Resize::describe() {
   return BlockInfo("Geometry/Resize", "Scales an image to a given size or by a factor (cv::resize).")
-      .in("image", type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), any channel count")
-      .out("image", type::Image, "Resized image, same type")
+      .in(kImage, type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), any channel count")
+      .out(kResult, type::Image, "Resized image, same type")
       .param(ParamSpec::choice("mode", {"size", "scale"}, "size")
                  .withDoc("How the output size is given")
                  .withChoiceDocs({"'width' x 'height' pixels", "the input size times 'fx' and 'fy'"}))
@@ -50,8 +50,8 @@ BlockInfo Resize::describe() {
 }
 
 void Resize::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireFilterDepth(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireFilterDepth(ctx, kImage);
   cv::Mat out;
   if (param<int>("mode") == 0) {
     cv::Size size(param<int>("width"), param<int>("height"));
@@ -66,15 +66,15 @@ void Resize::run(ProcessContext& ctx) {
     requireOutputSize(cv::Size(cvRound(in.cols * fx), cvRound(in.rows * fy)));
     cv::resize(in, out, cv::Size(), fx, fy, interpolationFlag(*this));
   }
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo Crop::describe() {
   return BlockInfo("Geometry/Crop",
                    "Cuts a rectangle out of an image. The output shares the input's pixels (no copy); the "
                    "rectangle must lie inside the image.")
-      .in("image", type::Image, "Input image, any depth and channel count")
-      .out("image", type::Image, "The rectangle, 'width' x 'height' pixels, same type")
+      .in(kImage, type::Image, "Input image, any depth and channel count")
+      .out(kResult, type::Image, "The rectangle, 'width' x 'height' pixels, same type")
       .param(ParamSpec::integer("x", 0, 0, 100000).withDoc("Left edge in pixels"))
       .param(ParamSpec::integer("y", 0, 0, 100000).withDoc("Top edge in pixels"))
       .param(ParamSpec::integer("width", 100, 1, 100000).withDoc("Width in pixels"))
@@ -82,18 +82,18 @@ BlockInfo Crop::describe() {
 }
 
 void Crop::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   cv::Rect r(param<int>("x"), param<int>("y"), param<int>("width"), param<int>("height"));
   if (r.x + r.width > in.cols || r.y + r.height > in.rows)
     throw Error("rectangle " + sizeText(r.width, r.height) + " at (" + std::to_string(r.x) + ", " +
                 std::to_string(r.y) + ") lies outside the " + sizeText(in.cols, in.rows) + " image");
-  ctx.out(0, in(r));
+  ctx.out(kResult, in(r));
 }
 
 BlockInfo Flip::describe() {
   return BlockInfo("Geometry/Flip", "Mirrors an image (cv::flip).")
-      .in("image", type::Image, "Input image, any depth and channel count")
-      .out("image", type::Image, "Flipped image, same size and type")
+      .in(kImage, type::Image, "Input image, any depth and channel count")
+      .out(kResult, type::Image, "Flipped image, same size and type")
       .param(ParamSpec::choice("axis", {"horizontal", "vertical", "both"}, "horizontal")
                  .withDoc("Which way the image is mirrored")
                  .withChoiceDocs({"left-right (around the vertical axis)", "upside down (around the horizontal axis)",
@@ -101,19 +101,19 @@ BlockInfo Flip::describe() {
 }
 
 void Flip::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   static const int codes[] = {1, 0, -1};
   cv::Mat out;
   cv::flip(in, out, codes[param<int>("axis")]);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo Rotate::describe() {
   return BlockInfo("Geometry/Rotate",
                    "Rotates an image by a multiple of 90 degrees, exactly, without interpolation "
                    "(cv::rotate). For any other angle use Geometry/RotateAngle.")
-      .in("image", type::Image, "Input image, any depth, 1 to 4 channels")
-      .out("image", type::Image, "Rotated image (width and height swapped for 90 and 270), same type")
+      .in(kImage, type::Image, "Input image, any depth, 1 to 4 channels")
+      .out(kResult, type::Image, "Rotated image (width and height swapped for 90 and 270), same type")
       .param(
           ParamSpec::choice("angle", {"cw90", "cw180", "cw270"}, "cw90")
               .withDoc("Clockwise rotation")
@@ -121,12 +121,12 @@ BlockInfo Rotate::describe() {
 }
 
 void Rotate::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireChannels(ctx, 0, {1, 2, 3, 4});
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireChannels(ctx, kImage, {1, 2, 3, 4});
   static const int codes[] = {cv::ROTATE_90_CLOCKWISE, cv::ROTATE_180, cv::ROTATE_90_COUNTERCLOCKWISE};
   cv::Mat out;
   cv::rotate(in, out, codes[param<int>("angle")]);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo RotateAngle::describe() {
@@ -134,9 +134,9 @@ BlockInfo RotateAngle::describe() {
                    "Rotates and scales an image around its centre by any angle (cv::getRotationMatrix2D and "
                    "cv::warpAffine). With 'expand' the output grows to hold the whole rotated image; "
                    "otherwise it keeps the input's size and the corners are cut off.")
-      .in("image", type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), 1 to 4 channels")
-      .out("image", type::Image, "Rotated image, same type")
-      .out("matrix", type::Matrix, "The 2x3 CV_64F matrix that maps input to output coordinates")
+      .in(kImage, type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), 1 to 4 channels")
+      .out(kResult, type::Image, "Rotated image, same type")
+      .out(kMatrix, type::Matrix, "The 2x3 CV_64F matrix that maps input to output coordinates")
       .param(ParamSpec::real("angle", 0, -360, 360, 1).withDoc("Rotation in degrees, counter-clockwise positive"))
       .param(ParamSpec::real("scale", 1, 0.001, 1000, 0.01).withDoc("Scale factor applied with the rotation"))
       .param(ParamSpec::boolean("expand", false).withDoc("Enlarge the output so that no part of the image is cut off"))
@@ -146,9 +146,9 @@ BlockInfo RotateAngle::describe() {
 }
 
 void RotateAngle::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireFilterDepth(ctx, 0);
-  requireChannels(ctx, 0, {1, 2, 3, 4});
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireFilterDepth(ctx, kImage);
+  requireChannels(ctx, kImage, {1, 2, 3, 4});
   double scale = param<double>("scale");
   cv::Point2f centre((in.cols - 1) / 2.0f, (in.rows - 1) / 2.0f);
   cv::Mat m = cv::getRotationMatrix2D(centre, param<double>("angle"), scale);
@@ -165,16 +165,16 @@ void RotateAngle::run(ProcessContext& ctx) {
   cv::Mat out;
   cv::warpAffine(in, out, m, size, interpolationFlag(*this), borderFlag(*this),
                  cv::Scalar::all(param<double>("value")));
-  ctx.out(0, std::move(out));
-  ctx.out(1, std::move(m));
+  ctx.out(kResult, std::move(out));
+  ctx.out(kMatrix, std::move(m));
 }
 
 BlockInfo Pad::describe() {
   return BlockInfo("Geometry/Pad",
                    "Adds a border around an image (cv::copyMakeBorder), filled with a constant or "
                    "extrapolated from the image.")
-      .in("image", type::Image, "Input image, any depth and channel count")
-      .out("image", type::Image, "Image of (left + width + right) x (top + height + bottom) pixels, same type")
+      .in(kImage, type::Image, "Input image, any depth and channel count")
+      .out(kResult, type::Image, "Image of (left + width + right) x (top + height + bottom) pixels, same type")
       .param(ParamSpec::integer("top", 1, 0, 100000).withDoc("Rows added above, in pixels"))
       .param(ParamSpec::integer("bottom", 1, 0, 100000).withDoc("Rows added below, in pixels"))
       .param(ParamSpec::integer("left", 1, 0, 100000).withDoc("Columns added on the left, in pixels"))
@@ -184,20 +184,24 @@ BlockInfo Pad::describe() {
 }
 
 void Pad::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   int top = param<int>("top"), bottom = param<int>("bottom"), left = param<int>("left"), right = param<int>("right");
   requireOutputSize(cv::Size(in.cols + left + right, in.rows + top + bottom));
   cv::Mat out;
   cv::copyMakeBorder(in, out, top, bottom, left, right, borderFlag(*this), cv::Scalar::all(param<double>("value")));
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 namespace {
+// The ports of the blocks built on warpInfo().
+constexpr In kImage{0, "image"}, kMatrix{1, "matrix"};
+constexpr Out kResult{0, "image"};
+
 BlockInfo warpInfo(const char* type, const char* desc, const char* matrixDoc) {
   return BlockInfo(type, desc)
-      .in("image", type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), 1 to 4 channels")
-      .in("matrix", type::Matrix, matrixDoc)
-      .out("image", type::Image, "Warped image, same type")
+      .in(kImage, type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), 1 to 4 channels")
+      .in(kMatrix, type::Matrix, matrixDoc)
+      .out(kResult, type::Image, "Warped image, same type")
       .param(ParamSpec::integer("width", 0, 0, 100000).withDoc("Output width in pixels; 0 = the input's"))
       .param(ParamSpec::integer("height", 0, 0, 100000).withDoc("Output height in pixels; 0 = the input's"))
       .param(ParamSpec::boolean("inverse", false)
@@ -217,14 +221,14 @@ BlockInfo WarpAffine::describe() {
 }
 
 void WarpAffine::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireFilterDepth(ctx, 0);
-  requireChannels(ctx, 0, {1, 2, 3, 4});
-  cv::Mat m = transformInput(ctx, 1, 2, 3);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireFilterDepth(ctx, kImage);
+  requireChannels(ctx, kImage, {1, 2, 3, 4});
+  cv::Mat m = transformInput(ctx, kMatrix, 2, 3);
   int flags = interpolationFlag(*this) | (param<bool>("inverse") ? cv::WARP_INVERSE_MAP : 0);
   cv::Mat out;
   cv::warpAffine(in, out, m, outputSize(*this, in), flags, borderFlag(*this), cv::Scalar::all(param<double>("value")));
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo WarpPerspective::describe() {
@@ -235,42 +239,42 @@ BlockInfo WarpPerspective::describe() {
 }
 
 void WarpPerspective::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireFilterDepth(ctx, 0);
-  requireChannels(ctx, 0, {1, 2, 3, 4});
-  cv::Mat m = transformInput(ctx, 1, 3, 3);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireFilterDepth(ctx, kImage);
+  requireChannels(ctx, kImage, {1, 2, 3, 4});
+  cv::Mat m = transformInput(ctx, kMatrix, 3, 3);
   int flags = interpolationFlag(*this) | (param<bool>("inverse") ? cv::WARP_INVERSE_MAP : 0);
   cv::Mat out;
   cv::warpPerspective(in, out, m, outputSize(*this, in), flags, borderFlag(*this),
                       cv::Scalar::all(param<double>("value")));
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo Remap::describe() {
   return BlockInfo("Geometry/Remap",
                    "Moves pixels by look-up maps (cv::remap): output pixel (x, y) takes the input at "
                    "(map1(x, y), map2(x, y)). The output has the size of the maps.")
-      .in("image", type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), 1 to 4 channels")
-      .in("map1", type::Matrix,
+      .in(kImage, type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), 1 to 4 channels")
+      .in(kMap1, type::Matrix,
           "CV_32FC1 x coordinates (with map2 the y coordinates), CV_32FC2 (x, y) pairs, or CV_16SC2 "
           "fixed-point maps from cv::convertMaps")
-      .in("map2", type::Matrix,
+      .in(kMap2, type::Matrix,
           "CV_32FC1 y coordinates for a CV_32FC1 map1; the CV_16UC1 interpolation table for a CV_16SC2 "
           "map1 (optional); not used with CV_32FC2",
           true)
-      .out("image", type::Image, "Remapped image, the maps' size, the input's type")
+      .out(kResult, type::Image, "Remapped image, the maps' size, the input's type")
       .param(interpolationParam(false))
       .param(borderParam(true, true))
       .param(borderValueParam());
 }
 
 void Remap::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireFilterDepth(ctx, 0);
-  requireChannels(ctx, 0, {1, 2, 3, 4});
-  const cv::Mat& map1 = requireImage(ctx, 1);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireFilterDepth(ctx, kImage);
+  requireChannels(ctx, kImage, {1, 2, 3, 4});
+  const cv::Mat& map1 = requireImage(ctx, kMap1);
   cv::Mat map2;
-  if (ctx.has(2)) map2 = ctx.in<cv::Mat>(2);
+  if (ctx.has(kMap2)) map2 = ctx.in<cv::Mat>(kMap2);
   switch (map1.type()) {
     case CV_32FC1:
       if (map2.empty()) throw Error("input 'map2' (y coordinates) is needed with a CV_32FC1 'map1'");
@@ -287,18 +291,18 @@ void Remap::run(ProcessContext& ctx) {
     default:
       throw Error("input 'map1' must be CV_32FC1, CV_32FC2 or CV_16SC2, got " + cv::typeToString(map1.type()));
   }
-  if (!map2.empty()) requireSameSize(ctx, 1, 2);
+  if (!map2.empty()) requireSameSize(ctx, kMap1, kMap2);
   cv::Mat out;
   cv::remap(in, out, map1, map2, interpolationFlag(*this), borderFlag(*this), cv::Scalar::all(param<double>("value")));
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo PyrDown::describe() {
   return BlockInfo("Geometry/PyrDown",
                    "Blurs an image with a 5x5 Gaussian and halves its width and height (cv::pyrDown): one "
                    "level down an image pyramid.")
-      .in("image", type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), any channel count")
-      .out("image", type::Image, "Image of ((width + 1) / 2) x ((height + 1) / 2) pixels, same type")
+      .in(kImage, type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), any channel count")
+      .out(kResult, type::Image, "Image of ((width + 1) / 2) x ((height + 1) / 2) pixels, same type")
       .param(ParamSpec::choice("border", {"reflect101", "replicate", "reflect"})
                  .withDoc("How pixels outside the image are extrapolated")
                  .withChoiceDocs({"gfedcb|abcdefgh|gfedcba (OpenCV's default)", "aaaaaa|abcdefgh|hhhhhhh",
@@ -306,28 +310,28 @@ BlockInfo PyrDown::describe() {
 }
 
 void PyrDown::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireFilterDepth(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireFilterDepth(ctx, kImage);
   cv::Mat out;
   cv::pyrDown(in, out, cv::Size(), borderFlag(*this));
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo PyrUp::describe() {
   return BlockInfo("Geometry/PyrUp",
                    "Doubles the width and height of an image and smooths it with a 5x5 Gaussian (cv::pyrUp): "
                    "one level up an image pyramid.")
-      .in("image", type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), any channel count")
-      .out("image", type::Image, "Image of (2 width) x (2 height) pixels, same type");
+      .in(kImage, type::Image, "Input image: 8-bit, 16-bit or float (not 8S or 32S), any channel count")
+      .out(kResult, type::Image, "Image of (2 width) x (2 height) pixels, same type");
 }
 
 void PyrUp::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireFilterDepth(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireFilterDepth(ctx, kImage);
   requireOutputSize(cv::Size(in.cols * 2, in.rows * 2));
   cv::Mat out;
   cv::pyrUp(in, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 }  // namespace inet::imgproc

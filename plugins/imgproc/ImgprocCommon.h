@@ -23,9 +23,13 @@ class CvBlock : public Block {
   virtual void run(ProcessContext& ctx) = 0;
 };
 
-/// Declares a CvBlock class with the usual static describe() and run().
-#define INET_IMGPROC_BLOCK(Name)            \
+/// Declares a CvBlock class with the usual static describe() and run(). What follows the name
+/// declares the class's port handles (logicnet/Ports.h), private:
+///   INET_IMGPROC_BLOCK(Crop, static constexpr In kImage{0, "image"}; static constexpr Out kResult{0, "image"};);
+#define INET_IMGPROC_BLOCK(Name, ...)       \
   class Name : public CvBlock {             \
+    __VA_ARGS__                             \
+                                            \
    public:                                  \
     static BlockInfo describe();            \
                                             \

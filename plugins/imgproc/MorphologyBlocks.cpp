@@ -7,6 +7,10 @@
 namespace inet::imgproc {
 
 namespace {
+// The ports of the blocks built on morphInfo().
+constexpr In kImage{0, "image"};
+constexpr Out kResult{0, "image"};
+
 ParamSpec shapeParam(const char* def) {
   return ParamSpec::choice("shape", {"rect", "ellipse", "cross"}, def)
       .withDoc("Shape of the structuring element (cv::getStructuringElement)")
@@ -23,20 +27,20 @@ const char* kBorderNote = " Pixels outside the image never win the minimum or ma
 
 BlockInfo morphInfo(const char* type, const std::string& desc) {
   return BlockInfo(type, desc + kBorderNote)
-      .in("image", type::Image,
+      .in(kImage, type::Image,
           "Input image: 8-bit, 16-bit or float (not 8S or 32S), any channel count; often a 0/255 mask")
-      .out("image", type::Image, "Result, same size and type")
+      .out(kResult, type::Image, "Result, same size and type")
       .param(shapeParam("rect"))
       .param(ParamSpec::integer("ksize", 3, 1, 255, 2).withDoc("Width and height of the element in pixels (odd)"))
       .param(ParamSpec::integer("iterations", 1, 1, 100).withDoc("How often the erosion and dilation are repeated"));
 }
 
 void morph(const Block& b, ProcessContext& ctx, int op) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireFilterDepth(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireFilterDepth(ctx, kImage);
   cv::Mat out;
   cv::morphologyEx(in, out, op, element(b), cv::Point(-1, -1), b.param<int>("iterations"));
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 }  // namespace
 
@@ -95,21 +99,21 @@ BlockInfo Skeleton::describe() {
                    "erosions of the foreground, of what an opening removes. Thin lines along the middle of "
                    "the shapes remain; they may be broken where shapes are narrow at a slant. Pixels outside "
                    "the image count as background.")
-      .in("image", type::Image, "8-bit single-channel binary image; nonzero pixels are the foreground")
-      .out("image", type::Image, "0/255 skeleton, same size and type")
+      .in(kImage, type::Image, "8-bit single-channel binary image; nonzero pixels are the foreground")
+      .out(kResult, type::Image, "0/255 skeleton, same size and type")
       .param(ParamSpec::choice("shape", {"cross", "rect"}, "cross")
                  .withDoc("The 3x3 structuring element each erosion uses")
                  .withChoiceDocs({"plus sign: erodes along the 4-neighbourhood", "square: the 8-neighbourhood"}));
 }
 
 void Skeleton::run(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   if (in.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(in.type()) +
                 " (threshold it first)");
   int shape = param<int>("shape") == 0 ? cv::MORPH_CROSS : cv::MORPH_RECT;
   cv::Mat e = cv::getStructuringElement(shape, cv::Size(3, 3));
-  ctx.out(0, morphologicalSkeleton(in, e, ctx.cancelFlag()));
+  ctx.out(kResult, morphologicalSkeleton(in, e, ctx.cancelFlag()));
 }
 
 }  // namespace inet::imgproc

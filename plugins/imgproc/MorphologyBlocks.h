@@ -19,6 +19,6 @@ INET_IMGPROC_BLOCK(TopHat);
 /// Morphology/BlackHat: cv::morphologyEx MORPH_BLACKHAT.
 INET_IMGPROC_BLOCK(BlackHat);
 /// Morphology/Skeleton: morphologicalSkeleton().
-INET_IMGPROC_BLOCK(Skeleton);
+INET_IMGPROC_BLOCK(Skeleton, static constexpr In kImage{0, "image"}; static constexpr Out kResult{0, "image"};);
 
 }  // namespace inet::imgproc
