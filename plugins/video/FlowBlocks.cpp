@@ -32,10 +32,10 @@ BlockInfo OpticalFlowFarneback::describe() {
                    "motion of every pixel from the previous to the current frame. With 'previous' linked it "
                    "compares the two inputs; without, it compares each frame with the one of the pass before "
                    "(the first pass, and the first after a reset or a size change, outputs zero flow).")
-      .in("previous", type::Image, "Optional earlier frame, 8-bit single-channel, the size of 'image'", true)
-      .in("image", type::Image, "Current frame, 8-bit single-channel (gray)")
-      .out("flow", type::Image, "Flow, 32-bit float, 2 channels: dx, dy in pixels per pixel of the current frame")
-      .out("magnitude", type::Double, "Mean length of the flow vectors (pixels)")
+      .in(kPrevious, type::Image, "Optional earlier frame, 8-bit single-channel, the size of 'image'", true)
+      .in(kImage, type::Image, "Current frame, 8-bit single-channel (gray)")
+      .out(kFlow, type::Image, "Flow, 32-bit float, 2 channels: dx, dy in pixels per pixel of the current frame")
+      .out(kMagnitude, type::Double, "Mean length of the flow vectors (pixels)")
       .param(ParamSpec::real("pyrScale", 0.5, 0.1, 0.9, 0.05).withDoc("Scale between pyramid levels (< 1)"))
       .param(ParamSpec::integer("levels", 3, 1, 20).withDoc("Number of pyramid levels, the original image included"))
       .param(ParamSpec::integer("winsize", 15, 3, 255)
@@ -50,14 +50,14 @@ BlockInfo OpticalFlowFarneback::describe() {
 }
 
 void OpticalFlowFarneback::process(ProcessContext& ctx) {
-  const cv::Mat& current = requireImage(ctx, 1);
+  const cv::Mat& current = requireImage(ctx, kImage);
   if (current.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(current.type()) +
                 " (convert to gray first)");
   cv::Mat previous;
-  if (ctx.has(0)) {
-    previous = requireImage(ctx, 0);
-    requireSameSizeAndType(ctx, 0, previous, 1, current);
+  if (ctx.has(kPrevious)) {
+    previous = requireImage(ctx, kPrevious);
+    requireSameSizeAndType(ctx, kPrevious, previous, kImage, current);
   } else {
     if (!previous_.empty() && previous_.size() != current.size())
       ctx.log(LogLevel::Info,
@@ -76,22 +76,22 @@ void OpticalFlowFarneback::process(ProcessContext& ctx) {
                                  param<bool>("gaussian") ? cv::OPTFLOW_FARNEBACK_GAUSSIAN : 0);
   }
   const double magnitude = meanFlowMagnitude(flow);
-  ctx.out(0, std::move(flow));
-  ctx.out(1, magnitude);
+  ctx.out(kFlow, std::move(flow));
+  ctx.out(kMagnitude, magnitude);
 }
 
 BlockInfo FlowToColor::describe() {
   return BlockInfo("Motion/FlowToColor",
                    "Shows a dense flow field as a colour image: the direction of motion is the hue (right red, down "
                    "green-yellow, left cyan, up violet), the speed the brightness (black = still).")
-      .in("flow", type::Image, "Flow, 32-bit float, 2 channels (dx, dy in pixels), e.g. from OpticalFlowFarneback")
-      .out("image", type::Image, "BGR image, 8-bit, the size of the flow")
+      .in(kFlow, type::Image, "Flow, 32-bit float, 2 channels (dx, dy in pixels), e.g. from OpticalFlowFarneback")
+      .out(kImage, type::Image, "BGR image, 8-bit, the size of the flow")
       .param(ParamSpec::real("maxMagnitude", 0, 0, 1000, 0.5)
                  .withDoc("Speed shown at full brightness (pixels); faster is clipped. 0 = the frame's largest speed"));
 }
 
 void FlowToColor::process(ProcessContext& ctx) {
-  const cv::Mat& flow = requireImage(ctx, 0);
+  const cv::Mat& flow = requireImage(ctx, kFlow);
   if (flow.type() != CV_32FC2)
     throw Error("input 'flow' must be 32-bit float with 2 channels (dx, dy), got " + cv::typeToString(flow.type()));
   cv::Mat xy[2], magnitude, angle;
@@ -106,7 +106,7 @@ void FlowToColor::process(ProcessContext& ctx) {
   cv::Mat merged, out;
   cv::merge(hsv, 3, merged);
   cv::cvtColor(merged, out, cv::COLOR_HSV2BGR);
-  ctx.out(0, std::move(out));
+  ctx.out(kImage, std::move(out));
 }
 
 BlockInfo OpticalFlowLK::describe() {
@@ -114,13 +114,13 @@ BlockInfo OpticalFlowLK::describe() {
                    "Tracks points from the previous to the current frame with pyramidal Lucas-Kanade "
                    "(cv::calcOpticalFlowPyrLK). Outputs the new positions of the points that were found, their "
                    "old positions in the same order, and a status per input point.")
-      .in("previous", type::Image, "Previous frame, 8-bit, 1 or 3 channels")
-      .in("image", type::Image, "Current frame, same size and type as 'previous'")
-      .in("points", type::Points2D, "Points to track, in the previous frame (pixels), e.g. from ShiTomasiCorners")
-      .out("points", type::Points2D, "New positions of the tracked points (pixels)")
-      .out("from", type::Points2D, "Previous positions of the tracked points, in the same order (pixels)")
-      .out("status", type::Numbers, "Per input point: 1 when it was tracked, 0 when it was lost")
-      .out("count", type::Int, "Number of tracked points")
+      .in(kPrevious, type::Image, "Previous frame, 8-bit, 1 or 3 channels")
+      .in(kImage, type::Image, "Current frame, same size and type as 'previous'")
+      .in(kPointsIn, type::Points2D, "Points to track, in the previous frame (pixels), e.g. from ShiTomasiCorners")
+      .out(kPointsOut, type::Points2D, "New positions of the tracked points (pixels)")
+      .out(kFrom, type::Points2D, "Previous positions of the tracked points, in the same order (pixels)")
+      .out(kStatus, type::Numbers, "Per input point: 1 when it was tracked, 0 when it was lost")
+      .out(kCount, type::Int, "Number of tracked points")
       .param(ParamSpec::integer("winSize", 21, 3, 255).withDoc("Search window at each pyramid level (pixels)"))
       .param(ParamSpec::integer("maxLevel", 3, 0, 10).withDoc("Highest pyramid level; 0 = no pyramid"))
       .param(ParamSpec::integer("iterations", 30, 1, 1000).withDoc("Largest number of iterations per level"))
@@ -132,12 +132,12 @@ BlockInfo OpticalFlowLK::describe() {
 }
 
 void OpticalFlowLK::process(ProcessContext& ctx) {
-  const cv::Mat& previous = requireImage(ctx, 0);
-  const cv::Mat& current = requireImage(ctx, 1);
-  const auto& points = ctx.in<Points2D>(2);
-  requireDepth(ctx, 0, {CV_8U}, "8-bit with 1 or 3 channels");
-  requireChannels(ctx, 0, {1, 3}, "8-bit with 1 or 3 channels");
-  requireSameSizeAndType(ctx, 0, previous, 1, current);
+  const cv::Mat& previous = requireImage(ctx, kPrevious);
+  const cv::Mat& current = requireImage(ctx, kImage);
+  const auto& points = ctx.in<Points2D>(kPointsIn);
+  requireDepth(ctx, kPrevious, {CV_8U}, "8-bit with 1 or 3 channels");
+  requireChannels(ctx, kPrevious, {1, 3}, "8-bit with 1 or 3 channels");
+  requireSameSizeAndType(ctx, kPrevious, previous, kImage, current);
   Points2D tracked, from;
   Numbers status(points.size(), 0.0);
   if (!points.empty()) {
@@ -157,10 +157,10 @@ void OpticalFlowLK::process(ProcessContext& ctx) {
       }
   }
   const auto count = static_cast<std::int64_t>(tracked.size());
-  ctx.out(0, std::move(tracked));
-  ctx.out(1, std::move(from));
-  ctx.out(2, std::move(status));
-  ctx.out(3, count);
+  ctx.out(kPointsOut, std::move(tracked));
+  ctx.out(kFrom, std::move(from));
+  ctx.out(kStatus, std::move(status));
+  ctx.out(kCount, count);
 }
 
 }  // namespace inet::video

@@ -14,12 +14,12 @@ BlockInfo FrameDifference::describe() {
   return BlockInfo("Motion/FrameDifference",
                    "Absolute difference between each frame and the one before (cv::absdiff). The first pass, and "
                    "the first pass after a reset or a change of frame size or type, outputs zeros.")
-      .in("image", type::Image, "Frame, any depth and channel count")
-      .out("image", type::Image, "Absolute difference to the previous frame, same size and type");
+      .in(kImage, type::Image, "Frame, any depth and channel count")
+      .out(kResult, type::Image, "Absolute difference to the previous frame, same size and type");
 }
 
 void FrameDifference::process(ProcessContext& ctx) {
-  const cv::Mat& frame = requireImage(ctx, 0);
+  const cv::Mat& frame = requireImage(ctx, kImage);
   cv::Mat out;
   if (previous_.empty()) {
     out = cv::Mat::zeros(frame.size(), frame.type());
@@ -30,7 +30,7 @@ void FrameDifference::process(ProcessContext& ctx) {
     cv::absdiff(frame, previous_, out);
   }
   previous_ = frame;
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo RunningAverage::describe() {
@@ -38,17 +38,17 @@ BlockInfo RunningAverage::describe() {
                    "Exponential running average of the frames (cv::accumulateWeighted): average = (1 - alpha) x "
                    "average + alpha x frame. The first frame, and the first after a reset or a change of frame size "
                    "or channel count, starts the average.")
-      .in("image", type::Image, "Frame: 8-bit, 16-bit, 32-bit or 64-bit float, 1, 3 or 4 channels")
-      .out("average", type::Image, "Running average, 32-bit float (64-bit for 64-bit input), same channels")
+      .in(kImage, type::Image, "Frame: 8-bit, 16-bit, 32-bit or 64-bit float, 1, 3 or 4 channels")
+      .out(kAverage, type::Image, "Running average, 32-bit float (64-bit for 64-bit input), same channels")
       .param(ParamSpec::real("alpha", 0.05, 0.0001, 1.0, 0.01)
                  .withDoc("Weight of the new frame (0 < alpha <= 1); about 1 / the number of frames remembered"));
 }
 
 void RunningAverage::process(ProcessContext& ctx) {
-  const cv::Mat& frame = requireImage(ctx, 0);
+  const cv::Mat& frame = requireImage(ctx, kImage);
   const std::string expected = "8-bit, 16-bit, 32-bit or 64-bit float with 1, 3 or 4 channels";
-  requireDepth(ctx, 0, {CV_8U, CV_16U, CV_32F, CV_64F}, expected);
-  requireChannels(ctx, 0, {1, 3, 4}, expected);
+  requireDepth(ctx, kImage, {CV_8U, CV_16U, CV_32F, CV_64F}, expected);
+  requireChannels(ctx, kImage, {1, 3, 4}, expected);
   const int depth = frame.depth() == CV_64F ? CV_64F : CV_32F;
   const int type = CV_MAKETYPE(depth, frame.channels());
   if (!average_.empty() && (average_.size() != frame.size() || average_.type() != type)) {
@@ -64,8 +64,14 @@ void RunningAverage::process(ProcessContext& ctx) {
     cv::accumulateWeighted(frame, next, param<double>("alpha"));
   }
   average_ = next;
-  ctx.out(0, std::move(next));
+  ctx.out(kAverage, std::move(next));
 }
+
+namespace {
+// The ports of the background subtractors: BackgroundBlock::process() and withCommonParams().
+constexpr In kImage{0, "image"};
+constexpr Out kMask{0, "mask"};
+}  // namespace
 
 void BackgroundBlock::paramChanged(std::string_view name) {
   // The learning rate is given to every apply(); the other parameters shape the model.
@@ -73,14 +79,14 @@ void BackgroundBlock::paramChanged(std::string_view name) {
 }
 
 void BackgroundBlock::process(ProcessContext& ctx) {
-  const cv::Mat& frame = requireImage(ctx, 0);
+  const cv::Mat& frame = requireImage(ctx, kImage);
   if (acceptsFloat()) {
     const std::string expected = "8-bit or 32-bit float with 1 or 3 channels";
-    requireDepth(ctx, 0, {CV_8U, CV_32F}, expected);
-    requireChannels(ctx, 0, {1, 3}, expected);
+    requireDepth(ctx, kImage, {CV_8U, CV_32F}, expected);
+    requireChannels(ctx, kImage, {1, 3}, expected);
   } else {
-    requireDepth(ctx, 0, {CV_8U}, "8-bit with 1 or 3 channels");
-    requireChannels(ctx, 0, {1, 3}, "8-bit with 1 or 3 channels");
+    requireDepth(ctx, kImage, {CV_8U}, "8-bit with 1 or 3 channels");
+    requireChannels(ctx, kImage, {1, 3}, "8-bit with 1 or 3 channels");
   }
   if (!model_) {
     model_ = create();
@@ -98,7 +104,7 @@ void BackgroundBlock::process(ProcessContext& ctx) {
   }
   rngState_ = rng.state;
   rng.state = callerState;
-  ctx.out(0, std::move(mask));
+  ctx.out(kMask, std::move(mask));
 }
 
 namespace {
@@ -108,8 +114,8 @@ constexpr const char* kMaskDoc =
 
 BlockInfo withCommonParams(BlockInfo&& info, std::string frameDoc) {
   return std::move(info)
-      .in("image", type::Image, std::move(frameDoc))
-      .out("mask", type::Image, kMaskDoc)
+      .in(kImage, type::Image, std::move(frameDoc))
+      .out(kMask, type::Image, kMaskDoc)
       .param(ParamSpec::integer("history", 500, 1, 100000).withDoc("Number of recent frames the model is built from"))
       .param(ParamSpec::boolean("detectShadows", true)
                  .withDoc("Mark shadows (gray 127) instead of foreground; a little slower"))

@@ -7,6 +7,9 @@ namespace inet::video {
 
 /// Motion/FrameDifference: |frame - previous frame|, zeros on the first pass.
 class FrameDifference : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kResult{0, "image"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -18,6 +21,9 @@ class FrameDifference : public Block {
 
 /// Motion/RunningAverage: exponential moving average of the frames (cv::accumulateWeighted).
 class RunningAverage : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kAverage{0, "average"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;

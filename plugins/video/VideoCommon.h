@@ -10,9 +10,13 @@
 
 namespace inet::video {
 
-/// Declares a block class with the usual static describe() and process().
-#define INET_VIDEO_BLOCK(Name)                  \
+/// Declares a block class with the usual static describe() and process(). What follows the name
+/// declares the class's port handles (logicnet/Ports.h), private:
+///   INET_VIDEO_BLOCK(Blur, static constexpr In kImage{0, "image"}; static constexpr Out kResult{0, "image"};);
+#define INET_VIDEO_BLOCK(Name, ...)             \
   class Name : public Block {                   \
+    __VA_ARGS__                                 \
+                                                \
    public:                                      \
     static BlockInfo describe();                \
     void process(ProcessContext& ctx) override; \
