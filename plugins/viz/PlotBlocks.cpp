@@ -23,9 +23,9 @@ BlockInfo Plot::describe() {
                    "parameter in column 0, the criterion in the last column) gives the criterion curve, as the "
                    "entropy curve of a threshold sweep. Rows whose values are not finite are left out. An optional "
                    "marker draws a vertical line at an x value, e.g. the value the loop chose.")
-      .in("data", type::Matrix, "Matrix with one row per point, at least 1 column, any numeric depth")
-      .in("marker", type::Double, "Optional x value marked by a vertical line", true)
-      .out("image", type::Image, "BGR plot image")
+      .in(kData, type::Matrix, "Matrix with one row per point, at least 1 column, any numeric depth")
+      .in(kMarker, type::Double, "Optional x value marked by a vertical line", true)
+      .out(kImage, type::Image, "BGR plot image")
       .param(ParamSpec::integer("x-column", 0, -1, 1000)
                  .withDoc("Column of the x values; -1 uses the row number"))
       .param(ParamSpec::integer("y-column", -1, -1, 1000).withDoc("Column of the y values; -1 is the last column"))
@@ -38,7 +38,7 @@ BlockInfo Plot::describe() {
 }
 
 void Plot::process(ProcessContext& ctx) {
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  const cv::Mat& in = ctx.in<cv::Mat>(kData);
   if (in.dims > 2 || in.channels() != 1)
     throw Error("input 'data' must be a single-channel matrix, got " + cv::typeToString(in.type()));
   cv::Mat m;
@@ -70,7 +70,8 @@ void Plot::process(ProcessContext& ctx) {
     y0 = y1 = pts.front().y;
     for (const auto& p : pts) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
   }
-  if (ctx.has(1) && std::isfinite(ctx.number(1))) x0 = std::min(x0, ctx.number(1)), x1 = std::max(x1, ctx.number(1));
+  if (ctx.has(kMarker) && std::isfinite(ctx.number(kMarker)))
+    x0 = std::min(x0, ctx.number(kMarker)), x1 = std::max(x1, ctx.number(kMarker));
   if (x1 - x0 <= 0) x0 -= 0.5, x1 += 0.5;
   if (y1 - y0 <= 0) y0 -= 0.5, y1 += 0.5;
   auto px = [&](double x) { return area.x + (x - x0) / (x1 - x0) * area.width; };
@@ -97,13 +98,13 @@ void Plot::process(ProcessContext& ctx) {
   for (std::size_t i = 1; i < pts.size(); ++i) cv::line(img, fixed(pts[i - 1]), fixed(pts[i]), color, 2, cv::LINE_AA, shift);
   if (param<bool>("points") || pts.size() == 1)
     for (const auto& p : pts) cv::circle(img, fixed(p), 3 << shift, color, cv::FILLED, cv::LINE_AA, shift);
-  if (ctx.has(1) && std::isfinite(ctx.number(1))) {
-    int mx = static_cast<int>(std::lround(px(ctx.number(1))));
+  if (ctx.has(kMarker) && std::isfinite(ctx.number(kMarker))) {
+    int mx = static_cast<int>(std::lround(px(ctx.number(kMarker))));
     cv::line(img, {mx, area.y}, {mx, area.y + area.height}, cv::Scalar(40, 40, 220), 1, cv::LINE_AA);
-    cv::putText(img, label(ctx.number(1)), {std::min(mx + 4, w - 60), area.y + 14}, font, 0.45, cv::Scalar(40, 40, 220),
-                1, cv::LINE_AA);
+    cv::putText(img, label(ctx.number(kMarker)), {std::min(mx + 4, w - 60), area.y + 14}, font, 0.45,
+                cv::Scalar(40, 40, 220), 1, cv::LINE_AA);
   }
-  ctx.out(0, img);
+  ctx.out(kImage, img);
 }
 
 }  // namespace inet::viz

@@ -31,10 +31,10 @@ BlockInfo ColorMap::describe() {
                    "Shows intensities in false colour (cv::applyColorMap), e.g. a depth map, a distance transform "
                    "or a difference image. 8-bit images are mapped as they are; 16-bit and float images are first "
                    "scaled to 0..255, by their own minimum and maximum or by a given range.")
-      .in("image", type::Image,
+      .in(kImage, type::Image,
           "8-bit gray or BGR image (BGR is mapped by its gray level), or a single-channel "
           "image of another depth")
-      .out("image", type::Image, "BGR false-colour image")
+      .out(kResult, type::Image, "BGR false-colour image")
       .param(ParamSpec::choice("map", names, "jet").withDoc("Colour map, as OpenCV's COLORMAP_* tables"))
       .param(ParamSpec::choice("scaling", {"minmax", "range"})
                  .withDoc("How images that are not 8-bit are brought to 0..255")
@@ -47,7 +47,7 @@ BlockInfo ColorMap::describe() {
 }
 
 void ColorMap::process(ProcessContext& ctx) {
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  const cv::Mat& in = ctx.in<cv::Mat>(kImage);
   if (in.empty()) throw Error("input 'image' is empty");
   cv::Mat eight;
   if (in.depth() == CV_8U) {
@@ -71,21 +71,21 @@ void ColorMap::process(ProcessContext& ctx) {
   }
   cv::Mat out;
   cv::applyColorMap(eight, out, kMaps[param<int>("map")].code);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 BlockInfo SideBySide::describe() {
   return BlockInfo("View/SideBySide",
                    "Puts two images next to each other, e.g. before and after a filter. The right image is scaled "
                    "to the left one's height, keeping its aspect ratio; gray and BGRA images become BGR.")
-      .in("left", type::Image, "Left image, 8-bit gray, BGR or BGRA")
-      .in("right", type::Image, "Right image, 8-bit gray, BGR or BGRA")
-      .out("image", type::Image, "BGR image: left, then right, at the left image's height")
+      .in(kLeft, type::Image, "Left image, 8-bit gray, BGR or BGRA")
+      .in(kRight, type::Image, "Right image, 8-bit gray, BGR or BGRA")
+      .out(kImage, type::Image, "BGR image: left, then right, at the left image's height")
       .flag(DesignerOnly);
 }
 
 void SideBySide::process(ProcessContext& ctx) {
-  cv::Mat left = asBgr(ctx, 0), right = asBgr(ctx, 1);
+  cv::Mat left = asBgr(ctx, kLeft), right = asBgr(ctx, kRight);
   if (right.rows != left.rows) {
     int w = std::max(1, cvRound(right.cols * static_cast<double>(left.rows) / right.rows));
     cv::Mat scaled;
@@ -94,7 +94,7 @@ void SideBySide::process(ProcessContext& ctx) {
   }
   cv::Mat out;
   cv::hconcat(left, right, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kImage, std::move(out));
 }
 
 BlockInfo Overlay::describe() {
@@ -102,17 +102,17 @@ BlockInfo Overlay::describe() {
                    "Tints the pixels of a mask over an image: where the mask is non-zero the result is "
                    "(1 - alpha) image + alpha colour; elsewhere the image is unchanged. Shows a segmentation on "
                    "its source.")
-      .in("image", type::Image, "Image, 8-bit gray, BGR or BGRA (not modified)")
-      .in("mask", type::Image, "8-bit single-channel mask of the image's size; non-zero pixels are tinted")
-      .out("image", type::Image, "BGR copy of the image with the mask tinted")
+      .in(kImage, type::Image, "Image, 8-bit gray, BGR or BGRA (not modified)")
+      .in(kMask, type::Image, "8-bit single-channel mask of the image's size; non-zero pixels are tinted")
+      .out(kResult, type::Image, "BGR copy of the image with the mask tinted")
       .param(colorSpec("color", "#ff0000", "Tint colour"))
       .param(ParamSpec::real("alpha", 0.5, 0, 1, 0.05).withDoc("Opacity of the tint, 0 (none) to 1 (solid colour)"))
       .flag(DesignerOnly);
 }
 
 void Overlay::process(ProcessContext& ctx) {
-  const cv::Mat& img = input8u(ctx, 0);
-  const cv::Mat& mask = ctx.in<cv::Mat>(1);
+  const cv::Mat& img = input8u(ctx, kImage);
+  const cv::Mat& mask = ctx.in<cv::Mat>(kMask);
   if (mask.empty()) throw Error("input 'mask' is empty");
   if (mask.type() != CV_8UC1)
     throw Error("input 'mask' must be 8-bit single-channel, got " + cv::typeToString(mask.type()));
@@ -120,13 +120,13 @@ void Overlay::process(ProcessContext& ctx) {
     throw Error("input 'mask' is " + std::to_string(mask.cols) + "x" + std::to_string(mask.rows) +
                 " but input 'image' is " + std::to_string(img.cols) + "x" + std::to_string(img.rows));
   cv::Scalar color = colorParam(*this, "color");
-  cv::Mat bgr = asBgr(ctx, 0);
+  cv::Mat bgr = asBgr(ctx, kImage);
   cv::Mat out = bgr.data == img.data ? bgr.clone() : bgr;  // never the input's pixels
   double alpha = param<double>("alpha");
   cv::Mat blend;
   cv::addWeighted(bgr, 1 - alpha, cv::Mat(bgr.size(), CV_8UC3, color), alpha, 0, blend);
   blend.copyTo(out, mask);
-  ctx.out(0, std::move(out));
+  ctx.out(kResult, std::move(out));
 }
 
 }  // namespace inet::viz

@@ -8,9 +8,13 @@
 
 namespace inet::viz {
 
-/// Declares a block class with the usual static describe() and process().
-#define INET_VIZ_BLOCK(Name)                    \
+/// Declares a block class with the usual static describe() and process(). What follows the name
+/// declares the class's port handles (logicnet/Ports.h), private:
+///   INET_VIZ_BLOCK(Blur, static constexpr In kImage{0, "image"}; static constexpr Out kResult{0, "image"};);
+#define INET_VIZ_BLOCK(Name, ...)               \
   class Name : public Block {                   \
+    __VA_ARGS__                                 \
+                                                \
    public:                                      \
     static BlockInfo describe();                \
     void process(ProcessContext& ctx) override; \
