@@ -9,7 +9,7 @@ BlockInfo LoadImage::describe() {
   return BlockInfo("IO/LoadImage",
                    "Reads an image file (PNG, JPEG, TIFF, BMP, PNM, WebP, EXR ...). Colour images come as "
                    "8-bit BGR, as OpenCV reads them; EXIF orientation is applied in colour and gray modes.")
-      .out("image", type::Image, "The image")
+      .out(kImage, type::Image, "The image")
       .param(ParamSpec::path("path", "", "Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm *.ppm *.webp *.exr)")
                  .withDoc("The file to read; relative paths are relative to the folder of the net"))
       .param(ParamSpec::choice("mode", {"color", "gray", "unchanged"})
@@ -32,15 +32,15 @@ void LoadImage::process(ProcessContext& ctx) {
   if (!param<bool>("orientation") && f != cv::IMREAD_UNCHANGED) f |= cv::IMREAD_IGNORE_ORIENTATION;
   cv::Mat img = cv::imread(file, f);
   if (img.empty()) throw Error("'" + file + "' is not an image OpenCV can read");
-  ctx.out(0, std::move(img));
+  ctx.out(kImage, std::move(img));
 }
 
 BlockInfo SaveImage::describe() {
   return BlockInfo("IO/SaveImage",
                    "Writes its input to an image file; the format follows the extension. PNG, TIFF, BMP and "
                    "PNM are lossless; JPEG is written at the given quality.")
-      .in("image", type::Image, "The image to write")
-      .out("path", type::String, "The file written")
+      .in(kImage, type::Image, "The image to write")
+      .out(kPath, type::String, "The file written")
       .param(ParamSpec::path("path", "out.png", "Images (*.png *.tif *.tiff *.bmp *.pgm *.ppm *.jpg)")
                  .withDoc("The file to write; relative paths are relative to the folder of the net; missing "
                           "folders are created"))
@@ -48,7 +48,7 @@ BlockInfo SaveImage::describe() {
 }
 
 void SaveImage::process(ProcessContext& ctx) {
-  const cv::Mat& img = ctx.in<cv::Mat>(0);
+  const cv::Mat& img = ctx.in<cv::Mat>(kImage);
   std::string file = resolveOutputPath(baseDir(), param<std::string>("path"));
   if (file.empty()) throw Error("parameter 'path' is empty");
   std::vector<int> opts{cv::IMWRITE_JPEG_QUALITY, param<int>("jpeg-quality")};
@@ -59,7 +59,7 @@ void SaveImage::process(ProcessContext& ctx) {
     throw Error("cannot write '" + file + "': " + e.err);
   }
   if (!ok) throw Error("cannot write '" + file + "' (unknown extension, or the folder is not writable)");
-  ctx.out(0, file);
+  ctx.out(kPath, file);
 }
 
 }  // namespace inet::io

@@ -17,7 +17,7 @@ ParamSpec typeParam() {
 
 BlockInfo ConstantImage::describe() {
   return BlockInfo("IO/ConstantImage", "An image of one colour: a blank canvas, a mask of ones, a test input.")
-      .out("image", type::Image, "The image")
+      .out(kImage, type::Image, "The image")
       .param(ParamSpec::integer("width", 640, 1, 16384).withDoc("Width in pixels"))
       .param(ParamSpec::integer("height", 480, 1, 16384).withDoc("Height in pixels"))
       .param(typeParam())
@@ -30,14 +30,14 @@ BlockInfo ConstantImage::describe() {
 void ConstantImage::process(ProcessContext& ctx) {
   cv::Mat m(param<int>("height"), param<int>("width"), kTypes[param<int>("type")],
             cv::Scalar(param<double>("v0"), param<double>("v1"), param<double>("v2")));
-  ctx.out(0, std::move(m));
+  ctx.out(kImage, std::move(m));
 }
 
 BlockInfo TestPattern::describe() {
   return BlockInfo("IO/TestPattern",
                    "Test images: a checkerboard (black and white squares, like a calibration board), uniform noise "
                    "with a fixed seed, or a horizontal gradient from black to white.")
-      .out("image", type::Image, "The pattern, 8-bit")
+      .out(kImage, type::Image, "The pattern, 8-bit")
       .param(ParamSpec::choice("pattern", {"checkerboard", "noise", "gradient"})
                  .withDoc("What to draw")
                  .withChoiceDocs({"squares of 'square' pixels, the top-left one black",
@@ -67,7 +67,7 @@ void TestPattern::process(ProcessContext& ctx) {
       if (param<bool>("color")) {
         cv::Mat c(h, w, CV_8UC3);
         rng.fill(c, cv::RNG::UNIFORM, 0, 256);
-        ctx.out(0, std::move(c));
+        ctx.out(kImage, std::move(c));
         return;
       }
       rng.fill(m, cv::RNG::UNIFORM, 0, 256);
@@ -79,9 +79,9 @@ void TestPattern::process(ProcessContext& ctx) {
   if (param<bool>("color")) {
     cv::Mat c;
     cv::merge(std::vector<cv::Mat>{m, m, m}, c);
-    ctx.out(0, std::move(c));
+    ctx.out(kImage, std::move(c));
   } else {
-    ctx.out(0, std::move(m));
+    ctx.out(kImage, std::move(m));
   }
 }
 

@@ -7,6 +7,8 @@ namespace inet::io {
 
 /// IO/ConstantImage: an image of one colour.
 class ConstantImage : public Block {
+  static constexpr Out kImage{0, "image"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -14,6 +16,8 @@ class ConstantImage : public Block {
 
 /// IO/TestPattern: checkerboard, noise or gradient images.
 class TestPattern : public Block {
+  static constexpr Out kImage{0, "image"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;

@@ -48,9 +48,9 @@ BlockInfo ImageSequence::describe() {
   return BlockInfo("IO/ImageSequence",
                    "Reads the images of a folder, or the files matching a pattern such as 'left*.jpg', in name "
                    "order: one image per pass. The stream ends after the last image unless 'loop' is on.")
-      .out("image", type::Image, "The current image")
-      .out("index", type::Int, "Its position in the sequence, from 0")
-      .out("path", type::String, "Its file")
+      .out(kImage, type::Image, "The current image")
+      .out(kIndex, type::Int, "Its position in the sequence, from 0")
+      .out(kPath, type::String, "Its file")
       .param(ParamSpec::path("pattern", "").withDoc(
           "A folder (all images in it) or a path whose file name is a pattern with * and ?; relative to the net's folder"))
       .param(ParamSpec::choice("mode", {"color", "gray", "unchanged"})
@@ -83,9 +83,9 @@ void ImageSequence::process(ProcessContext& ctx) {
   const std::string& file = files_[next_];
   cv::Mat img = cv::imread(file, kReadFlags[param<int>("mode")]);
   if (img.empty()) throw Error("'" + file + "' is not an image OpenCV can read");
-  ctx.out(0, std::move(img));
-  ctx.setOutput(1, indexValue(static_cast<std::int64_t>(next_)));
-  ctx.out(2, file);
+  ctx.out(kImage, std::move(img));
+  ctx.setOutput(kIndex, indexValue(static_cast<std::int64_t>(next_)));
+  ctx.out(kPath, file);
   ++next_;
   if (next_ >= files_.size() && !param<bool>("loop")) ctx.endOfStream();
 }
@@ -96,9 +96,9 @@ BlockInfo VideoFile::describe() {
   return BlockInfo("IO/VideoFile",
                    "Reads a video file (AVI, MP4, MKV, ... as the system's FFmpeg reads them): one frame per "
                    "pass. The stream ends with the last frame unless 'loop' is on.")
-      .out("image", type::Image, "The current frame, 8-bit BGR")
-      .out("index", type::Int, "The frame number, from 0")
-      .out("fps", type::Double, "Frames per second stored in the file (0 when unknown)")
+      .out(kImage, type::Image, "The current frame, 8-bit BGR")
+      .out(kIndex, type::Int, "The frame number, from 0")
+      .out(kFps, type::Double, "Frames per second stored in the file (0 when unknown)")
       .param(ParamSpec::path("path", "", "Videos (*.avi *.mp4 *.mkv *.mov *.webm)")
                  .withDoc("The video file; relative to the net's folder"))
       .param(ParamSpec::boolean("loop", false).withDoc("Start again after the last frame instead of ending the stream"))
@@ -143,9 +143,9 @@ void VideoFile::process(ProcessContext& ctx) {
       if (!cap_.read(ahead_)) ahead_ = cv::Mat();
     }
   }
-  ctx.out(0, frame);
-  ctx.setOutput(1, indexValue(index_++));
-  ctx.out(2, cap_.get(cv::CAP_PROP_FPS));
+  ctx.out(kImage, frame);
+  ctx.setOutput(kIndex, indexValue(index_++));
+  ctx.out(kFps, cap_.get(cv::CAP_PROP_FPS));
   if (ahead_.empty()) ctx.endOfStream();
 }
 
@@ -155,8 +155,8 @@ BlockInfo Camera::describe() {
   return BlockInfo("IO/Camera",
                    "Grabs frames from a camera through Video4Linux2 (/dev/videoN): one frame per pass, for as "
                    "long as the net runs.")
-      .out("image", type::Image, "The current frame, 8-bit BGR")
-      .out("index", type::Int, "The frame number, from 0")
+      .out(kImage, type::Image, "The current frame, 8-bit BGR")
+      .out(kIndex, type::Int, "The frame number, from 0")
       .param(ParamSpec::integer("device", 0, 0, 63).withDoc("The camera number N of /dev/videoN"))
       .param(ParamSpec::integer("width", 640, 0, 8192).withDoc("Requested frame width in pixels; 0 = the camera's default"))
       .param(ParamSpec::integer("height", 480, 0, 8192).withDoc("Requested frame height in pixels; 0 = the camera's default"))
@@ -187,8 +187,8 @@ void Camera::process(ProcessContext& ctx) {
     cap_.release();
     throw Error("camera " + node + " delivered no frame");
   }
-  ctx.out(0, std::move(frame));
-  ctx.setOutput(1, indexValue(index_++));
+  ctx.out(kImage, std::move(frame));
+  ctx.setOutput(kIndex, indexValue(index_++));
 }
 
 // ---- IO/WriteVideo ------------------------------------------------------------------------
@@ -198,8 +198,8 @@ BlockInfo WriteVideo::describe() {
                    "Appends its input to a video file, one frame per pass; the file is complete when the run "
                    "ends (or the block is reset). All frames must have the size and type of the first. A "
                    "missing folder is created.")
-      .in("image", type::Image, "8-bit frame, gray or BGR")
-      .out("frames", type::Int, "Frames written so far")
+      .in(kImage, type::Image, "8-bit frame, gray or BGR")
+      .out(kFrames, type::Int, "Frames written so far")
       .param(ParamSpec::path("path", "out.avi", "Videos (*.avi *.mkv *.mp4)").withDoc("The file to write; relative to the net's folder"))
       .param(ParamSpec::real("fps", 25, 0.1, 1000, 1).withDoc("Frames per second stored in the file"))
       .param(ParamSpec::choice("codec", {"MJPG", "FFV1", "XVID", "mp4v"})
@@ -217,7 +217,7 @@ void WriteVideo::reset() {
 }
 
 void WriteVideo::process(ProcessContext& ctx) {
-  const cv::Mat& img = ctx.in<cv::Mat>(0);
+  const cv::Mat& img = ctx.in<cv::Mat>(kImage);
   if (img.empty()) throw Error("input 'image' is empty");
   if (img.depth() != CV_8U || (img.channels() != 1 && img.channels() != 3))
     throw Error("input 'image' must be 8-bit gray or BGR, got " + cv::typeToString(img.type()));
@@ -235,7 +235,7 @@ void WriteVideo::process(ProcessContext& ctx) {
                 std::to_string(size_.height) + " " + cv::typeToString(type_));
   }
   writer_.write(img);
-  ctx.out(0, ++frames_);
+  ctx.out(kFrames, ++frames_);
 }
 
 }  // namespace inet::io

@@ -13,6 +13,8 @@ namespace inet::io {
 
 /// IO/ImageSequence: the files of a folder or a glob pattern, one per pass.
 class ImageSequence : public Block {
+  static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kPath{2, "path"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -29,6 +31,8 @@ class ImageSequence : public Block {
 
 /// IO/VideoFile: the frames of a video file, one per pass.
 class VideoFile : public Block {
+  static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kFps{2, "fps"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -47,6 +51,8 @@ class VideoFile : public Block {
 
 /// IO/Camera: frames from a camera (V4L2), one per pass.
 class Camera : public Block {
+  static constexpr Out kImage{0, "image"}, kIndex{1, "index"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -62,6 +68,9 @@ class Camera : public Block {
 
 /// IO/WriteVideo: appends each pass's image to a video file.
 class WriteVideo : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kFrames{0, "frames"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
