@@ -28,10 +28,10 @@ ParamSpec borderParam() {
       .withDoc("How pixels outside the image are extrapolated");
 }
 
-/// The derivative filters accept 8U, 16U, 16S, 32F and 64F input; the output depth must hold it.
-int checkedDepth(const ProcessContext& ctx, int choice) {
-  requireDepth(ctx, 0, {CV_8U, CV_16U, CV_16S, CV_32F, CV_64F});
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+/// The derivative filters accept 8U, 16U, 16S, 32F and 64F input (at `image`); the output depth must hold it.
+int checkedDepth(const ProcessContext& ctx, In image, int choice) {
+  requireDepth(ctx, image, {CV_8U, CV_16U, CV_16S, CV_32F, CV_64F});
+  const cv::Mat& in = ctx.in<cv::Mat>(image);
   int sd = in.depth(), dd = kDepths[choice];
   bool ok = dd == CV_64F || (dd == CV_32F && sd != CV_64F) || (dd == CV_16S && sd == CV_8U);
   if (!ok)
@@ -47,8 +47,8 @@ BlockInfo Canny::describe() {
                    "Finds edges with the Canny detector (cv::Canny): gradient magnitude, non-maximum "
                    "suppression and hysteresis. Pixels above threshold2 start edges, pixels above threshold1 "
                    "continue them.")
-      .in("image", type::Image, "8-bit image, 1 or 3 channels (colour: the strongest channel gradient counts)")
-      .out("edges", type::Image, "8-bit single-channel edge map: 255 on edges, 0 elsewhere")
+      .in(kImage, type::Image, "8-bit image, 1 or 3 channels (colour: the strongest channel gradient counts)")
+      .out(kEdges, type::Image, "8-bit single-channel edge map: 255 on edges, 0 elsewhere")
       .param(ParamSpec::real("threshold1", 100, 0, 100000, 1)
                  .withDoc("Lower hysteresis threshold, in gradient-magnitude units"))
       .param(ParamSpec::real("threshold2", 200, 0, 100000, 1)
@@ -59,21 +59,21 @@ BlockInfo Canny::describe() {
 }
 
 void Canny::process(ProcessContext& ctx) {
-  requireDepth(ctx, 0, {CV_8U});
-  requireChannels(ctx, 0, {1, 3});
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  requireDepth(ctx, kImage, {CV_8U});
+  requireChannels(ctx, kImage, {1, 3});
+  const cv::Mat& in = ctx.in<cv::Mat>(kImage);
   cv::Mat out;
   cv::Canny(in, out, param<double>("threshold1"), param<double>("threshold2"), param<int>("aperture"),
             param<bool>("L2gradient"));
-  ctx.out(0, std::move(out));
+  ctx.out(kEdges, std::move(out));
 }
 
 BlockInfo Sobel::describe() {
   return BlockInfo("Edges/Sobel",
                    "Image derivative of order (dx, dy) with a Sobel kernel (cv::Sobel): dst = scale * "
                    "derivative + delta. Kernel size 1 uses a 3x1 or 1x3 kernel without smoothing.")
-      .in("image", type::Image, "Image, 8-bit, 16-bit or floating point, any channel count")
-      .out("image", type::Image, "Derivative, same size and channel count, depth from 'depth'")
+      .in(kImageIn, type::Image, "Image, 8-bit, 16-bit or floating point, any channel count")
+      .out(kImageOut, type::Image, "Derivative, same size and channel count, depth from 'depth'")
       .param(ParamSpec::integer("dx", 1, 0, 6).withDoc("Order of the x derivative (less than max(ksize, 3))"))
       .param(ParamSpec::integer("dy", 0, 0, 6).withDoc("Order of the y derivative (less than max(ksize, 3))"))
       .param(ParamSpec::integer("ksize", 3, 1, 7, 2).withDoc("Kernel size in pixels: 1, 3, 5 or 7"))
@@ -84,8 +84,8 @@ BlockInfo Sobel::describe() {
 }
 
 void Sobel::process(ProcessContext& ctx) {
-  int depth = checkedDepth(ctx, param<int>("depth"));
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  int depth = checkedDepth(ctx, kImageIn, param<int>("depth"));
+  const cv::Mat& in = ctx.in<cv::Mat>(kImageIn);
   int dx = param<int>("dx"), dy = param<int>("dy"), k = param<int>("ksize");
   if (dx + dy == 0) throw Error("dx and dy are both 0: choose at least one derivative order");
   int limit = std::max(k, 3);
@@ -94,15 +94,15 @@ void Sobel::process(ProcessContext& ctx) {
                 ", got dx " + std::to_string(dx) + ", dy " + std::to_string(dy));
   cv::Mat out;
   cv::Sobel(in, out, depth, dx, dy, k, param<double>("scale"), param<double>("delta"), kBorders[param<int>("border")]);
-  ctx.out(0, std::move(out));
+  ctx.out(kImageOut, std::move(out));
 }
 
 BlockInfo Scharr::describe() {
   return BlockInfo("Edges/Scharr",
                    "First x or y derivative with the 3x3 Scharr kernel (cv::Scharr), more rotation-accurate than "
                    "a 3x3 Sobel: dst = scale * derivative + delta.")
-      .in("image", type::Image, "Image, 8-bit, 16-bit or floating point, any channel count")
-      .out("image", type::Image, "Derivative, same size and channel count, depth from 'depth'")
+      .in(kImageIn, type::Image, "Image, 8-bit, 16-bit or floating point, any channel count")
+      .out(kImageOut, type::Image, "Derivative, same size and channel count, depth from 'depth'")
       .param(ParamSpec::choice("direction", {"x", "y"})
                  .withDoc("Which derivative")
                  .withChoiceDocs({"d/dx (responds to vertical edges)", "d/dy (responds to horizontal edges)"}))
@@ -113,21 +113,21 @@ BlockInfo Scharr::describe() {
 }
 
 void Scharr::process(ProcessContext& ctx) {
-  int depth = checkedDepth(ctx, param<int>("depth"));
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  int depth = checkedDepth(ctx, kImageIn, param<int>("depth"));
+  const cv::Mat& in = ctx.in<cv::Mat>(kImageIn);
   bool x = param<int>("direction") == 0;
   cv::Mat out;
   cv::Scharr(in, out, depth, x ? 1 : 0, x ? 0 : 1, param<double>("scale"), param<double>("delta"),
              kBorders[param<int>("border")]);
-  ctx.out(0, std::move(out));
+  ctx.out(kImageOut, std::move(out));
 }
 
 BlockInfo Laplacian::describe() {
   return BlockInfo("Edges/Laplacian",
                    "Laplacian d2/dx2 + d2/dy2 of the image (cv::Laplacian), from Sobel second derivatives; "
                    "ksize 1 uses the 3x3 kernel [0 1 0; 1 -4 1; 0 1 0]. dst = scale * laplacian + delta.")
-      .in("image", type::Image, "Image, 8-bit, 16-bit or floating point, any channel count")
-      .out("image", type::Image, "Laplacian, same size and channel count, depth from 'depth'")
+      .in(kImageIn, type::Image, "Image, 8-bit, 16-bit or floating point, any channel count")
+      .out(kImageOut, type::Image, "Laplacian, same size and channel count, depth from 'depth'")
       .param(ParamSpec::integer("ksize", 1, 1, 31, 2).withDoc("Aperture in pixels (odd, 1 to 31)"))
       .param(depthParam())
       .param(scaleParam())
@@ -136,12 +136,12 @@ BlockInfo Laplacian::describe() {
 }
 
 void Laplacian::process(ProcessContext& ctx) {
-  int depth = checkedDepth(ctx, param<int>("depth"));
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  int depth = checkedDepth(ctx, kImageIn, param<int>("depth"));
+  const cv::Mat& in = ctx.in<cv::Mat>(kImageIn);
   cv::Mat out;
   cv::Laplacian(in, out, depth, param<int>("ksize"), param<double>("scale"), param<double>("delta"),
                 kBorders[param<int>("border")]);
-  ctx.out(0, std::move(out));
+  ctx.out(kImageOut, std::move(out));
 }
 
 }  // namespace inet::segmentation

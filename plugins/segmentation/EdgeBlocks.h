@@ -5,6 +5,9 @@ namespace inet::segmentation {
 
 /// Edges/Canny: cv::Canny.
 class Canny : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kEdges{0, "edges"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -12,6 +15,9 @@ class Canny : public Block {
 
 /// Edges/Sobel: cv::Sobel.
 class Sobel : public Block {
+  static constexpr In kImageIn{0, "image"};
+  static constexpr Out kImageOut{0, "image"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -19,6 +25,9 @@ class Sobel : public Block {
 
 /// Edges/Scharr: cv::Scharr.
 class Scharr : public Block {
+  static constexpr In kImageIn{0, "image"};
+  static constexpr Out kImageOut{0, "image"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -26,6 +35,9 @@ class Scharr : public Block {
 
 /// Edges/Laplacian: cv::Laplacian.
 class Laplacian : public Block {
+  static constexpr In kImageIn{0, "image"};
+  static constexpr Out kImageOut{0, "image"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;

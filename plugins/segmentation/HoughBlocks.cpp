@@ -46,13 +46,13 @@ BlockInfo HoughLines::describe() {
                    "Finds straight lines in a binary edge image with the standard Hough transform "
                    "(cv::HoughLines). Each line is given as (rho, theta) and as the segment where it crosses "
                    "the image; lines are ordered by votes, strongest first.")
-      .in("image", type::Image, "8-bit single-channel binary image, usually Canny edges; non-zero pixels vote")
-      .out("segments", type::Segments,
+      .in(kImage, type::Image, "8-bit single-channel binary image, usually Canny edges; non-zero pixels vote")
+      .out(kSegments, type::Segments,
            "Each line clipped to the image rectangle, in pixels (a line that misses the rectangle gives no segment)")
-      .out("lines", type::Matrix,
+      .out(kLines, type::Matrix,
            "N x 2 CV_32F matrix: rho (pixels, distance from the top-left corner) and theta (radians, angle of the "
            "line's normal) per line")
-      .out("count", type::Int, "Number of lines")
+      .out(kCount, type::Int, "Number of lines")
       .param(rhoParam())
       .param(thetaParam())
       .param(ParamSpec::integer("threshold", 100, 1, 1000000).withDoc("Votes a line needs (edge pixels on it)"))
@@ -61,8 +61,8 @@ BlockInfo HoughLines::describe() {
 }
 
 void HoughLines::process(ProcessContext& ctx) {
-  requireType(ctx, 0, CV_8UC1, "use an edge map such as the output of Edges/Canny");
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  requireType(ctx, kImage, CV_8UC1, "use an edge map such as the output of Edges/Canny");
+  const cv::Mat& in = ctx.in<cv::Mat>(kImage);
   double minTheta = param<double>("minTheta"), maxTheta = param<double>("maxTheta");
   if (minTheta >= maxTheta)
     throw Error("minTheta (" + std::to_string(minTheta) + ") must be less than maxTheta (" + std::to_string(maxTheta) +
@@ -80,18 +80,18 @@ void HoughLines::process(ProcessContext& ctx) {
     matrix.at<float>(i, 0) = lines[static_cast<std::size_t>(i)][0];
     matrix.at<float>(i, 1) = lines[static_cast<std::size_t>(i)][1];
   }
-  ctx.out(0, std::move(segments));
-  ctx.out(1, std::move(matrix));
-  ctx.out(2, static_cast<std::int64_t>(lines.size()));
+  ctx.out(kSegments, std::move(segments));
+  ctx.out(kLines, std::move(matrix));
+  ctx.out(kCount, static_cast<std::int64_t>(lines.size()));
 }
 
 BlockInfo HoughLinesP::describe() {
   return BlockInfo("Edges/HoughLinesP",
                    "Finds line segments in a binary edge image with the probabilistic Hough transform "
                    "(cv::HoughLinesP).")
-      .in("image", type::Image, "8-bit single-channel binary image, usually Canny edges; non-zero pixels vote")
-      .out("segments", type::Segments, "Segments found, end points in pixels")
-      .out("count", type::Int, "Number of segments")
+      .in(kImage, type::Image, "8-bit single-channel binary image, usually Canny edges; non-zero pixels vote")
+      .out(kSegments, type::Segments, "Segments found, end points in pixels")
+      .out(kCount, type::Int, "Number of segments")
       .param(rhoParam())
       .param(thetaParam())
       .param(ParamSpec::integer("threshold", 50, 1, 1000000).withDoc("Votes a line needs (edge pixels on it)"))
@@ -101,23 +101,23 @@ BlockInfo HoughLinesP::describe() {
 }
 
 void HoughLinesP::process(ProcessContext& ctx) {
-  requireType(ctx, 0, CV_8UC1, "use an edge map such as the output of Edges/Canny");
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  requireType(ctx, kImage, CV_8UC1, "use an edge map such as the output of Edges/Canny");
+  const cv::Mat& in = ctx.in<cv::Mat>(kImage);
   std::vector<cv::Vec4i> found;
   cv::HoughLinesP(in, found, param<double>("rho"), param<double>("theta") * kDegree, param<int>("threshold"),
                   param<double>("minLength"), param<double>("maxGap"));
   Segments segments(found.begin(), found.end());
-  ctx.out(0, std::move(segments));
-  ctx.out(1, static_cast<std::int64_t>(found.size()));
+  ctx.out(kSegments, std::move(segments));
+  ctx.out(kCount, static_cast<std::int64_t>(found.size()));
 }
 
 BlockInfo HoughCircles::describe() {
   return BlockInfo("Edges/HoughCircles",
                    "Finds circles in a gray image with the Hough gradient method (cv::HoughCircles); it runs "
                    "Canny itself, so give it the gray image (smoothed), not an edge map.")
-      .in("image", type::Image, "8-bit single-channel gray image")
-      .out("circles", type::Circles, "Circles found: centre x, y and radius, in pixels; strongest first")
-      .out("count", type::Int, "Number of circles")
+      .in(kImage, type::Image, "8-bit single-channel gray image")
+      .out(kCircles, type::Circles, "Circles found: centre x, y and radius, in pixels; strongest first")
+      .out(kCount, type::Int, "Number of circles")
       .param(ParamSpec::choice("method", {"gradient", "gradient_alt"})
                  .withDoc("Detection method")
                  .withChoiceDocs({"HOUGH_GRADIENT: 'param2' is the accumulator threshold in votes",
@@ -135,8 +135,8 @@ BlockInfo HoughCircles::describe() {
 }
 
 void HoughCircles::process(ProcessContext& ctx) {
-  requireType(ctx, 0, CV_8UC1, "convert to gray first");
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  requireType(ctx, kImage, CV_8UC1, "convert to gray first");
+  const cv::Mat& in = ctx.in<cv::Mat>(kImage);
   bool alt = param<int>("method") == 1;
   double p2 = param<double>("param2");
   if (alt && p2 > 1)
@@ -148,8 +148,8 @@ void HoughCircles::process(ProcessContext& ctx) {
   cv::HoughCircles(in, circles, alt ? cv::HOUGH_GRADIENT_ALT : cv::HOUGH_GRADIENT, param<double>("dp"),
                    param<double>("minDist"), param<double>("param1"), p2, minR, maxR);
   auto n = static_cast<std::int64_t>(circles.size());
-  ctx.out(0, std::move(circles));
-  ctx.out(1, n);
+  ctx.out(kCircles, std::move(circles));
+  ctx.out(kCount, n);
 }
 
 }  // namespace inet::segmentation

@@ -7,6 +7,9 @@ namespace inet::segmentation {
 
 /// Edges/HoughLines: cv::HoughLines (standard transform), lines also clipped to the image.
 class HoughLines : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kSegments{0, "segments"}, kLines{1, "lines"}, kCount{2, "count"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -14,6 +17,9 @@ class HoughLines : public Block {
 
 /// Edges/HoughLinesP: cv::HoughLinesP (probabilistic transform).
 class HoughLinesP : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kSegments{0, "segments"}, kCount{1, "count"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -21,6 +27,9 @@ class HoughLinesP : public Block {
 
 /// Edges/HoughCircles: cv::HoughCircles.
 class HoughCircles : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kCircles{0, "circles"}, kCount{1, "count"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;

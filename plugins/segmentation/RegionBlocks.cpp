@@ -12,12 +12,12 @@ BlockInfo ConnectedComponents::describe() {
                    "Labels the connected regions of non-zero pixels of a binary image and measures each one "
                    "(cv::connectedComponentsWithStats). Label 0 is the background (the zero pixels); the "
                    "statistics are listed in label order.")
-      .in("image", type::Image, "8-bit single-channel binary image; every non-zero pixel is foreground")
-      .out("labels", type::Image, "Label of every pixel, CV_32S, same size; 0 = background, 1..n = components")
-      .out("count", type::Int, "Number of components (without the background when 'dropBackground' is on)")
-      .out("areas", type::Numbers, "Area of each component in pixels")
-      .out("boxes", type::Rects, "Bounding box of each component, in pixels")
-      .out("centroids", type::Points2D, "Centroid of each component, in pixels")
+      .in(kImage, type::Image, "8-bit single-channel binary image; every non-zero pixel is foreground")
+      .out(kLabels, type::Image, "Label of every pixel, CV_32S, same size; 0 = background, 1..n = components")
+      .out(kCount, type::Int, "Number of components (without the background when 'dropBackground' is on)")
+      .out(kAreas, type::Numbers, "Area of each component in pixels")
+      .out(kBoxes, type::Rects, "Bounding box of each component, in pixels")
+      .out(kCentroids, type::Points2D, "Centroid of each component, in pixels")
       .param(ParamSpec::choice("connectivity", {"8", "4"})
                  .withDoc("Which neighbours join a region")
                  .withChoiceDocs({"the 8 neighbours, diagonals included", "the 4 horizontal and vertical neighbours"}))
@@ -27,8 +27,8 @@ BlockInfo ConnectedComponents::describe() {
 }
 
 void ConnectedComponents::process(ProcessContext& ctx) {
-  requireType(ctx, 0, CV_8UC1, "threshold the image first");
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  requireType(ctx, kImage, CV_8UC1, "threshold the image first");
+  const cv::Mat& in = ctx.in<cv::Mat>(kImage);
   cv::Mat labels, stats, centroids;
   int n =
       cv::connectedComponentsWithStats(in, labels, stats, centroids, param<int>("connectivity") == 0 ? 8 : 4, CV_32S);
@@ -43,19 +43,19 @@ void ConnectedComponents::process(ProcessContext& ctx) {
     const double* c = centroids.ptr<double>(i);
     points.emplace_back(static_cast<float>(c[0]), static_cast<float>(c[1]));
   }
-  ctx.out(0, std::move(labels));
-  ctx.out(1, std::int64_t{n - first});
-  ctx.out(2, std::move(areas));
-  ctx.out(3, std::move(boxes));
-  ctx.out(4, std::move(points));
+  ctx.out(kLabels, std::move(labels));
+  ctx.out(kCount, std::int64_t{n - first});
+  ctx.out(kAreas, std::move(areas));
+  ctx.out(kBoxes, std::move(boxes));
+  ctx.out(kCentroids, std::move(points));
 }
 
 BlockInfo DistanceTransform::describe() {
   return BlockInfo("Segmentation/DistanceTransform",
                    "For every non-zero pixel, the distance to the nearest zero pixel (cv::distanceTransform). "
                    "With L1 and C the result is exact with any mask; the mask size matters for L2 only.")
-      .in("image", type::Image, "8-bit single-channel binary image; zero pixels are the distance origins")
-      .out("image", type::Image, "Distances in pixels, CV_32F, same size; 0 on zero pixels")
+      .in(kImageIn, type::Image, "8-bit single-channel binary image; zero pixels are the distance origins")
+      .out(kImageOut, type::Image, "Distances in pixels, CV_32F, same size; 0 on zero pixels")
       .param(ParamSpec::choice("distance", {"L2", "L1", "C"}, "L2")
                  .withDoc("The metric")
                  .withChoiceDocs({"Euclidean", "city block: |dx| + |dy|", "chessboard: max(|dx|, |dy|)"}))
@@ -66,13 +66,13 @@ BlockInfo DistanceTransform::describe() {
 }
 
 void DistanceTransform::process(ProcessContext& ctx) {
-  requireType(ctx, 0, CV_8UC1, "threshold the image first");
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  requireType(ctx, kImageIn, CV_8UC1, "threshold the image first");
+  const cv::Mat& in = ctx.in<cv::Mat>(kImageIn);
   static const int distances[] = {cv::DIST_L2, cv::DIST_L1, cv::DIST_C};
   static const int masks[] = {cv::DIST_MASK_3, cv::DIST_MASK_5, cv::DIST_MASK_PRECISE};
   cv::Mat out;
   cv::distanceTransform(in, out, distances[param<int>("distance")], masks[param<int>("mask")], CV_32F);
-  ctx.out(0, std::move(out));
+  ctx.out(kImageOut, std::move(out));
 }
 
 BlockInfo Watershed::describe() {
@@ -80,22 +80,22 @@ BlockInfo Watershed::describe() {
                    "Grows labelled seed regions over a colour image until they meet (cv::watershed, Meyer's "
                    "marker-based flooding). Seeds are positive labels in 'markers'; 0 marks the unknown pixels "
                    "to be assigned.")
-      .in("image", type::Image, "8-bit 3-channel (BGR) image")
-      .in("markers", type::Image,
+      .in(kImage, type::Image, "8-bit 3-channel (BGR) image")
+      .in(kMarkersIn, type::Image,
           "Seed labels, CV_32S single channel, same size as 'image' (e.g. from ConnectedComponents): "
           "> 0 seed of that region, 0 unknown")
-      .out("markers", type::Image, "Region label of every pixel, CV_32S; -1 on the boundaries between regions");
+      .out(kMarkersOut, type::Image, "Region label of every pixel, CV_32S; -1 on the boundaries between regions");
 }
 
 void Watershed::process(ProcessContext& ctx) {
-  requireType(ctx, 0, CV_8UC3, "convert gray images to BGR first");
-  requireType(ctx, 1, CV_32SC1, "labels from ConnectedComponents are CV_32S");
-  requireSameSize(ctx, 0, 1);
-  const cv::Mat& img = ctx.in<cv::Mat>(0);
-  const cv::Mat& markers = ctx.in<cv::Mat>(1);
+  requireType(ctx, kImage, CV_8UC3, "convert gray images to BGR first");
+  requireType(ctx, kMarkersIn, CV_32SC1, "labels from ConnectedComponents are CV_32S");
+  requireSameSize(ctx, kImage, kMarkersIn);
+  const cv::Mat& img = ctx.in<cv::Mat>(kImage);
+  const cv::Mat& markers = ctx.in<cv::Mat>(kMarkersIn);
   cv::Mat out = markers.clone();  // cv::watershed writes into the markers; the input stays untouched
   cv::watershed(img, out);
-  ctx.out(0, std::move(out));
+  ctx.out(kMarkersOut, std::move(out));
 }
 
 BlockInfo FloodFill::describe() {
@@ -103,10 +103,10 @@ BlockInfo FloodFill::describe() {
                    "Fills the connected region around a seed pixel with a value (cv::floodFill). A neighbour "
                    "joins the region when it lies within [-loDiff, +upDiff] of the pixel it is reached from "
                    "('floating') or of the seed ('fixed'). Works on a copy: the input image is never changed.")
-      .in("image", type::Image, "8-bit or 32-bit float image with 1 or 3 channels")
-      .out("image", type::Image, "Copy of the input with the region set to 'value'")
-      .out("mask", type::Image, "8-bit single-channel image, same size: 255 in the filled region, 0 elsewhere")
-      .out("area", type::Int, "Number of pixels filled")
+      .in(kImageIn, type::Image, "8-bit or 32-bit float image with 1 or 3 channels")
+      .out(kImageOut, type::Image, "Copy of the input with the region set to 'value'")
+      .out(kMask, type::Image, "8-bit single-channel image, same size: 255 in the filled region, 0 elsewhere")
+      .out(kArea, type::Int, "Number of pixels filled")
       .param(ParamSpec::integer("x", 0, 0, 100000).withDoc("Seed column in pixels (must lie inside the image)"))
       .param(ParamSpec::integer("y", 0, 0, 100000).withDoc("Seed row in pixels (must lie inside the image)"))
       .param(ParamSpec::real("value", 255, -1e6, 1e6, 1)
@@ -122,9 +122,9 @@ BlockInfo FloodFill::describe() {
 }
 
 void FloodFill::process(ProcessContext& ctx) {
-  requireDepth(ctx, 0, {CV_8U, CV_32F});
-  requireChannels(ctx, 0, {1, 3});
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  requireDepth(ctx, kImageIn, {CV_8U, CV_32F});
+  requireChannels(ctx, kImageIn, {1, 3});
+  const cv::Mat& in = ctx.in<cv::Mat>(kImageIn);
   int x = param<int>("x"), y = param<int>("y");
   if (x >= in.cols || y >= in.rows)
     throw Error("seed (" + std::to_string(x) + ", " + std::to_string(y) + ") lies outside the " +
@@ -136,9 +136,9 @@ void FloodFill::process(ProcessContext& ctx) {
   double lo = param<double>("loDiff"), up = param<double>("upDiff");
   int area = cv::floodFill(out, mask, cv::Point(x, y), cv::Scalar::all(param<double>("value")), nullptr,
                            cv::Scalar::all(lo), cv::Scalar::all(up), flags);
-  ctx.out(0, std::move(out));
-  ctx.out(1, mask(cv::Rect(1, 1, in.cols, in.rows)));  // cv::floodFill's mask has a 1-pixel frame
-  ctx.out(2, std::int64_t{area});
+  ctx.out(kImageOut, std::move(out));
+  ctx.out(kMask, mask(cv::Rect(1, 1, in.cols, in.rows)));  // cv::floodFill's mask has a 1-pixel frame
+  ctx.out(kArea, std::int64_t{area});
 }
 
 BlockInfo GrabCut::describe() {
@@ -146,9 +146,9 @@ BlockInfo GrabCut::describe() {
                    "Separates a foreground object from the background (cv::grabCut): everything outside the "
                    "rectangle is background, the inside is split by iterated graph cuts over colour models. "
                    "The colour models start from a fixed random seed, so equal inputs give equal masks.")
-      .in("image", type::Image, "8-bit 3-channel (BGR) image")
-      .out("mask", type::Image, "8-bit single-channel, same size: 255 on (probable) foreground, 0 elsewhere")
-      .out("labels", type::Image,
+      .in(kImage, type::Image, "8-bit 3-channel (BGR) image")
+      .out(kMask, type::Image, "8-bit single-channel, same size: 255 on (probable) foreground, 0 elsewhere")
+      .out(kLabels, type::Image,
            "8-bit single-channel grabCut labels: 0 background, 1 foreground, 2 probable background, "
            "3 probable foreground")
       .param(ParamSpec::integer("x", 0, 0, 100000).withDoc("Left edge of the rectangle around the object, pixels"))
@@ -159,8 +159,8 @@ BlockInfo GrabCut::describe() {
 }
 
 void GrabCut::process(ProcessContext& ctx) {
-  requireType(ctx, 0, CV_8UC3, "convert gray images to BGR first");
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  requireType(ctx, kImage, CV_8UC3, "convert gray images to BGR first");
+  const cv::Mat& in = ctx.in<cv::Mat>(kImage);
   cv::Rect rect(param<int>("x"), param<int>("y"), param<int>("width"), param<int>("height"));
   cv::Rect inside = rect & cv::Rect(0, 0, in.cols, in.rows);
   if (inside.empty())
@@ -181,8 +181,8 @@ void GrabCut::process(ProcessContext& ctx) {
   }
   cv::theRNG() = saved;
   cv::Mat mask = (labels & 1) * 255;  // GC_FGD (1) and GC_PR_FGD (3) have bit 0 set
-  ctx.out(0, std::move(mask));
-  ctx.out(1, std::move(labels));
+  ctx.out(kMask, std::move(mask));
+  ctx.out(kLabels, std::move(labels));
 }
 
 }  // namespace inet::segmentation

@@ -5,6 +5,10 @@ namespace inet::segmentation {
 
 /// Segmentation/ConnectedComponents: cv::connectedComponentsWithStats.
 class ConnectedComponents : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kLabels{0, "labels"}, kCount{1, "count"}, kAreas{2, "areas"}, kBoxes{3, "boxes"},
+      kCentroids{4, "centroids"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -12,6 +16,9 @@ class ConnectedComponents : public Block {
 
 /// Segmentation/DistanceTransform: cv::distanceTransform.
 class DistanceTransform : public Block {
+  static constexpr In kImageIn{0, "image"};
+  static constexpr Out kImageOut{0, "image"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -19,6 +26,9 @@ class DistanceTransform : public Block {
 
 /// Segmentation/Watershed: cv::watershed on a copy of the markers.
 class Watershed : public Block {
+  static constexpr In kImage{0, "image"}, kMarkersIn{1, "markers"};
+  static constexpr Out kMarkersOut{0, "markers"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -26,6 +36,9 @@ class Watershed : public Block {
 
 /// Segmentation/FloodFill: cv::floodFill on a copy of the image.
 class FloodFill : public Block {
+  static constexpr In kImageIn{0, "image"};
+  static constexpr Out kImageOut{0, "image"}, kMask{1, "mask"}, kArea{2, "area"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -33,6 +46,9 @@ class FloodFill : public Block {
 
 /// Segmentation/GrabCut: cv::grabCut initialised with a rectangle.
 class GrabCut : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kMask{0, "mask"}, kLabels{1, "labels"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;

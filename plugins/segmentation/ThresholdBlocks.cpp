@@ -11,9 +11,10 @@ BlockInfo Threshold::describe() {
                    "Applies a threshold to every pixel (cv::threshold). With method 'fixed' the level is the "
                    "'value' parameter; 'otsu' and 'triangle' choose it from the histogram of an 8-bit gray "
                    "image and output the level they chose.")
-      .in("image", type::Image, "Single-channel image (8-bit for otsu and triangle); colour images are thresholded per channel with 'fixed'")
-      .out("image", type::Image, "Thresholded image, same size and depth")
-      .out("threshold", type::Double, "The level used (the chosen one for otsu and triangle)")
+      .in(kImageIn, type::Image,
+          "Single-channel image (8-bit for otsu and triangle); colour images are thresholded per channel with 'fixed'")
+      .out(kImageOut, type::Image, "Thresholded image, same size and depth")
+      .out(kThreshold, type::Double, "The level used (the chosen one for otsu and triangle)")
       .param(ParamSpec::real("value", 128, 0, 255, 1).withDoc("Threshold level, for method 'fixed'"))
       .param(ParamSpec::real("max", 255, 0, 255, 1).withDoc("Value given to pixels that pass (binary types)"))
       .param(ParamSpec::choice("type", {"binary", "binary_inv", "trunc", "tozero", "tozero_inv"})
@@ -27,7 +28,7 @@ BlockInfo Threshold::describe() {
 }
 
 void Threshold::process(ProcessContext& ctx) {
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  const cv::Mat& in = ctx.in<cv::Mat>(kImageIn);
   if (in.empty()) throw Error("input image is empty");
   static const int types[] = {cv::THRESH_BINARY, cv::THRESH_BINARY_INV, cv::THRESH_TRUNC, cv::THRESH_TOZERO,
                               cv::THRESH_TOZERO_INV};
@@ -39,8 +40,8 @@ void Threshold::process(ProcessContext& ctx) {
   cv::Mat out;
   double level = cv::threshold(in, out, param<double>("value"), param<double>("max"),
                                types[param<int>("type")] | methods[method]);
-  ctx.out(0, std::move(out));
-  ctx.out(1, level);
+  ctx.out(kImageOut, std::move(out));
+  ctx.out(kThreshold, level);
 }
 
 BlockInfo AdaptiveThreshold::describe() {
@@ -48,8 +49,8 @@ BlockInfo AdaptiveThreshold::describe() {
                    "Thresholds each pixel against a level computed from its neighbourhood (cv::adaptiveThreshold): "
                    "the mean or the Gaussian-weighted mean of a blockSize x blockSize window, minus C. Copes with "
                    "uneven lighting where one global level does not.")
-      .in("image", type::Image, "8-bit single-channel (gray) image")
-      .out("image", type::Image, "Binary 8-bit image: 'max' where the pixel passes, 0 elsewhere")
+      .in(kImageIn, type::Image, "8-bit single-channel (gray) image")
+      .out(kImageOut, type::Image, "Binary 8-bit image: 'max' where the pixel passes, 0 elsewhere")
       .param(ParamSpec::choice("method", {"mean", "gaussian"})
                  .withDoc("How the neighbourhood level is computed")
                  .withChoiceDocs({"plain mean of the window", "Gaussian-weighted mean of the window"}))
@@ -63,14 +64,14 @@ BlockInfo AdaptiveThreshold::describe() {
 }
 
 void AdaptiveThreshold::process(ProcessContext& ctx) {
-  requireType(ctx, 0, CV_8UC1, "convert to gray first");
-  const cv::Mat& in = ctx.in<cv::Mat>(0);
+  requireType(ctx, kImageIn, CV_8UC1, "convert to gray first");
+  const cv::Mat& in = ctx.in<cv::Mat>(kImageIn);
   static const int methods[] = {cv::ADAPTIVE_THRESH_MEAN_C, cv::ADAPTIVE_THRESH_GAUSSIAN_C};
   static const int types[] = {cv::THRESH_BINARY, cv::THRESH_BINARY_INV};
   cv::Mat out;
   cv::adaptiveThreshold(in, out, param<double>("max"), methods[param<int>("method")], types[param<int>("type")],
                         param<int>("blockSize"), param<double>("C"));
-  ctx.out(0, std::move(out));
+  ctx.out(kImageOut, std::move(out));
 }
 
 }  // namespace inet::segmentation
