@@ -14,11 +14,11 @@ BlockInfo FindContours::describe() {
                    "Traces the outlines of the white regions of a binary image (cv::findContours, Suzuki's "
                    "border following). The hierarchy row of contour i lists the indices of its next and "
                    "previous sibling, first child and parent, -1 where there is none.")
-      .in("image", type::Image,
+      .in(kImage, type::Image,
           "8-bit single-channel binary image: 0 background, one other value (1 or 255) foreground")
-      .out("contours", type::Contours, "The contours, points in pixels")
-      .out("hierarchy", type::Matrix, "N x 4 CV_32S matrix, one row per contour: next, previous, first child, parent")
-      .out("count", type::Int, "Number of contours")
+      .out(kContours, type::Contours, "The contours, points in pixels")
+      .out(kHierarchy, type::Matrix, "N x 4 CV_32S matrix, one row per contour: next, previous, first child, parent")
+      .out(kCount, type::Int, "Number of contours")
       .param(ParamSpec::choice("mode", {"external", "list", "ccomp", "tree"})
                  .withDoc("Which contours are retrieved and how they are related")
                  .withChoiceDocs({"outer contours only", "all contours, no hierarchy",
@@ -30,7 +30,7 @@ BlockInfo FindContours::describe() {
 }
 
 void FindContours::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireBinary(ctx, 0);
+  const cv::Mat& in = requireBinary(ctx, kImage);
   static const int modes[] = {cv::RETR_EXTERNAL, cv::RETR_LIST, cv::RETR_CCOMP, cv::RETR_TREE};
   static const int methods[] = {cv::CHAIN_APPROX_SIMPLE, cv::CHAIN_APPROX_NONE, cv::CHAIN_APPROX_TC89_L1,
                                 cv::CHAIN_APPROX_TC89_KCOS};
@@ -41,9 +41,9 @@ void FindContours::process(ProcessContext& ctx) {
   for (int i = 0; i < h.rows; ++i)
     for (int j = 0; j < 4; ++j) h.at<int>(i, j) = hierarchy[static_cast<std::size_t>(i)][j];
   auto n = static_cast<std::int64_t>(contours.size());
-  ctx.out(0, std::move(contours));
-  ctx.out(1, std::move(h));
-  ctx.out(2, n);
+  ctx.out(kContours, std::move(contours));
+  ctx.out(kHierarchy, std::move(h));
+  ctx.out(kCount, n);
 }
 
 BlockInfo FilterContours::describe() {
@@ -51,10 +51,10 @@ BlockInfo FilterContours::describe() {
                    "Keeps the contours whose area (cv::contourArea), closed perimeter (cv::arcLength) and "
                    "bounding-box aspect ratio (width / height of cv::boundingRect) all lie within the given "
                    "ranges. A maximum of 0 means no upper limit.")
-      .in("contours", type::Contours, "Contours to filter")
-      .out("contours", type::Contours, "The contours kept, in their input order")
-      .out("count", type::Int, "Number of contours kept")
-      .out("indices", type::Numbers, "Input index of each kept contour (to look it up in a hierarchy)")
+      .in(kContoursIn, type::Contours, "Contours to filter")
+      .out(kContoursOut, type::Contours, "The contours kept, in their input order")
+      .out(kCount, type::Int, "Number of contours kept")
+      .out(kIndices, type::Numbers, "Input index of each kept contour (to look it up in a hierarchy)")
       .param(ParamSpec::real("minArea", 0, 0, 1e12, 1).withDoc("Smallest area, in square pixels"))
       .param(ParamSpec::real("maxArea", 0, 0, 1e12, 1).withDoc("Largest area, in square pixels; 0 = no limit"))
       .param(ParamSpec::real("minPerimeter", 0, 0, 1e9, 1).withDoc("Smallest perimeter, in pixels"))
@@ -64,7 +64,7 @@ BlockInfo FilterContours::describe() {
 }
 
 void FilterContours::process(ProcessContext& ctx) {
-  const Contours& in = ctx.in<Contours>(0);
+  const Contours& in = ctx.in<Contours>(kContoursIn);
   double minA = param<double>("minArea"), maxA = param<double>("maxArea");
   double minP = param<double>("minPerimeter"), maxP = param<double>("maxPerimeter");
   double minR = param<double>("minAspect"), maxR = param<double>("maxAspect");
@@ -82,44 +82,46 @@ void FilterContours::process(ProcessContext& ctx) {
     indices.push_back(static_cast<double>(i));
   }
   auto n = static_cast<std::int64_t>(kept.size());
-  ctx.out(0, std::move(kept));
-  ctx.out(1, n);
-  ctx.out(2, std::move(indices));
+  ctx.out(kContoursOut, std::move(kept));
+  ctx.out(kCount, n);
+  ctx.out(kIndices, std::move(indices));
 }
 
 BlockInfo CountContours::describe() {
   return BlockInfo("Contours/CountContours", "The number of contours in a list (objects found, say).")
-      .in("contours", type::Contours, "Contours")
-      .out("count", type::Int, "Number of contours");
+      .in(kContours, type::Contours, "Contours")
+      .out(kCount, type::Int, "Number of contours");
 }
 
-void CountContours::process(ProcessContext& ctx) { ctx.out(0, static_cast<std::int64_t>(ctx.in<Contours>(0).size())); }
+void CountContours::process(ProcessContext& ctx) {
+  ctx.out(kCount, static_cast<std::int64_t>(ctx.in<Contours>(kContours).size()));
+}
 
 BlockInfo ConvexHull::describe() {
   return BlockInfo("Contours/ConvexHull",
                    "The convex hull of each contour (cv::convexHull, Sklansky's algorithm): the smallest convex "
                    "polygon around its points.")
-      .in("contours", type::Contours, "Contours")
-      .out("hulls", type::Contours, "One hull per input contour, its corner points in pixels")
+      .in(kContours, type::Contours, "Contours")
+      .out(kHulls, type::Contours, "One hull per input contour, its corner points in pixels")
       .param(ParamSpec::boolean("clockwise", false)
                  .withDoc("Orientation of the hull in image coordinates (y down): clockwise or counter-clockwise"));
 }
 
 void ConvexHull::process(ProcessContext& ctx) {
-  const Contours& in = ctx.in<Contours>(0);
+  const Contours& in = ctx.in<Contours>(kContours);
   bool cw = param<bool>("clockwise");
   Contours hulls(in.size());
   for (std::size_t i = 0; i < in.size(); ++i)
     if (!in[i].empty()) cv::convexHull(in[i], hulls[i], cw, true);
-  ctx.out(0, std::move(hulls));
+  ctx.out(kHulls, std::move(hulls));
 }
 
 BlockInfo ApproxPoly::describe() {
   return BlockInfo("Contours/ApproxPoly",
                    "Simplifies each contour to a polygon with fewer corners (cv::approxPolyDP, Douglas-Peucker): "
                    "no point of the contour lies farther than epsilon from the polygon.")
-      .in("contours", type::Contours, "Contours")
-      .out("contours", type::Contours, "One polygon per input contour, corners in pixels")
+      .in(kContoursIn, type::Contours, "Contours")
+      .out(kContoursOut, type::Contours, "One polygon per input contour, corners in pixels")
       .param(ParamSpec::real("epsilon", 0.02, 0, 100000, 0.01)
                  .withDoc("Largest distance between contour and polygon, in the unit of 'unit'"))
       .param(ParamSpec::choice("unit", {"fraction", "pixels"})
@@ -129,7 +131,7 @@ BlockInfo ApproxPoly::describe() {
 }
 
 void ApproxPoly::process(ProcessContext& ctx) {
-  const Contours& in = ctx.in<Contours>(0);
+  const Contours& in = ctx.in<Contours>(kContoursIn);
   double eps = param<double>("epsilon");
   bool fraction = param<int>("unit") == 0, closed = param<bool>("closed");
   Contours out(in.size());
@@ -138,22 +140,22 @@ void ApproxPoly::process(ProcessContext& ctx) {
     double e = fraction ? eps * cv::arcLength(in[i], closed) : eps;
     cv::approxPolyDP(in[i], out[i], e, closed);
   }
-  ctx.out(0, std::move(out));
+  ctx.out(kContoursOut, std::move(out));
 }
 
 BlockInfo LargestContours::describe() {
   return BlockInfo("Contours/LargestContours",
                    "The 'keep' contours of largest area (cv::contourArea), largest first; equal areas keep their "
                    "input order. Fewer come out when fewer go in.")
-      .in("contours", type::Contours, "Contours")
-      .out("contours", type::Contours, "The largest contours, by decreasing area")
-      .out("indices", type::Numbers, "Input index of each contour given out")
-      .out("areas", type::Numbers, "Area of each contour given out, in square pixels")
+      .in(kContoursIn, type::Contours, "Contours")
+      .out(kContoursOut, type::Contours, "The largest contours, by decreasing area")
+      .out(kIndices, type::Numbers, "Input index of each contour given out")
+      .out(kAreas, type::Numbers, "Area of each contour given out, in square pixels")
       .param(ParamSpec::integer("keep", 1, 1, 1000000).withDoc("How many contours to keep"));
 }
 
 void LargestContours::process(ProcessContext& ctx) {
-  const Contours& in = ctx.in<Contours>(0);
+  const Contours& in = ctx.in<Contours>(kContoursIn);
   std::vector<double> area(in.size());
   for (std::size_t i = 0; i < in.size(); ++i) area[i] = in[i].empty() ? 0.0 : cv::contourArea(in[i]);
   std::vector<std::size_t> order(in.size());
@@ -167,9 +169,9 @@ void LargestContours::process(ProcessContext& ctx) {
     indices.push_back(static_cast<double>(i));
     areas.push_back(area[i]);
   }
-  ctx.out(0, std::move(out));
-  ctx.out(1, std::move(indices));
-  ctx.out(2, std::move(areas));
+  ctx.out(kContoursOut, std::move(out));
+  ctx.out(kIndices, std::move(indices));
+  ctx.out(kAreas, std::move(areas));
 }
 
 }  // namespace inet::shape

@@ -5,6 +5,9 @@ namespace inet::shape {
 
 /// Contours/FindContours: cv::findContours.
 class FindContours : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kContours{0, "contours"}, kHierarchy{1, "hierarchy"}, kCount{2, "count"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -12,6 +15,9 @@ class FindContours : public Block {
 
 /// Contours/FilterContours: keeps the contours whose area, perimeter and box aspect lie in ranges.
 class FilterContours : public Block {
+  static constexpr In kContoursIn{0, "contours"};
+  static constexpr Out kContoursOut{0, "contours"}, kCount{1, "count"}, kIndices{2, "indices"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -19,6 +25,9 @@ class FilterContours : public Block {
 
 /// Contours/CountContours: the number of contours.
 class CountContours : public Block {
+  static constexpr In kContours{0, "contours"};
+  static constexpr Out kCount{0, "count"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -26,6 +35,9 @@ class CountContours : public Block {
 
 /// Contours/ConvexHull: cv::convexHull of each contour.
 class ConvexHull : public Block {
+  static constexpr In kContours{0, "contours"};
+  static constexpr Out kHulls{0, "hulls"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -33,6 +45,9 @@ class ConvexHull : public Block {
 
 /// Contours/ApproxPoly: cv::approxPolyDP of each contour.
 class ApproxPoly : public Block {
+  static constexpr In kContoursIn{0, "contours"};
+  static constexpr Out kContoursOut{0, "contours"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -40,6 +55,9 @@ class ApproxPoly : public Block {
 
 /// Contours/LargestContours: the k contours of largest area, largest first.
 class LargestContours : public Block {
+  static constexpr In kContoursIn{0, "contours"};
+  static constexpr Out kContoursOut{0, "contours"}, kIndices{1, "indices"}, kAreas{2, "areas"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
