@@ -5,29 +5,84 @@
 
 namespace inet::measure {
 
-/// Declares a block class with the usual static describe() and process().
-#define INET_MEASURE_BLOCK(Name)                \
-  class Name : public Block {                   \
-   public:                                      \
-    static BlockInfo describe();                \
-    void process(ProcessContext& ctx) override; \
-  }
-
 /// Measure/Histogram: cv::calcHist of one channel.
-INET_MEASURE_BLOCK(Histogram);
+class Histogram : public Block {
+  static constexpr In kImage{0, "image"}, kMask{1, "mask"};
+  static constexpr Out kHistogram{0, "histogram"}, kMatrix{1, "matrix"}, kMode{2, "mode"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Measure/Entropy: Shannon entropy of an 8-bit gray-level histogram.
-INET_MEASURE_BLOCK(Entropy);
+class Entropy : public Block {
+  static constexpr In kImage{0, "image"}, kMask{1, "mask"};
+  static constexpr Out kEntropy{0, "entropy"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Measure/HistogramEntropy: Shannon entropy of a histogram input.
-INET_MEASURE_BLOCK(HistogramEntropy);
+class HistogramEntropy : public Block {
+  static constexpr In kHistogram{0, "histogram"};
+  static constexpr Out kEntropy{0, "entropy"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Measure/MeanStdDev: cv::meanStdDev.
-INET_MEASURE_BLOCK(MeanStdDev);
+class MeanStdDev : public Block {
+  static constexpr In kImage{0, "image"}, kMask{1, "mask"};
+  static constexpr Out kMeans{0, "means"}, kStddevs{1, "stddevs"}, kMean{2, "mean"}, kStddev{3, "stddev"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Measure/CountNonZero: cv::countNonZero and the area ratio.
-INET_MEASURE_BLOCK(CountNonZero);
+class CountNonZero : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kCount{0, "count"}, kRatio{1, "ratio"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Measure/Sharpness: variance of the Laplacian.
-INET_MEASURE_BLOCK(Sharpness);
+class Sharpness : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kSharpness{0, "sharpness"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Measure/Contrast: RMS and Michelson contrast.
-INET_MEASURE_BLOCK(Contrast);
+class Contrast : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kRms{0, "rms"}, kMichelson{1, "michelson"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Measure/CountItems: the number of elements of a list input.
-INET_MEASURE_BLOCK(CountItems);
+class CountItems : public Block {
+  static constexpr In kItems{0, "items"};
+  static constexpr Out kCount{0, "count"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
 
 }  // namespace inet::measure

@@ -78,18 +78,18 @@ BlockInfo Psnr::describe() {
                    "Peak signal-to-noise ratio of an image against a reference (cv::PSNR): 10 log10(peak^2 / MSE) "
                    "over all pixels and channels. Higher is closer; identical images give a very large value "
                    "(the MSE is offset by DBL_EPSILON).")
-      .in("image", type::Image, "Image to assess, any depth and channel count")
-      .in("reference", type::Image, "Reference image, same size and type as 'image'")
-      .out("psnr", type::Double, "PSNR in decibels")
+      .in(kImage, type::Image, "Image to assess, any depth and channel count")
+      .in(kReference, type::Image, "Reference image, same size and type as 'image'")
+      .out(kPsnr, type::Double, "PSNR in decibels")
       .param(ParamSpec::real("peak", 255, 1e-6, 1e12, 1)
                  .withDoc("Largest possible pixel value (255 for 8-bit, 65535 for 16-bit, 1 for normalised float)"));
 }
 
 void Psnr::process(ProcessContext& ctx) {
-  const cv::Mat& a = requireImage(ctx, 0);
-  const cv::Mat& b = requireImage(ctx, 1);
-  requireSameSizeAndType(ctx, 0, a, 1, b);
-  ctx.out(0, cv::PSNR(a, b, param<double>("peak")));
+  const cv::Mat& a = requireImage(ctx, kImage);
+  const cv::Mat& b = requireImage(ctx, kReference);
+  requireSameSizeAndType(ctx, kImage, a, kReference, b);
+  ctx.out(kPsnr, cv::PSNR(a, b, param<double>("peak")));
 }
 
 BlockInfo Ssim::describe() {
@@ -97,26 +97,26 @@ BlockInfo Ssim::describe() {
                    "Structural similarity of an image with a reference (Wang et al. 2004): local means, variances "
                    "and covariance with an 11x11 Gaussian window of sigma 1.5, C1 = (0.01 range)^2 and "
                    "C2 = (0.03 range)^2, averaged over the image. 1 for identical images.")
-      .in("image", type::Image, "Image to assess, 1 to 4 channels, any depth")
-      .in("reference", type::Image, "Reference image, same size and type as 'image'")
-      .out("ssim", type::Double, "Mean SSIM over the channels, -1 to 1 (1 = identical)")
-      .out("channels", type::Numbers, "Mean SSIM of each channel")
+      .in(kImage, type::Image, "Image to assess, 1 to 4 channels, any depth")
+      .in(kReference, type::Image, "Reference image, same size and type as 'image'")
+      .out(kSsim, type::Double, "Mean SSIM over the channels, -1 to 1 (1 = identical)")
+      .out(kChannels, type::Numbers, "Mean SSIM of each channel")
       .param(
           ParamSpec::real("range", 255, 1e-6, 1e12, 1)
               .withDoc("Dynamic range of the pixel values (255 for 8-bit, 65535 for 16-bit, 1 for normalised float)"));
 }
 
 void Ssim::process(ProcessContext& ctx) {
-  const cv::Mat& a = requireImage(ctx, 0);
-  const cv::Mat& b = requireImage(ctx, 1);
-  requireSameSizeAndType(ctx, 0, a, 1, b);
+  const cv::Mat& a = requireImage(ctx, kImage);
+  const cv::Mat& b = requireImage(ctx, kReference);
+  requireSameSizeAndType(ctx, kImage, a, kReference, b);
   if (a.channels() > 4) throw Error("input 'image' must have 1 to 4 channels, got " + std::to_string(a.channels()));
   cv::Scalar s = meanSsim(a, b, param<double>("range"));
   Numbers per(s.val, s.val + a.channels());
   double sum = 0;
   for (double v : per) sum += v;
-  ctx.out(0, sum / static_cast<double>(per.size()));
-  ctx.out(1, std::move(per));
+  ctx.out(kSsim, sum / static_cast<double>(per.size()));
+  ctx.out(kChannels, std::move(per));
 }
 
 BlockInfo BetweenClassVariance::describe() {
@@ -125,27 +125,27 @@ BlockInfo BetweenClassVariance::describe() {
                    "gray levels <= t and > t, with w the class shares and mu the class means. A feedback loop "
                    "that maximises it over t in 0..255 finds Otsu's threshold. Link a threshold block's "
                    "'threshold' output into 't' to rate the level that block used.")
-      .in("image", type::Image, "8-bit single-channel image")
-      .in("t", type::Double, "Optional threshold in gray levels, 0 to 255 (rounded down to an integer); overrides "
+      .in(kImage, type::Image, "8-bit single-channel image")
+      .in(kT, type::Double, "Optional threshold in gray levels, 0 to 255 (rounded down to an integer); overrides "
           "the parameter", true)
-      .out("variance", type::Double, "Between-class variance in squared gray levels, >= 0; 0 when a class is empty")
+      .out(kVariance, type::Double, "Between-class variance in squared gray levels, >= 0; 0 when a class is empty")
       .param(ParamSpec::integer("t", 128, 0, 255)
                  .withDoc("Threshold in gray levels, 0 to 255: class 0 is <= t, class 1 is > t (as cv::threshold)"));
 }
 
 void BetweenClassVariance::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   if (in.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
   int t = param<int>("t");
-  if (ctx.has(1)) {
-    double v = ctx.number(1);
+  if (ctx.has(kT)) {
+    double v = ctx.number(kT);
     if (!(v >= 0 && v < 256))
       throw Error("input 't' is " + std::to_string(v) + ", outside the gray levels 0 to 255");
     t = static_cast<int>(std::floor(v));
   }
-  ctx.out(0, betweenClassVariance(in, t));
+  ctx.out(kVariance, betweenClassVariance(in, t));
 }
 
 }  // namespace inet::measure

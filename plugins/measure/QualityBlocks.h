@@ -3,16 +3,39 @@
 
 #include <opencv2/core.hpp>
 
-#include "MeasureBlocks.h"
+#include "logicnet/Block.h"
 
 namespace inet::measure {
 
 /// Measure/PSNR: cv::PSNR against a reference.
-INET_MEASURE_BLOCK(Psnr);
+class Psnr : public Block {
+  static constexpr In kImage{0, "image"}, kReference{1, "reference"};
+  static constexpr Out kPsnr{0, "psnr"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Measure/SSIM: mean structural similarity with an 11x11 Gaussian window.
-INET_MEASURE_BLOCK(Ssim);
+class Ssim : public Block {
+  static constexpr In kImage{0, "image"}, kReference{1, "reference"};
+  static constexpr Out kSsim{0, "ssim"}, kChannels{1, "channels"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Measure/BetweenClassVariance: Otsu's criterion for one threshold.
-INET_MEASURE_BLOCK(BetweenClassVariance);
+class BetweenClassVariance : public Block {
+  static constexpr In kImage{0, "image"}, kT{1, "t"};
+  static constexpr Out kVariance{0, "variance"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
 
 /// Per-channel mean SSIM of two images of the same size and type (Wang et al. 2004, with the
 /// Gaussian window of the OpenCV tutorial): C1 = (0.01 L)^2, C2 = (0.03 L)^2.
