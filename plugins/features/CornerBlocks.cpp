@@ -12,10 +12,10 @@ BlockInfo HarrisCorners::describe() {
                    "Harris corner detector (cv::cornerHarris). Computes the corner response of every pixel and "
                    "outputs the pixels whose response exceeds 'threshold' times the largest response of the image, "
                    "optionally only those that are the maximum of their 3x3 neighbourhood.")
-      .in("image", type::Image, "Gray image, 8-bit or 32-bit float, single channel")
-      .out("points", type::Points2D, "Corner pixels (x, y in pixels), in row-major order")
-      .out("response", type::Image, "Harris response of every pixel, 32-bit float, same size as the image")
-      .out("count", type::Int, "Number of corner points")
+      .in(kImage, type::Image, "Gray image, 8-bit or 32-bit float, single channel")
+      .out(kPoints, type::Points2D, "Corner pixels (x, y in pixels), in row-major order")
+      .out(kResponse, type::Image, "Harris response of every pixel, 32-bit float, same size as the image")
+      .out(kCount, type::Int, "Number of corner points")
       .param(ParamSpec::integer("blockSize", 2, 1, 31)
                  .withDoc("Side of the neighbourhood over which the gradient covariance is summed (pixels)"))
       .param(ParamSpec::integer("ksize", 3, 1, 7, 2)
@@ -29,7 +29,7 @@ BlockInfo HarrisCorners::describe() {
 }
 
 void HarrisCorners::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   if (in.type() != CV_8UC1 && in.type() != CV_32FC1)
     throw Error("input 'image' must be 8-bit or 32-bit float single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
@@ -51,20 +51,20 @@ void HarrisCorners::process(ProcessContext& ctx) {
     }
   }
   const auto count = static_cast<std::int64_t>(points.size());
-  ctx.out(0, std::move(points));
-  ctx.out(1, std::move(response));
-  ctx.out(2, count);
+  ctx.out(kPoints, std::move(points));
+  ctx.out(kResponse, std::move(response));
+  ctx.out(kCount, count);
 }
 
 BlockInfo ShiTomasiCorners::describe() {
   return BlockInfo("Features/ShiTomasiCorners",
                    "Shi-Tomasi 'good features to track' (cv::goodFeaturesToTrack): the strongest corners by the "
                    "minimum eigenvalue of the gradient covariance, at least 'minDistance' apart, strongest first.")
-      .in("image", type::Image, "Gray image, 8-bit or 32-bit float, single channel")
-      .in("mask", type::Image, "Optional 8-bit single-channel mask of the image's size: corners only where non-zero",
+      .in(kImage, type::Image, "Gray image, 8-bit or 32-bit float, single channel")
+      .in(kMask, type::Image, "Optional 8-bit single-channel mask of the image's size: corners only where non-zero",
           true)
-      .out("points", type::Points2D, "Corners (x, y in pixels), strongest first")
-      .out("count", type::Int, "Number of corners")
+      .out(kPoints, type::Points2D, "Corners (x, y in pixels), strongest first")
+      .out(kCount, type::Int, "Number of corners")
       .param(
           ParamSpec::integer("maxCorners", 100, 0, 100000).withDoc("Largest number of corners returned; 0 = no limit"))
       .param(ParamSpec::real("quality", 0.01, 0.0001, 1.0, 0.01)
@@ -78,17 +78,17 @@ BlockInfo ShiTomasiCorners::describe() {
 }
 
 void ShiTomasiCorners::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   if (in.type() != CV_8UC1 && in.type() != CV_32FC1)
     throw Error("input 'image' must be 8-bit or 32-bit float single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
-  cv::Mat mask = optionalMask(ctx, 1, in);
+  cv::Mat mask = optionalMask(ctx, kMask, in);
   Points2D points;
   cv::goodFeaturesToTrack(in, points, param<int>("maxCorners"), param<double>("quality"), param<double>("minDistance"),
                           mask, param<int>("blockSize"), param<bool>("useHarris"), param<double>("k"));
   const auto count = static_cast<std::int64_t>(points.size());
-  ctx.out(0, std::move(points));
-  ctx.out(1, count);
+  ctx.out(kPoints, std::move(points));
+  ctx.out(kCount, count);
 }
 
 BlockInfo Fast::describe() {
@@ -96,11 +96,11 @@ BlockInfo Fast::describe() {
                    "FAST corner detector (cv::FastFeatureDetector): a pixel is a corner when enough contiguous "
                    "pixels on a circle around it are all brighter or all darker than it by 'threshold'. Very fast; "
                    "keypoints only, no descriptors.")
-      .in("image", type::Image, "Gray image, 8-bit single channel")
-      .in("mask", type::Image, "Optional 8-bit single-channel mask of the image's size: keypoints only where non-zero",
+      .in(kImage, type::Image, "Gray image, 8-bit single channel")
+      .in(kMask, type::Image, "Optional 8-bit single-channel mask of the image's size: keypoints only where non-zero",
           true)
-      .out("keypoints", type::KeyPoints, "Corners as keypoints (position in pixels, size 7, response = FAST score)")
-      .out("count", type::Int, "Number of keypoints")
+      .out(kKeypoints, type::KeyPoints, "Corners as keypoints (position in pixels, size 7, response = FAST score)")
+      .out(kCount, type::Int, "Number of keypoints")
       .param(
           ParamSpec::integer("threshold", 10, 0, 255).withDoc("Intensity difference to the centre pixel (gray levels)"))
       .param(ParamSpec::boolean("nonmaxSuppression", true).withDoc("Keep only corners whose score is a local maximum"))
@@ -110,19 +110,19 @@ BlockInfo Fast::describe() {
 }
 
 void Fast::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   if (in.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
-  cv::Mat mask = optionalMask(ctx, 1, in);
+  cv::Mat mask = optionalMask(ctx, kMask, in);
   static const cv::FastFeatureDetector::DetectorType types[] = {
       cv::FastFeatureDetector::TYPE_9_16, cv::FastFeatureDetector::TYPE_7_12, cv::FastFeatureDetector::TYPE_5_8};
   KeyPoints keypoints;
   cv::FastFeatureDetector::create(param<int>("threshold"), param<bool>("nonmaxSuppression"), types[param<int>("type")])
       ->detect(in, keypoints, mask);
   const auto count = static_cast<std::int64_t>(keypoints.size());
-  ctx.out(0, std::move(keypoints));
-  ctx.out(1, count);
+  ctx.out(kKeypoints, std::move(keypoints));
+  ctx.out(kCount, count);
 }
 
 }  // namespace inet::features

@@ -12,18 +12,22 @@ constexpr const char* kImageDoc = "Image, gray or BGR (colour is converted to gr
 constexpr const char* kMaskDoc =
     "Optional 8-bit single-channel mask of the image's size: keypoints only where non-zero";
 
+// The ports of every detector-descriptor block.
+constexpr In kImage{0, "image"}, kMask{1, "mask"};
+constexpr Out kKeypoints{0, "keypoints"}, kDescriptors{1, "descriptors"}, kCount{2, "count"};
+
 BlockInfo withFeatureOutputs(BlockInfo&& info, const std::string& imageDoc, const std::string& descriptorDoc) {
   return std::move(info)
-      .in("image", type::Image, imageDoc)
-      .in("mask", type::Image, kMaskDoc, true)
-      .out("keypoints", type::KeyPoints, "Detected keypoints (position and size in pixels, angle in degrees)")
-      .out("descriptors", type::Matrix, descriptorDoc)
-      .out("count", type::Int, "Number of keypoints");
+      .in(kImage, type::Image, imageDoc)
+      .in(kMask, type::Image, kMaskDoc, true)
+      .out(kKeypoints, type::KeyPoints, "Detected keypoints (position and size in pixels, angle in degrees)")
+      .out(kDescriptors, type::Matrix, descriptorDoc)
+      .out(kCount, type::Int, "Number of keypoints");
 }
 
 // Runs detectAndCompute and sets the three outputs; a remaining OpenCV error gets the detector's name.
 void detectAndOutput(ProcessContext& ctx, cv::Feature2D& detector, const char* name, const cv::Mat& image) {
-  cv::Mat mask = optionalMask(ctx, 1, image);
+  cv::Mat mask = optionalMask(ctx, kMask, image);
   KeyPoints keypoints;
   cv::Mat descriptors;
   try {
@@ -32,9 +36,9 @@ void detectAndOutput(ProcessContext& ctx, cv::Feature2D& detector, const char* n
     throw Error(std::string(name) + " failed on " + describeMat(image) + ": " + e.err);
   }
   const auto count = static_cast<std::int64_t>(keypoints.size());
-  ctx.out(0, std::move(keypoints));
-  ctx.out(1, std::move(descriptors));
-  ctx.out(2, count);
+  ctx.out(kKeypoints, std::move(keypoints));
+  ctx.out(kDescriptors, std::move(descriptors));
+  ctx.out(kCount, count);
 }
 
 }  // namespace
@@ -62,9 +66,9 @@ BlockInfo Orb::describe() {
 }
 
 void Orb::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireDepth(ctx, 0, {CV_8U}, "8-bit with 1, 3 or 4 channels");
-  requireChannels(ctx, 0, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireDepth(ctx, kImage, {CV_8U}, "8-bit with 1, 3 or 4 channels");
+  requireChannels(ctx, kImage, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
   auto orb = cv::ORB::create(param<int>("nfeatures"), static_cast<float>(param<double>("scaleFactor")),
                              param<int>("nlevels"), param<int>("edgeThreshold"), 0, param<int>("wtaK") + 2,
                              param<int>("score") == 0 ? cv::ORB::HARRIS_SCORE : cv::ORB::FAST_SCORE,
@@ -98,10 +102,10 @@ BlockInfo Akaze::describe() {
 }
 
 void Akaze::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   const std::string expected = "8-bit, 16-bit or 32-bit float with 1, 3 or 4 channels";
-  requireDepth(ctx, 0, {CV_8U, CV_16U, CV_32F}, expected);
-  requireChannels(ctx, 0, {1, 3, 4}, expected);
+  requireDepth(ctx, kImage, {CV_8U, CV_16U, CV_32F}, expected);
+  requireChannels(ctx, kImage, {1, 3, 4}, expected);
   static const cv::AKAZE::DescriptorType kinds[] = {cv::AKAZE::DESCRIPTOR_MLDB, cv::AKAZE::DESCRIPTOR_MLDB_UPRIGHT,
                                                     cv::AKAZE::DESCRIPTOR_KAZE, cv::AKAZE::DESCRIPTOR_KAZE_UPRIGHT};
   static const cv::KAZE::DiffusivityType diffusivities[] = {cv::KAZE::DIFF_PM_G1, cv::KAZE::DIFF_PM_G2,
@@ -134,9 +138,9 @@ BlockInfo Sift::describe() {
 }
 
 void Sift::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireDepth(ctx, 0, {CV_8U}, "8-bit with 1, 3 or 4 channels");
-  requireChannels(ctx, 0, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireDepth(ctx, kImage, {CV_8U}, "8-bit with 1, 3 or 4 channels");
+  requireChannels(ctx, kImage, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
   auto sift = cv::SIFT::create(param<int>("nfeatures"), param<int>("octaveLayers"), param<double>("contrastThreshold"),
                                param<double>("edgeThreshold"), param<double>("sigma"));
   detectAndOutput(ctx, *sift, "SIFT", in);
@@ -156,9 +160,9 @@ BlockInfo Brisk::describe() {
 }
 
 void Brisk::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireDepth(ctx, 0, {CV_8U}, "8-bit with 1, 3 or 4 channels");
-  requireChannels(ctx, 0, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireDepth(ctx, kImage, {CV_8U}, "8-bit with 1, 3 or 4 channels");
+  requireChannels(ctx, kImage, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
   auto brisk = cv::BRISK::create(param<int>("threshold"), param<int>("octaves"),
                                  static_cast<float>(param<double>("patternScale")));
   detectAndOutput(ctx, *brisk, "BRISK", in);

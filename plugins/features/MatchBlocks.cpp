@@ -14,10 +14,10 @@ BlockInfo MatchDescriptors::describe() {
                    "nearest train descriptor. 'auto' uses the Hamming norm for 8-bit (binary) descriptors and L2 for "
                    "float ones. Lowe's ratio test keeps a match only when it is clearly better than the second best; "
                    "cross check keeps it only when the two descriptors are each other's nearest.")
-      .in("query", type::Matrix, "Query descriptors, one row each (e.g. of the object image)")
-      .in("train", type::Matrix, "Train descriptors, one row each, same type and width as the query")
-      .out("matches", type::Matches, "Matches: queryIdx, trainIdx and distance (in the norm's unit)")
-      .out("count", type::Int, "Number of matches")
+      .in(kQuery, type::Matrix, "Query descriptors, one row each (e.g. of the object image)")
+      .in(kTrain, type::Matrix, "Train descriptors, one row each, same type and width as the query")
+      .out(kMatches, type::Matches, "Matches: queryIdx, trainIdx and distance (in the norm's unit)")
+      .out(kCount, type::Int, "Number of matches")
       .param(ParamSpec::choice("norm", {"auto", "l2", "l1", "hamming", "hamming2"}, "auto")
                  .withDoc("Distance between descriptors")
                  .withChoiceDocs({"hamming for 8-bit descriptors, l2 for float ones", "Euclidean (float descriptors)",
@@ -31,8 +31,8 @@ BlockInfo MatchDescriptors::describe() {
 }
 
 void MatchDescriptors::process(ProcessContext& ctx) {
-  const cv::Mat& query = ctx.in<cv::Mat>(0);
-  const cv::Mat& train = ctx.in<cv::Mat>(1);
+  const cv::Mat& query = ctx.in<cv::Mat>(kQuery);
+  const cv::Mat& train = ctx.in<cv::Mat>(kTrain);
   const double ratio = param<double>("ratio");
   const bool crossCheck = param<bool>("crossCheck");
   if (crossCheck && ratio > 0)
@@ -40,14 +40,14 @@ void MatchDescriptors::process(ProcessContext& ctx) {
   Matches matches;
   // No keypoints in one of the views is an ordinary outcome: no matches.
   if (query.empty() || train.empty()) {
-    ctx.out(0, std::move(matches));
-    ctx.out(1, std::int64_t{0});
+    ctx.out(kMatches, std::move(matches));
+    ctx.out(kCount, std::int64_t{0});
     return;
   }
-  for (int i : {0, 1}) {
-    const cv::Mat& m = i == 0 ? query : train;
+  for (In port : {kQuery, kTrain}) {
+    const cv::Mat& m = port == kQuery ? query : train;
     if (m.channels() != 1 || (m.depth() != CV_8U && m.depth() != CV_32F))
-      throw Error("input '" + inputName(ctx, i) +
+      throw Error("input '" + inputName(ctx, port) +
                   "' must be an 8-bit or 32-bit float single-channel descriptor matrix, got " +
                   cv::typeToString(m.type()));
   }
@@ -75,8 +75,8 @@ void MatchDescriptors::process(ProcessContext& ctx) {
     matcher.match(query, train, matches);
   }
   const auto count = static_cast<std::int64_t>(matches.size());
-  ctx.out(0, std::move(matches));
-  ctx.out(1, count);
+  ctx.out(kMatches, std::move(matches));
+  ctx.out(kCount, count);
 }
 
 BlockInfo FindHomography::describe() {
@@ -84,12 +84,12 @@ BlockInfo FindHomography::describe() {
                    "Estimates the perspective transform (homography) that maps the query keypoints onto the train "
                    "keypoints of their matches (cv::findHomography), robustly with RANSAC by default, and tells "
                    "which matches agree with it. Needs at least 4 matches.")
-      .in("keypoints1", type::KeyPoints, "Query keypoints (the 'query' view of the matches, e.g. the object)")
-      .in("keypoints2", type::KeyPoints, "Train keypoints (the 'train' view of the matches, e.g. the scene)")
-      .in("matches", type::Matches, "Matches between keypoints1 (queryIdx) and keypoints2 (trainIdx)")
-      .out("homography", type::Matrix, "3x3 homography, 64-bit float, mapping view 1 pixels to view 2 pixels")
-      .out("inliers", type::Int, "Number of matches consistent with the homography")
-      .out("inlierMatches", type::Matches, "The consistent matches, in input order")
+      .in(kKeypoints1, type::KeyPoints, "Query keypoints (the 'query' view of the matches, e.g. the object)")
+      .in(kKeypoints2, type::KeyPoints, "Train keypoints (the 'train' view of the matches, e.g. the scene)")
+      .in(kMatches, type::Matches, "Matches between keypoints1 (queryIdx) and keypoints2 (trainIdx)")
+      .out(kHomography, type::Matrix, "3x3 homography, 64-bit float, mapping view 1 pixels to view 2 pixels")
+      .out(kInliers, type::Int, "Number of matches consistent with the homography")
+      .out(kInlierMatches, type::Matches, "The consistent matches, in input order")
       .param(ParamSpec::choice("method", {"ransac", "lmeds", "rho", "all"}, "ransac")
                  .withDoc("Estimation method")
                  .withChoiceDocs(
@@ -103,9 +103,9 @@ BlockInfo FindHomography::describe() {
 }
 
 void FindHomography::process(ProcessContext& ctx) {
-  const auto& kp1 = ctx.in<KeyPoints>(0);
-  const auto& kp2 = ctx.in<KeyPoints>(1);
-  const auto& matches = ctx.in<Matches>(2);
+  const auto& kp1 = ctx.in<KeyPoints>(kKeypoints1);
+  const auto& kp2 = ctx.in<KeyPoints>(kKeypoints2);
+  const auto& matches = ctx.in<Matches>(kMatches);
   if (matches.size() < 4)
     throw Error("input 'matches' needs at least 4 matches to estimate a homography, got " +
                 std::to_string(matches.size()));
@@ -138,21 +138,21 @@ void FindHomography::process(ProcessContext& ctx) {
   for (std::size_t i = 0; i < matches.size() && i < mask.size(); ++i)
     if (mask[i]) inliers.push_back(matches[i]);
   const auto count = static_cast<std::int64_t>(inliers.size());
-  ctx.out(0, std::move(h));
-  ctx.out(1, count);
-  ctx.out(2, std::move(inliers));
+  ctx.out(kHomography, std::move(h));
+  ctx.out(kInliers, count);
+  ctx.out(kInlierMatches, std::move(inliers));
 }
 
 BlockInfo MatchTemplate::describe() {
   return BlockInfo("Features/MatchTemplate",
                    "Slides a template over the image and scores every position (cv::matchTemplate); outputs the "
                    "score map and the best position (the minimum for the sqdiff methods, the maximum otherwise).")
-      .in("image", type::Image, "Image searched, 8-bit or 32-bit float, 1 to 4 channels")
-      .in("template", type::Image, "Template, same type as the image and not larger than it")
-      .out("result", type::Image, "Score of every template position, 32-bit float, (W-w+1) x (H-h+1)")
-      .out("location", type::Points2D, "Top-left corner of the best match (one point, pixels)")
-      .out("rect", type::Rects, "The best match as a rectangle of the template's size (one rect, pixels)")
-      .out("score", type::Double, "Score of the best match, in the method's unit")
+      .in(kImage, type::Image, "Image searched, 8-bit or 32-bit float, 1 to 4 channels")
+      .in(kTemplate, type::Image, "Template, same type as the image and not larger than it")
+      .out(kResult, type::Image, "Score of every template position, 32-bit float, (W-w+1) x (H-h+1)")
+      .out(kLocation, type::Points2D, "Top-left corner of the best match (one point, pixels)")
+      .out(kRect, type::Rects, "The best match as a rectangle of the template's size (one rect, pixels)")
+      .out(kScore, type::Double, "Score of the best match, in the method's unit")
       .param(ParamSpec::choice("method",
                                {"sqdiff", "sqdiff_normed", "ccorr", "ccorr_normed", "ccoeff", "ccoeff_normed"},
                                "ccoeff_normed")
@@ -164,9 +164,9 @@ BlockInfo MatchTemplate::describe() {
 }
 
 void MatchTemplate::process(ProcessContext& ctx) {
-  const cv::Mat& image = requireImage(ctx, 0);
-  const cv::Mat& templ = requireImage(ctx, 1);
-  requireDepth(ctx, 0, {CV_8U, CV_32F}, "8-bit or 32-bit float");
+  const cv::Mat& image = requireImage(ctx, kImage);
+  const cv::Mat& templ = requireImage(ctx, kTemplate);
+  requireDepth(ctx, kImage, {CV_8U, CV_32F}, "8-bit or 32-bit float");
   if (templ.type() != image.type())
     throw Error("input 'template' must have the type of the image (" + cv::typeToString(image.type()) + "), got " +
                 cv::typeToString(templ.type()));
@@ -181,10 +181,10 @@ void MatchTemplate::process(ProcessContext& ctx) {
   cv::minMaxLoc(result, &minVal, &maxVal, &minLoc, &maxLoc);
   const bool lowestBest = method == cv::TM_SQDIFF || method == cv::TM_SQDIFF_NORMED;
   const cv::Point best = lowestBest ? minLoc : maxLoc;
-  ctx.out(0, std::move(result));
-  ctx.out(1, Points2D{cv::Point2f(static_cast<float>(best.x), static_cast<float>(best.y))});
-  ctx.out(2, Rects{cv::Rect(best, templ.size())});
-  ctx.out(3, lowestBest ? minVal : maxVal);
+  ctx.out(kResult, std::move(result));
+  ctx.out(kLocation, Points2D{cv::Point2f(static_cast<float>(best.x), static_cast<float>(best.y))});
+  ctx.out(kRect, Rects{cv::Rect(best, templ.size())});
+  ctx.out(kScore, lowestBest ? minVal : maxVal);
 }
 
 BlockInfo TransformPoints::describe() {
@@ -192,22 +192,22 @@ BlockInfo TransformPoints::describe() {
                    "Maps 2-D points through a 3x3 perspective transform (cv::perspectiveTransform). With the "
                    "homography of FindHomography and the object image linked to 'image', it outlines the object in "
                    "the scene: without points, the four corners of 'image' are transformed.")
-      .in("points", type::Points2D, "Points to map (pixels)", true)
-      .in("image", type::Image,
+      .in(kPointsIn, type::Points2D, "Points to map (pixels)", true)
+      .in(kImage, type::Image,
           "Optional image whose corners (0,0), (w,0), (w,h), (0,h) are mapped when 'points' is not linked", true)
-      .in("matrix", type::Matrix, "3x3 transform, 32-bit or 64-bit float (e.g. a homography)")
-      .out("points", type::Points2D, "Mapped points (pixels), in input order");
+      .in(kMatrix, type::Matrix, "3x3 transform, 32-bit or 64-bit float (e.g. a homography)")
+      .out(kPointsOut, type::Points2D, "Mapped points (pixels), in input order");
 }
 
 void TransformPoints::process(ProcessContext& ctx) {
-  const cv::Mat& m = ctx.in<cv::Mat>(2);
+  const cv::Mat& m = ctx.in<cv::Mat>(kMatrix);
   if (m.rows != 3 || m.cols != 3 || m.channels() != 1 || (m.depth() != CV_32F && m.depth() != CV_64F))
     throw Error("input 'matrix' must be a 3x3 single-channel float matrix, got " + describeMat(m));
   Points2D points;
-  if (ctx.has(0)) {
-    points = ctx.in<Points2D>(0);
-  } else if (ctx.has(1)) {
-    const cv::Mat& image = requireImage(ctx, 1);
+  if (ctx.has(kPointsIn)) {
+    points = ctx.in<Points2D>(kPointsIn);
+  } else if (ctx.has(kImage)) {
+    const cv::Mat& image = requireImage(ctx, kImage);
     const auto w = static_cast<float>(image.cols), h = static_cast<float>(image.rows);
     points = {{0, 0}, {w, 0}, {w, h}, {0, h}};
   } else {
@@ -215,7 +215,7 @@ void TransformPoints::process(ProcessContext& ctx) {
   }
   Points2D mapped;
   if (!points.empty()) cv::perspectiveTransform(points, mapped, m);
-  ctx.out(0, std::move(mapped));
+  ctx.out(kPointsOut, std::move(mapped));
 }
 
 }  // namespace inet::features
