@@ -34,8 +34,8 @@ BlockInfo LoadCloud::describe() {
                    "(0 to 255; 16-bit integers 0 to 65535; floats all within 0 to 1 are scaled by 255), else the "
                    "points are white. Organized clouds keep their width and height. A missing or malformed file "
                    "fails with the file name and the line or field that is wrong.")
-      .out("cloud", inet::type::PointCloud, "The points as read, in metres (or whatever unit the file uses)")
-      .out("points", inet::type::Int, "Number of points in the file")
+      .out(kCloud, inet::type::PointCloud, "The points as read, in metres (or whatever unit the file uses)")
+      .out(kPoints, inet::type::Int, "Number of points in the file")
       .param(ParamSpec::path("path", "", "Point clouds (*.pcd *.ply)")
                  .withDoc("The .pcd or .ply file; a relative path is taken from the net's folder"))
       .flag(Source);
@@ -46,8 +46,8 @@ void LoadCloud::process(ProcessContext& ctx) {
   if (p.empty()) throw Error("parameter 'path' is empty: choose a .pcd or .ply file");
   PointCloud c = readCloudFile(resolvePath(baseDir(), p));
   auto n = static_cast<std::int64_t>(c.size());
-  ctx.out(0, std::move(c));
-  ctx.out<std::int64_t>(1, n);
+  ctx.out(kCloud, std::move(c));
+  ctx.out<std::int64_t>(kPoints, n);
 }
 
 BlockInfo SaveCloud::describe() {
@@ -56,8 +56,8 @@ BlockInfo SaveCloud::describe() {
                    "PointXYZRGB cloud) or a PLY file (float x y z, uchar red green blue), chosen by the file's "
                    "extension: binary, binary_compressed (PCD only) or ascii (exact: 9 significant digits). The "
                    "folder is created when it does not exist.")
-      .in("cloud", inet::type::PointCloud, "The cloud to write (may be organized; NaN points are kept)")
-      .out("path", inet::type::String, "The absolute path of the file written")
+      .in(kCloud, inet::type::PointCloud, "The cloud to write (may be organized; NaN points are kept)")
+      .out(kPath, inet::type::String, "The absolute path of the file written")
       .param(ParamSpec::path("path", "../out/cloud.pcd", "Point clouds (*.pcd *.ply)")
                  .withDoc("The .pcd or .ply file to write; a relative path is taken from the net's folder"))
       .param(ParamSpec::boolean("binary", true)
@@ -67,7 +67,7 @@ BlockInfo SaveCloud::describe() {
 }
 
 void SaveCloud::process(ProcessContext& ctx) {
-  const PointCloud& c = ctx.in<PointCloud>(0);
+  const PointCloud& c = ctx.in<PointCloud>(kCloud);
   if (c.empty()) throw Error("input 'cloud' is an empty point cloud: there is nothing to save");
   std::string p = param<std::string>("path");
   if (p.empty()) throw Error("parameter 'path' is empty: choose a .pcd or .ply file");
@@ -77,7 +77,7 @@ void SaveCloud::process(ProcessContext& ctx) {
   CloudData data = CloudData::Ascii;
   if (param<bool>("binary")) data = param<bool>("compressed") ? CloudData::BinaryCompressed : CloudData::Binary;
   writeCloudFile(c, full.string(), data);
-  ctx.out(0, full.string());
+  ctx.out(kPath, full.string());
 }
 
 }  // namespace inet::pointcloud

@@ -27,7 +27,7 @@ void unorganized(PointCloud& c) {
   c.height = 1;
 }
 
-const char* kCloudIn = "The input cloud (points with NaN coordinates are ignored)";
+const char* kCloudDoc = "The input cloud (points with NaN coordinates are ignored)";
 
 }  // namespace
 
@@ -38,9 +38,9 @@ BlockInfo PassThrough::describe() {
                    "Keeps the points whose x, y or z coordinate lies within [min, max] (pcl::PassThrough), or, "
                    "with 'negative', those outside. Points with NaN coordinates are dropped. A typical use: "
                    "cut away everything farther than 2 m, or below a table.")
-      .in("cloud", inet::type::PointCloud, kCloudIn)
-      .out("cloud", inet::type::PointCloud, "The points that pass (unorganized)")
-      .out("points", inet::type::Int, "Number of points that pass")
+      .in(kCloudIn, inet::type::PointCloud, kCloudDoc)
+      .out(kCloudOut, inet::type::PointCloud, "The points that pass (unorganized)")
+      .out(kPoints, inet::type::Int, "Number of points that pass")
       .param(ParamSpec::choice("field", {"x", "y", "z"}, "z").withDoc("The coordinate that is tested"))
       .param(ParamSpec::real("min", 0.0, -1e6, 1e6, 0.01).withDoc("Lower limit in the cloud's unit (metres), inclusive"))
       .param(ParamSpec::real("max", 1.0, -1e6, 1e6, 0.01).withDoc("Upper limit in the cloud's unit (metres), inclusive"))
@@ -48,7 +48,7 @@ BlockInfo PassThrough::describe() {
 }
 
 void PassThrough::process(ProcessContext& ctx) {
-  const PointCloud& in = requireCloud(ctx, 0);
+  const PointCloud& in = requireCloud(ctx, kCloudIn);
   double lo = param<double>("min"), hi = param<double>("max");
   if (lo > hi) throw Error("parameter 'min' (" + std::to_string(lo) + ") is larger than 'max' (" + std::to_string(hi) + ")");
   pcl::PassThrough<pcl::PointXYZRGB> f;
@@ -59,7 +59,7 @@ void PassThrough::process(ProcessContext& ctx) {
   PointCloud out;
   f.filter(out);
   auto n = static_cast<std::int64_t>(out.size());
-  ctx.out(kCloud, std::move(out));
+  ctx.out(kCloudOut, std::move(out));
   ctx.out<std::int64_t>(kPoints, n);
 }
 
@@ -70,9 +70,9 @@ BlockInfo CropBox::describe() {
                    "Keeps the points inside an axis-aligned box [minX, maxX] x [minY, maxY] x [minZ, maxZ] "
                    "(pcl::CropBox), or, with 'negative', those outside it. Useful to keep only the working "
                    "volume of a robot.")
-      .in("cloud", inet::type::PointCloud, kCloudIn)
-      .out("cloud", inet::type::PointCloud, "The points that pass (unorganized)")
-      .out("points", inet::type::Int, "Number of points that pass")
+      .in(kCloudIn, inet::type::PointCloud, kCloudDoc)
+      .out(kCloudOut, inet::type::PointCloud, "The points that pass (unorganized)")
+      .out(kPoints, inet::type::Int, "Number of points that pass")
       .param(ParamSpec::real("minX", -1.0, -1e6, 1e6, 0.01).withDoc("Box corner, x, in metres"))
       .param(ParamSpec::real("minY", -1.0, -1e6, 1e6, 0.01).withDoc("Box corner, y, in metres"))
       .param(ParamSpec::real("minZ", -1.0, -1e6, 1e6, 0.01).withDoc("Box corner, z, in metres"))
@@ -83,7 +83,7 @@ BlockInfo CropBox::describe() {
 }
 
 void CropBox::process(ProcessContext& ctx) {
-  PointCloud::ConstPtr in = finiteInput(ctx, 0);
+  PointCloud::ConstPtr in = finiteInput(ctx, kCloudIn);
   double mn[3], mx[3];
   const char* axes[3] = {"X", "Y", "Z"};
   for (int k = 0; k < 3; ++k) {
@@ -100,8 +100,8 @@ void CropBox::process(ProcessContext& ctx) {
   f.filter(out);
   unorganized(out);
   auto n = static_cast<std::int64_t>(out.size());
-  ctx.out(0, std::move(out));
-  ctx.out<std::int64_t>(1, n);
+  ctx.out(kCloudOut, std::move(out));
+  ctx.out<std::int64_t>(kPoints, n);
 }
 
 // ---- VoxelGrid -----------------------------------------------------------------------------
@@ -111,16 +111,16 @@ BlockInfo VoxelGrid::describe() {
                    "Downsamples a cloud on a regular 3-D grid (pcl::VoxelGrid): all points in one cubic voxel of "
                    "edge 'leaf' are replaced by their centroid (and mean colour). Evens out the density and makes "
                    "the following steps faster.")
-      .in("cloud", inet::type::PointCloud, kCloudIn)
-      .out("cloud", inet::type::PointCloud, "One point per occupied voxel (unorganized)")
-      .out("points", inet::type::Int, "Number of points after downsampling")
+      .in(kCloudIn, inet::type::PointCloud, kCloudDoc)
+      .out(kCloudOut, inet::type::PointCloud, "One point per occupied voxel (unorganized)")
+      .out(kPoints, inet::type::Int, "Number of points after downsampling")
       .param(ParamSpec::real("leaf", 0.01, 1e-5, 100.0, 0.001)
                  .withDoc("Edge of a voxel in the cloud's unit (metres), in [0.00001, 100]; the cloud's extent "
                           "divided by it must stay below 2^31 voxels"));
 }
 
 void VoxelGrid::process(ProcessContext& ctx) {
-  PointCloud::ConstPtr in = finiteInput(ctx, 0);
+  PointCloud::ConstPtr in = finiteInput(ctx, kCloudIn);
   const double leaf = param<double>("leaf");
   pcl::VoxelGrid<pcl::PointXYZRGB> f;
   f.setInputCloud(in);
@@ -141,8 +141,8 @@ void VoxelGrid::process(ProcessContext& ctx) {
                   std::to_string(hi.z - lo.z) + ": the grid would have more than 2^31 voxels");
   }
   auto n = static_cast<std::int64_t>(out.size());
-  ctx.out(0, std::move(out));
-  ctx.out<std::int64_t>(1, n);
+  ctx.out(kCloudOut, std::move(out));
+  ctx.out<std::int64_t>(kPoints, n);
 }
 
 // ---- Outlier removal -----------------------------------------------------------------------
@@ -152,9 +152,9 @@ BlockInfo StatisticalOutlierRemoval::describe() {
                    "Removes sparse outliers (pcl::StatisticalOutlierRemoval): for every point the mean distance "
                    "to its k nearest neighbours is computed; points whose mean distance is larger than the global "
                    "mean plus 'stddev' standard deviations are removed.")
-      .in("cloud", inet::type::PointCloud, kCloudIn)
-      .out("cloud", inet::type::PointCloud, "The inliers (or, with 'negative', the outliers)")
-      .out("removed", inet::type::Int, "Number of points removed")
+      .in(kCloudIn, inet::type::PointCloud, kCloudDoc)
+      .out(kCloudOut, inet::type::PointCloud, "The inliers (or, with 'negative', the outliers)")
+      .out(kRemoved, inet::type::Int, "Number of points removed")
       .param(ParamSpec::integer("meanK", 20, 1, 1000).withDoc("Number of neighbours k, in [1, 1000]"))
       .param(ParamSpec::real("stddev", 1.0, 0.0, 100.0, 0.1)
                  .withDoc("Multiplier of the standard deviation of the mean distances, in [0, 100]"))
@@ -162,47 +162,48 @@ BlockInfo StatisticalOutlierRemoval::describe() {
 }
 
 namespace {
-// Runs an outlier filter and outputs the points it keeps and how many of `inputSize` it removed.
+// Runs an outlier filter and outputs the points it keeps (at `kept`) and how many of `inputSize`
+// it removed (at `removed`).
 template <class Filter>
-void outputKeptAndRemoved(ProcessContext& ctx, Filter& f, std::size_t inputSize) {
+void outputKeptAndRemoved(ProcessContext& ctx, Filter& f, std::size_t inputSize, Out kept, Out removed) {
   PointCloud out;
   f.filter(out);
-  auto removed = static_cast<std::int64_t>(inputSize - out.size());
-  ctx.out(0, std::move(out));
-  ctx.out<std::int64_t>(1, removed);
+  auto n = static_cast<std::int64_t>(inputSize - out.size());
+  ctx.out(kept, std::move(out));
+  ctx.out<std::int64_t>(removed, n);
 }
 }  // namespace
 
 void StatisticalOutlierRemoval::process(ProcessContext& ctx) {
-  PointCloud::ConstPtr in = finiteInput(ctx, 0);
+  PointCloud::ConstPtr in = finiteInput(ctx, kCloudIn);
   pcl::StatisticalOutlierRemoval<pcl::PointXYZRGB> f;
   f.setInputCloud(in);
   f.setMeanK(param<int>("meanK"));
   f.setStddevMulThresh(param<double>("stddev"));
   f.setNegative(param<bool>("negative"));
-  outputKeptAndRemoved(ctx, f, in->size());
+  outputKeptAndRemoved(ctx, f, in->size(), kCloudOut, kRemoved);
 }
 
 BlockInfo RadiusOutlierRemoval::describe() {
   return BlockInfo("PointCloud/RadiusOutlierRemoval",
                    "Removes isolated points (pcl::RadiusOutlierRemoval): a point is kept when at least "
                    "'minNeighbors' other points lie within 'radius' of it.")
-      .in("cloud", inet::type::PointCloud, kCloudIn)
-      .out("cloud", inet::type::PointCloud, "The points kept (or, with 'negative', those removed)")
-      .out("removed", inet::type::Int, "Number of points removed")
+      .in(kCloudIn, inet::type::PointCloud, kCloudDoc)
+      .out(kCloudOut, inet::type::PointCloud, "The points kept (or, with 'negative', those removed)")
+      .out(kRemoved, inet::type::Int, "Number of points removed")
       .param(ParamSpec::real("radius", 0.02, 1e-6, 100.0, 0.005).withDoc("Search radius in the cloud's unit (metres)"))
       .param(ParamSpec::integer("minNeighbors", 5, 0, 100000).withDoc("Neighbours needed within the radius to keep a point"))
       .param(ParamSpec::boolean("negative", false).withDoc("true: output the removed points instead"));
 }
 
 void RadiusOutlierRemoval::process(ProcessContext& ctx) {
-  PointCloud::ConstPtr in = finiteInput(ctx, 0);
+  PointCloud::ConstPtr in = finiteInput(ctx, kCloudIn);
   pcl::RadiusOutlierRemoval<pcl::PointXYZRGB> f;
   f.setInputCloud(in);
   f.setRadiusSearch(param<double>("radius"));
   f.setMinNeighborsInRadius(param<int>("minNeighbors"));
   f.setNegative(param<bool>("negative"));
-  outputKeptAndRemoved(ctx, f, in->size());
+  outputKeptAndRemoved(ctx, f, in->size(), kCloudOut, kRemoved);
 }
 
 // ---- TransformCloud ------------------------------------------------------------------------
@@ -212,20 +213,20 @@ BlockInfo TransformCloud::describe() {
                    "Moves every point by a rigid transform (pcl::transformPointCloud): p' = pose * p, or "
                    "pose^-1 * p with 'invert'. With a camera's pose (camera-to-world) it takes a cloud from camera "
                    "to world coordinates.")
-      .in("cloud", inet::type::PointCloud, "The input cloud (NaN points stay NaN; organization is kept)")
-      .in("pose", inet::type::Pose, "The transform (Eigen::Isometry3d, translation in metres)")
-      .out("cloud", inet::type::PointCloud, "The transformed cloud, same size and order")
+      .in(kCloudIn, inet::type::PointCloud, "The input cloud (NaN points stay NaN; organization is kept)")
+      .in(kPose, inet::type::Pose, "The transform (Eigen::Isometry3d, translation in metres)")
+      .out(kCloudOut, inet::type::PointCloud, "The transformed cloud, same size and order")
       .param(ParamSpec::boolean("invert", false).withDoc("true: apply the inverse of the pose"));
 }
 
 void TransformCloud::process(ProcessContext& ctx) {
-  const PointCloud& in = requireCloud(ctx, 0);
-  Pose pose = ctx.in<Pose>(1);
+  const PointCloud& in = requireCloud(ctx, kCloudIn);
+  Pose pose = ctx.in<Pose>(kPose);
   if (!pose.matrix().allFinite()) throw Error("input 'pose' has non-finite entries");
   if (param<bool>("invert")) pose = pose.inverse();
   PointCloud out;
   pcl::transformPointCloud(in, out, Eigen::Affine3d(pose.matrix()));
-  ctx.out(0, std::move(out));
+  ctx.out(kCloudOut, std::move(out));
 }
 
 // ---- MergeClouds ---------------------------------------------------------------------------
@@ -252,8 +253,8 @@ void MergeClouds::process(ProcessContext& ctx) {
   unorganized(out);
   out.is_dense = allFinite(out);
   auto n = static_cast<std::int64_t>(out.size());
-  ctx.out(0, std::move(out));
-  ctx.out<std::int64_t>(1, n);
+  ctx.out(kCloud, std::move(out));
+  ctx.out<std::int64_t>(kPoints, n);
 }
 
 // ---- CloudInfo -----------------------------------------------------------------------------
@@ -262,20 +263,20 @@ BlockInfo CloudInfo::describe() {
   return BlockInfo("PointCloud/CloudInfo",
                    "Summarises a cloud: the number of points, how many have finite coordinates, and the "
                    "axis-aligned bounds of the finite ones (pcl::getMinMax3D).")
-      .in("cloud", inet::type::PointCloud, "The cloud (may contain NaN points, not only NaN points)")
-      .out("points", inet::type::Int, "Number of points, NaN points included")
-      .out("finite", inet::type::Int, "Number of points with finite coordinates")
-      .out("bounds", inet::type::Numbers, "minX minY minZ maxX maxY maxZ of the finite points, in metres");
+      .in(kCloud, inet::type::PointCloud, "The cloud (may contain NaN points, not only NaN points)")
+      .out(kPoints, inet::type::Int, "Number of points, NaN points included")
+      .out(kFinite, inet::type::Int, "Number of points with finite coordinates")
+      .out(kBounds, inet::type::Numbers, "minX minY minZ maxX maxY maxZ of the finite points, in metres");
 }
 
 void CloudInfo::process(ProcessContext& ctx) {
-  const PointCloud& in = requireCloud(ctx, 0);
-  PointCloud::ConstPtr f = finiteInput(ctx, 0);
+  const PointCloud& in = requireCloud(ctx, kCloud);
+  PointCloud::ConstPtr f = finiteInput(ctx, kCloud);
   pcl::PointXYZRGB lo, hi;
   pcl::getMinMax3D(*f, lo, hi);
-  ctx.out<std::int64_t>(0, static_cast<std::int64_t>(in.size()));
-  ctx.out<std::int64_t>(1, static_cast<std::int64_t>(f->size()));
-  ctx.out(2, Numbers{lo.x, lo.y, lo.z, hi.x, hi.y, hi.z});
+  ctx.out<std::int64_t>(kPoints, static_cast<std::int64_t>(in.size()));
+  ctx.out<std::int64_t>(kFinite, static_cast<std::int64_t>(f->size()));
+  ctx.out(kBounds, Numbers{lo.x, lo.y, lo.z, hi.x, hi.y, hi.z});
 }
 
 }  // namespace inet::pointcloud

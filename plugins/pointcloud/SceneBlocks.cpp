@@ -26,12 +26,14 @@ BlockInfo CloudFromDepth::describe() {
                    "y down, z forward), moved to world coordinates by the camera's pose if 'frame' is world. Lens "
                    "distortion of the model is removed. Pixels with depth 0, NaN or outside [minDepth, maxDepth] "
                    "give no point (or a NaN point if 'organized'). Points take the colour of the optional image.")
-      .in("depth", inet::type::Image,
+      .in(kDepth, inet::type::Image,
           "Depth along the optical axis: CV_32F or CV_64F in metres, or CV_16U in units of 'scale' (millimetres by default)")
-      .in("camera", inet::type::Camera, "The depth camera: K, distortion, image size (must equal the depth image's) and pose (camera-to-world)")
-      .in("color", inet::type::Image, "Optional 8-bit BGR, BGRA or gray image registered with the depth image, same size", true)
-      .out("cloud", inet::type::PointCloud, "The points, in metres (white when no colour image is linked)")
-      .out("points", inet::type::Int, "Number of valid points")
+      .in(kCamera, inet::type::Camera,
+          "The depth camera: K, distortion, image size (must equal the depth image's) and pose (camera-to-world)")
+      .in(kColor, inet::type::Image,
+          "Optional 8-bit BGR, BGRA or gray image registered with the depth image, same size", true)
+      .out(kCloud, inet::type::PointCloud, "The points, in metres (white when no colour image is linked)")
+      .out(kPoints, inet::type::Int, "Number of valid points")
       .param(ParamSpec::real("scale", 0.001, 1e-9, 1e3, 0.001)
                  .withDoc("Metres per unit of a CV_16U depth image (0.001: millimetres); floating-point depths are in metres"))
       .param(ParamSpec::choice("frame", {"world", "camera"}, "world")
@@ -44,10 +46,11 @@ BlockInfo CloudFromDepth::describe() {
 }
 
 void CloudFromDepth::process(ProcessContext& ctx) {
-  const cv::Mat& depth = requireImage(ctx, 0);
-  requireChannels(ctx, 0, {1}, "a one-channel depth image");
-  requireDepth(ctx, 0, {CV_32F, CV_64F, CV_16U}, "a CV_32F/CV_64F depth in metres or a CV_16U depth in units of 'scale'");
-  const CameraModel& cam = ctx.in<CameraModel>(1);
+  const cv::Mat& depth = requireImage(ctx, kDepth);
+  requireChannels(ctx, kDepth, {1}, "a one-channel depth image");
+  requireDepth(ctx, kDepth, {CV_32F, CV_64F, CV_16U},
+               "a CV_32F/CV_64F depth in metres or a CV_16U depth in units of 'scale'");
+  const CameraModel& cam = ctx.in<CameraModel>(kCamera);
   if (cam.imageSize.area() > 0 && cam.imageSize != depth.size())
     throw Error("input 'depth' is " + std::to_string(depth.cols) + "x" + std::to_string(depth.rows) +
                 " but input 'camera' is a model for " + std::to_string(cam.imageSize.width) + "x" +
@@ -55,11 +58,11 @@ void CloudFromDepth::process(ProcessContext& ctx) {
   const double fx = cam.K(0, 0), fy = cam.K(1, 1), cx = cam.K(0, 2), cy = cam.K(1, 2);
   if (!(fx > 0) || !(fy > 0)) throw Error("input 'camera' has no valid focal length (fx = " + std::to_string(fx) + ")");
   cv::Mat color;
-  if (ctx.has(2)) {
-    color = requireImage(ctx, 2);
-    requireDepth(ctx, 2, {CV_8U}, "an 8-bit BGR, BGRA or gray image");
-    requireChannels(ctx, 2, {1, 3, 4}, "an 8-bit BGR, BGRA or gray image");
-    requireSameSize(ctx, 0, 2);
+  if (ctx.has(kColor)) {
+    color = requireImage(ctx, kColor);
+    requireDepth(ctx, kColor, {CV_8U}, "an 8-bit BGR, BGRA or gray image");
+    requireChannels(ctx, kColor, {1, 3, 4}, "an 8-bit BGR, BGRA or gray image");
+    requireSameSize(ctx, kDepth, kColor);
   }
   const double lo = param<double>("minDepth"), hi = param<double>("maxDepth");
   if (lo > hi) throw Error("parameter 'minDepth' is larger than 'maxDepth'");
@@ -137,8 +140,8 @@ void CloudFromDepth::process(ProcessContext& ctx) {
   if (valid == 0)
     throw Error("input 'depth' has no valid depth in [" + std::to_string(lo) + ", " + std::to_string(hi) +
                 "] m (is it in metres? a CV_16U depth is scaled by 'scale')");
-  ctx.out(0, std::move(cloud));
-  ctx.out<std::int64_t>(1, valid);
+  ctx.out(kCloud, std::move(cloud));
+  ctx.out<std::int64_t>(kPoints, valid);
 }
 
 // ---- SyntheticTableScene -------------------------------------------------------------------
@@ -199,12 +202,14 @@ BlockInfo SyntheticTableScene::describe() {
                    "the result is deterministic; Gaussian noise can be added to the depth. Box sizes, positions "
                    "and orientations are drawn from 'seed'; boxes stand at least 5 cm apart. Outputs the ground truth for "
                    "testing a segmentation: the box centroids and the boxes themselves.")
-      .out("depth", inet::type::Image, "CV_32F depth along the optical axis in metres; 0 where the ray misses the table")
-      .out("image", inet::type::Image, "8-bit BGR colour image: gray table, each box its own colour, shaded by the view angle")
-      .out("camera", inet::type::Camera, "The camera model: K, no distortion, image size, pose (camera-to-world)")
-      .out("centroids", inet::type::Matrix, "N x 3 CV_64F: the centre of each box (solid centroid) in world metres")
-      .out("boxes", inet::type::Matrix, "N x 7 CV_64F: centre x y z, size along its own x y z, yaw about world z in radians")
-      .out("count", inet::type::Int, "Number of boxes")
+      .out(kDepth, inet::type::Image, "CV_32F depth along the optical axis in metres; 0 where the ray misses the table")
+      .out(kImage, inet::type::Image,
+           "8-bit BGR colour image: gray table, each box its own colour, shaded by the view angle")
+      .out(kCamera, inet::type::Camera, "The camera model: K, no distortion, image size, pose (camera-to-world)")
+      .out(kCentroids, inet::type::Matrix, "N x 3 CV_64F: the centre of each box (solid centroid) in world metres")
+      .out(kBoxes, inet::type::Matrix,
+           "N x 7 CV_64F: centre x y z, size along its own x y z, yaw about world z in radians")
+      .out(kCount, inet::type::Int, "Number of boxes")
       .param(ParamSpec::integer("boxes", 3, 0, 12).withDoc("Number of boxes on the table, in [0, 12]"))
       .param(ParamSpec::integer("seed", 1, 0, 1000000).withDoc("Seed of the sizes, positions and orientations"))
       .param(ParamSpec::real("minSize", 0.06, 0.005, 1.0, 0.01).withDoc("Smallest edge of a box, in metres"))
@@ -322,12 +327,12 @@ void SyntheticTableScene::process(ProcessContext& ctx) {
     for (int k = 0; k < 7; ++k) truth.at<double>(i, k) = row[k];
     for (int k = 0; k < 3; ++k) centroids.at<double>(i, k) = row[k];
   }
-  ctx.out(0, std::move(depth));
-  ctx.out(1, std::move(image));
-  ctx.out(2, std::move(cam));
-  ctx.out(3, std::move(centroids));
-  ctx.out(4, std::move(truth));
-  ctx.out<std::int64_t>(5, n);
+  ctx.out(kDepth, std::move(depth));
+  ctx.out(kImage, std::move(image));
+  ctx.out(kCamera, std::move(cam));
+  ctx.out(kCentroids, std::move(centroids));
+  ctx.out(kBoxes, std::move(truth));
+  ctx.out<std::int64_t>(kCount, n);
 }
 
 }  // namespace inet::pointcloud

@@ -27,7 +27,7 @@ namespace inet::pointcloud {
 
 namespace {
 
-const char* kCloudIn = "The input cloud (points with NaN coordinates are ignored)";
+const char* kCloudDoc = "The input cloud (points with NaN coordinates are ignored)";
 
 struct Box {
   Eigen::Vector3d centroid;
@@ -123,9 +123,10 @@ BlockInfo Normals::describe() {
                    "smallest eigenvector of the covariance of its neighbours, within 'radius' or the 'k' nearest. "
                    "Normals are flipped to face the viewpoint. The result is a matrix with one row per point of "
                    "the output cloud: nx ny nz curvature (CV_32F); rows of points with too few neighbours are NaN.")
-      .in("cloud", inet::type::PointCloud, kCloudIn)
-      .out("normals", inet::type::Matrix, "N x 4 CV_32F matrix: unit normal nx ny nz and curvature (0 = flat, 1/3 = isotropic)")
-      .out("cloud", inet::type::PointCloud, "The points the rows belong to (the input without its NaN points)")
+      .in(kCloudIn, inet::type::PointCloud, kCloudDoc)
+      .out(kNormals, inet::type::Matrix,
+           "N x 4 CV_32F matrix: unit normal nx ny nz and curvature (0 = flat, 1/3 = isotropic)")
+      .out(kCloudOut, inet::type::PointCloud, "The points the rows belong to (the input without its NaN points)")
       .param(ParamSpec::choice("neighbours", {"radius", "k"}, "radius")
                  .withDoc("Which neighbours define the local plane")
                  .withChoiceDocs({"all points within 'radius'", "the 'k' nearest points"}))
@@ -137,7 +138,7 @@ BlockInfo Normals::describe() {
 }
 
 void Normals::process(ProcessContext& ctx) {
-  PointCloud::ConstPtr in = finiteInput(ctx, 0);
+  PointCloud::ConstPtr in = finiteInput(ctx, kCloudIn);
   pcl::NormalEstimation<pcl::PointXYZRGB, pcl::Normal> ne;
   ne.setInputCloud(in);
   ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZRGB>>());
@@ -158,8 +159,8 @@ void Normals::process(ProcessContext& ctx) {
     row[2] = n.normal_z;
     row[3] = n.curvature;
   }
-  ctx.out(0, std::move(m));
-  ctx.out(1, PointCloud(*in));
+  ctx.out(kNormals, std::move(m));
+  ctx.out(kCloudOut, PointCloud(*in));
 }
 
 // ---- SegmentPlane --------------------------------------------------------------------------
@@ -170,11 +171,11 @@ BlockInfo SegmentPlane::describe() {
                    "a x + b y + c z + d = 0 with the most points within 'distance' of it. Splits the cloud into "
                    "the plane's inliers and the remaining points: remove a table or a floor to keep the objects "
                    "on it. Deterministic: the same cloud gives the same plane.")
-      .in("cloud", inet::type::PointCloud, kCloudIn)
-      .out("coefficients", inet::type::Numbers, "a b c d, with (a, b, c) a unit normal")
-      .out("inliers", inet::type::PointCloud, "The points on the plane")
-      .out("remaining", inet::type::PointCloud, "All other points")
-      .out("inlierCount", inet::type::Int, "Number of points on the plane")
+      .in(kCloud, inet::type::PointCloud, kCloudDoc)
+      .out(kCoefficients, inet::type::Numbers, "a b c d, with (a, b, c) a unit normal")
+      .out(kInliers, inet::type::PointCloud, "The points on the plane")
+      .out(kRemaining, inet::type::PointCloud, "All other points")
+      .out(kInlierCount, inet::type::Int, "Number of points on the plane")
       .param(ParamSpec::real("distance", 0.01, 1e-6, 100.0, 0.001)
                  .withDoc("Largest distance of an inlier from the plane, in metres"))
       .param(ParamSpec::integer("maxIterations", 1000, 1, 1000000).withDoc("RANSAC iterations, in [1, 1000000]"))
@@ -185,7 +186,7 @@ BlockInfo SegmentPlane::describe() {
 }
 
 void SegmentPlane::process(ProcessContext& ctx) {
-  PointCloud::ConstPtr in = finiteInput(ctx, 0);
+  PointCloud::ConstPtr in = finiteInput(ctx, kCloud);
   if (in->size() < 3) throw Error("input 'cloud' has " + std::to_string(in->size()) + " finite points; a plane needs 3");
   pcl::SACSegmentation<pcl::PointXYZRGB> seg;
   seg.setOptimizeCoefficients(param<bool>("optimize"));
@@ -210,10 +211,10 @@ void SegmentPlane::process(ProcessContext& ctx) {
   ex.setNegative(true);
   ex.filter(off);
   auto n = static_cast<std::int64_t>(on.size());
-  ctx.out(0, Numbers(coeffs.values.begin(), coeffs.values.end()));
-  ctx.out(1, std::move(on));
-  ctx.out(2, std::move(off));
-  ctx.out<std::int64_t>(3, n);
+  ctx.out(kCoefficients, Numbers(coeffs.values.begin(), coeffs.values.end()));
+  ctx.out(kInliers, std::move(on));
+  ctx.out(kRemaining, std::move(off));
+  ctx.out<std::int64_t>(kInlierCount, n);
 }
 
 // ---- EuclideanClusters ---------------------------------------------------------------------
@@ -224,9 +225,9 @@ BlockInfo EuclideanClusters::describe() {
                    "(pcl::EuclideanClusterExtraction with a k-d tree). Clusters with fewer than 'minSize' or more "
                    "than 'maxSize' points are dropped. The clusters come largest first. After removing the table "
                    "plane, each cluster is one object on it.")
-      .in("cloud", inet::type::PointCloud, kCloudIn)
-      .out("clusters", type::Clouds, "The clusters, largest first")
-      .out("count", inet::type::Int, "Number of clusters")
+      .in(kCloud, inet::type::PointCloud, kCloudDoc)
+      .out(kClusters, type::Clouds, "The clusters, largest first")
+      .out(kCount, inet::type::Int, "Number of clusters")
       .param(ParamSpec::real("tolerance", 0.02, 1e-6, 100.0, 0.005)
                  .withDoc("Largest distance between neighbouring points of one cluster, in metres"))
       .param(ParamSpec::integer("minSize", 50, 1, 100000000).withDoc("Smallest cluster kept, in points"))
@@ -234,7 +235,7 @@ BlockInfo EuclideanClusters::describe() {
 }
 
 void EuclideanClusters::process(ProcessContext& ctx) {
-  PointCloud::ConstPtr in = finiteInput(ctx, 0);
+  PointCloud::ConstPtr in = finiteInput(ctx, kCloud);
   auto minSize = param<std::int64_t>("minSize"), maxSize = param<std::int64_t>("maxSize");
   if (minSize > maxSize) throw Error("parameter 'minSize' is larger than 'maxSize'");
   auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZRGB>>();
@@ -255,8 +256,8 @@ void EuclideanClusters::process(ProcessContext& ctx) {
     clusters.push_back(std::move(c));
   }
   auto n = static_cast<std::int64_t>(clusters.size());
-  ctx.out(0, std::move(clusters));
-  ctx.out<std::int64_t>(1, n);
+  ctx.out(kClusters, std::move(clusters));
+  ctx.out<std::int64_t>(kCount, n);
 }
 
 // ---- SelectCluster -------------------------------------------------------------------------
@@ -265,21 +266,21 @@ BlockInfo SelectCluster::describe() {
   return BlockInfo("PointCloud/SelectCluster",
                    "Picks one cloud of a list of clusters by its index (0 = the first, the largest for "
                    "PointCloud/EuclideanClusters).")
-      .in("clusters", type::Clouds, "A list of clouds")
-      .out("cloud", inet::type::PointCloud, "The cloud at 'index'")
-      .out("points", inet::type::Int, "Its number of points")
+      .in(kClusters, type::Clouds, "A list of clouds")
+      .out(kCloud, inet::type::PointCloud, "The cloud at 'index'")
+      .out(kPoints, inet::type::Int, "Its number of points")
       .param(ParamSpec::integer("index", 0, 0, 1000000).withDoc("Position in the list, from 0"));
 }
 
 void SelectCluster::process(ProcessContext& ctx) {
-  const Clouds& cs = ctx.in<Clouds>(0);
+  const Clouds& cs = ctx.in<Clouds>(kClusters);
   auto i = param<std::int64_t>("index");
   if (i >= static_cast<std::int64_t>(cs.size()))
     throw Error("parameter 'index' = " + std::to_string(i) + " is out of range: input 'clusters' has " +
                 std::to_string(cs.size()) + " clouds");
   const PointCloud& c = cs[static_cast<std::size_t>(i)];
-  ctx.out(0, c);
-  ctx.out<std::int64_t>(1, static_cast<std::int64_t>(c.size()));
+  ctx.out(kCloud, c);
+  ctx.out<std::int64_t>(kPoints, static_cast<std::int64_t>(c.size()));
 }
 
 // ---- ClusterBox ----------------------------------------------------------------------------
@@ -291,25 +292,25 @@ BlockInfo ClusterBox::describe() {
                    "points, or the upright box of smallest footprint). Also gives a top-down grasp frame for a "
                    "gripper. The cloud must be in a frame whose z axis points up (world coordinates) for the grasp "
                    "and the upright method to make sense.")
-      .in("cloud", inet::type::PointCloud, kCloudIn)
-      .out("centroid", inet::type::Numbers, "x y z of the mean of the points, in metres")
-      .out("pose", inet::type::Pose,
+      .in(kCloud, inet::type::PointCloud, kCloudDoc)
+      .out(kCentroid, inet::type::Numbers, "x y z of the mean of the points, in metres")
+      .out(kPose, inet::type::Pose,
            "Box frame: origin at the box centre; axes x, y, z = major, middle, minor principal axes (pca) or long "
            "side, short side, world up (upright)")
-      .out("size", inet::type::Numbers, "Box extents along the pose's x, y and z axes, in metres")
-      .out("grasp", inet::type::Pose,
+      .out(kSize, inet::type::Numbers, "Box extents along the pose's x, y and z axes, in metres")
+      .out(kGrasp, inet::type::Pose,
            "Top-down grasp: origin at the centre of the box's upper face, z pointing down (approach), x across the "
            "narrower horizontal side (closing direction)")
       .param(methodParam());
 }
 
 void ClusterBox::process(ProcessContext& ctx) {
-  PointCloud::ConstPtr in = finiteInput(ctx, 0);
+  PointCloud::ConstPtr in = finiteInput(ctx, kCloud);
   Box b = boxOf(in, param<int>("method") == 1);
-  ctx.out(0, Numbers{b.centroid.x(), b.centroid.y(), b.centroid.z()});
-  ctx.out(1, b.pose);
-  ctx.out(2, Numbers{b.size.x(), b.size.y(), b.size.z()});
-  ctx.out(3, graspOf(b));
+  ctx.out(kCentroid, Numbers{b.centroid.x(), b.centroid.y(), b.centroid.z()});
+  ctx.out(kPose, b.pose);
+  ctx.out(kSize, Numbers{b.size.x(), b.size.y(), b.size.z()});
+  ctx.out(kGrasp, graspOf(b));
 }
 
 // ---- ClusterBoxes --------------------------------------------------------------------------
@@ -318,18 +319,18 @@ BlockInfo ClusterBoxes::describe() {
   return BlockInfo("PointCloud/ClusterBoxes",
                    "Measures every cloud of a list as PointCloud/ClusterBox does, into matrices with one row per "
                    "cluster (in list order): the centroids, and the oriented boxes (centre, extents and the axes).")
-      .in("clusters", type::Clouds, "A list of clouds, e.g. from PointCloud/EuclideanClusters")
-      .out("centroids", inet::type::Matrix, "N x 3 CV_64F: x y z of each cluster's centroid, in metres")
-      .out("boxes", inet::type::Matrix,
+      .in(kClusters, type::Clouds, "A list of clouds, e.g. from PointCloud/EuclideanClusters")
+      .out(kCentroids, inet::type::Matrix, "N x 3 CV_64F: x y z of each cluster's centroid, in metres")
+      .out(kBoxes, inet::type::Matrix,
            "N x 15 CV_64F: box centre x y z, extents along the box's x y z axes (see 'method'), then the 3 x 3 "
            "rotation (columns = the axes) row by row")
-      .out("count", inet::type::Int, "Number of clusters")
+      .out(kCount, inet::type::Int, "Number of clusters")
       .param(ParamSpec::integer("maxCount", 100, 1, 100000).withDoc("Measure at most this many clusters (the first ones)"))
       .param(methodParam());
 }
 
 void ClusterBoxes::process(ProcessContext& ctx) {
-  const Clouds& cs = ctx.in<Clouds>(0);
+  const Clouds& cs = ctx.in<Clouds>(kClusters);
   if (cs.empty()) throw Error("input 'clusters' is an empty list: no objects to measure");
   int n = static_cast<int>(std::min<std::size_t>(cs.size(), static_cast<std::size_t>(param<int>("maxCount"))));
   const bool upright = param<int>("method") == 1;
@@ -350,9 +351,9 @@ void ClusterBoxes::process(ProcessContext& ctx) {
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) br[6 + 3 * r + k] = b.pose.linear()(r, k);
   }
-  ctx.out(0, std::move(centroids));
-  ctx.out(1, std::move(boxes));
-  ctx.out<std::int64_t>(2, n);
+  ctx.out(kCentroids, std::move(centroids));
+  ctx.out(kBoxes, std::move(boxes));
+  ctx.out<std::int64_t>(kCount, n);
 }
 
 }  // namespace inet::pointcloud
