@@ -396,12 +396,12 @@ void MainWindow::buildMenus() {
   tb->addAction(redo);
 }
 
-void MainWindow::setNetShown(std::unique_ptr<Net> n) {
+void MainWindow::setNetShown(std::unique_ptr<Net> n, ResultViews::Keep keep) {
   runner_->setNet(nullptr);
   net_ = std::move(n);
   runner_->setNet(net_.get());
   scene_->setNet(net_.get());
-  results_->setNet(net_.get());
+  results_->setNet(net_.get(), keep);
   props_->setNet(net_.get());
   props_->setBlock(nullptr);
 }
@@ -442,14 +442,19 @@ bool MainWindow::openFile(const QString& path, bool quiet) {
     return false;
   }
   runner_->setNet(nullptr);
+  // The same file again (File > Open of the net shown): the viewers keep their ports, shown
+  // out of date until the net runs.
+  const bool again = outer_.empty() && !file_.isEmpty() && QFileInfo(path).absoluteFilePath() == file_;
   outer_.clear();  // open replaces every level (maybeSave asked about them before)
   undoGroup_.setActiveStack(undo_.get());
-  setNetShown(std::move(n));
+  setNetShown(std::move(n), again ? ResultViews::Keep::PortsOutOfDate : ResultViews::Keep::Nothing);
   file_ = QFileInfo(path).absoluteFilePath();
   label_.clear();
   undo_->clear();
-  viewer_->clear();
-  viewerBlock_ = 0;
+  if (!again) {
+    viewer_->clear();
+    viewerBlock_ = 0;
+  }
   updateBreadcrumbs();
   view_->frameAll();
   for (const Problem& p : net_->validate()) logProblem(LogLevel::Warning, p);
@@ -526,12 +531,19 @@ void MainWindow::applyText(const std::string& text) {
   // the step did not change keep their results.
   net_->assign(std::move(*n));
   scene_->setNet(net_.get());
-  results_->setNet(net_.get(), true);
+  results_->setNet(net_.get(), ResultViews::Keep::Ports);
   props_->setBlock(nullptr);
-  // No viewer goes on showing a value the restored net does not have: a block the step changed
-  // has none until it runs again ("No value yet"); one it removed has its viewer cleared.
-  if (!runner_->isRunning()) results_->refresh();
   runLive();  // an undo or redo is an edit like any other
+  // No viewer goes on showing a value the restored net does not have as if it were current:
+  // a block the step changed, or one after it, is out of date until it runs again; one the step
+  // removed says so.
+  refreshViewsSoon();
+}
+
+void MainWindow::refreshViewsSoon() {
+  QTimer::singleShot(0, this, [this] {
+    if (!runner_->isRunning()) results_->refresh();  // a run refreshes them when it ends
+  });
 }
 
 bool MainWindow::edit(const QString& what, int mergeId, const std::function<void()>& change) {
@@ -560,6 +572,7 @@ bool MainWindow::edit(const QString& what, int mergeId, const std::function<void
   scene_->sync();
   selectionChanged();
   updateTitle();
+  refreshViewsSoon();
   return true;
 }
 
@@ -781,8 +794,10 @@ void MainWindow::openBlockSearch(QPointF scenePos, int fromBlock, const QString&
 
 void MainWindow::deleteSelection() {
   std::vector<int> ids = scene_->selectedBlocks();
-  if (ids.empty()) return;
-  edit(tr("Delete"), -1, [&] {
+  std::vector<Link> links = scene_->selectedLinks();
+  if (ids.empty() && links.empty()) return;
+  edit(ids.empty() ? (links.size() == 1 ? tr("Remove link") : tr("Remove links")) : tr("Delete"), -1, [&] {
+    for (const Link& l : links) net_->disconnect(l.toBlock, l.toPort);
     for (int id : ids) net_->removeBlock(id);
   });
 }

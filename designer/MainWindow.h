@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "ResultViews.h"
 #include "logicnet/Net.h"
 
 class QTableWidget;
@@ -31,7 +32,7 @@ class PaletteWidget;
 class PropertyWidget;
 class RunController;
 class ViewerWidget;
-class ResultViews;
+
 class EventLogWidget;
 
 /// An autosave file left behind (by a Designer that did not close cleanly).
@@ -206,7 +207,10 @@ class MainWindow : public QMainWindow {
   void updateThumbnails();
   void appendLog(int level, int blockId, const QString& block, const QString& text);
   /// Replaces the edited net by `n` (the runner, the scene and the docks follow).
-  void setNetShown(std::unique_ptr<Net> n);
+  void setNetShown(std::unique_ptr<Net> n, ResultViews::Keep keep = ResultViews::Keep::Nothing);
+  /// After an edit: once the edit's own consequences are done (a Live run started), the views
+  /// show which of their values the net no longer has.
+  void refreshViewsSoon();
   void updateBreadcrumbs();
   void groupSelectionWithDialog();
   void insertNetWithDialog();

@@ -334,6 +334,51 @@ void NetScene::setThumbnail(int id, const QImage& image) {
   if (BlockItem* b = blockItem(id)) b->setThumbnail(image);
 }
 
+namespace {
+// A link on the canvas: a click near it selects it (a band of a few pixels around the curve),
+// a selected link is drawn wider and lighter.
+class LinkItem : public QGraphicsPathItem {
+ public:
+  LinkItem(const QPainterPath& path, const QPen& pen, Link link) : QGraphicsPathItem(path), link_(std::move(link)) {
+    setPen(pen);
+    setFlag(ItemIsSelectable);
+  }
+  const Link& link() const { return link_; }
+  QPainterPath shape() const override {
+    QPainterPathStroker band;
+    band.setWidth(10);
+    return band.createStroke(path());
+  }
+  QRectF boundingRect() const override { return shape().boundingRect(); }
+  void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
+    QPen pen = this->pen();
+    if (isSelected()) {
+      pen.setWidthF(pen.widthF() + 2.5);
+      pen.setColor(pen.color().lighter(150));
+    }
+    p->setPen(pen);
+    p->setBrush(Qt::NoBrush);
+    p->drawPath(path());
+  }
+
+ private:
+  Link link_;
+};
+}  // namespace
+
+std::vector<Link> NetScene::selectedLinks() const {
+  std::vector<Link> out;
+  for (QGraphicsItem* it : selectedItems())
+    if (auto* l = dynamic_cast<LinkItem*>(it)) out.push_back(l->link());
+  return out;
+}
+
+QGraphicsPathItem* NetScene::linkItem(int toBlock, const std::string& toPort) const {
+  for (QGraphicsPathItem* it : links_)
+    if (auto* l = dynamic_cast<LinkItem*>(it); l && l->link().toBlock == toBlock && l->link().toPort == toPort) return l;
+  return nullptr;
+}
+
 void NetScene::drawLinks() {
   for (auto* l : links_) {
     removeItem(l);
@@ -352,9 +397,11 @@ void NetScene::drawLinks() {
     double dx = std::max(40.0, std::abs(b.x() - a.x()) / 2);
     QPainterPath path(a);
     path.cubicTo(a + QPointF(dx, 0), b - QPointF(dx, 0), b);
-    auto* item = addPath(path, QPen(typeColour(out->typeId()), l.feedback ? 2.5 : 2, l.feedback ? Qt::DashLine : Qt::SolidLine));
+    auto* item = new LinkItem(path, QPen(typeColour(out->typeId()), l.feedback ? 2.5 : 2, l.feedback ? Qt::DashLine : Qt::SolidLine), l);
+    addItem(item);
     item->setZValue(-1);
-    item->setToolTip(QString::fromStdString(from->ports().empty() ? "" : l.fromPort + " -> " + l.toPort));
+    item->setToolTip(QString::fromStdString(l.fromPort + " -> " + l.toPort) + "\n" +
+                     QObject::tr("Click to select the link, Delete to remove it"));
     links_.push_back(item);
   }
 }

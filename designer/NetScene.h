@@ -113,6 +113,10 @@ class NetScene : public QGraphicsScene {
   void selectBlocks(const std::vector<int>& ids);
   BlockItem* blockItem(int id) const;
   std::vector<int> selectedBlocks() const;
+  /// The links selected (a click on a link selects it; Delete removes it).
+  std::vector<Link> selectedLinks() const;
+  /// The item drawn for the link into input `toPort` of block `toBlock` (nullptr: none).
+  QGraphicsPathItem* linkItem(int toBlock, const std::string& toPort) const;
   void setStatus(int id, BlockStatus s, qint64 ns);
   void clearStatus();
   /// Thumbnails on blocks: off removes them (the blocks get their size back).

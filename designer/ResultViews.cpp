@@ -67,16 +67,42 @@ ResultViews::ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView*
   placeMinimap();
 }
 
-void ResultViews::setNet(Net* net, bool sameBlocks) {
+void ResultViews::setNet(Net* net, Keep keep) {
+  std::map<ViewerWidget*, std::string> names;  // the name of each viewer's block, in the old net
+  if (keep == Keep::PortsOutOfDate)
+    for (ViewerWidget* v : viewers_)
+      if (const Block* b = net_ && v->sourceBlock() ? net_->block(v->sourceBlock()) : nullptr) names[v] = b->name();
   net_ = net;
-  if (sameBlocks) return;
+  if (keep == Keep::Ports) return;
   for (ViewerWidget* v : viewers_) {
+    const Block* b = net_ && names.count(v) ? net_->block(v->sourceBlock()) : nullptr;
+    if (b && b->name() == names[v] && b->outputIndex(v->sourcePort().toStdString()) >= 0) {
+      v->setOutOfDate(tr("The net was loaded again: run it (F5) to see this value."));
+      continue;
+    }
     v->setPinned(false);
     v->setSource(0, {});
     v->clear();
   }
   layers_.clear();
   view3D_->clear();
+}
+
+bool ResultViews::outOfDate(int blockId) const {
+  if (!net_) return true;
+  std::set<int> seen;
+  std::vector<int> todo{blockId};
+  while (!todo.empty()) {  // the block and everything upstream of it
+    const int id = todo.back();
+    todo.pop_back();
+    if (!seen.insert(id).second) continue;
+    const Block* b = net_->block(id);
+    if (!b) continue;
+    if (b->isDirty()) return true;
+    for (const Link& l : net_->links())
+      if (l.toBlock == id && !l.feedback && !seen.count(l.fromBlock)) todo.push_back(l.fromBlock);
+  }
+  return false;
 }
 
 QString ResultViews::titleOf(int blockId, const QString& port) const {
@@ -122,10 +148,18 @@ void ResultViews::show(ViewerWidget* viewer, int blockId, const QString& port) {
     updateWatched();
     return;
   }
+  const bool stale = !running() && outOfDate(blockId);
+  const QString why = tr("Out of date: the net changed since this value was computed. Run the net (F5).");
+  // A value the net no longer has: what the viewer shows of this port stays, greyed.
+  if (stale && v.empty() && viewer->what() == what) {
+    viewer->setOutOfDate(why);
+    return;
+  }
   if (isShapes(v))
     viewer->showOverlay(what, v, imageUpstream(blockId));
   else
     viewer->show(what, v);
+  if (stale && !v.empty()) viewer->setOutOfDate(why);
 }
 
 void ResultViews::show3D(int blockId, const QString& port, const Value& v) {
@@ -239,8 +273,9 @@ void ResultViews::refresh() {
     int id = v->sourceBlock();
     if (!id) continue;
     if (!net_ || !net_->block(id)) {
+      const QString what = v->what();
       v->setSource(0, {});
-      v->clear();
+      v->setOutOfDate(tr("%1 is no longer there: its block was removed from the net.").arg(what));
       continue;
     }
     show(v, id, v->sourcePort());
@@ -253,7 +288,9 @@ void ResultViews::refresh() {
       continue;
     }
     Value v = valueOf(src.first, src.second);
+    const bool stale = !running() && outOfDate(src.first);
     if (!v.empty()) show3D(src.first, src.second, v);
+    if (stale) view3D_->setLayerOutOfDate(key, true);
   }
 }
 

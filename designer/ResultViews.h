@@ -38,10 +38,16 @@ class ResultViews : public QObject {
   /// tabbed with the viewer), the overview map sits in the bottom-right corner of `canvas`.
   ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView* canvas, RunController* runner);
 
-  /// The net whose results are shown. Another file, or another level of sub-nets: the viewers
-  /// and 3D layers of the previous one are cleared. With `sameBlocks` (an undo step: the same
-  /// net again, as a new object) they keep their ports and show the new values after a run.
-  void setNet(Net* net, bool sameBlocks = false);
+  /// What the views keep when the net shown changes.
+  enum class Keep {
+    Nothing,  ///< another file, another level of sub-nets: viewers and 3D layers are cleared
+    Ports,    ///< the same net changed in place (an undo step): they keep their ports
+    /// The same file loaded again: viewers keep the ports whose block has the same id and name,
+    /// shown out of date until the net runs; 3D layers are cleared.
+    PortsOutOfDate,
+  };
+  /// The net whose results are shown.
+  void setNet(Net* net, Keep keep = Keep::Nothing);
   /// What goes to the 3D view besides the 2D viewer.
   enum class Show3D {
     No,       ///< nothing (selecting a block)
@@ -53,9 +59,13 @@ class ResultViews : public QObject {
   /// pinned); shapes are drawn on the nearest image upstream. 3D values go to the 3D view as
   /// `mode` says, camera models with the nearest image upstream on their image plane.
   void showPort(int blockId, const QString& port, Show3D mode = Show3D::Spatial);
-  /// After a run: every viewer and every 3D layer shows the new value of its port; those whose
-  /// block is gone are cleared.
+  /// After a run or an edit: every viewer and every 3D layer shows the current value of its
+  /// port. A value the net no longer has (its block or one upstream changed since it ran, or its
+  /// block was removed) stays greyed, marked out of date; a 3D layer whose block is gone goes.
   void refresh();
+  /// True when the outputs of `blockId` are not those of the net as it is now: the block, or a
+  /// block upstream of it, changed since it last ran (or never ran).
+  bool outOfDate(int blockId) const;
   /// During a run: the outputs of a block the views watch, as the run left them (see
   /// RunController::blockResult()). The views that show them, or draw on them, are updated
   /// within kLiveInterval ms (results that come faster are shown at that pace).

@@ -1,6 +1,7 @@
 #include "ViewerWidget.h"
 
 #include <QComboBox>
+#include <QGraphicsOpacityEffect>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QKeyEvent>
@@ -458,6 +459,11 @@ ViewerWidget::ViewerWidget(QWidget* parent) : QWidget(parent) {
   title_ = new QLabel(tr("Click an output port (or select a block) to see its value."));
   title_->setWordWrap(true);
   title_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  stale_ = new QLabel;
+  stale_->setObjectName("viewer-out-of-date");
+  stale_->setWordWrap(true);
+  stale_->setStyleSheet("QLabel { background: #6b5518; color: #fff2c6; padding: 3px 6px; }");
+  stale_->hide();
 
   auto* tools = new QHBoxLayout;
   viewBox_ = new QComboBox;
@@ -544,6 +550,7 @@ ViewerWidget::ViewerWidget(QWidget* parent) : QWidget(parent) {
 
   lay->addWidget(title_);
   lay->addLayout(tools);
+  lay->addWidget(stale_);
   lay->addWidget(pages_, 1);
   lay->addWidget(info_);
 
@@ -617,7 +624,33 @@ void ViewerWidget::clearSeries() {
   plot_->setSeries({});
 }
 
+void ViewerWidget::setOutOfDate(const QString& why) {
+  stale_->setText(why);
+  stale_->show();
+  if (!outOfDate_) {
+    auto* grey = new QGraphicsOpacityEffect(pages_);  // the value greyed, whatever its page
+    grey->setOpacity(0.35);
+    pages_->setGraphicsEffect(grey);
+  }
+  outOfDate_ = true;
+  if (what_.isEmpty() || pages_->currentWidget() == message_) {
+    message_->setText(why);
+    pages_->setCurrentWidget(message_);
+  }
+}
+
+QString ViewerWidget::outOfDateText() const { return outOfDate_ ? stale_->text() : QString(); }
+
+void ViewerWidget::setCurrent() {
+  if (!outOfDate_) return;
+  outOfDate_ = false;
+  stale_->hide();
+  stale_->clear();
+  pages_->setGraphicsEffect(nullptr);  // deletes the effect
+}
+
 void ViewerWidget::clear() {
+  setCurrent();
   value_ = Value();
   shapes_ = Value();
   shown_ = QImage();
@@ -739,6 +772,7 @@ void ViewerWidget::hover(int x, int y) {
 
 bool ViewerWidget::show(const QString& what, const Value& v) {
   if (!accepts(what)) return false;
+  setCurrent();
   const std::string t = v.type();
   if (isShapes(v)) return showOverlay(what, v, Value());
   // The picture of this very payload is on the screen already (a refresh after a pass in which
@@ -794,6 +828,7 @@ bool ViewerWidget::show(const QString& what, const Value& v) {
 
 bool ViewerWidget::showNote(const QString& what, const QString& note) {
   if (!accepts(what)) return false;
+  setCurrent();
   value_ = Value();
   shapes_ = Value();
   shown_ = QImage();
@@ -808,6 +843,7 @@ bool ViewerWidget::showNote(const QString& what, const QString& note) {
 bool ViewerWidget::showOverlay(const QString& what, const Value& shapes, const Value& image) {
   if (!accepts(what)) return false;
   if (!isShapes(shapes)) return false;
+  setCurrent();
   if (what == what_ && shapes.identity() == shapes_.identity() && image.identity() == value_.identity() && !shown_.isNull())
     return true;  // drawn already (see show())
   value_ = image.is<cv::Mat>() ? image : Value();

@@ -142,6 +142,16 @@ class ViewerWidget : public QWidget {
   /// Shows `what` with a note instead of a value (the value is not there yet). False when pinned
   /// to another port.
   bool showNote(const QString& what, const QString& note);
+  /// Marks what the viewer shows as out of date (the net changed since it was computed, its
+  /// value was dropped, its block removed): it stays on the screen greyed, under a banner that
+  /// says `why`. The next show(), showOverlay() or showNote() takes the mark away. A viewer that
+  /// shows nothing says `why` on its message page.
+  void setOutOfDate(const QString& why);
+  bool isOutOfDate() const { return outOfDate_; }
+  /// The banner's text ("" when the viewer is current).
+  QString outOfDateText() const;
+  /// True when the viewer shows something (a value, a note), not only its initial hint.
+  bool showsSomething() const { return !what_.isEmpty(); }
   /// Forgets the value shown (the series over runs are kept; clearSeries() forgets them).
   void clear();
   void clearSeries();
@@ -206,8 +216,11 @@ class ViewerWidget : public QWidget {
   void showText(const QString& text);
   void updateSelectors();
   void hover(int x, int y);
+  void setCurrent();  // takes the out-of-date mark away
 
   QLabel* title_;
+  QLabel* stale_;  // the out-of-date banner
+  bool outOfDate_ = false;
   QToolButton* pin_;
   QToolButton* more_;
   QComboBox* viewBox_;

@@ -85,6 +85,9 @@ void Net::removeBlock(int id) {
   if (it == nodes_.end()) return;
   names_.erase(it->second.block->name());
   nodes_.erase(it);
+  for (const Link& l : links_)  // blocks fed by the removed one: their inputs changed
+    if (l.fromBlock == id && l.toBlock != id)
+      if (Block* b = block(l.toBlock)) b->markDirty();
   links_.erase(std::remove_if(links_.begin(), links_.end(),
                               [&](const Link& l) { return l.fromBlock == id || l.toBlock == id; }),
                links_.end());
@@ -202,6 +205,7 @@ std::string Net::connect(const Link& link) {
   }
   links_.push_back(link);
   into_[{link.toBlock, link.toPort}] = links_.size() - 1;
+  block(link.toBlock)->markDirty();  // its input changed: its outputs are not those of the net now
   ++version_;
   return {};
 }
@@ -211,6 +215,7 @@ std::string Net::replaceLink(const Link& link) {
   disconnect(link.toBlock, link.toPort);
   links_.push_back(link);
   into_[{link.toBlock, link.toPort}] = links_.size() - 1;
+  block(link.toBlock)->markDirty();
   ++version_;
   return {};
 }
@@ -221,6 +226,7 @@ bool Net::disconnect(int toBlock, std::string_view toPort) {
   if (it == links_.end()) return false;
   links_.erase(it);
   reindexLinks();
+  if (Block* b = block(toBlock)) b->markDirty();
   ++version_;
   return true;
 }
@@ -317,7 +323,16 @@ void Net::assign(Net&& other) {
       same = old.values_[i] == b.values_[i] && old.params()[i].name == b.params()[i].name;
     if (!same) continue;
     b.outputs_ = old.outputs_;
-    if (!old.isDirty()) b.dirty_.store(false, std::memory_order_release);
+    // Clean only when its inputs are linked as they were: a link the step changed leaves the
+    // results, but out of date.
+    auto into = [id = id](const std::vector<Link>& links) {
+      std::vector<Link> v;
+      for (const Link& l : links)
+        if (l.toBlock == id) v.push_back(l);
+      std::sort(v.begin(), v.end(), [](const Link& x, const Link& y) { return x.toPort < y.toPort; });
+      return v;
+    };
+    if (!old.isDirty() && into(links_) == into(other.links_)) b.dirty_.store(false, std::memory_order_release);
   }
   nodes_ = std::move(other.nodes_);
   names_ = std::move(other.names_);

@@ -205,7 +205,8 @@ void View3DPanel::showValue(const QString& key, const inet::Value& v) {
                         : tr("%1: a value of type '%2' cannot be shown in 3D").arg(key, QString::fromUtf8(v.type())));
     return;
   }
-  if (isNew) refreshList();
+  const bool wasStale = stale_.erase(key) > 0;
+  if (isNew || wasStale) refreshList();
   else if (key == selectedLayer()) showStyle();
   if (follow() && wasEmpty && !scene.bounds().isEmpty()) view_->fitView();
   view_->update();
@@ -221,7 +222,17 @@ void View3DPanel::setLayerImage(const QString& cameraKey, const inet::Value& ima
   view_->update();
 }
 
+void View3DPanel::setLayerOutOfDate(const QString& key, bool on) {
+  if (!view_->scene().layer(key.toStdString()) || on == layerOutOfDate(key)) return;
+  if (on)
+    stale_.insert(key);
+  else
+    stale_.erase(key);
+  refreshList();
+}
+
 void View3DPanel::removeLayer(const QString& key) {
+  stale_.erase(key);
   if (!view_->scene().remove(key.toStdString())) return;
   refreshList();
   view_->update();
@@ -229,6 +240,7 @@ void View3DPanel::removeLayer(const QString& key) {
 }
 
 void View3DPanel::clear() {
+  stale_.clear();
   view_->scene().clear();
   refreshList();
   view_->update();
@@ -270,7 +282,13 @@ void View3DPanel::refreshList() {
   list_->clear();
   for (const std::string& k : view_->scene().keys()) {
     const Layer& l = *view_->scene().layer(k);
-    auto* it = new QListWidgetItem(QString("%1 (%2)").arg(QString::fromStdString(k), toString(l.kind)));
+    const QString key = QString::fromStdString(k);
+    auto* it = new QListWidgetItem(QString("%1 (%2)").arg(key, toString(l.kind)));
+    if (stale_.count(key)) {  // greyed: not the net's current value
+      it->setText(it->text() + tr(", out of date"));
+      it->setForeground(palette().color(QPalette::Disabled, QPalette::Text));
+      it->setToolTip(tr("The net changed since this value was computed: run the net (F5)"));
+    }
     it->setData(Qt::UserRole, QString::fromStdString(k));
     it->setFlags(it->flags() | Qt::ItemIsUserCheckable);
     it->setCheckState(l.visible ? Qt::Checked : Qt::Unchecked);

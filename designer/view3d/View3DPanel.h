@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QStringList>
 #include <functional>
+#include <set>
 #include <QWidget>
 
 #include "logicnet/Value.h"
@@ -43,6 +44,10 @@ class View3DPanel : public QWidget {
   void setLayerImage(const QString& cameraKey, const inet::Value& image);
   void removeLayer(const QString& key);
   void clear();
+  /// Marks layer `key` as out of date (its port's value is not the net's current one): it stays
+  /// drawn, listed greyed with "out of date". showValue() of the layer takes the mark away.
+  void setLayerOutOfDate(const QString& key, bool on);
+  bool layerOutOfDate(const QString& key) const { return stale_.count(key) > 0; }
   QStringList layerKeys() const;
   View3DWindow* view() { return view_; }
   /// The widget that holds the view's window in the panel.
@@ -91,6 +96,7 @@ class View3DPanel : public QWidget {
   QCheckBox* showImage_ = nullptr;
   QPushButton* remove_ = nullptr;
   bool updating_ = false;
+  std::set<QString> stale_;  // the layers out of date
 };
 
 }  // namespace inet::designer

@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QGraphicsPathItem>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSettings>
@@ -110,14 +111,102 @@ class DesignerRunsGui : public DesignerFixture {
     QTRY_VERIFY_WITH_TIMEOUT(done.size() == 1, 20000);  // (the run may end within key())
     QVERIFY(onlyThresholdRan());
     QCOMPARE(differingRows(w_->viewer()->image(), rgb60), 0);
-    // Without Live, an undo leaves the threshold without a value: its viewer says so instead
-    // of showing the picture of the level undone.
+    // Without Live, an undo leaves the threshold without a value: its viewer keeps the picture
+    // of the level undone, greyed and marked out of date, until the net runs again.
     w_->liveCheckBox()->setChecked(false);
     key(Qt::Key_Z, Qt::ControlModifier);
     settle(100);
-    QCOMPARE(w_->viewer()->page(), ViewerWidget::Page::Message);
+    QVERIFY(w_->viewer()->isOutOfDate());
+    QVERIFY2(w_->viewer()->outOfDateText().contains("Out of date"), qPrintable(w_->viewer()->outOfDateText()));
     QVERIFY(run());
+    QVERIFY(!w_->viewer()->isOutOfDate());
     QCOMPARE(differingRows(w_->viewer()->image(), rgb128), 0);
+  }
+
+  // A viewer never passes off a value the net no longer has as current: a cut link, a removed
+  // block and the net loaded again each leave what it shows greyed under a banner that says so,
+  // and the next run brings the current value back.
+  void viewersSayWhenTheirValueIsOutOfDate() {
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, "chain.inet", chainNet());
+    QVERIFY(w_->openFile(path, true));
+    QVERIFY(run());
+    const Net& n = *w_->net();
+    const int gray = n.blockByName("gray")->id(), thr = n.blockByName("threshold")->id();
+    const int count = n.blockByName("count")->id();
+    cv::Mat g, mask, rgb;
+    cv::cvtColor(cv::imread(kFruits.toStdString()), g, cv::COLOR_BGR2GRAY);
+    cv::threshold(g, mask, 97, 255, cv::THRESH_BINARY);
+    cv::cvtColor(mask, rgb, cv::COLOR_GRAY2RGB);
+    const auto pixels = static_cast<std::int64_t>(cv::countNonZero(mask));
+    ViewerWidget* picture = w_->viewer();
+    w_->showPort(thr, "image");
+    picture->setPinned(true);
+    w_->showPort(count, "count");  // every viewer pinned: a second one
+    ViewerWidget* number = w_->results()->viewers().back();
+    QVERIFY(number != picture);
+    QCOMPARE(number->what(), QString("count.count"));
+    QCOMPARE(number->valueLabel()->text().toLongLong(), pixels);
+    QCOMPARE(differingRows(picture->image(), rgb), 0);
+    QVERIFY(!picture->isOutOfDate() && !number->isOutOfDate());
+    auto canvasMean = [&] {  // the picture as the screen shows it (greyed or not)
+      settle(50);
+      const QImage shot = picture->grab(QRect(picture->canvas()->mapTo(picture, QPoint(0, 0)), picture->canvas()->size())).toImage();
+      cv::Mat m(shot.height(), shot.width(), CV_8UC4, const_cast<uchar*>(shot.constBits()), static_cast<std::size_t>(shot.bytesPerLine()));
+      cv::Mat grayShot;
+      cv::cvtColor(m, grayShot, cv::COLOR_BGRA2GRAY);
+      return cv::mean(grayShot)[0];
+    };
+    const double current = canvasMean();
+
+    // The link gray -> threshold, clicked and deleted: the threshold and the count after it are
+    // out of date; the picture stays, greyed.
+    QGraphicsPathItem* link = w_->scene()->linkItem(thr, "image");
+    QVERIFY(link);
+    QTest::mouseClick(viewport(), Qt::LeftButton, {}, toView(link->mapToScene(link->path().pointAtPercent(0.5))));
+    settle();
+    QCOMPARE(w_->scene()->selectedLinks().size(), std::size_t(1));
+    key(Qt::Key_Delete);
+    QVERIFY(!n.linkInto(thr, "image"));
+    QCOMPARE(w_->undoStack()->undoText(), QString("Remove link"));
+    settle(50);
+    QVERIFY(picture->isOutOfDate());
+    QVERIFY(number->isOutOfDate());
+    QCOMPARE(picture->page(), ViewerWidget::Page::Image);
+    QCOMPARE(differingRows(picture->image(), rgb), 0);  // the same picture...
+    const double greyed = canvasMean();
+    qInfo("canvas mean %.1f current, %.1f out of date", current, greyed);
+    QVERIFY2(std::abs(greyed - current) > 10, "the out-of-date picture is not drawn greyed");
+    shot(picture, "viewer-out-of-date");
+    // Back, and run: current again, pixel for pixel.
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(n.linkInto(thr, "image") && n.linkInto(thr, "image")->fromBlock == gray);
+    settle(50);
+    QVERIFY(picture->isOutOfDate());  // the net is as it was, but the threshold has not run since
+    QVERIFY(run());
+    QVERIFY(!picture->isOutOfDate() && !number->isOutOfDate());
+    QCOMPARE(differingRows(picture->image(), rgb), 0);
+    QCOMPARE(number->valueLabel()->text().toLongLong(), pixels);
+
+    // The threshold removed: its viewer says so, the count's is out of date.
+    clickBlock(thr);
+    key(Qt::Key_Delete);
+    QVERIFY(!n.block(thr));
+    settle(50);
+    QVERIFY(picture->isOutOfDate());
+    QVERIFY2(picture->outOfDateText().contains("threshold.image is no longer there"), qPrintable(picture->outOfDateText()));
+    QVERIFY(number->isOutOfDate());
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(n.block(thr));
+
+    // The net loaded again: the count's viewer keeps its port, out of date until the run.
+    QVERIFY(w_->openFile(path, true));
+    QVERIFY(number->isOutOfDate());
+    QVERIFY2(number->outOfDateText().contains("loaded again"), qPrintable(number->outOfDateText()));
+    QCOMPARE(number->what(), QString("count.count"));
+    QVERIFY(run());
+    QVERIFY(!number->isOutOfDate());
+    QCOMPARE(number->valueLabel()->text().toLongLong(), pixels);
   }
 
   // f. A run of 1.5 s (Test/Sleep) off the GUI thread: the event loop keeps ticking every 10 ms.

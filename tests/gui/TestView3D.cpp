@@ -654,6 +654,14 @@ class View3DGui : public QObject {
     item->setCheckState(Qt::Unchecked);
     QVERIFY(!panel.view()->scene().layer("a.cloud")->visible);
     QVERIFY(panel.view()->scene().bounds().isEmpty());
+    // Out of date: listed greyed and saying so, drawn as before; a new value makes it current.
+    panel.setLayerOutOfDate("a.cloud", true);
+    QVERIFY(panel.layerOutOfDate("a.cloud"));
+    QVERIFY(panel.layerList()->item(0)->text().contains("out of date"));
+    QCOMPARE(panel.view()->scene().layer("a.cloud")->geometry.points.size(), pts.size());
+    panel.showValue("a.cloud", cloudValue(pts, colours));
+    QVERIFY(!panel.layerOutOfDate("a.cloud"));
+    QVERIFY(!panel.layerList()->item(0)->text().contains("out of date"));
     panel.removeLayer("a.cloud");
     QVERIFY(panel.layerKeys().isEmpty());
   }
