@@ -301,7 +301,11 @@ ViewerWidget* ResultViews::addViewer() {
   dock->setAttribute(Qt::WA_DeleteOnClose);
   dock->setWidget(viewer);
   auto* first = qobject_cast<QDockWidget*>(viewers_.front()->parentWidget());
-  if (first) {
+  if (first && !window_->tabifiedDockWidgets(first).isEmpty()) {
+    // The first viewer shares its place with other docks (the 3D view): the new one becomes a
+    // tab there (splitDockWidget() would leave it out of the layout).
+    window_->tabifyDockWidget(first, dock);
+  } else if (first) {
     window_->splitDockWidget(first, dock, Qt::Horizontal);
   } else {
     window_->addDockWidget(Qt::RightDockWidgetArea, dock);
@@ -310,6 +314,7 @@ ViewerWidget* ResultViews::addViewer() {
   connect(viewer, &QObject::destroyed, this, [this, viewer] { std::erase(viewers_, viewer); });
   viewers_.push_back(viewer);
   dock->show();
+  dock->raise();
   return viewer;
 }
 

@@ -146,6 +146,8 @@ class DesignerRunsGui : public DesignerFixture {
     ViewerWidget* number = w_->results()->viewers().back();
     QVERIFY(number != picture);
     QCOMPARE(number->what(), QString("count.count"));
+    settle();
+    QVERIFY2(!number->visibleRegion().isEmpty(), "the new viewer is not on the screen");  // a tab beside the first, raised
     QCOMPARE(number->valueLabel()->text().toLongLong(), pixels);
     QCOMPARE(differingRows(picture->image(), rgb), 0);
     QVERIFY(!picture->isOutOfDate() && !number->isOutOfDate());
@@ -178,6 +180,7 @@ class DesignerRunsGui : public DesignerFixture {
     qInfo("canvas mean %.1f current, %.1f out of date", current, greyed);
     QVERIFY2(std::abs(greyed - current) > 10, "the out-of-date picture is not drawn greyed");
     shot(picture, "viewer-out-of-date");
+    shot(w_.get(), "designer-out-of-date");
     // Back, and run: current again, pixel for pixel.
     key(Qt::Key_Z, Qt::ControlModifier);
     QVERIFY(n.linkInto(thr, "image") && n.linkInto(thr, "image")->fromBlock == gray);
