@@ -14,26 +14,26 @@ BlockInfo Select::describe() {
   return BlockInfo("Scalar/Select",
                    "Passes on 'if_true' when 'condition' is true and 'if_false' otherwise; values of any type. "
                    "Only the chosen input needs a value.")
-      .in("condition", type::Bool, "Which input to pass on")
-      .in("if_true", type::Any, "Passed on when the condition is true", true)
-      .in("if_false", type::Any, "Passed on when the condition is false", true)
-      .out("value", type::Any, "The chosen input's value, shared, not copied");
+      .in(kCondition, type::Bool, "Which input to pass on")
+      .in(kIfTrue, type::Any, "Passed on when the condition is true", true)
+      .in(kIfFalse, type::Any, "Passed on when the condition is false", true)
+      .out(kValue, type::Any, "The chosen input's value, shared, not copied");
 }
 
 void Select::process(ProcessContext& ctx) {
-  bool c = ctx.number(0) != 0;
-  int chosen = c ? 1 : 2;
+  bool c = ctx.number(kCondition) != 0;
+  In chosen = c ? kIfTrue : kIfFalse;
   if (!ctx.has(chosen))
     throw Error(std::string("input '") + (c ? "if_true" : "if_false") + "' has no value, and 'condition' is " +
                 (c ? "true" : "false"));
-  ctx.setOutput(0, ctx.value(chosen));
+  ctx.setOutput(kValue, ctx.value(chosen));
 }
 
 BlockInfo Counter::describe() {
   return BlockInfo("Scalar/Counter",
                    "A stream of integers: start, start + step, start + 2 step, ... one per pass. With a limit the "
                    "stream ends after that many values; reset starts again at 'start'.")
-      .out("value", type::Int, "start + n x step in pass n (from 0)")
+      .out(kValue, type::Int, "start + n x step in pass n (from 0)")
       .param(ParamSpec::integer("start", 0, -1000000000000, 1000000000000).withDoc("First value"))
       .param(ParamSpec::integer("step", 1, -1000000000, 1000000000).withDoc("Added each pass (may be negative or 0)"))
       .param(ParamSpec::integer("limit", 0, 0, 1000000000000)
@@ -42,7 +42,7 @@ BlockInfo Counter::describe() {
 }
 
 void Counter::process(ProcessContext& ctx) {
-  ctx.out(0, param<std::int64_t>("start") + n_ * param<std::int64_t>("step"));
+  ctx.out(kValue, param<std::int64_t>("start") + n_ * param<std::int64_t>("step"));
   ++n_;
   auto limit = param<std::int64_t>("limit");
   if (limit > 0 && n_ >= limit) ctx.endOfStream();
@@ -53,14 +53,14 @@ BlockInfo History::describe() {
                    "Records a number once per pass and outputs the last 'length' values, oldest first, e.g. for a "
                    "plot of a criterion over frames. Re-runs within one pass (feedback iterations) replace the "
                    "pass's value instead of adding one; reset clears the record.")
-      .in("value", type::Double, "The number to record (double, int or bool)")
-      .out("values", type::Numbers, "The recorded values, oldest first, at most 'length'")
-      .out("count", type::Int, "Number of recorded values")
+      .in(kValue, type::Double, "The number to record (double, int or bool)")
+      .out(kValues, type::Numbers, "The recorded values, oldest first, at most 'length'")
+      .out(kCount, type::Int, "Number of recorded values")
       .param(ParamSpec::integer("length", 100, 1, 1000000).withDoc("Most values kept; older ones are dropped"));
 }
 
 void History::process(ProcessContext& ctx) {
-  double v = ctx.number(0);
+  double v = ctx.number(kValue);
   auto pass = static_cast<std::int64_t>(ctx.pass());
   if (pass == lastPass_ && !values_.empty())
     values_.back() = v;
@@ -69,8 +69,8 @@ void History::process(ProcessContext& ctx) {
   lastPass_ = pass;
   auto length = static_cast<std::size_t>(param<std::int64_t>("length"));
   while (values_.size() > length) values_.pop_front();
-  ctx.out(0, Numbers(values_.begin(), values_.end()));
-  ctx.out(1, static_cast<std::int64_t>(values_.size()));
+  ctx.out(kValues, Numbers(values_.begin(), values_.end()));
+  ctx.out(kCount, static_cast<std::int64_t>(values_.size()));
 }
 
 std::string checkNumberPattern(const std::string& p, std::size_t& at) {
@@ -111,8 +111,8 @@ BlockInfo FormatText::describe() {
                    "Formats a number as text with a printf-style pattern such as \"area %.1f px\" or \"#%04d\": "
                    "exactly one conversion (d i o u x X for integers, the number rounded; e E f F g G a A for "
                    "reals), with optional flags, width and precision; %% writes a percent sign.")
-      .in("value", type::Double, "The number (double, int or bool)")
-      .out("text", type::String, "The formatted text")
+      .in(kValue, type::Double, "The number (double, int or bool)")
+      .out(kText, type::String, "The formatted text")
       .param(ParamSpec::text("pattern", "%.3f").withDoc("printf-style pattern with one number conversion"));
 }
 
@@ -123,7 +123,7 @@ void FormatText::process(ProcessContext& ctx) {
     throw Error("parameter 'pattern' \"" + pattern + "\" is not valid: " + why);
   const char conv = pattern[at];
   const std::string spec = std::string("%") + conv;
-  double v = ctx.number(0);
+  double v = ctx.number(kValue);
   bool integer = std::strchr("diouxX", conv) != nullptr;
   if (integer) {
     if (!std::isfinite(v)) throw Error("input 'value' is not finite and cannot be formatted with " + spec);
@@ -143,7 +143,7 @@ void FormatText::process(ProcessContext& ctx) {
       n = std::snprintf(buf.data(), buf.size(), pattern.c_str(), static_cast<unsigned long long>(std::llround(v)));
     if (n < 0) throw Error("parameter 'pattern' \"" + param<std::string>("pattern") + "\" could not be applied");
     if (static_cast<std::size_t>(n) < buf.size()) {
-      ctx.out(0, std::string(buf.data(), static_cast<std::size_t>(n)));
+      ctx.out(kText, std::string(buf.data(), static_cast<std::size_t>(n)));
       return;
     }
     buf.resize(static_cast<std::size_t>(n) + 1);

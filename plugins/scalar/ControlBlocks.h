@@ -9,12 +9,29 @@
 namespace inet::scalar {
 
 /// Scalar/Select: one of two inputs, chosen by a boolean.
-INET_SCALAR_BLOCK(Select);
+class Select : public Block {
+  static constexpr In kCondition{0, "condition"}, kIfTrue{1, "if_true"}, kIfFalse{2, "if_false"};
+  static constexpr Out kValue{0, "value"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Scalar/FormatText: a number as text through a printf-style pattern.
-INET_SCALAR_BLOCK(FormatText);
+class FormatText : public Block {
+  static constexpr In kValue{0, "value"};
+  static constexpr Out kText{0, "text"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
 
 /// Scalar/Counter: start, start + step, ... one value per pass.
 class Counter : public Block {
+  static constexpr Out kValue{0, "value"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
@@ -26,6 +43,9 @@ class Counter : public Block {
 
 /// Scalar/History: the last values of a number, one per pass.
 class History : public Block {
+  static constexpr In kValue{0, "value"};
+  static constexpr Out kValues{0, "values"}, kCount{1, "count"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;

@@ -22,30 +22,30 @@ std::string num(double x) {
 
 BlockInfo Constant::describe() {
   return BlockInfo("Scalar/Constant", "Outputs a fixed real number, e.g. a level or a factor for other blocks.")
-      .out("value", type::Double, "The parameter 'value'")
+      .out(kValue, type::Double, "The parameter 'value'")
       .param(ParamSpec::real("value", 0, -kLimit, kLimit, 0.1).withDoc("The number, -1e15 to 1e15"))
       .flag(Source);
 }
 
-void Constant::process(ProcessContext& ctx) { ctx.out(0, param<double>("value")); }
+void Constant::process(ProcessContext& ctx) { ctx.out(kValue, param<double>("value")); }
 
 BlockInfo IntegerConstant::describe() {
   return BlockInfo("Scalar/IntegerConstant", "Outputs a fixed integer, e.g. a count or an index for other blocks.")
-      .out("value", type::Int, "The parameter 'value'")
+      .out(kValue, type::Int, "The parameter 'value'")
       .param(ParamSpec::integer("value", 0, -kIntLimit, kIntLimit).withDoc("The integer, -2^53 to 2^53"))
       .flag(Source);
 }
 
-void IntegerConstant::process(ProcessContext& ctx) { ctx.out(0, param<std::int64_t>("value")); }
+void IntegerConstant::process(ProcessContext& ctx) { ctx.out(kValue, param<std::int64_t>("value")); }
 
 BlockInfo BoolConstant::describe() {
   return BlockInfo("Scalar/BoolConstant", "Outputs a fixed true or false, e.g. to switch a Scalar/Select.")
-      .out("value", type::Bool, "The parameter 'value'")
+      .out(kValue, type::Bool, "The parameter 'value'")
       .param(ParamSpec::boolean("value", false).withDoc("true or false"))
       .flag(Source);
 }
 
-void BoolConstant::process(ProcessContext& ctx) { ctx.out(0, param<bool>("value")); }
+void BoolConstant::process(ProcessContext& ctx) { ctx.out(kValue, param<bool>("value")); }
 
 namespace {
 enum ArithOp { Add, Subtract, Multiply, Divide, Power, Min, Max, Modulo, Atan2 };
@@ -55,9 +55,9 @@ BlockInfo Arithmetic::describe() {
   return BlockInfo("Scalar/Arithmetic",
                    "Combines two numbers: a + b, a - b, a * b, a / b, a ^ b, min, max, the remainder of a / b or "
                    "atan2(a, b). Input 'b' may be left unlinked, then the parameter 'b' is used.")
-      .in("a", type::Double, "First operand (a number: double, int or bool)")
-      .in("b", type::Double, "Second operand; when unlinked the parameter 'b' is used", true)
-      .out("result", type::Double, "The result; a non-finite result is an error")
+      .in(kA, type::Double, "First operand (a number: double, int or bool)")
+      .in(kB, type::Double, "Second operand; when unlinked the parameter 'b' is used", true)
+      .out(kResult, type::Double, "The result; a non-finite result is an error")
       .param(
           ParamSpec::choice("op", {"add", "subtract", "multiply", "divide", "power", "min", "max", "modulo", "atan2"})
               .withDoc("The operation")
@@ -69,9 +69,9 @@ BlockInfo Arithmetic::describe() {
 }
 
 void Arithmetic::process(ProcessContext& ctx) {
-  double a = ctx.number(0);
-  bool linked = ctx.has(1);
-  double b = linked ? ctx.number(1) : param<double>("b");
+  double a = ctx.number(kA);
+  bool linked = ctx.has(kB);
+  double b = linked ? ctx.number(kB) : param<double>("b");
   std::string bName = linked ? "input 'b'" : "parameter 'b'";
   double r = 0;
   switch (param<int>("op")) {
@@ -111,7 +111,7 @@ void Arithmetic::process(ProcessContext& ctx) {
   }
   if (!std::isfinite(r))
     throw Error("the result of " + num(a) + " " + param<std::string>("op") + " " + num(b) + " is not a finite number");
-  ctx.out(0, r);
+  ctx.out(kResult, r);
 }
 
 namespace {
@@ -122,8 +122,8 @@ BlockInfo UnaryMath::describe() {
   return BlockInfo("Scalar/UnaryMath",
                    "Applies a function to one number: abs, negation, square root, natural "
                    "logarithm, exponential, rounding, sine or cosine.")
-      .in("x", type::Double, "The argument (a number: double, int or bool)")
-      .out("result", type::Double, "f(x); a non-finite result is an error")
+      .in(kX, type::Double, "The argument (a number: double, int or bool)")
+      .out(kResult, type::Double, "f(x); a non-finite result is an error")
       .param(ParamSpec::choice("op", {"abs", "neg", "sqrt", "log", "exp", "floor", "ceil", "round", "sin", "cos"})
                  .withDoc("The function")
                  .withChoiceDocs({"|x|", "-x", "square root (x >= 0)", "natural logarithm (x > 0)", "e to the x",
@@ -133,7 +133,7 @@ BlockInfo UnaryMath::describe() {
 }
 
 void UnaryMath::process(ProcessContext& ctx) {
-  double x = ctx.number(0), r = 0;
+  double x = ctx.number(kX), r = 0;
   switch (param<int>("op")) {
     case Abs:
       r = std::fabs(x);
@@ -170,7 +170,7 @@ void UnaryMath::process(ProcessContext& ctx) {
   }
   if (!std::isfinite(r))
     throw Error(param<std::string>("op") + " of input 'x' (" + num(x) + ") is not a finite number");
-  ctx.out(0, r);
+  ctx.out(kResult, r);
 }
 
 namespace {
@@ -181,9 +181,9 @@ BlockInfo Compare::describe() {
   return BlockInfo("Scalar/Compare",
                    "Compares two numbers and outputs true or false, e.g. to drive a Scalar/Select. 'eq' and 'ne' "
                    "treat numbers closer than 'tolerance' as equal.")
-      .in("a", type::Double, "Left operand (a number: double, int or bool)")
-      .in("b", type::Double, "Right operand (a number: double, int or bool)")
-      .out("result", type::Bool, "The comparison's outcome")
+      .in(kA, type::Double, "Left operand (a number: double, int or bool)")
+      .in(kB, type::Double, "Right operand (a number: double, int or bool)")
+      .out(kResult, type::Bool, "The comparison's outcome")
       .param(ParamSpec::choice("op", {"lt", "le", "eq", "ne", "ge", "gt"})
                  .withDoc("The comparison")
                  .withChoiceDocs({"a < b", "a <= b", "a == b (|a - b| <= tolerance)", "a != b (|a - b| > tolerance)",
@@ -193,7 +193,7 @@ BlockInfo Compare::describe() {
 }
 
 void Compare::process(ProcessContext& ctx) {
-  double a = ctx.number(0), b = ctx.number(1), tol = param<double>("tolerance");
+  double a = ctx.number(kA), b = ctx.number(kB), tol = param<double>("tolerance");
   bool r = false;
   switch (param<int>("op")) {
     case Lt:
@@ -215,13 +215,13 @@ void Compare::process(ProcessContext& ctx) {
       r = a > b;
       break;
   }
-  ctx.out(0, r);
+  ctx.out(kResult, r);
 }
 
 BlockInfo Clamp::describe() {
   return BlockInfo("Scalar/Clamp", "Limits a number to the interval [lo, hi].")
-      .in("value", type::Double, "The number (double, int or bool)")
-      .out("value", type::Double, "lo if value < lo, hi if value > hi, else value")
+      .in(kValueIn, type::Double, "The number (double, int or bool)")
+      .out(kValueOut, type::Double, "lo if value < lo, hi if value > hi, else value")
       .param(ParamSpec::real("lo", 0, -kLimit, kLimit, 0.1).withDoc("Lower bound; must not exceed 'hi'"))
       .param(ParamSpec::real("hi", 1, -kLimit, kLimit, 0.1).withDoc("Upper bound; must not be below 'lo'"));
 }
@@ -229,9 +229,9 @@ BlockInfo Clamp::describe() {
 void Clamp::process(ProcessContext& ctx) {
   double lo = param<double>("lo"), hi = param<double>("hi");
   if (lo > hi) throw Error("parameter 'lo' (" + num(lo) + ") is greater than parameter 'hi' (" + num(hi) + ")");
-  double v = ctx.number(0);
+  double v = ctx.number(kValueIn);
   if (std::isnan(v)) throw Error("input 'value' is not a number");
-  ctx.out(0, std::clamp(v, lo, hi));
+  ctx.out(kValueOut, std::clamp(v, lo, hi));
 }
 
 }  // namespace inet::scalar

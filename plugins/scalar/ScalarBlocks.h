@@ -5,27 +5,71 @@
 
 namespace inet::scalar {
 
-/// Declares a block class with the usual static describe() and process().
-#define INET_SCALAR_BLOCK(Name)                 \
-  class Name : public Block {                   \
-   public:                                      \
-    static BlockInfo describe();                \
-    void process(ProcessContext& ctx) override; \
-  }
-
 /// Scalar/Constant: a double parameter as an output.
-INET_SCALAR_BLOCK(Constant);
+class Constant : public Block {
+  static constexpr Out kValue{0, "value"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Scalar/IntegerConstant: an integer parameter as an output.
-INET_SCALAR_BLOCK(IntegerConstant);
+class IntegerConstant : public Block {
+  static constexpr Out kValue{0, "value"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Scalar/BoolConstant: a boolean parameter as an output.
-INET_SCALAR_BLOCK(BoolConstant);
+class BoolConstant : public Block {
+  static constexpr Out kValue{0, "value"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Scalar/Arithmetic: a op b.
-INET_SCALAR_BLOCK(Arithmetic);
+class Arithmetic : public Block {
+  static constexpr In kA{0, "a"}, kB{1, "b"};
+  static constexpr Out kResult{0, "result"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Scalar/UnaryMath: f(x).
-INET_SCALAR_BLOCK(UnaryMath);
+class UnaryMath : public Block {
+  static constexpr In kX{0, "x"};
+  static constexpr Out kResult{0, "result"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Scalar/Compare: a op b as a boolean.
-INET_SCALAR_BLOCK(Compare);
+class Compare : public Block {
+  static constexpr In kA{0, "a"}, kB{1, "b"};
+  static constexpr Out kResult{0, "result"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 /// Scalar/Clamp: a value limited to [lo, hi].
-INET_SCALAR_BLOCK(Clamp);
+class Clamp : public Block {
+  static constexpr In kValueIn{0, "value"};
+  static constexpr Out kValueOut{0, "value"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
 
 }  // namespace inet::scalar
