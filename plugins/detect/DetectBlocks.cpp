@@ -104,9 +104,9 @@ BlockInfo CascadeDetect::describe() {
                    "Detects objects (faces by default) with a trained Haar or LBP cascade "
                    "(cv::CascadeClassifier::detectMultiScale), at every scale between minSize and maxSize. Choose "
                    "one of the cascades installed with OpenCV, or 'file' for your own.")
-      .in("image", type::Image, "Image, 8-bit gray or colour (colour is converted to gray)")
-      .out("rects", type::Rects, "Bounding boxes of the detections (pixels), largest first")
-      .out("count", type::Int, "Number of detections")
+      .in(kImage, type::Image, "Image, 8-bit gray or colour (colour is converted to gray)")
+      .out(kRects, type::Rects, "Bounding boxes of the detections (pixels), largest first")
+      .out(kCount, type::Int, "Number of detections")
       .param(ParamSpec::choice("cascade", names, "file").withDoc("Which cascade").withChoiceDocs(docs))
       .param(ParamSpec::path("file", std::string(kHaarDir) + "haarcascade_frontalface_default.xml", "Cascades (*.xml)")
                  .withDoc("Cascade XML file, used when cascade is 'file'; relative paths start at the net's folder"))
@@ -120,8 +120,8 @@ BlockInfo CascadeDetect::describe() {
 }
 
 void CascadeDetect::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireGrayOrColour8(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireGrayOrColour8(ctx, kImage);
   const int choice = param<int>("cascade");
   const std::string path = choice == 0 ? resolvePath(baseDir(), param<std::string>("file"))
                                        : bundledCascades()[static_cast<std::size_t>(choice - 1)].file;
@@ -153,8 +153,8 @@ void CascadeDetect::process(ProcessContext& ctx) {
     return std::make_tuple(-a.area(), a.y, a.x, a.width) < std::make_tuple(-b.area(), b.y, b.x, b.width);
   });
   const auto count = static_cast<std::int64_t>(rects.size());
-  ctx.out(0, std::move(rects));
-  ctx.out(1, count);
+  ctx.out(kRects, std::move(rects));
+  ctx.out(kCount, count);
 }
 
 HogPeople::HogPeople() { hog_.setSVMDetector(cv::HOGDescriptor::getDefaultPeopleDetector()); }
@@ -166,10 +166,10 @@ BlockInfo HogPeople::describe() {
              "gradients in a 64x128 window scored by a linear SVM (cv::HOGDescriptor::detectMultiScale). "
              "People smaller than about 48x96 pixels are not found; an image smaller than the 64x128 window gives no "
              "detections.")
-      .in("image", type::Image, "Image, 8-bit gray or BGR")
-      .out("rects", type::Rects, "Bounding boxes of the people found (pixels), highest score first")
-      .out("weights", type::Numbers, "SVM score of each box, in the order of 'rects' (higher is surer)")
-      .out("count", type::Int, "Number of people found")
+      .in(kImage, type::Image, "Image, 8-bit gray or BGR")
+      .out(kRects, type::Rects, "Bounding boxes of the people found (pixels), highest score first")
+      .out(kWeights, type::Numbers, "SVM score of each box, in the order of 'rects' (higher is surer)")
+      .out(kCount, type::Int, "Number of people found")
       .param(ParamSpec::real("hitThreshold", 0, -2, 5, 0.1)
                  .withDoc("Minimum SVM score of a window; higher gives fewer false positives"))
       .param(ParamSpec::integer("winStride", 8, 8, 64, 8).withDoc("Window step (pixels, a multiple of 8)"))
@@ -179,7 +179,7 @@ BlockInfo HogPeople::describe() {
 }
 
 void HogPeople::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
   if (in.type() != CV_8UC1 && in.type() != CV_8UC3)
     throw Error("input 'image' must be 8-bit gray or BGR, got " + cv::typeToString(in.type()));
   Rects rects;
@@ -187,9 +187,9 @@ void HogPeople::process(ProcessContext& ctx) {
   const int stride = param<int>("winStride");
   // Nobody fits in an image smaller than the detection window (and OpenCV must not be given one).
   if (in.cols < hog_.winSize.width || in.rows < hog_.winSize.height) {
-    ctx.out(0, Rects{});
-    ctx.out(1, Numbers{});
-    ctx.out(2, std::int64_t{0});
+    ctx.out(kRects, Rects{});
+    ctx.out(kWeights, Numbers{});
+    ctx.out(kCount, std::int64_t{0});
     return;
   }
   try {
@@ -213,26 +213,26 @@ void HogPeople::process(ProcessContext& ctx) {
   rects = std::move(sortedRects);
   weights = std::move(sortedWeights);
   const auto count = static_cast<std::int64_t>(rects.size());
-  ctx.out(0, std::move(rects));
-  ctx.out(1, Numbers(std::move(weights)));
-  ctx.out(2, count);
+  ctx.out(kRects, std::move(rects));
+  ctx.out(kWeights, Numbers(std::move(weights)));
+  ctx.out(kCount, count);
 }
 
 BlockInfo QRDetect::describe() {
   return BlockInfo("Detect/QRDetect",
                    "Finds a QR code (cv::QRCodeDetector::detect) and decodes it with the ZXing decoder of "
                    "cv::wechat_qrcode::WeChatQRCode, applied to the located code and its surroundings.")
-      .in("image", type::Image, "Image, 8-bit gray or colour")
-      .out("text", type::String, "Decoded text; empty when no code was found or it could not be read")
-      .out("corners", type::Points2D,
+      .in(kImage, type::Image, "Image, 8-bit gray or colour")
+      .out(kText, type::String, "Decoded text; empty when no code was found or it could not be read")
+      .out(kCorners, type::Points2D,
            "The code's four corners (pixels: top-left, top-right, bottom-right, bottom-left) when it was located, "
            "else none")
-      .out("found", type::Bool, "True when a code was located and decoded");
+      .out(kFound, type::Bool, "True when a code was located and decoded");
 }
 
 void QRDetect::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireGrayOrColour8(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireGrayOrColour8(ctx, kImage);
   const cv::Mat image = withoutAlpha(in);
   Points2D corners;
   std::string text;
@@ -252,20 +252,20 @@ void QRDetect::process(ProcessContext& ctx) {
     throw Error(std::string("QR code detection failed: ") + e.err);
   }
   const bool found = !text.empty();
-  ctx.out(0, std::move(text));
-  ctx.out(1, std::move(corners));
-  ctx.out(2, found);
+  ctx.out(kText, std::move(text));
+  ctx.out(kCorners, std::move(corners));
+  ctx.out(kFound, found);
 }
 
 BlockInfo ArucoDetect::describe() {
   return BlockInfo("Detect/ArucoDetect",
                    "Finds the ArUco (or AprilTag) markers of one dictionary (cv::aruco::detectMarkers). Each marker "
                    "needs a white quiet zone around its black border.")
-      .in("image", type::Image, "Image, 8-bit gray or colour")
-      .out("ids", type::Numbers, "Marker ids, one per marker")
-      .out("corners", type::Points2D,
+      .in(kImage, type::Image, "Image, 8-bit gray or colour")
+      .out(kIds, type::Numbers, "Marker ids, one per marker")
+      .out(kCorners, type::Points2D,
            "Four corners per marker, in the order of 'ids' (pixels; clockwise from the marker's top-left)")
-      .out("count", type::Int, "Number of markers")
+      .out(kCount, type::Int, "Number of markers")
       .param(dictionaryParam())
       .param(ParamSpec::choice("refinement", {"none", "subpix", "contour", "apriltag"}, "none")
                  .withDoc("Corner refinement")
@@ -274,8 +274,8 @@ BlockInfo ArucoDetect::describe() {
 }
 
 void ArucoDetect::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireGrayOrColour8(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImage);
+  requireGrayOrColour8(ctx, kImage);
   auto dictionary = cv::aruco::getPredefinedDictionary(dictionaryOf(*this).id);
   auto parameters = cv::aruco::DetectorParameters::create();
   parameters->cornerRefinementMethod = param<int>("refinement");  // choices in the order of CornerRefineMethod
@@ -290,35 +290,35 @@ void ArucoDetect::process(ProcessContext& ctx) {
   Points2D corners;
   corners.reserve(markers.size() * 4);
   for (const auto& m : markers) corners.insert(corners.end(), m.begin(), m.end());
-  ctx.out(0, std::move(idNumbers));
-  ctx.out(1, std::move(corners));
-  ctx.out(2, static_cast<std::int64_t>(ids.size()));
+  ctx.out(kIds, std::move(idNumbers));
+  ctx.out(kCorners, std::move(corners));
+  ctx.out(kCount, static_cast<std::int64_t>(ids.size()));
 }
 
 BlockInfo DrawMarkers::describe() {
   return BlockInfo("Detect/DrawMarkers",
                    "Draws the outlines of detected markers on a copy of the image, with a small square on each "
                    "marker's first corner and its id (cv::aruco::drawDetectedMarkers).")
-      .in("image", type::Image, "Image, 8-bit gray or BGR")
-      .in("corners", type::Points2D, "Four corners per marker, as ArucoDetect outputs them (pixels)")
-      .in("ids", type::Numbers, "Optional marker ids, one per four corners, written next to each marker", true)
-      .out("image", type::Image, "BGR copy of the image with the markers drawn")
+      .in(kImageIn, type::Image, "Image, 8-bit gray or BGR")
+      .in(kCorners, type::Points2D, "Four corners per marker, as ArucoDetect outputs them (pixels)")
+      .in(kIds, type::Numbers, "Optional marker ids, one per four corners, written next to each marker", true)
+      .out(kImageOut, type::Image, "BGR copy of the image with the markers drawn")
       .param(ParamSpec::choice("colour", {"green", "red", "blue", "yellow"}, "green").withDoc("Outline colour"));
 }
 
 void DrawMarkers::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
+  const cv::Mat& in = requireImage(ctx, kImageIn);
   if (in.type() != CV_8UC1 && in.type() != CV_8UC3)
     throw Error("input 'image' must be 8-bit gray or BGR, got " + cv::typeToString(in.type()));
-  const auto& corners = ctx.in<Points2D>(1);
+  const auto& corners = ctx.in<Points2D>(kCorners);
   if (corners.size() % 4 != 0)
     throw Error("input 'corners' must hold four points per marker, got " + std::to_string(corners.size()));
   std::vector<std::vector<cv::Point2f>> markers;
   for (std::size_t i = 0; i < corners.size(); i += 4)
     markers.emplace_back(corners.begin() + i, corners.begin() + i + 4);
   std::vector<int> ids;
-  if (ctx.has(2)) {
-    const auto& numbers = ctx.in<Numbers>(2);
+  if (ctx.has(kIds)) {
+    const auto& numbers = ctx.in<Numbers>(kIds);
     if (numbers.size() != markers.size())
       throw Error("input 'ids' must have one id per marker (" + std::to_string(markers.size()) + "), got " +
                   std::to_string(numbers.size()));
@@ -332,14 +332,14 @@ void DrawMarkers::process(ProcessContext& ctx) {
   else
     in.copyTo(out);
   if (!markers.empty()) cv::aruco::drawDetectedMarkers(out, markers, ids, colours[param<int>("colour")]);
-  ctx.out(0, std::move(out));
+  ctx.out(kImageOut, std::move(out));
 }
 
 BlockInfo ArucoMarker::describe() {
   return BlockInfo("Detect/ArucoMarker",
                    "Draws one ArUco (or AprilTag) marker of a dictionary (cv::aruco::drawMarker), optionally with a "
                    "white margin so that it can be detected as it is; for printing, tests and demos.")
-      .out("image", type::Image, "The marker, 8-bit gray: black and white cells, size + 2 x margin pixels square")
+      .out(kImage, type::Image, "The marker, 8-bit gray: black and white cells, size + 2 x margin pixels square")
       .param(dictionaryParam())
       .param(ParamSpec::integer("id", 0, 0, 2319).withDoc("Marker id, from 0 to the dictionary's size - 1"))
       .param(ParamSpec::integer("size", 200, 6, 10000)
@@ -366,7 +366,7 @@ void ArucoMarker::process(ProcessContext& ctx) {
   cv::aruco::drawMarker(dictionary, id, size, marker, border);
   const int margin = param<int>("margin");
   if (margin > 0) cv::copyMakeBorder(marker, marker, margin, margin, margin, margin, cv::BORDER_CONSTANT, 255);
-  ctx.out(0, std::move(marker));
+  ctx.out(kImage, std::move(marker));
 }
 
 }  // namespace inet::detect

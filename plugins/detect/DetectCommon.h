@@ -7,15 +7,3 @@
 
 #include "logicnet/Block.h"
 #include "logicnet/Checks.h"  // the input checks: requireImage, requireDepth, optionalMask, ...
-
-namespace inet::detect {
-
-/// Declares a block class with the usual static describe() and process().
-#define INET_DETECT_BLOCK(Name)                 \
-  class Name : public Block {                   \
-   public:                                      \
-    static BlockInfo describe();                \
-    void process(ProcessContext& ctx) override; \
-  }
-
-}  // namespace inet::detect
