@@ -18,18 +18,18 @@ BlockInfo ReprojectTo3D::describe() {
                 "y down, z forward), coloured with the left image's pixel, as the paper's 6-D vectors. Pixels "
                 "with an invalid disparity (NaN), at or behind the camera (Z <= 0), or farther than "
                 "'maxDepth' are left out. Q comes from the 'Q' input or from the camera parameters.")
-          .in("disparity", type::Image, "Disparity in pixels, CV_32FC1 (a matcher's 'disparity' output; NaN = invalid)")
-          .in("color", type::Image,
+          .in(kDisparity, type::Image, "Disparity in pixels, CV_32FC1 (a matcher's 'disparity' output; NaN = invalid)")
+          .in(kColor, type::Image,
               "Optional left image giving the points' colours, 8-bit BGR or gray, the size of the disparity; "
               "unlinked: white points",
               true)
-          .in("Q", type::Matrix,
+          .in(kQ, type::Matrix,
               "Optional 4x4 reprojection matrix Q (cv::stereoRectify's, CV_64F or CV_32F); when linked it "
               "replaces the focalLength, baseline, doffs, cx and cy parameters",
               true)
-          .out("cloud", type::PointCloud,
+          .out(kCloud, type::PointCloud,
                "The valid points with their colours, unorganised (height 1), in the unit of 'baseline' (or of Q)")
-          .out("points", type::Image,
+          .out(kPoints, type::Image,
                "The 3-D point of every pixel, CV_32FC3 (X, Y, Z), as cv::reprojectImageTo3D gives it; NaN where "
                "the pixel is not in the cloud")
           .param(ParamSpec::real("maxDepth", 0, 0, 1e9, 1)
@@ -39,15 +39,15 @@ BlockInfo ReprojectTo3D::describe() {
 }
 
 void ReprojectTo3D::process(ProcessContext& ctx) {
-  const cv::Mat& disp = requireDisparity(ctx, 0);
+  const cv::Mat& disp = requireDisparity(ctx, kDisparity);
   cv::Mat color;
-  if (ctx.has(1)) {
-    color = requireImage(ctx, 1);
-    requireDepth(ctx, 1, {CV_8U}, "8-bit BGR or gray");
-    requireChannels(ctx, 1, {1, 3}, "8-bit BGR or gray");
-    requireSameSize(ctx, 0, 1);
+  if (ctx.has(kColor)) {
+    color = requireImage(ctx, kColor);
+    requireDepth(ctx, kColor, {CV_8U}, "8-bit BGR or gray");
+    requireChannels(ctx, kColor, {1, 3}, "8-bit BGR or gray");
+    requireSameSize(ctx, kDisparity, kColor);
   }
-  const cv::Matx44d q = chooseQ(ctx, *this, 2, disp.size());
+  const cv::Matx44d q = chooseQ(ctx, *this, kQ, disp.size());
   const double maxDepth = param<double>("maxDepth");
   cv::Mat points;
   cv::reprojectImageTo3D(disp, points, q, false, CV_32F);
@@ -100,8 +100,8 @@ void ReprojectTo3D::process(ProcessContext& ctx) {
   cloud.width = static_cast<std::uint32_t>(cloud.size());
   cloud.height = 1;
   cloud.is_dense = true;
-  ctx.out(0, std::move(cloud));
-  ctx.out(1, std::move(points));
+  ctx.out(kCloud, std::move(cloud));
+  ctx.out(kPoints, std::move(points));
 }
 
 }  // namespace inet::stereo

@@ -35,16 +35,16 @@ BlockInfo DisparityToDepth::describe() {
                 "reprojection matrix Q, Z = Q[2][3] / (Q[3][2] d + Q[3][3]) as cv::reprojectImageTo3D computes "
                 "it. Invalid disparities (NaN) and points that would lie at or behind the camera (Z <= 0 or "
                 "infinite) give NaN.")
-          .in("disparity", type::Image, "Disparity in pixels, CV_32FC1 (a matcher's 'disparity' output; NaN = invalid)")
-          .in("Q", type::Matrix, kQDoc, true)
-          .out("depth", type::Image, "Depth along the optical axis, CV_32FC1, in the unit of 'baseline' (or of Q); NaN "
+          .in(kDisparity, type::Image, "Disparity in pixels, CV_32FC1 (a matcher's 'disparity' output; NaN = invalid)")
+          .in(kQ, type::Matrix, kQDoc, true)
+          .out(kDepth, type::Image, "Depth along the optical axis, CV_32FC1, in the unit of 'baseline' (or of Q); NaN "
                                      "where unknown"),
       false);
 }
 
 void DisparityToDepth::process(ProcessContext& ctx) {
-  const cv::Mat& disp = requireDisparity(ctx, 0);
-  const cv::Matx44d q = chooseQ(ctx, *this, 1, disp.size());
+  const cv::Mat& disp = requireDisparity(ctx, kDisparity);
+  const cv::Matx44d q = chooseQ(ctx, *this, kQ, disp.size());
   const double a = q(3, 2), b = q(3, 3), f = q(2, 3);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   cv::Mat depth(disp.size(), CV_32FC1);
@@ -57,7 +57,7 @@ void DisparityToDepth::process(ProcessContext& ctx) {
       z[x] = (std::isfinite(d[x]) && w != 0 && std::isfinite(zz) && zz > 0) ? static_cast<float>(zz) : nan;
     }
   }
-  ctx.out(0, std::move(depth));
+  ctx.out(kDepth, std::move(depth));
 }
 
 BlockInfo DepthColorMap::describe() {
@@ -68,11 +68,11 @@ BlockInfo DepthColorMap::describe() {
                    "linearly from [min, max] to the 256 colours of the map (values outside are clipped to its "
                    "ends); invalid pixels (NaN or infinite) are black. The range is either the valid pixels' own "
                    "minimum and maximum ('autoRange') or fixed.")
-      .in("image", type::Image, "Single-channel depth or disparity map: CV_32F or CV_64F (NaN = invalid), or 8-bit, "
+      .in(kImageIn, type::Image, "Single-channel depth or disparity map: CV_32F or CV_64F (NaN = invalid), or 8-bit, "
                                 "16-bit unsigned or signed")
-      .out("image", type::Image, "False-colour image, CV_8UC3 (BGR), the size of the input")
-      .out("min", type::Double, "The value shown with the map's first colour (image units)")
-      .out("max", type::Double, "The value shown with the map's last colour (image units)")
+      .out(kImageOut, type::Image, "False-colour image, CV_8UC3 (BGR), the size of the input")
+      .out(kMin, type::Double, "The value shown with the map's first colour (image units)")
+      .out(kMax, type::Double, "The value shown with the map's last colour (image units)")
       .param(ParamSpec::choice("colormap", names, "jet").withDoc("The colour map (OpenCV's COLORMAP_*)"))
       .param(ParamSpec::boolean("autoRange", true)
                  .withDoc("true: scale from the smallest to the largest valid value; false: use 'min' and 'max'"))
@@ -86,9 +86,9 @@ BlockInfo DepthColorMap::describe() {
 }
 
 void DepthColorMap::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, 0);
-  requireChannels(ctx, 0, {1}, "a single-channel depth or disparity map");
-  requireDepth(ctx, 0, {CV_8U, CV_16U, CV_16S, CV_32F, CV_64F}, "8-bit, 16-bit or float single-channel");
+  const cv::Mat& in = requireImage(ctx, kImageIn);
+  requireChannels(ctx, kImageIn, {1}, "a single-channel depth or disparity map");
+  requireDepth(ctx, kImageIn, {CV_8U, CV_16U, CV_16S, CV_32F, CV_64F}, "8-bit, 16-bit or float single-channel");
   cv::Mat f;
   if (in.depth() == CV_32F)
     f = in;
@@ -117,9 +117,9 @@ void DepthColorMap::process(ProcessContext& ctx) {
   cv::Mat colour;
   cv::applyColorMap(u8, colour, kMaps[param<int>("colormap")].code);
   colour.setTo(cv::Scalar::all(0), ~valid);
-  ctx.out(0, std::move(colour));
-  ctx.out(1, lo);
-  ctx.out(2, hi);
+  ctx.out(kImageOut, std::move(colour));
+  ctx.out(kMin, lo);
+  ctx.out(kMax, hi);
 }
 
 }  // namespace inet::stereo

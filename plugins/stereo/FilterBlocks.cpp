@@ -13,14 +13,14 @@ BlockInfo WlsFilter::describe() {
                    "neighbours. With the right view's disparity linked ('rightRaw', from a matcher with "
                    "'rightView' on), each pixel is weighted by its left-right consistency, which keeps "
                    "mismatches and invalid pixels from spreading; without it the whole map is smoothed as it is.")
-      .in("raw", type::Image, "Raw disparity of the left view, CV_16SC1 in 1/16 pixel (a matcher's 'raw' output)")
-      .in("guide", type::Image, "Left image the disparity was computed for, 8-bit gray or BGR, the same size")
-      .in("rightRaw", type::Image,
+      .in(kRawIn, type::Image, "Raw disparity of the left view, CV_16SC1 in 1/16 pixel (a matcher's 'raw' output)")
+      .in(kGuide, type::Image, "Left image the disparity was computed for, 8-bit gray or BGR, the same size")
+      .in(kRightRaw, type::Image,
           "Optional raw disparity of the right view, CV_16SC1, the same size (a matcher's 'rightRaw' output)", true)
-      .out("disparity", type::Image,
+      .out(kDisparity, type::Image,
            "Filtered disparity in pixels, CV_32FC1; NaN where the filtered value is below 'minDisparity'")
-      .out("raw", type::Image, "Filtered disparity, CV_16SC1 in 1/16 pixel")
-      .out("confidence", type::Image,
+      .out(kRawOut, type::Image, "Filtered disparity, CV_16SC1 in 1/16 pixel")
+      .out(kConfidence, type::Image,
            "With 'rightRaw': the confidence of each input disparity, CV_32FC1 from 0 (none) to 255 (full); an "
            "empty image otherwise")
       .param(ParamSpec::real("lambda", 8000, 0, 1000000, 100)
@@ -41,17 +41,17 @@ BlockInfo WlsFilter::describe() {
 }
 
 void WlsFilter::process(ProcessContext& ctx) {
-  const cv::Mat& raw = requireRawDisparity(ctx, 0);
-  const cv::Mat& guide = requireImage(ctx, 1);
-  requireDepth(ctx, 1, {CV_8U}, "8-bit gray or BGR");
-  requireChannels(ctx, 1, {1, 3}, "8-bit gray or BGR");
-  requireSameSize(ctx, 0, 1);
+  const cv::Mat& raw = requireRawDisparity(ctx, kRawIn);
+  const cv::Mat& guide = requireImage(ctx, kGuide);
+  requireDepth(ctx, kGuide, {CV_8U}, "8-bit gray or BGR");
+  requireChannels(ctx, kGuide, {1, 3}, "8-bit gray or BGR");
+  requireSameSize(ctx, kRawIn, kGuide);
   cv::Mat right;
-  if (ctx.has(2)) {
-    if (ctx.in<cv::Mat>(2).empty())
+  if (ctx.has(kRightRaw)) {
+    if (ctx.in<cv::Mat>(kRightRaw).empty())
       throw Error("input 'rightRaw' is empty: turn on 'rightView' of the matcher that feeds it");
-    right = requireRawDisparity(ctx, 2);
-    requireSameSize(ctx, 0, 2);
+    right = requireRawDisparity(ctx, kRightRaw);
+    requireSameSize(ctx, kRawIn, kRightRaw);
   }
   const bool confidence = !right.empty();
   if (!wls_ || confidence != withConfidence_) {
@@ -64,9 +64,9 @@ void WlsFilter::process(ProcessContext& ctx) {
   wls_->setDepthDiscontinuityRadius(param<int>("depthDiscontinuityRadius"));
   cv::Mat filtered;
   wls_->filter(raw, guide, filtered, right, cv::Rect(0, 0, raw.cols, raw.rows));
-  ctx.out(0, rawToPixels(filtered, param<int>("minDisparity")));
-  ctx.out(1, std::move(filtered));
-  ctx.out(2, confidence ? wls_->getConfidenceMap().clone() : cv::Mat());
+  ctx.out(kDisparity, rawToPixels(filtered, param<int>("minDisparity")));
+  ctx.out(kRawOut, std::move(filtered));
+  ctx.out(kConfidence, confidence ? wls_->getConfidenceMap().clone() : cv::Mat());
 }
 
 BlockInfo SpeckleFilter::describe() {
@@ -74,9 +74,9 @@ BlockInfo SpeckleFilter::describe() {
                    "Removes speckles from a disparity map (cv::filterSpeckles): connected blobs of similar "
                    "disparity smaller than 'maxSpeckleSize' pixels are isolated mismatches and are marked "
                    "invalid.")
-      .in("raw", type::Image, "Raw disparity, CV_16SC1 in 1/16 pixel (a matcher's 'raw' output)")
-      .out("disparity", type::Image, "Filtered disparity in pixels, CV_32FC1; NaN where invalid")
-      .out("raw", type::Image, "Filtered disparity, CV_16SC1; removed pixels hold 16 x (minDisparity - 1)")
+      .in(kRawIn, type::Image, "Raw disparity, CV_16SC1 in 1/16 pixel (a matcher's 'raw' output)")
+      .out(kDisparity, type::Image, "Filtered disparity in pixels, CV_32FC1; NaN where invalid")
+      .out(kRawOut, type::Image, "Filtered disparity, CV_16SC1; removed pixels hold 16 x (minDisparity - 1)")
       .param(ParamSpec::integer("maxSpeckleSize", 100, 0, 1000000)
                  .withDoc("Blobs of at most this many pixels are removed, 0 to 1000000 (0 removes nothing)"))
       .param(ParamSpec::real("maxDiff", 1, 0, 1024, 0.0625)
@@ -88,12 +88,12 @@ BlockInfo SpeckleFilter::describe() {
 }
 
 void SpeckleFilter::process(ProcessContext& ctx) {
-  const cv::Mat& raw = requireRawDisparity(ctx, 0);
+  const cv::Mat& raw = requireRawDisparity(ctx, kRawIn);
   const int minD = param<int>("minDisparity");
   cv::Mat out = raw.clone();  // filterSpeckles works in place; inputs are never written
   cv::filterSpeckles(out, (minD - 1) * kDispScale, param<int>("maxSpeckleSize"), param<double>("maxDiff") * kDispScale);
-  ctx.out(0, rawToPixels(out, minD));
-  ctx.out(1, std::move(out));
+  ctx.out(kDisparity, rawToPixels(out, minD));
+  ctx.out(kRawOut, std::move(out));
 }
 
 }  // namespace inet::stereo

@@ -36,11 +36,11 @@ BlockInfo BlockMatching::describe() {
                    "left image it searches the same row of the right image for the block of pixels that matches "
                    "best (sum of absolute differences). Near objects have large disparities, far ones small. "
                    "Fast; needs texture, so flat regions and occlusions come out invalid.")
-      .in("left", type::Image, "Left image of the rectified pair, 8-bit gray (CV_8UC1)")
-      .in("right", type::Image, "Right image, 8-bit gray, the same size as 'left'")
-      .out("disparity", type::Image, kOutDisparity)
-      .out("raw", type::Image, kOutRaw)
-      .out("rightRaw", type::Image, kOutRight)
+      .in(kLeft, type::Image, "Left image of the rectified pair, 8-bit gray (CV_8UC1)")
+      .in(kRight, type::Image, "Right image, 8-bit gray, the same size as 'left'")
+      .out(kDisparity, type::Image, kOutDisparity)
+      .out(kRaw, type::Image, kOutRaw)
+      .out(kRightRaw, type::Image, kOutRight)
       .param(ParamSpec::integer("minDisparity", 0, -1024, 1024)
                  .withDoc("Smallest disparity searched, in pixels, -1024 to 1024 (usually 0)"))
       .param(ParamSpec::integer("numDisparities", 64, 16, 1024, 16)
@@ -74,9 +74,9 @@ BlockInfo BlockMatching::describe() {
 }
 
 void BlockMatching::process(ProcessContext& ctx) {
-  requirePair(ctx, 0, 1, {1}, "8-bit gray (convert colour images with Color/ConvertColor bgr2gray)");
-  const cv::Mat& left = ctx.in<cv::Mat>(0);
-  const cv::Mat& right = ctx.in<cv::Mat>(1);
+  requirePair(ctx, kLeft, kRight, {1}, "8-bit gray (convert colour images with Color/ConvertColor bgr2gray)");
+  const cv::Mat& left = ctx.in<cv::Mat>(kLeft);
+  const cv::Mat& right = ctx.in<cv::Mat>(kRight);
   const int minD = param<int>("minDisparity"), numD = param<int>("numDisparities"), bs = param<int>("blockSize");
   requireWideEnough(left.size(), minD, numD, bs);
   if (!bm_) bm_ = cv::StereoBM::create(numD, bs);
@@ -94,9 +94,9 @@ void BlockMatching::process(ProcessContext& ctx) {
   bm_->setDisp12MaxDiff(param<int>("disp12MaxDiff"));
   cv::Mat raw;
   bm_->compute(left, right, raw);
-  ctx.out(0, rawToPixels(raw, minD));
-  ctx.out(1, std::move(raw));
-  ctx.out(2, rightDisparity(param<bool>("rightView"), bm_, left, right));
+  ctx.out(kDisparity, rawToPixels(raw, minD));
+  ctx.out(kRaw, std::move(raw));
+  ctx.out(kRightRaw, rightDisparity(param<bool>("rightView"), bm_, left, right));
 }
 
 BlockInfo SemiGlobalMatching::describe() {
@@ -105,11 +105,11 @@ BlockInfo SemiGlobalMatching::describe() {
                    "Hirschmueller): block costs are smoothed along several directions, with penalties P1 for "
                    "disparity steps of 1 and P2 for larger jumps. Denser and cleaner than block matching at "
                    "several times its cost.")
-      .in("left", type::Image, "Left image of the rectified pair, 8-bit gray or BGR (CV_8UC1 or CV_8UC3)")
-      .in("right", type::Image, "Right image, the same size and type as 'left'")
-      .out("disparity", type::Image, kOutDisparity)
-      .out("raw", type::Image, kOutRaw)
-      .out("rightRaw", type::Image, kOutRight)
+      .in(kLeft, type::Image, "Left image of the rectified pair, 8-bit gray or BGR (CV_8UC1 or CV_8UC3)")
+      .in(kRight, type::Image, "Right image, the same size and type as 'left'")
+      .out(kDisparity, type::Image, kOutDisparity)
+      .out(kRaw, type::Image, kOutRaw)
+      .out(kRightRaw, type::Image, kOutRight)
       .param(ParamSpec::integer("minDisparity", 0, -1024, 1024)
                  .withDoc("Smallest disparity searched, in pixels, -1024 to 1024 (usually 0)"))
       .param(ParamSpec::integer("numDisparities", 64, 16, 1024, 16)
@@ -142,9 +142,9 @@ BlockInfo SemiGlobalMatching::describe() {
 }
 
 void SemiGlobalMatching::process(ProcessContext& ctx) {
-  requirePair(ctx, 0, 1, {1, 3}, "8-bit gray or BGR");
-  const cv::Mat& left = ctx.in<cv::Mat>(0);
-  const cv::Mat& right = ctx.in<cv::Mat>(1);
+  requirePair(ctx, kLeft, kRight, {1, 3}, "8-bit gray or BGR");
+  const cv::Mat& left = ctx.in<cv::Mat>(kLeft);
+  const cv::Mat& right = ctx.in<cv::Mat>(kRight);
   const int minD = param<int>("minDisparity"), numD = param<int>("numDisparities"), bs = param<int>("blockSize");
   requireWideEnough(left.size(), minD, numD, bs);
   const int cn = left.channels();
@@ -169,9 +169,9 @@ void SemiGlobalMatching::process(ProcessContext& ctx) {
   sgbm_->setMode(kModes[param<int>("mode")]);
   cv::Mat raw;
   sgbm_->compute(left, right, raw);
-  ctx.out(0, rawToPixels(raw, minD));
-  ctx.out(1, std::move(raw));
-  ctx.out(2, rightDisparity(param<bool>("rightView"), sgbm_, left, right));
+  ctx.out(kDisparity, rawToPixels(raw, minD));
+  ctx.out(kRaw, std::move(raw));
+  ctx.out(kRightRaw, rightDisparity(param<bool>("rightView"), sgbm_, left, right));
 }
 
 }  // namespace inet::stereo
