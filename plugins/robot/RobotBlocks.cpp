@@ -111,8 +111,8 @@ BlockInfo LoadRobot::describe() {
                    "link with two parents (a kinematic loop), several root links, an unsupported geometry or joint "
                    "type and a missing mesh file each fail with the file, the line and the link or joint. The model "
                    "comes out posed at zero joint values.")
-      .out("robot", inet::type::Robot, "The robot model, posed with every joint at 0")
-      .out("joints", inet::type::Int, "Number of movable joints (not counting fixed and mimic joints)")
+      .out(kRobot, inet::type::Robot, "The robot model, posed with every joint at 0")
+      .out(kJoints, inet::type::Int, "Number of movable joints (not counting fixed and mimic joints)")
       .flag(Source)
       .param(ParamSpec::path("path", "robots/imagenets-arm.urdf", "URDF files (*.urdf *.xml)")
                  .withDoc("The URDF file; a relative path is taken from the net's folder. Mesh file names in it "
@@ -130,8 +130,8 @@ void LoadRobot::process(ProcessContext& ctx) {
   if (!packages.empty()) packages = resolvePath(baseDir(), packages);
   RobotModel r = loadUrdf(resolvePath(baseDir(), path), packages);
   auto n = static_cast<std::int64_t>(r.movable.size());
-  ctx.out(0, std::move(r));
-  ctx.out<std::int64_t>(1, n);
+  ctx.out(kRobot, std::move(r));
+  ctx.out<std::int64_t>(kJoints, n);
 }
 
 // ---- ForwardKinematics ----------------------------------------------------------------------
@@ -145,15 +145,15 @@ BlockInfo ForwardKinematics::describe() {
                    "input (all movable joints, in the URDF's order) and/or the 'joints' parameter (some joints by "
                    "name; these win), the rest are 0. Values outside a joint's limits fail the block, or with "
                    "limits=clamp are clamped to the limit with a warning in the log.")
-      .in("robot", inet::type::Robot, "The robot model (from Robot/LoadRobot)")
-      .in("joints", inet::type::Numbers,
+      .in(kRobotIn, inet::type::Robot, "The robot model (from Robot/LoadRobot)")
+      .in(kJointsIn, inet::type::Numbers,
           "Optional: one value for every movable joint, in the order of the URDF file (rad for revolute and "
           "continuous joints, m for prismatic ones)",
           true)
-      .in("base", inet::type::Pose, "Optional: the world pose of the robot's root link (identity when unlinked)", true)
-      .out("robot", inet::type::Robot, "The robot model posed: joint values and world poses of all links filled")
-      .out("pose", inet::type::Pose, "The world pose of the link named by 'link' (link-to-world, in metres)")
-      .out("joints", inet::type::Numbers, "The values of the movable joints that were used, in the URDF's order")
+      .in(kBase, inet::type::Pose, "Optional: the world pose of the robot's root link (identity when unlinked)", true)
+      .out(kRobotOut, inet::type::Robot, "The robot model posed: joint values and world poses of all links filled")
+      .out(kPose, inet::type::Pose, "The world pose of the link named by 'link' (link-to-world, in metres)")
+      .out(kJointsOut, inet::type::Numbers, "The values of the movable joints that were used, in the URDF's order")
       .param(ParamSpec::text("joints", "")
                  .withDoc("Joint values by name, e.g. \"shoulder_lift=0.3, elbow=-1.2\" (rad, or m for prismatic "
                           "joints); they override the 'joints' input; joints named nowhere are 0"))
@@ -167,11 +167,11 @@ BlockInfo ForwardKinematics::describe() {
 }
 
 void ForwardKinematics::process(ProcessContext& ctx) {
-  RobotModel r = requireRobot(ctx, 0);
+  RobotModel r = requireRobot(ctx, kRobotIn);
   std::vector<std::string> names = r.movableNames();
   Numbers q(r.movable.size(), 0.0);
-  if (ctx.has(1)) {
-    const Numbers& in = ctx.in<Numbers>(1);
+  if (ctx.has(kJointsIn)) {
+    const Numbers& in = ctx.in<Numbers>(kJointsIn);
     if (in.size() != q.size())
       throw Error("input 'joints' has " + std::to_string(in.size()) + " values, robot '" + r.name + "' has " +
                   std::to_string(q.size()) + " movable joints (" + joinNames(names) + ")");
@@ -208,7 +208,7 @@ void ForwardKinematics::process(ProcessContext& ctx) {
     ctx.log(LogLevel::Warning, text + "; clamped to " + fmt(v));
   };
   for (std::size_t k = 0; k < q.size(); ++k) check(r.joints[static_cast<std::size_t>(r.movable[k])], q[k]);
-  if (ctx.has(2)) r.base = requirePose(ctx, 2, "base");
+  if (ctx.has(kBase)) r.base = requirePose(ctx, kBase, "base");
   r.pose(q);
   for (std::size_t j = 0; j < r.joints.size(); ++j) {  // mimic joints have limits too
     const RobotJoint& J = r.joints[j];
@@ -227,9 +227,9 @@ void ForwardKinematics::process(ProcessContext& ctx) {
     throw Error("parameter 'link': robot '" + r.name + "' has no link '" + link + "'; its links are " + joinNames(all));
   }
   Pose p = r.linkPoses[static_cast<std::size_t>(li)];
-  ctx.out(0, std::move(r));
-  ctx.out(1, p);
-  ctx.out(2, std::move(q));
+  ctx.out(kRobotOut, std::move(r));
+  ctx.out(kPose, p);
+  ctx.out(kJointsOut, std::move(q));
 }
 
 // ---- ComposePose ----------------------------------------------------------------------------
@@ -239,18 +239,18 @@ BlockInfo ComposePose::describe() {
                    "Chains two rigid transforms: pose = a * b, so a point p in the frame of b goes to a * (b * p). "
                    "With a = the gripper's world pose and b = the camera's pose on the gripper, the result is the "
                    "camera's world pose. Either factor can be inverted first (a^-1 * b gives b relative to a).")
-      .in("a", inet::type::Pose, "The left factor (e.g. gripper-to-world)")
-      .in("b", inet::type::Pose, "The right factor (e.g. camera-to-gripper)")
-      .out("pose", inet::type::Pose, "a * b (with the chosen inversions)")
+      .in(kA, inet::type::Pose, "The left factor (e.g. gripper-to-world)")
+      .in(kB, inet::type::Pose, "The right factor (e.g. camera-to-gripper)")
+      .out(kPose, inet::type::Pose, "a * b (with the chosen inversions)")
       .param(ParamSpec::boolean("invertA", false).withDoc("true: use a^-1 instead of a"))
       .param(ParamSpec::boolean("invertB", false).withDoc("true: use b^-1 instead of b"));
 }
 
 void ComposePose::process(ProcessContext& ctx) {
-  Pose a = requirePose(ctx, 0, "a"), b = requirePose(ctx, 1, "b");
+  Pose a = requirePose(ctx, kA, "a"), b = requirePose(ctx, kB, "b");
   if (param<bool>("invertA")) a = a.inverse();
   if (param<bool>("invertB")) b = b.inverse();
-  ctx.out(0, Pose(a * b));
+  ctx.out(kPose, Pose(a * b));
 }
 
 // ---- PoseFromValues -------------------------------------------------------------------------
@@ -261,7 +261,7 @@ BlockInfo PoseFromValues::describe() {
                    "URDF <origin>: R = Rz(yaw) * Ry(pitch) * Rx(roll), that is roll about x first, then pitch about "
                    "y, then yaw about z, all about the fixed axes. Use it for a camera mounted on a gripper or for "
                    "the second camera of a stereo rig.")
-      .out("pose", inet::type::Pose, "The transform (child-to-parent: p_parent = pose * p_child)")
+      .out(kPose, inet::type::Pose, "The transform (child-to-parent: p_parent = pose * p_child)")
       .flag(Source)
       .param(ParamSpec::real("x", 0, -1000, 1000, 0.01).withDoc("Translation along x in m, in [-1000, 1000]"))
       .param(ParamSpec::real("y", 0, -1000, 1000, 0.01).withDoc("Translation along y in m, in [-1000, 1000]"))
@@ -275,7 +275,7 @@ void PoseFromValues::process(ProcessContext& ctx) {
   Pose p = Pose::Identity();
   p.linear() = fromRollPitchYaw(param<double>("roll"), param<double>("pitch"), param<double>("yaw"));
   p.translation() = Eigen::Vector3d(param<double>("x"), param<double>("y"), param<double>("z"));
-  ctx.out(0, p);
+  ctx.out(kPose, p);
 }
 
 // ---- PoseToValues ---------------------------------------------------------------------------
@@ -285,20 +285,21 @@ BlockInfo PoseToValues::describe() {
                    "Splits a rigid transform into its translation x y z and its rotation as roll pitch yaw (the URDF "
                    "convention, R = Rz(yaw) * Ry(pitch) * Rx(roll)), the inverse of Robot/PoseFromValues. At pitch "
                    "= +-pi/2 roll and yaw are not unique; roll is then 0.")
-      .in("pose", inet::type::Pose, "The transform")
-      .out("values", inet::type::Numbers, "x y z in m, roll pitch yaw in rad (roll, yaw in [-pi, pi], pitch in [-pi/2, pi/2])")
-      .out("x", inet::type::Double, "Translation along x, m")
-      .out("y", inet::type::Double, "Translation along y, m")
-      .out("z", inet::type::Double, "Translation along z, m");
+      .in(kPose, inet::type::Pose, "The transform")
+      .out(kValues, inet::type::Numbers,
+           "x y z in m, roll pitch yaw in rad (roll, yaw in [-pi, pi], pitch in [-pi/2, pi/2])")
+      .out(kX, inet::type::Double, "Translation along x, m")
+      .out(kY, inet::type::Double, "Translation along y, m")
+      .out(kZ, inet::type::Double, "Translation along z, m");
 }
 
 void PoseToValues::process(ProcessContext& ctx) {
-  const Pose& p = requirePose(ctx, 0, "pose");
+  const Pose& p = requirePose(ctx, kPose, "pose");
   Eigen::Vector3d t = p.translation(), rpy = rollPitchYaw(p.linear());
-  ctx.out(0, Numbers{t.x(), t.y(), t.z(), rpy.x(), rpy.y(), rpy.z()});
-  ctx.out(1, t.x());
-  ctx.out(2, t.y());
-  ctx.out(3, t.z());
+  ctx.out(kValues, Numbers{t.x(), t.y(), t.z(), rpy.x(), rpy.y(), rpy.z()});
+  ctx.out(kX, t.x());
+  ctx.out(kY, t.y());
+  ctx.out(kZ, t.z());
 }
 
 // ---- SimulatedArm ---------------------------------------------------------------------------
@@ -311,11 +312,11 @@ BlockInfo SimulatedArm::describe() {
                    "pass, and outputs where the joints are now. The first pass outputs the start configuration; "
                    "a target at distance d is reached in pass ceil(d / speed). The target may change between "
                    "passes; the arm then heads for the new one from where it is. Reset brings it back to 'start'.")
-      .in("target", inet::type::Numbers,
+      .in(kTarget, inet::type::Numbers,
           "Optional: the target joint values (rad or m, one per joint); when unlinked, the 'target' parameter", true)
-      .out("joints", inet::type::Numbers, "The current joint values (rad or m)")
-      .out("arrived", inet::type::Bool, "true once every joint is at its target")
-      .out("distance", inet::type::Double, "The largest remaining |target - current| over the joints (rad or m)")
+      .out(kJoints, inet::type::Numbers, "The current joint values (rad or m)")
+      .out(kArrived, inet::type::Bool, "true once every joint is at its target")
+      .out(kDistance, inet::type::Double, "The largest remaining |target - current| over the joints (rad or m)")
       .flag(Stream)
       .param(ParamSpec::text("target", "0, 0, 0, 0, 0, 0")
                  .withDoc("Target joint values separated by commas or spaces, e.g. \"0.3, -1.2, 0.5, 0, 0, 0\" (rad "
@@ -330,8 +331,8 @@ BlockInfo SimulatedArm::describe() {
 
 void SimulatedArm::process(ProcessContext& ctx) {
   Numbers target;
-  if (ctx.has(0)) {
-    target = ctx.in<Numbers>(0);
+  if (ctx.has(kTarget)) {
+    target = ctx.in<Numbers>(kTarget);
     if (target.empty()) throw Error("input 'target' has no values");
     for (std::size_t k = 0; k < target.size(); ++k)
       if (!std::isfinite(target[k])) throw Error("input 'target': value " + std::to_string(k) + " is not finite");
@@ -368,9 +369,9 @@ void SimulatedArm::process(ProcessContext& ctx) {
   }
   double d = distance();
   bool arrived = d == 0.0;
-  ctx.out(0, current_);
-  ctx.out(1, arrived);
-  ctx.out(2, d);
+  ctx.out(kJoints, current_);
+  ctx.out(kArrived, arrived);
+  ctx.out(kDistance, d);
   if (arrived && param<bool>("stopWhenArrived")) ctx.endOfStream();
 }
 

@@ -11,36 +11,52 @@
 namespace inet::robot {
 
 class LoadRobot : public Block {
+  static constexpr Out kRobot{0, "robot"}, kJoints{1, "joints"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
 };
 
 class ForwardKinematics : public Block {
+  static constexpr In kRobotIn{0, "robot"}, kJointsIn{1, "joints"}, kBase{2, "base"};
+  static constexpr Out kRobotOut{0, "robot"}, kPose{1, "pose"}, kJointsOut{2, "joints"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
 };
 
 class ComposePose : public Block {
+  static constexpr In kA{0, "a"}, kB{1, "b"};
+  static constexpr Out kPose{0, "pose"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
 };
 
 class PoseFromValues : public Block {
+  static constexpr Out kPose{0, "pose"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
 };
 
 class PoseToValues : public Block {
+  static constexpr In kPose{0, "pose"};
+  static constexpr Out kValues{0, "values"}, kX{1, "x"}, kY{2, "y"}, kZ{3, "z"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
 };
 
 class SimulatedArm : public Block {
+  static constexpr In kTarget{0, "target"};
+  static constexpr Out kJoints{0, "joints"}, kArrived{1, "arrived"}, kDistance{2, "distance"};
+
  public:
   static BlockInfo describe();
   void process(ProcessContext& ctx) override;
