@@ -372,6 +372,9 @@ class StereoCalibrate : public ViewsBlock {
 // ---- Calibration/StereoRectify -------------------------------------------------------------
 
 class StereoRectify : public Block {
+  static constexpr In kCameraLeft{0, "camera-left"}, kCameraRight{1, "camera-right"}, kPose{2, "pose"};
+  static constexpr Out kR1{0, "R1"}, kR2{1, "R2"}, kP1{2, "P1"}, kP2{3, "P2"}, kQ{4, "Q"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Calibration/StereoRectify",
@@ -379,54 +382,57 @@ class StereoRectify : public Block {
                      "method): rotations that make both image planes coplanar with their rows aligned, so that "
                      "a scene point appears on the same row in both rectified images, and new projection "
                      "matrices. Feed R1/P1 and R2/P2 to Calibration/RectifyImage; Q maps (x, y, disparity) to 3-D.")
-        .in("camera-left", type::Camera, "The left camera (intrinsics, distortion, image size)")
-        .in("camera-right", type::Camera, "The right camera")
-        .in("pose", type::Pose, "[R|T] from the left to the right camera frame, as Calibration/StereoCalibrate gives it")
-        .out("R1", type::Matrix, "Rectifying rotation of the left camera, 3x3 CV_64F")
-        .out("R2", type::Matrix, "Rectifying rotation of the right camera, 3x3 CV_64F")
-        .out("P1", type::Matrix, "Projection matrix of the rectified left camera, 3x4 CV_64F (pixels)")
-        .out("P2", type::Matrix, "Projection matrix of the rectified right camera, 3x4 CV_64F; P2(0,3) = -f * baseline")
-        .out("Q", type::Matrix, "Disparity-to-depth matrix, 4x4 CV_64F: [x y d 1] -> homogeneous 3-D point (mm)")
+        .in(kCameraLeft, type::Camera, "The left camera (intrinsics, distortion, image size)")
+        .in(kCameraRight, type::Camera, "The right camera")
+        .in(kPose, type::Pose, "[R|T] from the left to the right camera frame, as Calibration/StereoCalibrate gives it")
+        .out(kR1, type::Matrix, "Rectifying rotation of the left camera, 3x3 CV_64F")
+        .out(kR2, type::Matrix, "Rectifying rotation of the right camera, 3x3 CV_64F")
+        .out(kP1, type::Matrix, "Projection matrix of the rectified left camera, 3x4 CV_64F (pixels)")
+        .out(kP2, type::Matrix, "Projection matrix of the rectified right camera, 3x4 CV_64F; P2(0,3) = -f * baseline")
+        .out(kQ, type::Matrix, "Disparity-to-depth matrix, 4x4 CV_64F: [x y d 1] -> homogeneous 3-D point (mm)")
         .param(ParamSpec::real("alpha", -1.0, -1.0, 1.0, 0.1)
                    .withDoc("Scaling, -1 to 1: 0 keeps only valid pixels, 1 keeps every source pixel, -1 = OpenCV's default"))
         .param(ParamSpec::boolean("zero-disparity", true)
                    .withDoc("Give both rectified views the same principal point (CALIB_ZERO_DISPARITY)"));
   }
   void process(ProcessContext& ctx) override {
-    const auto& l = ctx.in<CameraModel>(0);
-    const auto& r = ctx.in<CameraModel>(1);
+    const auto& l = ctx.in<CameraModel>(kCameraLeft);
+    const auto& r = ctx.in<CameraModel>(kCameraRight);
     requireCamera(l, "camera-left");
     requireCamera(r, "camera-right");
     if (l.imageSize.empty()) throw Error("input 'camera-left' has no image size");
     if (r.imageSize != l.imageSize)
       throw Error("input 'camera-right' is " + sizeText(r.imageSize) + " but 'camera-left' is " + sizeText(l.imageSize) +
                   "; both cameras of a rectified pair must have the same image size");
-    const Pose& pose = ctx.in<Pose>(2);
+    const Pose& pose = ctx.in<Pose>(kPose);
     cv::Mat R1, R2, P1, P2, Q;
     cv::stereoRectify(cv::Mat(l.K), distortionOf(l), cv::Mat(r.K), distortionOf(r), l.imageSize, rotationOf(pose),
                       translationOf(pose), R1, R2, P1, P2, Q, param<bool>("zero-disparity") ? cv::CALIB_ZERO_DISPARITY : 0,
                       param<double>("alpha"));
-    ctx.out(0, R1);
-    ctx.out(1, R2);
-    ctx.out(2, P1);
-    ctx.out(3, P2);
-    ctx.out(4, Q);
+    ctx.out(kR1, R1);
+    ctx.out(kR2, R2);
+    ctx.out(kP1, P1);
+    ctx.out(kP2, P2);
+    ctx.out(kQ, Q);
   }
 };
 
 // ---- Calibration/BoardPose -----------------------------------------------------------------
 
 class BoardPose : public Block {
+  static constexpr In kCorners{0, "corners"}, kCamera{1, "camera"};
+  static constexpr Out kPose{0, "pose"}, kError{1, "error"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Calibration/BoardPose",
                      "Finds where a known board is in front of a calibrated camera (cv::solvePnP): the pose "
                      "of the board in the camera's frame, from the board points found in one view, and the "
                      "RMS reprojection error that says how well it fits.")
-        .in("corners", type::Points2D, "The board points found in the view, as a detector gives them")
-        .in("camera", type::Camera, "The calibrated camera")
-        .out("pose", type::Pose, "Board-to-camera transform: maps board coordinates (mm) into the camera frame (mm)")
-        .out("error", type::Double, "RMS reprojection error of the board points in pixels")
+        .in(kCorners, type::Points2D, "The board points found in the view, as a detector gives them")
+        .in(kCamera, type::Camera, "The calibrated camera")
+        .out(kPose, type::Pose, "Board-to-camera transform: maps board coordinates (mm) into the camera frame (mm)")
+        .out(kError, type::Double, "RMS reprojection error of the board points in pixels")
         .param(patternParam())
         .param(columnsParam())
         .param(rowsParam())
@@ -438,8 +444,8 @@ class BoardPose : public Block {
                                     "Planar targets: infinitesimal plane-based (SOLVEPNP_IPPE)"}));
   }
   void process(ProcessContext& ctx) override {
-    const auto& pts = ctx.in<Points2D>(0);
-    const auto& cam = ctx.in<CameraModel>(1);
+    const auto& pts = ctx.in<Points2D>(kCorners);
+    const auto& cam = ctx.in<CameraModel>(kCamera);
     requireCamera(cam, "camera");
     const auto board = boardPointsOf(*this);
     if (pts.empty()) throw Error("input 'corners' is empty: no board was found in the view");
@@ -457,8 +463,8 @@ class BoardPose : public Block {
       const cv::Point2f d = proj[i] - pts[i];
       sum += d.dot(d);
     }
-    ctx.out(0, poseFrom(rvec, tvec));
-    ctx.out(1, std::sqrt(sum / static_cast<double>(proj.size())));
+    ctx.out(kPose, poseFrom(rvec, tvec));
+    ctx.out(kError, std::sqrt(sum / static_cast<double>(proj.size())));
   }
 };
 

@@ -14,11 +14,11 @@
 namespace inet::calib {
 namespace {
 
-/// The 8-bit image at input 0 as a gray image (no copy when it is gray already).
-cv::Mat grayInput(ProcessContext& ctx) {
-  const cv::Mat& img = requireImage(ctx, 0);
-  requireDepth(ctx, 0, {CV_8U}, "8-bit with 1, 3 or 4 channels");
-  requireChannels(ctx, 0, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
+/// The 8-bit image at input `i` as a gray image (no copy when it is gray already).
+cv::Mat grayInput(ProcessContext& ctx, int i) {
+  const cv::Mat& img = requireImage(ctx, i);
+  requireDepth(ctx, i, {CV_8U}, "8-bit with 1, 3 or 4 channels");
+  requireChannels(ctx, i, {1, 3, 4}, "8-bit with 1, 3 or 4 channels");
   if (img.channels() == 1) return img;
   cv::Mat g;
   cv::cvtColor(img, g, img.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
@@ -28,6 +28,9 @@ cv::Mat grayInput(ProcessContext& ctx) {
 std::string boardText(int columns, int rows) { return std::to_string(columns) + "x" + std::to_string(rows); }
 
 class FindChessboard : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kCorners{0, "corners"}, kFound{1, "found"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Calibration/FindChessboard",
@@ -36,9 +39,9 @@ class FindChessboard : public Block {
                      "the calibration blocks expect. A view without the whole board is not an error: 'found' is "
                      "false, the corners are empty and a warning names the block, so a calibration over many "
                      "views simply skips it.")
-        .in("image", type::Image, "The view: an 8-bit gray, BGR or BGRA image")
-        .out("corners", type::Points2D, "The columns x rows inner corners in pixels, row by row; empty when not found")
-        .out("found", type::Bool, "True when the whole board was found")
+        .in(kImage, type::Image, "The view: an 8-bit gray, BGR or BGRA image")
+        .out(kCorners, type::Points2D, "The columns x rows inner corners in pixels, row by row; empty when not found")
+        .out(kFound, type::Bool, "True when the whole board was found")
         .param(columnsParam())
         .param(rowsParam())
         .param(ParamSpec::boolean("adaptive-threshold", true)
@@ -58,7 +61,7 @@ class FindChessboard : public Block {
                    .withDoc("Refinement stops when a corner moves by less than this, in pixels, 0 to 10"));
   }
   void process(ProcessContext& ctx) override {
-    cv::Mat gray = grayInput(ctx);
+    cv::Mat gray = grayInput(ctx, kImage);
     const int cols = param<int>("columns"), rows = param<int>("rows");
     int flags = 0;
     if (param<bool>("adaptive-threshold")) flags |= cv::CALIB_CB_ADAPTIVE_THRESH;
@@ -76,14 +79,17 @@ class FindChessboard : public Block {
     if (!found) {
       corners.clear();
       ctx.log(LogLevel::Warning, "view '" + name() + "': no " + boardText(cols, rows) + " chessboard found in " +
-                                     describeMat(ctx.in<cv::Mat>(0)) + "; corners are empty, 'found' is false");
+                                     describeMat(ctx.in<cv::Mat>(kImage)) + "; corners are empty, 'found' is false");
     }
-    ctx.out(0, std::move(corners));
-    ctx.out(1, found);
+    ctx.out(kCorners, std::move(corners));
+    ctx.out(kFound, found);
   }
 };
 
 class FindCircleGrid : public Block {
+  static constexpr In kImage{0, "image"};
+  static constexpr Out kCenters{0, "centers"}, kFound{1, "found"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Calibration/FindCircleGrid",
@@ -91,9 +97,9 @@ class FindCircleGrid : public Block {
                      "light board, in a symmetric grid or in the asymmetric grid of OpenCV's acircles pattern. "
                      "A view without the whole grid is not an error: 'found' is false, the centres are empty "
                      "and a warning names the block.")
-        .in("image", type::Image, "The view: an 8-bit gray, BGR or BGRA image")
-        .out("centers", type::Points2D, "The columns x rows circle centres in pixels, row by row; empty when not found")
-        .out("found", type::Bool, "True when the whole grid was found")
+        .in(kImage, type::Image, "The view: an 8-bit gray, BGR or BGRA image")
+        .out(kCenters, type::Points2D, "The columns x rows circle centres in pixels, row by row; empty when not found")
+        .out(kFound, type::Bool, "True when the whole grid was found")
         .param(ParamSpec::choice("grid", {"symmetric", "asymmetric"}, "symmetric")
                    .withDoc("The arrangement of the circles")
                    .withChoiceDocs({"Rows and columns aligned (CALIB_CB_SYMMETRIC_GRID)",
@@ -104,7 +110,7 @@ class FindCircleGrid : public Block {
                    .withDoc("Group the blobs by clustering (CALIB_CB_CLUSTERING): more robust to perspective and clutter"));
   }
   void process(ProcessContext& ctx) override {
-    cv::Mat gray = grayInput(ctx);
+    cv::Mat gray = grayInput(ctx, kImage);
     const int cols = param<int>("columns"), rows = param<int>("rows");
     int flags = param<int>("grid") == 0 ? cv::CALIB_CB_SYMMETRIC_GRID : cv::CALIB_CB_ASYMMETRIC_GRID;
     if (param<bool>("clustering")) flags |= cv::CALIB_CB_CLUSTERING;
@@ -113,10 +119,10 @@ class FindCircleGrid : public Block {
     if (!found) {
       centers.clear();
       ctx.log(LogLevel::Warning, "view '" + name() + "': no " + boardText(cols, rows) + " circle grid found in " +
-                                     describeMat(ctx.in<cv::Mat>(0)) + "; centers are empty, 'found' is false");
+                                     describeMat(ctx.in<cv::Mat>(kImage)) + "; centers are empty, 'found' is false");
     }
-    ctx.out(0, std::move(centers));
-    ctx.out(1, found);
+    ctx.out(kCenters, std::move(centers));
+    ctx.out(kFound, found);
   }
 };
 
@@ -128,6 +134,9 @@ const std::vector<std::string>& dictionaryNames() {
 }
 
 class FindCharuco : public Block {
+  static constexpr In kImage{0, "image"}, kCamera{1, "camera"};
+  static constexpr Out kCorners{0, "corners"}, kIds{1, "ids"}, kMarkers{2, "markers"}, kFound{3, "found"};
+
  public:
   static BlockInfo describe() {
     return BlockInfo("Calibration/FindCharuco",
@@ -136,12 +145,12 @@ class FindCharuco : public Block {
                      "corners between them (cv::aruco::interpolateCornersCharuco). Unlike a plain chessboard, "
                      "a partly hidden board still gives the corners that are visible, each with its id. A view "
                      "with no corner is not an error: 'found' is false and a warning names the block.")
-        .in("image", type::Image, "The view: an 8-bit gray, BGR or BGRA image")
-        .in("camera", type::Camera, "Optional calibrated camera: corners are then interpolated from marker poses", true)
-        .out("corners", type::Points2D, "The visible board corners in pixels")
-        .out("ids", type::Numbers, "The id of each corner (0 .. (squares-x - 1)(squares-y - 1) - 1, row by row)")
-        .out("markers", type::Int, "How many ArUco markers were detected")
-        .out("found", type::Bool, "True when at least one corner was found")
+        .in(kImage, type::Image, "The view: an 8-bit gray, BGR or BGRA image")
+        .in(kCamera, type::Camera, "Optional calibrated camera: corners are then interpolated from marker poses", true)
+        .out(kCorners, type::Points2D, "The visible board corners in pixels")
+        .out(kIds, type::Numbers, "The id of each corner (0 .. (squares-x - 1)(squares-y - 1) - 1, row by row)")
+        .out(kMarkers, type::Int, "How many ArUco markers were detected")
+        .out(kFound, type::Bool, "True when at least one corner was found")
         .param(ParamSpec::integer("squares-x", 5, 2, 100).withDoc("Squares along the board's width, 2 to 100"))
         .param(ParamSpec::integer("squares-y", 7, 2, 100).withDoc("Squares along the board's height, 2 to 100"))
         .param(ParamSpec::real("square-length", 40.0, 0.001, 10000.0, 1.0)
@@ -154,7 +163,7 @@ class FindCharuco : public Block {
                    .withDoc("A corner is interpolated only when at least this many of its neighbouring markers were seen, 0 to 4"));
   }
   void process(ProcessContext& ctx) override {
-    cv::Mat gray = grayInput(ctx);
+    cv::Mat gray = grayInput(ctx, kImage);
     const double sl = param<double>("square-length"), ml = param<double>("marker-length");
     if (ml >= sl)
       throw Error("parameter 'marker-length' (" + formatParam(ml) + " mm) must be smaller than 'square-length' (" +
@@ -169,8 +178,8 @@ class FindCharuco : public Block {
     Points2D corners;
     std::vector<int> ids;
     if (!markerIds.empty()) {
-      if (ctx.has(1)) {
-        const auto& cam = ctx.in<CameraModel>(1);
+      if (ctx.has(kCamera)) {
+        const auto& cam = ctx.in<CameraModel>(kCamera);
         requireCamera(cam, "camera");
         cv::aruco::interpolateCornersCharuco(markerCorners, markerIds, gray, board, corners, ids, cv::Mat(cam.K),
                                              distortionOf(cam), param<int>("min-markers"));
@@ -183,11 +192,11 @@ class FindCharuco : public Block {
     if (!found)
       ctx.log(LogLevel::Warning, "view '" + name() + "': no ChArUco corner found (" +
                                      std::to_string(markerIds.size()) + " markers) in " +
-                                     describeMat(ctx.in<cv::Mat>(0)));
-    ctx.out(0, std::move(corners));
-    ctx.out(1, Numbers(ids.begin(), ids.end()));
-    ctx.out(2, static_cast<std::int64_t>(markerIds.size()));
-    ctx.out(3, found);
+                                     describeMat(ctx.in<cv::Mat>(kImage)));
+    ctx.out(kCorners, std::move(corners));
+    ctx.out(kIds, Numbers(ids.begin(), ids.end()));
+    ctx.out(kMarkers, static_cast<std::int64_t>(markerIds.size()));
+    ctx.out(kFound, found);
   }
 };
 
