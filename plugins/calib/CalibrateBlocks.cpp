@@ -15,34 +15,6 @@ namespace {
 
 std::string sizeText(const cv::Size& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
-/// A block whose inputs are `views` groups of ports (corners0, corners1, ...): the count is a
-/// parameter, as in Test/Gather.
-class ViewsBlock : public Block {
- public:
-  const std::vector<PortSpec>& inputs() const override { return ins_; }
-
- protected:
-  virtual std::vector<PortSpec> inputsFor(int views) const = 0;
-  /// Called by the constructors with the default count, and whenever 'views' changes.
-  void rebuild(int n) { ins_ = inputsFor(n); }
-  void paramChanged(std::string_view name) override {
-    if (name == "views") {
-      rebuild(param<int>("views"));
-      refreshInstance();
-    }
-  }
-  int views() const { return param<int>("views"); }
-
- private:
-  std::vector<PortSpec> ins_;
-};
-
-/// The static description lists the ports of the default instance (3 views).
-BlockInfo withInputs(BlockInfo info, const std::vector<PortSpec>& ports) {
-  for (const auto& p : ports) static_cast<void>(std::move(info).in(p.name, p.type, p.doc, p.optional));
-  return info;
-}
-
 ParamSpec viewsParam(std::int64_t def, const std::string& what) {
   return ParamSpec::integer("views", def, 1, 500).withDoc("Number of views, 1 to 500: " + what);
 }
@@ -114,22 +86,30 @@ CameraModel modelOf(const cv::Mat& K, const cv::Mat& D, cv::Size size) {
 
 // ---- Calibration/CalibrateCamera ------------------------------------------------------------
 
-class CalibrateCamera : public ViewsBlock {
+class CalibrateCamera : public Block {
+  static constexpr InGroup kCorners{0, "corners"}, kImages{1, "image"};
+  static constexpr Out kCamera{0, "camera"}, kRms{1, "rms"}, kViewErrors{2, "view-errors"}, kPoses{3, "poses"},
+                       kViewsUsed{4, "views-used"};
+
  public:
   static BlockInfo describe() {
-    return withInputs(BlockInfo("Calibration/CalibrateCamera",
+    return BlockInfo("Calibration/CalibrateCamera",
                      "Computes a camera's intrinsics (focal lengths, principal point) and lens distortion from "
                      "many views of a flat calibration board (cv::calibrateCamera, Zhang's method). Link each "
                      "view's detected points to 'corners0' .. 'corners<views-1>'; views with empty points (board "
                      "not found) are skipped and listed in the log. Link the views' images to 'image0' .. "
                      "'image<views-1>' (only their size is used, and all must agree), or set the image size as "
                      "parameters. The RMS reprojection error in pixels says how well the model fits: below 0.5 "
-                     "is a good calibration. (The inputs listed are those of views = 3.)")
-        .out("camera", type::Camera, "The camera model: K, distortion (k1 k2 p1 p2 k3 [k4 k5 k6]) and image size")
-        .out("rms", type::Double, "RMS reprojection error over all used views, in pixels")
-        .out("view-errors", type::Numbers, "RMS reprojection error of each used view in pixels, in input order")
-        .out("poses", type::Matrix, "One row per used view: rvec (Rodrigues, radians) then tvec (mm), board-to-camera; N x 6 CV_64F")
-        .out("views-used", type::Int, "How many views had a board and went into the calibration")
+                     "is a good calibration.")
+        .repeatedIn(kCorners, type::Points2D, "Board points found in view {} (empty: no board, the view is skipped)",
+                    "views")
+        .repeatedIn(kImages, type::Image, "Optional: view {}'s image, only its size is used", "views", true)
+        .out(kCamera, type::Camera, "The camera model: K, distortion (k1 k2 p1 p2 k3 [k4 k5 k6]) and image size")
+        .out(kRms, type::Double, "RMS reprojection error over all used views, in pixels")
+        .out(kViewErrors, type::Numbers, "RMS reprojection error of each used view in pixels, in input order")
+        .out(kPoses, type::Matrix,
+             "One row per used view: rvec (Rodrigues, radians) then tvec (mm), board-to-camera; N x 6 CV_64F")
+        .out(kViewsUsed, type::Int, "How many views had a board and went into the calibration")
         .param(viewsParam(3, "inputs corners0 .. corners<views-1> and image0 .. image<views-1>"))
         .param(patternParam())
         .param(columnsParam())
@@ -149,25 +129,24 @@ class CalibrateCamera : public ViewsBlock {
                    .withDoc("The rational model with k4 k5 k6 (CALIB_RATIONAL_MODEL): 8 coefficients, for wide lenses"))
         .param(ParamSpec::integer("iterations", 30, 1, 10000).withDoc("Most Levenberg-Marquardt iterations, 1 to 10000"))
         .param(ParamSpec::real("epsilon", DBL_EPSILON, 0.0, 1.0, 1e-6)
-                   .withDoc("Stop when the parameters change by less than this (relative), 0 to 1")),
-                      ports(3));
+                   .withDoc("Stop when the parameters change by less than this (relative), 0 to 1"));
   }
-  CalibrateCamera() { rebuild(3); }
 
   void process(ProcessContext& ctx) override {
-    const int n = views();
+    const int n = ctx.count(kCorners);
     std::vector<int> imageInputs;
-    for (int i = 0; i < n; ++i) imageInputs.push_back(n + i);
+    for (int i = 0; i < ctx.count(kImages); ++i) imageInputs.push_back(ctx.index(kImages[i]));
     const cv::Size size = viewSize(*this, ctx, imageInputs);
     const auto board = boardPointsOf(*this);
     std::vector<std::vector<cv::Point3f>> objectPoints;
     std::vector<Points2D> imagePoints;
     std::vector<int> used, skipped;
     for (int i = 0; i < n; ++i) {
-      const auto& pts = viewPoints(ctx, i, board.size(), size);
+      const int corners = ctx.index(kCorners[i]);
+      const auto& pts = viewPoints(ctx, corners, board.size(), size);
       if (pts.empty()) {
         skipped.push_back(i);
-        ctx.log(LogLevel::Warning, "view " + std::to_string(i) + " (input '" + inputName(ctx, i) +
+        ctx.log(LogLevel::Warning, "view " + std::to_string(i) + " (input '" + inputName(ctx, corners) +
                                        "') has no board: skipped");
         continue;
       }
@@ -204,51 +183,51 @@ class CalibrateCamera : public ViewsBlock {
       }
     Numbers errors;
     for (int v = 0; v < static_cast<int>(perView.total()); ++v) errors.push_back(perView.at<double>(v));
-    ctx.out(0, modelOf(K, D, size));
-    ctx.out(1, rms);
-    ctx.out(2, std::move(errors));
-    ctx.out(3, poses);
-    ctx.out(4, static_cast<std::int64_t>(used.size()));
-  }
-
- protected:
-  std::vector<PortSpec> inputsFor(int n) const override { return ports(n); }
-
- private:
-  static std::vector<PortSpec> ports(int n) {
-    std::vector<PortSpec> ins;
-    for (int i = 0; i < n; ++i)
-      ins.push_back({"corners" + std::to_string(i), type::Points2D,
-                     "Board points found in view " + std::to_string(i) + " (empty: no board, the view is skipped)", false});
-    for (int i = 0; i < n; ++i)
-      ins.push_back({"image" + std::to_string(i), type::Image,
-                     "Optional: view " + std::to_string(i) + "'s image, only its size is used", true});
-    return ins;
+    ctx.out(kCamera, modelOf(K, D, size));
+    ctx.out(kRms, rms);
+    ctx.out(kViewErrors, std::move(errors));
+    ctx.out(kPoses, poses);
+    ctx.out(kViewsUsed, static_cast<std::int64_t>(used.size()));
   }
 };
 
 // ---- Calibration/StereoCalibrate -----------------------------------------------------------
 
-class StereoCalibrate : public ViewsBlock {
+class StereoCalibrate : public Block {
+  static constexpr In kImage{0, "image"}, kCameraLeftIn{1, "camera-left"}, kCameraRightIn{2, "camera-right"};
+  static constexpr InGroup kLeft{0, "left"}, kRight{1, "right"};
+  static constexpr Out kCameraLeftOut{0, "camera-left"}, kCameraRightOut{1, "camera-right"}, kPose{2, "pose"},
+                       kR{3, "R"}, kT{4, "T"}, kE{5, "E"}, kF{6, "F"}, kRms{7, "rms"}, kViewsUsed{8, "views-used"};
+
  public:
   static BlockInfo describe() {
-    return withInputs(BlockInfo("Calibration/StereoCalibrate",
+    return BlockInfo("Calibration/StereoCalibrate",
                      "Calibrates a stereo pair from views of a board seen by both cameras at once "
                      "(cv::stereoCalibrate): the rotation R and translation T from the left camera to the "
                      "right one, the essential and fundamental matrices, and both cameras' intrinsics. Link "
                      "the left views' points to 'left0' ..., the right views' to 'right0' ...; a pair in which "
                      "either board was not found is skipped and listed in the log. With 'intrinsics' = sample, "
                      "the intrinsics start from cv::initCameraMatrix2D and are refined with the flags of "
-                     "OpenCV's stereo_calib sample; with guess or fixed they come from the camera inputs. (The inputs listed are those of views = 3.)")
-        .out("camera-left", type::Camera, "The left camera; its pose is the identity (the left camera is the reference)")
-        .out("camera-right", type::Camera, "The right camera; its pose is the right camera in the left camera's frame (mm)")
-        .out("pose", type::Pose, "[R|T]: maps a point from the left camera's frame into the right camera's (mm)")
-        .out("R", type::Matrix, "Rotation from the left to the right camera frame, 3x3 CV_64F")
-        .out("T", type::Matrix, "Translation from the left to the right camera frame in mm, 3x1 CV_64F")
-        .out("E", type::Matrix, "Essential matrix, 3x3 CV_64F")
-        .out("F", type::Matrix, "Fundamental matrix (pixels), 3x3 CV_64F")
-        .out("rms", type::Double, "RMS reprojection error over both cameras and all used pairs, in pixels")
-        .out("views-used", type::Int, "How many pairs had a board in both views")
+                     "OpenCV's stereo_calib sample; with guess or fixed they come from the camera inputs.")
+        .in(kImage, type::Image, "Optional: a view's image, only its size is used (both cameras have the same size)",
+            true)
+        .in(kCameraLeftIn, type::Camera, "The left camera's intrinsics, for 'intrinsics' = guess or fixed", true)
+        .in(kCameraRightIn, type::Camera, "The right camera's intrinsics, for 'intrinsics' = guess or fixed", true)
+        .repeatedIn(kLeft, type::Points2D, "Board points in the left view of pair {} (empty: the pair is skipped)",
+                    "views")
+        .repeatedIn(kRight, type::Points2D, "Board points in the right view of pair {} (empty: the pair is skipped)",
+                    "views")
+        .out(kCameraLeftOut, type::Camera,
+             "The left camera; its pose is the identity (the left camera is the reference)")
+        .out(kCameraRightOut, type::Camera,
+             "The right camera; its pose is the right camera in the left camera's frame (mm)")
+        .out(kPose, type::Pose, "[R|T]: maps a point from the left camera's frame into the right camera's (mm)")
+        .out(kR, type::Matrix, "Rotation from the left to the right camera frame, 3x3 CV_64F")
+        .out(kT, type::Matrix, "Translation from the left to the right camera frame in mm, 3x1 CV_64F")
+        .out(kE, type::Matrix, "Essential matrix, 3x3 CV_64F")
+        .out(kF, type::Matrix, "Fundamental matrix (pixels), 3x3 CV_64F")
+        .out(kRms, type::Double, "RMS reprojection error over both cameras and all used pairs, in pixels")
+        .out(kViewsUsed, type::Int, "How many pairs had a board in both views")
         .param(viewsParam(3, "inputs left0 .. left<views-1> and right0 .. right<views-1>"))
         .param(patternParam())
         .param(columnsParam())
@@ -265,22 +244,19 @@ class StereoCalibrate : public ViewsBlock {
                                     "Keep the camera inputs as they are (CALIB_FIX_INTRINSIC): only R and T are estimated"}))
         .param(ParamSpec::integer("iterations", 100, 1, 10000).withDoc("Most Levenberg-Marquardt iterations, 1 to 10000"))
         .param(ParamSpec::real("epsilon", 1e-5, 0.0, 1.0, 1e-6)
-                   .withDoc("Stop when the parameters change by less than this (relative), 0 to 1")),
-                      ports(3));
+                   .withDoc("Stop when the parameters change by less than this (relative), 0 to 1"));
   }
-  StereoCalibrate() { rebuild(3); }
 
   void process(ProcessContext& ctx) override {
-    const int n = views();
-    const int imageIn = 2 * n, camL = 2 * n + 1, camR = 2 * n + 2;
-    const cv::Size size = viewSize(*this, ctx, {imageIn});
+    const int n = ctx.count(kLeft);
+    const cv::Size size = viewSize(*this, ctx, {kImage});
     const auto board = boardPointsOf(*this);
     std::vector<std::vector<cv::Point3f>> objectPoints;
     std::vector<Points2D> left, right;
     std::vector<int> used, skipped;
     for (int i = 0; i < n; ++i) {
-      const auto& l = viewPoints(ctx, i, board.size(), size);
-      const auto& r = viewPoints(ctx, n + i, board.size(), size);
+      const auto& l = viewPoints(ctx, ctx.index(kLeft[i]), board.size(), size);
+      const auto& r = viewPoints(ctx, ctx.index(kRight[i]), board.size(), size);
       if (l.empty() || r.empty()) {
         skipped.push_back(i);
         ctx.log(LogLevel::Warning, "pair " + std::to_string(i) + ": no board in the " +
@@ -308,12 +284,12 @@ class StereoCalibrate : public ViewsBlock {
               cv::CALIB_SAME_FOCAL_LENGTH | cv::CALIB_RATIONAL_MODEL | cv::CALIB_FIX_K3 | cv::CALIB_FIX_K4 |
               cv::CALIB_FIX_K5;
     } else {
-      for (int c : {camL, camR})
+      for (In c : {kCameraLeftIn, kCameraRightIn})
         if (!ctx.has(c))
           throw Error("'intrinsics' is " + std::string(mode == 1 ? "guess" : "fixed") + " but input '" +
                       inputName(ctx, c) + "' is not linked");
-      const auto& l = ctx.in<CameraModel>(camL);
-      const auto& r = ctx.in<CameraModel>(camR);
+      const auto& l = ctx.in<CameraModel>(kCameraLeftIn);
+      const auto& r = ctx.in<CameraModel>(kCameraRightIn);
       requireCamera(l, "camera-left");
       requireCamera(r, "camera-right");
       for (const auto* c : {&l, &r})
@@ -339,33 +315,15 @@ class StereoCalibrate : public ViewsBlock {
     const Pose leftToRight = poseFromRt(R, T);
     CameraModel cl = modelOf(K1, D1, size), cr = modelOf(K2, D2, size);
     cr.pose = leftToRight.inverse();
-    ctx.out(0, std::move(cl));
-    ctx.out(1, std::move(cr));
-    ctx.out(2, leftToRight);
-    ctx.out(3, R);
-    ctx.out(4, T);
-    ctx.out(5, E);
-    ctx.out(6, F);
-    ctx.out(7, rms);
-    ctx.out(8, static_cast<std::int64_t>(used.size()));
-  }
-
- protected:
-  std::vector<PortSpec> inputsFor(int n) const override { return ports(n); }
-
- private:
-  static std::vector<PortSpec> ports(int n) {
-    std::vector<PortSpec> ins;
-    for (int i = 0; i < n; ++i)
-      ins.push_back({"left" + std::to_string(i), type::Points2D,
-                     "Board points in the left view of pair " + std::to_string(i) + " (empty: the pair is skipped)", false});
-    for (int i = 0; i < n; ++i)
-      ins.push_back({"right" + std::to_string(i), type::Points2D,
-                     "Board points in the right view of pair " + std::to_string(i) + " (empty: the pair is skipped)", false});
-    ins.push_back({"image", type::Image, "Optional: a view's image, only its size is used (both cameras have the same size)", true});
-    ins.push_back({"camera-left", type::Camera, "The left camera's intrinsics, for 'intrinsics' = guess or fixed", true});
-    ins.push_back({"camera-right", type::Camera, "The right camera's intrinsics, for 'intrinsics' = guess or fixed", true});
-    return ins;
+    ctx.out(kCameraLeftOut, std::move(cl));
+    ctx.out(kCameraRightOut, std::move(cr));
+    ctx.out(kPose, leftToRight);
+    ctx.out(kR, R);
+    ctx.out(kT, T);
+    ctx.out(kE, E);
+    ctx.out(kF, F);
+    ctx.out(kRms, rms);
+    ctx.out(kViewsUsed, static_cast<std::int64_t>(used.size()));
   }
 };
 
@@ -470,35 +428,41 @@ class BoardPose : public Block {
 
 // ---- Calibration/HandEye -------------------------------------------------------------------
 
-class HandEye : public ViewsBlock {
+class HandEye : public Block {
+  static constexpr InGroup kGrippers{0, "gripper"}, kTargets{1, "target"};
+  static constexpr Out kCameraToGripper{0, "camera-to-gripper"}, kTargetToBase{1, "target-to-base"},
+                       kSpread{2, "spread"};
+
  public:
   static BlockInfo describe() {
-    return withInputs(BlockInfo("Calibration/HandEye",
+    return BlockInfo("Calibration/HandEye",
                      "Hand-eye calibration for a camera mounted on a robot's gripper (cv::calibrateHandEye): "
                      "from N robot stations, each with the gripper's pose in the robot base frame (from the "
                      "robot controller) and the calibration target's pose in the camera frame (from "
                      "Calibration/BoardPose), it finds the fixed transform from the camera to the gripper. "
-                     "Use at least 3 stations whose rotations differ about non-parallel axes. (The inputs listed are "
-                     "those of views = 3.)")
-        .out("camera-to-gripper", type::Pose, "Maps camera coordinates into the gripper frame (the sought X; mm)")
-        .out("target-to-base", type::Pose, "Where the target stands in the robot base frame, averaged over the stations")
-        .out("spread", type::Double, "RMS distance (mm) between the stations' estimates of the target's position in the base frame: small when the data agree")
+                     "Use at least 3 stations whose rotations differ about non-parallel axes.")
+        .repeatedIn(kGrippers, type::Pose, "Station {}: gripper-to-base pose from the robot (mm)", "views")
+        .repeatedIn(kTargets, type::Pose, "Station {}: target-to-camera pose, e.g. from Calibration/BoardPose (mm)",
+                    "views")
+        .out(kCameraToGripper, type::Pose, "Maps camera coordinates into the gripper frame (the sought X; mm)")
+        .out(kTargetToBase, type::Pose, "Where the target stands in the robot base frame, averaged over the stations")
+        .out(kSpread, type::Double,
+             "RMS distance (mm) between the stations' estimates of the target's position in the base frame: small "
+             "when the data agree")
         .param(viewsParam(3, "inputs gripper0 .. gripper<views-1> and target0 .. target<views-1>"))
         .param(ParamSpec::choice("method", {"tsai", "park", "horaud", "andreff", "daniilidis"}, "tsai")
                    .withDoc("The solver (cv::HandEyeCalibrationMethod)")
                    .withChoiceDocs({"Tsai-Lenz 1989", "Park-Martin 1994", "Horaud-Dornaika 1995",
-                                    "Andreff et al. 1999", "Daniilidis 1999 (dual quaternions)"})),
-                      ports(3));
+                                    "Andreff et al. 1999", "Daniilidis 1999 (dual quaternions)"}));
   }
-  HandEye() { rebuild(3); }
 
   void process(ProcessContext& ctx) override {
-    const int n = views();
+    const int n = ctx.count(kGrippers);
     if (n < 3) throw Error("parameter 'views' is " + std::to_string(n) + ": hand-eye calibration needs at least 3 stations");
     std::vector<cv::Mat> Rg, tg, Rt, tt;
     for (int i = 0; i < n; ++i) {
-      const Pose& g = ctx.in<Pose>(i);
-      const Pose& t = ctx.in<Pose>(n + i);
+      const Pose& g = ctx.in<Pose>(kGrippers[i]);
+      const Pose& t = ctx.in<Pose>(kTargets[i]);
       Rg.push_back(rotationOf(g));
       tg.push_back(translationOf(g));
       Rt.push_back(rotationOf(t));
@@ -517,7 +481,7 @@ class HandEye : public ViewsBlock {
     Eigen::Matrix3d rsum = Eigen::Matrix3d::Zero();
     std::vector<Eigen::Vector3d> positions;
     for (int i = 0; i < n; ++i) {
-      Pose b = ctx.in<Pose>(i) * X * ctx.in<Pose>(n + i);
+      Pose b = ctx.in<Pose>(kGrippers[i]) * X * ctx.in<Pose>(kTargets[i]);
       positions.push_back(b.translation());
       mean += b.translation();
       rsum += b.rotation();
@@ -535,24 +499,9 @@ class HandEye : public ViewsBlock {
     Pose target = Pose::Identity();
     target.linear() = rot;
     target.translation() = mean;
-    ctx.out(0, X);
-    ctx.out(1, target);
-    ctx.out(2, std::sqrt(spread / n));
-  }
-
- protected:
-  std::vector<PortSpec> inputsFor(int n) const override { return ports(n); }
-
- private:
-  static std::vector<PortSpec> ports(int n) {
-    std::vector<PortSpec> ins;
-    for (int i = 0; i < n; ++i)
-      ins.push_back({"gripper" + std::to_string(i), type::Pose,
-                     "Station " + std::to_string(i) + ": gripper-to-base pose from the robot (mm)", false});
-    for (int i = 0; i < n; ++i)
-      ins.push_back({"target" + std::to_string(i), type::Pose,
-                     "Station " + std::to_string(i) + ": target-to-camera pose, e.g. from Calibration/BoardPose (mm)", false});
-    return ins;
+    ctx.out(kCameraToGripper, X);
+    ctx.out(kTargetToBase, target);
+    ctx.out(kSpread, std::sqrt(spread / n));
   }
 };
 
