@@ -68,15 +68,13 @@ ResultViews::ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView*
 }
 
 void ResultViews::setNet(Net* net, Keep keep) {
-  std::map<ViewerWidget*, std::string> names;  // the name of each viewer's block, in the old net
-  if (keep == Keep::PortsOutOfDate)
-    for (ViewerWidget* v : viewers_)
-      if (const Block* b = net_ && v->sourceBlock() ? net_->block(v->sourceBlock()) : nullptr) names[v] = b->name();
+  // (The previous net may be gone already: only the new one is read.)
   net_ = net;
   if (keep == Keep::Ports) return;
   for (ViewerWidget* v : viewers_) {
-    const Block* b = net_ && names.count(v) ? net_->block(v->sourceBlock()) : nullptr;
-    if (b && b->name() == names[v] && b->outputIndex(v->sourcePort().toStdString()) >= 0) {
+    const Block* b = keep == Keep::PortsOutOfDate && net_ && v->sourceBlock() ? net_->block(v->sourceBlock()) : nullptr;
+    // The same block: same id, and the viewer's title is its name and the port.
+    if (b && titleOf(b->id(), v->sourcePort()) == v->what() && b->outputIndex(v->sourcePort().toStdString()) >= 0) {
       v->setOutOfDate(tr("The net was loaded again: run it (F5) to see this value."));
       continue;
     }

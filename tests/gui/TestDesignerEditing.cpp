@@ -377,9 +377,12 @@ class DesignerEditingGui : public DesignerFixture {
     QStringList want;
     for (const BlockInfo* b : BlockRegistry::global().all()) {
       bool takes = false;
-      for (const PortSpec& p : b->inputs) {
-        const TypeInfo ti = TypeRegistry::instance().info(p.type);
-        takes = takes || p.type == type::Image || p.type == type::Any ||
+      std::vector<std::string> types;  // of the fixed inputs and of the repeated ones
+      for (const PortSpec& p : b->inputs) types.push_back(p.type);
+      for (const PortGroup& g : b->inputGroups) types.push_back(g.type);
+      for (const std::string& t : types) {
+        const TypeInfo ti = TypeRegistry::instance().info(t);
+        takes = takes || t == type::Image || t == type::Any ||
                 std::find(ti.accepts.begin(), ti.accepts.end(), type::Image) != ti.accepts.end();
       }
       if (takes) want << QString::fromStdString(b->type);
