@@ -228,7 +228,7 @@ PortItem* BlockItem::port(bool input, const std::string& name) const {
 }
 
 QVariant BlockItem::itemChange(GraphicsItemChange change, const QVariant& value) {
-  if (change == ItemPositionHasChanged && scene()) static_cast<NetScene*>(scene())->drawLinks();
+  if (change == ItemPositionHasChanged && scene()) static_cast<NetScene*>(scene())->drawLinksOf(id_);
   return QGraphicsItem::itemChange(change, value);
 }
 
@@ -258,38 +258,202 @@ void BlockItem::contextMenuEvent(QGraphicsSceneContextMenuEvent* e) {
 
 // ---- NetScene ------------------------------------------------------------------------------
 
+namespace {
+// A link on the canvas: a click near it selects it (a band of a few pixels around the curve),
+// a selected link is drawn wider and lighter.
+class LinkItem : public QGraphicsPathItem {
+ public:
+  LinkItem(const QPainterPath& path, const QPen& pen, Link link) : QGraphicsPathItem(path), link_(std::move(link)) {
+    setPen(pen);
+    setFlag(ItemIsSelectable);
+  }
+  const Link& link() const { return link_; }
+  QPainterPath shape() const override {
+    QPainterPathStroker band;
+    band.setWidth(10);
+    return band.createStroke(path());
+  }
+  QRectF boundingRect() const override { return shape().boundingRect(); }
+  void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
+    QPen pen = this->pen();
+    if (isSelected()) {
+      pen.setWidthF(pen.widthF() + 2.5);
+      pen.setColor(pen.color().lighter(150));
+    }
+    p->setPen(pen);
+    p->setBrush(Qt::NoBrush);
+    p->drawPath(path());
+  }
+
+ private:
+  Link link_;
+};
+}  // namespace
+
+
 NetScene::NetScene(QObject* parent) : QGraphicsScene(parent) {
   setBackgroundBrush(QColor("#1e1e1e"));
   // A fixed, large canvas: adding or removing a block never scrolls the view.
   setSceneRect(-20000, -20000, 40000, 40000);
 }
 
+NetScene::~NetScene() {
+  if (net_ && observer_) const_cast<Net*>(net_)->unobserve(observer_);
+}
+
 void NetScene::setNet(const Net* net) {
+  if (net != net_) {
+    if (net_ && observer_) const_cast<Net*>(net_)->unobserve(observer_);
+    observer_ = 0;
+    thumbs_.clear();  // another net: its pictures are not this one's
+    // The net tells what changes; sync() updates the items concerned. (The scene only reads
+    // the net; observing is not an edit.)
+    if (net)
+      observer_ = const_cast<Net*>(net)->observe([this](const NetChange& c) {
+        if (c.kind == NetChange::Kind::Destroyed) {  // (the window replaced the net shown)
+          net_ = nullptr;
+          observer_ = 0;
+          changes_.clear();
+        } else if (changes_.size() < 10000) {
+          changes_.push_back(c);
+        } else {  // a long time without sync(): read it all again then
+          changes_.assign(1, NetChange{NetChange::Kind::Replaced, 0, {}, {}});
+        }
+      });
+  }
+  net_ = net;
+  rebuild();
+}
+
+void NetScene::rebuild() {
   dragFrom_ = nullptr;
   dragLine_ = nullptr;
+  changes_.clear();
   links_.clear();
   blocks_.clear();
   clear();
-  if (net != net_) thumbs_.clear();  // another net: its pictures are not this one's
-  net_ = net;
   if (!net_) return;
-  for (int id : net_->blockIds()) {
-    auto* item = new BlockItem(*net_->block(id), net_->feedback(id) != nullptr);
-    auto [x, y] = net_->position(id);
-    item->setPos(x, y);
-    addItem(item);
-    blocks_[id] = item;
-    if (auto t = thumbs_.find(id); t != thumbs_.end()) item->setThumbnail(t->second);
-    for (PortItem* port : item->ports())
-      if (port->isInput()) port->setMissing(!port->isOptional() && !net_->linkInto(id, port->name()));
+  for (int id : net_->blockIds()) addBlockItem(id);
+  for (const Link& l : net_->links()) addLinkItem(l);
+}
+
+BlockItem* NetScene::addBlockItem(int id) {
+  const Block* block = net_->block(id);
+  if (!block) return nullptr;
+  auto* item = new BlockItem(*block, net_->feedback(id) != nullptr);
+  ++built_;
+  touched_.insert(id);
+  auto [x, y] = net_->position(id);
+  item->setPos(x, y);
+  addItem(item);
+  blocks_[id] = item;
+  if (auto t = thumbs_.find(id); t != thumbs_.end()) item->setThumbnail(t->second);
+  for (PortItem* port : item->ports())
+    if (port->isInput()) port->setMissing(!port->isOptional() && !net_->linkInto(id, port->name()));
+  return item;
+}
+
+void NetScene::removeBlockItem(int id) {
+  auto it = blocks_.find(id);
+  if (it == blocks_.end()) return;
+  for (auto l = links_.begin(); l != links_.end();) {  // what is drawn to and from it
+    if (l->first.first == id || static_cast<LinkItem*>(l->second)->link().fromBlock == id) {
+      delete l->second;
+      l = links_.erase(l);
+    } else {
+      ++l;
+    }
   }
-  drawLinks();
+  if (dragFrom_ && dragFrom_->block() == it->second) dragFrom_ = nullptr;
+  delete it->second;
+  blocks_.erase(it);
+  touched_.insert(id);
+}
+
+void NetScene::markMissing(int id) {
+  if (BlockItem* b = blockItem(id))
+    for (PortItem* port : b->ports())
+      if (port->isInput()) port->setMissing(!port->isOptional() && !net_->linkInto(id, port->name()));
 }
 
 void NetScene::sync() {
+  if (!net_) {
+    rebuild();  // (the net is gone: nothing to show)
+    return;
+  }
+  std::vector<NetChange> changes = std::move(changes_);
+  changes_.clear();
+  touched_.clear();
   std::vector<int> keep = selectedBlocks();
-  setNet(net_);
-  selectBlocks(keep);
+  std::vector<Link> keepLinks = selectedLinks();
+  bool all = false;
+  std::set<int> rebuilt;  // blocks whose item is made again (their ports or rule changed)
+  for (const NetChange& c : changes) all = all || c.kind == NetChange::Kind::Replaced;
+  if (all) {
+    rebuild();
+  } else {
+    for (const NetChange& c : changes) {
+      using K = NetChange::Kind;
+      switch (c.kind) {
+        case K::BlockAdded:
+          if (!blockItem(c.block)) addBlockItem(c.block);
+          break;
+        case K::BlockRemoved:
+          removeBlockItem(c.block);
+          break;
+        case K::BlockRenamed:
+        case K::PortsChanged:
+        case K::FeedbackChanged:
+          rebuilt.insert(c.block);
+          break;
+        case K::BlockMoved:
+          if (BlockItem* b = blockItem(c.block)) {
+            auto [x, y] = net_->position(c.block);
+            if (b->pos() != QPointF(x, y)) b->setPos(x, y);  // (a drag put it there already)
+            touched_.insert(c.block);
+          }
+          break;
+        case K::ParamChanged:
+          if (BlockItem* b = blockItem(c.block)) {
+            b->update();
+            touched_.insert(c.block);
+          }
+          break;
+        case K::LinkAdded:
+          addLinkItem(c.link);
+          markMissing(c.link.toBlock);
+          break;
+        case K::LinkRemoved:
+          if (auto it = links_.find({c.link.toBlock, c.link.toPort}); it != links_.end()) {
+            delete it->second;
+            links_.erase(it);
+          }
+          markMissing(c.link.toBlock);
+          break;
+        case K::ExposedChanged:
+        case K::Replaced:
+        case K::Destroyed:
+          break;
+      }
+    }
+    for (int id : rebuilt) {
+      if (!net_->block(id)) continue;
+      removeBlockItem(id);
+      addBlockItem(id);
+      for (const Link& l : net_->links())
+        if (l.fromBlock == id || l.toBlock == id) addLinkItem(l);
+    }
+  }
+  // The selection as it was (only items made again lost it; reselecting unchanged items would
+  // rebuild the property editor the user may be typing in).
+  std::vector<int> now = selectedBlocks();
+  std::sort(now.begin(), now.end());
+  std::sort(keep.begin(), keep.end());
+  std::erase_if(keep, [&](int id) { return !blockItem(id); });
+  if (now != keep) selectBlocks(keep);
+  for (const Link& l : keepLinks)
+    if (auto it = links_.find({l.toBlock, l.toPort}); it != links_.end() && !it->second->isSelected())
+      it->second->setSelected(true);
 }
 
 void NetScene::selectBlocks(const std::vector<int>& ids) {
@@ -334,37 +498,6 @@ void NetScene::setThumbnail(int id, const QImage& image) {
   if (BlockItem* b = blockItem(id)) b->setThumbnail(image);
 }
 
-namespace {
-// A link on the canvas: a click near it selects it (a band of a few pixels around the curve),
-// a selected link is drawn wider and lighter.
-class LinkItem : public QGraphicsPathItem {
- public:
-  LinkItem(const QPainterPath& path, const QPen& pen, Link link) : QGraphicsPathItem(path), link_(std::move(link)) {
-    setPen(pen);
-    setFlag(ItemIsSelectable);
-  }
-  const Link& link() const { return link_; }
-  QPainterPath shape() const override {
-    QPainterPathStroker band;
-    band.setWidth(10);
-    return band.createStroke(path());
-  }
-  QRectF boundingRect() const override { return shape().boundingRect(); }
-  void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
-    QPen pen = this->pen();
-    if (isSelected()) {
-      pen.setWidthF(pen.widthF() + 2.5);
-      pen.setColor(pen.color().lighter(150));
-    }
-    p->setPen(pen);
-    p->setBrush(Qt::NoBrush);
-    p->drawPath(path());
-  }
-
- private:
-  Link link_;
-};
-}  // namespace
 
 std::vector<Link> NetScene::selectedLinks() const {
   std::vector<Link> out;
@@ -374,35 +507,49 @@ std::vector<Link> NetScene::selectedLinks() const {
 }
 
 QGraphicsPathItem* NetScene::linkItem(int toBlock, const std::string& toPort) const {
-  for (QGraphicsPathItem* it : links_)
-    if (auto* l = dynamic_cast<LinkItem*>(it); l && l->link().toBlock == toBlock && l->link().toPort == toPort) return l;
-  return nullptr;
+  auto it = links_.find({toBlock, toPort});
+  return it == links_.end() ? nullptr : it->second;
 }
 
-void NetScene::drawLinks() {
-  for (auto* l : links_) {
-    removeItem(l);
-    delete l;
+namespace {
+// The curve of a link from output anchor `a` to input anchor `b`.
+QPainterPath linkPath(QPointF a, QPointF b) {
+  const double dx = std::max(40.0, std::abs(b.x() - a.x()) / 2);
+  QPainterPath path(a);
+  path.cubicTo(a + QPointF(dx, 0), b - QPointF(dx, 0), b);
+  return path;
+}
+}  // namespace
+
+void NetScene::addLinkItem(const Link& l) {
+  if (auto old = links_.find({l.toBlock, l.toPort}); old != links_.end()) {
+    delete old->second;
+    links_.erase(old);
   }
-  links_.clear();
-  if (!net_) return;
-  for (const Link& l : net_->links()) {
+  BlockItem* from = blockItem(l.fromBlock);
+  BlockItem* to = blockItem(l.toBlock);
+  if (!from || !to) return;
+  PortItem* out = from->port(false, l.fromPort);
+  PortItem* in = to->port(true, l.toPort);
+  if (!out || !in) return;
+  auto* item = new LinkItem(linkPath(out->anchor(), in->anchor()),
+                            QPen(typeColour(out->typeId()), l.feedback ? 2.5 : 2, l.feedback ? Qt::DashLine : Qt::SolidLine), l);
+  addItem(item);
+  item->setZValue(-1);
+  item->setToolTip(QString::fromStdString(l.fromPort + " -> " + l.toPort) + "\n" +
+                   QObject::tr("Click to select the link, Delete to remove it"));
+  links_[{l.toBlock, l.toPort}] = item;
+}
+
+void NetScene::drawLinksOf(int id) {
+  for (auto& [key, item] : links_) {
+    const Link& l = static_cast<LinkItem*>(item)->link();
+    if (l.fromBlock != id && l.toBlock != id) continue;
     BlockItem* from = blockItem(l.fromBlock);
     BlockItem* to = blockItem(l.toBlock);
-    if (!from || !to) continue;
-    PortItem* out = from->port(false, l.fromPort);
-    PortItem* in = to->port(true, l.toPort);
-    if (!out || !in) continue;
-    QPointF a = out->anchor(), b = in->anchor();
-    double dx = std::max(40.0, std::abs(b.x() - a.x()) / 2);
-    QPainterPath path(a);
-    path.cubicTo(a + QPointF(dx, 0), b - QPointF(dx, 0), b);
-    auto* item = new LinkItem(path, QPen(typeColour(out->typeId()), l.feedback ? 2.5 : 2, l.feedback ? Qt::DashLine : Qt::SolidLine), l);
-    addItem(item);
-    item->setZValue(-1);
-    item->setToolTip(QString::fromStdString(l.fromPort + " -> " + l.toPort) + "\n" +
-                     QObject::tr("Click to select the link, Delete to remove it"));
-    links_.push_back(item);
+    PortItem* out = from ? from->port(false, l.fromPort) : nullptr;
+    PortItem* in = to ? to->port(true, l.toPort) : nullptr;
+    if (out && in) item->setPath(linkPath(out->anchor(), in->anchor()));
   }
 }
 

@@ -4,6 +4,8 @@
 
 #include <QGraphicsItem>
 #include <QGraphicsScene>
+#include <map>
+#include <set>
 #include <QImage>
 #include <map>
 
@@ -105,10 +107,18 @@ class NetScene : public QGraphicsScene {
   Q_OBJECT
  public:
   explicit NetScene(QObject* parent = nullptr);
-  /// Shows `net` (rebuilding every item); nullptr clears.
+  ~NetScene() override;
+  /// Shows `net` (rebuilding every item); nullptr clears. The scene observes the net
+  /// (Net::observe) from then on.
   void setNet(const Net* net);
-  /// Re-reads the net after an edit, keeping the selection of blocks that are still there.
+  /// After an edit: updates the items the net's changes concern (a parameter: its block's item
+  /// only; a link: its curve and the rings of its input; a block: its item and its links), keeping
+  /// the selection. A net replaced as a whole (an undo) is drawn again.
   void sync();
+  /// Block items made since the scene was created, and the blocks whose items the last sync()
+  /// made, changed or removed (for tests and benchmarks).
+  std::size_t itemsBuilt() const { return built_; }
+  const std::set<int>& touchedBySync() const { return touched_; }
   /// Selects exactly the blocks `ids`.
   void selectBlocks(const std::vector<int>& ids);
   BlockItem* blockItem(int id) const;
@@ -151,11 +161,20 @@ class NetScene : public QGraphicsScene {
 
  private:
   friend class BlockItem;
-  void drawLinks();
+  void rebuild();
+  BlockItem* addBlockItem(int id);
+  void removeBlockItem(int id);
+  void addLinkItem(const Link& l);
+  void drawLinksOf(int id);  // the curves of the links to and from block `id`
+  void markMissing(int id);  // the rings of its inputs without a link
   void endLink(QPointF at);
   const Net* net_ = nullptr;
+  int observer_ = 0;
+  std::vector<NetChange> changes_;  // reported by the net since the last sync()
+  std::size_t built_ = 0;
+  std::set<int> touched_;
   std::map<int, BlockItem*> blocks_;
-  std::vector<QGraphicsPathItem*> links_;
+  std::map<std::pair<int, std::string>, QGraphicsPathItem*> links_;  // by (toBlock, toPort)
   bool thumbnails_ = false;
   std::map<int, QImage> thumbs_;  // by block id, while thumbnails are on
   PortItem* dragFrom_ = nullptr;

@@ -91,8 +91,14 @@ void Block::setParam(std::string_view name, const ParamValue& v) {
     value = static_cast<double>(std::get<std::int64_t>(value));
   std::string why = spec.check(value);
   if (!why.empty()) throw ParamError(name_ + "." + spec.name + ": " + why);
+  const std::string changedName = spec.name;  // (paramChanged() may change params(): a sub-net's)
   setParamUnchecked(i, std::move(value));
-  paramChanged(spec.name);
+  paramChanged(changedName);
+  notifyParam(changedName);
+}
+
+void Block::notifyParam(std::string_view name) {
+  if (net_) net_->notify({NetChange::Kind::ParamChanged, id_, std::string(name), {}});
 }
 
 void Block::setParamUnchecked(int index, ParamValue v) {
@@ -207,6 +213,7 @@ void Block::refreshInstance() {
   ++shapeVersion_;
   g_shapeEpoch.fetch_add(1, std::memory_order_acq_rel);
   markDirty();
+  if (net_) net_->notify({NetChange::Kind::PortsChanged, id_, {}, {}});
 }
 
 void Block::rebuildSlots() {

@@ -12,7 +12,9 @@ struct BlockAccess {
   static void clean(Block& b) { b.dirty_.store(false, std::memory_order_release); }
   static void setParam(Block& b, int index, ParamValue v) {
     b.setParamUnchecked(index, std::move(v));
-    b.paramChanged(b.params()[static_cast<std::size_t>(index)].name);
+    const std::string name = b.params()[static_cast<std::size_t>(index)].name;
+    b.paramChanged(name);
+    b.notifyParam(name);
   }
   static const ParamValue& value(const Block& b, int index) { return b.values_[static_cast<std::size_t>(index)]; }
   static const std::string& baseDir(const Block& b) { return b.baseDir_; }

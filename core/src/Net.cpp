@@ -38,7 +38,7 @@ bool isValidBlockName(std::string_view name) {
 }
 
 Net::Net(const BlockRegistry& registry) : registry_(&registry) {}
-Net::~Net() = default;
+Net::~Net() { notify({NetChange::Kind::Destroyed, 0, {}, {}}); }
 
 std::string Net::uniqueName(std::string_view base) const {
   std::string b;
@@ -74,9 +74,11 @@ int Net::addBlock(std::unique_ptr<Block> block, std::string name, int id) {
   if (blockByName(name)) throw Error("block name '" + name + "' is used twice");
   block->id_ = id;
   block->name_ = std::move(name);
+  block->net_ = this;
   names_[block->name_] = id;
   nodes_[id].block = std::move(block);
   ++version_;
+  notify({NetChange::Kind::BlockAdded, id, {}, {}});
   return id;
 }
 
@@ -85,9 +87,13 @@ void Net::removeBlock(int id) {
   if (it == nodes_.end()) return;
   names_.erase(it->second.block->name());
   nodes_.erase(it);
-  for (const Link& l : links_)  // blocks fed by the removed one: their inputs changed
-    if (l.fromBlock == id && l.toBlock != id)
+  std::vector<Link> gone;
+  for (const Link& l : links_) {
+    if (l.fromBlock != id && l.toBlock != id) continue;
+    gone.push_back(l);
+    if (l.toBlock != id)  // a block fed by the removed one: its input changed
       if (Block* b = block(l.toBlock)) b->markDirty();
+  }
   links_.erase(std::remove_if(links_.begin(), links_.end(),
                               [&](const Link& l) { return l.fromBlock == id || l.toBlock == id; }),
                links_.end());
@@ -100,9 +106,13 @@ void Net::removeBlock(int id) {
     if (r.params.empty()) emptied.push_back(r.block);
   }
   for (int b : emptied) removeFeedback(b);
+  const auto exposedBefore = exposed_.size();
   exposed_.erase(std::remove_if(exposed_.begin(), exposed_.end(), [&](auto& e) { return e.block == id; }),
                  exposed_.end());
   ++version_;
+  for (const Link& l : gone) notify({NetChange::Kind::LinkRemoved, l.toBlock, {}, l});
+  if (exposed_.size() != exposedBefore) notify({NetChange::Kind::ExposedChanged, id, {}, {}});
+  notify({NetChange::Kind::BlockRemoved, id, {}, {}});
 }
 
 void Net::renameBlock(int id, std::string name) {
@@ -114,6 +124,7 @@ void Net::renameBlock(int id, std::string name) {
   names_.erase(b->name_);
   names_[name] = id;
   b->name_ = std::move(name);
+  notify({NetChange::Kind::BlockRenamed, id, {}, {}});
 }
 
 Block* Net::block(int id) const {
@@ -207,6 +218,7 @@ std::string Net::connect(const Link& link) {
   into_[{link.toBlock, link.toPort}] = links_.size() - 1;
   block(link.toBlock)->markDirty();  // its input changed: its outputs are not those of the net now
   ++version_;
+  notify({NetChange::Kind::LinkAdded, link.toBlock, {}, link});
   return {};
 }
 
@@ -217,6 +229,7 @@ std::string Net::replaceLink(const Link& link) {
   into_[{link.toBlock, link.toPort}] = links_.size() - 1;
   block(link.toBlock)->markDirty();
   ++version_;
+  notify({NetChange::Kind::LinkAdded, link.toBlock, {}, link});
   return {};
 }
 
@@ -224,10 +237,12 @@ bool Net::disconnect(int toBlock, std::string_view toPort) {
   auto it = std::find_if(links_.begin(), links_.end(),
                          [&](const Link& l) { return l.toBlock == toBlock && l.toPort == toPort; });
   if (it == links_.end()) return false;
+  const Link gone = *it;
   links_.erase(it);
   reindexLinks();
   if (Block* b = block(toBlock)) b->markDirty();
   ++version_;
+  notify({NetChange::Kind::LinkRemoved, toBlock, {}, gone});
   return true;
 }
 
@@ -258,6 +273,7 @@ std::string Net::setFeedback(const FeedbackRule& rule) {
   rules_.push_back(rule);
   std::sort(rules_.begin(), rules_.end(), [](auto& a, auto& c) { return a.block < c.block; });
   ++version_;
+  notify({NetChange::Kind::FeedbackChanged, rule.block, {}, {}});
   return {};
 }
 
@@ -265,11 +281,16 @@ void Net::removeFeedback(int id) {
   auto n = rules_.size();
   rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == id; }), rules_.end());
   if (n != rules_.size()) {
+    std::vector<Link> gone;
+    for (const Link& l : links_)
+      if (l.toBlock == id && l.feedback) gone.push_back(l);
     links_.erase(std::remove_if(links_.begin(), links_.end(),
                                 [&](const Link& l) { return l.toBlock == id && l.feedback; }),
                  links_.end());
     reindexLinks();
     ++version_;
+    for (const Link& l : gone) notify({NetChange::Kind::LinkRemoved, id, {}, l});
+    notify({NetChange::Kind::FeedbackChanged, id, {}, {}});
   }
 }
 
@@ -288,6 +309,7 @@ std::string Net::exposeParam(const ExposedParam& e) {
     if (x.as == e.as) return "exposed name '" + e.as + "' is used twice";
   exposed_.push_back(e);
   ++version_;
+  notify({NetChange::Kind::ExposedChanged, e.block, e.param, {}});
   return {};
 }
 
@@ -335,6 +357,7 @@ void Net::assign(Net&& other) {
     if (!old.isDirty() && into(links_) == into(other.links_)) b.dirty_.store(false, std::memory_order_release);
   }
   nodes_ = std::move(other.nodes_);
+  for (auto& [id, node] : nodes_) node.block->net_ = this;
   names_ = std::move(other.names_);
   nextSuffix_ = std::move(other.nextSuffix_);
   links_ = std::move(other.links_);
@@ -353,6 +376,7 @@ void Net::assign(Net&& other) {
   other.rules_.clear();
   other.exposed_.clear();
   ++other.version_;
+  notify({NetChange::Kind::Replaced, 0, {}, {}});
 }
 
 bool Net::unexposeParam(int block, std::string_view param) {
@@ -360,6 +384,7 @@ bool Net::unexposeParam(int block, std::string_view param) {
   if (it == exposed_.end()) return false;
   exposed_.erase(it);
   ++version_;
+  notify({NetChange::Kind::ExposedChanged, block, std::string(param), {}});
   return true;
 }
 
@@ -375,10 +400,23 @@ void Net::setParamText(std::string_view blockDotParam, std::string_view text) {
 
 void Net::setPosition(int id, double x, double y) {
   auto it = nodes_.find(id);
-  if (it != nodes_.end()) {
-    it->second.x = x;
-    it->second.y = y;
-  }
+  if (it == nodes_.end() || (it->second.x == x && it->second.y == y)) return;
+  it->second.x = x;
+  it->second.y = y;
+  notify({NetChange::Kind::BlockMoved, id, {}, {}});
+}
+
+int Net::observe(std::function<void(const NetChange&)> f) {
+  observers_.emplace_back(nextObserver_, std::move(f));
+  return nextObserver_++;
+}
+
+void Net::unobserve(int handle) {
+  std::erase_if(observers_, [&](const auto& o) { return o.first == handle; });
+}
+
+void Net::notify(const NetChange& c) const {
+  for (const auto& o : observers_) o.second(c);
 }
 
 std::pair<double, double> Net::position(int id) const {

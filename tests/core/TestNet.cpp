@@ -125,3 +125,65 @@ TEST(Net, DownstreamIsTopologicalAndStartsAtTheBlock) {
   EXPECT_EQ(down[0], b);
   EXPECT_EQ(down[2], d);
 }
+
+// Observers hear of every change, once the net is consistent, and a removed block's links are
+// reported before the block. A link's target becomes dirty: its outputs are not the net's now.
+TEST(Net, ObserversHearEachChange) {
+  Net net;
+  std::vector<NetChange> seen;
+  const int h = net.observe([&](const NetChange& c) {
+    if (c.kind == NetChange::Kind::LinkRemoved) {
+      EXPECT_EQ(net.linkInto(c.link.toBlock, c.link.toPort), nullptr);
+    }
+    seen.push_back(c);
+  });
+  using K = NetChange::Kind;
+  auto kinds = [&] {
+    std::vector<K> k;
+    for (const NetChange& c : seen) k.push_back(c.kind);
+    seen.clear();
+    return k;
+  };
+  const int c = net.addBlock("Test/Constant", "c");
+  const int add = net.addBlock("Test/Add", "add");
+  EXPECT_EQ(kinds(), (std::vector<K>{K::BlockAdded, K::BlockAdded}));
+  link(net, c, "value", add, "a");
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].kind, K::LinkAdded);
+  EXPECT_EQ(seen[0].link, (Link{c, "value", add, "a"}));
+  seen.clear();
+  net.block(add)->setParam("bias", 2.0);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].kind, K::ParamChanged);
+  EXPECT_EQ(seen[0].block, add);
+  EXPECT_EQ(seen[0].param, "bias");
+  seen.clear();
+  net.setPosition(add, 10, 20);
+  net.setPosition(add, 10, 20);  // not a change
+  net.renameBlock(add, "sum");
+  EXPECT_EQ(kinds(), (std::vector<K>{K::BlockMoved, K::BlockRenamed}));
+  Executor(net).run();
+  EXPECT_FALSE(net.block(add)->isDirty());
+  EXPECT_TRUE(net.disconnect(add, "a"));
+  EXPECT_TRUE(net.block(add)->isDirty());
+  EXPECT_EQ(kinds(), (std::vector<K>{K::LinkRemoved}));
+  link(net, c, "value", add, "a");
+  seen.clear();
+  net.removeBlock(c);
+  EXPECT_EQ(kinds(), (std::vector<K>{K::LinkRemoved, K::BlockRemoved}));
+  // A group's count: its ports change, then the parameter.
+  const int g = net.addBlock("Test/Gather", "g");
+  seen.clear();
+  net.block(g)->setParam("count", std::int64_t{5});
+  EXPECT_EQ(kinds(), (std::vector<K>{K::PortsChanged, K::ParamChanged}));
+  net.unobserve(h);
+  net.addBlock("Test/Pass");
+  EXPECT_TRUE(seen.empty());
+  // A net destroyed says so.
+  bool destroyed = false;
+  {
+    Net other;
+    other.observe([&](const NetChange& ch) { destroyed = ch.kind == K::Destroyed; });
+  }
+  EXPECT_TRUE(destroyed);
+}

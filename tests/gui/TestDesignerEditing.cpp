@@ -9,6 +9,7 @@
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QFile>
+#include <QGraphicsPathItem>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
@@ -501,6 +502,80 @@ class DesignerEditingGui : public DesignerFixture {
     while (w_->undoStack()->index() > undoBefore) key(Qt::Key_Z, Qt::ControlModifier);
     QVERIFY(!w_->net()->feedback(thr));
     QVERIFY(!w_->net()->linkInto(thr, FeedbackInput));
+  }
+
+  // The canvas follows the net's change notifications: in a net of 500 blocks, a parameter
+  // edit touches the item of its block only, a move only the block moved, a removed link no
+  // block item at all; no item is made again.
+  void oneEditInALargeNetTouchesOneItem() {
+    QByteArray text = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<inet version=\"1\">\n";
+    for (int c = 0; c < 25; ++c)
+      for (int i = 0; i < 20; ++i) {
+        const QByteArray id = QByteArray::number(c * 20 + i + 1);
+        text += "  <block id=\"" + id + "\" type=\"" + (i == 0 ? "Test/Constant" : "Test/Add") + "\" name=\"b" + id +
+                "\" x=\"" + QByteArray::number(i * 240) + "\" y=\"" + QByteArray::number(c * 120) + "\"/>\n";
+        if (i > 0)
+          text += "  <link from=\"" + QByteArray::number(c * 20 + i) + "\" out=\"" + (i == 1 ? "value" : "sum") +
+                  "\" to=\"" + id + "\" in=\"a\"/>\n";
+      }
+    text += "</inet>\n";
+    QTemporaryDir dir;
+    QVERIFY(w_->openFile(writeFile(dir, "big.inet", text), true));
+    QCOMPARE(w_->net()->blockCount(), std::size_t(500));
+    NetScene* scene = w_->scene();
+    const std::size_t built = scene->itemsBuilt();
+    const int id = 250;
+    QCOMPARE(w_->setParam(id, "bias", "3"), QString());
+    QCOMPARE(w_->net()->block(id)->param<double>("bias"), 3.0);
+    QCOMPARE(scene->touchedBySync(), std::set<int>{id});
+    QCOMPARE(scene->itemsBuilt(), built);
+    // A move (as a drag reports it).
+    const QPointF to = scene->blockItem(id)->pos() + QPointF(30, 500);
+    emit scene->requestMove({{id, to}});
+    settle();
+    QCOMPARE(w_->net()->position(id), std::make_pair(to.x(), to.y()));
+    QCOMPARE(scene->blockItem(id)->pos(), to);
+    QCOMPARE(scene->touchedBySync(), std::set<int>{id});
+    QCOMPARE(scene->itemsBuilt(), built);
+    // The link into it, selected and removed: its curve goes, its input is ringed.
+    QGraphicsPathItem* link = scene->linkItem(id, "a");
+    QVERIFY(link);
+    link->setSelected(true);
+    key(Qt::Key_Delete);
+    QVERIFY(!w_->net()->linkInto(id, "a"));
+    QVERIFY(!scene->linkItem(id, "a"));
+    QVERIFY(scene->blockItem(id)->port(true, "a")->isMissing());
+    QVERIFY(scene->touchedBySync().empty());
+    QCOMPARE(scene->itemsBuilt(), built);
+    // Undo replaces the net as a whole: the canvas is drawn again, as it was.
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(scene->linkItem(id, "a"));
+    QVERIFY(!scene->blockItem(id)->port(true, "a")->isMissing());
+  }
+
+  // Run, move a block, undo the move: every block keeps its result (the undo changed no block).
+  void undoOfAMoveKeepsEveryResult() {
+    QTemporaryDir dir;
+    QVERIFY(w_->openFile(writeFile(dir, "chain.inet", chainNet()), true));
+    QVERIFY(run());
+    const Net& n = *w_->net();
+    const int gray = n.blockByName("gray")->id();
+    std::map<int, const void*> results;
+    for (int id : n.blockIds()) {
+      QVERIFY(!n.block(id)->outputValues().empty() && !n.block(id)->outputValues()[0].empty());
+      results[id] = n.block(id)->outputValues()[0].identity();
+    }
+    const auto before = n.position(gray);
+    drag(headerAt(gray), headerAt(gray) + QPoint(60, 140));
+    QVERIFY(n.position(gray) != before);
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(w_->net()->position(gray), before);
+    for (int id : w_->net()->blockIds()) {
+      const Block& b = *w_->net()->block(id);
+      QVERIFY2(!b.isDirty(), b.name().c_str());
+      QCOMPARE(b.outputValues()[0].identity(), results[id]);  // the very same result
+    }
+    QVERIFY(!w_->viewer()->isOutOfDate());
   }
 };
 

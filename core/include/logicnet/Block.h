@@ -18,6 +18,7 @@ namespace inet {
 
 class Block;
 class BlockRegistry;
+class Net;
 struct RunState;
 
 /// What process() sees: its inputs, its output slots, the run it belongs to.
@@ -200,6 +201,7 @@ class Block {
   friend void initBlock(Block&, const BlockInfo&, const BlockRegistry*);
   friend const BlockRegistry* registryOf(const Block&);
   void setParamUnchecked(int index, ParamValue v);
+  void notifyParam(std::string_view name);  // tells the net's observers (NetChange::ParamChanged)
   void rebuildSlots();  // parameter values and output slots for the current params()/outputs()
   bool rebuildGroups();  // the repeated inputs for the current counts; true when they changed
 
@@ -216,6 +218,7 @@ class Block {
   std::vector<int> groupCounts_;
   std::string portsProblem_;
   const BlockRegistry* registry_ = nullptr;
+  Net* net_ = nullptr;  // the net the block is in (set by Net), for its observers
   unsigned shapeVersion_ = 0;
   std::atomic<bool> dirty_{true};
 };

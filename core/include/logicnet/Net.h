@@ -2,6 +2,7 @@
 // The net (the paper's CImageNet): blocks, links, feedback rules, layout.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -90,6 +91,28 @@ class Net;
 /// The net a Net/SubNet block runs (its blocks hold the outputs of the last run of the net
 /// around it); nullptr for any other block, or when its file could not be loaded.
 const Net* subNetInner(const Block& block);
+
+/// One change of a net, as Net::observe() reports it.
+struct NetChange {
+  enum class Kind {
+    BlockAdded,       ///< `block` was added
+    BlockRemoved,     ///< `block` was removed (its links were reported removed before)
+    BlockRenamed,     ///< `block` has a new name
+    BlockMoved,       ///< `block` has a new position
+    ParamChanged,     ///< parameter `param` of `block` has a new value
+    PortsChanged,     ///< the ports or parameters of `block` changed (a count, a sub-net's file)
+    LinkAdded,        ///< `link` was added
+    LinkRemoved,      ///< `link` was removed
+    FeedbackChanged,  ///< the feedback rule of `block` was set or removed
+    ExposedChanged,   ///< the parameters the net exposes changed
+    Replaced,         ///< everything may have changed (Net::assign): read the net again
+    Destroyed,        ///< the net is being destroyed: forget it (no unobserve() needed)
+  };
+  Kind kind;
+  int block = 0;
+  std::string param;
+  Link link;
+};
 
 /// A net of blocks. Owns its blocks. Not thread-safe: edit it only while it does not run.
 ///
@@ -195,7 +218,18 @@ class Net {
   /// order (the paper's extended post blocks).
   std::vector<int> downstream(int id) const;
 
+  /// Calls `f` after each change of the net (a block added, a parameter set, a link removed,
+  /// ...), on the thread that made the change, once the net is consistent again; views update
+  /// only what changed. Returns a handle for unobserve(). Observers must not edit the net.
+  int observe(std::function<void(const NetChange&)> f);
+  void unobserve(int handle);
+
  private:
+  friend class Block;
+  void notify(const NetChange& c) const;
+  std::vector<std::pair<int, std::function<void(const NetChange&)>>> observers_;
+  int nextObserver_ = 1;
+
   struct Node {
     std::unique_ptr<Block> block;
     double x = 0, y = 0;

@@ -220,6 +220,40 @@ void BM_Redraw(benchmark::State& state) {
 }
 BENCHMARK(BM_Redraw)->Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
 
+/// One parameter edit in the 500-block net, as the canvas follows it: the net reports the change
+/// and NetScene::sync() touches that block's item only. Compared, in the same run, with drawing
+/// the whole net again (NetScene::setNet), which is what every edit cost before.
+void BM_EditOneParam(benchmark::State& state) {
+  auto net = loadNetFromString(bigNetText(), "generated.inet", ".");
+  NetScene scene;
+  scene.setNet(net.get());
+  Block* b = net->blockByName("add100");
+  if (!b) b = net->block(net->blockIds()[net->blockCount() / 2]);
+  qint64 edit = 0, whole = 0;
+  std::size_t touched = 0, built = 0;
+  double bias = 0;
+  for (auto _ : state) {
+    bias += 1;
+    Clock t;
+    b->setParam("bias", bias);
+    scene.sync();
+    edit += t.wall();
+    touched = scene.touchedBySync().size();
+    const std::size_t before = scene.itemsBuilt();
+    Clock w;
+    scene.setNet(net.get());
+    whole += w.wall();
+    built = scene.itemsBuilt() - before;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["edit_ms"] = ms(edit) / n;
+  state.counters["redraw_all_ms"] = ms(whole) / n;
+  state.counters["items_touched"] = static_cast<double>(touched);
+  state.counters["items_redrawn_all"] = static_cast<double>(built);
+  state.counters["ratio"] = static_cast<double>(edit) / static_cast<double>(std::max<qint64>(whole, 1));
+}
+BENCHMARK(BM_EditOneParam)->Unit(benchmark::kMillisecond);
+
 Minimap& minimap();
 
 /// One pan step of 40 pixels with its redraw, at 50 % zoom; with state.range(0) == 1 the minimap
