@@ -4,8 +4,6 @@
 #include <cstdio>
 #include <QCheckBox>
 #include <QCursor>
-#include <QClipboard>
-#include <QMimeData>
 #include <QTimer>
 #include <QCloseEvent>
 #include <QDateTime>
@@ -35,6 +33,7 @@
 #include <QInputDialog>
 
 #include "BlockSearchPopup.h"
+#include "Clipboard.h"
 #include "Commands.h"
 #include "NetScene.h"
 #include "NetView.h"
@@ -59,19 +58,7 @@
 namespace inet::designer {
 
 namespace {
-constexpr const char* kNetMime = "application/x-inet-net";
 constexpr const char* kSubNet = "Net/SubNet";
-
-/// `want` if no block has that name, otherwise its stem with the first free number ("load2").
-std::string freeName(const Net& net, const std::string& want) {
-  if (!net.blockByName(want)) return want;
-  std::string stem = want;
-  while (!stem.empty() && std::isdigit(static_cast<unsigned char>(stem.back()))) stem.pop_back();
-  if (stem.empty()) stem = want;
-  for (int k = 2;; ++k)
-    if (std::string c = stem + std::to_string(k); !net.blockByName(c)) return c;
-}
-
 }  // namespace
 
 QString demoDirectory() {
@@ -104,6 +91,7 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   column->addWidget(view_, 1);
   setCentralWidget(central);
   runner_ = new RunController(this);
+  clipboard_ = std::make_unique<Clipboard>(*this);
   buildDocks();
   buildMenus();
   // The scene's requests come from inside its mouse handlers; each edit rebuilds the scene's
@@ -660,128 +648,19 @@ QPointF MainWindow::freeSpot(QPointF pos) const {
   return pos;
 }
 
-std::string MainWindow::selectionText() const {
-  std::vector<int> ids = scene_->selectedBlocks();
-  if (ids.empty()) return {};
-  std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
-  std::unique_ptr<Net> part = loadNetFromString(saveNetToString(*net_), "selection.inet", base);
-  for (int id : part->blockIds())
-    if (std::find(ids.begin(), ids.end(), id) == ids.end()) part->removeBlock(id);
-  part->setDescription({});
-  part->setDesignerState({});
-  return saveNetToString(*part);
-}
+std::string MainWindow::selectionText() const { return clipboard_->selectionText(); }
 
 std::vector<int> MainWindow::pasteText(const std::string& text, QPointF offset, const QString& what) {
-  std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
-  std::unique_ptr<Net> part;
-  try {
-    part = loadNetFromString(text, "clipboard", base);
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("The clipboard holds no ImageNets blocks: ") + QString::fromStdString(e.what()), 8000);
-    return {};
-  }
-  if (part->blockCount() == 0) {
-    statusBar()->showMessage(tr("The clipboard holds no ImageNets blocks"), 8000);
-    return {};
-  }
-  for (int id : part->blockIds())
-    if (isPlaceholder(*part->block(id))) {
-      statusBar()->showMessage(tr("Cannot paste '%1': no loaded plug-in provides %2")
-                                   .arg(QString::fromStdString(part->block(id)->name()), QString::fromStdString(part->block(id)->type())),
-                               8000);
-      return {};
-    }
-  std::map<int, int> ids;  // id on the clipboard -> id in the net
-  try {
-    if (!edit(what, -1, [&] {
-      for (int old : part->blockIds()) {
-        const Block* b = part->block(old);
-        int id = net_->addBlock(b->type(), freeName(*net_, b->name()));
-        Block* copy = net_->block(id);
-        for (const ParamSpec& p : b->params()) copy->setParamText(p.name, formatParam(b->paramValue(p.name)));
-        auto [x, y] = part->position(old);
-        net_->setPosition(id, x + offset.x(), y + offset.y());
-        ids[old] = id;
-      }
-      for (FeedbackRule r : part->feedbackRules()) {
-        r.block = ids.at(r.block);
-        for (FeedbackParam& p : r.params)
-          if (p.block) p.block = ids.at(p.block);
-        if (std::string why = net_->setFeedback(r); !why.empty()) throw Error(why);
-      }
-      for (Link l : part->links()) {
-        l.fromBlock = ids.at(l.fromBlock);
-        l.toBlock = ids.at(l.toBlock);
-        if (std::string why = net_->connect(l); !why.empty()) throw Error(why);
-      }
-    }))
-      return {};  // refused (a run is going on); the status bar says why
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot paste: ") + QString::fromStdString(e.what()), 8000);
-    return {};
-  }
-  std::vector<int> added;
-  for (auto& [old, id] : ids) added.push_back(id);
-  scene_->selectBlocks(added);
-  selectionChanged();
-  statusBar()->showMessage(tr("%1: %n block(s)", nullptr, static_cast<int>(added.size())).arg(what), 5000);
-  return added;
+  return clipboard_->pasteText(text, offset, what);
 }
 
-void MainWindow::copySelection() {
-  std::string text = selectionText();
-  if (text.empty()) {
-    statusBar()->showMessage(tr("Select the blocks to copy first"), 5000);
-    return;
-  }
-  auto* m = new QMimeData;
-  m->setData(kNetMime, QByteArray::fromStdString(text));
-  m->setText(QString::fromStdString(text));
-  QGuiApplication::clipboard()->setMimeData(m);
-  lastClip_ = text;
-  pasteCount_ = 0;
-  statusBar()->showMessage(tr("Copied %n block(s)", nullptr, static_cast<int>(scene_->selectedBlocks().size())), 5000);
-}
+void MainWindow::copySelection() { clipboard_->copy(); }
 
-void MainWindow::cutSelection() {
-  std::vector<int> ids = scene_->selectedBlocks();
-  copySelection();
-  if (ids.empty()) return;
-  pasteCount_ = -1;  // the first paste puts the blocks back where they were
-  edit(tr("Cut"), -1, [&] {
-    for (int id : ids) net_->removeBlock(id);
-  });
-}
+void MainWindow::cutSelection() { clipboard_->cut(); }
 
-void MainWindow::pasteClipboard() {
-  const QMimeData* m = QGuiApplication::clipboard()->mimeData();
-  std::string text;
-  if (m && m->hasFormat(kNetMime))
-    text = m->data(kNetMime).toStdString();
-  else if (m && m->hasText())
-    text = m->text().toStdString();
-  if (text.empty()) {
-    statusBar()->showMessage(tr("The clipboard is empty"), 5000);
-    return;
-  }
-  if (text == lastClip_) {
-    ++pasteCount_;
-  } else {
-    lastClip_ = text;
-    pasteCount_ = 1;
-  }
-  pasteText(text, QPointF(40, 40) * pasteCount_, tr("Paste"));
-}
+void MainWindow::pasteClipboard() { clipboard_->paste(); }
 
-void MainWindow::duplicateSelection() {
-  std::string text = selectionText();
-  if (text.empty()) {
-    statusBar()->showMessage(tr("Select the blocks to duplicate first"), 5000);
-    return;
-  }
-  pasteText(text, QPointF(40, 40), tr("Duplicate"));
-}
+void MainWindow::duplicateSelection() { clipboard_->duplicate(); }
 
 void MainWindow::openBlockSearch(QPointF scenePos, int fromBlock, const QString& fromPort, const QString& typeId) {
   searchAt_ = scenePos;
@@ -1354,7 +1233,7 @@ int MainWindow::insertNetBlock(const QString& file, QPointF pos) {
   int id = 0;
   try {
     edit(tr("Insert %1 as a block").arg(QFileInfo(abs).fileName()), -1, [&] {
-      id = net_->addBlock(kSubNet, freeName(*net_, name));
+      id = net_->addBlock(kSubNet, freeBlockName(*net_, name));
       Block* b = net_->block(id);
       b->setBaseDir(base.toStdString());
       b->setParamText("net", rel);

@@ -26,6 +26,7 @@ class QHBoxLayout;
 namespace inet::designer {
 
 class BlockSearchPopup;
+class Clipboard;
 class NetScene;
 class NetView;
 class PaletteWidget;
@@ -83,12 +84,9 @@ class MainWindow : public QMainWindow {
   /// numbers too.
   void showPort(int blockId, const QString& port, bool in3D = false);
 
-  /// The selected blocks with the links and feedback rules among them, as .inet text ("" when
-  /// nothing is selected).
+  /// The selection as .inet text; see Clipboard::selectionText().
   std::string selectionText() const;
-  /// Adds the blocks of the .inet text `text` to the net as one undoable edit named `what`:
-  /// fresh ids, names made unique, positions moved by `offset`, the links among them kept.
-  /// Selects and returns the new blocks (none, with the reason in the status bar, on failure).
+  /// Adds the blocks of an .inet text as one undoable edit; see Clipboard::pasteText().
   std::vector<int> pasteText(const std::string& text, QPointF offset, const QString& what);
   /// Edit menu: the clipboard holds the selection as .inet text (see selectionText()).
   void copySelection();
@@ -156,6 +154,14 @@ class MainWindow : public QMainWindow {
   /// others are kept for a later start); "Discard" removes them all.
   void offerRestore();
 
+  // ---- The edit funnel (for the window's parts: the clipboard, the sub-net navigator) ----
+  /// Performs `change` on the net and records it for undo; `mergeId` >= 0 merges successive
+  /// edits. False when nothing changed or the edit was refused (the status bar says why); what
+  /// `change` throws goes on, the net taken back to how it was.
+  bool edit(const QString& what, int mergeId, const std::function<void()>& change);
+  /// The property, documentation and viewer docks follow the selection of the canvas.
+  void selectionChanged();
+
   // ---- Running ----
   /// Run > Run continuously (Ctrl+F5), checkable: on starts pass after pass, off stops.
   QAction* runContinuouslyAction() const { return continuousAction_; }
@@ -184,9 +190,6 @@ class MainWindow : public QMainWindow {
   void newNet();
   bool maybeSave();
   void applyText(const std::string& text);
-  /// Performs `change` on the net and records it for undo; `mergeId` >= 0 merges successive edits.
-  bool edit(const QString& what, int mergeId, const std::function<void()>& change);
-  void selectionChanged();
   void updateTitle();
   /// Where a block added from the palette goes: `pos`, moved right past the blocks already there.
   QPointF freeSpot(QPointF pos) const;
@@ -267,8 +270,7 @@ class MainWindow : public QMainWindow {
   QPointF searchAt_;
   int searchFromBlock_ = 0;
   QString searchFromPort_;
-  std::string lastClip_;  // the clipboard text last pasted, to offset successive pastes
-  int pasteCount_ = 0;
+  std::unique_ptr<Clipboard> clipboard_;
 };
 
 /// Where the demo nets are: nets/ of the source tree in a build, share/imagenets/nets installed.
