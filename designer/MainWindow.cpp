@@ -23,15 +23,12 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
-#include <QCryptographicHash>
-#include <QSaveFile>
-#include <QStandardPaths>
 #include <QLabel>
 #include <QMenu>
-#include <QPushButton>
 #include <QUndoGroup>
 #include <QInputDialog>
 
+#include "Autosave.h"
 #include "BlockSearchPopup.h"
 #include "Clipboard.h"
 #include "Commands.h"
@@ -92,6 +89,7 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   setCentralWidget(central);
   runner_ = new RunController(this);
   clipboard_ = std::make_unique<Clipboard>(*this);
+  autosave_ = std::make_unique<Autosave>(*this);
   buildDocks();
   buildMenus();
   // The scene's requests come from inside its mouse handlers; each edit rebuilds the scene's
@@ -140,9 +138,6 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   connect(scene_, &NetScene::blockContextMenu, this, [this](int id, QPoint at) {
     QTimer::singleShot(0, this, [this, id, at] { showBlockMenu(id, at); });
   });
-  QSettings settings("ImageNets", "Designer");
-  setAutosaveInterval(settings.value("autosaveSeconds", 60).toInt());
-  connect(&autosaveTimer_, &QTimer::timeout, this, [this] { autosaveNow(); });
   runner_->setNet(net_.get());
   scene_->setNet(net_.get());
   results_->setNet(net_.get());
@@ -267,7 +262,7 @@ void MainWindow::buildMenus() {
   QAction* autosave = file->addAction(tr("Auto&save every..."), this, [this] {
     bool ok = false;
     int s = QInputDialog::getInt(this, tr("Autosave"), tr("Seconds between autosaves of unsaved changes (0: never)"),
-                                 autosaveSeconds_, 0, 3600, 10, &ok);
+                                 autosave_->interval(), 0, 3600, 10, &ok);
     if (!ok) return;
     setAutosaveInterval(s);
     QSettings("ImageNets", "Designer").setValue("autosaveSeconds", s);
@@ -462,8 +457,8 @@ bool MainWindow::saveFile(const QString& path) {
   const QString was = file_;
   file_ = QFileInfo(path).absoluteFilePath();
   undo_->setClean();
-  removeAutosave(was);
-  removeAutosave(file_);
+  autosave_->remove(was);
+  autosave_->remove(file_);
   addRecent(file_);
   updateTitle();
   statusBar()->showMessage(tr("Saved %1").arg(file_), 5000);
@@ -490,12 +485,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (qApp->property("inetQuitting").toBool() || maybeSave()) {
     runner_->stop();
     e->accept();
-    // A clean exit: what was autosaved is either saved or given up now.
-    for (const auto& [f, lock] : autosaved_) {
-      QFile::remove(f);
-      QFile::remove(f + ".source");
-    }
-    autosaved_.clear();  // and the locks
+    autosave_->removeAll();  // a clean exit: what was autosaved is either saved or given up now
   } else {
     e->ignore();
   }
@@ -1069,7 +1059,7 @@ bool MainWindow::leaveTo(int level) {
       if (r == QMessageBox::Cancel) return false;
       if (r == QMessageBox::Save && !saveFile(file_)) return false;
     }
-    removeAutosave(file_);  // saved, or its changes given up
+    autosave_->remove(file_);  // saved, or its changes given up
     Level up = std::move(outer_.back());
     outer_.pop_back();
     runner_->setNet(nullptr);
@@ -1272,143 +1262,47 @@ void MainWindow::showBlockMenu(int blockId, QPoint screenPos) {
 
 // ---- Autosave -------------------------------------------------------------------------------
 
-void MainWindow::setAutosaveInterval(int seconds) {
-  autosaveSeconds_ = std::max(0, seconds);
-  if (autosaveSeconds_ > 0)
-    autosaveTimer_.start(autosaveSeconds_ * 1000);
-  else
-    autosaveTimer_.stop();
-}
+void MainWindow::setAutosaveInterval(int seconds) { autosave_->setInterval(seconds); }
 
-QString MainWindow::autosaveDirectory() {
-  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
-}
+int MainWindow::autosaveInterval() const { return autosave_->interval(); }
 
-QString MainWindow::autosaveFileFor(const QString& path) {
-  QString key = path.isEmpty() ? QString("untitled")
-                               : QString::fromLatin1(QCryptographicHash::hash(QFileInfo(path).absoluteFilePath().toUtf8(),
-                                                                              QCryptographicHash::Sha1)
-                                                         .toHex()
-                                                         .left(16));
-  return autosaveDirectory() + "/" + key + ".inet";
-}
+int MainWindow::autosaveNow() { return autosave_->now(); }
 
-int MainWindow::autosaveNow() {
-  std::vector<std::pair<const Net*, QString>> todo;
+QString MainWindow::autosaveDirectory() { return Autosave::directory(); }
+
+QString MainWindow::autosaveFileFor(const QString& path) { return Autosave::fileFor(path); }
+
+std::vector<AutosaveCandidate> MainWindow::restoreCandidates() { return Autosave::candidates(); }
+
+void MainWindow::abandonAutosaves() { autosave_->abandon(); }
+
+bool MainWindow::restore(const AutosaveCandidate& c) { return autosave_->restore(c); }
+
+void MainWindow::offerRestore() { autosave_->offerRestore(); }
+
+std::vector<std::pair<const Net*, QString>> MainWindow::unsavedLevels() const {
+  std::vector<std::pair<const Net*, QString>> out;
   for (const Level& l : outer_)
-    if (!l.undo->isClean()) todo.emplace_back(l.net.get(), l.file);
-  if (!undo_->isClean()) todo.emplace_back(net_.get(), file_);
-  if (todo.empty()) return 0;
-  if (!QDir().mkpath(autosaveDirectory())) return 0;
-  int written = 0;
-  for (auto& [net, file] : todo) {
-    const QString target = autosaveFileFor(file);
-    QSaveFile out(target), source(target + ".source");
-    if (!out.open(QIODevice::WriteOnly) || !source.open(QIODevice::WriteOnly)) continue;
-    out.write(QByteArray::fromStdString(saveNetToString(*net)));
-    source.write(file.toUtf8());
-    if (source.commit() && out.commit()) {
-      if (!autosaved_.count(target)) autosaved_[target] = lockAutosave(target);
-      ++written;
-    }
-  }
-  if (written) statusBar()->showMessage(tr("Autosaved"), 2000);
-  return written;
-}
-
-void MainWindow::removeAutosave(const QString& path) {
-  const QString f = autosaveFileFor(path);
-  QFile::remove(f);
-  QFile::remove(f + ".source");
-  autosaved_.erase(f);
-}
-
-std::unique_ptr<QLockFile> MainWindow::lockAutosave(const QString& autosaveFile) {
-  auto lock = std::make_unique<QLockFile>(autosaveFile + ".lock");
-  lock->setStaleLockTime(0);  // stale only when its process is gone, however old
-  if (!lock->tryLock(0)) return nullptr;
-  return lock;
-}
-
-void MainWindow::abandonAutosaves() { autosaved_.clear(); }
-
-std::vector<AutosaveCandidate> MainWindow::restoreCandidates() {
-  std::vector<AutosaveCandidate> out;
-  QDir d(autosaveDirectory());
-  for (const QFileInfo& fi : d.entryInfoList({"*.inet"}, QDir::Files, QDir::Time)) {
-    {
-      // A Designer that is running holds the lock; one that died left a stale lock, which
-      // tryLock() takes over (and the lock object lets go of at once).
-      QLockFile probe(fi.absoluteFilePath() + ".lock");
-      probe.setStaleLockTime(0);
-      if (!probe.tryLock(0)) continue;
-    }
-    AutosaveCandidate c;
-    c.autosaveFile = fi.absoluteFilePath();
-    c.written = fi.lastModified();
-    QFile source(c.autosaveFile + ".source");
-    if (source.open(QIODevice::ReadOnly)) c.original = QString::fromUtf8(source.readAll());
-    out.push_back(c);
-  }
+    if (!l.undo->isClean()) out.emplace_back(l.net.get(), l.file);
+  if (!undo_->isClean()) out.emplace_back(net_.get(), file_);
   return out;
 }
 
-bool MainWindow::restore(const AutosaveCandidate& c) {
-  QFile in(c.autosaveFile);
-  if (!in.open(QIODevice::ReadOnly)) return false;
-  const std::string text = in.readAll().toStdString();
-  const QString base = c.original.isEmpty() ? QString() : QFileInfo(c.original).absolutePath();
-  std::unique_ptr<Net> n;
-  try {
-    n = loadNetFromString(text, c.autosaveFile.toStdString(), base.toStdString());
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot restore: ") + QString::fromStdString(e.what()), 10000);
-    return false;
-  }
+void MainWindow::showRestored(std::unique_ptr<Net> n, const QString& original) {
   runner_->setNet(nullptr);
   outer_.clear();
   undoGroup_.setActiveStack(undo_.get());
   undo_->clear();
   setNetShown(std::move(n));
-  if (!c.original.isEmpty()) net_->setFileName(c.original.toStdString());
-  file_ = c.original;
+  if (!original.isEmpty()) net_->setFileName(original.toStdString());
+  file_ = original;
   label_.clear();
   undo_->resetClean();  // unsaved changes to the original file
-  if (!autosaved_.count(c.autosaveFile)) autosaved_[c.autosaveFile] = lockAutosave(c.autosaveFile);
   viewer_->clear();
   viewerBlock_ = 0;
   updateBreadcrumbs();
   view_->frameAll();
   updateTitle();
-  statusBar()->showMessage(tr("Restored the unsaved work of %1 (autosaved %2)")
-                               .arg(c.original.isEmpty() ? tr("an untitled net") : c.original, c.written.toString("yyyy-MM-dd hh:mm:ss")),
-                           10000);
-  return true;
-}
-
-void MainWindow::offerRestore() {
-  std::vector<AutosaveCandidate> all = restoreCandidates();
-  if (all.empty()) return;
-  const AutosaveCandidate& c = all.front();
-  QMessageBox box(QMessageBox::Question, tr("Restore unsaved work"),
-                  tr("The Designer did not close cleanly. Restore the unsaved changes of %1, autosaved %2?")
-                      .arg(c.original.isEmpty() ? tr("an untitled net") : c.original, c.written.toString("yyyy-MM-dd hh:mm:ss")),
-                  QMessageBox::NoButton, this);
-  QPushButton* yes = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
-  QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
-  box.addButton(tr("Not now"), QMessageBox::RejectRole);
-  if (all.size() > 1)
-    box.setInformativeText(tr("%n more autosaved net(s) are kept for the next start; Discard removes them all.", nullptr,
-                              static_cast<int>(all.size() - 1)));
-  box.exec();
-  if (box.clickedButton() == yes) {
-    restore(c);
-  } else if (box.clickedButton() == discard) {
-    for (const AutosaveCandidate& a : all) {
-      QFile::remove(a.autosaveFile);
-      QFile::remove(a.autosaveFile + ".source");
-    }
-  }
 }
 
 }  // namespace inet::designer

@@ -1,6 +1,4 @@
 #pragma once
-#include <QDateTime>
-#include <QLockFile>
 #include <QMainWindow>
 #include <QSet>
 #include <QTimer>
@@ -13,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "Autosave.h"
 #include "ResultViews.h"
 #include "logicnet/Net.h"
 
@@ -35,13 +34,6 @@ class RunController;
 class ViewerWidget;
 
 class EventLogWidget;
-
-/// An autosave file left behind (by a Designer that did not close cleanly).
-struct AutosaveCandidate {
-  QString autosaveFile;  ///< the file in the autosave folder
-  QString original;      ///< the net it is a copy of ("" for a net never saved)
-  QDateTime written;
-};
 
 /// The Designer's main window: the canvas, the palette, the property, documentation, viewer
 /// and log docks, the menus. Owns the edited net.
@@ -129,20 +121,15 @@ class MainWindow : public QMainWindow {
   /// with the reason in the status bar, when the file cannot be loaded as a net).
   int insertNetBlock(const QString& file, QPointF pos);
 
-  // ---- Autosave ----
+  // ---- Autosave (see Autosave) ----
   /// Seconds between autosaves (default 60, from the setting "autosaveSeconds"); 0 turns it off.
   void setAutosaveInterval(int seconds);
-  int autosaveInterval() const { return autosaveSeconds_; }
+  int autosaveInterval() const;
   /// Writes every level with unsaved changes to its autosave file now; returns how many.
   int autosaveNow();
-  /// The folder of the autosave files (AppDataLocation/autosave).
   static QString autosaveDirectory();
-  /// The autosave file of the net saved as `path` ("" for a net never saved).
   static QString autosaveFileFor(const QString& path);
-  /// The autosave files left in the folder by Designers that did not close cleanly, newest
-  /// first. A window holds a lock on every autosave file it writes (a QLockFile beside it, with
-  /// its process id), so the files of a Designer that is still running are not offered; the
-  /// lock of a process that died is stale and does not count.
+  /// The autosave files left by Designers that did not close cleanly; see Autosave::candidates().
   static std::vector<AutosaveCandidate> restoreCandidates();
   /// Lets go of the locks on this window's autosave files and forgets them, leaving the files
   /// as a process that dies leaves them (for tests of the restore).
@@ -153,6 +140,11 @@ class MainWindow : public QMainWindow {
   /// At start: when autosave files are left, asks whether to restore the newest one (the
   /// others are kept for a later start); "Discard" removes them all.
   void offerRestore();
+  /// The levels with unsaved changes, outermost first: the net of each and its file.
+  std::vector<std::pair<const Net*, QString>> unsavedLevels() const;
+  /// Shows `n`, restored from an autosave, as the only level, with unsaved changes to
+  /// `original` ("" for a net never saved).
+  void showRestored(std::unique_ptr<Net> n, const QString& original);
 
   // ---- The edit funnel (for the window's parts: the clipboard, the sub-net navigator) ----
   /// Performs `change` on the net and records it for undo; `mergeId` >= 0 merges successive
@@ -220,7 +212,6 @@ class MainWindow : public QMainWindow {
   void showBlockMenu(int blockId, QPoint screenPos);
   /// Reloads every Net/SubNet block from its file and drops the links to ports it no longer has.
   void reloadSubNetBlocks();
-  void removeAutosave(const QString& path);
   QString baseDirectory() const;
 
   /// A level of sub-nets entered: the net it shows, its file and its own undo stack.
@@ -237,11 +228,6 @@ class MainWindow : public QMainWindow {
   QString label_;             // the breadcrumb of the level shown
   QWidget* crumbs_ = nullptr;
   QHBoxLayout* crumbLayout_ = nullptr;
-  QTimer autosaveTimer_;
-  int autosaveSeconds_ = 60;
-  std::map<QString, std::unique_ptr<QLockFile>> autosaved_;  // autosave files this window wrote, and its lock on each
-  /// A lock on `autosaveFile` (null when another running Designer holds it).
-  static std::unique_ptr<QLockFile> lockAutosave(const QString& autosaveFile);
   bool editing_ = false;     // inside edit()
 
   std::unique_ptr<Net> net_;
@@ -271,6 +257,7 @@ class MainWindow : public QMainWindow {
   int searchFromBlock_ = 0;
   QString searchFromPort_;
   std::unique_ptr<Clipboard> clipboard_;
+  std::unique_ptr<Autosave> autosave_;
 };
 
 /// Where the demo nets are: nets/ of the source tree in a build, share/imagenets/nets installed.
