@@ -7,6 +7,7 @@ add_library(imagenet_designer_lib STATIC
   MainWindow.cpp
   Clipboard.cpp
   Autosave.cpp
+  SubNetNavigator.cpp
   NetScene.cpp
   NetView.cpp
   PaletteWidget.cpp

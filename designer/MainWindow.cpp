@@ -21,9 +21,7 @@
 #include <QTableWidget>
 #include <QTextBrowser>
 #include <QToolBar>
-#include <QToolButton>
 #include <QVBoxLayout>
-#include <QLabel>
 #include <QMenu>
 #include <QUndoGroup>
 #include <QInputDialog>
@@ -40,23 +38,17 @@
 #include "Minimap.h"
 #include "ResultViews.h"
 #include "RunController.h"
+#include "SubNetNavigator.h"
 #include "ViewerWidget.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Error.h"
 #include "logicnet/NetFile.h"
-#include "logicnet/SubNetSplit.h"
 
 #include <opencv2/core.hpp>
 
 #include <algorithm>
-#include <cctype>
-#include <map>
 
 namespace inet::designer {
-
-namespace {
-constexpr const char* kSubNet = "Net/SubNet";
-}  // namespace
 
 QString demoDirectory() {
   QDir exe(QCoreApplication::applicationDirPath());
@@ -79,12 +71,8 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   auto* column = new QVBoxLayout(central);
   column->setContentsMargins(0, 0, 0, 0);
   column->setSpacing(0);
-  crumbs_ = new QWidget;
-  crumbs_->setObjectName("breadcrumbs");
-  crumbLayout_ = new QHBoxLayout(crumbs_);
-  crumbLayout_->setContentsMargins(6, 2, 6, 2);
-  crumbs_->hide();
-  column->addWidget(crumbs_);
+  navigator_ = std::make_unique<SubNetNavigator>(*this);
+  column->addWidget(navigator_->breadcrumbBar());
   column->addWidget(view_, 1);
   setCentralWidget(central);
   runner_ = new RunController(this);
@@ -133,7 +121,7 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   connect(&undoGroup_, &QUndoGroup::cleanChanged, this, [this] { updateTitle(); });
   connect(scene_, &NetScene::blockDoubleClicked, this, [this](int id) {
     const Block* b = net_->block(id);
-    if (b && b->type() == kSubNet) QTimer::singleShot(0, this, [this, id] { enterSubNet(id); });
+    if (b && b->type() == kSubNetType) QTimer::singleShot(0, this, [this, id] { enterSubNet(id); });
   });
   connect(scene_, &NetScene::blockContextMenu, this, [this](int id, QPoint at) {
     QTimer::singleShot(0, this, [this, id, at] { showBlockMenu(id, at); });
@@ -268,7 +256,7 @@ void MainWindow::buildMenus() {
     QSettings("ImageNets", "Designer").setValue("autosaveSeconds", s);
   });
   autosave->setStatusTip(tr("How often unsaved changes are written to the autosave folder"));
-  QAction* insert = file->addAction(tr("&Insert net as block..."), this, [this] { insertNetWithDialog(); });
+  QAction* insert = file->addAction(tr("&Insert net as block..."), this, [this] { navigator_->insertNetWithDialog(); });
   insert->setStatusTip(tr("Add a Net/SubNet block that runs an .inet file"));
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, [this] { close(); });
@@ -294,7 +282,7 @@ void MainWindow::buildMenus() {
   del->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
   editMenu->addSeparator();
   QAction* group = editMenu->addAction(tr("&Group into sub-net..."), QKeySequence(Qt::CTRL | Qt::Key_G), this,
-                                       [this] { groupSelectionWithDialog(); });
+                                       [this] { navigator_->groupSelectionWithDialog(); });
   group->setStatusTip(tr("Move the selected blocks into a new net run by one Net/SubNet block"));
   QAction* enter = editMenu->addAction(tr("&Enter sub-net"), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
     std::vector<int> ids = scene_->selectedBlocks();
@@ -396,15 +384,13 @@ void MainWindow::newNet() {
   }
   // Unsaved levels were asked about before (maybeSave); their edits go.
   runner_->setNet(nullptr);
-  outer_.clear();
+  navigator_->forgetLevels();
   undo_->clear();
   undoGroup_.setActiveStack(undo_.get());
   setNetShown(std::make_unique<Net>());
   file_.clear();
-  label_.clear();
-  viewer_->clear();
-  viewerBlock_ = 0;
-  updateBreadcrumbs();
+  clearViewer();
+  navigator_->updateBreadcrumbs();
   updateTitle();
 }
 
@@ -427,18 +413,14 @@ bool MainWindow::openFile(const QString& path, bool quiet) {
   runner_->setNet(nullptr);
   // The same file again (File > Open of the net shown): the viewers keep their ports, shown
   // out of date until the net runs.
-  const bool again = outer_.empty() && !file_.isEmpty() && QFileInfo(path).absoluteFilePath() == file_;
-  outer_.clear();  // open replaces every level (maybeSave asked about them before)
+  const bool again = navigator_->depth() == 0 && !file_.isEmpty() && QFileInfo(path).absoluteFilePath() == file_;
+  navigator_->forgetLevels();  // open replaces every level (maybeSave asked about them before)
   undoGroup_.setActiveStack(undo_.get());
   setNetShown(std::move(n), again ? ResultViews::Keep::PortsOutOfDate : ResultViews::Keep::Nothing);
   file_ = QFileInfo(path).absoluteFilePath();
-  label_.clear();
   undo_->clear();
-  if (!again) {
-    viewer_->clear();
-    viewerBlock_ = 0;
-  }
-  updateBreadcrumbs();
+  if (!again) clearViewer();
+  navigator_->updateBreadcrumbs();
   view_->frameAll();
   for (const Problem& p : net_->validate()) logProblem(LogLevel::Warning, p);
   addRecent(file_);
@@ -876,8 +858,8 @@ void MainWindow::appendLog(int level, int blockId, const QString& block, const Q
 
 void MainWindow::updateTitle() {
   QString name = file_.isEmpty() ? tr("untitled") : QFileInfo(file_).fileName();
-  if (!outer_.empty()) {
-    const QString& root = outer_.front().file;
+  if (navigator_->depth() > 0) {
+    const QString root = navigator_->outermostFile();
     name += tr(" (sub-net of %1)").arg(root.isEmpty() ? tr("untitled") : QFileInfo(root).fileName());
   }
   setWindowTitle(name + (undo_->isClean() ? "" : " *") + " — ImageNet Designer");
@@ -907,344 +889,42 @@ void MainWindow::refreshRecent() {
 
 QString MainWindow::baseDirectory() const { return file_.isEmpty() ? QString() : QFileInfo(file_).absolutePath(); }
 
-QString MainWindow::groupSelection(const QString& file) {
-  auto refuse = [this](const QString& why) {
-    statusBar()->showMessage(why, 10000);
-    return why;
-  };
-  std::vector<int> ids = scene_->selectedBlocks();
-  if (ids.empty()) return refuse(tr("Select the blocks to group into a sub-net first"));
-  if (file_.isEmpty()) return refuse(tr("Save the net first: its sub-net is written next to it"));
-  if (file.isEmpty()) return refuse(tr("No file named for the sub-net"));
-  const QString inner = QFileInfo(file).absoluteFilePath();
-  if (inner == file_) return refuse(tr("The sub-net cannot be saved over the net it is made from"));
-  const QString base = baseDirectory();
-  const QString innerDir = QFileInfo(inner).absolutePath();
-  if (!QDir().mkpath(innerDir)) return refuse(tr("Cannot create the folder %1").arg(innerDir));
-  SubNetSplit split;
-  try {
-    split = splitSubNet(*net_, ids, base.toStdString(), innerDir.toStdString());
-    std::string names;
-    for (int id : split.grouped) names += (names.empty() ? "" : ", ") + net_->block(id)->name();
-    split.inner->setDescription("The blocks " + names + " of " + QFileInfo(file_).fileName().toStdString() +
-                                ", grouped into a sub-net.");
-    saveNet(*split.inner, inner.toStdString());
-  } catch (const std::exception& e) {
-    return refuse(QString::fromStdString(e.what()));
-  }
-  const std::string rel = QDir(base).relativeFilePath(inner).toStdString();
-  std::string name = QFileInfo(inner).completeBaseName().toStdString();
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
-  int id = 0;
-  try {
-    if (!edit(tr("Group %n block(s) into a sub-net", nullptr, static_cast<int>(ids.size())), -1,
-              [&] { id = applySubNetSplit(*net_, split, rel, name, base.toStdString()); }))
-      return refuse(tr("Nothing was grouped"));
-  } catch (const std::exception& e) {
-    return refuse(QString::fromStdString(e.what()));
-  }
-  scene_->setNet(net_.get());  // the new block's ports
-  scene_->selectBlocks({id});
-  selectionChanged();
-  statusBar()->showMessage(tr("Grouped %n block(s) into %1 (double-click it to enter)", nullptr, static_cast<int>(ids.size()))
-                               .arg(QString::fromStdString(rel)),
-                           8000);
-  return {};
-}
+QString MainWindow::groupSelection(const QString& file) { return navigator_->groupSelection(file); }
 
-void MainWindow::groupSelectionWithDialog() {
-  if (scene_->selectedBlocks().empty()) {
-    statusBar()->showMessage(tr("Select the blocks to group into a sub-net first"), 5000);
-    return;
-  }
-  if (file_.isEmpty()) {
-    auto r = QMessageBox::question(this, tr("Save the net first"),
-                                   tr("The sub-net is written next to the net, which was never saved. Save it now?"),
-                                   QMessageBox::Save | QMessageBox::Cancel);
-    if (r != QMessageBox::Save) return;
-    QString f = QFileDialog::getSaveFileName(this, tr("Save net"), QString(), tr("ImageNets nets (*.inet)"));
-    if (f.isEmpty() || !saveFile(f)) return;
-  }
-  QString stem = "group";
-  for (int k = 2; QFileInfo::exists(QDir(baseDirectory()).filePath("subnets/" + stem + ".inet")); ++k) stem = QString("group%1").arg(k);
-  // The dialog opens in subnets/ beside the net; a folder made for it and not used goes again.
-  const QString folder = QDir(baseDirectory()).filePath("subnets");
-  const bool made = !QFileInfo::exists(folder) && QDir().mkpath(folder);
-  QString f = QFileDialog::getSaveFileName(this, tr("Save the sub-net as"), QDir(folder).filePath(stem + ".inet"),
-                                           tr("ImageNets nets (*.inet)"));
-  if (f.isEmpty()) {
-    if (made) QDir().rmdir(folder);
-    return;
-  }
-  if (!f.endsWith(".inet")) f += ".inet";
-  groupSelection(f);
-  if (made) QDir().rmdir(folder);  // only when it stayed empty
-}
+bool MainWindow::enterSubNet(int blockId) { return navigator_->enterSubNet(blockId); }
 
-bool MainWindow::enterSubNet(int blockId) {
-  const Block* b = net_->block(blockId);
-  if (!b || b->type() != kSubNet) {
-    statusBar()->showMessage(tr("Only a Net/SubNet block can be entered"), 5000);
-    return false;
-  }
-  if (runner_->isRunning()) {
-    statusBar()->showMessage(tr("Stop the run before entering a sub-net"), 5000);
-    return false;
-  }
-  const std::string rel = b->param<std::string>("net");
-  if (rel.empty()) {
-    statusBar()->showMessage(tr("'%1' names no .inet file").arg(QString::fromStdString(b->name())), 8000);
-    return false;
-  }
-  const QString path = QFileInfo(QString::fromStdString(resolvePath(baseDirectory().toStdString(), rel))).absoluteFilePath();
-  for (const Level& l : outer_)
-    if (l.file == path) {
-      statusBar()->showMessage(tr("%1 is already open above this level").arg(path), 8000);
-      return false;
-    }
-  std::unique_ptr<Net> inner;
-  try {
-    inner = loadNet(path.toStdString());
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot enter the sub-net: ") + QString::fromStdString(e.what()), 10000);
-    return false;
-  }
-  // The blocks inside show what they computed in the outer net's last run (until this level
-  // runs on its own).
-  const Net* ran = subNetInner(*b);
-  const int adopted = ran ? inner->adoptOutputs(*ran) : 0;
-  Level up;
-  up.net = std::move(net_);
-  up.file = file_;
-  up.undo = std::move(undo_);
-  up.label = label_;
-  up.blockId = blockId;
-  up.view = view_->transform();
-  up.centre = view_->mapToScene(view_->viewport()->rect().center());
-  label_ = QString::fromStdString(b->name());
-  runner_->setNet(nullptr);
-  outer_.push_back(std::move(up));
-  undo_ = std::make_unique<QUndoStack>();
-  undoGroup_.addStack(undo_.get());
-  undoGroup_.setActiveStack(undo_.get());
-  file_ = path;
-  setNetShown(std::move(inner));
-  viewer_->clear();
-  viewerBlock_ = 0;
-  view_->resetTransform();
-  view_->frameAll();
-  updateBreadcrumbs();
-  updateTitle();
-  updateThumbnails();
-  statusBar()->showMessage(adopted ? tr("Editing the sub-net %1; its blocks show the values of the outer net's last run (F5 runs it on "
-                                        "its own); the breadcrumbs above the canvas lead back")
-                                         .arg(path)
-                                   : tr("Editing the sub-net %1; the breadcrumbs above the canvas lead back").arg(path),
-                           8000);
-  return true;
-}
+bool MainWindow::leaveTo(int depth) { return navigator_->leaveTo(depth); }
 
-bool MainWindow::leaveTo(int level) {
-  level = std::max(level, 0);
-  while (depth() > level) {
-    if (runner_->isRunning()) {
-      statusBar()->showMessage(tr("Stop the run before leaving the sub-net"), 5000);
-      return false;
-    }
-    if (!undo_->isClean() && !qApp->property("inetQuitting").toBool()) {
-      auto r = QMessageBox::question(this, tr("Unsaved changes"),
-                                     tr("The sub-net %1 has unsaved changes. Save them before going back?").arg(file_),
-                                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-      if (r == QMessageBox::Cancel) return false;
-      if (r == QMessageBox::Save && !saveFile(file_)) return false;
-    }
-    autosave_->remove(file_);  // saved, or its changes given up
-    Level up = std::move(outer_.back());
-    outer_.pop_back();
-    runner_->setNet(nullptr);
-    undo_ = std::move(up.undo);  // the inner stack goes (and leaves the group)
-    undoGroup_.setActiveStack(undo_.get());
-    file_ = up.file;
-    label_ = up.label;
-    setNetShown(std::move(up.net));
-    reloadSubNetBlocks();
-    scene_->setNet(net_.get());
-    view_->setTransform(up.view);
-    view_->centerOn(up.centre);
-    viewer_->clear();
-    viewerBlock_ = 0;
-    if (net_->block(up.blockId)) scene_->selectBlocks({up.blockId});
-    selectionChanged();
-  }
-  updateBreadcrumbs();
-  updateTitle();
-  return true;
-}
+int MainWindow::depth() const { return navigator_->depth(); }
 
-void MainWindow::reloadSubNetBlocks() {
-  std::vector<int> subnets;
-  for (int id : net_->blockIds())
-    if (net_->block(id)->type() == kSubNet) subnets.push_back(id);
-  if (subnets.empty()) return;
-  auto reload = [this, subnets] {
-    for (int id : subnets) {
-      Block* b = net_->block(id);
-      std::vector<std::pair<std::string, ParamValue>> values;
-      for (const ParamSpec& p : b->params()) values.emplace_back(p.name, b->paramValue(p.name));
-      b->setParam("net", b->paramValue("net"));  // loads the file again: new ports, new parameters
-      for (auto& [name, v] : values)  // the values set on this block go down into the reloaded net
-        if (name != "net" && b->findParam(name)) {
-          try {
-            b->setParam(name, v);
-          } catch (const std::exception&) {
-          }
-        }
-      std::vector<Link> gone;
-      for (const Link& l : net_->links()) {
-        if (l.toBlock == id && b->inputIndex(l.toPort) < 0 && l.toPort != FeedbackInput) gone.push_back(l);
-        if (l.fromBlock == id && b->outputIndex(l.fromPort) < 0 && l.fromPort != HistoryOutput) gone.push_back(l);
-      }
-      for (const Link& l : gone) net_->disconnect(l.toBlock, l.toPort);
-    }
-  };
-  // When the sub-net lost ports, dropping their links is an edit of this level (undoable).
-  try {
-    if (!edit(tr("Reload the sub-nets"), -1, reload)) net_->markAllDirty();
-  } catch (const std::exception& e) {
-    appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
-  }
-}
+QStringList MainWindow::breadcrumbs() const { return navigator_->breadcrumbs(); }
 
-QStringList MainWindow::breadcrumbs() const {
-  QStringList out;
-  auto label = [](const QString& l, const QString& file) {
-    return !l.isEmpty() ? l : file.isEmpty() ? tr("untitled") : QFileInfo(file).completeBaseName();
-  };
-  for (const Level& l : outer_) out << label(l.label, l.file);
-  out << label(label_, file_);
-  return out;
-}
-
-void MainWindow::updateBreadcrumbs() {
-  while (QLayoutItem* item = crumbLayout_->takeAt(0)) {
-    if (QWidget* w = item->widget()) {
-      w->hide();
-      w->setObjectName(QString());
-      w->deleteLater();
-    }
-    delete item;
-  }
-  QStringList names = breadcrumbs();
-  for (int i = 0; i < names.size(); ++i) {
-    if (i > 0) crumbLayout_->addWidget(new QLabel(QString::fromUtf8("\u203a")));
-    auto* b = new QToolButton;
-    b->setText(names[i]);
-    b->setObjectName(QString("crumb-%1").arg(i));
-    b->setAutoRaise(true);
-    const bool current = i == names.size() - 1;
-    b->setEnabled(!current);
-    b->setToolTip(current ? tr("The net shown") : tr("Go back to %1").arg(names[i]));
-    if (current) {
-      QFont f = b->font();
-      f.setBold(true);
-      b->setFont(f);
-    }
-    connect(b, &QToolButton::clicked, this, [this, i] { QTimer::singleShot(0, this, [this, i] { leaveTo(i); }); });
-    crumbLayout_->addWidget(b);
-  }
-  crumbLayout_->addStretch(1);
-  crumbs_->setVisible(!outer_.empty());
-}
+QWidget* MainWindow::breadcrumbBar() const { return navigator_->breadcrumbBar(); }
 
 QString MainWindow::exposeParam(int blockId, const QString& param, const QString& as) {
-  Block* b = net_->block(blockId);
-  if (!b) return tr("no such block");
-  if (!b->findParam(param.toStdString())) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
-  std::string name = as.isEmpty() ? param.toStdString() : as.toStdString();
-  if (as.isEmpty()) {
-    auto taken = [this](const std::string& n) {
-      for (const ExposedParam& e : net_->exposedParams())
-        if (e.as == n) return true;
-      return n == "net";  // the sub-net block's own parameter
-    };
-    if (taken(name)) name = b->name() + "_" + param.toStdString();
-    for (int k = 2; taken(name); ++k) name = b->name() + "_" + param.toStdString() + std::to_string(k);
-  }
-  if (name == "net") return tr("'net' is the sub-net block's own parameter; choose another name");
-  QString why;
-  try {
-    edit(tr("Expose %1.%2").arg(QString::fromStdString(b->name()), param), -1, [&] {
-      std::string w = net_->exposeParam({blockId, param.toStdString(), name});
-      if (!w.empty()) throw Error(w);
-    });
-  } catch (const std::exception& e) {
-    why = QString::fromStdString(e.what());
-  }
-  if (why.isEmpty())
-    statusBar()->showMessage(tr("%1.%2 is exposed as '%3': Net/SubNet blocks running this net show it once it is saved")
-                                 .arg(QString::fromStdString(b->name()), param, QString::fromStdString(name)),
-                             8000);
-  return why;
+  return navigator_->exposeParam(blockId, param, as);
 }
 
 QString MainWindow::unexposeParam(int blockId, const QString& param) {
-  Block* b = net_->block(blockId);
-  if (!b) return tr("no such block");
-  QString as;
-  for (const ExposedParam& e : net_->exposedParams())
-    if (e.block == blockId && e.param == param.toStdString()) as = QString::fromStdString(e.as);
-  if (as.isEmpty()) return tr("%1.%2 is not exposed").arg(QString::fromStdString(b->name()), param);
-  edit(tr("Stop exposing %1.%2").arg(QString::fromStdString(b->name()), param), -1,
-       [&] { net_->unexposeParam(blockId, param.toStdString()); });
-  statusBar()->showMessage(tr("%1.%2 is no longer exposed: Net/SubNet blocks running this net lose '%3' once it is saved")
-                               .arg(QString::fromStdString(b->name()), param, as),
-                           8000);
-  return {};
+  return navigator_->unexposeParam(blockId, param);
 }
 
-int MainWindow::insertNetBlock(const QString& file, QPointF pos) {
-  const QString abs = QFileInfo(file).absoluteFilePath();
-  if (abs == file_) {
-    statusBar()->showMessage(tr("A net cannot run itself as a block"), 8000);
-    return 0;
-  }
-  try {
-    loadNet(abs.toStdString());
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot insert the net: ") + QString::fromStdString(e.what()), 10000);
-    return 0;
-  }
-  const QString base = baseDirectory();
-  const std::string rel = (base.isEmpty() ? abs : QDir(base).relativeFilePath(abs)).toStdString();
-  std::string name = QFileInfo(abs).completeBaseName().toStdString();
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
-  int id = 0;
-  try {
-    edit(tr("Insert %1 as a block").arg(QFileInfo(abs).fileName()), -1, [&] {
-      id = net_->addBlock(kSubNet, freeBlockName(*net_, name));
-      Block* b = net_->block(id);
-      b->setBaseDir(base.toStdString());
-      b->setParamText("net", rel);
-      net_->setPosition(id, pos.x(), pos.y());
-    });
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
-    return 0;
-  }
-  scene_->setNet(net_.get());
-  scene_->selectBlocks({id});
-  selectionChanged();
-  return id;
+int MainWindow::insertNetBlock(const QString& file, QPointF pos) { return navigator_->insertNetBlock(file, pos); }
+
+MainWindow::Shown MainWindow::swapShown(Shown next) {
+  runner_->setNet(nullptr);
+  Shown was{std::move(net_), file_, std::move(undo_)};
+  undo_ = std::move(next.undo);
+  undoGroup_.addStack(undo_.get());
+  undoGroup_.setActiveStack(undo_.get());
+  file_ = next.file;
+  setNetShown(std::move(next.net));
+  return was;
 }
 
-void MainWindow::insertNetWithDialog() {
-  QString f = QFileDialog::getOpenFileName(this, tr("Insert net as block"), file_.isEmpty() ? demoDirectory() : baseDirectory(),
-                                           tr("ImageNets nets (*.inet)"));
-  if (f.isEmpty()) return;
-  int id = insertNetBlock(f, freeSpot(view_->mapToScene(view_->viewport()->rect().center()) - QPointF(95, 40)));
-  if (BlockItem* b = scene_->blockItem(id)) view_->ensureVisible(b);
+void MainWindow::clearViewer() {
+  viewer_->clear();
+  viewerBlock_ = 0;
 }
 
 void MainWindow::showBlockMenu(int blockId, QPoint screenPos) {
@@ -1252,8 +932,8 @@ void MainWindow::showBlockMenu(int blockId, QPoint screenPos) {
   if (!b) return;
   auto* m = new QMenu(this);
   m->setAttribute(Qt::WA_DeleteOnClose);
-  if (b->type() == kSubNet) m->addAction(tr("&Enter sub-net"), this, [this, blockId] { enterSubNet(blockId); });
-  m->addAction(tr("&Group into sub-net..."), this, [this] { groupSelectionWithDialog(); });
+  if (b->type() == kSubNetType) m->addAction(tr("&Enter sub-net"), this, [this, blockId] { enterSubNet(blockId); });
+  m->addAction(tr("&Group into sub-net..."), this, [this] { navigator_->groupSelectionWithDialog(); });
   m->addSeparator();
   m->addAction(tr("&Copy"), this, [this] { copySelection(); });
   m->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
@@ -1281,26 +961,22 @@ bool MainWindow::restore(const AutosaveCandidate& c) { return autosave_->restore
 void MainWindow::offerRestore() { autosave_->offerRestore(); }
 
 std::vector<std::pair<const Net*, QString>> MainWindow::unsavedLevels() const {
-  std::vector<std::pair<const Net*, QString>> out;
-  for (const Level& l : outer_)
-    if (!l.undo->isClean()) out.emplace_back(l.net.get(), l.file);
+  std::vector<std::pair<const Net*, QString>> out = navigator_->unsavedLevelsAbove();
   if (!undo_->isClean()) out.emplace_back(net_.get(), file_);
   return out;
 }
 
 void MainWindow::showRestored(std::unique_ptr<Net> n, const QString& original) {
   runner_->setNet(nullptr);
-  outer_.clear();
+  navigator_->forgetLevels();
   undoGroup_.setActiveStack(undo_.get());
   undo_->clear();
   setNetShown(std::move(n));
   if (!original.isEmpty()) net_->setFileName(original.toStdString());
   file_ = original;
-  label_.clear();
   undo_->resetClean();  // unsaved changes to the original file
-  viewer_->clear();
-  viewerBlock_ = 0;
-  updateBreadcrumbs();
+  clearViewer();
+  navigator_->updateBreadcrumbs();
   view_->frameAll();
   updateTitle();
 }

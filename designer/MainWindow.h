@@ -2,7 +2,6 @@
 #include <QMainWindow>
 #include <QSet>
 #include <QTimer>
-#include <QTransform>
 #include <QUndoGroup>
 #include <QUndoStack>
 #include <functional>
@@ -20,7 +19,6 @@ class QTextBrowser;
 class QAction;
 class QMenu;
 class QCheckBox;
-class QHBoxLayout;
 
 namespace inet::designer {
 
@@ -31,6 +29,7 @@ class NetView;
 class PaletteWidget;
 class PropertyWidget;
 class RunController;
+class SubNetNavigator;
 class ViewerWidget;
 
 class EventLogWidget;
@@ -94,6 +93,7 @@ class MainWindow : public QMainWindow {
   void openBlockSearch(QPointF scenePos, int fromBlock = 0, const QString& fromPort = {}, const QString& typeId = {});
 
   // ---- Sub-nets ----
+  // (see SubNetNavigator)
   /// Moves the selected blocks into a new net saved as `file` and puts one Net/SubNet block
   /// running it in their place, linked as the blocks were; one undoable edit. Returns "" or
   /// why it was refused (also shown in the status bar). The net shown must have been saved.
@@ -106,11 +106,11 @@ class MainWindow : public QMainWindow {
   /// when the user cancelled.
   bool leaveTo(int depth);
   /// How many sub-net levels deep the view is (0: the outermost net).
-  int depth() const { return static_cast<int>(outer_.size()); }
+  int depth() const;
   /// The breadcrumb labels, outermost first (the last one is the level shown).
   QStringList breadcrumbs() const;
   /// The breadcrumb bar above the canvas (hidden at the outermost level).
-  QWidget* breadcrumbBar() const { return crumbs_; }
+  QWidget* breadcrumbBar() const;
   /// Exposes parameter `param` of block `blockId` of the net shown (as `as`, default: the
   /// parameter's name made unique), as one undoable edit; returns "" or why not.
   QString exposeParam(int blockId, const QString& param, const QString& as = {});
@@ -153,6 +153,27 @@ class MainWindow : public QMainWindow {
   bool edit(const QString& what, int mergeId, const std::function<void()>& change);
   /// The property, documentation and viewer docks follow the selection of the canvas.
   void selectionChanged();
+  void updateTitle();
+  /// The folder of the net shown ("" while it was never saved): its relative paths start there.
+  QString baseDirectory() const;
+  /// Where a block added from the palette goes: `pos`, moved right past the blocks already there.
+  QPointF freeSpot(QPointF pos) const;
+  /// Makes the blocks' thumbnails from their outputs (when thumbnails are on).
+  void updateThumbnails();
+  /// The first viewer shows nothing, and the next run chooses what it shows.
+  void clearViewer();
+  Autosave& autosave() { return *autosave_; }
+
+  // ---- The level shown (for the sub-net navigator) ----
+  /// A net with its file ("" while never saved) and its own undo stack.
+  struct Shown {
+    std::unique_ptr<Net> net;
+    QString file;
+    std::unique_ptr<QUndoStack> undo;
+  };
+  /// Shows `next` in place of the level shown, which is returned (its undo stack stays in the
+  /// window's undo group until it is destroyed).
+  Shown swapShown(Shown next);
 
   // ---- Running ----
   /// Run > Run continuously (Ctrl+F5), checkable: on starts pass after pass, off stops.
@@ -182,9 +203,6 @@ class MainWindow : public QMainWindow {
   void newNet();
   bool maybeSave();
   void applyText(const std::string& text);
-  void updateTitle();
-  /// Where a block added from the palette goes: `pos`, moved right past the blocks already there.
-  QPointF freeSpot(QPointF pos) const;
   void addRecent(const QString& path);
   void refreshRecent();
   void onRunFinished();
@@ -198,36 +216,17 @@ class MainWindow : public QMainWindow {
   void logProblem(LogLevel level, const Problem& p, const QString& prefix = {});
   /// True when a block of the net shown has the Stream flag (a video, a camera).
   bool hasStreamSource() const;
-  /// Makes the blocks' thumbnails from their outputs (when thumbnails are on).
-  void updateThumbnails();
   void appendLog(int level, int blockId, const QString& block, const QString& text);
   /// Replaces the edited net by `n` (the runner, the scene and the docks follow).
   void setNetShown(std::unique_ptr<Net> n, ResultViews::Keep keep = ResultViews::Keep::Nothing);
   /// After an edit: once the edit's own consequences are done (a Live run started), the views
   /// show which of their values the net no longer has.
   void refreshViewsSoon();
-  void updateBreadcrumbs();
-  void groupSelectionWithDialog();
-  void insertNetWithDialog();
   void showBlockMenu(int blockId, QPoint screenPos);
-  /// Reloads every Net/SubNet block from its file and drops the links to ports it no longer has.
-  void reloadSubNetBlocks();
-  QString baseDirectory() const;
 
-  /// A level of sub-nets entered: the net it shows, its file and its own undo stack.
-  struct Level {
-    std::unique_ptr<Net> net;
-    QString file;
-    std::unique_ptr<QUndoStack> undo;
-    QString label;
-    int blockId = 0;  ///< the Net/SubNet block entered from this level
-    QTransform view;
-    QPointF centre;
-  };
-  std::vector<Level> outer_;  // the levels above the one shown, outermost first
-  QString label_;             // the breadcrumb of the level shown
-  QWidget* crumbs_ = nullptr;
-  QHBoxLayout* crumbLayout_ = nullptr;
+  // Declared first, so that it goes last: the levels above hold nets and undo stacks of the
+  // undo group.
+  std::unique_ptr<SubNetNavigator> navigator_;
   bool editing_ = false;     // inside edit()
 
   std::unique_ptr<Net> net_;
