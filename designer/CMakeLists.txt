@@ -8,6 +8,7 @@ add_library(imagenet_designer_lib STATIC
   Clipboard.cpp
   Autosave.cpp
   SubNetNavigator.cpp
+  RunDisplay.cpp
   NetScene.cpp
   NetView.cpp
   PaletteWidget.cpp

@@ -38,13 +38,12 @@
 #include "Minimap.h"
 #include "ResultViews.h"
 #include "RunController.h"
+#include "RunDisplay.h"
 #include "SubNetNavigator.h"
 #include "ViewerWidget.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Error.h"
 #include "logicnet/NetFile.h"
-
-#include <opencv2/core.hpp>
 
 #include <algorithm>
 
@@ -78,6 +77,7 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   runner_ = new RunController(this);
   clipboard_ = std::make_unique<Clipboard>(*this);
   autosave_ = std::make_unique<Autosave>(*this);
+  runDisplay_ = std::make_unique<RunDisplay>(*this);
   buildDocks();
   buildMenus();
   // The scene's requests come from inside its mouse handlers; each edit rebuilds the scene's
@@ -115,8 +115,9 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   connect(runner_, &RunController::blockStatus, this, [this](int id, int s, qint64 ns) {
     scene_->setStatus(id, static_cast<BlockStatus>(s), ns);
   });
-  connect(runner_, &RunController::finished, this, [this] { onRunFinished(); });
-  connect(runner_, &RunController::continuousEnded, this, [this] { onContinuousEnded(); });
+  connect(runner_, &RunController::finished, this, [this] { runDisplay_->passFinished(); });
+  connect(runner_, &RunController::continuousEnded, this, [this] { runDisplay_->continuousEnded(); });
+  connect(runDisplay_.get(), &RunDisplay::passShown, this, &MainWindow::runFinished);
   connect(runner_, &RunController::logEvent, this, &MainWindow::appendLog);
   connect(&undoGroup_, &QUndoGroup::cleanChanged, this, [this] { updateTitle(); });
   connect(scene_, &NetScene::blockDoubleClicked, this, [this](int id) {
@@ -422,7 +423,7 @@ bool MainWindow::openFile(const QString& path, bool quiet) {
   if (!again) clearViewer();
   navigator_->updateBreadcrumbs();
   view_->frameAll();
-  for (const Problem& p : net_->validate()) logProblem(LogLevel::Warning, p);
+  for (const Problem& p : net_->validate()) runDisplay_->logProblem(LogLevel::Warning, p);
   addRecent(file_);
   updateTitle();
   statusBar()->showMessage(QString::fromStdString(net_->description()), 15000);
@@ -664,44 +665,16 @@ void MainWindow::selectionChanged() {
 
 void MainWindow::showPort(int blockId, const QString& port, bool in3D) {
   if (!net_->block(blockId)) return;
-  viewerBlock_ = blockId;
-  viewerPort_ = port;
+  runDisplay_->setViewerBlock(blockId);
   using Mode = ResultViews::Show3D;
   Mode mode = !in3D ? Mode::No : (QGuiApplication::keyboardModifiers() & Qt::ShiftModifier) ? Mode::Force : Mode::Spatial;
   results_->showPort(blockId, port, mode);
 }
 
-void MainWindow::logProblem(LogLevel level, const Problem& p, const QString& prefix) {
-  const Block* b = p.blockId > 0 ? net_->block(p.blockId) : nullptr;
-  appendLog(static_cast<int>(level), p.blockId, b ? QString::fromStdString(b->name()) : QString(),
-            prefix + QString::fromStdString(p.text));
-}
-
-bool MainWindow::checkBeforeRun() {
-  const std::vector<Problem> problems = net_->validate();
-  if (problems.empty()) return true;
-  // Nothing would run: say why now, on the blocks and in the log, instead of starting a run.
-  scene_->clearStatus();
-  for (const Problem& p : problems) {
-    logProblem(LogLevel::Warning, p, tr("Not run: "));
-    if (p.blockId > 0) scene_->setStatus(p.blockId, BlockStatus::Failed, 0);
-  }
-  statusBar()->showMessage(problems.size() == 1
-                               ? tr("Not run: %1").arg(QString::fromStdString(problems.front().text))
-                               : tr("Not run: %1 problems, the first: %2 (see the event log)")
-                                     .arg(problems.size())
-                                     .arg(QString::fromStdString(problems.front().text)),
-                           15000);
-  return false;
-}
-
 bool MainWindow::runNet() {
   if (runner_->isRunning() || runner_->isContinuous()) return false;
-  if (!checkBeforeRun()) return false;
-  scene_->clearStatus();
-  runAction_->setEnabled(false);
-  stopAction_->setEnabled(true);
-  statusBar()->showMessage(tr("Running..."));
+  if (!runDisplay_->checkBeforeRun()) return false;
+  runDisplay_->passStarting();
   runner_->run();
   return true;
 }
@@ -717,7 +690,7 @@ void MainWindow::runLive() {
 }
 
 void MainWindow::stopNet() {
-  if (runner_->isContinuous()) endedHow_ = tr("stopped");
+  runDisplay_->stopping();
   runner_->stop();
 }
 
@@ -733,127 +706,28 @@ void MainWindow::runContinuously(bool on) {
     return;
   }
   if (runner_->isContinuous()) return;
-  auto showChecked = [this](bool checked) {  // without coming back here
-    QSignalBlocker block(continuousAction_);
-    continuousAction_->setChecked(checked);
-  };
   if (runner_->isRunning()) {  // a single pass is going on
-    showChecked(false);
+    runDisplay_->showContinuous(false);
     statusBar()->showMessage(tr("Wait for the pass to end (or stop it) before running continuously"), 5000);
     return;
   }
-  if (!checkBeforeRun()) {
-    showChecked(false);
+  if (!runDisplay_->checkBeforeRun()) {
+    runDisplay_->showContinuous(false);
     return;
   }
   // A net without a stream source gives the same result every pass until a parameter changes:
   // at most 50 passes a second then, so that it does not keep a core busy for nothing.
   runner_->setMinimumPeriod(hasStreamSource() ? 0 : 20);
-  endedHow_.clear();
-  scene_->clearStatus();
-  runAction_->setEnabled(false);
-  stopAction_->setEnabled(true);
-  showChecked(true);
-  statusBar()->showMessage(tr("Running continuously..."));
+  runDisplay_->continuousStarting();
   runner_->startContinuous();
 }
 
-void MainWindow::onContinuousEnded() {
-  {
-    QSignalBlocker block(continuousAction_);
-    continuousAction_->setChecked(false);
-  }
-  if (!runner_->isRunning()) {
-    runAction_->setEnabled(true);
-    stopAction_->setEnabled(false);
-  }
-  const RunResult& r = runner_->lastResult();
-  const int n = runner_->passes();
-  QString how = endedHow_;
-  if (how.isEmpty()) {
-    if (r.endOfStream && r.status == RunStatus::Done)
-      how = tr("end of stream");
-    else if (r.status == RunStatus::Failed && !r.failures.empty()) {
-      const Block* b = net_->block(r.failures.front().blockId);
-      how = tr("failed in '%1'").arg(b ? QString::fromStdString(b->name()) : QString::number(r.failures.front().blockId));
-    } else
-      how = toString(r.status);
-  }
-  endedHow_.clear();
-  statusBar()->showMessage(tr("Continuous run: %1 after %2 (%3 passes/s)")
-                               .arg(how, n == 1 ? tr("1 pass") : tr("%1 passes").arg(n))
-                               .arg(runner_->passesPerSecond(), 0, 'f', 1));
-}
-
-void MainWindow::onRunFinished() {
-  const bool continuous = runner_->isContinuous();
-  runAction_->setEnabled(!continuous);
-  stopAction_->setEnabled(continuous);
-  const RunResult& r = runner_->lastResult();
-  for (const Problem& p : r.problems) logProblem(LogLevel::Error, p);
-  for (const auto& f : r.feedback) {
-    QString line = QString("feedback %1: %2 after %3 iterations (%4)")
-                       .arg(QString::fromStdString(f.blockName), toString(f.outcome))
-                       .arg(f.iterations)
-                       .arg(QString::fromStdString(f.message));
-    appendLog(static_cast<int>(LogLevel::Info), f.block, QString::fromStdString(f.blockName), line);
-  }
-  if (r.status == RunStatus::Invalid) {
-    for (const Problem& p : r.problems)
-      if (p.blockId > 0) scene_->setStatus(p.blockId, BlockStatus::Failed, 0);
-  } else if (runner_->executor()) {
-    for (int id : net_->blockIds()) scene_->setStatus(id, runner_->executor()->status(id), runner_->executor()->duration(id).count());
-  }
-  if (continuous)
-    statusBar()->showMessage(tr("Running continuously: %1 passes, %2 passes/s, last pass %3 ms")
-                                 .arg(runner_->passes())
-                                 .arg(runner_->passesPerSecond(), 0, 'f', 1)
-                                 .arg(static_cast<double>(r.duration.count()) / 1e6, 0, 'f', 1));
-  else
-    statusBar()->showMessage(tr("Run %1: %2 blocks ran in %3 ms")
-                                 .arg(toString(r.status))
-                                 .arg(r.blocksRun)
-                                 .arg(static_cast<double>(r.duration.count()) / 1e6, 0, 'f', 1),
-                             10000);
-  if (!viewerBlock_) {
-    // Nothing chosen yet: show the last block whose first output is an image, the net's result.
-    const std::vector<int> ids = net_->blockIds();
-    for (auto it = ids.rbegin(); it != ids.rend(); ++it) {
-      Block* b = net_->block(*it);
-      if (!b->outputs().empty() && std::string(b->outputValues()[0].type()) == type::Image) {
-        showPort(b->id(), QString::fromStdString(b->outputs()[0].name));
-        break;
-      }
-    }
-  }
-  results_->refresh();  // every viewer and 3D layer shows the new value of its port
-  updateThumbnails();
-  // Feedback loops leave their parameters at the chosen values: show them.
-  if (!r.feedback.empty()) {
-    std::vector<int> ids = scene_->selectedBlocks();
-    props_->setNet(net_.get());
-    props_->setBlock(ids.size() == 1 ? net_->block(ids.front()) : nullptr);
-  }
-  emit runFinished();
-}
-
-void MainWindow::updateThumbnails() {
-  if (!scene_->thumbnails()) return;
-  for (int id : net_->blockIds()) {
-    const Block* b = net_->block(id);
-    cv::Mat m;
-    if (!b->outputs().empty()) {
-      const Value& v = b->outputValues()[0];
-      if (!v.empty() && std::string(v.type()) == type::Image) m = v.get<cv::Mat>();
-    }
-    scene_->setThumbnail(id, m.empty() ? QImage() : makeThumbnail(m));
-  }
-}
+void MainWindow::updateThumbnails() { runDisplay_->updateThumbnails(); }
 
 QTableWidget* MainWindow::logTable() const { return eventLog_->table(); }
 
 void MainWindow::appendLog(int level, int blockId, const QString& block, const QString& text) {
-  eventLog_->append(level, blockId, block, text);
+  runDisplay_->appendLog(level, blockId, block, text);
 }
 
 void MainWindow::updateTitle() {
@@ -924,7 +798,7 @@ MainWindow::Shown MainWindow::swapShown(Shown next) {
 
 void MainWindow::clearViewer() {
   viewer_->clear();
-  viewerBlock_ = 0;
+  runDisplay_->setViewerBlock(0);
 }
 
 void MainWindow::showBlockMenu(int blockId, QPoint screenPos) {

@@ -29,6 +29,7 @@ class NetView;
 class PaletteWidget;
 class PropertyWidget;
 class RunController;
+class RunDisplay;
 class SubNetNavigator;
 class ViewerWidget;
 
@@ -146,7 +147,7 @@ class MainWindow : public QMainWindow {
   /// `original` ("" for a net never saved).
   void showRestored(std::unique_ptr<Net> n, const QString& original);
 
-  // ---- The edit funnel (for the window's parts: the clipboard, the sub-net navigator) ----
+  // ---- For the window's parts (Clipboard, SubNetNavigator, Autosave, RunDisplay) ----
   /// Performs `change` on the net and records it for undo; `mergeId` >= 0 merges successive
   /// edits. False when nothing changed or the edit was refused (the status bar says why); what
   /// `change` throws goes on, the net taken back to how it was.
@@ -182,6 +183,9 @@ class MainWindow : public QMainWindow {
   QAction* thumbnailsAction() const { return thumbnailsAction_; }
   /// The tool bar's Live check box: on, every edit re-runs what it changed at once.
   QCheckBox* liveCheckBox() const { return live_; }
+  /// Run > Run (F5) and Run > Stop (Shift+F5).
+  QAction* runAction() const { return runAction_; }
+  QAction* stopAction() const { return stopAction_; }
 
  public slots:
   /// Starts one pass (F5). False when it did not start: a run goes on, or the net has
@@ -205,15 +209,8 @@ class MainWindow : public QMainWindow {
   void applyText(const std::string& text);
   void addRecent(const QString& path);
   void refreshRecent();
-  void onRunFinished();
-  void onContinuousEnded();
-  /// Validates the net before a run; with problems, says them (log, badges, status bar) and
-  /// returns false: the run does not start.
-  bool checkBeforeRun();
   /// In Live mode, re-runs what the edit just made changed (see MainWindow.cpp).
   void runLive();
-  /// A problem of the net in the event log, with the name of its block.
-  void logProblem(LogLevel level, const Problem& p, const QString& prefix = {});
   /// True when a block of the net shown has the Stream flag (a video, a camera).
   bool hasStreamSource() const;
   void appendLog(int level, int blockId, const QString& block, const QString& text);
@@ -247,16 +244,14 @@ class MainWindow : public QMainWindow {
   QAction* stopAction_ = nullptr;
   QAction* continuousAction_ = nullptr;
   QAction* thumbnailsAction_ = nullptr;
-  QString endedHow_;        // why the continuous run ended, for the status bar
   QCheckBox* live_ = nullptr;
-  int viewerBlock_ = 0;
-  QString viewerPort_;
   BlockSearchPopup* search_ = nullptr;
   QPointF searchAt_;
   int searchFromBlock_ = 0;
   QString searchFromPort_;
   std::unique_ptr<Clipboard> clipboard_;
   std::unique_ptr<Autosave> autosave_;
+  std::unique_ptr<RunDisplay> runDisplay_;
 };
 
 /// Where the demo nets are: nets/ of the source tree in a build, share/imagenets/nets installed.
