@@ -29,7 +29,7 @@
 #include "Autosave.h"
 #include "BlockSearchPopup.h"
 #include "Clipboard.h"
-#include "Commands.h"
+#include "Document.h"
 #include "NetScene.h"
 #include "NetView.h"
 #include "PaletteWidget.h"
@@ -46,6 +46,7 @@
 #include "logicnet/NetFile.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace inet::designer {
 
@@ -60,9 +61,10 @@ QString demoDirectory() {
 #endif
 }
 
-MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique<QUndoStack>()) {
-  undoGroup_.addStack(undo_.get());
-  undoGroup_.setActiveStack(undo_.get());
+MainWindow::MainWindow() : doc_(std::make_unique<Document>(std::make_unique<Net>())) {
+  listenTo(*doc_);
+  undoGroup_.addStack(doc_->undoStack());
+  undoGroup_.setActiveStack(doc_->undoStack());
   scene_ = new NetScene(this);
   view_ = new NetView;
   view_->setScene(scene_);
@@ -100,13 +102,13 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   connect(scene_, &NetScene::requestMove, this, [this](std::vector<std::pair<int, QPointF>> moves) {
     QTimer::singleShot(0, this, [this, moves] {
       bool changed = false;
-      for (auto& [id, p] : moves) changed = changed || (net_->block(id) && net_->position(id) != std::pair{p.x(), p.y()});
+      for (auto& [id, p] : moves) changed = changed || (net()->block(id) && net()->position(id) != std::pair{p.x(), p.y()});
       if (!changed) return;
       const bool moved = edit(tr("Move"), 1, [&] {
         for (auto& [id, p] : moves)
-          if (net_->block(id)) net_->setPosition(id, p.x(), p.y());
+          if (net()->block(id)) net()->setPosition(id, p.x(), p.y());
       });
-      if (!moved && !editing_) scene_->sync();  // refused (a run): the blocks go back where the net has them
+      if (!moved && !doc_->isEditing()) scene_->sync();  // refused (a run): the blocks go back where the net has them
     });
   });
   connect(scene_, &NetScene::portClicked, this, [this](int id, QString port) { showPort(id, port, true); });
@@ -121,18 +123,24 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   connect(runner_, &RunController::logEvent, this, &MainWindow::appendLog);
   connect(&undoGroup_, &QUndoGroup::cleanChanged, this, [this] { updateTitle(); });
   connect(scene_, &NetScene::blockDoubleClicked, this, [this](int id) {
-    const Block* b = net_->block(id);
+    const Block* b = net()->block(id);
     if (b && b->type() == kSubNetType) QTimer::singleShot(0, this, [this, id] { enterSubNet(id); });
   });
   connect(scene_, &NetScene::blockContextMenu, this, [this](int id, QPoint at) {
     QTimer::singleShot(0, this, [this, id, at] { showBlockMenu(id, at); });
   });
-  runner_->setNet(net_.get());
-  scene_->setNet(net_.get());
-  results_->setNet(net_.get());
+  runner_->setNet(net());
+  scene_->setNet(net());
+  results_->setNet(net());
   resize(1400, 860);
   updateTitle();
 }
+
+Net* MainWindow::net() const { return doc_->net(); }
+
+QUndoStack* MainWindow::undoStack() { return doc_->undoStack(); }
+
+QString MainWindow::fileName() const { return doc_->file(); }
 
 MainWindow::~MainWindow() {
   runner_->stop();
@@ -164,11 +172,11 @@ void MainWindow::buildDocks() {
     if (!why.isEmpty()) statusBar()->showMessage(why, 8000);
   }, Qt::QueuedConnection);
   connect(props_, &PropertyWidget::feedbackEdited, this, [this](FeedbackRule r) {
-    Block* b = net_->block(r.block);
+    Block* b = net()->block(r.block);
     if (!b) return;
     try {
       edit(tr("Feedback on %1").arg(QString::fromStdString(b->name())), -1, [&] {
-        std::string why = net_->setFeedback(r);
+        std::string why = net()->setFeedback(r);
         if (!why.empty()) throw Error(why);
       });
     } catch (const std::exception& e) {
@@ -177,19 +185,19 @@ void MainWindow::buildDocks() {
     }
   }, Qt::QueuedConnection);  // after the editor's own event: the edit rebuilds the editors
   connect(props_, &PropertyWidget::feedbackRemoved, this, [this](int id) {
-    Block* b = net_->block(id);
+    Block* b = net()->block(id);
     if (!b) return;
     edit(tr("Remove the feedback loop on %1").arg(QString::fromStdString(b->name())), -1,
-         [&] { net_->removeFeedback(id); });
+         [&] { net()->removeFeedback(id); });
   }, Qt::QueuedConnection);
   connect(props_, &PropertyWidget::renamed, this, [this](int id, QString name) {
-    Block* b = net_->block(id);
+    Block* b = net()->block(id);
     if (!b || b->name() == name.toStdString()) return;
     try {
-      edit(tr("Rename"), -1, [&] { net_->renameBlock(id, name.toStdString()); });
+      edit(tr("Rename"), -1, [&] { net()->renameBlock(id, name.toStdString()); });
     } catch (const std::exception& e) {
       statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
-      props_->setNet(net_.get());
+      props_->setNet(net());
   props_->setBlock(b);
     }
   });
@@ -229,22 +237,23 @@ void MainWindow::buildMenus() {
   });
   file->addAction(tr("&Open..."), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
-    QString f = QFileDialog::getOpenFileName(this, tr("Open net"), file_.isEmpty() ? demoDirectory() : QFileInfo(file_).path(),
+    const QString& shown = doc_->file();
+    QString f = QFileDialog::getOpenFileName(this, tr("Open net"), shown.isEmpty() ? demoDirectory() : QFileInfo(shown).path(),
                                              tr("ImageNets nets (*.inet)"));
     if (!f.isEmpty()) openFile(f);
   });
   recentMenu_ = file->addMenu(tr("Open &recent"));
   refreshRecent();
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
-    if (file_.isEmpty()) {
+    if (doc_->file().isEmpty()) {
       QString f = QFileDialog::getSaveFileName(this, tr("Save net"), QString(), tr("ImageNets nets (*.inet)"));
       if (!f.isEmpty()) saveFile(f);
     } else {
-      saveFile(file_);
+      saveFile(doc_->file());
     }
   });
   file->addAction(tr("Save &as..."), QKeySequence::SaveAs, this, [this] {
-    QString f = QFileDialog::getSaveFileName(this, tr("Save net as"), file_, tr("ImageNets nets (*.inet)"));
+    QString f = QFileDialog::getSaveFileName(this, tr("Save net as"), doc_->file(), tr("ImageNets nets (*.inet)"));
     if (!f.isEmpty()) saveFile(f);
   });
   file->addSeparator();
@@ -279,7 +288,7 @@ void MainWindow::buildMenus() {
   QAction* dup = editMenu->addAction(tr("D&uplicate"), QKeySequence(Qt::CTRL | Qt::Key_D), this, [this] { duplicateSelection(); });
   dup->setStatusTip(tr("Add a copy of the selected blocks next to them"));
   QAction* del = editMenu->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
-  editMenu->addAction(tr("Select &all"), QKeySequence::SelectAll, this, [this] { scene_->selectBlocks(net_->blockIds()); });
+  editMenu->addAction(tr("Select &all"), QKeySequence::SelectAll, this, [this] { scene_->selectBlocks(net()->blockIds()); });
   del->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
   editMenu->addSeparator();
   QAction* group = editMenu->addAction(tr("&Group into sub-net..."), QKeySequence(Qt::CTRL | Qt::Key_G), this,
@@ -370,11 +379,15 @@ void MainWindow::buildMenus() {
 
 void MainWindow::setNetShown(std::unique_ptr<Net> n, ResultViews::Keep keep) {
   runner_->setNet(nullptr);
-  net_ = std::move(n);
-  runner_->setNet(net_.get());
-  scene_->setNet(net_.get());
-  results_->setNet(net_.get(), keep);
-  props_->setNet(net_.get());
+  doc_->setNet(std::move(n));
+  showNet(keep);
+}
+
+void MainWindow::showNet(ResultViews::Keep keep) {
+  runner_->setNet(net());
+  scene_->setNet(net());
+  results_->setNet(net(), keep);
+  props_->setNet(net());
   props_->setBlock(nullptr);
 }
 
@@ -386,10 +399,10 @@ void MainWindow::newNet() {
   // Unsaved levels were asked about before (maybeSave); their edits go.
   runner_->setNet(nullptr);
   navigator_->forgetLevels();
-  undo_->clear();
-  undoGroup_.setActiveStack(undo_.get());
+  doc_->undoStack()->clear();
+  undoGroup_.setActiveStack(doc_->undoStack());
   setNetShown(std::make_unique<Net>());
-  file_.clear();
+  doc_->setFile({});
   clearViewer();
   navigator_->updateBreadcrumbs();
   updateTitle();
@@ -414,52 +427,53 @@ bool MainWindow::openFile(const QString& path, bool quiet) {
   runner_->setNet(nullptr);
   // The same file again (File > Open of the net shown): the viewers keep their ports, shown
   // out of date until the net runs.
-  const bool again = navigator_->depth() == 0 && !file_.isEmpty() && QFileInfo(path).absoluteFilePath() == file_;
+  const bool again =
+      navigator_->depth() == 0 && !doc_->file().isEmpty() && QFileInfo(path).absoluteFilePath() == doc_->file();
   navigator_->forgetLevels();  // open replaces every level (maybeSave asked about them before)
-  undoGroup_.setActiveStack(undo_.get());
+  undoGroup_.setActiveStack(doc_->undoStack());
   setNetShown(std::move(n), again ? ResultViews::Keep::PortsOutOfDate : ResultViews::Keep::Nothing);
-  file_ = QFileInfo(path).absoluteFilePath();
-  undo_->clear();
+  doc_->setFile(QFileInfo(path).absoluteFilePath());
+  doc_->undoStack()->clear();
   if (!again) clearViewer();
   navigator_->updateBreadcrumbs();
   view_->frameAll();
-  for (const Problem& p : net_->validate()) runDisplay_->logProblem(LogLevel::Warning, p);
-  addRecent(file_);
+  for (const Problem& p : net()->validate()) runDisplay_->logProblem(LogLevel::Warning, p);
+  addRecent(doc_->file());
   updateTitle();
-  statusBar()->showMessage(QString::fromStdString(net_->description()), 15000);
+  statusBar()->showMessage(QString::fromStdString(net()->description()), 15000);
   return true;
 }
 
 bool MainWindow::saveFile(const QString& path) {
   try {
-    saveNet(*net_, path.toStdString());
+    saveNet(*net(), path.toStdString());
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Cannot save the net"), QString::fromStdString(e.what()));
     return false;
   }
-  const QString was = file_;
-  file_ = QFileInfo(path).absoluteFilePath();
-  undo_->setClean();
+  const QString was = doc_->file();
+  doc_->setFile(QFileInfo(path).absoluteFilePath());
+  doc_->undoStack()->setClean();
   autosave_->remove(was);
-  autosave_->remove(file_);
-  addRecent(file_);
+  autosave_->remove(doc_->file());
+  addRecent(doc_->file());
   updateTitle();
-  statusBar()->showMessage(tr("Saved %1").arg(file_), 5000);
+  statusBar()->showMessage(tr("Saved %1").arg(doc_->file()), 5000);
   return true;
 }
 
 bool MainWindow::maybeSave() {
   if (!leaveTo(0)) return false;
-  if (undo_->isClean()) return true;
+  if (doc_->undoStack()->isClean()) return true;
   auto r = QMessageBox::question(this, tr("Unsaved changes"), tr("The net has unsaved changes. Save them?"),
                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (r == QMessageBox::Cancel) return false;
   if (r == QMessageBox::Save) {
-    if (file_.isEmpty()) {
+    if (doc_->file().isEmpty()) {
       QString f = QFileDialog::getSaveFileName(this, tr("Save net"), QString(), tr("ImageNets nets (*.inet)"));
       return !f.isEmpty() && saveFile(f);
     }
-    return saveFile(file_);
+    return saveFile(doc_->file());
   }
   return true;
 }
@@ -474,33 +488,6 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   }
 }
 
-void MainWindow::applyText(const std::string& text) {
-  std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
-  std::unique_ptr<Net> n;
-  const std::string source = file_.isEmpty() ? "untitled.inet" : file_.toStdString();
-  // A snapshot can name parameters and ports a sub-net no longer has (its file was edited
-  // since): take the net without them rather than not at all.
-  std::vector<std::string> leftOut;
-  try {
-    n = loadNetFromStringKeepingWhatFits(text, source, base, leftOut);
-  } catch (const std::exception& e) {
-    appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
-    return;
-  }
-  for (const std::string& d : leftOut) appendLog(static_cast<int>(LogLevel::Warning), -1, {}, QString::fromStdString(d));
-  // In place: the run (if one goes on) takes the net restored with its next pass, and blocks
-  // the step did not change keep their results.
-  net_->assign(std::move(*n));
-  scene_->setNet(net_.get());
-  results_->setNet(net_.get(), ResultViews::Keep::Ports);
-  props_->setBlock(nullptr);
-  runLive();  // an undo or redo is an edit like any other
-  // No viewer goes on showing a value the restored net does not have as if it were current:
-  // a block the step changed, or one after it, is out of date until it runs again; one the step
-  // removed says so.
-  refreshViewsSoon();
-}
-
 void MainWindow::refreshViewsSoon() {
   QTimer::singleShot(0, this, [this] {
     if (!runner_->isRunning()) results_->refresh();  // a run refreshes them when it ends
@@ -508,41 +495,36 @@ void MainWindow::refreshViewsSoon() {
 }
 
 bool MainWindow::edit(const QString& what, int mergeId, const std::function<void()>& change) {
-  if (editing_) {  // a signal of a widget the edit is taking down; the edit in progress wins
-    statusBar()->showMessage(tr("One edit at a time: '%1' was not done").arg(what), 5000);
-    return false;
-  }
-  struct Editing {
-    bool& flag;
-    explicit Editing(bool& f) : flag(f) { flag = true; }
-    ~Editing() { flag = false; }
-  } editing{editing_};
-  // A run goes on with the net as it was when its pass began: the edit reaches the run when
-  // the pass ends (the next one has it).
-  std::string before = saveNetToString(*net_);
-  try {
-    change();
-  } catch (...) {
-    // Nothing is recorded, and a change that failed half-way is taken back.
-    if (saveNetToString(*net_) != before) applyText(before);
-    throw;
-  }
-  std::string after = saveNetToString(*net_);
-  if (after == before) return false;
-  undo_->push(new NetEditCommand(what, before, after, mergeId, [this](const std::string& t) { applyText(t); }));
-  scene_->sync();
-  selectionChanged();
-  updateTitle();
-  refreshViewsSoon();
-  return true;
+  return doc_->edit(what, mergeId, change);
+}
+
+void MainWindow::listenTo(Document& doc) {
+  connect(&doc, &Document::refused, this, [this](const QString& why) { statusBar()->showMessage(why, 5000); });
+  connect(&doc, &Document::edited, this, [this] {
+    scene_->sync();
+    selectionChanged();
+    updateTitle();
+    refreshViewsSoon();
+  });
+  connect(&doc, &Document::applied, this, [this] {
+    scene_->setNet(net());
+    results_->setNet(net(), ResultViews::Keep::Ports);
+    props_->setBlock(nullptr);
+    runLive();  // an undo or redo is an edit like any other
+    // No viewer goes on showing a value the restored net does not have as if it were current:
+    // a block the step changed, or one after it, is out of date until it runs again; one the
+    // step removed says so.
+    refreshViewsSoon();
+  });
+  connect(&doc, &Document::logged, this, [this](int level, const QString& text) { appendLog(level, -1, {}, text); });
 }
 
 int MainWindow::addBlock(const QString& type, QPointF pos) {
   int id = 0;
   try {
     edit(tr("Add %1").arg(type), -1, [&] {
-      id = net_->addBlock(type.toStdString());
-      net_->setPosition(id, pos.x(), pos.y());
+      id = net()->addBlock(type.toStdString());
+      net()->setPosition(id, pos.x(), pos.y());
     });
   } catch (const std::exception& e) {
     statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
@@ -557,13 +539,13 @@ int MainWindow::addBlock(const QString& type, QPointF pos) {
 
 QString MainWindow::link(const Link& l) {
   std::string why;
-  edit(tr("Link"), -1, [&] { why = net_->replaceLink(l); });
+  edit(tr("Link"), -1, [&] { why = net()->replaceLink(l); });
   if (!why.empty()) statusBar()->showMessage(tr("Link refused: ") + QString::fromStdString(why), 8000);
   return QString::fromStdString(why);
 }
 
 QString MainWindow::setParam(int blockId, const QString& param, const QString& value) {
-  Block* b = net_->block(blockId);
+  Block* b = net()->block(blockId);
   if (!b) return tr("no such block");
   const ParamSpec* spec = b->findParam(param.toStdString());
   if (!spec) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
@@ -587,16 +569,16 @@ QString MainWindow::setParam(int blockId, const QString& param, const QString& v
 }
 
 int MainWindow::addLinkedBlock(const QString& type, QPointF pos, int fromBlock, const QString& fromPort) {
-  Block* from = net_->block(fromBlock);
+  Block* from = net()->block(fromBlock);
   if (!from) return 0;
   int id = 0;
   try {
     bool done = edit(tr("Add %1 linked to %2.%3").arg(type, QString::fromStdString(from->name()), fromPort), -1, [&] {
-      id = net_->addBlock(type.toStdString());
-      net_->setPosition(id, pos.x(), pos.y() - 38);  // its first input about where the link was dropped
-      for (const PortSpec& p : net_->block(id)->inputs()) {
+      id = net()->addBlock(type.toStdString());
+      net()->setPosition(id, pos.x(), pos.y() - 38);  // its first input about where the link was dropped
+      for (const PortSpec& p : net()->block(id)->inputs()) {
         Link l{fromBlock, fromPort.toStdString(), id, p.name, false};
-        if (net_->checkLink(l).empty() && net_->connect(l).empty()) return;
+        if (net()->checkLink(l).empty() && net()->connect(l).empty()) return;
       }
       throw Error("no input of " + type.toStdString() + " accepts " + from->name() + "." + fromPort.toStdString());
     });
@@ -613,7 +595,7 @@ QPointF MainWindow::freeSpot(QPointF pos) const {
   for (int tries = 0; tries < 200; ++tries) {
     QRectF want(pos - QPointF(30, 30), QSizeF(190 + 60, 90 + 60));
     bool taken = false;
-    for (int id : net_->blockIds())
+    for (int id : net()->blockIds())
       if (BlockItem* b = scene_->blockItem(id); b && b->sceneBoundingRect().intersects(want)) taken = true;
     if (!taken) return pos;
     pos.rx() += 250;
@@ -649,22 +631,22 @@ void MainWindow::deleteSelection() {
   std::vector<Link> links = scene_->selectedLinks();
   if (ids.empty() && links.empty()) return;
   edit(ids.empty() ? (links.size() == 1 ? tr("Remove link") : tr("Remove links")) : tr("Delete"), -1, [&] {
-    for (const Link& l : links) net_->disconnect(l.toBlock, l.toPort);
-    for (int id : ids) net_->removeBlock(id);
+    for (const Link& l : links) net()->disconnect(l.toBlock, l.toPort);
+    for (int id : ids) net()->removeBlock(id);
   });
 }
 
 void MainWindow::selectionChanged() {
   std::vector<int> ids = scene_->selectedBlocks();
-  const Block* b = ids.size() == 1 ? net_->block(ids.front()) : nullptr;
-  props_->setNet(net_.get());
+  const Block* b = ids.size() == 1 ? net()->block(ids.front()) : nullptr;
+  props_->setNet(net());
   props_->setBlock(b);
   docs_->setHtml(b ? blockDocumentationHtml(b->info()) : QString());
   if (b && !b->outputs().empty()) showPort(b->id(), QString::fromStdString(b->outputs().front().name));
 }
 
 void MainWindow::showPort(int blockId, const QString& port, bool in3D) {
-  if (!net_->block(blockId)) return;
+  if (!net()->block(blockId)) return;
   runDisplay_->setViewerBlock(blockId);
   using Mode = ResultViews::Show3D;
   Mode mode = !in3D ? Mode::No : (QGuiApplication::keyboardModifiers() & Qt::ShiftModifier) ? Mode::Force : Mode::Spatial;
@@ -695,8 +677,8 @@ void MainWindow::stopNet() {
 }
 
 bool MainWindow::hasStreamSource() const {
-  for (int id : net_->blockIds())
-    if (net_->block(id)->info().has(Stream)) return true;
+  for (int id : net()->blockIds())
+    if (net()->block(id)->info().has(Stream)) return true;
   return false;
 }
 
@@ -731,12 +713,12 @@ void MainWindow::appendLog(int level, int blockId, const QString& block, const Q
 }
 
 void MainWindow::updateTitle() {
-  QString name = file_.isEmpty() ? tr("untitled") : QFileInfo(file_).fileName();
+  QString name = doc_->file().isEmpty() ? tr("untitled") : QFileInfo(doc_->file()).fileName();
   if (navigator_->depth() > 0) {
     const QString root = navigator_->outermostFile();
     name += tr(" (sub-net of %1)").arg(root.isEmpty() ? tr("untitled") : QFileInfo(root).fileName());
   }
-  setWindowTitle(name + (undo_->isClean() ? "" : " *") + " — ImageNet Designer");
+  setWindowTitle(name + (doc_->undoStack()->isClean() ? "" : " *") + " — ImageNet Designer");
 }
 
 void MainWindow::addRecent(const QString& path) {
@@ -761,7 +743,9 @@ void MainWindow::refreshRecent() {
 
 // ---- Sub-nets -------------------------------------------------------------------------------
 
-QString MainWindow::baseDirectory() const { return file_.isEmpty() ? QString() : QFileInfo(file_).absolutePath(); }
+QString MainWindow::baseDirectory() const {
+  return doc_->file().isEmpty() ? QString() : QFileInfo(doc_->file()).absolutePath();
+}
 
 QString MainWindow::groupSelection(const QString& file) { return navigator_->groupSelection(file); }
 
@@ -785,14 +769,14 @@ QString MainWindow::unexposeParam(int blockId, const QString& param) {
 
 int MainWindow::insertNetBlock(const QString& file, QPointF pos) { return navigator_->insertNetBlock(file, pos); }
 
-MainWindow::Shown MainWindow::swapShown(Shown next) {
+std::unique_ptr<Document> MainWindow::swapShown(std::unique_ptr<Document> next) {
   runner_->setNet(nullptr);
-  Shown was{std::move(net_), file_, std::move(undo_)};
-  undo_ = std::move(next.undo);
-  undoGroup_.addStack(undo_.get());
-  undoGroup_.setActiveStack(undo_.get());
-  file_ = next.file;
-  setNetShown(std::move(next.net));
+  disconnect(doc_.get(), nullptr, this, nullptr);  // a level above is not edited
+  std::unique_ptr<Document> was = std::exchange(doc_, std::move(next));
+  listenTo(*doc_);
+  undoGroup_.addStack(doc_->undoStack());
+  undoGroup_.setActiveStack(doc_->undoStack());
+  showNet(ResultViews::Keep::Nothing);
   return was;
 }
 
@@ -802,7 +786,7 @@ void MainWindow::clearViewer() {
 }
 
 void MainWindow::showBlockMenu(int blockId, QPoint screenPos) {
-  const Block* b = net_->block(blockId);
+  const Block* b = net()->block(blockId);
   if (!b) return;
   auto* m = new QMenu(this);
   m->setAttribute(Qt::WA_DeleteOnClose);
@@ -836,19 +820,19 @@ void MainWindow::offerRestore() { autosave_->offerRestore(); }
 
 std::vector<std::pair<const Net*, QString>> MainWindow::unsavedLevels() const {
   std::vector<std::pair<const Net*, QString>> out = navigator_->unsavedLevelsAbove();
-  if (!undo_->isClean()) out.emplace_back(net_.get(), file_);
+  if (!doc_->undoStack()->isClean()) out.emplace_back(net(), doc_->file());
   return out;
 }
 
 void MainWindow::showRestored(std::unique_ptr<Net> n, const QString& original) {
   runner_->setNet(nullptr);
   navigator_->forgetLevels();
-  undoGroup_.setActiveStack(undo_.get());
-  undo_->clear();
+  undoGroup_.setActiveStack(doc_->undoStack());
+  doc_->undoStack()->clear();
   setNetShown(std::move(n));
-  if (!original.isEmpty()) net_->setFileName(original.toStdString());
-  file_ = original;
-  undo_->resetClean();  // unsaved changes to the original file
+  if (!original.isEmpty()) net()->setFileName(original.toStdString());
+  doc_->setFile(original);
+  doc_->undoStack()->resetClean();  // unsaved changes to the original file
   clearViewer();
   navigator_->updateBreadcrumbs();
   view_->frameAll();

@@ -24,6 +24,7 @@ namespace inet::designer {
 
 class BlockSearchPopup;
 class Clipboard;
+class Document;
 class NetScene;
 class NetView;
 class PaletteWidget;
@@ -46,7 +47,7 @@ class MainWindow : public QMainWindow {
   /// Opens a net; false (with a message box unless quiet) when it cannot be loaded.
   bool openFile(const QString& path, bool quiet = false);
   bool saveFile(const QString& path);
-  Net* net() const { return net_.get(); }
+  Net* net() const;
   NetScene* scene() const { return scene_; }
   NetView* view() const { return view_; }
   PaletteWidget* palette() const { return palette_; }
@@ -55,9 +56,9 @@ class MainWindow : public QMainWindow {
   ResultViews* results() const { return results_; }
   RunController* runner() const { return runner_; }
   /// The undo stack of the level shown (each open sub-net level has its own).
-  QUndoStack* undoStack() { return undo_.get(); }
+  QUndoStack* undoStack();
   /// The file of the level shown ("" while the net was never saved).
-  QString fileName() const { return file_; }
+  QString fileName() const;
   QTableWidget* logTable() const;
   EventLogWidget* eventLog() const { return eventLog_; }
   PropertyWidget* properties() const { return props_; }
@@ -148,9 +149,7 @@ class MainWindow : public QMainWindow {
   void showRestored(std::unique_ptr<Net> n, const QString& original);
 
   // ---- For the window's parts (Clipboard, SubNetNavigator, Autosave, RunDisplay) ----
-  /// Performs `change` on the net and records it for undo; `mergeId` >= 0 merges successive
-  /// edits. False when nothing changed or the edit was refused (the status bar says why); what
-  /// `change` throws goes on, the net taken back to how it was.
+  /// The edit funnel of the level shown (see Document::edit()); the canvas and the docks follow.
   bool edit(const QString& what, int mergeId, const std::function<void()>& change);
   /// The property, documentation and viewer docks follow the selection of the canvas.
   void selectionChanged();
@@ -166,15 +165,9 @@ class MainWindow : public QMainWindow {
   Autosave& autosave() { return *autosave_; }
 
   // ---- The level shown (for the sub-net navigator) ----
-  /// A net with its file ("" while never saved) and its own undo stack.
-  struct Shown {
-    std::unique_ptr<Net> net;
-    QString file;
-    std::unique_ptr<QUndoStack> undo;
-  };
   /// Shows `next` in place of the level shown, which is returned (its undo stack stays in the
   /// window's undo group until it is destroyed).
-  Shown swapShown(Shown next);
+  std::unique_ptr<Document> swapShown(std::unique_ptr<Document> next);
 
   // ---- Running ----
   /// Run > Run continuously (Ctrl+F5), checkable: on starts pass after pass, off stops.
@@ -206,7 +199,6 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void newNet();
   bool maybeSave();
-  void applyText(const std::string& text);
   void addRecent(const QString& path);
   void refreshRecent();
   /// In Live mode, re-runs what the edit just made changed (see MainWindow.cpp).
@@ -216,6 +208,10 @@ class MainWindow : public QMainWindow {
   void appendLog(int level, int blockId, const QString& block, const QString& text);
   /// Replaces the edited net by `n` (the runner, the scene and the docks follow).
   void setNetShown(std::unique_ptr<Net> n, ResultViews::Keep keep = ResultViews::Keep::Nothing);
+  /// The runner, the scene and the docks take the net of the level shown.
+  void showNet(ResultViews::Keep keep);
+  /// The canvas and the docks follow the edits of `doc` (the level shown).
+  void listenTo(Document& doc);
   /// After an edit: once the edit's own consequences are done (a Live run started), the views
   /// show which of their values the net no longer has.
   void refreshViewsSoon();
@@ -224,10 +220,7 @@ class MainWindow : public QMainWindow {
   // Declared first, so that it goes last: the levels above hold nets and undo stacks of the
   // undo group.
   std::unique_ptr<SubNetNavigator> navigator_;
-  bool editing_ = false;     // inside edit()
-
-  std::unique_ptr<Net> net_;
-  QString file_;
+  std::unique_ptr<Document> doc_;  // the level shown
   NetScene* scene_;
   NetView* view_;
   PaletteWidget* palette_;
@@ -238,7 +231,6 @@ class MainWindow : public QMainWindow {
   EventLogWidget* eventLog_ = nullptr;
   RunController* runner_;
   QUndoGroup undoGroup_;
-  std::unique_ptr<QUndoStack> undo_;
   QMenu* recentMenu_ = nullptr;
   QAction* runAction_ = nullptr;
   QAction* stopAction_ = nullptr;

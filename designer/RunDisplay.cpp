@@ -73,9 +73,9 @@ void RunDisplay::continuousEnded() {
     if (r.endOfStream && r.status == RunStatus::Done)
       how = tr("end of stream");
     else if (r.status == RunStatus::Failed && !r.failures.empty()) {
-      const Block* b = window_.net()->block(r.failures.front().blockId);
-      how =
-          tr("failed in '%1'").arg(b ? QString::fromStdString(b->name()) : QString::number(r.failures.front().blockId));
+      const int failed = r.failures.front().blockId;
+      const Block* b = window_.net()->block(failed);
+      how = tr("failed in '%1'").arg(b ? QString::fromStdString(b->name()) : QString::number(failed));
     } else
       how = toString(r.status);
   }

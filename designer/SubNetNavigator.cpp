@@ -35,13 +35,13 @@ SubNetNavigator::SubNetNavigator(MainWindow& window) : window_(window) {
 SubNetNavigator::~SubNetNavigator() = default;
 
 QString SubNetNavigator::outermostFile() const {
-  return outer_.empty() ? window_.fileName() : outer_.front().shown.file;
+  return outer_.empty() ? window_.fileName() : outer_.front().doc->file();
 }
 
 std::vector<std::pair<const Net*, QString>> SubNetNavigator::unsavedLevelsAbove() const {
   std::vector<std::pair<const Net*, QString>> out;
   for (const Level& l : outer_)
-    if (!l.shown.undo->isClean()) out.emplace_back(l.shown.net.get(), l.shown.file);
+    if (!l.doc->undoStack()->isClean()) out.emplace_back(l.doc->net(), l.doc->file());
   return out;
 }
 
@@ -148,7 +148,7 @@ bool SubNetNavigator::enterSubNet(int blockId) {
   const QString path =
       QFileInfo(QString::fromStdString(resolvePath(window_.baseDirectory().toStdString(), rel))).absoluteFilePath();
   for (const Level& l : outer_)
-    if (l.shown.file == path) {
+    if (l.doc->file() == path) {
       status->showMessage(tr("%1 is already open above this level").arg(path), 8000);
       return false;
     }
@@ -170,7 +170,7 @@ bool SubNetNavigator::enterSubNet(int blockId) {
   up.view = view->transform();
   up.centre = view->mapToScene(view->viewport()->rect().center());
   label_ = QString::fromStdString(b->name());
-  up.shown = window_.swapShown({std::move(inner), path, std::make_unique<QUndoStack>()});
+  up.doc = window_.swapShown(std::make_unique<Document>(std::move(inner), path));
   outer_.push_back(std::move(up));
   window_.clearViewer();
   view->resetTransform();
@@ -178,8 +178,8 @@ bool SubNetNavigator::enterSubNet(int blockId) {
   updateBreadcrumbs();
   window_.updateTitle();
   window_.updateThumbnails();
-  status->showMessage(adopted ? tr("Editing the sub-net %1; its blocks show the values of the outer net's last run (F5 "
-                                   "runs it on its own); the breadcrumbs above the canvas lead back")
+  status->showMessage(adopted ? tr("Editing the sub-net %1; its blocks show the values of the outer net's last run "
+                                   "(F5 runs it on its own); the breadcrumbs above the canvas lead back")
                                     .arg(path)
                               : tr("Editing the sub-net %1; the breadcrumbs above the canvas lead back").arg(path),
                       8000);
@@ -205,7 +205,7 @@ bool SubNetNavigator::leaveTo(int level) {
     Level up = std::move(outer_.back());
     outer_.pop_back();
     label_ = up.label;
-    window_.swapShown(std::move(up.shown));  // the inner level goes, its undo stack with it
+    window_.swapShown(std::move(up.doc));  // the inner level goes, its undo stack with it
     reloadSubNetBlocks();
     Net& net = *window_.net();
     window_.scene()->setNet(&net);
@@ -260,7 +260,7 @@ QStringList SubNetNavigator::breadcrumbs() const {
   auto label = [](const QString& l, const QString& file) {
     return !l.isEmpty() ? l : file.isEmpty() ? tr("untitled") : QFileInfo(file).completeBaseName();
   };
-  for (const Level& l : outer_) out << label(l.label, l.shown.file);
+  for (const Level& l : outer_) out << label(l.label, l.doc->file());
   out << label(label_, window_.fileName());
   return out;
 }

@@ -8,9 +8,11 @@
 #include <QPointF>
 #include <QStringList>
 #include <QTransform>
+#include <memory>
 #include <utility>
 #include <vector>
 
+#include "Document.h"
 #include "MainWindow.h"
 
 class QHBoxLayout;
@@ -75,7 +77,7 @@ class SubNetNavigator : public QObject {
 
   /// A level of sub-nets entered: the net it shows, its file and its own undo stack.
   struct Level {
-    MainWindow::Shown shown;
+    std::unique_ptr<Document> doc;
     QString label;
     int blockId = 0;  ///< the Net/SubNet block entered from this level
     QTransform view;

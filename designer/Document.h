@@ -1,0 +1,58 @@
+#pragma once
+// The net edited at one level of the Designer: the net, the file it is saved as and its undo
+// stack. Every edit goes through edit(), which records it for undo; an undo or redo step puts
+// the net's text back in place (applyText()).
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "logicnet/Net.h"
+
+namespace inet::designer {
+
+class Document : public QObject {
+  Q_OBJECT
+ public:
+  /// `net` saved as `file` ("" for a net never saved), with nothing to undo.
+  explicit Document(std::unique_ptr<Net> net, const QString& file = {});
+  ~Document() override;
+
+  Net* net() const { return net_.get(); }
+  /// Replaces the net (a new net, another file); the undo stack stays as it is.
+  void setNet(std::unique_ptr<Net> net) { net_ = std::move(net); }
+  /// The file the net is saved as (absolute; "" while it was never saved).
+  const QString& file() const { return file_; }
+  void setFile(const QString& file) { file_ = file; }
+  QUndoStack* undoStack() const { return undo_.get(); }
+  /// Inside edit().
+  bool isEditing() const { return editing_; }
+
+  /// Performs `change` on the net and records it for undo; `mergeId` >= 0 merges successive
+  /// edits. False when nothing changed or the edit was refused (refused() says why); what
+  /// `change` throws goes on, the net taken back to how it was.
+  bool edit(const QString& what, int mergeId, const std::function<void()>& change);
+  /// Puts the net of .inet text `text` in place of the net's contents (an undo or redo step).
+  void applyText(const std::string& text);
+
+ signals:
+  /// An edit was refused: another one is in progress.
+  void refused(const QString& why);
+  /// An edit was recorded.
+  void edited();
+  /// applyText() changed the net.
+  void applied();
+  /// Something for the event log (a LogLevel and the text).
+  void logged(int level, const QString& text);
+
+ private:
+  std::unique_ptr<Net> net_;
+  QString file_;
+  std::unique_ptr<QUndoStack> undo_;
+  bool editing_ = false;  // inside edit()
+};
+
+}  // namespace inet::designer
