@@ -4,8 +4,6 @@
 #include <cstdio>
 #include <QCheckBox>
 #include <QCursor>
-#include <QClipboard>
-#include <QMimeData>
 #include <QTimer>
 #include <QCloseEvent>
 #include <QDateTime>
@@ -23,19 +21,15 @@
 #include <QTableWidget>
 #include <QTextBrowser>
 #include <QToolBar>
-#include <QToolButton>
 #include <QVBoxLayout>
-#include <QCryptographicHash>
-#include <QSaveFile>
-#include <QStandardPaths>
-#include <QLabel>
 #include <QMenu>
-#include <QPushButton>
 #include <QUndoGroup>
 #include <QInputDialog>
 
+#include "Autosave.h"
 #include "BlockSearchPopup.h"
-#include "Commands.h"
+#include "Clipboard.h"
+#include "Document.h"
 #include "NetScene.h"
 #include "NetView.h"
 #include "PaletteWidget.h"
@@ -44,35 +38,17 @@
 #include "Minimap.h"
 #include "ResultViews.h"
 #include "RunController.h"
+#include "RunDisplay.h"
+#include "SubNetNavigator.h"
 #include "ViewerWidget.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Error.h"
 #include "logicnet/NetFile.h"
-#include "logicnet/SubNetSplit.h"
-
-#include <opencv2/core.hpp>
 
 #include <algorithm>
-#include <cctype>
-#include <map>
+#include <utility>
 
 namespace inet::designer {
-
-namespace {
-constexpr const char* kNetMime = "application/x-inet-net";
-constexpr const char* kSubNet = "Net/SubNet";
-
-/// `want` if no block has that name, otherwise its stem with the first free number ("load2").
-std::string freeName(const Net& net, const std::string& want) {
-  if (!net.blockByName(want)) return want;
-  std::string stem = want;
-  while (!stem.empty() && std::isdigit(static_cast<unsigned char>(stem.back()))) stem.pop_back();
-  if (stem.empty()) stem = want;
-  for (int k = 2;; ++k)
-    if (std::string c = stem + std::to_string(k); !net.blockByName(c)) return c;
-}
-
-}  // namespace
 
 QString demoDirectory() {
   QDir exe(QCoreApplication::applicationDirPath());
@@ -85,9 +61,10 @@ QString demoDirectory() {
 #endif
 }
 
-MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique<QUndoStack>()) {
-  undoGroup_.addStack(undo_.get());
-  undoGroup_.setActiveStack(undo_.get());
+MainWindow::MainWindow() : doc_(std::make_unique<Document>(std::make_unique<Net>())) {
+  listenTo(*doc_);
+  undoGroup_.addStack(doc_->undoStack());
+  undoGroup_.setActiveStack(doc_->undoStack());
   scene_ = new NetScene(this);
   view_ = new NetView;
   view_->setScene(scene_);
@@ -95,15 +72,14 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   auto* column = new QVBoxLayout(central);
   column->setContentsMargins(0, 0, 0, 0);
   column->setSpacing(0);
-  crumbs_ = new QWidget;
-  crumbs_->setObjectName("breadcrumbs");
-  crumbLayout_ = new QHBoxLayout(crumbs_);
-  crumbLayout_->setContentsMargins(6, 2, 6, 2);
-  crumbs_->hide();
-  column->addWidget(crumbs_);
+  navigator_ = std::make_unique<SubNetNavigator>(*this);
+  column->addWidget(navigator_->breadcrumbBar());
   column->addWidget(view_, 1);
   setCentralWidget(central);
   runner_ = new RunController(this);
+  clipboard_ = std::make_unique<Clipboard>(*this);
+  autosave_ = std::make_unique<Autosave>(*this);
+  runDisplay_ = std::make_unique<RunDisplay>(*this);
   buildDocks();
   buildMenus();
   // The scene's requests come from inside its mouse handlers; each edit rebuilds the scene's
@@ -126,13 +102,13 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   connect(scene_, &NetScene::requestMove, this, [this](std::vector<std::pair<int, QPointF>> moves) {
     QTimer::singleShot(0, this, [this, moves] {
       bool changed = false;
-      for (auto& [id, p] : moves) changed = changed || (net_->block(id) && net_->position(id) != std::pair{p.x(), p.y()});
+      for (auto& [id, p] : moves) changed = changed || (net()->block(id) && net()->position(id) != std::pair{p.x(), p.y()});
       if (!changed) return;
       const bool moved = edit(tr("Move"), 1, [&] {
         for (auto& [id, p] : moves)
-          if (net_->block(id)) net_->setPosition(id, p.x(), p.y());
+          if (net()->block(id)) net()->setPosition(id, p.x(), p.y());
       });
-      if (!moved && !editing_) scene_->sync();  // refused (a run): the blocks go back where the net has them
+      if (!moved && !doc_->isEditing()) scene_->sync();  // refused (a run): the blocks go back where the net has them
     });
   });
   connect(scene_, &NetScene::portClicked, this, [this](int id, QString port) { showPort(id, port, true); });
@@ -141,26 +117,30 @@ MainWindow::MainWindow() : net_(std::make_unique<Net>()), undo_(std::make_unique
   connect(runner_, &RunController::blockStatus, this, [this](int id, int s, qint64 ns) {
     scene_->setStatus(id, static_cast<BlockStatus>(s), ns);
   });
-  connect(runner_, &RunController::finished, this, [this] { onRunFinished(); });
-  connect(runner_, &RunController::continuousEnded, this, [this] { onContinuousEnded(); });
+  connect(runner_, &RunController::finished, this, [this] { runDisplay_->passFinished(); });
+  connect(runner_, &RunController::continuousEnded, this, [this] { runDisplay_->continuousEnded(); });
+  connect(runDisplay_.get(), &RunDisplay::passShown, this, &MainWindow::runFinished);
   connect(runner_, &RunController::logEvent, this, &MainWindow::appendLog);
   connect(&undoGroup_, &QUndoGroup::cleanChanged, this, [this] { updateTitle(); });
   connect(scene_, &NetScene::blockDoubleClicked, this, [this](int id) {
-    const Block* b = net_->block(id);
-    if (b && b->type() == kSubNet) QTimer::singleShot(0, this, [this, id] { enterSubNet(id); });
+    const Block* b = net()->block(id);
+    if (b && b->type() == kSubNetType) QTimer::singleShot(0, this, [this, id] { enterSubNet(id); });
   });
   connect(scene_, &NetScene::blockContextMenu, this, [this](int id, QPoint at) {
     QTimer::singleShot(0, this, [this, id, at] { showBlockMenu(id, at); });
   });
-  QSettings settings("ImageNets", "Designer");
-  setAutosaveInterval(settings.value("autosaveSeconds", 60).toInt());
-  connect(&autosaveTimer_, &QTimer::timeout, this, [this] { autosaveNow(); });
-  runner_->setNet(net_.get());
-  scene_->setNet(net_.get());
-  results_->setNet(net_.get());
+  runner_->setNet(net());
+  scene_->setNet(net());
+  results_->setNet(net());
   resize(1400, 860);
   updateTitle();
 }
+
+Net* MainWindow::net() const { return doc_->net(); }
+
+QUndoStack* MainWindow::undoStack() { return doc_->undoStack(); }
+
+QString MainWindow::fileName() const { return doc_->file(); }
 
 MainWindow::~MainWindow() {
   runner_->stop();
@@ -192,11 +172,11 @@ void MainWindow::buildDocks() {
     if (!why.isEmpty()) statusBar()->showMessage(why, 8000);
   }, Qt::QueuedConnection);
   connect(props_, &PropertyWidget::feedbackEdited, this, [this](FeedbackRule r) {
-    Block* b = net_->block(r.block);
+    Block* b = net()->block(r.block);
     if (!b) return;
     try {
       edit(tr("Feedback on %1").arg(QString::fromStdString(b->name())), -1, [&] {
-        std::string why = net_->setFeedback(r);
+        std::string why = net()->setFeedback(r);
         if (!why.empty()) throw Error(why);
       });
     } catch (const std::exception& e) {
@@ -205,19 +185,19 @@ void MainWindow::buildDocks() {
     }
   }, Qt::QueuedConnection);  // after the editor's own event: the edit rebuilds the editors
   connect(props_, &PropertyWidget::feedbackRemoved, this, [this](int id) {
-    Block* b = net_->block(id);
+    Block* b = net()->block(id);
     if (!b) return;
     edit(tr("Remove the feedback loop on %1").arg(QString::fromStdString(b->name())), -1,
-         [&] { net_->removeFeedback(id); });
+         [&] { net()->removeFeedback(id); });
   }, Qt::QueuedConnection);
   connect(props_, &PropertyWidget::renamed, this, [this](int id, QString name) {
-    Block* b = net_->block(id);
+    Block* b = net()->block(id);
     if (!b || b->name() == name.toStdString()) return;
     try {
-      edit(tr("Rename"), -1, [&] { net_->renameBlock(id, name.toStdString()); });
+      edit(tr("Rename"), -1, [&] { net()->renameBlock(id, name.toStdString()); });
     } catch (const std::exception& e) {
       statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
-      props_->setNet(net_.get());
+      props_->setNet(net());
   props_->setBlock(b);
     }
   });
@@ -257,35 +237,36 @@ void MainWindow::buildMenus() {
   });
   file->addAction(tr("&Open..."), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
-    QString f = QFileDialog::getOpenFileName(this, tr("Open net"), file_.isEmpty() ? demoDirectory() : QFileInfo(file_).path(),
+    const QString& shown = doc_->file();
+    QString f = QFileDialog::getOpenFileName(this, tr("Open net"), shown.isEmpty() ? demoDirectory() : QFileInfo(shown).path(),
                                              tr("ImageNets nets (*.inet)"));
     if (!f.isEmpty()) openFile(f);
   });
   recentMenu_ = file->addMenu(tr("Open &recent"));
   refreshRecent();
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
-    if (file_.isEmpty()) {
+    if (doc_->file().isEmpty()) {
       QString f = QFileDialog::getSaveFileName(this, tr("Save net"), QString(), tr("ImageNets nets (*.inet)"));
       if (!f.isEmpty()) saveFile(f);
     } else {
-      saveFile(file_);
+      saveFile(doc_->file());
     }
   });
   file->addAction(tr("Save &as..."), QKeySequence::SaveAs, this, [this] {
-    QString f = QFileDialog::getSaveFileName(this, tr("Save net as"), file_, tr("ImageNets nets (*.inet)"));
+    QString f = QFileDialog::getSaveFileName(this, tr("Save net as"), doc_->file(), tr("ImageNets nets (*.inet)"));
     if (!f.isEmpty()) saveFile(f);
   });
   file->addSeparator();
   QAction* autosave = file->addAction(tr("Auto&save every..."), this, [this] {
     bool ok = false;
     int s = QInputDialog::getInt(this, tr("Autosave"), tr("Seconds between autosaves of unsaved changes (0: never)"),
-                                 autosaveSeconds_, 0, 3600, 10, &ok);
+                                 autosave_->interval(), 0, 3600, 10, &ok);
     if (!ok) return;
     setAutosaveInterval(s);
     QSettings("ImageNets", "Designer").setValue("autosaveSeconds", s);
   });
   autosave->setStatusTip(tr("How often unsaved changes are written to the autosave folder"));
-  QAction* insert = file->addAction(tr("&Insert net as block..."), this, [this] { insertNetWithDialog(); });
+  QAction* insert = file->addAction(tr("&Insert net as block..."), this, [this] { navigator_->insertNetWithDialog(); });
   insert->setStatusTip(tr("Add a Net/SubNet block that runs an .inet file"));
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, [this] { close(); });
@@ -307,11 +288,11 @@ void MainWindow::buildMenus() {
   QAction* dup = editMenu->addAction(tr("D&uplicate"), QKeySequence(Qt::CTRL | Qt::Key_D), this, [this] { duplicateSelection(); });
   dup->setStatusTip(tr("Add a copy of the selected blocks next to them"));
   QAction* del = editMenu->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
-  editMenu->addAction(tr("Select &all"), QKeySequence::SelectAll, this, [this] { scene_->selectBlocks(net_->blockIds()); });
+  editMenu->addAction(tr("Select &all"), QKeySequence::SelectAll, this, [this] { scene_->selectBlocks(net()->blockIds()); });
   del->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
   editMenu->addSeparator();
   QAction* group = editMenu->addAction(tr("&Group into sub-net..."), QKeySequence(Qt::CTRL | Qt::Key_G), this,
-                                       [this] { groupSelectionWithDialog(); });
+                                       [this] { navigator_->groupSelectionWithDialog(); });
   group->setStatusTip(tr("Move the selected blocks into a new net run by one Net/SubNet block"));
   QAction* enter = editMenu->addAction(tr("&Enter sub-net"), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
     std::vector<int> ids = scene_->selectedBlocks();
@@ -398,11 +379,15 @@ void MainWindow::buildMenus() {
 
 void MainWindow::setNetShown(std::unique_ptr<Net> n, ResultViews::Keep keep) {
   runner_->setNet(nullptr);
-  net_ = std::move(n);
-  runner_->setNet(net_.get());
-  scene_->setNet(net_.get());
-  results_->setNet(net_.get(), keep);
-  props_->setNet(net_.get());
+  doc_->setNet(std::move(n));
+  showNet(keep);
+}
+
+void MainWindow::showNet(ResultViews::Keep keep) {
+  runner_->setNet(net());
+  scene_->setNet(net());
+  results_->setNet(net(), keep);
+  props_->setNet(net());
   props_->setBlock(nullptr);
 }
 
@@ -413,15 +398,13 @@ void MainWindow::newNet() {
   }
   // Unsaved levels were asked about before (maybeSave); their edits go.
   runner_->setNet(nullptr);
-  outer_.clear();
-  undo_->clear();
-  undoGroup_.setActiveStack(undo_.get());
+  navigator_->forgetLevels();
+  doc_->undoStack()->clear();
+  undoGroup_.setActiveStack(doc_->undoStack());
   setNetShown(std::make_unique<Net>());
-  file_.clear();
-  label_.clear();
-  viewer_->clear();
-  viewerBlock_ = 0;
-  updateBreadcrumbs();
+  doc_->setFile({});
+  clearViewer();
+  navigator_->updateBreadcrumbs();
   updateTitle();
 }
 
@@ -444,56 +427,53 @@ bool MainWindow::openFile(const QString& path, bool quiet) {
   runner_->setNet(nullptr);
   // The same file again (File > Open of the net shown): the viewers keep their ports, shown
   // out of date until the net runs.
-  const bool again = outer_.empty() && !file_.isEmpty() && QFileInfo(path).absoluteFilePath() == file_;
-  outer_.clear();  // open replaces every level (maybeSave asked about them before)
-  undoGroup_.setActiveStack(undo_.get());
+  const bool again =
+      navigator_->depth() == 0 && !doc_->file().isEmpty() && QFileInfo(path).absoluteFilePath() == doc_->file();
+  navigator_->forgetLevels();  // open replaces every level (maybeSave asked about them before)
+  undoGroup_.setActiveStack(doc_->undoStack());
   setNetShown(std::move(n), again ? ResultViews::Keep::PortsOutOfDate : ResultViews::Keep::Nothing);
-  file_ = QFileInfo(path).absoluteFilePath();
-  label_.clear();
-  undo_->clear();
-  if (!again) {
-    viewer_->clear();
-    viewerBlock_ = 0;
-  }
-  updateBreadcrumbs();
+  doc_->setFile(QFileInfo(path).absoluteFilePath());
+  doc_->undoStack()->clear();
+  if (!again) clearViewer();
+  navigator_->updateBreadcrumbs();
   view_->frameAll();
-  for (const Problem& p : net_->validate()) logProblem(LogLevel::Warning, p);
-  addRecent(file_);
+  for (const Problem& p : net()->validate()) runDisplay_->logProblem(LogLevel::Warning, p);
+  addRecent(doc_->file());
   updateTitle();
-  statusBar()->showMessage(QString::fromStdString(net_->description()), 15000);
+  statusBar()->showMessage(QString::fromStdString(net()->description()), 15000);
   return true;
 }
 
 bool MainWindow::saveFile(const QString& path) {
   try {
-    saveNet(*net_, path.toStdString());
+    saveNet(*net(), path.toStdString());
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Cannot save the net"), QString::fromStdString(e.what()));
     return false;
   }
-  const QString was = file_;
-  file_ = QFileInfo(path).absoluteFilePath();
-  undo_->setClean();
-  removeAutosave(was);
-  removeAutosave(file_);
-  addRecent(file_);
+  const QString was = doc_->file();
+  doc_->setFile(QFileInfo(path).absoluteFilePath());
+  doc_->undoStack()->setClean();
+  autosave_->remove(was);
+  autosave_->remove(doc_->file());
+  addRecent(doc_->file());
   updateTitle();
-  statusBar()->showMessage(tr("Saved %1").arg(file_), 5000);
+  statusBar()->showMessage(tr("Saved %1").arg(doc_->file()), 5000);
   return true;
 }
 
 bool MainWindow::maybeSave() {
   if (!leaveTo(0)) return false;
-  if (undo_->isClean()) return true;
+  if (doc_->undoStack()->isClean()) return true;
   auto r = QMessageBox::question(this, tr("Unsaved changes"), tr("The net has unsaved changes. Save them?"),
                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (r == QMessageBox::Cancel) return false;
   if (r == QMessageBox::Save) {
-    if (file_.isEmpty()) {
+    if (doc_->file().isEmpty()) {
       QString f = QFileDialog::getSaveFileName(this, tr("Save net"), QString(), tr("ImageNets nets (*.inet)"));
       return !f.isEmpty() && saveFile(f);
     }
-    return saveFile(file_);
+    return saveFile(doc_->file());
   }
   return true;
 }
@@ -502,42 +482,10 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (qApp->property("inetQuitting").toBool() || maybeSave()) {
     runner_->stop();
     e->accept();
-    // A clean exit: what was autosaved is either saved or given up now.
-    for (const auto& [f, lock] : autosaved_) {
-      QFile::remove(f);
-      QFile::remove(f + ".source");
-    }
-    autosaved_.clear();  // and the locks
+    autosave_->removeAll();  // a clean exit: what was autosaved is either saved or given up now
   } else {
     e->ignore();
   }
-}
-
-void MainWindow::applyText(const std::string& text) {
-  std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
-  std::unique_ptr<Net> n;
-  const std::string source = file_.isEmpty() ? "untitled.inet" : file_.toStdString();
-  // A snapshot can name parameters and ports a sub-net no longer has (its file was edited
-  // since): take the net without them rather than not at all.
-  std::vector<std::string> leftOut;
-  try {
-    n = loadNetFromStringKeepingWhatFits(text, source, base, leftOut);
-  } catch (const std::exception& e) {
-    appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
-    return;
-  }
-  for (const std::string& d : leftOut) appendLog(static_cast<int>(LogLevel::Warning), -1, {}, QString::fromStdString(d));
-  // In place: the run (if one goes on) takes the net restored with its next pass, and blocks
-  // the step did not change keep their results.
-  net_->assign(std::move(*n));
-  scene_->setNet(net_.get());
-  results_->setNet(net_.get(), ResultViews::Keep::Ports);
-  props_->setBlock(nullptr);
-  runLive();  // an undo or redo is an edit like any other
-  // No viewer goes on showing a value the restored net does not have as if it were current:
-  // a block the step changed, or one after it, is out of date until it runs again; one the step
-  // removed says so.
-  refreshViewsSoon();
 }
 
 void MainWindow::refreshViewsSoon() {
@@ -547,41 +495,36 @@ void MainWindow::refreshViewsSoon() {
 }
 
 bool MainWindow::edit(const QString& what, int mergeId, const std::function<void()>& change) {
-  if (editing_) {  // a signal of a widget the edit is taking down; the edit in progress wins
-    statusBar()->showMessage(tr("One edit at a time: '%1' was not done").arg(what), 5000);
-    return false;
-  }
-  struct Editing {
-    bool& flag;
-    explicit Editing(bool& f) : flag(f) { flag = true; }
-    ~Editing() { flag = false; }
-  } editing{editing_};
-  // A run goes on with the net as it was when its pass began: the edit reaches the run when
-  // the pass ends (the next one has it).
-  std::string before = saveNetToString(*net_);
-  try {
-    change();
-  } catch (...) {
-    // Nothing is recorded, and a change that failed half-way is taken back.
-    if (saveNetToString(*net_) != before) applyText(before);
-    throw;
-  }
-  std::string after = saveNetToString(*net_);
-  if (after == before) return false;
-  undo_->push(new NetEditCommand(what, before, after, mergeId, [this](const std::string& t) { applyText(t); }));
-  scene_->sync();
-  selectionChanged();
-  updateTitle();
-  refreshViewsSoon();
-  return true;
+  return doc_->edit(what, mergeId, change);
+}
+
+void MainWindow::listenTo(Document& doc) {
+  connect(&doc, &Document::refused, this, [this](const QString& why) { statusBar()->showMessage(why, 5000); });
+  connect(&doc, &Document::edited, this, [this] {
+    scene_->sync();
+    selectionChanged();
+    updateTitle();
+    refreshViewsSoon();
+  });
+  connect(&doc, &Document::applied, this, [this] {
+    scene_->setNet(net());
+    results_->setNet(net(), ResultViews::Keep::Ports);
+    props_->setBlock(nullptr);
+    runLive();  // an undo or redo is an edit like any other
+    // No viewer goes on showing a value the restored net does not have as if it were current:
+    // a block the step changed, or one after it, is out of date until it runs again; one the
+    // step removed says so.
+    refreshViewsSoon();
+  });
+  connect(&doc, &Document::logged, this, [this](int level, const QString& text) { appendLog(level, -1, {}, text); });
 }
 
 int MainWindow::addBlock(const QString& type, QPointF pos) {
   int id = 0;
   try {
     edit(tr("Add %1").arg(type), -1, [&] {
-      id = net_->addBlock(type.toStdString());
-      net_->setPosition(id, pos.x(), pos.y());
+      id = net()->addBlock(type.toStdString());
+      net()->setPosition(id, pos.x(), pos.y());
     });
   } catch (const std::exception& e) {
     statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
@@ -596,13 +539,13 @@ int MainWindow::addBlock(const QString& type, QPointF pos) {
 
 QString MainWindow::link(const Link& l) {
   std::string why;
-  edit(tr("Link"), -1, [&] { why = net_->replaceLink(l); });
+  edit(tr("Link"), -1, [&] { why = net()->replaceLink(l); });
   if (!why.empty()) statusBar()->showMessage(tr("Link refused: ") + QString::fromStdString(why), 8000);
   return QString::fromStdString(why);
 }
 
 QString MainWindow::setParam(int blockId, const QString& param, const QString& value) {
-  Block* b = net_->block(blockId);
+  Block* b = net()->block(blockId);
   if (!b) return tr("no such block");
   const ParamSpec* spec = b->findParam(param.toStdString());
   if (!spec) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
@@ -626,16 +569,16 @@ QString MainWindow::setParam(int blockId, const QString& param, const QString& v
 }
 
 int MainWindow::addLinkedBlock(const QString& type, QPointF pos, int fromBlock, const QString& fromPort) {
-  Block* from = net_->block(fromBlock);
+  Block* from = net()->block(fromBlock);
   if (!from) return 0;
   int id = 0;
   try {
     bool done = edit(tr("Add %1 linked to %2.%3").arg(type, QString::fromStdString(from->name()), fromPort), -1, [&] {
-      id = net_->addBlock(type.toStdString());
-      net_->setPosition(id, pos.x(), pos.y() - 38);  // its first input about where the link was dropped
-      for (const PortSpec& p : net_->block(id)->inputs()) {
+      id = net()->addBlock(type.toStdString());
+      net()->setPosition(id, pos.x(), pos.y() - 38);  // its first input about where the link was dropped
+      for (const PortSpec& p : net()->block(id)->inputs()) {
         Link l{fromBlock, fromPort.toStdString(), id, p.name, false};
-        if (net_->checkLink(l).empty() && net_->connect(l).empty()) return;
+        if (net()->checkLink(l).empty() && net()->connect(l).empty()) return;
       }
       throw Error("no input of " + type.toStdString() + " accepts " + from->name() + "." + fromPort.toStdString());
     });
@@ -652,7 +595,7 @@ QPointF MainWindow::freeSpot(QPointF pos) const {
   for (int tries = 0; tries < 200; ++tries) {
     QRectF want(pos - QPointF(30, 30), QSizeF(190 + 60, 90 + 60));
     bool taken = false;
-    for (int id : net_->blockIds())
+    for (int id : net()->blockIds())
       if (BlockItem* b = scene_->blockItem(id); b && b->sceneBoundingRect().intersects(want)) taken = true;
     if (!taken) return pos;
     pos.rx() += 250;
@@ -660,128 +603,19 @@ QPointF MainWindow::freeSpot(QPointF pos) const {
   return pos;
 }
 
-std::string MainWindow::selectionText() const {
-  std::vector<int> ids = scene_->selectedBlocks();
-  if (ids.empty()) return {};
-  std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
-  std::unique_ptr<Net> part = loadNetFromString(saveNetToString(*net_), "selection.inet", base);
-  for (int id : part->blockIds())
-    if (std::find(ids.begin(), ids.end(), id) == ids.end()) part->removeBlock(id);
-  part->setDescription({});
-  part->setDesignerState({});
-  return saveNetToString(*part);
-}
+std::string MainWindow::selectionText() const { return clipboard_->selectionText(); }
 
 std::vector<int> MainWindow::pasteText(const std::string& text, QPointF offset, const QString& what) {
-  std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
-  std::unique_ptr<Net> part;
-  try {
-    part = loadNetFromString(text, "clipboard", base);
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("The clipboard holds no ImageNets blocks: ") + QString::fromStdString(e.what()), 8000);
-    return {};
-  }
-  if (part->blockCount() == 0) {
-    statusBar()->showMessage(tr("The clipboard holds no ImageNets blocks"), 8000);
-    return {};
-  }
-  for (int id : part->blockIds())
-    if (isPlaceholder(*part->block(id))) {
-      statusBar()->showMessage(tr("Cannot paste '%1': no loaded plug-in provides %2")
-                                   .arg(QString::fromStdString(part->block(id)->name()), QString::fromStdString(part->block(id)->type())),
-                               8000);
-      return {};
-    }
-  std::map<int, int> ids;  // id on the clipboard -> id in the net
-  try {
-    if (!edit(what, -1, [&] {
-      for (int old : part->blockIds()) {
-        const Block* b = part->block(old);
-        int id = net_->addBlock(b->type(), freeName(*net_, b->name()));
-        Block* copy = net_->block(id);
-        for (const ParamSpec& p : b->params()) copy->setParamText(p.name, formatParam(b->paramValue(p.name)));
-        auto [x, y] = part->position(old);
-        net_->setPosition(id, x + offset.x(), y + offset.y());
-        ids[old] = id;
-      }
-      for (FeedbackRule r : part->feedbackRules()) {
-        r.block = ids.at(r.block);
-        for (FeedbackParam& p : r.params)
-          if (p.block) p.block = ids.at(p.block);
-        if (std::string why = net_->setFeedback(r); !why.empty()) throw Error(why);
-      }
-      for (Link l : part->links()) {
-        l.fromBlock = ids.at(l.fromBlock);
-        l.toBlock = ids.at(l.toBlock);
-        if (std::string why = net_->connect(l); !why.empty()) throw Error(why);
-      }
-    }))
-      return {};  // refused (a run is going on); the status bar says why
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot paste: ") + QString::fromStdString(e.what()), 8000);
-    return {};
-  }
-  std::vector<int> added;
-  for (auto& [old, id] : ids) added.push_back(id);
-  scene_->selectBlocks(added);
-  selectionChanged();
-  statusBar()->showMessage(tr("%1: %n block(s)", nullptr, static_cast<int>(added.size())).arg(what), 5000);
-  return added;
+  return clipboard_->pasteText(text, offset, what);
 }
 
-void MainWindow::copySelection() {
-  std::string text = selectionText();
-  if (text.empty()) {
-    statusBar()->showMessage(tr("Select the blocks to copy first"), 5000);
-    return;
-  }
-  auto* m = new QMimeData;
-  m->setData(kNetMime, QByteArray::fromStdString(text));
-  m->setText(QString::fromStdString(text));
-  QGuiApplication::clipboard()->setMimeData(m);
-  lastClip_ = text;
-  pasteCount_ = 0;
-  statusBar()->showMessage(tr("Copied %n block(s)", nullptr, static_cast<int>(scene_->selectedBlocks().size())), 5000);
-}
+void MainWindow::copySelection() { clipboard_->copy(); }
 
-void MainWindow::cutSelection() {
-  std::vector<int> ids = scene_->selectedBlocks();
-  copySelection();
-  if (ids.empty()) return;
-  pasteCount_ = -1;  // the first paste puts the blocks back where they were
-  edit(tr("Cut"), -1, [&] {
-    for (int id : ids) net_->removeBlock(id);
-  });
-}
+void MainWindow::cutSelection() { clipboard_->cut(); }
 
-void MainWindow::pasteClipboard() {
-  const QMimeData* m = QGuiApplication::clipboard()->mimeData();
-  std::string text;
-  if (m && m->hasFormat(kNetMime))
-    text = m->data(kNetMime).toStdString();
-  else if (m && m->hasText())
-    text = m->text().toStdString();
-  if (text.empty()) {
-    statusBar()->showMessage(tr("The clipboard is empty"), 5000);
-    return;
-  }
-  if (text == lastClip_) {
-    ++pasteCount_;
-  } else {
-    lastClip_ = text;
-    pasteCount_ = 1;
-  }
-  pasteText(text, QPointF(40, 40) * pasteCount_, tr("Paste"));
-}
+void MainWindow::pasteClipboard() { clipboard_->paste(); }
 
-void MainWindow::duplicateSelection() {
-  std::string text = selectionText();
-  if (text.empty()) {
-    statusBar()->showMessage(tr("Select the blocks to duplicate first"), 5000);
-    return;
-  }
-  pasteText(text, QPointF(40, 40), tr("Duplicate"));
-}
+void MainWindow::duplicateSelection() { clipboard_->duplicate(); }
 
 void MainWindow::openBlockSearch(QPointF scenePos, int fromBlock, const QString& fromPort, const QString& typeId) {
   searchAt_ = scenePos;
@@ -797,60 +631,32 @@ void MainWindow::deleteSelection() {
   std::vector<Link> links = scene_->selectedLinks();
   if (ids.empty() && links.empty()) return;
   edit(ids.empty() ? (links.size() == 1 ? tr("Remove link") : tr("Remove links")) : tr("Delete"), -1, [&] {
-    for (const Link& l : links) net_->disconnect(l.toBlock, l.toPort);
-    for (int id : ids) net_->removeBlock(id);
+    for (const Link& l : links) net()->disconnect(l.toBlock, l.toPort);
+    for (int id : ids) net()->removeBlock(id);
   });
 }
 
 void MainWindow::selectionChanged() {
   std::vector<int> ids = scene_->selectedBlocks();
-  const Block* b = ids.size() == 1 ? net_->block(ids.front()) : nullptr;
-  props_->setNet(net_.get());
+  const Block* b = ids.size() == 1 ? net()->block(ids.front()) : nullptr;
+  props_->setNet(net());
   props_->setBlock(b);
   docs_->setHtml(b ? blockDocumentationHtml(b->info()) : QString());
   if (b && !b->outputs().empty()) showPort(b->id(), QString::fromStdString(b->outputs().front().name));
 }
 
 void MainWindow::showPort(int blockId, const QString& port, bool in3D) {
-  if (!net_->block(blockId)) return;
-  viewerBlock_ = blockId;
-  viewerPort_ = port;
+  if (!net()->block(blockId)) return;
+  runDisplay_->setViewerBlock(blockId);
   using Mode = ResultViews::Show3D;
   Mode mode = !in3D ? Mode::No : (QGuiApplication::keyboardModifiers() & Qt::ShiftModifier) ? Mode::Force : Mode::Spatial;
   results_->showPort(blockId, port, mode);
 }
 
-void MainWindow::logProblem(LogLevel level, const Problem& p, const QString& prefix) {
-  const Block* b = p.blockId > 0 ? net_->block(p.blockId) : nullptr;
-  appendLog(static_cast<int>(level), p.blockId, b ? QString::fromStdString(b->name()) : QString(),
-            prefix + QString::fromStdString(p.text));
-}
-
-bool MainWindow::checkBeforeRun() {
-  const std::vector<Problem> problems = net_->validate();
-  if (problems.empty()) return true;
-  // Nothing would run: say why now, on the blocks and in the log, instead of starting a run.
-  scene_->clearStatus();
-  for (const Problem& p : problems) {
-    logProblem(LogLevel::Warning, p, tr("Not run: "));
-    if (p.blockId > 0) scene_->setStatus(p.blockId, BlockStatus::Failed, 0);
-  }
-  statusBar()->showMessage(problems.size() == 1
-                               ? tr("Not run: %1").arg(QString::fromStdString(problems.front().text))
-                               : tr("Not run: %1 problems, the first: %2 (see the event log)")
-                                     .arg(problems.size())
-                                     .arg(QString::fromStdString(problems.front().text)),
-                           15000);
-  return false;
-}
-
 bool MainWindow::runNet() {
   if (runner_->isRunning() || runner_->isContinuous()) return false;
-  if (!checkBeforeRun()) return false;
-  scene_->clearStatus();
-  runAction_->setEnabled(false);
-  stopAction_->setEnabled(true);
-  statusBar()->showMessage(tr("Running..."));
+  if (!runDisplay_->checkBeforeRun()) return false;
+  runDisplay_->passStarting();
   runner_->run();
   return true;
 }
@@ -866,13 +672,13 @@ void MainWindow::runLive() {
 }
 
 void MainWindow::stopNet() {
-  if (runner_->isContinuous()) endedHow_ = tr("stopped");
+  runDisplay_->stopping();
   runner_->stop();
 }
 
 bool MainWindow::hasStreamSource() const {
-  for (int id : net_->blockIds())
-    if (net_->block(id)->info().has(Stream)) return true;
+  for (int id : net()->blockIds())
+    if (net()->block(id)->info().has(Stream)) return true;
   return false;
 }
 
@@ -882,136 +688,37 @@ void MainWindow::runContinuously(bool on) {
     return;
   }
   if (runner_->isContinuous()) return;
-  auto showChecked = [this](bool checked) {  // without coming back here
-    QSignalBlocker block(continuousAction_);
-    continuousAction_->setChecked(checked);
-  };
   if (runner_->isRunning()) {  // a single pass is going on
-    showChecked(false);
+    runDisplay_->showContinuous(false);
     statusBar()->showMessage(tr("Wait for the pass to end (or stop it) before running continuously"), 5000);
     return;
   }
-  if (!checkBeforeRun()) {
-    showChecked(false);
+  if (!runDisplay_->checkBeforeRun()) {
+    runDisplay_->showContinuous(false);
     return;
   }
   // A net without a stream source gives the same result every pass until a parameter changes:
   // at most 50 passes a second then, so that it does not keep a core busy for nothing.
   runner_->setMinimumPeriod(hasStreamSource() ? 0 : 20);
-  endedHow_.clear();
-  scene_->clearStatus();
-  runAction_->setEnabled(false);
-  stopAction_->setEnabled(true);
-  showChecked(true);
-  statusBar()->showMessage(tr("Running continuously..."));
+  runDisplay_->continuousStarting();
   runner_->startContinuous();
 }
 
-void MainWindow::onContinuousEnded() {
-  {
-    QSignalBlocker block(continuousAction_);
-    continuousAction_->setChecked(false);
-  }
-  if (!runner_->isRunning()) {
-    runAction_->setEnabled(true);
-    stopAction_->setEnabled(false);
-  }
-  const RunResult& r = runner_->lastResult();
-  const int n = runner_->passes();
-  QString how = endedHow_;
-  if (how.isEmpty()) {
-    if (r.endOfStream && r.status == RunStatus::Done)
-      how = tr("end of stream");
-    else if (r.status == RunStatus::Failed && !r.failures.empty()) {
-      const Block* b = net_->block(r.failures.front().blockId);
-      how = tr("failed in '%1'").arg(b ? QString::fromStdString(b->name()) : QString::number(r.failures.front().blockId));
-    } else
-      how = toString(r.status);
-  }
-  endedHow_.clear();
-  statusBar()->showMessage(tr("Continuous run: %1 after %2 (%3 passes/s)")
-                               .arg(how, n == 1 ? tr("1 pass") : tr("%1 passes").arg(n))
-                               .arg(runner_->passesPerSecond(), 0, 'f', 1));
-}
-
-void MainWindow::onRunFinished() {
-  const bool continuous = runner_->isContinuous();
-  runAction_->setEnabled(!continuous);
-  stopAction_->setEnabled(continuous);
-  const RunResult& r = runner_->lastResult();
-  for (const Problem& p : r.problems) logProblem(LogLevel::Error, p);
-  for (const auto& f : r.feedback) {
-    QString line = QString("feedback %1: %2 after %3 iterations (%4)")
-                       .arg(QString::fromStdString(f.blockName), toString(f.outcome))
-                       .arg(f.iterations)
-                       .arg(QString::fromStdString(f.message));
-    appendLog(static_cast<int>(LogLevel::Info), f.block, QString::fromStdString(f.blockName), line);
-  }
-  if (r.status == RunStatus::Invalid) {
-    for (const Problem& p : r.problems)
-      if (p.blockId > 0) scene_->setStatus(p.blockId, BlockStatus::Failed, 0);
-  } else if (runner_->executor()) {
-    for (int id : net_->blockIds()) scene_->setStatus(id, runner_->executor()->status(id), runner_->executor()->duration(id).count());
-  }
-  if (continuous)
-    statusBar()->showMessage(tr("Running continuously: %1 passes, %2 passes/s, last pass %3 ms")
-                                 .arg(runner_->passes())
-                                 .arg(runner_->passesPerSecond(), 0, 'f', 1)
-                                 .arg(static_cast<double>(r.duration.count()) / 1e6, 0, 'f', 1));
-  else
-    statusBar()->showMessage(tr("Run %1: %2 blocks ran in %3 ms")
-                                 .arg(toString(r.status))
-                                 .arg(r.blocksRun)
-                                 .arg(static_cast<double>(r.duration.count()) / 1e6, 0, 'f', 1),
-                             10000);
-  if (!viewerBlock_) {
-    // Nothing chosen yet: show the last block whose first output is an image, the net's result.
-    const std::vector<int> ids = net_->blockIds();
-    for (auto it = ids.rbegin(); it != ids.rend(); ++it) {
-      Block* b = net_->block(*it);
-      if (!b->outputs().empty() && std::string(b->outputValues()[0].type()) == type::Image) {
-        showPort(b->id(), QString::fromStdString(b->outputs()[0].name));
-        break;
-      }
-    }
-  }
-  results_->refresh();  // every viewer and 3D layer shows the new value of its port
-  updateThumbnails();
-  // Feedback loops leave their parameters at the chosen values: show them.
-  if (!r.feedback.empty()) {
-    std::vector<int> ids = scene_->selectedBlocks();
-    props_->setNet(net_.get());
-    props_->setBlock(ids.size() == 1 ? net_->block(ids.front()) : nullptr);
-  }
-  emit runFinished();
-}
-
-void MainWindow::updateThumbnails() {
-  if (!scene_->thumbnails()) return;
-  for (int id : net_->blockIds()) {
-    const Block* b = net_->block(id);
-    cv::Mat m;
-    if (!b->outputs().empty()) {
-      const Value& v = b->outputValues()[0];
-      if (!v.empty() && std::string(v.type()) == type::Image) m = v.get<cv::Mat>();
-    }
-    scene_->setThumbnail(id, m.empty() ? QImage() : makeThumbnail(m));
-  }
-}
+void MainWindow::updateThumbnails() { runDisplay_->updateThumbnails(); }
 
 QTableWidget* MainWindow::logTable() const { return eventLog_->table(); }
 
 void MainWindow::appendLog(int level, int blockId, const QString& block, const QString& text) {
-  eventLog_->append(level, blockId, block, text);
+  runDisplay_->appendLog(level, blockId, block, text);
 }
 
 void MainWindow::updateTitle() {
-  QString name = file_.isEmpty() ? tr("untitled") : QFileInfo(file_).fileName();
-  if (!outer_.empty()) {
-    const QString& root = outer_.front().file;
+  QString name = doc_->file().isEmpty() ? tr("untitled") : QFileInfo(doc_->file()).fileName();
+  if (navigator_->depth() > 0) {
+    const QString root = navigator_->outermostFile();
     name += tr(" (sub-net of %1)").arg(root.isEmpty() ? tr("untitled") : QFileInfo(root).fileName());
   }
-  setWindowTitle(name + (undo_->isClean() ? "" : " *") + " — ImageNet Designer");
+  setWindowTitle(name + (doc_->undoStack()->isClean() ? "" : " *") + " — ImageNet Designer");
 }
 
 void MainWindow::addRecent(const QString& path) {
@@ -1036,355 +743,55 @@ void MainWindow::refreshRecent() {
 
 // ---- Sub-nets -------------------------------------------------------------------------------
 
-QString MainWindow::baseDirectory() const { return file_.isEmpty() ? QString() : QFileInfo(file_).absolutePath(); }
-
-QString MainWindow::groupSelection(const QString& file) {
-  auto refuse = [this](const QString& why) {
-    statusBar()->showMessage(why, 10000);
-    return why;
-  };
-  std::vector<int> ids = scene_->selectedBlocks();
-  if (ids.empty()) return refuse(tr("Select the blocks to group into a sub-net first"));
-  if (file_.isEmpty()) return refuse(tr("Save the net first: its sub-net is written next to it"));
-  if (file.isEmpty()) return refuse(tr("No file named for the sub-net"));
-  const QString inner = QFileInfo(file).absoluteFilePath();
-  if (inner == file_) return refuse(tr("The sub-net cannot be saved over the net it is made from"));
-  const QString base = baseDirectory();
-  const QString innerDir = QFileInfo(inner).absolutePath();
-  if (!QDir().mkpath(innerDir)) return refuse(tr("Cannot create the folder %1").arg(innerDir));
-  SubNetSplit split;
-  try {
-    split = splitSubNet(*net_, ids, base.toStdString(), innerDir.toStdString());
-    std::string names;
-    for (int id : split.grouped) names += (names.empty() ? "" : ", ") + net_->block(id)->name();
-    split.inner->setDescription("The blocks " + names + " of " + QFileInfo(file_).fileName().toStdString() +
-                                ", grouped into a sub-net.");
-    saveNet(*split.inner, inner.toStdString());
-  } catch (const std::exception& e) {
-    return refuse(QString::fromStdString(e.what()));
-  }
-  const std::string rel = QDir(base).relativeFilePath(inner).toStdString();
-  std::string name = QFileInfo(inner).completeBaseName().toStdString();
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
-  int id = 0;
-  try {
-    if (!edit(tr("Group %n block(s) into a sub-net", nullptr, static_cast<int>(ids.size())), -1,
-              [&] { id = applySubNetSplit(*net_, split, rel, name, base.toStdString()); }))
-      return refuse(tr("Nothing was grouped"));
-  } catch (const std::exception& e) {
-    return refuse(QString::fromStdString(e.what()));
-  }
-  scene_->setNet(net_.get());  // the new block's ports
-  scene_->selectBlocks({id});
-  selectionChanged();
-  statusBar()->showMessage(tr("Grouped %n block(s) into %1 (double-click it to enter)", nullptr, static_cast<int>(ids.size()))
-                               .arg(QString::fromStdString(rel)),
-                           8000);
-  return {};
+QString MainWindow::baseDirectory() const {
+  return doc_->file().isEmpty() ? QString() : QFileInfo(doc_->file()).absolutePath();
 }
 
-void MainWindow::groupSelectionWithDialog() {
-  if (scene_->selectedBlocks().empty()) {
-    statusBar()->showMessage(tr("Select the blocks to group into a sub-net first"), 5000);
-    return;
-  }
-  if (file_.isEmpty()) {
-    auto r = QMessageBox::question(this, tr("Save the net first"),
-                                   tr("The sub-net is written next to the net, which was never saved. Save it now?"),
-                                   QMessageBox::Save | QMessageBox::Cancel);
-    if (r != QMessageBox::Save) return;
-    QString f = QFileDialog::getSaveFileName(this, tr("Save net"), QString(), tr("ImageNets nets (*.inet)"));
-    if (f.isEmpty() || !saveFile(f)) return;
-  }
-  QString stem = "group";
-  for (int k = 2; QFileInfo::exists(QDir(baseDirectory()).filePath("subnets/" + stem + ".inet")); ++k) stem = QString("group%1").arg(k);
-  // The dialog opens in subnets/ beside the net; a folder made for it and not used goes again.
-  const QString folder = QDir(baseDirectory()).filePath("subnets");
-  const bool made = !QFileInfo::exists(folder) && QDir().mkpath(folder);
-  QString f = QFileDialog::getSaveFileName(this, tr("Save the sub-net as"), QDir(folder).filePath(stem + ".inet"),
-                                           tr("ImageNets nets (*.inet)"));
-  if (f.isEmpty()) {
-    if (made) QDir().rmdir(folder);
-    return;
-  }
-  if (!f.endsWith(".inet")) f += ".inet";
-  groupSelection(f);
-  if (made) QDir().rmdir(folder);  // only when it stayed empty
-}
+QString MainWindow::groupSelection(const QString& file) { return navigator_->groupSelection(file); }
 
-bool MainWindow::enterSubNet(int blockId) {
-  const Block* b = net_->block(blockId);
-  if (!b || b->type() != kSubNet) {
-    statusBar()->showMessage(tr("Only a Net/SubNet block can be entered"), 5000);
-    return false;
-  }
-  if (runner_->isRunning()) {
-    statusBar()->showMessage(tr("Stop the run before entering a sub-net"), 5000);
-    return false;
-  }
-  const std::string rel = b->param<std::string>("net");
-  if (rel.empty()) {
-    statusBar()->showMessage(tr("'%1' names no .inet file").arg(QString::fromStdString(b->name())), 8000);
-    return false;
-  }
-  const QString path = QFileInfo(QString::fromStdString(resolvePath(baseDirectory().toStdString(), rel))).absoluteFilePath();
-  for (const Level& l : outer_)
-    if (l.file == path) {
-      statusBar()->showMessage(tr("%1 is already open above this level").arg(path), 8000);
-      return false;
-    }
-  std::unique_ptr<Net> inner;
-  try {
-    inner = loadNet(path.toStdString());
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot enter the sub-net: ") + QString::fromStdString(e.what()), 10000);
-    return false;
-  }
-  // The blocks inside show what they computed in the outer net's last run (until this level
-  // runs on its own).
-  const Net* ran = subNetInner(*b);
-  const int adopted = ran ? inner->adoptOutputs(*ran) : 0;
-  Level up;
-  up.net = std::move(net_);
-  up.file = file_;
-  up.undo = std::move(undo_);
-  up.label = label_;
-  up.blockId = blockId;
-  up.view = view_->transform();
-  up.centre = view_->mapToScene(view_->viewport()->rect().center());
-  label_ = QString::fromStdString(b->name());
-  runner_->setNet(nullptr);
-  outer_.push_back(std::move(up));
-  undo_ = std::make_unique<QUndoStack>();
-  undoGroup_.addStack(undo_.get());
-  undoGroup_.setActiveStack(undo_.get());
-  file_ = path;
-  setNetShown(std::move(inner));
-  viewer_->clear();
-  viewerBlock_ = 0;
-  view_->resetTransform();
-  view_->frameAll();
-  updateBreadcrumbs();
-  updateTitle();
-  updateThumbnails();
-  statusBar()->showMessage(adopted ? tr("Editing the sub-net %1; its blocks show the values of the outer net's last run (F5 runs it on "
-                                        "its own); the breadcrumbs above the canvas lead back")
-                                         .arg(path)
-                                   : tr("Editing the sub-net %1; the breadcrumbs above the canvas lead back").arg(path),
-                           8000);
-  return true;
-}
+bool MainWindow::enterSubNet(int blockId) { return navigator_->enterSubNet(blockId); }
 
-bool MainWindow::leaveTo(int level) {
-  level = std::max(level, 0);
-  while (depth() > level) {
-    if (runner_->isRunning()) {
-      statusBar()->showMessage(tr("Stop the run before leaving the sub-net"), 5000);
-      return false;
-    }
-    if (!undo_->isClean() && !qApp->property("inetQuitting").toBool()) {
-      auto r = QMessageBox::question(this, tr("Unsaved changes"),
-                                     tr("The sub-net %1 has unsaved changes. Save them before going back?").arg(file_),
-                                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-      if (r == QMessageBox::Cancel) return false;
-      if (r == QMessageBox::Save && !saveFile(file_)) return false;
-    }
-    removeAutosave(file_);  // saved, or its changes given up
-    Level up = std::move(outer_.back());
-    outer_.pop_back();
-    runner_->setNet(nullptr);
-    undo_ = std::move(up.undo);  // the inner stack goes (and leaves the group)
-    undoGroup_.setActiveStack(undo_.get());
-    file_ = up.file;
-    label_ = up.label;
-    setNetShown(std::move(up.net));
-    reloadSubNetBlocks();
-    scene_->setNet(net_.get());
-    view_->setTransform(up.view);
-    view_->centerOn(up.centre);
-    viewer_->clear();
-    viewerBlock_ = 0;
-    if (net_->block(up.blockId)) scene_->selectBlocks({up.blockId});
-    selectionChanged();
-  }
-  updateBreadcrumbs();
-  updateTitle();
-  return true;
-}
+bool MainWindow::leaveTo(int depth) { return navigator_->leaveTo(depth); }
 
-void MainWindow::reloadSubNetBlocks() {
-  std::vector<int> subnets;
-  for (int id : net_->blockIds())
-    if (net_->block(id)->type() == kSubNet) subnets.push_back(id);
-  if (subnets.empty()) return;
-  auto reload = [this, subnets] {
-    for (int id : subnets) {
-      Block* b = net_->block(id);
-      std::vector<std::pair<std::string, ParamValue>> values;
-      for (const ParamSpec& p : b->params()) values.emplace_back(p.name, b->paramValue(p.name));
-      b->setParam("net", b->paramValue("net"));  // loads the file again: new ports, new parameters
-      for (auto& [name, v] : values)  // the values set on this block go down into the reloaded net
-        if (name != "net" && b->findParam(name)) {
-          try {
-            b->setParam(name, v);
-          } catch (const std::exception&) {
-          }
-        }
-      std::vector<Link> gone;
-      for (const Link& l : net_->links()) {
-        if (l.toBlock == id && b->inputIndex(l.toPort) < 0 && l.toPort != FeedbackInput) gone.push_back(l);
-        if (l.fromBlock == id && b->outputIndex(l.fromPort) < 0 && l.fromPort != HistoryOutput) gone.push_back(l);
-      }
-      for (const Link& l : gone) net_->disconnect(l.toBlock, l.toPort);
-    }
-  };
-  // When the sub-net lost ports, dropping their links is an edit of this level (undoable).
-  try {
-    if (!edit(tr("Reload the sub-nets"), -1, reload)) net_->markAllDirty();
-  } catch (const std::exception& e) {
-    appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
-  }
-}
+int MainWindow::depth() const { return navigator_->depth(); }
 
-QStringList MainWindow::breadcrumbs() const {
-  QStringList out;
-  auto label = [](const QString& l, const QString& file) {
-    return !l.isEmpty() ? l : file.isEmpty() ? tr("untitled") : QFileInfo(file).completeBaseName();
-  };
-  for (const Level& l : outer_) out << label(l.label, l.file);
-  out << label(label_, file_);
-  return out;
-}
+QStringList MainWindow::breadcrumbs() const { return navigator_->breadcrumbs(); }
 
-void MainWindow::updateBreadcrumbs() {
-  while (QLayoutItem* item = crumbLayout_->takeAt(0)) {
-    if (QWidget* w = item->widget()) {
-      w->hide();
-      w->setObjectName(QString());
-      w->deleteLater();
-    }
-    delete item;
-  }
-  QStringList names = breadcrumbs();
-  for (int i = 0; i < names.size(); ++i) {
-    if (i > 0) crumbLayout_->addWidget(new QLabel(QString::fromUtf8("\u203a")));
-    auto* b = new QToolButton;
-    b->setText(names[i]);
-    b->setObjectName(QString("crumb-%1").arg(i));
-    b->setAutoRaise(true);
-    const bool current = i == names.size() - 1;
-    b->setEnabled(!current);
-    b->setToolTip(current ? tr("The net shown") : tr("Go back to %1").arg(names[i]));
-    if (current) {
-      QFont f = b->font();
-      f.setBold(true);
-      b->setFont(f);
-    }
-    connect(b, &QToolButton::clicked, this, [this, i] { QTimer::singleShot(0, this, [this, i] { leaveTo(i); }); });
-    crumbLayout_->addWidget(b);
-  }
-  crumbLayout_->addStretch(1);
-  crumbs_->setVisible(!outer_.empty());
-}
+QWidget* MainWindow::breadcrumbBar() const { return navigator_->breadcrumbBar(); }
 
 QString MainWindow::exposeParam(int blockId, const QString& param, const QString& as) {
-  Block* b = net_->block(blockId);
-  if (!b) return tr("no such block");
-  if (!b->findParam(param.toStdString())) return tr("'%1' has no parameter '%2'").arg(QString::fromStdString(b->name()), param);
-  std::string name = as.isEmpty() ? param.toStdString() : as.toStdString();
-  if (as.isEmpty()) {
-    auto taken = [this](const std::string& n) {
-      for (const ExposedParam& e : net_->exposedParams())
-        if (e.as == n) return true;
-      return n == "net";  // the sub-net block's own parameter
-    };
-    if (taken(name)) name = b->name() + "_" + param.toStdString();
-    for (int k = 2; taken(name); ++k) name = b->name() + "_" + param.toStdString() + std::to_string(k);
-  }
-  if (name == "net") return tr("'net' is the sub-net block's own parameter; choose another name");
-  QString why;
-  try {
-    edit(tr("Expose %1.%2").arg(QString::fromStdString(b->name()), param), -1, [&] {
-      std::string w = net_->exposeParam({blockId, param.toStdString(), name});
-      if (!w.empty()) throw Error(w);
-    });
-  } catch (const std::exception& e) {
-    why = QString::fromStdString(e.what());
-  }
-  if (why.isEmpty())
-    statusBar()->showMessage(tr("%1.%2 is exposed as '%3': Net/SubNet blocks running this net show it once it is saved")
-                                 .arg(QString::fromStdString(b->name()), param, QString::fromStdString(name)),
-                             8000);
-  return why;
+  return navigator_->exposeParam(blockId, param, as);
 }
 
 QString MainWindow::unexposeParam(int blockId, const QString& param) {
-  Block* b = net_->block(blockId);
-  if (!b) return tr("no such block");
-  QString as;
-  for (const ExposedParam& e : net_->exposedParams())
-    if (e.block == blockId && e.param == param.toStdString()) as = QString::fromStdString(e.as);
-  if (as.isEmpty()) return tr("%1.%2 is not exposed").arg(QString::fromStdString(b->name()), param);
-  edit(tr("Stop exposing %1.%2").arg(QString::fromStdString(b->name()), param), -1,
-       [&] { net_->unexposeParam(blockId, param.toStdString()); });
-  statusBar()->showMessage(tr("%1.%2 is no longer exposed: Net/SubNet blocks running this net lose '%3' once it is saved")
-                               .arg(QString::fromStdString(b->name()), param, as),
-                           8000);
-  return {};
+  return navigator_->unexposeParam(blockId, param);
 }
 
-int MainWindow::insertNetBlock(const QString& file, QPointF pos) {
-  const QString abs = QFileInfo(file).absoluteFilePath();
-  if (abs == file_) {
-    statusBar()->showMessage(tr("A net cannot run itself as a block"), 8000);
-    return 0;
-  }
-  try {
-    loadNet(abs.toStdString());
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot insert the net: ") + QString::fromStdString(e.what()), 10000);
-    return 0;
-  }
-  const QString base = baseDirectory();
-  const std::string rel = (base.isEmpty() ? abs : QDir(base).relativeFilePath(abs)).toStdString();
-  std::string name = QFileInfo(abs).completeBaseName().toStdString();
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
-  int id = 0;
-  try {
-    edit(tr("Insert %1 as a block").arg(QFileInfo(abs).fileName()), -1, [&] {
-      id = net_->addBlock(kSubNet, freeName(*net_, name));
-      Block* b = net_->block(id);
-      b->setBaseDir(base.toStdString());
-      b->setParamText("net", rel);
-      net_->setPosition(id, pos.x(), pos.y());
-    });
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(QString::fromStdString(e.what()), 8000);
-    return 0;
-  }
-  scene_->setNet(net_.get());
-  scene_->selectBlocks({id});
-  selectionChanged();
-  return id;
+int MainWindow::insertNetBlock(const QString& file, QPointF pos) { return navigator_->insertNetBlock(file, pos); }
+
+std::unique_ptr<Document> MainWindow::swapShown(std::unique_ptr<Document> next) {
+  runner_->setNet(nullptr);
+  disconnect(doc_.get(), nullptr, this, nullptr);  // a level above is not edited
+  std::unique_ptr<Document> was = std::exchange(doc_, std::move(next));
+  listenTo(*doc_);
+  undoGroup_.addStack(doc_->undoStack());
+  undoGroup_.setActiveStack(doc_->undoStack());
+  showNet(ResultViews::Keep::Nothing);
+  return was;
 }
 
-void MainWindow::insertNetWithDialog() {
-  QString f = QFileDialog::getOpenFileName(this, tr("Insert net as block"), file_.isEmpty() ? demoDirectory() : baseDirectory(),
-                                           tr("ImageNets nets (*.inet)"));
-  if (f.isEmpty()) return;
-  int id = insertNetBlock(f, freeSpot(view_->mapToScene(view_->viewport()->rect().center()) - QPointF(95, 40)));
-  if (BlockItem* b = scene_->blockItem(id)) view_->ensureVisible(b);
+void MainWindow::clearViewer() {
+  viewer_->clear();
+  runDisplay_->setViewerBlock(0);
 }
 
 void MainWindow::showBlockMenu(int blockId, QPoint screenPos) {
-  const Block* b = net_->block(blockId);
+  const Block* b = net()->block(blockId);
   if (!b) return;
   auto* m = new QMenu(this);
   m->setAttribute(Qt::WA_DeleteOnClose);
-  if (b->type() == kSubNet) m->addAction(tr("&Enter sub-net"), this, [this, blockId] { enterSubNet(blockId); });
-  m->addAction(tr("&Group into sub-net..."), this, [this] { groupSelectionWithDialog(); });
+  if (b->type() == kSubNetType) m->addAction(tr("&Enter sub-net"), this, [this, blockId] { enterSubNet(blockId); });
+  m->addAction(tr("&Group into sub-net..."), this, [this] { navigator_->groupSelectionWithDialog(); });
   m->addSeparator();
   m->addAction(tr("&Copy"), this, [this] { copySelection(); });
   m->addAction(tr("&Delete"), this, [this] { deleteSelection(); });
@@ -1393,143 +800,43 @@ void MainWindow::showBlockMenu(int blockId, QPoint screenPos) {
 
 // ---- Autosave -------------------------------------------------------------------------------
 
-void MainWindow::setAutosaveInterval(int seconds) {
-  autosaveSeconds_ = std::max(0, seconds);
-  if (autosaveSeconds_ > 0)
-    autosaveTimer_.start(autosaveSeconds_ * 1000);
-  else
-    autosaveTimer_.stop();
-}
+void MainWindow::setAutosaveInterval(int seconds) { autosave_->setInterval(seconds); }
 
-QString MainWindow::autosaveDirectory() {
-  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
-}
+int MainWindow::autosaveInterval() const { return autosave_->interval(); }
 
-QString MainWindow::autosaveFileFor(const QString& path) {
-  QString key = path.isEmpty() ? QString("untitled")
-                               : QString::fromLatin1(QCryptographicHash::hash(QFileInfo(path).absoluteFilePath().toUtf8(),
-                                                                              QCryptographicHash::Sha1)
-                                                         .toHex()
-                                                         .left(16));
-  return autosaveDirectory() + "/" + key + ".inet";
-}
+int MainWindow::autosaveNow() { return autosave_->now(); }
 
-int MainWindow::autosaveNow() {
-  std::vector<std::pair<const Net*, QString>> todo;
-  for (const Level& l : outer_)
-    if (!l.undo->isClean()) todo.emplace_back(l.net.get(), l.file);
-  if (!undo_->isClean()) todo.emplace_back(net_.get(), file_);
-  if (todo.empty()) return 0;
-  if (!QDir().mkpath(autosaveDirectory())) return 0;
-  int written = 0;
-  for (auto& [net, file] : todo) {
-    const QString target = autosaveFileFor(file);
-    QSaveFile out(target), source(target + ".source");
-    if (!out.open(QIODevice::WriteOnly) || !source.open(QIODevice::WriteOnly)) continue;
-    out.write(QByteArray::fromStdString(saveNetToString(*net)));
-    source.write(file.toUtf8());
-    if (source.commit() && out.commit()) {
-      if (!autosaved_.count(target)) autosaved_[target] = lockAutosave(target);
-      ++written;
-    }
-  }
-  if (written) statusBar()->showMessage(tr("Autosaved"), 2000);
-  return written;
-}
+QString MainWindow::autosaveDirectory() { return Autosave::directory(); }
 
-void MainWindow::removeAutosave(const QString& path) {
-  const QString f = autosaveFileFor(path);
-  QFile::remove(f);
-  QFile::remove(f + ".source");
-  autosaved_.erase(f);
-}
+QString MainWindow::autosaveFileFor(const QString& path) { return Autosave::fileFor(path); }
 
-std::unique_ptr<QLockFile> MainWindow::lockAutosave(const QString& autosaveFile) {
-  auto lock = std::make_unique<QLockFile>(autosaveFile + ".lock");
-  lock->setStaleLockTime(0);  // stale only when its process is gone, however old
-  if (!lock->tryLock(0)) return nullptr;
-  return lock;
-}
+std::vector<AutosaveCandidate> MainWindow::restoreCandidates() { return Autosave::candidates(); }
 
-void MainWindow::abandonAutosaves() { autosaved_.clear(); }
+void MainWindow::abandonAutosaves() { autosave_->abandon(); }
 
-std::vector<AutosaveCandidate> MainWindow::restoreCandidates() {
-  std::vector<AutosaveCandidate> out;
-  QDir d(autosaveDirectory());
-  for (const QFileInfo& fi : d.entryInfoList({"*.inet"}, QDir::Files, QDir::Time)) {
-    {
-      // A Designer that is running holds the lock; one that died left a stale lock, which
-      // tryLock() takes over (and the lock object lets go of at once).
-      QLockFile probe(fi.absoluteFilePath() + ".lock");
-      probe.setStaleLockTime(0);
-      if (!probe.tryLock(0)) continue;
-    }
-    AutosaveCandidate c;
-    c.autosaveFile = fi.absoluteFilePath();
-    c.written = fi.lastModified();
-    QFile source(c.autosaveFile + ".source");
-    if (source.open(QIODevice::ReadOnly)) c.original = QString::fromUtf8(source.readAll());
-    out.push_back(c);
-  }
+bool MainWindow::restore(const AutosaveCandidate& c) { return autosave_->restore(c); }
+
+void MainWindow::offerRestore() { autosave_->offerRestore(); }
+
+std::vector<std::pair<const Net*, QString>> MainWindow::unsavedLevels() const {
+  std::vector<std::pair<const Net*, QString>> out = navigator_->unsavedLevelsAbove();
+  if (!doc_->undoStack()->isClean()) out.emplace_back(net(), doc_->file());
   return out;
 }
 
-bool MainWindow::restore(const AutosaveCandidate& c) {
-  QFile in(c.autosaveFile);
-  if (!in.open(QIODevice::ReadOnly)) return false;
-  const std::string text = in.readAll().toStdString();
-  const QString base = c.original.isEmpty() ? QString() : QFileInfo(c.original).absolutePath();
-  std::unique_ptr<Net> n;
-  try {
-    n = loadNetFromString(text, c.autosaveFile.toStdString(), base.toStdString());
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot restore: ") + QString::fromStdString(e.what()), 10000);
-    return false;
-  }
+void MainWindow::showRestored(std::unique_ptr<Net> n, const QString& original) {
   runner_->setNet(nullptr);
-  outer_.clear();
-  undoGroup_.setActiveStack(undo_.get());
-  undo_->clear();
+  navigator_->forgetLevels();
+  undoGroup_.setActiveStack(doc_->undoStack());
+  doc_->undoStack()->clear();
   setNetShown(std::move(n));
-  if (!c.original.isEmpty()) net_->setFileName(c.original.toStdString());
-  file_ = c.original;
-  label_.clear();
-  undo_->resetClean();  // unsaved changes to the original file
-  if (!autosaved_.count(c.autosaveFile)) autosaved_[c.autosaveFile] = lockAutosave(c.autosaveFile);
-  viewer_->clear();
-  viewerBlock_ = 0;
-  updateBreadcrumbs();
+  if (!original.isEmpty()) net()->setFileName(original.toStdString());
+  doc_->setFile(original);
+  doc_->undoStack()->resetClean();  // unsaved changes to the original file
+  clearViewer();
+  navigator_->updateBreadcrumbs();
   view_->frameAll();
   updateTitle();
-  statusBar()->showMessage(tr("Restored the unsaved work of %1 (autosaved %2)")
-                               .arg(c.original.isEmpty() ? tr("an untitled net") : c.original, c.written.toString("yyyy-MM-dd hh:mm:ss")),
-                           10000);
-  return true;
-}
-
-void MainWindow::offerRestore() {
-  std::vector<AutosaveCandidate> all = restoreCandidates();
-  if (all.empty()) return;
-  const AutosaveCandidate& c = all.front();
-  QMessageBox box(QMessageBox::Question, tr("Restore unsaved work"),
-                  tr("The Designer did not close cleanly. Restore the unsaved changes of %1, autosaved %2?")
-                      .arg(c.original.isEmpty() ? tr("an untitled net") : c.original, c.written.toString("yyyy-MM-dd hh:mm:ss")),
-                  QMessageBox::NoButton, this);
-  QPushButton* yes = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
-  QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
-  box.addButton(tr("Not now"), QMessageBox::RejectRole);
-  if (all.size() > 1)
-    box.setInformativeText(tr("%n more autosaved net(s) are kept for the next start; Discard removes them all.", nullptr,
-                              static_cast<int>(all.size() - 1)));
-  box.exec();
-  if (box.clickedButton() == yes) {
-    restore(c);
-  } else if (box.clickedButton() == discard) {
-    for (const AutosaveCandidate& a : all) {
-      QFile::remove(a.autosaveFile);
-      QFile::remove(a.autosaveFile + ".source");
-    }
-  }
 }
 
 }  // namespace inet::designer

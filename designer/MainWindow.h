@@ -1,10 +1,7 @@
 #pragma once
-#include <QDateTime>
-#include <QLockFile>
 #include <QMainWindow>
 #include <QSet>
 #include <QTimer>
-#include <QTransform>
 #include <QUndoGroup>
 #include <QUndoStack>
 #include <functional>
@@ -13,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "Autosave.h"
 #include "ResultViews.h"
 #include "logicnet/Net.h"
 
@@ -21,26 +19,22 @@ class QTextBrowser;
 class QAction;
 class QMenu;
 class QCheckBox;
-class QHBoxLayout;
 
 namespace inet::designer {
 
 class BlockSearchPopup;
+class Clipboard;
+class Document;
 class NetScene;
 class NetView;
 class PaletteWidget;
 class PropertyWidget;
 class RunController;
+class RunDisplay;
+class SubNetNavigator;
 class ViewerWidget;
 
 class EventLogWidget;
-
-/// An autosave file left behind (by a Designer that did not close cleanly).
-struct AutosaveCandidate {
-  QString autosaveFile;  ///< the file in the autosave folder
-  QString original;      ///< the net it is a copy of ("" for a net never saved)
-  QDateTime written;
-};
 
 /// The Designer's main window: the canvas, the palette, the property, documentation, viewer
 /// and log docks, the menus. Owns the edited net.
@@ -53,7 +47,7 @@ class MainWindow : public QMainWindow {
   /// Opens a net; false (with a message box unless quiet) when it cannot be loaded.
   bool openFile(const QString& path, bool quiet = false);
   bool saveFile(const QString& path);
-  Net* net() const { return net_.get(); }
+  Net* net() const;
   NetScene* scene() const { return scene_; }
   NetView* view() const { return view_; }
   PaletteWidget* palette() const { return palette_; }
@@ -62,9 +56,9 @@ class MainWindow : public QMainWindow {
   ResultViews* results() const { return results_; }
   RunController* runner() const { return runner_; }
   /// The undo stack of the level shown (each open sub-net level has its own).
-  QUndoStack* undoStack() { return undo_.get(); }
+  QUndoStack* undoStack();
   /// The file of the level shown ("" while the net was never saved).
-  QString fileName() const { return file_; }
+  QString fileName() const;
   QTableWidget* logTable() const;
   EventLogWidget* eventLog() const { return eventLog_; }
   PropertyWidget* properties() const { return props_; }
@@ -83,12 +77,9 @@ class MainWindow : public QMainWindow {
   /// numbers too.
   void showPort(int blockId, const QString& port, bool in3D = false);
 
-  /// The selected blocks with the links and feedback rules among them, as .inet text ("" when
-  /// nothing is selected).
+  /// The selection as .inet text; see Clipboard::selectionText().
   std::string selectionText() const;
-  /// Adds the blocks of the .inet text `text` to the net as one undoable edit named `what`:
-  /// fresh ids, names made unique, positions moved by `offset`, the links among them kept.
-  /// Selects and returns the new blocks (none, with the reason in the status bar, on failure).
+  /// Adds the blocks of an .inet text as one undoable edit; see Clipboard::pasteText().
   std::vector<int> pasteText(const std::string& text, QPointF offset, const QString& what);
   /// Edit menu: the clipboard holds the selection as .inet text (see selectionText()).
   void copySelection();
@@ -104,6 +95,7 @@ class MainWindow : public QMainWindow {
   void openBlockSearch(QPointF scenePos, int fromBlock = 0, const QString& fromPort = {}, const QString& typeId = {});
 
   // ---- Sub-nets ----
+  // (see SubNetNavigator)
   /// Moves the selected blocks into a new net saved as `file` and puts one Net/SubNet block
   /// running it in their place, linked as the blocks were; one undoable edit. Returns "" or
   /// why it was refused (also shown in the status bar). The net shown must have been saved.
@@ -116,11 +108,11 @@ class MainWindow : public QMainWindow {
   /// when the user cancelled.
   bool leaveTo(int depth);
   /// How many sub-net levels deep the view is (0: the outermost net).
-  int depth() const { return static_cast<int>(outer_.size()); }
+  int depth() const;
   /// The breadcrumb labels, outermost first (the last one is the level shown).
   QStringList breadcrumbs() const;
   /// The breadcrumb bar above the canvas (hidden at the outermost level).
-  QWidget* breadcrumbBar() const { return crumbs_; }
+  QWidget* breadcrumbBar() const;
   /// Exposes parameter `param` of block `blockId` of the net shown (as `as`, default: the
   /// parameter's name made unique), as one undoable edit; returns "" or why not.
   QString exposeParam(int blockId, const QString& param, const QString& as = {});
@@ -131,20 +123,15 @@ class MainWindow : public QMainWindow {
   /// with the reason in the status bar, when the file cannot be loaded as a net).
   int insertNetBlock(const QString& file, QPointF pos);
 
-  // ---- Autosave ----
+  // ---- Autosave (see Autosave) ----
   /// Seconds between autosaves (default 60, from the setting "autosaveSeconds"); 0 turns it off.
   void setAutosaveInterval(int seconds);
-  int autosaveInterval() const { return autosaveSeconds_; }
+  int autosaveInterval() const;
   /// Writes every level with unsaved changes to its autosave file now; returns how many.
   int autosaveNow();
-  /// The folder of the autosave files (AppDataLocation/autosave).
   static QString autosaveDirectory();
-  /// The autosave file of the net saved as `path` ("" for a net never saved).
   static QString autosaveFileFor(const QString& path);
-  /// The autosave files left in the folder by Designers that did not close cleanly, newest
-  /// first. A window holds a lock on every autosave file it writes (a QLockFile beside it, with
-  /// its process id), so the files of a Designer that is still running are not offered; the
-  /// lock of a process that died is stale and does not count.
+  /// The autosave files left by Designers that did not close cleanly; see Autosave::candidates().
   static std::vector<AutosaveCandidate> restoreCandidates();
   /// Lets go of the locks on this window's autosave files and forgets them, leaving the files
   /// as a process that dies leaves them (for tests of the restore).
@@ -155,6 +142,32 @@ class MainWindow : public QMainWindow {
   /// At start: when autosave files are left, asks whether to restore the newest one (the
   /// others are kept for a later start); "Discard" removes them all.
   void offerRestore();
+  /// The levels with unsaved changes, outermost first: the net of each and its file.
+  std::vector<std::pair<const Net*, QString>> unsavedLevels() const;
+  /// Shows `n`, restored from an autosave, as the only level, with unsaved changes to
+  /// `original` ("" for a net never saved).
+  void showRestored(std::unique_ptr<Net> n, const QString& original);
+
+  // ---- For the window's parts (Clipboard, SubNetNavigator, Autosave, RunDisplay) ----
+  /// The edit funnel of the level shown (see Document::edit()); the canvas and the docks follow.
+  bool edit(const QString& what, int mergeId, const std::function<void()>& change);
+  /// The property, documentation and viewer docks follow the selection of the canvas.
+  void selectionChanged();
+  void updateTitle();
+  /// The folder of the net shown ("" while it was never saved): its relative paths start there.
+  QString baseDirectory() const;
+  /// Where a block added from the palette goes: `pos`, moved right past the blocks already there.
+  QPointF freeSpot(QPointF pos) const;
+  /// Makes the blocks' thumbnails from their outputs (when thumbnails are on).
+  void updateThumbnails();
+  /// The first viewer shows nothing, and the next run chooses what it shows.
+  void clearViewer();
+  Autosave& autosave() { return *autosave_; }
+
+  // ---- The level shown (for the sub-net navigator) ----
+  /// Shows `next` in place of the level shown, which is returned (its undo stack stays in the
+  /// window's undo group until it is destroyed).
+  std::unique_ptr<Document> swapShown(std::unique_ptr<Document> next);
 
   // ---- Running ----
   /// Run > Run continuously (Ctrl+F5), checkable: on starts pass after pass, off stops.
@@ -163,6 +176,9 @@ class MainWindow : public QMainWindow {
   QAction* thumbnailsAction() const { return thumbnailsAction_; }
   /// The tool bar's Live check box: on, every edit re-runs what it changed at once.
   QCheckBox* liveCheckBox() const { return live_; }
+  /// Run > Run (F5) and Run > Stop (Shift+F5).
+  QAction* runAction() const { return runAction_; }
+  QAction* stopAction() const { return stopAction_; }
 
  public slots:
   /// Starts one pass (F5). False when it did not start: a run goes on, or the net has
@@ -183,66 +199,28 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void newNet();
   bool maybeSave();
-  void applyText(const std::string& text);
-  /// Performs `change` on the net and records it for undo; `mergeId` >= 0 merges successive edits.
-  bool edit(const QString& what, int mergeId, const std::function<void()>& change);
-  void selectionChanged();
-  void updateTitle();
-  /// Where a block added from the palette goes: `pos`, moved right past the blocks already there.
-  QPointF freeSpot(QPointF pos) const;
   void addRecent(const QString& path);
   void refreshRecent();
-  void onRunFinished();
-  void onContinuousEnded();
-  /// Validates the net before a run; with problems, says them (log, badges, status bar) and
-  /// returns false: the run does not start.
-  bool checkBeforeRun();
   /// In Live mode, re-runs what the edit just made changed (see MainWindow.cpp).
   void runLive();
-  /// A problem of the net in the event log, with the name of its block.
-  void logProblem(LogLevel level, const Problem& p, const QString& prefix = {});
   /// True when a block of the net shown has the Stream flag (a video, a camera).
   bool hasStreamSource() const;
-  /// Makes the blocks' thumbnails from their outputs (when thumbnails are on).
-  void updateThumbnails();
   void appendLog(int level, int blockId, const QString& block, const QString& text);
   /// Replaces the edited net by `n` (the runner, the scene and the docks follow).
   void setNetShown(std::unique_ptr<Net> n, ResultViews::Keep keep = ResultViews::Keep::Nothing);
+  /// The runner, the scene and the docks take the net of the level shown.
+  void showNet(ResultViews::Keep keep);
+  /// The canvas and the docks follow the edits of `doc` (the level shown).
+  void listenTo(Document& doc);
   /// After an edit: once the edit's own consequences are done (a Live run started), the views
   /// show which of their values the net no longer has.
   void refreshViewsSoon();
-  void updateBreadcrumbs();
-  void groupSelectionWithDialog();
-  void insertNetWithDialog();
   void showBlockMenu(int blockId, QPoint screenPos);
-  /// Reloads every Net/SubNet block from its file and drops the links to ports it no longer has.
-  void reloadSubNetBlocks();
-  void removeAutosave(const QString& path);
-  QString baseDirectory() const;
 
-  /// A level of sub-nets entered: the net it shows, its file and its own undo stack.
-  struct Level {
-    std::unique_ptr<Net> net;
-    QString file;
-    std::unique_ptr<QUndoStack> undo;
-    QString label;
-    int blockId = 0;  ///< the Net/SubNet block entered from this level
-    QTransform view;
-    QPointF centre;
-  };
-  std::vector<Level> outer_;  // the levels above the one shown, outermost first
-  QString label_;             // the breadcrumb of the level shown
-  QWidget* crumbs_ = nullptr;
-  QHBoxLayout* crumbLayout_ = nullptr;
-  QTimer autosaveTimer_;
-  int autosaveSeconds_ = 60;
-  std::map<QString, std::unique_ptr<QLockFile>> autosaved_;  // autosave files this window wrote, and its lock on each
-  /// A lock on `autosaveFile` (null when another running Designer holds it).
-  static std::unique_ptr<QLockFile> lockAutosave(const QString& autosaveFile);
-  bool editing_ = false;     // inside edit()
-
-  std::unique_ptr<Net> net_;
-  QString file_;
+  // Declared first, so that it goes last: the levels above hold nets and undo stacks of the
+  // undo group.
+  std::unique_ptr<SubNetNavigator> navigator_;
+  std::unique_ptr<Document> doc_;  // the level shown
   NetScene* scene_;
   NetView* view_;
   PaletteWidget* palette_;
@@ -253,22 +231,19 @@ class MainWindow : public QMainWindow {
   EventLogWidget* eventLog_ = nullptr;
   RunController* runner_;
   QUndoGroup undoGroup_;
-  std::unique_ptr<QUndoStack> undo_;
   QMenu* recentMenu_ = nullptr;
   QAction* runAction_ = nullptr;
   QAction* stopAction_ = nullptr;
   QAction* continuousAction_ = nullptr;
   QAction* thumbnailsAction_ = nullptr;
-  QString endedHow_;        // why the continuous run ended, for the status bar
   QCheckBox* live_ = nullptr;
-  int viewerBlock_ = 0;
-  QString viewerPort_;
   BlockSearchPopup* search_ = nullptr;
   QPointF searchAt_;
   int searchFromBlock_ = 0;
   QString searchFromPort_;
-  std::string lastClip_;  // the clipboard text last pasted, to offset successive pastes
-  int pasteCount_ = 0;
+  std::unique_ptr<Clipboard> clipboard_;
+  std::unique_ptr<Autosave> autosave_;
+  std::unique_ptr<RunDisplay> runDisplay_;
 };
 
 /// Where the demo nets are: nets/ of the source tree in a build, share/imagenets/nets installed.
