@@ -14,6 +14,7 @@
 #include "logicnet/RobotModel.h"
 #include "logicnet/Types.h"
 #include "view3d/View3DPanel.h"
+#include "view3d/View3DWindow.h"
 
 namespace inet::designer {
 
@@ -39,7 +40,10 @@ ResultViews::ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView*
   if (auto* viewerDock = qobject_cast<QDockWidget*>(mainViewer->parentWidget())) {
     window->tabifyDockWidget(viewerDock, view3DDock_);
     viewerDock->raise();
+    view3D_->view()->setShown(false);  // behind the viewer's tab
   }
+  // The 3D view draws only while its dock is on the screen (a tab behind another is not).
+  connect(view3DDock_, &QDockWidget::visibilityChanged, this, [this](bool on) { view3D_->view()->setShown(on); });
   connect(view3D_, &View3DPanel::layersChanged, this, [this] {
     // Layers removed in the panel are no longer refreshed.
     QStringList keys = view3D_->layerKeys();

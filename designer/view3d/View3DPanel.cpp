@@ -253,7 +253,7 @@ QImage View3DPanel::grabWithViews(QWidget* w) {
   if (auto* self = qobject_cast<View3DPanel*>(w)) panels.prepend(self);
   QPainter p(&whole);
   for (View3DPanel* panel : panels) {
-    if (!panel->viewBox_->isVisible()) continue;
+    if (!panel->viewBox_->isVisible() || !panel->view_->shown()) continue;
     const QImage frame = panel->view_->grabFramebuffer();
     if (!frame.isNull()) p.drawImage(QRect(panel->viewBox_->mapTo(w, QPoint(0, 0)), panel->viewBox_->size()), frame);
   }

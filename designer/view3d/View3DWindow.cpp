@@ -359,10 +359,17 @@ Eigen::Matrix4f View3DWindow::viewProjection() const {
   return camera_.projection(width(), height()) * camera_.view();
 }
 
+void View3DWindow::setShown(bool on) {
+  if (on == shown_) return;
+  shown_ = on;
+  if (on) update();
+}
+
 void View3DWindow::paintGL() {
   glClearColor(background_.redF(), background_.greenF(), background_.blueF(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (!initialised_) return;
+  if (!initialised_ || !shown_) return;
+  ++framesDrawn_;
   sync();
   buildGrid();
   updateClip();

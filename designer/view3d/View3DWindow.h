@@ -82,6 +82,14 @@ class View3DWindow : public QOpenGLWindow, protected QOpenGLFunctions_3_3_Core {
   void setMoving(bool on);
   bool moving() const { return moving_; }
 
+  /// Whether the view is on the screen (its dock's tab raised). A window in a container stays
+  /// "exposed" while Qt moves a hidden tab out of sight, so the panel says so: a view that is
+  /// not shown draws nothing (a clear), and draws again when it is shown.
+  void setShown(bool on);
+  bool shown() const { return shown_; }
+  /// Frames drawn with the scene (for tests).
+  int framesDrawn() const { return framesDrawn_; }
+
   /// The OpenGL version and renderer string of the context ("" before initialisation).
   QString glInfo() const { return glInfo_; }
 
@@ -138,6 +146,8 @@ class View3DWindow : public QOpenGLWindow, protected QOpenGLFunctions_3_3_Core {
   Qt::MouseButton button_ = Qt::NoButton;
   bool dragged_ = false;
   bool moving_ = false;
+  bool shown_ = true;
+  int framesDrawn_ = 0;
   QTimer* wheelTimer_ = nullptr;
 };
 

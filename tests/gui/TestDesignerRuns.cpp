@@ -15,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <ctime>
+#include <set>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -121,6 +122,50 @@ class DesignerRunsGui : public DesignerFixture {
     QVERIFY(run());
     QVERIFY(!w_->viewer()->isOutOfDate());
     QCOMPARE(differingRows(w_->viewer()->image(), rgb128), 0);
+  }
+
+  // The 3D view is a window of its own inside its dock: it is on the screen only while its tab
+  // is raised, it keeps drawing when the dock floats and when it docks again, and the main
+  // window's screenshot has its frame in it.
+  void view3DWindowFollowsItsDock() {
+    QVERIFY(w_->openFile(QString(INET_SOURCE_DIR) + "/nets/robot-scene.inet", true));
+    QVERIFY(run());
+    const int kin = w_->net()->blockByName("kinematics")->id();
+    w_->showPort(kin, "robot", true);
+    ResultViews* r = w_->results();
+    QDockWidget* dock = r->view3DDock();
+    View3DWindow* view = r->view3D()->view();
+    QTRY_VERIFY(view->isExposed());
+    QVERIFY(!view->grabFramebuffer().isNull());
+    auto* viewerDock = qobject_cast<QDockWidget*>(w_->viewer()->parentWidget());
+    QVERIFY(viewerDock);
+    QTRY_VERIFY(view->shown());
+    viewerDock->raise();  // the viewer's tab: the 3D view is out of sight and draws nothing
+    QTRY_VERIFY(!view->shown());
+    settle(100);
+    const int frames = view->framesDrawn();
+    r->view3D()->showValue("again", w_->net()->block(kin)->output("robot"));
+    settle(100);
+    QCOMPARE(view->framesDrawn(), frames);
+    dock->raise();
+    QTRY_VERIFY(view->shown());
+    QTRY_VERIFY(view->framesDrawn() > frames);
+    dock->setFloating(true);
+    QTRY_VERIFY(view->isExposed() && view->shown());
+    QVERIFY(!view->grabFramebuffer().isNull());
+    dock->setFloating(false);
+    QTRY_VERIFY(view->isExposed() && view->shown());
+    // The window's picture has the 3D frame where the view is (not the empty place a plain grab
+    // leaves): many colours there, not the background alone.
+    settle(100);
+    const QImage shot = View3DPanel::grabWithViews(w_.get());
+    const QRect place(r->view3D()->viewBox()->mapTo(w_.get(), QPoint(0, 0)), r->view3D()->viewBox()->size());
+    std::set<QRgb> colours;
+    const QImage part = shot.copy(place);
+    for (int y = 0; y < part.height(); y += 3)
+      for (int x = 0; x < part.width(); x += 3) colours.insert(part.pixel(x, y));
+    qInfo("3D frame in the screenshot: %zu colours", colours.size());
+    QVERIFY(colours.size() > 20);
   }
 
   // A viewer never passes off a value the net no longer has as current: a cut link, a removed
