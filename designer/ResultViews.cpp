@@ -101,8 +101,8 @@ bool ResultViews::outOfDate(int blockId) const {
     const Block* b = net_->block(id);
     if (!b) continue;
     if (b->isDirty()) return true;
-    for (const Link& l : net_->links())
-      if (l.toBlock == id && !l.feedback && !seen.count(l.fromBlock)) todo.push_back(l.fromBlock);
+    for (const PortSpec& in : b->inputs())
+      if (const Link* l = net_->linkInto(id, in.name); l && !seen.count(l->fromBlock)) todo.push_back(l->fromBlock);
   }
   return false;
 }

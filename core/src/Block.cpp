@@ -154,12 +154,7 @@ bool Block::rebuildGroups() {
         for (const std::string& n : names) {
           for (const PortSpec& p : ports)
             if (p.name == n) throw Error("parameter '" + g.countParam + "': '" + n + "' is the name of another input");
-          PortSpec p = g.port(0);
-          p.name = n;
-          p.doc = g.doc;
-          for (std::size_t at = p.doc.find("{}"); at != std::string::npos; at = p.doc.find("{}", at + n.size()))
-            p.doc.replace(at, 2, n);
-          ports.push_back(std::move(p));
+          ports.push_back(g.port(n, n));
         }
       } else {
         counts.push_back(0);

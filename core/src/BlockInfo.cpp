@@ -54,11 +54,10 @@ BlockInfo&& BlockInfo::repeatedIn(InGroup g, std::string typeId, std::string doc
   return std::move(*this);
 }
 
-PortSpec PortGroup::port(int k) const {
-  const std::string n = std::to_string(k);
+PortSpec PortGroup::port(std::string portName, const std::string& fill) const {
   std::string d = doc;
-  for (std::size_t at = d.find("{}"); at != std::string::npos; at = d.find("{}", at + n.size())) d.replace(at, 2, n);
-  return {name + n, type, std::move(d), optional};
+  for (std::size_t at = d.find("{}"); at != std::string::npos; at = d.find("{}", at + fill.size())) d.replace(at, 2, fill);
+  return {std::move(portName), type, std::move(d), optional};
 }
 
 std::vector<PortSpec> BlockInfo::documentedInputs() const {
@@ -66,11 +65,8 @@ std::vector<PortSpec> BlockInfo::documentedInputs() const {
   for (const PortGroup& g : inputGroups) {
     const ParamSpec* count = findParam(g.countParam);
     const bool named = count && count->kind != ParamKind::Int;
-    PortSpec p = g.port(0);
-    p.name = named ? "(one per name in '" + g.countParam + "')" : g.name + "0 .. " + g.name + "N-1";
-    p.doc = g.doc;
-    for (std::size_t at = p.doc.find("{}"); at != std::string::npos; at = p.doc.find("{}", at + 1))
-      p.doc.replace(at, 2, named ? "NAME" : "k");
+    PortSpec p = named ? g.port("(one per name in '" + g.countParam + "')", "NAME")
+                       : g.port(g.name + "0 .. " + g.name + "N-1", "k");
     if (!named) p.doc += " (N = parameter '" + g.countParam + "')";
     v.push_back(std::move(p));
   }

@@ -333,6 +333,15 @@ int Net::adoptOutputs(const Net& other) {
 
 void Net::assign(Net&& other) {
   if (&other == this) return;
+  // The links into each block, before and after: a block stays clean only with the same ones.
+  auto byTarget = [](const std::vector<Link>& links) {
+    std::map<int, std::vector<Link>> into;
+    for (const Link& l : links) into[l.toBlock].push_back(l);
+    for (auto& [id, v] : into)
+      std::sort(v.begin(), v.end(), [](const Link& x, const Link& y) { return x.toPort < y.toPort; });
+    return into;
+  };
+  const auto intoOld = byTarget(links_), intoNew = byTarget(other.links_);
   for (auto& [id, node] : other.nodes_) {
     auto it = nodes_.find(id);
     if (it == nodes_.end()) continue;
@@ -347,14 +356,9 @@ void Net::assign(Net&& other) {
     b.outputs_ = old.outputs_;
     // Clean only when its inputs are linked as they were: a link the step changed leaves the
     // results, but out of date.
-    auto into = [id = id](const std::vector<Link>& links) {
-      std::vector<Link> v;
-      for (const Link& l : links)
-        if (l.toBlock == id) v.push_back(l);
-      std::sort(v.begin(), v.end(), [](const Link& x, const Link& y) { return x.toPort < y.toPort; });
-      return v;
-    };
-    if (!old.isDirty() && into(links_) == into(other.links_)) b.dirty_.store(false, std::memory_order_release);
+    const auto o = intoOld.find(id), n = intoNew.find(id);
+    const bool sameInputs = o == intoOld.end() ? n == intoNew.end() : n != intoNew.end() && o->second == n->second;
+    if (!old.isDirty() && sameInputs) b.dirty_.store(false, std::memory_order_release);
   }
   nodes_ = std::move(other.nodes_);
   for (auto& [id, node] : nodes_) node.block->net_ = this;

@@ -27,7 +27,9 @@ struct PortGroup {
   std::string countParam;
   bool optional = false;
   /// The k-th port of the group.
-  PortSpec port(int k) const;
+  PortSpec port(int k) const { return port(name + std::to_string(k), std::to_string(k)); }
+  /// A port of the group named `portName`, its doc with "{}" replaced by `fill`.
+  PortSpec port(std::string portName, const std::string& fill) const;
 };
 
 /// Block flags.
