@@ -46,7 +46,8 @@ QColor statusColour(BlockStatus s) {
 }  // namespace
 
 QColor NetScene::typeColour(const std::string& typeId) {
-  return QColor(QString::fromStdString(TypeRegistry::instance().info(typeId).color));
+  auto t = TypeRegistry::instance().find(typeId);
+  return QColor(QString::fromStdString(t ? t->color : std::string("#616161")));
 }
 
 QImage makeThumbnail(const cv::Mat& m) {
@@ -124,7 +125,7 @@ BlockItem::BlockItem(const Block& block, bool hasFeedback)
   std::vector<PortSpec> ins = block.inputs();
   if (hasFeedback) ins.push_back({FeedbackInput, type::Double, "The criterion of the feedback loop", true});
   std::vector<PortSpec> outs = block.outputs();
-  if (hasFeedback) outs.push_back({HistoryOutput, type::Matrix, "The feedback loop's history"});
+  if (hasFeedback) outs.push_back({HistoryOutput, type::Table, "The feedback loop's history"});
   std::size_t rows = std::max(ins.size(), outs.size());
   height_ = bodyHeight_ = kHeader + 8 + static_cast<double>(std::max<std::size_t>(rows, 1)) * kRow + 14;
   for (std::size_t i = 0; i < ins.size(); ++i) {

@@ -11,21 +11,12 @@
 #include "RunController.h"
 #include "ViewerWidget.h"
 #include "logicnet/Net.h"
-#include "logicnet/RobotModel.h"
+#include "view3d/Scene3D.h"
 #include "logicnet/Types.h"
 #include "view3d/View3DPanel.h"
 #include "view3d/View3DWindow.h"
 
 namespace inet::designer {
-
-namespace {
-/// Data types that are 3D whatever their value: a click shows them in the 3D view too.
-bool isSpatialType(const char* t) {
-  for (const char* s : {type::PointCloud, type::Pose, type::Camera, type::Robot, "clouds"})
-    if (std::strcmp(t, s) == 0) return true;
-  return false;
-}
-}  // namespace
 
 ResultViews::ResultViews(QMainWindow* window, ViewerWidget* mainViewer, NetView* canvas, RunController* runner)
     : QObject(window), window_(window), canvas_(canvas), runner_(runner) {
@@ -192,7 +183,7 @@ void ResultViews::showPort(int blockId, const QString& port, Show3D mode) {
   if (auto* d = qobject_cast<QDockWidget*>(target->parentWidget())) d->raise();
 
   Value v = valueOf(blockId, port);
-  bool wanted = mode == Show3D::Force || (mode == Show3D::Spatial && isSpatialType(v.type()));
+  bool wanted = mode == Show3D::Force || (mode == Show3D::Spatial && Scene3D::isSpatial(v));
   if (!v.empty() && wanted && View3DPanel::canShow(v)) {
     show3D(blockId, port, v);
     view3DDock_->show();

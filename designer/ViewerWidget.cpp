@@ -26,10 +26,8 @@
 #include "HistogramWidget.h"
 #include "PlotWidget.h"
 #include "logicnet/Block.h"
-#include "logicnet/CameraModel.h"
 #include "logicnet/Net.h"
 #include "logicnet/Payloads.h"
-#include "logicnet/Pose.h"
 #include "logicnet/Types.h"
 
 namespace inet::designer {
@@ -105,10 +103,18 @@ QImage rgbToQImage(const cv::Mat& rgb) {
 
 cv::Point px(const cv::Point2f& p) { return {cvRound(p.x), cvRound(p.y)}; }
 
-bool isImage(const Value& v) {
-  if (!v.is<cv::Mat>()) return false;
-  std::string t = v.type();
-  return t == type::Image || (t != type::Matrix && TypeRegistry::instance().accepts(type::Image, t));
+// The value as the image the viewer shows (its viewkind::Image payload), or empty.
+Value asImage(const Value& v) {
+  Value img = viewAs(v, viewkind::Image);
+  return img.is<cv::Mat>() ? img : Value();
+}
+
+// The first 2D view of a value's type, or "" (then it is shown as its description).
+std::string firstViewerKind(const Value& v) {
+  for (const std::string& k : viewKinds(v))
+    for (std::string_view w : viewerKinds())
+      if (k == w) return k;
+  return {};
 }
 
 QString num(double v) { return QString::number(v, 'g', 8); }
@@ -125,15 +131,15 @@ QTableWidgetItem* cell(double v) {
 
 // ---- conversions and drawing ----
 
-bool isScalar(const Value& v) {
-  const std::string t = v.type();
-  return t == type::Int || t == type::Double || t == type::Bool;
+const std::vector<std::string_view>& viewerKinds() {
+  static const std::vector<std::string_view> kinds = {viewkind::Image, viewkind::Shapes,    viewkind::Scalar, viewkind::Table,
+                                                      viewkind::Plot,  viewkind::Histogram, viewkind::Text};
+  return kinds;
 }
 
-bool isShapes(const Value& v) {
-  return v.is<Points2D>() || v.is<KeyPoints>() || v.is<Contours>() || v.is<Rects>() || v.is<RotatedRects>() || v.is<Circles>() ||
-         v.is<Segments>();
-}
+bool isScalar(const Value& v) { return firstViewerKind(v) == viewkind::Scalar; }
+
+bool isShapes(const Value& v) { return firstViewerKind(v) == viewkind::Shapes; }
 
 std::pair<int, std::string> nearestImageOutput(const Net& net, int blockId) {
   std::deque<int> queue{blockId};
@@ -148,8 +154,8 @@ std::pair<int, std::string> nearestImageOutput(const Net& net, int blockId) {
       if (!l || l->feedback) continue;
       const Block* from = net.block(l->fromBlock);
       if (!from || from->outputIndex(l->fromPort) < 0) continue;
-      const Value& v = from->output(l->fromPort);
-      if (isImage(v) && !v.get<cv::Mat>().empty() && v.get<cv::Mat>().dims == 2) return {from->id(), l->fromPort};
+      const Value img = asImage(from->output(l->fromPort));
+      if (!img.empty() && !img.get<cv::Mat>().empty() && img.get<cv::Mat>().dims == 2) return {from->id(), l->fromPort};
       if (seen.insert(l->fromBlock).second) next.push_back(l->fromBlock);
     }
     queue.insert(queue.end(), next.begin(), next.end());
@@ -192,87 +198,44 @@ QImage toQImage(const cv::Mat& m) {
 }
 
 QImage toQImage(const Value& v) {
-  if (!v.is<cv::Mat>()) return {};
-  return toQImage(v.get<cv::Mat>());
+  const Value img = asImage(v);
+  if (img.empty()) return {};
+  return toQImage(img.get<cv::Mat>());
 }
 
 int drawShapes(cv::Mat& rgb, const Value& s, const cv::Scalar& colour, int thickness) {
+  const Value shown = viewAs(s, viewkind::Shapes);
+  if (!shown.is<Overlay>()) return -1;
+  const Overlay& o = shown.get<Overlay>();
   const int t = std::max(1, thickness);
-  if (s.is<Points2D>()) {
-    for (const auto& p : s.get<Points2D>()) cv::drawMarker(rgb, px(p), colour, cv::MARKER_CROSS, 3 + 4 * t, t);
-    return static_cast<int>(s.get<Points2D>().size());
-  }
-  if (s.is<KeyPoints>()) {
-    for (const auto& k : s.get<KeyPoints>()) {
-      int r = std::max(1, cvRound(k.size / 2));
-      cv::circle(rgb, px(k.pt), r, colour, t);
-      if (k.angle >= 0) {
-        double a = k.angle * CV_PI / 180.0;
-        cv::line(rgb, px(k.pt), px(k.pt + cv::Point2f(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)))), colour, t);
-      }
-    }
-    return static_cast<int>(s.get<KeyPoints>().size());
-  }
-  if (s.is<Contours>()) {
-    cv::drawContours(rgb, s.get<Contours>(), -1, colour, t);
-    return static_cast<int>(s.get<Contours>().size());
-  }
-  if (s.is<Rects>()) {
-    for (const auto& r : s.get<Rects>()) cv::rectangle(rgb, r, colour, t);
-    return static_cast<int>(s.get<Rects>().size());
-  }
-  if (s.is<RotatedRects>()) {
-    for (const auto& r : s.get<RotatedRects>()) {
-      cv::Point2f c[4];
-      r.points(c);
-      for (int i = 0; i < 4; ++i) cv::line(rgb, px(c[i]), px(c[(i + 1) % 4]), colour, t);
-    }
-    return static_cast<int>(s.get<RotatedRects>().size());
-  }
-  if (s.is<Circles>()) {
-    for (const auto& c : s.get<Circles>()) cv::circle(rgb, cv::Point(cvRound(c[0]), cvRound(c[1])), std::max(0, cvRound(c[2])), colour, t);
-    return static_cast<int>(s.get<Circles>().size());
-  }
-  if (s.is<Segments>()) {
-    for (const auto& g : s.get<Segments>()) cv::line(rgb, cv::Point(cvRound(g[0]), cvRound(g[1])), cv::Point(cvRound(g[2]), cvRound(g[3])), colour, t);
-    return static_cast<int>(s.get<Segments>().size());
-  }
-  return -1;
+  for (const auto& p : o.markers) cv::drawMarker(rgb, px(p), colour, cv::MARKER_CROSS, 3 + 4 * t, t);
+  for (const auto& c : o.circles) cv::circle(rgb, cv::Point(cvRound(c[0]), cvRound(c[1])), std::max(0, cvRound(c[2])), colour, t);
+  for (const auto& g : o.lines) cv::line(rgb, cv::Point(cvRound(g[0]), cvRound(g[1])), cv::Point(cvRound(g[2]), cvRound(g[3])), colour, t);
+  for (const auto& r : o.rects) cv::rectangle(rgb, r, colour, t);
+  if (!o.polygons.empty()) cv::drawContours(rgb, o.polygons, -1, colour, t);
+  return static_cast<int>(o.count);
 }
 
 cv::Rect2f shapesBounds(const Value& s) {
-  std::vector<cv::Point2f> pts;
+  const Value shown = viewAs(s, viewkind::Shapes);
+  if (!shown.is<Overlay>()) return {};
+  const Overlay& o = shown.get<Overlay>();
+  std::vector<cv::Point2f> pts = o.markers;
   auto add = [&](float x, float y) { pts.emplace_back(x, y); };
-  if (s.is<Points2D>()) pts = s.get<Points2D>();
-  if (s.is<KeyPoints>())
-    for (const auto& k : s.get<KeyPoints>()) {
-      add(k.pt.x - k.size / 2, k.pt.y - k.size / 2);
-      add(k.pt.x + k.size / 2, k.pt.y + k.size / 2);
-    }
-  if (s.is<Contours>())
-    for (const auto& c : s.get<Contours>())
-      for (const auto& p : c) add(static_cast<float>(p.x), static_cast<float>(p.y));
-  if (s.is<Rects>())
-    for (const auto& r : s.get<Rects>()) {
-      add(static_cast<float>(r.x), static_cast<float>(r.y));
-      add(static_cast<float>(r.x + r.width), static_cast<float>(r.y + r.height));
-    }
-  if (s.is<RotatedRects>())
-    for (const auto& r : s.get<RotatedRects>()) {
-      cv::Point2f c[4];
-      r.points(c);
-      pts.insert(pts.end(), c, c + 4);
-    }
-  if (s.is<Circles>())
-    for (const auto& c : s.get<Circles>()) {
-      add(c[0] - c[2], c[1] - c[2]);
-      add(c[0] + c[2], c[1] + c[2]);
-    }
-  if (s.is<Segments>())
-    for (const auto& g : s.get<Segments>()) {
-      add(g[0], g[1]);
-      add(g[2], g[3]);
-    }
+  for (const auto& c : o.circles) {
+    add(c[0] - c[2], c[1] - c[2]);
+    add(c[0] + c[2], c[1] + c[2]);
+  }
+  for (const auto& g : o.lines) {
+    add(g[0], g[1]);
+    add(g[2], g[3]);
+  }
+  for (const auto& r : o.rects) {
+    add(static_cast<float>(r.x), static_cast<float>(r.y));
+    add(static_cast<float>(r.x + r.width), static_cast<float>(r.y + r.height));
+  }
+  for (const auto& c : o.polygons)
+    for (const auto& p : c) add(static_cast<float>(p.x), static_cast<float>(p.y));
   if (pts.empty()) return {};
   float x0 = pts[0].x, y0 = pts[0].y, x1 = x0, y1 = y0;
   for (const auto& p : pts) {
@@ -652,6 +615,7 @@ void ViewerWidget::setCurrent() {
 void ViewerWidget::clear() {
   setCurrent();
   value_ = Value();
+  image_ = Value();
   shapes_ = Value();
   shown_ = QImage();
   what_.clear();
@@ -668,8 +632,8 @@ void ViewerWidget::clear() {
 }
 
 void ViewerWidget::updateSelectors() {
-  const bool image = value_.is<cv::Mat>() && isImage(value_);
-  const int channels = image ? value_.get<cv::Mat>().channels() : 0;
+  const bool image = !image_.empty();
+  const int channels = image ? image_.get<cv::Mat>().channels() : 0;
   auto* model = qobject_cast<QStandardItemModel*>(viewBox_->model());
   for (int c = 0; c < 4; ++c) model->item(1 + c)->setEnabled(channels > 1 && c < channels);
   model->item(static_cast<int>(ImageView::Histogram))->setEnabled(image);
@@ -688,13 +652,13 @@ void ViewerWidget::updateSelectors() {
 
 void ViewerWidget::setImageView(ImageView v) {
   view_ = v;
-  if (value_.is<cv::Mat>() && isImage(value_)) renderImage();
+  if (!image_.empty()) renderImage();
   updateSelectors();
 }
 
 void ViewerWidget::setColourMap(ColourMap m) {
   map_ = m;
-  if (value_.is<cv::Mat>() && isImage(value_)) renderImage();
+  if (!image_.empty()) renderImage();
   updateSelectors();
 }
 
@@ -710,11 +674,11 @@ void ViewerWidget::renderImage() {
 }
 
 void ViewerWidget::renderImageOrThrow() {
-  const bool haveImage = value_.is<cv::Mat>() && !value_.get<cv::Mat>().empty();
+  const bool haveImage = !image_.empty() && !image_.get<cv::Mat>().empty();
   bar_->hide();
   std::optional<RgbPicture> picture;
   if (haveImage) {
-    const cv::Mat& m = value_.get<cv::Mat>();
+    const cv::Mat& m = image_.get<cv::Mat>();
     picture.emplace(m.cols, m.rows);
     cv::Mat src = m;
     const int k = static_cast<int>(view_) - static_cast<int>(ImageView::Channel0);
@@ -747,9 +711,9 @@ void ViewerWidget::renderImageOrThrow() {
   shown_ = picture->done();
   canvas_->setImage(shown_);
   if (view_ == ImageView::Histogram && haveImage) {
-    histogram_->setImage(value_.get<cv::Mat>());
+    histogram_->setImage(image_.get<cv::Mat>());
     pages_->setCurrentWidget(histogram_);
-    const cv::Mat& m = value_.get<cv::Mat>();
+    const cv::Mat& m = image_.get<cv::Mat>();
     info_->setText(tr("%1 channel(s), %2 bins over %3 .. %4").arg(m.channels()).arg(HistogramWidget::kBins).arg(num(histogram_->low(0)), num(histogram_->high(0))));
   } else {
     pages_->setCurrentWidget(imagePage_);
@@ -759,8 +723,8 @@ void ViewerWidget::renderImageOrThrow() {
 
 void ViewerWidget::hover(int x, int y) {
   QString val;
-  if (value_.is<cv::Mat>() && !value_.get<cv::Mat>().empty()) {
-    const cv::Mat& m = value_.get<cv::Mat>();
+  if (!image_.empty() && !image_.get<cv::Mat>().empty()) {
+    const cv::Mat& m = image_.get<cv::Mat>();
     if (x >= m.cols || y >= m.rows) return;
     cv::Mat d;
     m(cv::Rect(x, y, 1, 1)).convertTo(d, CV_64F);
@@ -773,50 +737,50 @@ void ViewerWidget::hover(int x, int y) {
 bool ViewerWidget::show(const QString& what, const Value& v) {
   if (!accepts(what)) return false;
   setCurrent();
-  const std::string t = v.type();
-  if (isShapes(v)) return showOverlay(what, v, Value());
+  const std::string kind = firstViewerKind(v);
+  if (kind == viewkind::Shapes) return showOverlay(what, v, Value());
   // The picture of this very payload is on the screen already (a refresh after a pass in which
   // its block did not run, or a port shown again): a full-HD image costs milliseconds to draw.
   // The viewer holds the payload, so no newer value can have its address.
-  if (isImage(v) && what == what_ && v.identity() == value_.identity() && shapes_.empty() && !shown_.isNull() &&
+  if (kind == viewkind::Image && what == what_ && v.identity() == value_.identity() && shapes_.empty() && !shown_.isNull() &&
       pages_->currentWidget() != message_)
     return true;
   value_ = v;
+  image_ = Value();
   shapes_ = Value();
   shown_ = QImage();
   setTitle(what, QString::fromStdString(v.describe()));
+  // The value as its type's first view that this viewer shows (the types say how: Types.h).
+  const Value shown = kind.empty() ? Value() : viewAs(v, kind);
   double x = 0;
   if (v.empty()) {
     message_->setText(tr("No value yet: run the net (F5)."));
     pages_->setCurrentWidget(message_);
     info_->clear();
-  } else if (isImage(v)) {
-    const cv::Mat& m = v.get<cv::Mat>();
+  } else if (kind == viewkind::Image && shown.is<cv::Mat>()) {
+    const cv::Mat& m = shown.get<cv::Mat>();
     if (m.empty() || m.dims != 2) {
       message_->setText(m.empty() ? tr("An empty image.") : tr("A %1-dimensional array: only 2-dimensional images are shown.").arg(m.dims));
       pages_->setCurrentWidget(message_);
       info_->clear();
       value_ = Value();
     } else {
+      image_ = shown;
       renderImage();
     }
-  } else if (v.is<cv::Mat>()) {
-    showMatrix(v.get<cv::Mat>(), what.endsWith(".history"));
-  } else if (isScalar(v) && v.toDouble(x)) {
+  } else if (kind == viewkind::Table && shown.is<Table>()) {
+    showTable(shown.get<Table>());
+  } else if (kind == viewkind::Scalar && shown.toDouble(x)) {
     showScalar(what, x, v);
-  } else if (v.is<Numbers>()) {
-    showNumbers(v);
-  } else if (v.is<Histogram>()) {
-    const Histogram& h = v.get<Histogram>();
+  } else if (kind == viewkind::Plot && shown.is<Numbers>()) {
+    showNumbers(shown);
+  } else if (kind == viewkind::Histogram && shown.is<Histogram>()) {
+    const Histogram& h = shown.get<Histogram>();
     histogram_->setBins(h.bins, h.low, h.high);
     pages_->setCurrentWidget(histogram_);
     info_->setText(tr("%1 bins over %2 .. %3").arg(h.bins.size()).arg(num(h.low), num(h.high)));
-  } else if (v.is<CameraModel>()) {
-    showCamera(v);
-  } else if (v.is<Pose>()) {
-    showPose(v);
-  } else if (v.is<std::string>()) {
-    showText(QString::fromStdString(v.get<std::string>()));
+  } else if (kind == viewkind::Text && shown.is<std::string>()) {
+    showText(QString::fromStdString(shown.get<std::string>()));
   } else {
     message_->setText(QString::fromStdString(v.describe()));
     pages_->setCurrentWidget(message_);
@@ -830,6 +794,7 @@ bool ViewerWidget::showNote(const QString& what, const QString& note) {
   if (!accepts(what)) return false;
   setCurrent();
   value_ = Value();
+  image_ = Value();
   shapes_ = Value();
   shown_ = QImage();
   setTitle(what, tr("waiting"));
@@ -846,10 +811,11 @@ bool ViewerWidget::showOverlay(const QString& what, const Value& shapes, const V
   setCurrent();
   if (what == what_ && shapes.identity() == shapes_.identity() && image.identity() == value_.identity() && !shown_.isNull())
     return true;  // drawn already (see show())
-  value_ = image.is<cv::Mat>() ? image : Value();
+  image_ = asImage(image);
+  value_ = image_.empty() ? Value() : image;
   shapes_ = shapes;
   QString desc = QString::fromStdString(shapes.describe());
-  if (value_.is<cv::Mat>()) desc += tr(" on ") + QString::fromStdString(image.describe());
+  if (!image_.empty()) desc += tr(" on ") + QString::fromStdString(image.describe());
   setTitle(what, desc);
   renderImage();
   updateSelectors();
@@ -882,79 +848,51 @@ void ViewerWidget::showNumbers(const Value& v) {
   info_->setText(n.empty() ? QString() : tr("min %1, max %2").arg(num(plot_->yMin()), num(plot_->yMax())));
 }
 
-void ViewerWidget::showMatrix(const cv::Mat& m, bool history) {
+void ViewerWidget::showTable(const Table& t) {
   table_->clear();
-  cv::Mat d;
-  if (!m.empty()) m.reshape(1, m.rows).convertTo(d, CV_64F);
-  const int rows = std::min(d.rows, kMaxTableRows), cols = std::min(d.cols, kMaxTableColumns);
+  std::size_t width = t.columns.size();
+  for (const auto& r : t.rows) width = std::max(width, r.size());
+  const std::size_t allRows = t.totalRows ? t.totalRows : t.rows.size();
+  const std::size_t allColumns = t.totalColumns ? t.totalColumns : width;
+  const int rows = static_cast<int>(std::min<std::size_t>(t.rows.size(), kMaxTableRows));
+  const int cols = static_cast<int>(std::min<std::size_t>(width, kMaxTableColumns));
   table_->setRowCount(rows);
   table_->setColumnCount(cols);
+  const int plotColumn = t.plotColumn, firstRow = t.firstRow;
   QStringList heads;
-  for (int c = 0; c < cols; ++c)
-    heads << (history && c == d.cols - 1 ? tr("criterion") : history ? tr("parameter %1").arg(c + 1) : QString::number(c));
+  for (int c = 0; c < cols; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    heads << (k < t.columns.size() ? QString::fromStdString(t.columns[k]) : QString::number(c));
+  }
   table_->setHorizontalHeaderLabels(heads);
   QStringList vheads;
-  for (int r = 0; r < rows; ++r) vheads << QString::number(history ? r + 1 : r);
+  for (int r = 0; r < rows; ++r) {
+    const auto k = static_cast<std::size_t>(r);
+    vheads << (k < t.rowNames.size() ? QString::fromStdString(t.rowNames[k]) : QString::number(firstRow + r));
+  }
   table_->setVerticalHeaderLabels(vheads);
   table_->setUpdatesEnabled(false);
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) table_->setItem(r, c, cell(d.at<double>(r, c)));
+  for (int r = 0; r < rows; ++r) {
+    const auto& row = t.rows[static_cast<std::size_t>(r)];
+    for (int c = 0; c < cols && static_cast<std::size_t>(c) < row.size(); ++c) table_->setItem(r, c, cell(row[static_cast<std::size_t>(c)]));
+  }
   table_->setUpdatesEnabled(true);
-  QString note = tr("%1 rows x %2 columns").arg(m.rows).arg(m.cols * m.channels());
-  if (d.rows > rows) note += tr("; the first %1 rows shown").arg(rows);
-  if (d.cols > cols) note += tr("; the first %1 columns shown").arg(cols);
-  historyPlot_->setVisible(history && d.cols >= 1 && d.rows >= 1);
-  if (historyPlot_->isVisible() || history) {
-    std::vector<double> crit;
-    for (int r = 0; r < d.rows; ++r) crit.push_back(d.at<double>(r, d.cols - 1));
-    historyPlot_->setSeries(crit);
-    note += tr("; criterion %1 .. %2 over %3 iterations").arg(num(historyPlot_->yMin()), num(historyPlot_->yMax())).arg(d.rows);
+  QString note = t.note.empty() ? tr("%1 rows x %2 columns").arg(allRows).arg(allColumns) : QString::fromStdString(t.note);
+  if (allRows > static_cast<std::size_t>(rows)) note += tr("; the first %1 rows shown").arg(rows);
+  if (allColumns > static_cast<std::size_t>(cols)) note += tr("; the first %1 columns shown").arg(cols);
+  const bool plotted = plotColumn >= 0 && plotColumn < cols && !t.rows.empty();
+  historyPlot_->setVisible(plotted);
+  if (plotted) {
+    std::vector<double> series;
+    series.reserve(t.rows.size());
+    for (const auto& row : t.rows)
+      series.push_back(static_cast<std::size_t>(plotColumn) < row.size() ? row[static_cast<std::size_t>(plotColumn)]
+                                                                        : std::numeric_limits<double>::quiet_NaN());
+    historyPlot_->setSeries(series);
+    note += tr("; %1 %2 .. %3 over %4 rows").arg(heads.value(plotColumn), num(historyPlot_->yMin()), num(historyPlot_->yMax())).arg(t.rows.size());
   }
   pages_->setCurrentWidget(tablePage_);
   info_->setText(note);
-}
-
-void ViewerWidget::showCamera(const Value& v) {
-  const CameraModel& cam = v.get<CameraModel>();
-  historyPlot_->hide();
-  table_->clear();
-  const int distN = cam.distortion.empty() ? 0 : static_cast<int>(cam.distortion.total());
-  table_->setColumnCount(std::max(4, distN));
-  table_->setRowCount(9);
-  table_->setVerticalHeaderLabels({"K", "", "", tr("distortion"), tr("image size"), tr("pose R|t"), "", "", ""});
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) table_->setItem(r, c, cell(cam.K(r, c)));
-  if (distN) {
-    cv::Mat d;
-    cam.distortion.reshape(1, 1).convertTo(d, CV_64F);
-    for (int c = 0; c < distN; ++c) table_->setItem(3, c, cell(d.at<double>(0, c)));
-  }
-  table_->setItem(4, 0, new QTableWidgetItem(QString::number(cam.imageSize.width)));
-  table_->setItem(4, 1, new QTableWidgetItem(QString::number(cam.imageSize.height)));
-  const Eigen::Matrix4d P = cam.pose.matrix();
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) table_->setItem(5 + r, c, cell(P(r, c)));
-  pages_->setCurrentWidget(tablePage_);
-  info_->setText(tr("fx %1  fy %2  cx %3  cy %4  (pixels); pose camera-to-world, translation in the calibration's units")
-                     .arg(num(cam.K(0, 0)), num(cam.K(1, 1)), num(cam.K(0, 2)), num(cam.K(1, 2))));
-}
-
-void ViewerWidget::showPose(const Value& v) {
-  const Pose& pose = v.get<Pose>();
-  historyPlot_->hide();
-  table_->clear();
-  table_->setRowCount(4);
-  table_->setColumnCount(4);
-  const Eigen::Matrix4d P = pose.matrix();
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) table_->setItem(r, c, cell(P(r, c)));
-  table_->setHorizontalHeaderLabels({"", "", "", "t"});
-  table_->setVerticalHeaderLabels({"", "", "", ""});
-  Eigen::AngleAxisd aa(pose.rotation());
-  pages_->setCurrentWidget(tablePage_);
-  info_->setText(tr("rotation %1° about (%2, %3, %4), translation (%5, %6, %7)")
-                     .arg(num(aa.angle() * 180.0 / CV_PI), num(aa.axis().x()), num(aa.axis().y()), num(aa.axis().z()))
-                     .arg(num(pose.translation().x()), num(pose.translation().y()), num(pose.translation().z())));
 }
 
 void ViewerWidget::showText(const QString& text) {

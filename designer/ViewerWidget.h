@@ -28,6 +28,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "logicnet/Types.h"
 #include "logicnet/Value.h"
 
 class QComboBox;
@@ -210,9 +211,7 @@ class ViewerWidget : public QWidget {
   void renderImageOrThrow();
   void showScalar(const QString& what, double x, const Value& v);
   void showNumbers(const Value& v);
-  void showMatrix(const cv::Mat& m, bool history);
-  void showCamera(const Value& v);
-  void showPose(const Value& v);
+  void showTable(const inet::Table& t);
   void showText(const QString& text);
   void updateSelectors();
   void hover(int x, int y);
@@ -243,7 +242,8 @@ class ViewerWidget : public QWidget {
 
   QString what_;
   Value value_;   // the value shown (for shapes: the base image)
-  Value shapes_;  // the shapes drawn on value_
+  Value image_;   // value_ as an image (viewkind::Image's cv::Mat), when it is shown as one
+  Value shapes_;  // the shapes drawn on image_
   QImage shown_;
   QString overlayNote_;
   ImageView view_ = ImageView::Image;
@@ -264,16 +264,18 @@ QImage toQImage(const cv::Mat& image);
 /// their largest finite value to 0..255 (NaN and infinities become 0). `low`, `high` receive
 /// that range (0..255 for 8-bit).
 cv::Mat toEightBit(const cv::Mat& oneChannel, double* low = nullptr, double* high = nullptr);
-/// Draws a shapes value on an 8-bit RGB image with `colour` (RGB) and `thickness`. Returns the
-/// number of shapes drawn, or -1 when `shapes` is not a shapes value.
+/// Draws a value that has a viewkind::Shapes view on an 8-bit RGB image with `colour` (RGB) and
+/// `thickness`. Returns the number of shapes drawn, or -1 when `shapes` has no such view.
 int drawShapes(cv::Mat& rgb, const Value& shapes, const cv::Scalar& colour, int thickness);
 /// The bounding box of a shapes value's points (empty when it has none).
 cv::Rect2f shapesBounds(const Value& shapes);
-/// True for the values showOverlay() draws (points2d, keypoints, contours, rects, rotatedrects,
-/// circles, segments).
+/// True for the values showOverlay() draws: those whose type's first 2D view is viewkind::Shapes
+/// (points2d, keypoints, contours, rects, rotatedrects, circles, segments, a plug-in's own).
 bool isShapes(const Value& v);
-/// True for the values shown as a number with a plot over runs (int, double, bool).
+/// True for the values shown as a number with a plot over runs (viewkind::Scalar: int, double, bool).
 bool isScalar(const Value& v);
+/// The view kinds the 2D viewer shows, in the order it tries them within a type's preference.
+const std::vector<std::string_view>& viewerKinds();
 /// The image that the outputs of `blockId` were found in: the latest value of the nearest
 /// 2-dimensional image output upstream, searching the block's inputs first, then their blocks'
 /// inputs, breadth first, in input order (feedback links are not followed). `where` receives

@@ -10,10 +10,11 @@
 #include "NetScene.h"
 #include "NetView.h"
 #include "ResultViews.h"
+#include "ViewerWidget.h"
 #include "RunController.h"
 #include "view3d/View3DPanel.h"
 #include "view3d/View3DWindow.h"
-#include "ValueWriter.h"
+#include "logicnet/Types.h"
 #include "logicnet/Memory.h"
 #include "logicnet/PluginManager.h"
 
@@ -61,6 +62,12 @@ int main(int argc, char** argv) {
         continue;
       }
       w.showPort(b->id(), s.mid(dot + 1), true);
+      // Say how it is shown, for scripts and for the terminal.
+      static const char* pages[] = {"message", "image", "histogram", "number", "table", "text"};
+      for (ViewerWidget* v : w.results()->viewers())
+        if (v->what() == s)
+          std::cout << "imagenet-designer: " << s.toStdString() << " shown as " << pages[static_cast<int>(v->page())] << ": "
+                    << b->output(s.mid(dot + 1).toStdString()).describe() << "\n";
     }
     if (cli.isSet(showPort) && !w.results()->view3D()->layerKeys().isEmpty()) w.results()->view3D()->view()->fitView();
     for (const QString& s : cli.values(save)) {

@@ -29,7 +29,7 @@ add_executable(inet_core_tests
   core/TestValueWriter.cpp
   core/TestChecks.cpp
 )
-target_link_libraries(inet_core_tests PRIVATE LogicNet inet_valuewriter GTest::gtest opencv_imgproc opencv_imgcodecs TBB::tbb)
+target_link_libraries(inet_core_tests PRIVATE LogicNet LogicNetVision GTest::gtest opencv_imgproc opencv_imgcodecs TBB::tbb)
 target_compile_definitions(inet_core_tests PRIVATE
   INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INET_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -48,6 +48,11 @@ add_test(NAME Deps.NoBinaryLoadsQt5
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-no-qt5.sh ${PROJECT_BINARY_DIR})
 add_test(NAME Deps.CoreLinksNoQtGuiOrWidgets
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-core-deps.sh $<TARGET_FILE:LogicNet>)
+
+add_test(NAME Deps.EngineBuildsWithoutOpenCvEigenOrPcl
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-layers.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:LogicNet>
+          "$<TARGET_PROPERTY:Qt6::Core,INTERFACE_INCLUDE_DIRECTORIES>"
+  COMMAND_EXPAND_LISTS)
 
 add_test(NAME Deps.BlocksAddressPortsByHandle
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-port-handles.sh ${PROJECT_SOURCE_DIR})
@@ -87,7 +92,7 @@ function(inet_add_block_tests name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/support/PluginTestMain.cpp ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/core)
-  target_link_libraries(${name} PRIVATE LogicNet GTest::gtest opencv_imgproc opencv_imgcodecs ${T_LIBRARIES})
+  target_link_libraries(${name} PRIVATE LogicNet LogicNetVision GTest::gtest opencv_imgproc opencv_imgcodecs ${T_LIBRARIES})
   target_compile_definitions(${name} PRIVATE
     INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INET_BINARY_DIR="${PROJECT_BINARY_DIR}"
     INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_RUN="$<TARGET_FILE:inet-run>")

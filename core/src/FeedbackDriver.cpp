@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <opencv2/core.hpp>
 #include <optional>
 
 #include "BlockAccess.h"
@@ -30,15 +29,22 @@ std::string loopFailure(const RunData& run, const Plan::Rule& r) {
   return "the evaluator '" + run.plan->node(evaluator).block->name() + "' did not run";
 }
 
-Value historyMatrix(const FeedbackResult& result, std::size_t params) {
-  const auto& h = result.history;
-  cv::Mat m(static_cast<int>(h.size()), static_cast<int>(params) + 1, CV_64F);
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    for (std::size_t k = 0; k < h[i].params.size(); ++k)
-      m.at<double>(static_cast<int>(i), static_cast<int>(k)) = h[i].params[k];
-    m.at<double>(static_cast<int>(i), static_cast<int>(h[i].params.size())) = h[i].valid ? h[i].criterion : std::nan("");
+// The loop's history output: a table of one row per iteration, the parameters' values, then the
+// criterion (NaN when the evaluator gave none), plotted under the table in the Designer.
+Value historyTable(const FeedbackResult& result, const FeedbackRule& rule) {
+  Table t;
+  for (const FeedbackParam& p : rule.params) t.columns.push_back(p.name);
+  t.columns.push_back("criterion");
+  t.firstRow = 1;
+  t.plotColumn = static_cast<int>(rule.params.size());
+  t.rows.reserve(result.history.size());
+  for (const auto& step : result.history) {
+    std::vector<double> row(step.params.begin(), step.params.end());
+    row.resize(rule.params.size(), std::nan(""));
+    row.push_back(step.valid ? step.criterion : std::nan(""));
+    t.rows.push_back(std::move(row));
   }
-  return Value::make<cv::Mat>(type::Matrix, m);
+  return Value::make<Table>(type::Table, std::move(t));
 }
 
 void setParam(const RunData& run, const Plan::Rule& r, std::size_t k, double value) {
@@ -58,7 +64,7 @@ void FeedbackDriver::prepare(RunData& run) {
   for (std::size_t i = 0; i < p.rules.size(); ++i) {
     const Plan::Rule& r = p.rules[i];
     if (!run.need[at(r.node)]) continue;
-    if (r.historyConsumed) run.history[i] = historyMatrix(FeedbackResult{}, r.rule.params.size());
+    if (r.historyConsumed) run.history[i] = historyTable(FeedbackResult{}, r.rule);
     for (std::size_t k = 0; k < r.rule.params.size(); ++k)
       if (r.rule.params[k].initial) setParam(run, r, k, *r.rule.params[k].initial);
   }
@@ -68,7 +74,7 @@ FeedbackDriver::FeedbackDriver(RunData& run, WorkerArena* arena, Clock::time_poi
     : run_(run), arena_(arena), start_(start) {}
 
 void FeedbackDriver::publishHistory(int rule, const FeedbackResult& result) {
-  run_.history[at(rule)] = historyMatrix(result, run_.plan->rules[at(rule)].rule.params.size());
+  run_.history[at(rule)] = historyTable(result, run_.plan->rules[at(rule)].rule);
 }
 
 // The criterion of the last values: recorded, or the loop ends (cancelled, a block failed).

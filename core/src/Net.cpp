@@ -151,7 +151,7 @@ const PortSpec& feedbackInputSpec() {
   return p;
 }
 const PortSpec& historyOutputSpec() {
-  static const PortSpec p{HistoryOutput, type::Matrix,
+  static const PortSpec p{HistoryOutput, type::Table,
                           "The loop's history: one row per iteration, parameter values then the criterion"};
   return p;
 }

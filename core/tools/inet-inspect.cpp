@@ -11,6 +11,7 @@
 #include "logicnet/NetFile.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/Types.h"
+#include "logicnet/VisionTypes.h"  // the types of the image vocabulary are listed first, in a fixed order
 
 namespace fs = std::filesystem;
 
@@ -70,6 +71,28 @@ void printBlock(std::ostream& o, const inet::BlockInfo& i) {
 }
 
 
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& x : items) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+// The extensions a type is written to ("any" for a writer that takes every extension).
+std::vector<std::string> extensionsOf(const inet::TypeInfo& t) {
+  std::vector<std::string> out;
+  for (const auto& f : t.formats)
+    for (const auto& e : f.extensions) out.push_back(e == "*" ? "any" : e);
+  if (out.empty() && !t.like.empty()) out.push_back("as " + t.like);
+  return out;
+}
+
+std::vector<std::string> viewsOf(const inet::TypeInfo& t) {
+  std::vector<std::string> out;
+  for (const auto& v : t.views) out.push_back(v.kind);
+  if (out.empty() && !t.like.empty()) out.push_back("as " + t.like);
+  return out;
+}
+
 std::string md(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -126,11 +149,12 @@ int writeMarkdown(const std::string& dir, inet::PluginManager& pm) {
     std::string p = i->referencePage();
     index << "| [" << i->type << "](" << p << ".md#" << i->referenceAnchor() << ") | " << p << " | " << md(firstSentence(i->description)) << " |\n";
   }
-  index << "\n## Data types\n\n| Id | Name | Accepts also | Description |\n|---|---|---|---|\n";
+  index << "\n## Data types\n\nWhat each type's values are, the files `--save` writes them to and how the Designer shows "
+           "them (the first view that fits; 3D views in the 3D view).\n\n"
+           "| Id | Name | Accepts also | Description | Saved as | Shown as |\n|---|---|---|---|---|---|\n";
   for (const auto& t : inet::TypeRegistry::instance().all()) {
-    std::string acc;
-    for (const auto& x : t.accepts) acc += (acc.empty() ? "" : ", ") + x;
-    index << "| `" << t.id << "` | " << t.name << " | " << acc << " | " << md(t.description) << " |\n";
+    index << "| `" << t.id << "` | " << t.name << " | " << join(t.accepts) << " | " << md(t.description) << " | "
+          << join(extensionsOf(t)) << " | " << join(viewsOf(t)) << " |\n";
   }
   for (const auto& [plugin, blocks] : byPlugin) {
     std::ofstream page(fs::path(dir) / (plugin + ".md"));
@@ -176,11 +200,9 @@ int main(int argc, char** argv) {
   if (args[0] == "--types") {
     for (const auto& t : inet::TypeRegistry::instance().all()) {
       std::cout << t.id << "  " << t.name << "  " << t.color << "  " << t.description;
-      if (!t.accepts.empty()) {
-        std::cout << "  (accepts also:";
-        for (const auto& x : t.accepts) std::cout << " " << x;
-        std::cout << ")";
-      }
+      if (!t.accepts.empty()) std::cout << "  (accepts also: " << join(t.accepts) << ")";
+      if (!t.formats.empty()) std::cout << "  saved as: " << join(extensionsOf(t));
+      if (!t.views.empty()) std::cout << "  shown as: " << join(viewsOf(t));
       std::cout << "\n";
     }
     return 0;

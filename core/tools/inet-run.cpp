@@ -13,7 +13,8 @@
 #include <mutex>
 #include <sstream>
 
-#include "ValueWriter.h"
+#include "logicnet/Types.h"
+#include "logicnet/VisionTypes.h"  // --print and --save know images, matrices, points, cameras and poses
 #include "logicnet/Executor.h"
 #include "logicnet/Memory.h"
 #include "logicnet/NetFile.h"

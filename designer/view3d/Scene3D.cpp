@@ -288,22 +288,39 @@ bool readRow(const cv::Mat& m, int r, double* out) {
 
 }  // namespace
 
-LayerKind Scene3D::kindOf(const Value& v) {
-  if (v.empty()) return LayerKind::None;
-  if (v.is<CameraModel>()) return LayerKind::Camera;
-  if (v.is<Pose>()) return LayerKind::Pose;
-  if (v.is<RobotModel>()) return LayerKind::Robot;
-  if (scene3d::isCloud(v)) return scene3d::cloudCount(v) == 1 && std::string(v.type()) == type::PointCloud
-                                     ? LayerKind::Cloud
-                                     : LayerKind::Clouds;
-  if (v.is<Numbers>() && v.get<Numbers>().size() == 4) return LayerKind::Plane;
-  if (v.is<cv::Mat>() && std::string(v.type()) == type::Matrix) {
-    const cv::Mat& m = v.get<cv::Mat>();
-    if (m.channels() != 1 || (m.depth() != CV_64F && m.depth() != CV_32F)) return LayerKind::None;
-    if (m.cols == 15) return LayerKind::Boxes;
-    if (m.cols == 3) return LayerKind::Points;
-  }
-  return LayerKind::None;
+namespace {
+// The 3D views (Types.h) and the layers they make.
+const std::vector<std::pair<std::string_view, LayerKind>>& layerViews() {
+  static const std::vector<std::pair<std::string_view, LayerKind>> v = {
+      {viewkind::Cloud, LayerKind::Cloud},   {viewkind::Clouds, LayerKind::Clouds}, {viewkind::Points3D, LayerKind::Points},
+      {viewkind::Frame, LayerKind::Pose},    {viewkind::Camera, LayerKind::Camera}, {viewkind::Robot, LayerKind::Robot},
+      {viewkind::Boxes, LayerKind::Boxes},   {viewkind::Plane, LayerKind::Plane}};
+  return v;
+}
+}  // namespace
+
+std::pair<LayerKind, Value> Scene3D::viewOf(const Value& v) {
+  static const std::vector<std::string_view> kinds = [] {
+    std::vector<std::string_view> k;
+    for (const auto& [name, layer] : layerViews()) k.push_back(name);
+    return k;
+  }();
+  auto [kind, shown] = firstView(v, kinds);
+  for (const auto& [name, layer] : layerViews())
+    if (name == kind) return {layer, shown};
+  return {LayerKind::None, {}};
+}
+
+LayerKind Scene3D::kindOf(const Value& v) { return viewOf(v).first; }
+
+bool Scene3D::isSpatial(const Value& v) {
+  auto t = TypeRegistry::instance().find(v.type());
+  for (int depth = 0; t && t->views.empty() && !t->like.empty() && depth < 8; ++depth) t = TypeRegistry::instance().find(t->like);
+  if (!t) return false;
+  for (const ValueView& w : t->views)
+    for (const auto& [name, layer] : layerViews())
+      if (w.kind == name) return !w.convert;
+  return false;
 }
 
 bool Scene3D::canShow(const Value& v) { return kindOf(v) != LayerKind::None; }
@@ -329,7 +346,7 @@ void Scene3D::build(Layer& l) {
   g.clear();
   l.note.clear();
   const Style& st = l.style;
-  const Value& v = l.value;
+  const Value& v = l.shown;
   switch (l.kind) {
     case LayerKind::None: break;
     case LayerKind::Cloud:
@@ -482,7 +499,7 @@ void Scene3D::rebuild(Layer& l) {
 }
 
 bool Scene3D::setValue(const std::string& key, const Value& v) {
-  LayerKind k = kindOf(v);
+  auto [k, shown] = viewOf(v);
   if (k == LayerKind::None || key.empty()) return false;
   auto it = layers_.find(key);
   if (it == layers_.end()) {
@@ -501,6 +518,7 @@ bool Scene3D::setValue(const std::string& key, const Value& v) {
     return true;  // the same payload again (a block reused by the run): its geometry stands
   }
   it->second.value = v;
+  it->second.shown = shown;
   rebuild(it->second);
   return true;
 }

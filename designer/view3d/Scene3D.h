@@ -94,7 +94,8 @@ struct Geometry {
 /// One layer: a value shown in the viewer.
 struct Layer {
   std::string key;
-  Value value;
+  Value value;  ///< the value shown
+  Value shown;  ///< the value as the payload of its 3D view (Types.h: viewkind::Cloud, viewkind::Frame, ...)
   Value image;  ///< cameras: the image textured on the far plane (may be empty)
   LayerKind kind = LayerKind::None;
   bool visible = true;
@@ -108,11 +109,17 @@ struct Layer {
 /// The layers of the 3D viewer, in the order they were added.
 class Scene3D {
  public:
-  /// True for the payloads the viewer draws: pointcloud, clouds, pose, camera, robot, a matrix
-  /// of 15 columns (oriented boxes) or 3 columns (points), numbers of 4 elements (a plane).
+  /// True for the values whose type has a 3D view (Types.h) that this value can be shown as:
+  /// pointcloud, clouds, pose, camera, robot, a matrix of 15 columns (oriented boxes) or 3
+  /// columns (points), numbers of 4 elements (a plane), and a plug-in's types that say so.
   static bool canShow(const Value& v);
   /// The kind of layer `v` makes, LayerKind::None if it cannot be shown.
   static LayerKind kindOf(const Value& v);
+  /// The kind of layer `v` makes and its payload for that kind ({None, {}} when none).
+  static std::pair<LayerKind, Value> viewOf(const Value& v);
+  /// True when `v`'s type is 3D whatever its value: its type's first 3D view needs no
+  /// conversion (a cloud, a pose, a camera, a robot; not a matrix that may have 3 columns).
+  static bool isSpatial(const Value& v);
 
   /// Adds layer `key`, or replaces its value keeping style and visibility. False (and nothing
   /// changes) if the value cannot be shown.
@@ -152,13 +159,9 @@ class Scene3D {
 };
 
 namespace scene3d {
-/// Appends the points of a "pointcloud" or "clouds" value (NaN and infinite points skipped),
-/// coloured as `style` says; defined in Scene3DCloud.cpp, the one file that includes PCL.
+/// Appends the points of a viewkind::Cloud or viewkind::Clouds payload (NaN and infinite points
+/// skipped), coloured as `style` says; defined in Scene3DCloud.cpp, the one file that includes PCL.
 void appendCloud(const Value& v, const Style& style, std::vector<ColorVertex>& out);
-/// True for pointcloud and clouds values.
-bool isCloud(const Value& v);
-/// The number of clusters of a clouds value (1 for a pointcloud).
-std::size_t cloudCount(const Value& v);
 
 /// A 256-entry RGB lookup table for `map`.
 const std::vector<cv::Vec3b>& colorTable(ColorMap map);

@@ -8,7 +8,6 @@
 namespace inet::designer::scene3d {
 
 namespace {
-using Clouds = std::vector<PointCloud>;  // the payload of type "clouds" (the point cloud plug-in's)
 
 std::uint8_t byte(float f) { return static_cast<std::uint8_t>(std::clamp(std::lround(f * 255.0f), 0L, 255L)); }
 
@@ -34,14 +33,6 @@ void appendOne(const PointCloud& cloud, const Style& st, const cv::Vec3b& unifor
   }
 }
 }  // namespace
-
-bool isCloud(const Value& v) { return v.is<PointCloud>() || v.is<Clouds>(); }
-
-std::size_t cloudCount(const Value& v) {
-  if (v.is<PointCloud>()) return 1;
-  if (v.is<Clouds>()) return v.get<Clouds>().size();
-  return 0;
-}
 
 void appendCloud(const Value& v, const Style& st, std::vector<ColorVertex>& out) {
   const std::size_t first = out.size();

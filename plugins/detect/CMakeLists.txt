@@ -1,3 +1,3 @@
 inet_add_plugin(inet_detect
   SOURCES DetectPlugin.cpp DetectBlocks.cpp
-  LIBRARIES opencv_core opencv_imgproc opencv_objdetect opencv_aruco opencv_wechat_qrcode)
+  LIBRARIES LogicNetVision opencv_core opencv_imgproc opencv_objdetect opencv_aruco opencv_wechat_qrcode)

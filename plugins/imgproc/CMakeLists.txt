@@ -8,4 +8,4 @@ inet_add_plugin(inet_imgproc
     ArithmeticBlocks.cpp
     FilterBlocks.cpp
     MorphologyBlocks.cpp
-  LIBRARIES opencv_core opencv_imgproc)
+  LIBRARIES LogicNetVision opencv_core opencv_imgproc)

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 #include <sstream>
 
+#include "logicnet/Checks.h"
 #include "logicnet/Net.h"
 #include "logicnet/Payloads.h"
 
@@ -74,11 +75,8 @@ void WriteCsv::process(ProcessContext& ctx) {
   bool passColumn = param<bool>("pass-column");
 
   if (ctx.has(kMatrix)) {  // a whole matrix, rewritten every pass
-    const cv::Mat& m = ctx.in<cv::Mat>(kMatrix);
-    if (m.dims > 2 || m.channels() != 1)
-      throw Error("input 'matrix' must be a single-channel 2-D matrix, got " + cv::typeToString(m.type()));
     cv::Mat d;
-    m.convertTo(d, CV_64F);
+    matrixInput(ctx, kMatrix).convertTo(d, CV_64F);
     if (d.cols != 0 && static_cast<std::size_t>(d.cols) != names.size())
       throw Error("input 'matrix' has " + std::to_string(d.cols) + " column(s) but parameter 'columns' names " +
                   std::to_string(names.size()));

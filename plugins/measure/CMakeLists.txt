@@ -1,3 +1,3 @@
 inet_add_plugin(inet_measure
   SOURCES MeasurePlugin.cpp MeasureBlocks.cpp QualityBlocks.cpp
-  LIBRARIES opencv_core opencv_imgproc)
+  LIBRARIES LogicNetVision opencv_core opencv_imgproc)

@@ -14,5 +14,5 @@ set(INET_PCL_LIBS ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SAMPLE_
   CACHE INTERNAL "PCL libraries of the point cloud plug-in (io comes with LogicNetCloudFiles)")
 inet_add_plugin(inet_pointcloud
   SOURCES PointCloudPlugin.cpp FileBlocks.cpp FilterBlocks.cpp SegmentBlocks.cpp SceneBlocks.cpp
-  LIBRARIES LogicNetCloudFiles opencv_core opencv_imgproc opencv_calib3d ${INET_PCL_LIBS})
+  LIBRARIES LogicNetCloudFiles LogicNetVision opencv_core opencv_imgproc opencv_calib3d ${INET_PCL_LIBS})
 target_include_directories(inet_pointcloud SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -11,13 +11,7 @@
 
 namespace inet::pointcloud {
 
-/// Type ids registered by the plug-in.
-namespace type {
-inline constexpr const char* Clouds = "clouds";  ///< inet::pointcloud::Clouds
-}  // namespace type
-
-/// The payload of type "clouds": a list of point clouds (the clusters of a segmentation).
-using Clouds = std::vector<PointCloud>;
+// type::Clouds and Clouds, the list of clouds of a segmentation, are in logicnet/PointCloud.h.
 
 /// The cloud at input `i`; throws an Error naming the port when it is missing, empty, or
 /// holds no point with finite coordinates.

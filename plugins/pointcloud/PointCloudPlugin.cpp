@@ -13,9 +13,6 @@ class PointCloudPlugin : public QObject, public Plugin {
   Q_INTERFACES(inet::Plugin)
  public:
   void registerBlocks(BlockRegistry& r) override {
-    TypeRegistry::instance().add({"clouds", "Point clouds", "#ad1457",
-                                  "a list of point clouds (std::vector<pcl::PointCloud<pcl::PointXYZRGB>>), e.g. clusters",
-                                  {}});
     r.add<LoadCloud>();
     r.add<SaveCloud>();
     r.add<PassThrough>();

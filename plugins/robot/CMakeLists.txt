@@ -6,4 +6,4 @@ pkg_check_modules(INET_ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(INET_TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 inet_add_plugin(inet_robot
   SOURCES RobotPlugin.cpp RobotBlocks.cpp UrdfLoader.cpp
-  LIBRARIES PkgConfig::INET_URDFDOM PkgConfig::INET_ASSIMP PkgConfig::INET_TINYXML2)
+  LIBRARIES LogicNetRobot PkgConfig::INET_URDFDOM PkgConfig::INET_ASSIMP PkgConfig::INET_TINYXML2)

@@ -2,6 +2,7 @@
 
 #include "RobotBlocks.h"
 #include "logicnet/PluginManager.h"
+#include "logicnet/RobotModel.h"
 #include "logicnet/Types.h"
 
 namespace inet::robot {
@@ -15,7 +16,14 @@ class RobotPlugin : public QObject, public Plugin {
     TypeRegistry::instance().add({inet::type::Robot, "Robot", "#b05ad0",
                                   "A robot model: links with their shapes, joints with axes and limits, the joint "
                                   "values and the world pose of every link (inet::RobotModel)",
-                                  {}});
+                                  {},
+                                  [](const Value& v) {
+                                    const RobotModel& m = v.get<RobotModel>();
+                                    return "robot '" + m.name + "': " + std::to_string(m.links.size()) + " links, " +
+                                           std::to_string(m.movable.size()) + " movable joints";
+                                  },
+                                  {},
+                                  {{viewkind::Robot, {}}}});
     r.add<LoadRobot>();
     r.add<ForwardKinematics>();
     r.add<ComposePose>();

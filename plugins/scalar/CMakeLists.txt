@@ -1,3 +1,3 @@
 inet_add_plugin(inet_scalar
   SOURCES ScalarPlugin.cpp ScalarBlocks.cpp ControlBlocks.cpp
-  LIBRARIES opencv_core)
+  LIBRARIES LogicNetVision opencv_core)

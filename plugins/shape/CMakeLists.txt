@@ -1,3 +1,3 @@
 inet_add_plugin(inet_shape
   SOURCES ShapePlugin.cpp ContourBlocks.cpp ShapeBlocks.cpp
-  LIBRARIES opencv_core opencv_imgproc)
+  LIBRARIES LogicNetVision opencv_core opencv_imgproc)

@@ -6,4 +6,4 @@ if(NOT TARGET LogicNetPointCloud)
 endif()
 inet_add_plugin(inet_stereo
   SOURCES StereoPlugin.cpp StereoCommon.cpp MatchBlocks.cpp FilterBlocks.cpp DepthBlocks.cpp CloudBlocks.cpp
-  LIBRARIES opencv_core opencv_imgproc opencv_calib3d opencv_ximgproc LogicNetPointCloud)
+  LIBRARIES LogicNetVision opencv_core opencv_imgproc opencv_calib3d opencv_ximgproc LogicNetPointCloud)

@@ -1,3 +1,3 @@
 inet_add_plugin(inet_video
   SOURCES VideoPlugin.cpp MotionBlocks.cpp FlowBlocks.cpp
-  LIBRARIES opencv_core opencv_imgproc opencv_video)
+  LIBRARIES LogicNetVision opencv_core opencv_imgproc opencv_video)

@@ -1,3 +1,3 @@
 inet_add_plugin(inet_viz
   SOURCES VizPlugin.cpp VizCommon.cpp DrawBlocks.cpp ViewBlocks.cpp PlotBlocks.cpp
-  LIBRARIES opencv_core opencv_imgproc opencv_features2d)
+  LIBRARIES LogicNetVision opencv_core opencv_imgproc opencv_features2d)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "logicnet/Checks.h"
 #include "logicnet/Payloads.h"
 
 namespace inet::viz {
@@ -38,11 +39,8 @@ BlockInfo Plot::describe() {
 }
 
 void Plot::process(ProcessContext& ctx) {
-  const cv::Mat& in = ctx.in<cv::Mat>(kData);
-  if (in.dims > 2 || in.channels() != 1)
-    throw Error("input 'data' must be a single-channel matrix, got " + cv::typeToString(in.type()));
   cv::Mat m;
-  in.convertTo(m, CV_64F);
+  matrixInput(ctx, kData).convertTo(m, CV_64F);
   int xc = param<int>("x-column"), yc = param<int>("y-column");
   if (yc < 0) yc = m.cols - 1;
   if (m.rows > 0 && (yc >= m.cols || xc >= m.cols))

@@ -63,14 +63,14 @@ TEST(Feedback, SweepFindsTheKnownMinimumAndRerunsOnlyDownstream) {
     EXPECT_EQ(ex.runCount(l.up), 1);
     EXPECT_EQ(ex.runCount(l.f), 1 + 40 + 1);
     EXPECT_EQ(ex.runCount(l.tail), ex.runCount(l.f));
-    // History as a matrix output: x, criterion per row.
+    // History as a table output: x, criterion per row.
     const Value* h = ex.history(l.f);
     ASSERT_TRUE(h && !h->empty());
-    const cv::Mat& m = h->get<cv::Mat>();
-    EXPECT_EQ(m.rows, 41);
-    EXPECT_EQ(m.cols, 2);
-    EXPECT_DOUBLE_EQ(m.at<double>(0, 0), 0.0);
-    EXPECT_DOUBLE_EQ(m.at<double>(0, 1), 0.0 + (0 - 3.5) * (0 - 3.5) + 2.0);
+    const Table& t = h->get<Table>();
+    EXPECT_EQ(t.rows.size(), 41u);
+    EXPECT_EQ(t.columns, (std::vector<std::string>{"x", "criterion"}));
+    EXPECT_DOUBLE_EQ(t.rows[0][0], 0.0);
+    EXPECT_DOUBLE_EQ(t.rows[0][1], 0.0 + (0 - 3.5) * (0 - 3.5) + 2.0);
   }
 }
 
@@ -261,8 +261,7 @@ TEST(Feedback, HistoryOutputCanBeLinkedLikeAnyPort) {
   Executor ex(l.net, {});
   RunResult res = ex.run();
   ASSERT_EQ(res.status, RunStatus::Done);
-  const cv::Mat& m = l.net.block(plot)->output("out").get<cv::Mat>();
-  EXPECT_EQ(m.rows, 4);
+  EXPECT_EQ(l.net.block(plot)->output("out").get<Table>().rows.size(), 4u);
   EXPECT_DOUBLE_EQ(res.feedback[0].chosen[0], 1);
 }
 
@@ -303,8 +302,15 @@ TEST(Feedback, NelderMeadTunesTwoParametersOfOneBlock) {
     EXPECT_DOUBLE_EQ(std::round(s.params[0] * 2) / 2, s.params[0]);
     EXPECT_DOUBLE_EQ(std::round(s.params[1]), s.params[1]);
   }
-  const cv::Mat& m = ex.history(l.f)->get<cv::Mat>();
-  EXPECT_EQ(m.cols, 3) << "x, k, criterion";
+  const Table& h = ex.history(l.f)->get<Table>();
+  ASSERT_EQ(h.columns.size(), 3u) << "x, k, criterion";
+  EXPECT_EQ(h.columns[2], "criterion");
+  EXPECT_EQ(h.plotColumn, 2);
+  ASSERT_EQ(h.rows.size(), fb.history.size());
+  for (std::size_t i = 0; i < h.rows.size(); ++i) {
+    EXPECT_EQ(h.rows[i][0], fb.history[i].params[0]);
+    EXPECT_EQ(h.rows[i][1], fb.history[i].params[1]);
+  }
 }
 
 namespace {

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "TestUtil.h"
-#include "ValueWriter.h"
 #include "logicnet/CameraModel.h"
 #include "logicnet/Types.h"
 

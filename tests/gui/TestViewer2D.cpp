@@ -34,6 +34,7 @@
 #include "ViewerWidget.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/CameraModel.h"
+#include "logicnet/Checks.h"
 #include "logicnet/Executor.h"
 #include "logicnet/Net.h"
 #include "logicnet/NetFile.h"
@@ -545,12 +546,18 @@ class Viewer2DGui : public QObject {
   void feedbackHistoryPlotsTheCriterion() {
     // The layout of a feedback loop's history: one row per evaluation, the parameter values, then
     // the criterion (NaN when the evaluator gave none).
+    // The engine's own form of it: a table, the criterion plotted (FeedbackDriver.cpp).
     cv::Mat hist(12, 2, CV_64F);
+    Table table;
+    table.columns = {"value", "criterion"};
+    table.firstRow = 1;
+    table.plotColumn = 1;
     for (int r = 0; r < hist.rows; ++r) {
       hist.at<double>(r, 0) = 20.0 * r;
       hist.at<double>(r, 1) = r == 3 ? std::numeric_limits<double>::quiet_NaN() : std::pow(r - 7.0, 2) + 0.5;
+      table.rows.push_back({hist.at<double>(r, 0), hist.at<double>(r, 1)});
     }
-    QVERIFY(v_->show("threshold.history", Value::make<cv::Mat>(type::Matrix, hist)));
+    QVERIFY(v_->show("threshold.history", Value::make<Table>(type::Table, table)));
     QCOMPARE(v_->page(), ViewerWidget::Page::Table);
     auto plots = v_->findChildren<PlotWidget*>();
     PlotWidget* crit = nullptr;
@@ -565,6 +572,8 @@ class Viewer2DGui : public QObject {
     QCOMPARE(crit->yMin(), 0.5);
     QCOMPARE(crit->yMax(), 49.5);
     QCOMPARE(v_->table()->horizontalHeaderItem(1)->text(), QString("criterion"));
+    QCOMPARE(v_->table()->horizontalHeaderItem(0)->text(), QString("value"));
+    QCOMPARE(v_->table()->verticalHeaderItem(0)->text(), QString("1"));  // iterations count from 1
     QCOMPARE(v_->table()->item(5, 0)->text(), QString("100"));
     shot(v_.get(), "viewer-history");
     // A plain matrix has no criterion plot.
@@ -584,8 +593,8 @@ class Viewer2DGui : public QObject {
     QCOMPARE(r.feedback.size(), std::size_t(1));
     const int thr = net->blockByName("threshold")->id();
     const Value* h = ex.history(thr);
-    QVERIFY(h && h->is<cv::Mat>());
-    const cv::Mat& m = h->get<cv::Mat>();
+    QVERIFY(h && h->is<Table>());
+    const cv::Mat m = tableToMat(h->get<Table>());
     QVERIFY(m.rows > 200 && m.cols == 2);
     QVERIFY(v_->show("threshold.history", *h));
     PlotWidget* crit = nullptr;

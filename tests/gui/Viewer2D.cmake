@@ -4,7 +4,8 @@
 if(TARGET inet_viewer2d_gui_tests OR NOT TARGET imagenet_designer_lib)
   return()
 endif()
-add_executable(inet_viewer2d_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestViewer2D.cpp)
+add_executable(inet_viewer2d_gui_tests ${PROJECT_SOURCE_DIR}/tests/gui/TestViewer2D.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestViewerTypes.cpp)
 set_target_properties(inet_viewer2d_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_viewer2d_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(inet_viewer2d_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -64,7 +64,8 @@ class Value {
 
   /// Numeric view of int, double and bool values; false if the value is not numeric.
   bool toDouble(double& out) const;
-  /// A short human-readable rendering: the number, the string, or "image 640x480 8UC3".
+  /// One line about the value, as its type describes it (TypeInfo::describe): the number, the
+  /// text, "image 640x480 CV_8UC3", "12 contours"; "<type> value" for a type that says nothing.
   std::string describe() const;
 
  private:

@@ -5,4 +5,4 @@ set(CMAKE_CXX_STANDARD 20)
 find_package(ImageNets 0.1 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core)
 # Builds a Qt plug-in module that links LogicNet; example.json is its metadata.
-inet_add_plugin(example SOURCES ExamplePlugin.cpp LIBRARIES opencv_core)
+inet_add_plugin(example SOURCES ExamplePlugin.cpp LIBRARIES ImageNets::Vision opencv_core)

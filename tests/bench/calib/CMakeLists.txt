@@ -2,7 +2,7 @@
 # against the same work as a hand-written oneTBB flow graph.
 add_executable(inet_bench_calib BenchCalib.cpp)
 target_include_directories(inet_bench_calib PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(inet_bench_calib PRIVATE LogicNet benchmark::benchmark TBB::tbb
+target_link_libraries(inet_bench_calib PRIVATE LogicNet LogicNetVision benchmark::benchmark TBB::tbb
   opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
 target_compile_definitions(inet_bench_calib PRIVATE INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}"
   INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,7 +7,7 @@ add_executable(inet_bench_pointcloud BenchPointCloud.cpp)
 target_include_directories(inet_bench_pointcloud SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_include_directories(inet_bench_pointcloud PRIVATE ${PROJECT_SOURCE_DIR}/tests/bench
   ${PROJECT_SOURCE_DIR}/tests/plugins/pointcloud)
-target_link_libraries(inet_bench_pointcloud PRIVATE LogicNet LogicNetPointCloud benchmark::benchmark opencv_core opencv_imgproc
+target_link_libraries(inet_bench_pointcloud PRIVATE LogicNet LogicNetVision LogicNetPointCloud benchmark::benchmark opencv_core opencv_imgproc
   ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
   ${PCL_KDTREE_LIBRARIES} ${INET_PCL_FEATURES} ${INET_PCL_SEGMENTATION})
 target_compile_definitions(inet_bench_pointcloud PRIVATE INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}"

@@ -3,7 +3,7 @@ if(NOT TARGET inet_stereo)
 endif()
 add_executable(inet_bench_stereo BenchStereo.cpp)
 target_include_directories(inet_bench_stereo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(inet_bench_stereo PRIVATE LogicNet LogicNetPointCloud benchmark::benchmark
+target_link_libraries(inet_bench_stereo PRIVATE LogicNet LogicNetVision LogicNetPointCloud benchmark::benchmark
   opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
 target_compile_definitions(inet_bench_stereo PRIVATE
   INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -256,6 +256,9 @@ TEST(FeedbackNets, InetRunSavesTheLoopsOutcomeChosenValuesAndHistory) {
     }
   }
   std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "value,criterion") << "the history's columns: the parameter, then the criterion";
   int rows = 0;
   for (std::string line; std::getline(in, line);) ++rows;
   EXPECT_EQ(rows, static_cast<int>(fb.history.size()));

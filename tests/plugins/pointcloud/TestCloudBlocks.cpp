@@ -30,7 +30,7 @@
 
 using namespace inet;
 using namespace inet::test;
-using inet::pointcloud::Clouds;
+using inet::Clouds;
 
 namespace {
 

@@ -3,7 +3,7 @@ if(NOT TARGET inet_robot)
 endif()
 inet_add_block_tests(inet_robot_tests
   SOURCES TestRobot.cpp
-  LIBRARIES LogicNetPointCloud)
+  LIBRARIES LogicNetRobot LogicNetPointCloud)
 add_dependencies(inet_robot_tests inet_robot inet_io inet_imgproc inet_stereo inet_pointcloud)
 
 # Benchmarks against hand-written Eigen/PCL code (figures printed, never asserted).
@@ -11,7 +11,7 @@ if(INET_BUILD_BENCHMARKS AND TARGET inet_pointcloud)
   find_package(benchmark REQUIRED)
   add_executable(inet_robot_bench BenchRobot.cpp)
   target_include_directories(inet_robot_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/bench)
-  target_link_libraries(inet_robot_bench PRIVATE LogicNet LogicNetPointCloud benchmark::benchmark)
+  target_link_libraries(inet_robot_bench PRIVATE LogicNet LogicNetRobot LogicNetPointCloud benchmark::benchmark)
   target_compile_definitions(inet_robot_bench PRIVATE
     INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(inet_robot_bench inet_robot inet_io inet_imgproc inet_stereo inet_pointcloud)

@@ -1,3 +1,3 @@
 set(INET_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/plugins PARENT_SCOPE)
 inet_add_plugin(inet_testblocks SOURCES TestBlocks.cpp OUTPUT_DIR ${PROJECT_BINARY_DIR}/tests/plugins NO_INSTALL
-  LIBRARIES opencv_core)
+  LIBRARIES LogicNetVision opencv_core)

@@ -3,6 +3,8 @@
 
 #include "logicnet/Pose.h"
 
+#include "logicnet/VisionTypes.h"
+
 namespace inet {
 /// A pinhole camera: intrinsics, distortion (OpenCV order) and its pose in the world.
 struct CameraModel {

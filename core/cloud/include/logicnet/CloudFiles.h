@@ -37,4 +37,12 @@ PointCloud readCloudFile(const std::string& path);
 ///     inet::writeCloudFile(cloud, "out/cloud.pcd", inet::CloudData::BinaryCompressed);
 void writeCloudFile(const PointCloud& cloud, const std::string& path, CloudData data);
 
+/// Adds the files the point-cloud types are written to (.pcd, .ply, binary; a list of clouds
+/// one file per cloud, NAME_0.pcd, NAME_1.pcd, ...) to the types; later calls do nothing.
+/// Every program that includes this header calls it when it starts.
+bool registerCloudFormats();
+namespace detail {
+inline const bool kCloudFormatsRegistered = registerCloudFormats();
+}  // namespace detail
+
 }  // namespace inet

@@ -13,11 +13,11 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
-#include "cloud/CloudFromBlob.h"
-#include "cloud/CloudText.h"
-#include "cloud/PcdCheck.h"
-#include "cloud/PlyCheck.h"
-#include "cloud/QuietPclConsole.h"
+#include "CloudFromBlob.h"
+#include "CloudText.h"
+#include "PcdCheck.h"
+#include "PlyCheck.h"
+#include "QuietPclConsole.h"
 #include "logicnet/Error.h"
 
 namespace inet {

@@ -1,6 +1,9 @@
 #include "logicnet/Checks.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include <algorithm>
 
 namespace inet {
 
@@ -88,6 +91,24 @@ void requireSameSizeAndType(const ProcessContext& ctx, int a, int b) {
   if (ma.type() != mb.type())
     throw Error("inputs '" + inputName(ctx, a) + "' (" + describeMat(ma) + ") and '" + inputName(ctx, b) + "' (" +
                 describeMat(mb) + ") must have the same type");
+}
+
+cv::Mat tableToMat(const Table& t) {
+  std::size_t cols = t.columns.size();
+  for (const auto& r : t.rows) cols = std::max(cols, r.size());
+  cv::Mat m(static_cast<int>(t.rows.size()), static_cast<int>(cols), CV_64F, cv::Scalar(std::nan("")));
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    for (std::size_t c = 0; c < t.rows[r].size(); ++c) m.at<double>(static_cast<int>(r), static_cast<int>(c)) = t.rows[r][c];
+  return m;
+}
+
+cv::Mat matrixInput(const ProcessContext& ctx, int i) {
+  const Value& v = ctx.value(i);
+  if (v.is<Table>()) return tableToMat(v.get<Table>());
+  const cv::Mat& m = ctx.in<cv::Mat>(i);
+  if (m.dims > 2 || m.channels() != 1)
+    throw Error("input '" + inputName(ctx, i) + "' must be a single-channel matrix, got " + describeMat(m));
+  return m;
 }
 
 }  // namespace inet

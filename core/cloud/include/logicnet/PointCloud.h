@@ -5,10 +5,20 @@
 #include <memory>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <vector>
+
+#include "logicnet/CloudTypes.h"
 
 namespace inet {
 /// The payload of type::PointCloud: coloured 3-D points (the paper's 6-D vectors).
 using PointCloud = pcl::PointCloud<pcl::PointXYZRGB>;
+
+namespace type {
+inline constexpr const char* Clouds = "clouds";  ///< inet::Clouds
+}  // namespace type
+
+/// The payload of type::Clouds: a list of point clouds (the clusters of a segmentation).
+using Clouds = std::vector<PointCloud>;
 
 /// True when every point of the cloud has finite coordinates.
 inline bool allFinite(const PointCloud& in) {

@@ -13,6 +13,8 @@
 
 #include "logicnet/Block.h"
 
+#include "logicnet/VisionTypes.h"
+
 namespace inet {
 
 /// "640x480 CV_8UC3", or "an empty image".
@@ -38,6 +40,13 @@ void requireType(const ProcessContext& ctx, int i, int type, const std::string& 
 void requireSameSize(const ProcessContext& ctx, int a, int b);
 /// Throws, naming both ports, unless the images at `a` and `b` have the same size and type.
 void requireSameSizeAndType(const ProcessContext& ctx, int a, int b);
+/// The matrix at input `i` as a single-channel 2-D matrix of any depth: a cv::Mat as it is, or
+/// an inet::Table (a feedback loop's history) as CV_64F, its blank cells NaN. Throws, naming
+/// the port, when the value is missing, of another type, or a matrix of several channels.
+cv::Mat matrixInput(const ProcessContext& ctx, int i);
+/// An inet::Table as a CV_64F matrix (rows x widest row), blank cells NaN.
+cv::Mat tableToMat(const Table& t);
+
 /// The optional 8-bit single-channel mask at input `i`, which must have the size of `image`;
 /// an empty Mat when the input is unlinked or empty.
 cv::Mat optionalMask(const ProcessContext& ctx, int i, const cv::Mat& image);
