@@ -6,6 +6,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent)
 add_library(imagenet_designer_lib STATIC
   MainWindow.cpp
   Document.cpp
+  DemosMenu.cpp
   Clipboard.cpp
   Autosave.cpp
   SubNetNavigator.cpp

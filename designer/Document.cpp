@@ -1,37 +1,22 @@
 #include "Document.h"
 
-#include <QFileInfo>
 #include <vector>
 
 #include "Commands.h"
 #include "logicnet/Events.h"
-#include "logicnet/NetFile.h"
 
 namespace inet::designer {
 
 Document::Document(std::unique_ptr<Net> net, const QString& file)
     : net_(std::move(net)), file_(file), undo_(std::make_unique<QUndoStack>()) {}
 
-Document::~Document() = default;
+Document::~Document() {
+  undo_->clear();  // its steps hold the net's blocks they took out
+}
 
-void Document::applyText(const std::string& text) {
-  std::string base = file_.isEmpty() ? std::string() : QFileInfo(file_).path().toStdString();
-  std::unique_ptr<Net> n;
-  const std::string source = file_.isEmpty() ? "untitled.inet" : file_.toStdString();
-  // A snapshot can name parameters and ports a sub-net no longer has (its file was edited
-  // since): take the net without them rather than not at all.
-  std::vector<std::string> leftOut;
-  try {
-    n = loadNetFromStringKeepingWhatFits(text, source, base, leftOut);
-  } catch (const std::exception& e) {
-    emit logged(static_cast<int>(LogLevel::Error), QString::fromStdString(e.what()));
-    return;
-  }
-  for (const std::string& d : leftOut) emit logged(static_cast<int>(LogLevel::Warning), QString::fromStdString(d));
-  // In place: the run (if one goes on) takes the net restored with its next pass, and blocks
-  // the step did not change keep their results.
-  net_->assign(std::move(*n));
-  emit applied();
+void Document::setNet(std::unique_ptr<Net> net) {
+  undo_->clear();  // the steps were made on the net that goes
+  net_ = std::move(net);
 }
 
 bool Document::edit(const QString& what, int mergeId, const std::function<void()>& change) {
@@ -44,19 +29,32 @@ bool Document::edit(const QString& what, int mergeId, const std::function<void()
     explicit Editing(bool& f) : flag(f) { flag = true; }
     ~Editing() { flag = false; }
   } editing{editing_};
+  // The net reports each change the edit makes, with what it replaced: that is the undo step.
   // A run goes on with the net as it was when its pass began: the edit reaches the run when
   // the pass ends (the next one has it).
-  std::string before = saveNetToString(*net_);
+  NetJournal journal(*net_);
   try {
     change();
   } catch (...) {
     // Nothing is recorded, and a change that failed half-way is taken back.
-    if (saveNetToString(*net_) != before) applyText(before);
+    std::vector<JournalStep> steps = journal.take();
+    std::vector<std::string> notes;
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it) undoStep(*net_, *it, notes);
     throw;
   }
-  std::string after = saveNetToString(*net_);
-  if (after == before) return false;
-  undo_->push(new NetEditCommand(what, before, after, mergeId, [this](const std::string& t) { applyText(t); }));
+  const bool replaced = journal.replaced();
+  std::vector<JournalStep> steps = journal.take();
+  if (replaced) {  // (no edit replaces the net today; should one, it cannot be undone in steps)
+    undo_->clear();
+    emit logged(static_cast<int>(LogLevel::Warning), tr("'%1' cannot be undone").arg(what));
+    emit edited();
+    return true;
+  }
+  if (steps.empty()) return false;
+  undo_->push(new JournalCommand(what, *net_, std::move(steps), mergeId, [this](const std::vector<std::string>& notes) {
+    for (const std::string& n : notes) emit logged(static_cast<int>(LogLevel::Warning), QString::fromStdString(n));
+    emit stepped();
+  }));
   emit edited();
   return true;
 }

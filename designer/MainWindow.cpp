@@ -29,6 +29,7 @@
 #include "Autosave.h"
 #include "BlockSearchPopup.h"
 #include "Clipboard.h"
+#include "DemosMenu.h"
 #include "Document.h"
 #include "NetScene.h"
 #include "NetView.h"
@@ -49,17 +50,6 @@
 #include <utility>
 
 namespace inet::designer {
-
-QString demoDirectory() {
-  QDir exe(QCoreApplication::applicationDirPath());
-  for (const QString& rel : {QString("../share/imagenets/nets"), QString("../../../nets"), QString("../../nets")})
-    if (QDir d(exe.filePath(rel)); d.exists() && !d.entryList({"*.inet"}).isEmpty()) return d.canonicalPath();
-#ifdef INET_SOURCE_DIR
-  return QString(INET_SOURCE_DIR) + "/nets";
-#else
-  return {};
-#endif
-}
 
 MainWindow::MainWindow() : doc_(std::make_unique<Document>(std::make_unique<Net>())) {
   listenTo(*doc_);
@@ -348,21 +338,11 @@ void MainWindow::buildMenus() {
   continuousAction_->setStatusTip(continuousAction_->toolTip());
   connect(continuousAction_, &QAction::toggled, this, [this](bool on) { runContinuously(on); });
 
-  QMenu* demos = menuBar()->addMenu(tr("&Demos"));
-  QDir d(demoDirectory());
-  for (const QFileInfo& fi : d.entryInfoList({"*.inet"}, QDir::Files, QDir::Name)) {
-    QString path = fi.absoluteFilePath();
-    QAction* a = demos->addAction(fi.completeBaseName(), this, [this, path] {
-      if (maybeSave()) openFile(path);
-    });
-    try {
-      auto n = loadNet(path.toStdString());
-      a->setToolTip(QString::fromStdString(n->description()));
-      a->setStatusTip(QString::fromStdString(n->description()));
-    } catch (const std::exception&) {
-    }
-  }
-  demos->setToolTipsVisible(true);
+  demos_ = new DemosMenu(demoDirectory(), this);
+  menuBar()->addMenu(demos_);
+  connect(demos_, &DemosMenu::openRequested, this, [this](const QString& path) {
+    if (maybeSave()) openFile(path);
+  });
 
   QToolBar* tb = addToolBar(tr("Run"));
   tb->setObjectName("RunToolBar");
@@ -453,7 +433,7 @@ bool MainWindow::saveFile(const QString& path) {
   }
   const QString was = doc_->file();
   doc_->setFile(QFileInfo(path).absoluteFilePath());
-  doc_->undoStack()->setClean();
+  doc_->setSaved();
   autosave_->remove(was);
   autosave_->remove(doc_->file());
   addRecent(doc_->file());
@@ -464,7 +444,7 @@ bool MainWindow::saveFile(const QString& path) {
 
 bool MainWindow::maybeSave() {
   if (!leaveTo(0)) return false;
-  if (doc_->undoStack()->isClean()) return true;
+  if (!doc_->isModified()) return true;
   auto r = QMessageBox::question(this, tr("Unsaved changes"), tr("The net has unsaved changes. Save them?"),
                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (r == QMessageBox::Cancel) return false;
@@ -506,14 +486,16 @@ void MainWindow::listenTo(Document& doc) {
     updateTitle();
     refreshViewsSoon();
   });
-  connect(&doc, &Document::applied, this, [this] {
-    scene_->setNet(net());
-    results_->setNet(net(), ResultViews::Keep::Ports);
-    props_->setBlock(nullptr);
+  connect(&doc, &Document::stepped, this, [this] {
+    // The step changed only what it names: the canvas updates those items (the net told it),
+    // every other block keeps its result.
+    scene_->sync();
+    selectionChanged();
+    updateTitle();
     runLive();  // an undo or redo is an edit like any other
-    // No viewer goes on showing a value the restored net does not have as if it were current:
-    // a block the step changed, or one after it, is out of date until it runs again; one the
-    // step removed says so.
+    // No viewer goes on showing a value the net does not have as if it were current: a block
+    // the step changed, or one after it, is out of date until it runs again; one the step
+    // removed says so.
     refreshViewsSoon();
   });
   connect(&doc, &Document::logged, this, [this](int level, const QString& text) { appendLog(level, -1, {}, text); });
@@ -718,7 +700,7 @@ void MainWindow::updateTitle() {
     const QString root = navigator_->outermostFile();
     name += tr(" (sub-net of %1)").arg(root.isEmpty() ? tr("untitled") : QFileInfo(root).fileName());
   }
-  setWindowTitle(name + (doc_->undoStack()->isClean() ? "" : " *") + " — ImageNet Designer");
+  setWindowTitle(name + (doc_->isModified() ? " *" : "") + " — ImageNet Designer");
 }
 
 void MainWindow::addRecent(const QString& path) {
@@ -820,7 +802,7 @@ void MainWindow::offerRestore() { autosave_->offerRestore(); }
 
 std::vector<std::pair<const Net*, QString>> MainWindow::unsavedLevels() const {
   std::vector<std::pair<const Net*, QString>> out = navigator_->unsavedLevelsAbove();
-  if (!doc_->undoStack()->isClean()) out.emplace_back(net(), doc_->file());
+  if (doc_->isModified()) out.emplace_back(net(), doc_->file());
   return out;
 }
 
@@ -832,7 +814,7 @@ void MainWindow::showRestored(std::unique_ptr<Net> n, const QString& original) {
   setNetShown(std::move(n));
   if (!original.isEmpty()) net()->setFileName(original.toStdString());
   doc_->setFile(original);
-  doc_->undoStack()->resetClean();  // unsaved changes to the original file
+  doc_->setUnsaved();  // unsaved changes to the original file
   clearViewer();
   navigator_->updateBreadcrumbs();
   view_->frameAll();

@@ -24,6 +24,7 @@ namespace inet::designer {
 
 class BlockSearchPopup;
 class Clipboard;
+class DemosMenu;
 class Document;
 class NetScene;
 class NetView;
@@ -52,6 +53,7 @@ class MainWindow : public QMainWindow {
   NetView* view() const { return view_; }
   PaletteWidget* palette() const { return palette_; }
   ViewerWidget* viewer() const { return viewer_; }
+  DemosMenu* demosMenu() const { return demos_; }
   /// The viewers, the 3D view and the overview map.
   ResultViews* results() const { return results_; }
   RunController* runner() const { return runner_; }
@@ -227,6 +229,7 @@ class MainWindow : public QMainWindow {
   PropertyWidget* props_;
   QTextBrowser* docs_;
   ViewerWidget* viewer_;
+  DemosMenu* demos_ = nullptr;
   ResultViews* results_ = nullptr;
   EventLogWidget* eventLog_ = nullptr;
   RunController* runner_;
@@ -246,7 +249,5 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<RunDisplay> runDisplay_;
 };
 
-/// Where the demo nets are: nets/ of the source tree in a build, share/imagenets/nets installed.
-QString demoDirectory();
 
 }  // namespace inet::designer

@@ -14,6 +14,7 @@
 #include <cctype>
 
 #include "Clipboard.h"
+#include "DemosMenu.h"
 #include "EventLogWidget.h"
 #include "NetScene.h"
 #include "NetView.h"
@@ -41,7 +42,7 @@ QString SubNetNavigator::outermostFile() const {
 std::vector<std::pair<const Net*, QString>> SubNetNavigator::unsavedLevelsAbove() const {
   std::vector<std::pair<const Net*, QString>> out;
   for (const Level& l : outer_)
-    if (!l.doc->undoStack()->isClean()) out.emplace_back(l.doc->net(), l.doc->file());
+    if (l.doc->isModified()) out.emplace_back(l.doc->net(), l.doc->file());
   return out;
 }
 

@@ -92,13 +92,32 @@ void Block::setParam(std::string_view name, const ParamValue& v) {
   std::string why = spec.check(value);
   if (!why.empty()) throw ParamError(name_ + "." + spec.name + ": " + why);
   const std::string changedName = spec.name;  // (paramChanged() may change params(): a sub-net's)
+  const ParamValue before = values_[static_cast<std::size_t>(i)];
+  const bool beforeSet = set_[static_cast<std::size_t>(i)] != 0;
   setParamUnchecked(i, std::move(value));
   paramChanged(changedName);
-  notifyParam(changedName);
+  notifyParam(changedName, before, beforeSet);
 }
 
-void Block::notifyParam(std::string_view name) {
-  if (net_) net_->notify({NetChange::Kind::ParamChanged, id_, std::string(name), {}});
+void Block::resetParam(std::string_view name) {
+  const int i = paramIndex(name);
+  if (i < 0) throw ParamError(name_ + ": " + type() + " has no parameter '" + std::string(name) + "'");
+  const auto k = static_cast<std::size_t>(i);
+  const std::string changedName = params()[k].name;
+  const ParamValue before = values_[k];
+  const bool beforeSet = set_[k] != 0;
+  setParamUnchecked(i, params()[k].defaultValue);
+  set_[static_cast<std::size_t>(paramIndex(changedName))] = 0;
+  paramChanged(changedName);
+  notifyParam(changedName, before, beforeSet);
+}
+
+void Block::notifyParam(std::string_view name, const ParamValue& before, bool beforeSet) {
+  if (!net_) return;
+  NetChange c{NetChange::Kind::ParamChanged, id_, std::string(name), {}};
+  c.before = before;
+  c.beforeSet = beforeSet;
+  net_->notify(c);
 }
 
 void Block::setParamUnchecked(int index, ParamValue v) {
@@ -204,14 +223,15 @@ const Value& Block::output(std::string_view port) const {
 }
 
 void Block::refreshInstance() {
-  rebuildSlots();
+  NetChange c{NetChange::Kind::PortsChanged, id_, {}, {}};
+  rebuildSlots(&c.dropped);
   ++shapeVersion_;
   g_shapeEpoch.fetch_add(1, std::memory_order_acq_rel);
   markDirty();
-  if (net_) net_->notify({NetChange::Kind::PortsChanged, id_, {}, {}});
+  if (net_) net_->notify(c);
 }
 
-void Block::rebuildSlots() {
+void Block::rebuildSlots(std::vector<std::pair<std::string, ParamValue>>* dropped) {
   const auto& specs = params();
   std::vector<ParamValue> values;
   std::vector<char> set;
@@ -227,6 +247,8 @@ void Block::rebuildSlots() {
     if (k >= 0 && specs[static_cast<std::size_t>(k)].check(values_[i]).empty()) {
       values[static_cast<std::size_t>(k)] = values_[i];
       set[static_cast<std::size_t>(k)] = set_[i];
+    } else if (dropped && i < set_.size() && set_[i]) {
+      dropped->emplace_back(oldNames_[i], values_[i]);
     }
   }
   values_ = std::move(values);

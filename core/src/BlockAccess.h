@@ -11,10 +11,13 @@ struct BlockAccess {
   }
   static void clean(Block& b) { b.dirty_.store(false, std::memory_order_release); }
   static void setParam(Block& b, int index, ParamValue v) {
+    const auto k = static_cast<std::size_t>(index);
+    const ParamValue before = b.values_[k];
+    const bool beforeSet = b.set_[k] != 0;
     b.setParamUnchecked(index, std::move(v));
-    const std::string name = b.params()[static_cast<std::size_t>(index)].name;
+    const std::string name = b.params()[k].name;
     b.paramChanged(name);
-    b.notifyParam(name);
+    b.notifyParam(name, before, beforeSet);
   }
   static const ParamValue& value(const Block& b, int index) { return b.values_[static_cast<std::size_t>(index)]; }
   static const std::string& baseDir(const Block& b) { return b.baseDir_; }

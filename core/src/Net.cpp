@@ -82,37 +82,69 @@ int Net::addBlock(std::unique_ptr<Block> block, std::string name, int id) {
   return id;
 }
 
-void Net::removeBlock(int id) {
+void Net::removeBlock(int id) { takeBlock(id); }
+
+std::unique_ptr<Block> Net::takeBlock(int id) {
   auto it = nodes_.find(id);
-  if (it == nodes_.end()) return;
-  names_.erase(it->second.block->name());
+  if (it == nodes_.end()) return nullptr;
+  std::unique_ptr<Block> gone = std::move(it->second.block);
+  const double gx = it->second.x, gy = it->second.y;
+  names_.erase(gone->name());
   nodes_.erase(it);
-  std::vector<Link> gone;
+  gone->net_ = nullptr;  // it is no net's block any more (an undo may put it back)
+  std::vector<Link> links;
   for (const Link& l : links_) {
     if (l.fromBlock != id && l.toBlock != id) continue;
-    gone.push_back(l);
+    links.push_back(l);
     if (l.toBlock != id)  // a block fed by the removed one: its input changed
       if (Block* b = block(l.toBlock)) b->markDirty();
   }
   links_.erase(std::remove_if(links_.begin(), links_.end(),
                               [&](const Link& l) { return l.fromBlock == id || l.toBlock == id; }),
                links_.end());
-  reindexLinks();
+  std::optional<FeedbackRule> own;
+  if (const FeedbackRule* r = feedback(id)) own = *r;
   rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == id; }), rules_.end());
-  // Rules of other blocks stop driving the removed block's parameters; a rule left with none goes.
-  std::vector<int> emptied;
+  // Rules of other blocks stop driving the removed block's parameters; a rule left with none
+  // goes, with the feedback link into its block.
+  std::vector<FeedbackRule> touched;  // as they were
   for (auto& r : rules_) {
+    if (std::none_of(r.params.begin(), r.params.end(), [&](const FeedbackParam& p) { return p.block == id; })) continue;
+    touched.push_back(r);
     std::erase_if(r.params, [&](const FeedbackParam& p) { return p.block == id; });
-    if (r.params.empty()) emptied.push_back(r.block);
   }
-  for (int b : emptied) removeFeedback(b);
-  const auto exposedBefore = exposed_.size();
-  exposed_.erase(std::remove_if(exposed_.begin(), exposed_.end(), [&](auto& e) { return e.block == id; }),
-                 exposed_.end());
+  std::vector<Link> feedbackLinks;
+  for (const FeedbackRule& t : touched) {
+    if (!feedback(t.block)->params.empty()) continue;
+    rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == t.block; }), rules_.end());
+    for (const Link& l : links_)
+      if (l.toBlock == t.block && l.feedback) feedbackLinks.push_back(l);
+    std::erase_if(links_, [&](const Link& l) { return l.toBlock == t.block && l.feedback; });
+  }
+  reindexLinks();
+  const std::vector<ExposedParam> exposedBefore = exposed_;
+  std::erase_if(exposed_, [&](const ExposedParam& e) { return e.block == id; });
   ++version_;
-  for (const Link& l : gone) notify({NetChange::Kind::LinkRemoved, l.toBlock, {}, l});
-  if (exposed_.size() != exposedBefore) notify({NetChange::Kind::ExposedChanged, id, {}, {}});
-  notify({NetChange::Kind::BlockRemoved, id, {}, {}});
+  // In the order an undo takes back in reverse: the block first, then what referred to it.
+  for (const Link& l : feedbackLinks) notify({NetChange::Kind::LinkRemoved, l.toBlock, {}, l});
+  for (const FeedbackRule& t : touched) {
+    NetChange c{NetChange::Kind::FeedbackChanged, t.block, {}, {}};
+    c.rule = t;
+    notify(c);
+  }
+  for (const Link& l : links) notify({NetChange::Kind::LinkRemoved, l.toBlock, {}, l});
+  if (exposed_.size() != exposedBefore.size()) {
+    NetChange c{NetChange::Kind::ExposedChanged, id, {}, {}};
+    c.exposed = exposedBefore;
+    notify(c);
+  }
+  NetChange c{NetChange::Kind::BlockRemoved, id, {}, {}};
+  c.x = gx;
+  c.y = gy;
+  c.rule = std::move(own);
+  c.taken = &gone;
+  notify(c);
+  return gone;
 }
 
 void Net::renameBlock(int id, std::string name) {
@@ -121,10 +153,12 @@ void Net::renameBlock(int id, std::string name) {
   if (b->name() == name) return;
   if (!isValidBlockName(name)) throw Error("block name '" + name + "' is not valid");
   if (blockByName(name)) throw Error("block name '" + name + "' is used twice");
+  NetChange c{NetChange::Kind::BlockRenamed, id, {}, {}};
+  c.oldName = b->name_;
   names_.erase(b->name_);
   names_[name] = id;
   b->name_ = std::move(name);
-  notify({NetChange::Kind::BlockRenamed, id, {}, {}});
+  notify(c);
 }
 
 Block* Net::block(int id) const {
@@ -268,30 +302,33 @@ std::string Net::setFeedback(const FeedbackRule& rule) {
   if (!FeedbackStrategyRegistry::global().find(rule.strategy))
     return "feedback rule on '" + b->name() + "': " + FeedbackStrategyRegistry::global().unknown(rule.strategy);
   // A new rule for the block replaces its old one; the feedback link into the block stays.
+  NetChange change{NetChange::Kind::FeedbackChanged, rule.block, {}, {}};
+  if (const FeedbackRule* old = feedback(rule.block)) change.rule = *old;
   rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == rule.block; }),
                rules_.end());
   rules_.push_back(rule);
   std::sort(rules_.begin(), rules_.end(), [](auto& a, auto& c) { return a.block < c.block; });
   ++version_;
-  notify({NetChange::Kind::FeedbackChanged, rule.block, {}, {}});
+  notify(change);
   return {};
 }
 
-void Net::removeFeedback(int id) {
-  auto n = rules_.size();
+void Net::removeFeedback(int id, bool keepLink) {
+  const FeedbackRule* old = feedback(id);
+  if (!old) return;
+  NetChange change{NetChange::Kind::FeedbackChanged, id, {}, {}};
+  change.rule = *old;
   rules_.erase(std::remove_if(rules_.begin(), rules_.end(), [&](auto& r) { return r.block == id; }), rules_.end());
-  if (n != rules_.size()) {
-    std::vector<Link> gone;
+  std::vector<Link> gone;
+  if (!keepLink) {
     for (const Link& l : links_)
       if (l.toBlock == id && l.feedback) gone.push_back(l);
-    links_.erase(std::remove_if(links_.begin(), links_.end(),
-                                [&](const Link& l) { return l.toBlock == id && l.feedback; }),
-                 links_.end());
+    std::erase_if(links_, [&](const Link& l) { return l.toBlock == id && l.feedback; });
     reindexLinks();
-    ++version_;
-    for (const Link& l : gone) notify({NetChange::Kind::LinkRemoved, id, {}, l});
-    notify({NetChange::Kind::FeedbackChanged, id, {}, {}});
   }
+  ++version_;
+  for (const Link& l : gone) notify({NetChange::Kind::LinkRemoved, id, {}, l});
+  notify(change);
 }
 
 const FeedbackRule* Net::feedback(int id) const {
@@ -307,9 +344,11 @@ std::string Net::exposeParam(const ExposedParam& e) {
   if (!isValidBlockName(e.as)) return "exposed name '" + e.as + "' is not valid";
   for (const auto& x : exposed_)
     if (x.as == e.as) return "exposed name '" + e.as + "' is used twice";
+  NetChange change{NetChange::Kind::ExposedChanged, e.block, e.param, {}};
+  change.exposed = exposed_;
   exposed_.push_back(e);
   ++version_;
-  notify({NetChange::Kind::ExposedChanged, e.block, e.param, {}});
+  notify(change);
   return {};
 }
 
@@ -386,9 +425,11 @@ void Net::assign(Net&& other) {
 bool Net::unexposeParam(int block, std::string_view param) {
   auto it = std::find_if(exposed_.begin(), exposed_.end(), [&](const ExposedParam& e) { return e.block == block && e.param == param; });
   if (it == exposed_.end()) return false;
+  NetChange change{NetChange::Kind::ExposedChanged, block, std::string(param), {}};
+  change.exposed = exposed_;
   exposed_.erase(it);
   ++version_;
-  notify({NetChange::Kind::ExposedChanged, block, std::string(param), {}});
+  notify(change);
   return true;
 }
 
@@ -405,9 +446,12 @@ void Net::setParamText(std::string_view blockDotParam, std::string_view text) {
 void Net::setPosition(int id, double x, double y) {
   auto it = nodes_.find(id);
   if (it == nodes_.end() || (it->second.x == x && it->second.y == y)) return;
+  NetChange change{NetChange::Kind::BlockMoved, id, {}, {}};
+  change.x = it->second.x;
+  change.y = it->second.y;
   it->second.x = x;
   it->second.y = y;
-  notify({NetChange::Kind::BlockMoved, id, {}, {}});
+  notify(change);
 }
 
 int Net::observe(std::function<void(const NetChange&)> f) {

@@ -128,6 +128,85 @@ TEST(Net, DownstreamIsTopologicalAndStartsAtTheBlock) {
 
 // Observers hear of every change, once the net is consistent, and a removed block's links are
 // reported before the block. A link's target becomes dirty: its outputs are not the net's now.
+TEST(Net, ChangesSayWhatTheyReplaced) {
+  // What an undo needs: each change carries the state it replaced, and a removed block can be
+  // kept, results and all, and put back.
+  Net net;
+  const int c = net.addBlock("Test/Constant", "c");
+  const int add = net.addBlock("Test/Add", "add");
+  link(net, c, "value", add, "a");
+  net.setPosition(add, 5, 6);
+  ASSERT_EQ(Executor(net).run().status, RunStatus::Done);
+  const void* result = net.block(add)->outputValues()[0].identity();
+  ASSERT_NE(result, nullptr);
+  FeedbackRule rule;
+  rule.block = c;
+  rule.params = {{"value", 0, 3, 1, {}, 0}, {"bias", 0, 1, 1, {}, add}};
+  rule.maxIterations = 5;
+  ASSERT_EQ(net.setFeedback(rule), "");
+  ASSERT_EQ(net.exposeParam({add, "bias", "offset"}), "");
+  std::vector<NetChange> seen;
+  std::unique_ptr<Block> kept;
+  const int h = net.observe([&](const NetChange& ch) {
+    seen.push_back(ch);
+    if (ch.kind == NetChange::Kind::BlockRemoved && ch.taken) kept = std::move(*ch.taken);
+  });
+  using K = NetChange::Kind;
+  net.block(add)->setParam("bias", 2.0);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_FALSE(seen[0].beforeSet);
+  EXPECT_EQ(std::get<double>(seen[0].before), 0.0);
+  net.block(add)->resetParam("bias");
+  EXPECT_TRUE(seen.back().beforeSet);
+  EXPECT_EQ(std::get<double>(seen.back().before), 2.0);
+  EXPECT_FALSE(net.block(add)->isParamSet("bias"));
+  net.setPosition(add, 7, 8);
+  EXPECT_EQ(seen.back().kind, K::BlockMoved);
+  EXPECT_EQ(std::make_pair(seen.back().x, seen.back().y), std::make_pair(5.0, 6.0));
+  net.renameBlock(add, "sum");
+  EXPECT_EQ(seen.back().oldName, "add");
+  seen.clear();
+  // Removing 'add': the rule of 'c' drove one of its parameters (so it changes), its link
+  // and its exposure go, then the block, handed to the observer that keeps it.
+  net.removeBlock(add);
+  std::vector<K> kinds;
+  for (const NetChange& ch : seen) kinds.push_back(ch.kind);
+  EXPECT_EQ(kinds, (std::vector<K>{K::FeedbackChanged, K::LinkRemoved, K::ExposedChanged, K::BlockRemoved}));
+  ASSERT_TRUE(seen[0].rule);
+  EXPECT_EQ(*seen[0].rule, rule) << "the rule as it was";
+  EXPECT_EQ(net.feedback(c)->params.size(), 1u);
+  EXPECT_EQ(seen[2].exposed.size(), 1u);
+  EXPECT_EQ(std::make_pair(seen[3].x, seen[3].y), std::make_pair(7.0, 8.0));
+  ASSERT_TRUE(kept);
+  EXPECT_EQ(kept->outputValues()[0].identity(), result);
+  // Put back under its id and name: the same object, its result with it.
+  const Block* raw = kept.get();
+  EXPECT_EQ(net.addBlock(std::move(kept), "sum", add), add);
+  EXPECT_EQ(net.block(add), raw);
+  EXPECT_EQ(net.block(add)->outputValues()[0].identity(), result);
+  net.block(add)->setParam("bias", 1.0);  // it belongs to the net again: the change is heard
+  EXPECT_EQ(seen.back().kind, K::ParamChanged);
+  EXPECT_EQ(seen.back().block, add);
+  // takeBlock hands the block to the caller when no observer keeps it.
+  net.unobserve(h);
+  auto taken = net.takeBlock(add);
+  ASSERT_TRUE(taken);
+  EXPECT_EQ(taken.get(), raw);
+  EXPECT_EQ(net.takeBlock(add), nullptr);
+  // setFeedback and removeFeedback say which rule there was; a kept feedback link stays.
+  net.observe([&](const NetChange& ch) { seen.push_back(ch); });
+  seen.clear();
+  FeedbackRule other = *net.feedback(c);
+  other.maxIterations = 9;
+  ASSERT_EQ(net.setFeedback(other), "");
+  ASSERT_TRUE(seen.back().rule);
+  EXPECT_EQ(seen.back().rule->maxIterations, 5);
+  net.removeFeedback(c, true);
+  ASSERT_TRUE(seen.back().rule);
+  EXPECT_EQ(seen.back().rule->maxIterations, 9);
+  EXPECT_EQ(net.feedback(c), nullptr);
+}
+
 TEST(Net, ObserversHearEachChange) {
   Net net;
   std::vector<NetChange> seen;

@@ -49,7 +49,9 @@ add_executable(inet_designer_gui_tests
   ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerRuns.cpp
   ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerContinuous.cpp
   ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerSubNets.cpp
-  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerAutosave.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerAutosave.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerUndo.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerDemos.cpp)
 set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_designer_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test opencv_imgproc
   opencv_imgcodecs opencv_videoio opencv_features2d)

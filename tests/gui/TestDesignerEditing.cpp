@@ -547,10 +547,16 @@ class DesignerEditingGui : public DesignerFixture {
     QVERIFY(scene->blockItem(id)->port(true, "a")->isMissing());
     QVERIFY(scene->touchedBySync().empty());
     QCOMPARE(scene->itemsBuilt(), built);
-    // Undo replaces the net as a whole: the canvas is drawn again, as it was.
+    // Undo changes only what its step names: the link comes back, no block item is built again.
     key(Qt::Key_Z, Qt::ControlModifier);
     QVERIFY(scene->linkItem(id, "a"));
     QVERIFY(!scene->blockItem(id)->port(true, "a")->isMissing());
+    QCOMPARE(scene->itemsBuilt(), built);
+    // And the move's undo moves that one item back.
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(scene->touchedBySync(), std::set<int>{id});
+    QCOMPARE(scene->itemsBuilt(), built);
+    QVERIFY(scene->blockItem(id)->pos() != to);
   }
 
   // Run, move a block, undo the move: every block keeps its result (the undo changed no block).

@@ -164,6 +164,9 @@ class Block {
   void setParamText(std::string_view name, std::string_view text);
   /// True when the parameter was set explicitly (it is then written to .inet files).
   bool isParamSet(std::string_view name) const;
+  /// Takes a parameter back to its default, as if it had never been set (files then leave it
+  /// out). Throws ParamError for an unknown name.
+  void resetParam(std::string_view name);
 
   /// The outputs of the last execution.
   const std::vector<Value>& outputValues() const { return outputs_; }
@@ -201,8 +204,11 @@ class Block {
   friend void initBlock(Block&, const BlockInfo&, const BlockRegistry*);
   friend const BlockRegistry* registryOf(const Block&);
   void setParamUnchecked(int index, ParamValue v);
-  void notifyParam(std::string_view name);  // tells the net's observers (NetChange::ParamChanged)
-  void rebuildSlots();  // parameter values and output slots for the current params()/outputs()
+  // Tells the net's observers (NetChange::ParamChanged) what the parameter was before.
+  void notifyParam(std::string_view name, const ParamValue& before, bool beforeSet);
+  // Parameter values and output slots for the current params()/outputs(); `dropped` receives
+  // the values set for parameters that are gone.
+  void rebuildSlots(std::vector<std::pair<std::string, ParamValue>>* dropped = nullptr);
   bool rebuildGroups();  // the repeated inputs for the current counts; true when they changed
 
   const BlockInfo* info_ = nullptr;

@@ -112,6 +112,18 @@ struct NetChange {
   int block = 0;
   std::string param;
   Link link;
+  // What the change replaced, for an undo (the Designer's undo steps are made of changes):
+  ParamValue before{};                ///< ParamChanged: the value before
+  bool beforeSet = false;             ///< ParamChanged: whether it was set explicitly (else its default)
+  std::string oldName{};              ///< BlockRenamed: the name before
+  double x = 0, y = 0;                ///< BlockMoved: the position before; BlockRemoved: the block's position
+  std::optional<FeedbackRule> rule{};  ///< FeedbackChanged: the rule before (none: there was none); BlockRemoved: its rule
+  std::vector<ExposedParam> exposed{};  ///< ExposedChanged: the exposed parameters before
+  /// PortsChanged: the values set on the block for parameters its new ones no longer have.
+  std::vector<std::pair<std::string, ParamValue>> dropped{};
+  /// BlockRemoved: the removed block. An observer may take it (std::move(*taken)) to keep it,
+  /// results and all; otherwise it is destroyed after the notification.
+  std::unique_ptr<Block>* taken = nullptr;
 };
 
 /// A net of blocks. Owns its blocks. Not thread-safe: edit it only while it does not run.
@@ -138,6 +150,9 @@ class Net {
   int addBlock(std::unique_ptr<Block> block, std::string name = {}, int id = 0);
   /// Removes a block with its links and feedback rule.
   void removeBlock(int id);
+  /// Removes a block as removeBlock() does and hands it over, outputs and all (nullptr when
+  /// there is no such block or an observer kept it); addBlock(std::move(b), name, id) puts it back.
+  std::unique_ptr<Block> takeBlock(int id);
   void renameBlock(int id, std::string name);
 
   Block* block(int id) const;
@@ -162,8 +177,8 @@ class Net {
   /// Sets (replaces) the feedback rule of a block; a feedback link into the block stays.
   /// Returns "" or the reason it is refused.
   std::string setFeedback(const FeedbackRule& rule);
-  /// Removes the block's rule and the feedback link into it.
-  void removeFeedback(int block);
+  /// Removes the block's rule and, unless `keepLink`, the feedback link into it.
+  void removeFeedback(int block, bool keepLink = false);
   const FeedbackRule* feedback(int block) const;
   const std::vector<FeedbackRule>& feedbackRules() const { return rules_; }
 
