@@ -92,11 +92,18 @@ void Block::setParam(std::string_view name, const ParamValue& v) {
   std::string why = spec.check(value);
   if (!why.empty()) throw ParamError(name_ + "." + spec.name + ": " + why);
   const std::string changedName = spec.name;  // (paramChanged() may change params(): a sub-net's)
-  const ParamValue before = values_[static_cast<std::size_t>(i)];
-  const bool beforeSet = set_[static_cast<std::size_t>(i)] != 0;
+  // What it replaced, for the net's observers (an undo); a feedback loop's iterations in a net
+  // nobody watches pay nothing for it.
+  const bool observed = net_ && net_->observed();
+  ParamValue before;
+  bool beforeSet = false;
+  if (observed) {
+    before = values_[static_cast<std::size_t>(i)];
+    beforeSet = set_[static_cast<std::size_t>(i)] != 0;
+  }
   setParamUnchecked(i, std::move(value));
   paramChanged(changedName);
-  notifyParam(changedName, before, beforeSet);
+  if (observed) notifyParam(changedName, before, beforeSet);
 }
 
 void Block::resetParam(std::string_view name) {
@@ -113,7 +120,7 @@ void Block::resetParam(std::string_view name) {
 }
 
 void Block::notifyParam(std::string_view name, const ParamValue& before, bool beforeSet) {
-  if (!net_) return;
+  if (!net_ || !net_->observed()) return;
   NetChange c{NetChange::Kind::ParamChanged, id_, std::string(name), {}};
   c.before = before;
   c.beforeSet = beforeSet;

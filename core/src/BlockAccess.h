@@ -1,6 +1,7 @@
 #pragma once
 // Internal: the executor's access to a block's slots, hidden from block authors.
 #include "logicnet/Block.h"
+#include "logicnet/Net.h"
 
 namespace inet {
 
@@ -12,12 +13,17 @@ struct BlockAccess {
   static void clean(Block& b) { b.dirty_.store(false, std::memory_order_release); }
   static void setParam(Block& b, int index, ParamValue v) {
     const auto k = static_cast<std::size_t>(index);
-    const ParamValue before = b.values_[k];
-    const bool beforeSet = b.set_[k] != 0;
+    const bool observed = b.net_ && b.net_->observed();  // (a feedback iteration: usually not)
+    ParamValue before;
+    bool beforeSet = false;
+    if (observed) {
+      before = b.values_[k];
+      beforeSet = b.set_[k] != 0;
+    }
     b.setParamUnchecked(index, std::move(v));
-    const std::string name = b.params()[k].name;
+    const std::string name = b.params()[k].name;  // (paramChanged() may change params())
     b.paramChanged(name);
-    b.notifyParam(name, before, beforeSet);
+    if (observed) b.notifyParam(name, before, beforeSet);
   }
   static const ParamValue& value(const Block& b, int index) { return b.values_[static_cast<std::size_t>(index)]; }
   static const std::string& baseDir(const Block& b) { return b.baseDir_; }

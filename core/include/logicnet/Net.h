@@ -238,6 +238,8 @@ class Net {
   /// only what changed. Returns a handle for unobserve(). Observers must not edit the net.
   int observe(std::function<void(const NetChange&)> f);
   void unobserve(int handle);
+  /// True while someone observes the net (changes are then described, with what they replaced).
+  bool observed() const { return !observers_.empty(); }
 
  private:
   friend class Block;
