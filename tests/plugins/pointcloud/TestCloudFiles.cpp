@@ -267,7 +267,7 @@ TEST(CloudFiles, SaveCloudRefusesWhatCannotBeWritten) {
 }
 
 TEST(CloudFiles, CloudsSavedByInetRunLoad) {
-  // inet-run --save writes clouds with its own writer (core/tools/ValueWriter.cpp).
+  // inet-run --save writes clouds in the formats LogicNetCloudFiles adds to the cloud type.
   TempDir dir;
   std::string pcd = dir.file("run.pcd"), ply = dir.file("run.ply");
   std::string cmd = std::string(INET_RUN) + " " + sourceDir() + "/nets/table-objects.inet --quiet --save table.remaining=" +
