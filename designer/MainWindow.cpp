@@ -214,6 +214,7 @@ void MainWindow::buildDocks() {
     if (BlockItem* b = scene_->blockItem(id)) {
       scene_->clearSelection();
       b->setSelected(true);
+      view_->stopFraming();
       view_->centerOn(b);
     }
   });

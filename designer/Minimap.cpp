@@ -90,6 +90,7 @@ void Minimap::drawForeground(QPainter* p, const QRectF&) {
 
 void Minimap::moveMainTo(QPoint at) {
   if (!main_) return;
+  main_->stopFraming();
   main_->centerOn(mapToScene(at));
   follow();
 }

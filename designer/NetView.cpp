@@ -22,6 +22,16 @@ NetView::NetView(QWidget* parent) : QGraphicsView(parent) {
 }
 
 void NetView::frameAll() {
+  framed_ = true;
+  fit();
+}
+
+void NetView::resizeEvent(QResizeEvent* e) {
+  QGraphicsView::resizeEvent(e);
+  if (framed_) fit();
+}
+
+void NetView::fit() {
   if (!scene()) return;
   QRectF r = scene()->itemsBoundingRect().adjusted(-40, -40, 40, 40);
   if (r.isEmpty()) r = QRectF(-200, -150, 400, 300);
@@ -33,6 +43,7 @@ void NetView::frameAll() {
 bool NetView::event(QEvent* e) {
   // Tab would move the keyboard focus to the next widget; on the canvas it opens the search.
   if (e->type() == QEvent::KeyPress) {
+    framed_ = false;
     auto* k = static_cast<QKeyEvent*>(e);
     if (k->key() == Qt::Key_Tab && !(k->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::ShiftModifier))) {
       QPoint at = viewport()->mapFromGlobal(QCursor::pos());
@@ -45,6 +56,7 @@ bool NetView::event(QEvent* e) {
 }
 
 void NetView::wheelEvent(QWheelEvent* e) {
+  framed_ = false;
   double f = e->angleDelta().y() > 0 ? 1.15 : 1 / 1.15;
   double s = transform().m11() * f;
   if (s < 0.05 || s > 8) return;
@@ -52,6 +64,7 @@ void NetView::wheelEvent(QWheelEvent* e) {
 }
 
 void NetView::mousePressEvent(QMouseEvent* e) {
+  framed_ = false;  // the user works on the canvas: it stays where it is
   if (e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && e->modifiers() & Qt::AltModifier)) {
     panning_ = true;
     last_ = e->pos();

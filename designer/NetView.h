@@ -10,8 +10,13 @@ class NetView : public QGraphicsView {
   Q_OBJECT
  public:
   explicit NetView(QWidget* parent = nullptr);
-  /// Zooms so that every block is visible.
+  /// Zooms so that every block is visible, and keeps them so when the view is resized (the
+  /// window's docks settling, a dock shown) until the user zooms, pans or clicks the canvas.
   void frameAll();
+  /// True while the view keeps every block framed (see frameAll()).
+  bool isFramed() const { return framed_; }
+  /// The view stays as it is from now on (it was moved on purpose: a search result, the minimap).
+  void stopFraming() { framed_ = false; }
 
  signals:
   void dropBlock(QString type, QPointF scenePos);
@@ -21,6 +26,7 @@ class NetView : public QGraphicsView {
 
  protected:
   bool event(QEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
@@ -30,7 +36,9 @@ class NetView : public QGraphicsView {
   void dropEvent(QDropEvent* e) override;
 
  private:
+  void fit();
   bool panning_ = false;
+  bool framed_ = false;
   QPoint last_;
 };
 

@@ -210,6 +210,7 @@ bool SubNetNavigator::leaveTo(int level) {
     reloadSubNetBlocks();
     Net& net = *window_.net();
     window_.scene()->setNet(&net);
+    window_.view()->stopFraming();
     window_.view()->setTransform(up.view);
     window_.view()->centerOn(up.centre);
     window_.clearViewer();
