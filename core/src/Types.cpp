@@ -270,22 +270,18 @@ std::string writeValue(const Value& v, const std::string& path, std::string& war
   const std::string ext = lower(std::filesystem::path(path).extension().string());
   auto t = resolve(v.type(), [](const TypeInfo& i) { return !i.formats.empty(); });
   if (!t || t->formats.empty()) return std::string("values of type '") + v.type() + "' cannot be saved to a file";
+  // The format that names the extension, else one that takes any.
+  const FileFormat* chosen = nullptr;
   const FileFormat* any = nullptr;
-  for (const FileFormat& f : t->formats) {
+  for (const FileFormat& f : t->formats)
     for (const std::string& e : f.extensions) {
+      if (e == ext && !chosen) chosen = &f;
       if (e == "*" && !any) any = &f;
-      if (e == ext) {
-        try {
-          return f.write(v, path, warning);
-        } catch (const std::exception& failure) {
-          return failure.what();
-        }
-      }
     }
-  }
-  if (any) {
+  if (!chosen) chosen = any;
+  if (chosen) {
     try {
-      return any->write(v, path, warning);
+      return chosen->write(v, path, warning);
     } catch (const std::exception& e) {
       return e.what();
     }

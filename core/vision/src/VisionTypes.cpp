@@ -28,18 +28,6 @@ std::string number(double v) {
 
 // ---- writers ----
 
-bool isStorageExt(const std::string& path) {
-  for (const char* e : {".yml", ".yaml", ".xml", ".json"}) {
-    const std::string ext(e);
-    if (path.size() >= ext.size()) {
-      std::string tail = path.substr(path.size() - ext.size());
-      for (auto& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (tail == ext) return true;
-    }
-  }
-  return false;
-}
-
 std::vector<std::string> storageExtensions() { return {".yml", ".yaml", ".xml", ".json"}; }
 
 template <class T>
@@ -92,24 +80,21 @@ std::vector<FileFormat> matFormats() {
   };
 }
 
+cv::Mat poseMatrix(const Pose& p) {
+  cv::Mat m(4, 4, CV_64F);
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) m.at<double>(r, k) = p.matrix()(r, k);
+  return m;
+}
+
 std::string writeCamera(const Value& v, const std::string& path, std::string&) {
   const CameraModel& c = v.get<CameraModel>();
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   if (!fs.isOpened()) return "cannot open for writing";
   fs << "image_width" << c.imageSize.width << "image_height" << c.imageSize.height;
   fs << "camera_matrix" << cv::Mat(c.K) << "distortion_coefficients" << c.distortion;
-  cv::Mat pose(4, 4, CV_64F);
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) pose.at<double>(r, k) = c.pose.matrix()(r, k);
-  fs << "pose" << pose;
+  fs << "pose" << poseMatrix(c.pose);
   return {};
-}
-
-cv::Mat poseMatrix(const Pose& p) {
-  cv::Mat m(4, 4, CV_64F);
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) m.at<double>(r, k) = p.matrix()(r, k);
-  return m;
 }
 
 std::string writeHistogram(const Value& v, const std::string& path, std::string&) {
@@ -124,7 +109,6 @@ std::string writeHistogram(const Value& v, const std::string& path, std::string&
 
 std::string writePoints(const Value& v, const std::string& path, std::string&) {
   const auto& pts = v.get<Points2D>();
-  if (isStorageExt(path)) return writeStorage(path, "points", pts);
   std::ofstream o(path);
   if (!o) return "cannot open for writing";
   o.precision(9);
@@ -228,7 +212,11 @@ void addVisionTypes() {
             {viewkind::Points3D, [](const Value& v) { return numericColumns(v.get<cv::Mat>(), 3) ? v : Value(); }},
             {viewkind::Boxes, [](const Value& v) { return numericColumns(v.get<cv::Mat>(), 15) ? v : Value(); }}}});
   reg.add({type::Points2D, "2D points", "#f4511e", "list of cv::Point2f", {}, counted<Points2D>("point", "points"),
-           {{{".csv", "*"}, "CSV x,y; OpenCV YAML for .yml, .xml, .json", writePoints}},
+           {{storageExtensions(), "OpenCV YAML, XML or JSON",
+             [](const Value& v, const std::string& path, std::string&) {
+               return writeStorage(path, "points", v.get<Points2D>());
+             }},
+            {{".csv", "*"}, "CSV x,y", writePoints}},
            {shapes<Points2D>([](const cv::Point2f& p, Overlay& o) { o.markers.push_back(p); })}});
   reg.add({type::Histogram, "Histogram", "#fb8c00", "1-D histogram with range", {},
            [](const Value& v) { return "histogram of " + std::to_string(v.get<Histogram>().bins.size()) + " bins"; },
