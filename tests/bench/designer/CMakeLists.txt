@@ -12,3 +12,9 @@ add_test(NAME Bench.Designer.Smoke
   COMMAND ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh $<TARGET_FILE:inet_bench_designer> --benchmark_min_time=0.01)
 set_tests_properties(Bench.Designer.Smoke PROPERTIES TIMEOUT 600
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;INET_PLUGIN_PATH=${INET_TEST_PLUGIN_DIR};XDG_RUNTIME_DIR=${PROJECT_BINARY_DIR}/tests/gui/runtime")
+
+# Whole-process floor of the Designer's start-up (tests/bench/perfpage.py times both).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
+add_executable(inet_start_baseline StartBaseline.cpp)
+target_link_libraries(inet_start_baseline PRIVATE Qt6::Widgets)
+inet_set_warnings(inet_start_baseline)

@@ -173,15 +173,17 @@ void BM_Upload(benchmark::State& state) {
   std::vector<Value> clouds;
   for (unsigned s = 0; s < 2; ++s) clouds.push_back(Value::make<PointCloud>(type::PointCloud, makeCloud(n, 10 + s)));
   gView->scene().clear();
-  long k = 0;
+  // Each side alternates between the two clouds on its own count: the scene skips a value it
+  // shows already, so the view must get a different cloud every time to convert and upload it.
+  long kView = 0, kBase = 0;
   inet::bench::compare(
       state,
       [&] {
         // A new result: the cloud to vertices (Scene3D), then to the GPU.
-        gView->scene().setValue("cloud", clouds[static_cast<std::size_t>(k % 2)]);
+        gView->scene().setValue("cloud", clouds[static_cast<std::size_t>(kView++ % 2)]);
         gView->uploadNow();
       },
-      [&] { gBase->upload(clouds[static_cast<std::size_t>(k++ % 2)].get<PointCloud>()); }, static_cast<double>(n));
+      [&] { gBase->upload(clouds[static_cast<std::size_t>(kBase++ % 2)].get<PointCloud>()); }, static_cast<double>(n));
   state.counters["points"] = static_cast<double>(n);
 }
 
