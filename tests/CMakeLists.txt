@@ -38,7 +38,7 @@ target_compile_definitions(inet_core_tests PRIVATE
   INET_RUN="$<TARGET_FILE:inet-run>")
 target_include_directories(inet_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 inet_set_warnings(inet_core_tests)
-add_dependencies(inet_core_tests inet_testblocks inet_io inet_imgproc inet-run
+add_dependencies(inet_core_tests inet_testblocks inet_io inet_capture inet_imgproc inet-run inet-inspect
   inet_broken_notaplugin inet_broken_wrongiid inet_broken_missingsymbol inet_broken_throws)
 include(GoogleTest)
 gtest_discover_tests(inet_core_tests PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "CoreBlocks.h"
+#include "Demand.h"
 #include "logicnet/Net.h"
 
 namespace inet {
@@ -92,19 +93,27 @@ void BlockRegistry::addFactory(BlockInfo info, Factory factory) {
 }
 
 const BlockInfo* BlockRegistry::find(std::string_view type) const {
-  std::lock_guard lock(mutex_);
-  for (const auto& e : entries_)
-    if (e->info.type == type) return &e->info;
+  auto look = [&]() -> const BlockInfo* {
+    std::lock_guard lock(mutex_);
+    for (const auto& e : entries_)
+      if (e->info.type == type) return &e->info;
+    return nullptr;
+  };
+  if (const BlockInfo* i = look()) return i;
+  // A plug-in not loaded yet may provide it (PluginManager::loadDefaultOnDemand).
+  if (this == &global() && demand::provide(demand::What::Block, type)) return look();
   return nullptr;
 }
 
 std::unique_ptr<Block> BlockRegistry::create(std::string_view type) const {
-  const Entry* entry = nullptr;
-  {
+  auto look = [&]() -> const Entry* {
     std::lock_guard lock(mutex_);
     for (const auto& e : entries_)
-      if (e->info.type == type) entry = e.get();
-  }
+      if (e->info.type == type) return e.get();
+    return nullptr;
+  };
+  const Entry* entry = look();
+  if (!entry && this == &global() && demand::provide(demand::What::Block, type)) entry = look();
   if (!entry) return nullptr;
   std::unique_ptr<Block> b = entry->factory();
   initBlock(*b, entry->info, this);
@@ -112,6 +121,7 @@ std::unique_ptr<Block> BlockRegistry::create(std::string_view type) const {
 }
 
 std::vector<const BlockInfo*> BlockRegistry::all() const {
+  if (this == &global()) demand::provideAll();
   std::vector<const BlockInfo*> v;
   {
     std::lock_guard lock(mutex_);
@@ -122,15 +132,26 @@ std::vector<const BlockInfo*> BlockRegistry::all() const {
 }
 
 std::size_t BlockRegistry::size() const {
+  if (this == &global()) demand::provideAll();
   std::lock_guard lock(mutex_);
   return entries_.size();
 }
 
 std::vector<const BlockInfo*> BlockRegistry::fromPlugin(std::string_view plugin) const {
+  if (this == &global()) demand::provide(demand::What::Plugin, plugin);
   std::vector<const BlockInfo*> v;
-  for (const BlockInfo* i : all())
-    if (i->plugin == plugin) v.push_back(i);
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& e : entries_)
+      if (e->info.plugin == plugin) v.push_back(&e->info);
+  }
+  std::sort(v.begin(), v.end(), [](auto* a, auto* b) { return a->type < b->type; });
   return v;
+}
+
+std::string BlockRegistry::currentPlugin() const {
+  std::lock_guard lock(mutex_);
+  return currentPlugin_;
 }
 
 void BlockRegistry::setCurrentPlugin(std::string plugin) {

@@ -2,15 +2,22 @@
 
 #include <dlfcn.h>
 
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QPluginLoader>
+#include <QSaveFile>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <atomic>
 #include <mutex>
 #include <set>
 
+#include "Demand.h"
 #include "logicnet/FeedbackStrategyRegistry.h"
+#include "logicnet/Types.h"
 
 #ifndef INET_LIBDIR
 #define INET_LIBDIR "lib"
@@ -71,23 +78,73 @@ void PluginManager::loadDirectory(const std::string& dir) {
   for (const auto& f : files) load(f.string());
 }
 
-const PluginRecord& PluginManager::load(const std::string& path) {
+namespace {
+
+// While set on a thread, the registries' lists do not load deferred plug-ins (the manager's own
+// before-and-after lists of what a plug-in registered).
+thread_local bool t_quiet = false;
+struct Quiet {
+  bool was = t_quiet;
+  Quiet() { t_quiet = true; }
+  ~Quiet() { t_quiet = was; }
+};
+
+std::vector<std::string> typeIds() {
+  Quiet q;
+  std::vector<std::string> ids;
+  for (const TypeInfo& t : TypeRegistry::instance().all()) ids.push_back(t.id);
+  return ids;
+}
+
+std::vector<std::string> added(const std::vector<std::string>& before, const std::vector<std::string>& after) {
+  std::vector<std::string> v;
+  for (const std::string& n : after)
+    if (std::find(before.begin(), before.end(), n) == before.end()) v.push_back(n);
+  return v;
+}
+
+bool contains(const std::vector<std::string>& v, std::string_view s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+std::string canonical(const std::string& path) {
   std::error_code ec;
-  std::string canon = fs::weakly_canonical(path, ec).string();
-  for (const auto& r : records_)
-    if (r.path == canon) return r;
-  PluginRecord rec;
+  return fs::weakly_canonical(path, ec).string();
+}
+
+std::string stemName(const std::string& path) {
+  std::string name = fs::path(path).stem().string();
+  return name.rfind("lib", 0) == 0 ? name.substr(3) : name;
+}
+
+// The manager that has deferred plug-ins, if any (the global one).
+std::atomic<PluginManager*> g_onDemand{nullptr};
+
+}  // namespace
+
+const PluginRecord& PluginManager::load(const std::string& path) {
+  std::lock_guard lock(mutex_);
+  const std::string canon = canonical(path);
+  for (auto& r : records_)
+    if (r.path == canon) return r.deferred ? loadInto(r) : r;
+  PluginRecord& rec = records_.emplace_back();
   rec.path = canon;
-  rec.name = fs::path(path).stem().string();
-  if (rec.name.rfind("lib", 0) == 0) rec.name = rec.name.substr(3);
+  rec.name = stemName(path);
+  return loadInto(rec);
+}
+
+const PluginRecord& PluginManager::loadInto(PluginRecord& rec) {
+  rec.deferred = false;
+  rec.loaded = false;
+  rec.blocks.clear();
+  rec.types.clear();
+  rec.strategies.clear();
   auto fail = [&](std::string why) -> const PluginRecord& {
     rec.error = std::move(why);
-    records_.push_back(std::move(rec));
-    return records_.back();
+    return rec;
   };
-  if (!fs::exists(path, ec)) return fail("no such file");
+  std::error_code ec;
+  if (!fs::exists(rec.path, ec)) return fail("no such file");
 
-  auto loader = std::make_unique<QPluginLoader>(QString::fromStdString(canon));
+  auto loader = std::make_unique<QPluginLoader>(QString::fromStdString(rec.path));
   QJsonObject meta = loader->metaData();
   if (meta.isEmpty()) return fail("not an ImageNets plug-in: the file has no Qt plug-in metadata");
   std::string iid = meta.value("IID").toString().toStdString();
@@ -104,18 +161,23 @@ const PluginRecord& PluginManager::load(const std::string& path) {
   rec.version = md.value("version").toString().toStdString();
   rec.description = md.value("description").toString().toStdString();
   for (const auto& r : records_)
-    if (r.loaded && r.name == rec.name) return fail("a plug-in named '" + rec.name + "' is already loaded from " + r.path);
+    if (&r != &rec && (r.loaded || r.deferred) && r.name == rec.name)
+      return fail("a plug-in named '" + rec.name + "' is already loaded from " + r.path);
 
+  FeedbackStrategyRegistry& strategies = FeedbackStrategyRegistry::global();
+  const std::vector<std::string> typesBefore = typeIds();
+  const std::vector<std::string> strategiesBefore = strategies.names();
   loader->setLoadHints(QLibrary::ResolveAllSymbolsHint);
   QObject* instance = loader->instance();
   if (!instance) return fail("cannot be loaded: " + loader->errorString().toStdString());
   auto* plugin = qobject_cast<Plugin*>(instance);
   if (!plugin) return fail("does not implement inet::Plugin");
 
+  // A plug-in's registration may need another plug-in (a type it uses), which then loads
+  // inside this one: keep the tag of whatever registers around this one.
+  const std::string outer = registry_.currentPlugin();
   registry_.setCurrentPlugin(rec.name);
   // A plug-in may register feedback strategies too; one that throws leaves none of them.
-  FeedbackStrategyRegistry& strategies = FeedbackStrategyRegistry::global();
-  const std::vector<std::string> strategiesBefore = strategies.names();
   std::string error;
   try {
     plugin->registerBlocks(registry_);
@@ -124,33 +186,221 @@ const PluginRecord& PluginManager::load(const std::string& path) {
   } catch (...) {
     error = "an exception that is not a std::exception";
   }
-  registry_.setCurrentPlugin({});
+  registry_.setCurrentPlugin(outer);
   if (!error.empty()) {
     registry_.removePlugin(rec.name);
-    for (const std::string& n : strategies.names())
-      if (std::find(strategiesBefore.begin(), strategiesBefore.end(), n) == strategiesBefore.end()) strategies.remove(n);
+    for (const std::string& n : added(strategiesBefore, strategies.names())) strategies.remove(n);
     return fail("threw while registering its blocks: " + error);
   }
   for (const BlockInfo* i : registry_.fromPlugin(rec.name)) rec.blocks.push_back(i->type);
+  rec.types = added(typesBefore, typeIds());
+  rec.strategies = added(strategiesBefore, strategies.names());
+  rec.error.clear();
   rec.loaded = true;
   auto l = std::make_unique<Loaded>();
   l->loader = std::move(loader);
   loaded_.push_back(std::move(l));
-  records_.push_back(std::move(rec));
-  return records_.back();
+  return rec;
 }
 
+std::vector<PluginRecord> PluginManager::records() const {
+  std::lock_guard lock(mutex_);
+  return {records_.begin(), records_.end()};
+}
+
+// ---- On demand --------------------------------------------------------------------------------
+
+std::string PluginManager::cachePath() {
+  if (const char* c = std::getenv("INET_PLUGIN_CACHE")) {
+    std::string s(c);
+    return s == "off" ? std::string() : s;
+  }
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return (fs::path(x) / "imagenets" / "plugins.json").string();
+  if (const char* h = std::getenv("HOME"); h && *h) return (fs::path(h) / ".cache" / "imagenets" / "plugins.json").string();
+  return {};
+}
+
+namespace {
+
+// What identifies a plug-in file's version: its size and modification time.
+bool fileStamp(const std::string& path, std::string& size, std::string& mtime) {
+  std::error_code ec;
+  auto sz = fs::file_size(path, ec);
+  if (ec) return false;
+  auto t = fs::last_write_time(path, ec);
+  if (ec) return false;
+  size = std::to_string(sz);
+  mtime = std::to_string(static_cast<long long>(t.time_since_epoch().count()));
+  return true;
+}
+
+QJsonArray toJson(const std::vector<std::string>& v) {
+  QJsonArray a;
+  for (const auto& s : v) a.append(QString::fromStdString(s));
+  return a;
+}
+
+std::vector<std::string> fromJson(const QJsonValue& v) {
+  std::vector<std::string> out;
+  for (const QJsonValue& e : v.toArray()) out.push_back(e.toString().toStdString());
+  return out;
+}
+
+}  // namespace
+
+void PluginManager::loadDefaultOnDemand() {
+  std::lock_guard lock(mutex_);
+  const std::string cacheFile = cachePath();
+  // The cache: per plug-in path, its size and time and what it registered.
+  QJsonObject cached;
+  if (!cacheFile.empty()) {
+    QFile f(QString::fromStdString(cacheFile));
+    if (f.open(QIODevice::ReadOnly)) {
+      QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
+      if (root.value("iid").toString() == INET_PLUGIN_IID && root.value("format").toInt() == 1)
+        cached = root.value("plugins").toObject();
+    }
+  }
+  bool rewrite = false;
+  std::vector<std::string> files;
+  for (const auto& d : defaultDirectories()) {
+    std::error_code ec;
+    std::vector<fs::path> inDir;
+    for (const auto& e : fs::directory_iterator(d, ec))
+      if (e.is_regular_file(ec) && e.path().extension() == ".so") inDir.push_back(e.path());
+    std::sort(inDir.begin(), inDir.end());
+    for (const auto& f : inDir) files.push_back(canonical(f.string()));
+  }
+  QJsonObject now;
+  for (const std::string& path : files) {
+    bool known = false;
+    for (const auto& r : records_) known = known || r.path == path;
+    if (known) continue;
+    std::string size, mtime;
+    const bool stamped = fileStamp(path, size, mtime);
+    QJsonObject c = cached.value(QString::fromStdString(path)).toObject();
+    const bool fresh = stamped && !c.isEmpty() && c.value("size").toString().toStdString() == size &&
+                       c.value("mtime").toString().toStdString() == mtime;
+    std::string name = fresh ? c.value("name").toString().toStdString() : std::string();
+    bool clash = false;
+    for (const auto& r : records_) clash = clash || (fresh && (r.loaded || r.deferred) && r.name == name);
+    if (fresh && !clash) {
+      PluginRecord& rec = records_.emplace_back();
+      rec.path = path;
+      rec.name = name;
+      rec.version = c.value("version").toString().toStdString();
+      rec.description = c.value("description").toString().toStdString();
+      rec.blocks = fromJson(c.value("blocks"));
+      rec.types = fromJson(c.value("types"));
+      rec.strategies = fromJson(c.value("strategies"));
+      rec.deferred = true;
+      now.insert(QString::fromStdString(path), c);
+      continue;
+    }
+    const PluginRecord& rec = load(path);
+    if (!rec.loaded || !stamped) continue;
+    QJsonObject e;
+    e.insert("size", QString::fromStdString(size));
+    e.insert("mtime", QString::fromStdString(mtime));
+    e.insert("name", QString::fromStdString(rec.name));
+    e.insert("version", QString::fromStdString(rec.version));
+    e.insert("description", QString::fromStdString(rec.description));
+    e.insert("blocks", toJson(rec.blocks));
+    e.insert("types", toJson(rec.types));
+    e.insert("strategies", toJson(rec.strategies));
+    now.insert(QString::fromStdString(path), e);
+    rewrite = true;
+  }
+  // Entries of files that are gone or changed are dropped: write again when the set changed.
+  for (auto it = cached.begin(); it != cached.end() && !rewrite; ++it)
+    rewrite = !now.contains(it.key()) && std::find(files.begin(), files.end(), it.key().toStdString()) != files.end();
+  if (rewrite && !cacheFile.empty()) {
+    // Entries of other folders (another program's plug-in path) stay.
+    for (auto it = cached.begin(); it != cached.end(); ++it)
+      if (!now.contains(it.key()) && std::find(files.begin(), files.end(), it.key().toStdString()) == files.end())
+        now.insert(it.key(), it.value());
+    QJsonObject root;
+    root.insert("format", 1);
+    root.insert("iid", INET_PLUGIN_IID);
+    root.insert("plugins", now);
+    std::error_code ec;
+    fs::create_directories(fs::path(cacheFile).parent_path(), ec);
+    QSaveFile out(QString::fromStdString(cacheFile));  // written whole or not at all
+    if (out.open(QIODevice::WriteOnly)) {
+      out.write(QJsonDocument(root).toJson(QJsonDocument::Indented));
+      out.commit();
+    }
+  }
+  bool anyDeferred = false;
+  for (const auto& r : records_) anyDeferred = anyDeferred || r.deferred;
+  if (anyDeferred && &registry_ == &BlockRegistry::global()) g_onDemand.store(this, std::memory_order_release);
+}
+
+void PluginManager::loadDeferred() {
+  std::lock_guard lock(mutex_);
+  for (auto& r : records_)
+    if (r.deferred) loadInto(r);
+  if (g_onDemand.load(std::memory_order_acquire) == this) g_onDemand.store(nullptr, std::memory_order_release);
+}
+
+bool PluginManager::provide(int what, std::string_view name) {
+  std::lock_guard lock(mutex_);
+  for (auto& r : records_) {
+    if (!r.deferred) continue;
+    bool match = false;
+    switch (static_cast<demand::What>(what)) {
+      case demand::What::Block: match = contains(r.blocks, name); break;
+      case demand::What::Type: match = contains(r.types, name); break;
+      case demand::What::Strategy: match = contains(r.strategies, name); break;
+      case demand::What::Plugin: match = r.name == name; break;
+    }
+    if (match) return loadInto(r).loaded;
+  }
+  // A data type no deferred plug-in is known to bring may still come with one: a library that
+  // registers it may be linked by a plug-in loaded first in the process that wrote the cache
+  // (its list names it) but not in this one. Load them all, as loadDefault() would have.
+  if (static_cast<demand::What>(what) == demand::What::Type) {
+    bool any = false;
+    for (auto& r : records_)
+      if (r.deferred) any = loadInto(r).loaded || any;
+    return any;
+  }
+  return false;
+}
+
+struct PluginDemand {
+  static bool provide(PluginManager& pm, demand::What what, std::string_view name) {
+    return pm.provide(static_cast<int>(what), name);
+  }
+};
+
+namespace demand {
+
+bool provide(What what, std::string_view name) {
+  if (t_quiet) return false;
+  PluginManager* pm = g_onDemand.load(std::memory_order_acquire);
+  return pm && PluginDemand::provide(*pm, what, name);
+}
+
+void provideAll() {
+  if (t_quiet) return;
+  if (PluginManager* pm = g_onDemand.load(std::memory_order_acquire)) pm->loadDeferred();
+}
+
+}  // namespace demand
+
 std::vector<PluginRecord> PluginManager::failures() const {
+  std::lock_guard lock(mutex_);
   std::vector<PluginRecord> v;
   for (const auto& r : records_)
-    if (!r.loaded) v.push_back(r);
+    if (!r.loaded && !r.deferred) v.push_back(r);
   return v;
 }
 
 PluginManager& PluginManager::loadGlobalOnce() {
   static PluginManager pm(BlockRegistry::global());
   static std::once_flag once;
-  std::call_once(once, [] { pm.loadDefault(); });
+  std::call_once(once, [] { pm.loadDefaultOnDemand(); });
   return pm;
 }
 

@@ -1,3 +1,4 @@
+#include "Demand.h"
 #include "logicnet/Types.h"
 
 #include <algorithm>
@@ -168,9 +169,14 @@ bool TypeRegistry::extend(std::string_view id, std::vector<FileFormat> formats, 
 bool TypeRegistry::contains(std::string_view id) const { return find(id) != nullptr; }
 
 std::shared_ptr<const TypeInfo> TypeRegistry::find(std::string_view id) const {
-  std::lock_guard lock(mutex_);
-  for (const auto& t : types_)
-    if (t->id == id) return t;
+  auto look = [&]() -> std::shared_ptr<const TypeInfo> {
+    std::lock_guard lock(mutex_);
+    for (const auto& t : types_)
+      if (t->id == id) return t;
+    return nullptr;
+  };
+  if (auto t = look()) return t;
+  if (demand::provide(demand::What::Type, id)) return look();  // a deferred plug-in's type
   return nullptr;
 }
 
@@ -184,6 +190,7 @@ TypeInfo TypeRegistry::info(std::string_view id) const {
 }
 
 std::vector<TypeInfo> TypeRegistry::all() const {
+  demand::provideAll();
   std::lock_guard lock(mutex_);
   std::vector<TypeInfo> out;
   out.reserve(types_.size());
@@ -261,6 +268,7 @@ std::pair<std::string, Value> firstView(const Value& v, const std::vector<std::s
 }
 
 std::vector<FileFormat> fileFormats(std::string_view type) {
+  demand::provideAll();  // a plug-in not loaded yet may add formats to the type
   auto t = resolve(type, [](const TypeInfo& i) { return !i.formats.empty(); });
   return t ? t->formats : std::vector<FileFormat>{};
 }
@@ -268,16 +276,27 @@ std::vector<FileFormat> fileFormats(std::string_view type) {
 std::string writeValue(const Value& v, const std::string& path, std::string& warning) {
   if (v.empty()) return "the port has no value (the block did not run or failed)";
   const std::string ext = lower(std::filesystem::path(path).extension().string());
-  auto t = resolve(v.type(), [](const TypeInfo& i) { return !i.formats.empty(); });
-  if (!t || t->formats.empty()) return std::string("values of type '") + v.type() + "' cannot be saved to a file";
-  // The format that names the extension, else one that takes any.
+  auto pick = [&](std::shared_ptr<const TypeInfo>& t, const FileFormat*& chosen, const FileFormat*& any) {
+    t = resolve(v.type(), [](const TypeInfo& i) { return !i.formats.empty(); });
+    chosen = any = nullptr;
+    if (!t) return;
+    for (const FileFormat& f : t->formats)
+      for (const std::string& e : f.extensions) {
+        if (e == ext && !chosen) chosen = &f;
+        if (e == "*" && !any) any = &f;
+      }
+  };
+  // The format that names the extension, else one that takes any. A plug-in not loaded yet may
+  // add the format that names it: load them before settling for less.
+  std::shared_ptr<const TypeInfo> t;
   const FileFormat* chosen = nullptr;
   const FileFormat* any = nullptr;
-  for (const FileFormat& f : t->formats)
-    for (const std::string& e : f.extensions) {
-      if (e == ext && !chosen) chosen = &f;
-      if (e == "*" && !any) any = &f;
-    }
+  pick(t, chosen, any);
+  if (!chosen) {
+    demand::provideAll();
+    pick(t, chosen, any);
+  }
+  if (!t || t->formats.empty()) return std::string("values of type '") + v.type() + "' cannot be saved to a file";
   if (!chosen) chosen = any;
   if (chosen) {
     try {

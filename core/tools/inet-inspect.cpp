@@ -178,6 +178,7 @@ int main(int argc, char** argv) {
   }
   inet::PluginManager& pm = inet::PluginManager::loadGlobalOnce();
   auto& reg = inet::BlockRegistry::global();
+  if (args.empty() || args[0] == "--plugins") pm.loadDeferred();  // (they list every plug-in as loaded)
   if (args.empty()) {
     std::cout << "Plug-ins:\n";
     for (const auto& r : pm.records())

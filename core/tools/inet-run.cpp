@@ -147,9 +147,16 @@ int main(int argc, char** argv) {
   }
   if (a.net.empty()) return usage("no net given");
 
+  // Plug-ins the description cache knows load when the net first needs one of their blocks.
   inet::PluginManager& pm = inet::PluginManager::loadGlobalOnce();
-  for (const auto& f : pm.failures())
-    std::cerr << "inet-run: warning: plug-in " << f.path << " not loaded: " << f.error << "\n";
+  std::size_t reported = 0;
+  auto reportFailures = [&] {
+    const auto failures = pm.failures();
+    for (std::size_t i = reported; i < failures.size(); ++i)
+      std::cerr << "inet-run: warning: plug-in " << failures[i].path << " not loaded: " << failures[i].error << "\n";
+    reported = failures.size();
+  };
+  reportFailures();
 
   std::unique_ptr<inet::Net> net;
   try {
@@ -368,6 +375,17 @@ int main(int argc, char** argv) {
                 << std::setw(8) << t.runs << std::setw(14) << ms(t.total) << std::setw(14)
                 << ms(t.runs ? t.total / t.runs : std::chrono::nanoseconds{0}) << "  " << inet::toString(t.last) << "\n";
     }
+    std::string names;
+    std::size_t loaded = 0, found = 0;
+    for (const auto& r : pm.records()) {
+      if (!r.loaded && !r.deferred) continue;
+      ++found;
+      if (!r.loaded) continue;
+      ++loaded;
+      names += (names.empty() ? "" : ", ") + r.name;
+    }
+    std::cout << "plug-ins loaded: " << loaded << " of " << found << (names.empty() ? "" : " (" + names + ")") << "\n";
   }
+  reportFailures();  // (of plug-ins the run loaded)
   return exitCode;
 }

@@ -17,9 +17,6 @@ class IoPlugin : public QObject, public Plugin {
     r.add<LoadImage>();
     r.add<SaveImage>();
     r.add<ImageSequence>();
-    r.add<VideoFile>();
-    r.add<Camera>();
-    r.add<WriteVideo>();
     r.add<ConstantImage>();
     r.add<TestPattern>();
     r.add<WriteCsv>();

@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(inet_bench BenchMain.cpp BenchEngine.cpp BenchImage.cpp BenchBlocks.cpp BenchFeedback.cpp)
 target_link_libraries(inet_bench PRIVATE LogicNet LogicNetVision benchmark::benchmark TBB::tbb opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(inet_bench PRIVATE INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(inet_bench inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz)
+add_dependencies(inet_bench inet_testblocks inet_io inet_capture inet_imgproc inet_segmentation inet_measure inet_viz)
 inet_set_warnings(inet_bench)
 
 # Allocation and resident-set checks: asserted, since they do not depend on the machine's speed.

@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include "TestUtil.h"
 #include "logicnet/FeedbackStrategyRegistry.h"
@@ -10,10 +15,10 @@ using namespace inet;
 using namespace inet::test;
 
 namespace {
-const PluginRecord* find(const PluginManager& pm, const std::string& fileStem) {
+std::optional<PluginRecord> find(const PluginManager& pm, const std::string& fileStem) {
   for (const auto& r : pm.records())
-    if (std::filesystem::path(r.path).stem() == fileStem) return &r;
-  return nullptr;
+    if (std::filesystem::path(r.path).stem() == fileStem) return r;
+  return std::nullopt;
 }
 }  // namespace
 
@@ -23,31 +28,31 @@ TEST(Plugins, BrokenPluginsAreReportedWithPathAndReasonAndOthersStillLoad) {
   pm.loadDirectory(INET_BROKEN_PLUGIN_DIR);
   pm.loadDirectory(INET_TEST_PLUGIN_DIR);
 
-  const PluginRecord* notPlugin = find(pm, "libinet_broken_notaplugin");
+  const auto notPlugin = find(pm, "libinet_broken_notaplugin");
   ASSERT_TRUE(notPlugin);
   EXPECT_FALSE(notPlugin->loaded);
   EXPECT_EQ(notPlugin->error, "not an ImageNets plug-in: the file has no Qt plug-in metadata");
   EXPECT_TRUE(contains(notPlugin->path, INET_BROKEN_PLUGIN_DIR));
 
-  const PluginRecord* wrong = find(pm, "libinet_broken_wrongiid");
+  const auto wrong = find(pm, "libinet_broken_wrongiid");
   ASSERT_TRUE(wrong);
   EXPECT_FALSE(wrong->loaded);
   EXPECT_EQ(wrong->error, "built for plug-in interface version 0, this ImageNets loads version 1: rebuild the plug-in");
 
-  const PluginRecord* missing = find(pm, "libinet_broken_missingsymbol");
+  const auto missing = find(pm, "libinet_broken_missingsymbol");
   ASSERT_TRUE(missing);
   EXPECT_FALSE(missing->loaded);
   EXPECT_TRUE(contains(missing->error, "cannot be loaded")) << missing->error;
   EXPECT_TRUE(contains(missing->error, "undefined symbol")) << missing->error;
 
-  const PluginRecord* throws = find(pm, "libinet_broken_throws");
+  const auto throws = find(pm, "libinet_broken_throws");
   ASSERT_TRUE(throws);
   EXPECT_FALSE(throws->loaded);
   EXPECT_EQ(throws->error, "threw while registering its blocks: the calibration table is missing");
   EXPECT_FALSE(reg.find("Broken/Half")) << "a plug-in that throws leaves no half-registered blocks";
   EXPECT_FALSE(FeedbackStrategyRegistry::global().find("broken-half")) << "nor feedback strategies";
 
-  const PluginRecord* good = find(pm, "libinet_testblocks");
+  const auto good = find(pm, "libinet_testblocks");
   ASSERT_TRUE(good);
   EXPECT_TRUE(good->loaded) << good->error;
   EXPECT_EQ(good->name, "testblocks");
@@ -87,9 +92,97 @@ TEST(Plugins, MetadataIsReadable) {
   for (const auto& r : pm.records())
     if (r.name == "io") {
       sawIo = true;
-      EXPECT_TRUE(r.loaded);
+      EXPECT_TRUE(r.loaded || r.deferred) << r.error;
       EXPECT_FALSE(r.description.empty());
       EXPECT_EQ(r.version, "0.1.0");
     }
   EXPECT_TRUE(sawIo);
+}
+
+namespace {
+// Runs `cmd` with the shell; its standard output and error, and its exit status.
+std::pair<int, std::string> capture(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return {-1, out};
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  int rc = pclose(p);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+// A one-shot run loads only the plug-ins the net uses once the description cache knows them;
+// a stale or broken cache costs time, never a block.
+TEST(Plugins, OneShotRunsLoadOnlyThePluginsTheNetUses) {
+  TempDir t;
+  const std::string cache = t.file("plugins.json");
+  const std::string run = "INET_PLUGIN_CACHE=" + cache + " " + INET_RUN + " " + sourceDir() +
+                          "/nets/gray-threshold.inet --profile --save threshold.image=";
+  // No cache yet: every plug-in loads, and the cache is written.
+  auto [rc1, out1] = capture(run + t.file("first.pgm"));
+  ASSERT_EQ(rc1, 0) << out1;
+  ASSERT_TRUE(std::filesystem::exists(cache)) << out1;
+  const std::string all = out1.substr(out1.find("plug-ins loaded: "));
+  int loaded = 0, found = 0;
+  ASSERT_EQ(std::sscanf(all.c_str(), "plug-ins loaded: %d of %d", &loaded, &found), 2) << all;
+  EXPECT_EQ(loaded, found) << all;
+  EXPECT_GE(found, 10) << all;
+
+  // With the cache: the three plug-ins of the net's blocks, and the same image.
+  auto [rc2, out2] = capture(run + t.file("second.pgm"));
+  ASSERT_EQ(rc2, 0) << out2;
+  EXPECT_TRUE(contains(out2, "plug-ins loaded: 3 of " + std::to_string(found) + " (")) << out2;
+  for (const char* p : {"io", "imgproc", "segmentation"}) EXPECT_TRUE(contains(out2, p)) << out2;
+  EXPECT_FALSE(contains(out2, "pointcloud")) << out2;
+  EXPECT_EQ(readAll(t.file("first.pgm")), readAll(t.file("second.pgm")));
+
+  // A cache entry that no longer matches its file (size or time) is not believed: that plug-in
+  // loads at once and the entry is written again.
+  std::string text = readAll(cache);
+  const std::string key = "libinet_pointcloud.so";
+  auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos) << text;
+  auto size = text.find("\"size\": \"", at);
+  ASSERT_NE(size, std::string::npos);
+  text.insert(size + 9, "9");
+  { std::ofstream(cache) << text; }
+  auto [rc3, out3] = capture(run + t.file("third.pgm"));
+  ASSERT_EQ(rc3, 0) << out3;
+  EXPECT_TRUE(contains(out3, "plug-ins loaded: 4 of ")) << out3;
+  EXPECT_TRUE(contains(out3, "pointcloud")) << out3;
+  auto [rc4, out4] = capture(run + t.file("fourth.pgm"));
+  EXPECT_TRUE(contains(out4, "plug-ins loaded: 3 of ")) << out4;
+
+  // A cache that is not JSON is ignored (and replaced).
+  { std::ofstream(cache) << "{ not json"; }
+  auto [rc5, out5] = capture(run + t.file("fifth.pgm"));
+  ASSERT_EQ(rc5, 0) << out5;
+  EXPECT_TRUE(contains(out5, "plug-ins loaded: " + std::to_string(found) + " of " + std::to_string(found))) << out5;
+  EXPECT_EQ(readAll(t.file("first.pgm")), readAll(t.file("fifth.pgm")));
+
+  // A block no plug-in has is reported as before, by name.
+  { std::ofstream(t.file("unknown.inet")) << "<inet version=\"1\"><block id=\"1\" type=\"Nowhere/Block\" name=\"x\"/></inet>"; }
+  auto [rc6, out6] = capture("INET_PLUGIN_CACHE=" + cache + " " + INET_RUN + " " + t.file("unknown.inet"));
+  EXPECT_EQ(rc6, 2) << out6;
+  EXPECT_TRUE(contains(out6, "Nowhere/Block")) << out6;
+}
+
+// Lists of everything load every deferred plug-in first: the palette and the reference see all.
+TEST(Plugins, InspectListsEveryPluginWithACache) {
+  TempDir t;
+  const std::string cache = t.file("plugins.json");
+  const std::string inspect = std::string(INET_BINARY_DIR) + "/bin/inet-inspect";
+  auto [rc1, first] = capture("INET_PLUGIN_CACHE=" + cache + " " + inspect);
+  auto [rc2, second] = capture("INET_PLUGIN_CACHE=" + cache + " " + inspect);
+  ASSERT_EQ(rc1, 0) << first;
+  ASSERT_EQ(rc2, 0) << second;
+  EXPECT_EQ(first, second);
+  EXPECT_FALSE(contains(second, "NOT LOADED: \n"));
+  EXPECT_TRUE(contains(second, "PointCloud/VoxelGrid")) << second;
 }

@@ -57,7 +57,7 @@ target_link_libraries(inet_designer_gui_tests PRIVATE inet_gui_test_main imagene
   opencv_imgcodecs opencv_videoio opencv_features2d)
 target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inet_set_warnings(inet_designer_gui_tests)
-add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz inet_features)
+add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_capture inet_imgproc inet_segmentation inet_measure inet_viz inet_features)
 foreach(p inet_robot inet_pointcloud)
   if(TARGET ${p})
     add_dependencies(inet_designer_gui_tests ${p})

@@ -10,6 +10,6 @@ set_target_properties(inet_viewer2d_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_viewer2d_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(inet_viewer2d_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inet_set_warnings(inet_viewer2d_gui_tests)
-add_dependencies(inet_viewer2d_gui_tests inet_testblocks inet_io inet_imgproc inet_segmentation inet_measure inet_viz inet_shape)
+add_dependencies(inet_viewer2d_gui_tests inet_testblocks inet_io inet_capture inet_imgproc inet_segmentation inet_measure inet_viz inet_shape)
 
 inet_discover_gui_tests(inet_viewer2d_gui_tests Gui.Viewer2D.)

@@ -39,6 +39,9 @@ class BlockRegistry {
   /// name is taken.
   void addFactory(BlockInfo info, Factory factory);
 
+  /// The description of `type`, or null. In the global registry, a miss loads the deferred
+  /// plug-in that provides the type (PluginManager::loadDefaultOnDemand), and all(), size() and
+  /// fromPlugin() load what they list first.
   const BlockInfo* find(std::string_view type) const;
   /// A new instance with default parameters, or nullptr for an unknown type.
   std::unique_ptr<Block> create(std::string_view type) const;
@@ -51,6 +54,7 @@ class BlockRegistry {
 
   /// Tags what add() registers from now on with `plugin` (used by PluginManager).
   void setCurrentPlugin(std::string plugin);
+  std::string currentPlugin() const;
   /// Removes every type registered under `plugin` (a plug-in that threw while registering).
   void removePlugin(std::string_view plugin);
 

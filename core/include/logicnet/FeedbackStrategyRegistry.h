@@ -37,11 +37,13 @@ class FeedbackStrategyRegistry {
   /// Removes the strategy called `name`; false when there is none. Rules that name it no
   /// longer validate; loops already running with it finish.
   bool remove(std::string_view name);
-  /// The strategy called `name`, or nullptr.
+  /// The strategy called `name`, or nullptr. In the global registry a miss loads the deferred
+  /// plug-in that provides it (PluginManager::loadDefaultOnDemand).
   std::shared_ptr<const FeedbackStrategy> find(std::string_view name) const;
   /// Every strategy, in the order they were registered (the built-ins first).
   std::vector<std::shared_ptr<const FeedbackStrategy>> all() const;
-  /// Every name, in the order they were registered.
+  /// Every name, in the order they were registered (of the plug-ins loaded so far; namesText()
+  /// loads the deferred ones first).
   std::vector<std::string> names() const;
   /// The names for messages: "sweep, bisect, golden, nelder-mead".
   std::string namesText() const;

@@ -1,7 +1,9 @@
 #pragma once
 // Finding and loading plug-ins.
 
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -35,8 +37,13 @@ struct PluginRecord {
   std::string version;
   std::string description;
   bool loaded = false;
-  std::string error;        ///< why it did not load, "" when loaded
-  std::vector<std::string> blocks;  ///< types it registered
+  /// Known from the description cache and not loaded yet (PluginManager::loadDefaultOnDemand):
+  /// it loads when one of its blocks, data types or strategies is first asked for.
+  bool deferred = false;
+  std::string error;        ///< why it did not load, "" when loaded or deferred
+  std::vector<std::string> blocks;      ///< block types it registers
+  std::vector<std::string> types;       ///< data types that became known when it loaded
+  std::vector<std::string> strategies;  ///< feedback strategies it registers
 };
 
 /// Loads plug-ins into a registry. Every failure is recorded with the file and its reason;
@@ -44,7 +51,7 @@ struct PluginRecord {
 ///
 ///   PluginManager pm(BlockRegistry::global());
 ///   pm.loadDefault();
-///   for (auto& r : pm.records()) if (!r.loaded) std::cerr << r.path << ": " << r.error;
+///   for (auto& r : pm.failures()) std::cerr << r.path << ": " << r.error;
 class PluginManager {
  public:
   explicit PluginManager(BlockRegistry& registry = BlockRegistry::global());
@@ -55,24 +62,42 @@ class PluginManager {
   static std::vector<std::string> defaultDirectories();
   /// Loads every plug-in in defaultDirectories() (each file once).
   void loadDefault();
+  /// Finds the plug-ins of defaultDirectories() as loadDefault() does, but loads a plug-in that
+  /// the description cache knows (the same file, size and modification time) only when the
+  /// global registries are first asked for one of its blocks, data types or feedback strategies,
+  /// or for a list of everything (BlockRegistry::all(), TypeRegistry::all(), file formats). A
+  /// program that runs a net so loads the plug-ins the net uses and no other. Plug-ins the cache
+  /// does not know are loaded at once, and the cache is written again. For the global registry.
+  void loadDefaultOnDemand();
+  /// Loads every deferred plug-in now.
+  void loadDeferred();
+  /// The description cache: $INET_PLUGIN_CACHE when set (empty or "off": none), else
+  /// $XDG_CACHE_HOME/imagenets/plugins.json, else ~/.cache/imagenets/plugins.json.
+  static std::string cachePath();
   /// Loads every shared library in `dir`.
   void loadDirectory(const std::string& dir);
   /// Loads one file; returns its record.
   const PluginRecord& load(const std::string& path);
 
-  const std::vector<PluginRecord>& records() const { return records_; }
+  std::vector<PluginRecord> records() const;
   /// Records of plug-ins that failed.
   std::vector<PluginRecord> failures() const;
 
-  /// Loads the default plug-ins into the global registry once per process; later calls
-  /// return the same manager. Used by tools and the Session API.
+  /// Finds the default plug-ins for the global registry once per process
+  /// (loadDefaultOnDemand()); later calls return the same manager. Used by tools and the
+  /// Session API.
   static PluginManager& loadGlobalOnce();
 
  private:
+  friend struct PluginDemand;
+  const PluginRecord& loadInto(PluginRecord& rec);
+  bool provide(int what, std::string_view name);
+
   BlockRegistry& registry_;
-  std::vector<PluginRecord> records_;
+  std::deque<PluginRecord> records_;  // (references stay valid as records are added)
   struct Loaded;
   std::vector<std::unique_ptr<Loaded>> loaded_;
+  mutable std::recursive_mutex mutex_;
 };
 
 }  // namespace inet

@@ -1,3 +1,4 @@
+#include "../Demand.h"
 #include "logicnet/FeedbackStrategyRegistry.h"
 
 #include <algorithm>
@@ -53,9 +54,15 @@ bool FeedbackStrategyRegistry::remove(std::string_view name) {
 }
 
 std::shared_ptr<const FeedbackStrategy> FeedbackStrategyRegistry::find(std::string_view name) const {
-  std::lock_guard lock(mutex_);
-  for (const Entry& e : entries_)
-    if (e.name == name) return e.strategy;
+  auto look = [&]() -> std::shared_ptr<const FeedbackStrategy> {
+    std::lock_guard lock(mutex_);
+    for (const Entry& e : entries_)
+      if (e.name == name) return e.strategy;
+    return nullptr;
+  };
+  if (auto s = look()) return s;
+  // A plug-in not loaded yet may provide it (PluginManager::loadDefaultOnDemand).
+  if (this == &global() && demand::provide(demand::What::Strategy, name)) return look();
   return nullptr;
 }
 
@@ -74,6 +81,7 @@ std::vector<std::string> FeedbackStrategyRegistry::names() const {
 }
 
 std::string FeedbackStrategyRegistry::namesText() const {
+  if (this == &global()) demand::provideAll();  // (for messages: every strategy there is)
   std::string out;
   for (const std::string& n : names()) out += (out.empty() ? "" : ", ") + n;
   return out;

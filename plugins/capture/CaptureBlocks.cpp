@@ -1,0 +1,162 @@
+#include "CaptureBlocks.h"
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace inet::capture {
+
+namespace {
+// The frame index (pass) a stream block reports, as an int output.
+Value indexValue(std::int64_t i) { return Value::make<std::int64_t>(type::Int, i); }
+}  // namespace
+
+// ---- IO/VideoFile -------------------------------------------------------------------------
+
+BlockInfo VideoFile::describe() {
+  return BlockInfo("IO/VideoFile",
+                   "Reads a video file (AVI, MP4, MKV, ... as the system's FFmpeg reads them): one frame per "
+                   "pass. The stream ends with the last frame unless 'loop' is on.")
+      .out(kImage, type::Image, "The current frame, 8-bit BGR")
+      .out(kIndex, type::Int, "The frame number, from 0")
+      .out(kFps, type::Double, "Frames per second stored in the file (0 when unknown)")
+      .param(ParamSpec::path("path", "", "Videos (*.avi *.mp4 *.mkv *.mov *.webm)")
+                 .withDoc("The video file; relative to the net's folder"))
+      .param(ParamSpec::boolean("loop", false).withDoc("Start again after the last frame instead of ending the stream"))
+      .flag(Source | Stream);
+}
+
+void VideoFile::paramChanged(std::string_view name) {
+  if (name == "path") reset();
+}
+
+void VideoFile::reset() {
+  cap_.release();
+  ahead_.release();
+  index_ = 0;
+  opened_ = false;
+}
+
+void VideoFile::open() {
+  std::string file = resolvePath(baseDir(), param<std::string>("path"));
+  if (param<std::string>("path").empty()) throw Error("parameter 'path' is empty: choose a video file");
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw Error("video file '" + file + "' does not exist");
+  if (!cap_.open(file, cv::CAP_FFMPEG))
+    throw Error("'" + file + "' cannot be opened as a video");
+  if (!cap_.read(ahead_) || ahead_.empty()) throw Error("'" + file + "' has no frames");
+  index_ = 0;
+  opened_ = true;
+}
+
+void VideoFile::process(ProcessContext& ctx) {
+  if (!opened_) open();
+  if (ahead_.empty()) {  // a run after the end of the stream: start over
+    reset();
+    open();
+  }
+  cv::Mat frame = ahead_;
+  ahead_ = cv::Mat();  // the next read must not overwrite the frame handed on
+  if (!cap_.read(ahead_) || ahead_.empty()) {
+    ahead_ = cv::Mat();
+    if (param<bool>("loop")) {
+      cap_.set(cv::CAP_PROP_POS_FRAMES, 0);
+      if (!cap_.read(ahead_)) ahead_ = cv::Mat();
+    }
+  }
+  ctx.out(kImage, frame);
+  ctx.setOutput(kIndex, indexValue(index_++));
+  ctx.out(kFps, cap_.get(cv::CAP_PROP_FPS));
+  if (ahead_.empty()) ctx.endOfStream();
+}
+
+// ---- IO/Camera ----------------------------------------------------------------------------
+
+BlockInfo Camera::describe() {
+  return BlockInfo("IO/Camera",
+                   "Grabs frames from a camera through Video4Linux2 (/dev/videoN): one frame per pass, for as "
+                   "long as the net runs.")
+      .out(kImage, type::Image, "The current frame, 8-bit BGR")
+      .out(kIndex, type::Int, "The frame number, from 0")
+      .param(ParamSpec::integer("device", 0, 0, 63).withDoc("The camera number N of /dev/videoN"))
+      .param(ParamSpec::integer("width", 640, 0, 8192).withDoc("Requested frame width in pixels; 0 = the camera's default"))
+      .param(ParamSpec::integer("height", 480, 0, 8192).withDoc("Requested frame height in pixels; 0 = the camera's default"))
+      .param(ParamSpec::real("fps", 30, 0, 1000, 1).withDoc("Requested frames per second; 0 = the camera's default"))
+      .flag(Source | Stream | Hardware);
+}
+
+void Camera::paramChanged(std::string_view) { reset(); }
+
+void Camera::reset() {
+  cap_.release();
+  index_ = 0;
+}
+
+void Camera::process(ProcessContext& ctx) {
+  int dev = param<int>("device");
+  std::string node = "/dev/video" + std::to_string(dev);
+  if (!cap_.isOpened()) {
+    std::error_code ec;
+    if (!fs::exists(node, ec)) throw Error("no camera: " + node + " does not exist (is the camera connected?)");
+    if (!cap_.open(dev, cv::CAP_V4L2)) throw Error("camera " + node + " cannot be opened (in use, or no permission?)");
+    if (param<int>("width") > 0) cap_.set(cv::CAP_PROP_FRAME_WIDTH, param<double>("width"));
+    if (param<int>("height") > 0) cap_.set(cv::CAP_PROP_FRAME_HEIGHT, param<double>("height"));
+    if (param<double>("fps") > 0) cap_.set(cv::CAP_PROP_FPS, param<double>("fps"));
+  }
+  cv::Mat frame;
+  if (!cap_.read(frame) || frame.empty()) {
+    cap_.release();
+    throw Error("camera " + node + " delivered no frame");
+  }
+  ctx.out(kImage, std::move(frame));
+  ctx.setOutput(kIndex, indexValue(index_++));
+}
+
+// ---- IO/WriteVideo ------------------------------------------------------------------------
+
+BlockInfo WriteVideo::describe() {
+  return BlockInfo("IO/WriteVideo",
+                   "Appends its input to a video file, one frame per pass; the file is complete when the run "
+                   "ends (or the block is reset). All frames must have the size and type of the first. A "
+                   "missing folder is created.")
+      .in(kImage, type::Image, "8-bit frame, gray or BGR")
+      .out(kFrames, type::Int, "Frames written so far")
+      .param(ParamSpec::path("path", "out.avi", "Videos (*.avi *.mkv *.mp4)").withDoc("The file to write; relative to the net's folder"))
+      .param(ParamSpec::real("fps", 25, 0.1, 1000, 1).withDoc("Frames per second stored in the file"))
+      .param(ParamSpec::choice("codec", {"MJPG", "FFV1", "XVID", "mp4v"})
+                 .withDoc("Video codec")
+                 .withChoiceDocs({"Motion JPEG (lossy, fast, .avi)", "FFV1 (lossless, .avi or .mkv)",
+                                  "MPEG-4 Part 2 (lossy, .avi)", "MPEG-4 Part 2 (lossy, .mp4)"}));
+}
+
+void WriteVideo::paramChanged(std::string_view) { reset(); }
+
+void WriteVideo::reset() {
+  writer_.release();
+  type_ = -1;
+  frames_ = 0;
+}
+
+void WriteVideo::process(ProcessContext& ctx) {
+  const cv::Mat& img = ctx.in<cv::Mat>(kImage);
+  if (img.empty()) throw Error("input 'image' is empty");
+  if (img.depth() != CV_8U || (img.channels() != 1 && img.channels() != 3))
+    throw Error("input 'image' must be 8-bit gray or BGR, got " + cv::typeToString(img.type()));
+  if (!writer_.isOpened()) {
+    std::string file = resolveOutputPath(baseDir(), param<std::string>("path"));
+    std::string c = param<std::string>("codec");
+    int fourcc = cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]);
+    if (!writer_.open(file, cv::CAP_FFMPEG, fourcc, param<double>("fps"), img.size(), img.channels() == 3))
+      throw Error("cannot write the video '" + file + "' with codec " + c + " (is the folder writable?)");
+    size_ = img.size();
+    type_ = img.type();
+  } else if (img.size() != size_ || img.type() != type_) {
+    throw Error("frame " + std::to_string(frames_) + " is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                " " + cv::typeToString(img.type()) + ", the video is " + std::to_string(size_.width) + "x" +
+                std::to_string(size_.height) + " " + cv::typeToString(type_));
+  }
+  writer_.write(img);
+  ctx.out(kFrames, ++frames_);
+}
+
+}  // namespace inet::capture
