@@ -4,6 +4,7 @@
 // the scratch lists a pass works with (sized once, so a pass allocates nothing per block).
 
 #include <atomic>
+#include <cstdint>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -26,6 +27,8 @@ struct RunData {
     std::chrono::nanoseconds dur{0}, total{0};
     int runs = 0;
     bool timed = false;            // dur holds a measured duration
+    bool timeEvery = true;         // time every run (the last measured one took kTimeEveryRun or more)
+    std::uint8_t untimed = 0;      // runs since the last measured one (a short block is timed 1 run in kTimingSample)
     bool ok = false;               // outputs are those of a successful run
     std::string error;             // the message of its last failure
   };

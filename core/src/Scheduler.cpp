@@ -52,8 +52,16 @@ using Clock = RunData::Clock;
 
 std::size_t at(int n) { return static_cast<std::size_t>(n); }
 
-// Runs one block. `clock` holds the time it starts (the previous block's end on this worker,
-// so a chain reads the clock once per block) and receives the time it ended.
+// Timing: a block whose last measured run took kTimeEveryRun or more is timed at every run (a
+// clock read costs some 30 ns, under 1 % of such a block). A shorter one is timed at one run in
+// kTimingSample, and its last measured time stands for the runs in between (in its total too):
+// a net of many tiny blocks then pays a clock read per kTimingSample runs of each, not per run.
+constexpr std::chrono::nanoseconds kTimeEveryRun{5000};
+constexpr int kTimingSample = 16;
+
+// Runs one block. `clock` holds the time it starts when known (the previous block's end on this
+// worker, so a chain of timed blocks reads the clock once per block; {} when that block was not
+// timed) and receives the time it ended ({} when this one is not timed).
 void execNode(RunData& r, int n, Clock::time_point& clock) {
   RunData::Node& node = r.node(n);
   Block& b = *r.plan->node(n).block;
@@ -70,6 +78,8 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
       return;
     }
   }
+  const bool measure = r.timing && (node.timeEvery || !node.timed || node.untimed + 1 >= kTimingSample);
+  if (measure && clock == Clock::time_point{}) clock = Clock::now();
   node.status = BlockStatus::Running;
   BlockAccess::clean(b);
   // Drop the previous outputs first, so their memory is free for the new ones.
@@ -85,12 +95,20 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
   } catch (...) {
     error = "threw something that is not a std::exception";
   }
-  if (r.timing) {
+  if (measure) {
     const Clock::time_point end = Clock::now();
     node.dur = end - clock;
-    node.total += node.dur;
     node.timed = true;
+    node.timeEvery = node.dur >= kTimeEveryRun;
+    node.untimed = 0;
     clock = end;
+    node.total += node.dur;
+  } else {
+    clock = {};
+    if (r.timing) {
+      ++node.untimed;
+      node.total += node.dur;
+    }
   }
   ++node.runs;
   if (error.empty()) {
@@ -108,6 +126,15 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
 }
 
 constexpr std::size_t kWideFanOut = 16;
+
+// Counts one finished predecessor of `node`; true when it was the last. A count of 1 means the
+// caller is the only predecessor left, so no other thread can touch it: the atomic
+// read-modify-write (a locked instruction) is needed only while others remain, and a chain,
+// where every block has one predecessor, never pays it. The acquire load pairs with the
+// release of the other predecessors' decrements, so their outputs are visible here.
+inline bool lastPredecessor(RunData::Node& node) {
+  return node.pending.load(std::memory_order_acquire) == 1 || node.pending.fetch_sub(1, std::memory_order_acq_rel) == 1;
+}
 
 // A block whose last run took less than this is run on the worker that made it ready rather
 // than handed to another: waking a worker and moving the data costs more than the block.
@@ -130,11 +157,10 @@ void runChain(RunData& r, tbb::task_group& tg, int n, Clock::time_point& clock) 
       handOver();
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, succ.size(), 8), [&](const tbb::blocked_range<std::size_t>& range) {
         takeOver();
-        Clock::time_point c{};
-        if (r.timing) c = Clock::now();
+        Clock::time_point c{};  // (read by the first block that is timed)
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
           const int s = succ[i];
-          if (r.inSet[at(s)] && r.node(s).pending.fetch_sub(1, std::memory_order_acq_rel) == 1) runChain(r, tg, s, c);
+          if (r.inSet[at(s)] && lastPredecessor(r.node(s))) runChain(r, tg, s, c);
         }
         handOver();
       });
@@ -144,7 +170,7 @@ void runChain(RunData& r, tbb::task_group& tg, int n, Clock::time_point& clock) 
     int next = -1;
     for (int s : succ) {
       if (!r.inSet[at(s)]) continue;
-      if (r.node(s).pending.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      if (lastPredecessor(r.node(s))) {
         if (next < 0) {
           next = s;
         } else if (isCheap(r, s)) {
@@ -165,8 +191,7 @@ void runChain(RunData& r, tbb::task_group& tg, int n, Clock::time_point& clock) 
 }
 
 void startChain(RunData& r, tbb::task_group& tg, int n) {
-  Clock::time_point clock{};
-  if (r.timing) clock = Clock::now();
+  Clock::time_point clock{};  // (read by the first block that is timed)
   runChain(r, tg, n, clock);
 }
 

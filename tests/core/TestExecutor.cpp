@@ -427,3 +427,43 @@ TEST(Scheduler, LowerThisThreadPriorityTouchesOneThread) {
   EXPECT_EQ(after, 10);
   EXPECT_EQ(threadNice(), base);
 }
+
+// Timing costs a clock read per block run only where it is worth it: a block that takes 5 µs or
+// more is timed at every run, a shorter one at one run in 16, its last measured time standing
+// for the others (in its total too).
+TEST(Scheduler, ShortBlocksAreTimedOneRunInSixteenLongOnesEveryRun) {
+  Net net;
+  int nop = net.addBlock("Test/Nop", "nop");
+  int slow = net.addBlock("Test/Sleep", "slow");
+  net.block(slow)->setParam("ms", std::int64_t{1});
+  RunOptions o;
+  o.incremental = false;
+  o.threads = 1;
+  Executor ex(net, o);
+  std::vector<std::chrono::nanoseconds> nops, slows;
+  for (int pass = 0; pass < 48; ++pass) {
+    ASSERT_EQ(ex.run().status, RunStatus::Done);
+    nops.push_back(ex.duration(nop));
+    slows.push_back(ex.duration(slow));
+    EXPECT_EQ(ex.totalDuration(nop), ex.duration(nop)) << "one run per pass: the total is its time";
+  }
+  // The no-op's time changes only where it was measured again: at most once in 16 passes.
+  int changes = 0;
+  for (std::size_t i = 1; i < nops.size(); ++i) changes += nops[i] != nops[i - 1];
+  EXPECT_LE(changes, 3);
+  EXPECT_GT(nops.front().count(), 0) << "its first run is measured";
+  EXPECT_LT(nops.front(), std::chrono::microseconds(5));
+  // The sleeping block (1 ms) is measured every pass.
+  for (auto d : slows) EXPECT_GE(d, std::chrono::microseconds(900));
+  int slowChanges = 0;
+  for (std::size_t i = 1; i < slows.size(); ++i) slowChanges += slows[i] != slows[i - 1];
+  EXPECT_GE(slowChanges, 40);
+  // Without timing no block is measured.
+  RunOptions off = o;
+  off.timing = false;
+  Net net2;
+  int n2 = net2.addBlock("Test/Nop", "nop");
+  Executor ex2(net2, off);
+  ASSERT_EQ(ex2.run().status, RunStatus::Done);
+  EXPECT_EQ(ex2.duration(n2).count(), 0);
+}

@@ -62,7 +62,7 @@ struct RunOptions {
   bool incremental = true;   ///< reuse the outputs of blocks that are not dirty
   bool designer = false;     ///< run designer-only blocks (the Designer sets this)
   bool subnet = false;       ///< run as a sub-net: ignore blocks before inputs / after outputs
-  bool timing = true;         ///< measure each block's duration (two clock reads per block)
+  bool timing = true;  ///< measure block durations (blocks under 5 µs: one run in 16, the last time stands for the rest)
   /// 0: the worker threads run at the caller's priority. 1..19: each worker thread that joins
   /// the run's arena gets at least this niceness (lowerThisThreadPriority()), so that a thread
   /// that must answer at once (a GUI's) gets a core whenever it wants one. The threads keep it.
