@@ -42,6 +42,7 @@
 #include "RunDisplay.h"
 #include "SubNetNavigator.h"
 #include "ViewerWidget.h"
+#include "logicnet/PluginManager.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Error.h"
 #include "logicnet/NetFile.h"
@@ -800,6 +801,13 @@ void MainWindow::abandonAutosaves() { autosave_->abandon(); }
 bool MainWindow::restore(const AutosaveCandidate& c) { return autosave_->restore(c); }
 
 void MainWindow::offerRestore() { autosave_->offerRestore(); }
+
+void MainWindow::pluginsLoaded() {
+  palette_->reload();
+  for (const auto& f : PluginManager::loadGlobalOnce().failures())
+    eventLog_->append(static_cast<int>(LogLevel::Warning), 0, {},
+                      tr("plug-in %1 not loaded: %2").arg(QString::fromStdString(f.path), QString::fromStdString(f.error)));
+}
 
 std::vector<std::pair<const Net*, QString>> MainWindow::unsavedLevels() const {
   std::vector<std::pair<const Net*, QString>> out = navigator_->unsavedLevelsAbove();

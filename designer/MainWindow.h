@@ -144,6 +144,9 @@ class MainWindow : public QMainWindow {
   /// At start: when autosave files are left, asks whether to restore the newest one (the
   /// others are kept for a later start); "Discard" removes them all.
   void offerRestore();
+  /// Plug-ins loaded after the window came up (PluginManager::loadDeferred on a thread of its
+  /// own): the palette lists their blocks, the event log names those that failed.
+  void pluginsLoaded();
   /// The levels with unsaved changes, outermost first: the net of each and its file.
   std::vector<std::pair<const Net*, QString>> unsavedLevels() const;
   /// Shows `n`, restored from an autosave, as the only level, with unsaved changes to

@@ -3,8 +3,14 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QScreen>
+#include <QThread>
 #include <QTimer>
+#include <QWindow>
+#include <functional>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <utility>
 
 #include "MainWindow.h"
 #include "NetScene.h"
@@ -19,6 +25,22 @@
 #include "logicnet/PluginManager.h"
 
 using namespace inet::designer;
+
+namespace {
+// Calls `done` once, after the watched window's first expose has been handled (painted).
+class QuitWhenExposed : public QObject {
+ public:
+  QuitWhenExposed(QObject* parent, std::function<void()> done) : QObject(parent), done_(std::move(done)) {}
+  bool eventFilter(QObject* o, QEvent* e) override {
+    if (done_ && e->type() == QEvent::Expose && static_cast<QWindow*>(o)->isExposed())
+      QTimer::singleShot(0, parent(), std::exchange(done_, nullptr));
+    return false;
+  }
+
+ private:
+  std::function<void()> done_;
+};
+}  // namespace
 
 int main(int argc, char** argv) {
   inet::keepFreedMemory();  // runs reuse their buffers instead of faulting in fresh pages
@@ -40,17 +62,30 @@ int main(int argc, char** argv) {
   cli.addOptions({run, shot, showPort, save, quit});
   cli.process(app);
 
+  // Plug-ins the description cache knows load when the net needs them; the window comes up
+  // with those, and the rest load on a thread of their own while it shows (the palette lists
+  // them when they are in). A screenshot shows the whole palette: it waits for them all.
   inet::PluginManager& pm = inet::PluginManager::loadGlobalOnce();
+  bool batch = cli.isSet(quit);
+  if (cli.isSet(shot)) pm.loadDeferred();
+  std::optional<inet::PluginManager::ListLoadedOnly> listLoadedOnly;
+  listLoadedOnly.emplace();
   MainWindow w;
   for (const auto& f : pm.failures())
     std::cerr << "imagenet-designer: plug-in " << f.path << " not loaded: " << f.error << "\n";
-  bool batch = cli.isSet(quit);
   app.setProperty("inetQuitting", batch);
   int exitCode = 0;
   if (!cli.positionalArguments().isEmpty() && !w.openFile(cli.positionalArguments().first(), batch)) {
     if (batch) return 2;
   }
   w.show();
+  listLoadedOnly.reset();
+  std::unique_ptr<QThread> loader;
+  if (pm.hasDeferred() && !batch) {
+    loader.reset(QThread::create([&pm] { pm.loadDeferred(); }));
+    QObject::connect(loader.get(), &QThread::finished, &w, [&w] { w.pluginsLoaded(); });
+    loader->start(QThread::LowPriority);
+  }
 
   auto finish = [&] {
     for (const QString& s : cli.values(showPort)) {
@@ -115,11 +150,19 @@ int main(int argc, char** argv) {
       exitCode = 1;
       QTimer::singleShot(300, &app, finish);
     });
-  } else if (cli.isSet(shot) || batch) {
-    QTimer::singleShot(500, &app, finish);
+  } else if (cli.isSet(shot)) {
+    QTimer::singleShot(500, &app, finish);  // (the docks settle before the picture is taken)
+  } else if (batch) {
+    // Done once the window is on the screen and painted: the first expose comes from the
+    // display server; the finish is queued behind its painting.
+    if (w.windowHandle() && w.windowHandle()->isExposed())
+      QTimer::singleShot(0, &app, finish);
+    else
+      w.windowHandle()->installEventFilter(new QuitWhenExposed(&app, finish));
   }
   // Work left unsaved by a Designer that did not close cleanly (never in batch runs).
   if (!batch && !cli.isSet(run) && !cli.isSet(shot)) QTimer::singleShot(0, &w, [&] { w.offerRestore(); });
   int rc = app.exec();
+  if (loader) loader->wait();  // (a plug-in being loaded cannot be stopped half-way)
   return rc ? rc : exitCode;
 }

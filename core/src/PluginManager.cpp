@@ -83,6 +83,8 @@ namespace {
 // While set on a thread, the registries' lists do not load deferred plug-ins (the manager's own
 // before-and-after lists of what a plug-in registered).
 thread_local bool t_quiet = false;
+// While set (PluginManager::ListLoadedOnly), lists of everything load nothing.
+thread_local bool t_listLoadedOnly = false;
 struct Quiet {
   bool was = t_quiet;
   Quiet() { t_quiet = true; }
@@ -337,11 +339,22 @@ void PluginManager::loadDefaultOnDemand() {
 }
 
 void PluginManager::loadDeferred() {
-  std::lock_guard lock(mutex_);
-  for (auto& r : records_)
-    if (r.deferred) loadInto(r);
+  while (true) {
+    std::lock_guard lock(mutex_);  // (per plug-in: a demand from another thread gets its turn)
+    auto it = std::find_if(records_.begin(), records_.end(), [](const PluginRecord& r) { return r.deferred; });
+    if (it == records_.end()) break;
+    loadInto(*it);
+  }
   if (g_onDemand.load(std::memory_order_acquire) == this) g_onDemand.store(nullptr, std::memory_order_release);
 }
+
+bool PluginManager::hasDeferred() const {
+  std::lock_guard lock(mutex_);
+  return std::any_of(records_.begin(), records_.end(), [](const PluginRecord& r) { return r.deferred; });
+}
+
+PluginManager::ListLoadedOnly::ListLoadedOnly() : was_(t_listLoadedOnly) { t_listLoadedOnly = true; }
+PluginManager::ListLoadedOnly::~ListLoadedOnly() { t_listLoadedOnly = was_; }
 
 bool PluginManager::provide(int what, std::string_view name) {
   std::lock_guard lock(mutex_);
@@ -383,7 +396,7 @@ bool provide(What what, std::string_view name) {
 }
 
 void provideAll() {
-  if (t_quiet) return;
+  if (t_quiet || t_listLoadedOnly) return;
   if (PluginManager* pm = g_onDemand.load(std::memory_order_acquire)) pm->loadDeferred();
 }
 

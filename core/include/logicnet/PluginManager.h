@@ -69,8 +69,25 @@ class PluginManager {
   /// program that runs a net so loads the plug-ins the net uses and no other. Plug-ins the cache
   /// does not know are loaded at once, and the cache is written again. For the global registry.
   void loadDefaultOnDemand();
-  /// Loads every deferred plug-in now.
+  /// Loads every deferred plug-in now, one at a time (another thread's demand for one plug-in
+  /// waits for one load at most). Safe to call on a thread of its own.
   void loadDeferred();
+  /// Whether some plug-ins are still deferred.
+  bool hasDeferred() const;
+  /// While one lives on a thread, lists of everything (BlockRegistry::all(), TypeRegistry::all(),
+  /// file formats) made on that thread list what is loaded and load nothing more; lookups of
+  /// one name still load its plug-in. A window can then come up at once and list the rest once
+  /// loadDeferred(), on another thread, has loaded it.
+  class ListLoadedOnly {
+   public:
+    ListLoadedOnly();
+    ~ListLoadedOnly();
+    ListLoadedOnly(const ListLoadedOnly&) = delete;
+    ListLoadedOnly& operator=(const ListLoadedOnly&) = delete;
+
+   private:
+    bool was_;
+  };
   /// The description cache: $INET_PLUGIN_CACHE when set (empty or "off": none), else
   /// $XDG_CACHE_HOME/imagenets/plugins.json, else ~/.cache/imagenets/plugins.json.
   static std::string cachePath();
