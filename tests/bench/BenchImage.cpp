@@ -5,6 +5,9 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
+
 #include "Compare.h"
 #include "logicnet/Executor.h"
 #include "logicnet/Net.h"
@@ -150,5 +153,33 @@ void BM_TwoBranches(benchmark::State& state) {
   cv::setNumThreads(cvThreads);
 }
 BENCHMARK(BM_TwoBranches)->Arg(0)->Arg(1)->ArgName("opencv_threads")->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// The bound of BM_TwoBranches on this machine: the same two branches written by hand, both at
+// once (tbb::parallel_invoke in an arena of two threads) against one after the other, OpenCV
+// single-threaded. What the cores give two independent branches, hand-over included.
+void BM_TwoBranchesByHand(benchmark::State& state) {
+  int cvThreads = cv::getNumThreads();
+  cv::setNumThreads(1);
+  cv::Mat img = image1080p();
+  struct Branch {
+    cv::Mat gray, bin, blur;
+    void run(const cv::Mat& in) {
+      cv::cvtColor(in, gray, cv::COLOR_BGR2GRAY);
+      cv::threshold(gray, bin, 128, 255, cv::THRESH_BINARY);
+      cv::GaussianBlur(bin, blur, cv::Size(31, 31), 0);
+    }
+  } a, b;
+  tbb::task_arena two(2);
+  bench::compare(
+      state, [&] { two.execute([&] { tbb::parallel_invoke([&] { a.run(img); }, [&] { b.run(img); }); }); },
+      [&] {
+        a.run(img);
+        b.run(img);
+      });
+  state.counters["speedup_2_threads"] =
+      state.counters["framework_us"] > 0 ? state.counters["baseline_us"] / state.counters["framework_us"] : 0;
+  cv::setNumThreads(cvThreads);
+}
+BENCHMARK(BM_TwoBranchesByHand)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

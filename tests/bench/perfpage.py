@@ -37,6 +37,10 @@ DATA = os.path.join(SOURCE, "docs", "performance.json")
 FRUITS = "/usr/share/doc/opencv-doc/examples/data/fruits.jpg"
 
 # The benchmark executables, in the order they run; gui ones need a display (an Xvfb of our own).
+# An executable whose iterations take long gets more time per repetition (a median of a few
+# iterations is noise).
+MIN_TIME_FACTOR = {"inet_bench_calib": 4}
+
 BENCHMARKS = [
     ("inet_bench", False),
     ("inet_bench_calib", False),
@@ -291,7 +295,7 @@ def measure(args):
                 log(exe, "needs Xvfb, which is not installed: not measured")
                 continue
             env = xvfb.env(build) if gui else dict(os.environ, INET_PLUGIN_PATH=os.path.join(build, "tests", "plugins"))
-            r = run_benchmark(build, exe, env, args.repetitions, args.min_time)
+            r = run_benchmark(build, exe, env, args.repetitions, args.min_time * MIN_TIME_FACTOR.get(exe, 1))
             if r:
                 data["benchmarks"][exe] = r
         if not args.only or "processes" in args.only:
@@ -487,6 +491,11 @@ class Renderer:
 
     def t_branches(self):
         rows = []
+        b = "BM_TwoBranchesByHand/manual_time"
+        s = self.speedups("inet_bench", b)
+        rows.append(["1, by hand: the two branches at once (`tbb::parallel_invoke`) against one after the other",
+                     self.us_cell("inet_bench", b, "baseline_median_us"), self.us_cell("inet_bench", b, "framework_median_us"),
+                     self.ratio_cell(s), "", ""])
         for arg, label, limit in ((0, "1 (`cv::setNumThreads(1)`)", 1.9), (1, "default (oneTBB, all cores)", None)):
             b = "BM_TwoBranches/opencv_threads:%d/manual_time" % arg
             s = self.speedups("inet_bench", b)
