@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include "Compare.h"
+#include "Scaling.h"
 #include "logicnet/Executor.h"
 #include "logicnet/Net.h"
 #include "logicnet/Session.h"
@@ -181,5 +182,34 @@ void BM_TwoBranchesByHand(benchmark::State& state) {
   cv::setNumThreads(cvThreads);
 }
 BENCHMARK(BM_TwoBranchesByHand)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// Scaling of BM_TwoBranches' net (a 1080p colour image in, two branches) on 1..N
+// threads, OpenCV single-threaded so that the executor's threads are the only parallelism, with
+// the bound its work and span allow (Scaling.h).
+void BM_TwoBranchesScaling(benchmark::State& state) {
+  int cvThreads = cv::getNumThreads();
+  cv::setNumThreads(1);
+  const cv::Mat img = image1080p();
+  bench::scaling(
+      state,
+      [] {
+        auto net = std::make_unique<Net>();
+        int in = net->addBlock("Net/Input", "image");
+        net->block(in)->setParam("name", std::string("image"));
+        for (int br = 0; br < 2; ++br) {
+          int g = net->addBlock("Color/ConvertColor");
+          int t = net->addBlock("Segmentation/Threshold");
+          int b = net->addBlock("Filter/GaussianBlur");
+          net->block(b)->setParam("ksize", std::int64_t{31});
+          net->connect({in, "out", g, "image"});
+          net->connect({g, "image", t, "image"});
+          net->connect({t, "image", b, "image"});
+        }
+        return net;
+      },
+      [&](Session& s) { s.setInput("image", Value::make<cv::Mat>(type::Image, img)); });
+  cv::setNumThreads(cvThreads);
+}
+BENCHMARK(BM_TwoBranchesScaling)->Apply(bench::threadCounts)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

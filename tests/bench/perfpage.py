@@ -505,6 +505,25 @@ class Renderer:
                          self.target("two branches, speed-up on 2 threads", s, "≥", limit) if limit else ""])
         return self.table(["OpenCV threads inside the calls", "1 executor thread", "2 executor threads", "Speed-up", "Target", "Holds"], rows)
 
+    def t_scaling(self):
+        rows = []
+        for exe, fam, label in (("inet_bench_calib", "BM_DetectScaling", "the 13 detections of `calibrate-camera.inet`"),
+                                ("inet_bench_calib", "BM_CalibrateScaling", "the whole calibration net"),
+                                ("inet_bench", "BM_TwoBranchesScaling", "the two-branch net (OpenCV single-threaded)")):
+            runs = self.data.get("benchmarks", {}).get(exe, {}).get("runs", {})
+            names = sorted((n for n in runs if n.startswith(fam + "/")), key=lambda n: int(re.search(r"threads:(\d+)", n).group(1)))
+            if not names:
+                rows.append([label, "not measured", "", "", "", "", "", ""])
+                continue
+            for n in names:
+                t = re.search(r"threads:(\d+)", n).group(1)
+                rows.append([label if n == names[0] else "", t,
+                             self.ratio_cell(self.speedups(exe, n)) if t != "1" else "1 (reference)",
+                             self.cell(lambda: fmt_time_us(1000 * self.f.median(exe, n, "work_ms"))),
+                             self.cell(lambda: fmt_time_us(1000 * self.f.median(exe, n, "span_ms"))),
+                             self.num_cell(exe, n, "bound_2"), self.num_cell(exe, n, "bound_4"), self.num_cell(exe, n, "bound_8")])
+        return self.table(["Net", "Threads", "Speed-up measured", "Work", "Span", "Bound on 2", "on 4", "on 8"], rows)
+
     BLOCKS = [
         ("ConvertColor", "Color/ConvertColor", "`cvtColor` BGR→gray"),
         ("GaussianBlur", "Filter/GaussianBlur", "`GaussianBlur` 5x5, colour"),

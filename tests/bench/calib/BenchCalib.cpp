@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "Compare.h"
+#include "Scaling.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Executor.h"
 #include "logicnet/Net.h"
@@ -228,6 +229,13 @@ void BM_CalibrateNetVsTbbFlowGraph(benchmark::State& state) {
       });
 }
 BENCHMARK(BM_CalibrateNetVsTbbFlowGraph)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// Scaling: the detections and the whole calibration on 1..N threads against one, with the
+// bound the nets' work and span allow on larger machines (Scaling.h).
+void BM_DetectScaling(benchmark::State& state) { bench::scaling(state, detectionNet); }
+BENCHMARK(BM_DetectScaling)->Apply(bench::threadCounts)->UseManualTime()->Unit(benchmark::kMillisecond);
+void BM_CalibrateScaling(benchmark::State& state) { bench::scaling(state, calibrationNet); }
+BENCHMARK(BM_CalibrateScaling)->Apply(bench::threadCounts)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
