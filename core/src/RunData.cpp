@@ -12,6 +12,9 @@ RunData::RunData(std::shared_ptr<const Plan> p)
   for (std::size_t i = 0; i < count; ++i) {
     const Plan::Node& pn = plan->nodes[i];
     Node& n = nodes[i];
+    n.block = pn.block;
+    n.succ = pn.succ.data();
+    n.succCount = static_cast<int>(pn.succ.size());
     n.in.reserve(pn.in.size());
     n.inSrc.reserve(pn.in.size());
     for (const Plan::Source& s : pn.in) {

@@ -20,9 +20,15 @@ struct RunData {
 
   // One cache line apiece at least: workers write their nodes' status concurrently.
   struct alignas(64) Node {
+    // What the scheduler reads of the plan for every run, copied here so that running a block
+    // touches its own node only (the plan never changes under a RunData).
+    Block* block = nullptr;
+    const int* succ = nullptr;     // the plan node's successors
+    int succCount = 0;
     std::vector<const Value*> in;  // per input port: the slot it reads, or null
     std::vector<int> inSrc;        // per input port: plan index of the source, or -1
     std::atomic<int> pending{0};
+    bool single = false;           // one predecessor in this pass: it alone makes the block ready
     BlockStatus status = BlockStatus::Idle;
     std::chrono::nanoseconds dur{0}, total{0};
     int runs = 0;

@@ -64,7 +64,7 @@ constexpr int kTimingSample = 16;
 // timed) and receives the time it ended ({} when this one is not timed).
 void execNode(RunData& r, int n, Clock::time_point& clock) {
   RunData::Node& node = r.node(n);
-  Block& b = *r.plan->node(n).block;
+  Block& b = *node.block;
   if (r.context.cancel->load(std::memory_order_relaxed)) {
     node.status = BlockStatus::Cancelled;
     node.ok = false;
@@ -127,13 +127,11 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
 
 constexpr std::size_t kWideFanOut = 16;
 
-// Counts one finished predecessor of `node`; true when it was the last. A count of 1 means the
-// caller is the only predecessor left, so no other thread can touch it: the atomic
-// read-modify-write (a locked instruction) is needed only while others remain, and a chain,
-// where every block has one predecessor, never pays it. The acquire load pairs with the
-// release of the other predecessors' decrements, so their outputs are visible here.
+// Counts one finished predecessor of `node`; true when it was the last. A block with a single
+// predecessor in the pass is made ready by that one alone, with no atomic read-modify-write (a
+// locked instruction): a chain never pays one. Others count down their pending predecessors.
 inline bool lastPredecessor(RunData::Node& node) {
-  return node.pending.load(std::memory_order_acquire) == 1 || node.pending.fetch_sub(1, std::memory_order_acq_rel) == 1;
+  return node.single || node.pending.fetch_sub(1, std::memory_order_acq_rel) == 1;
 }
 
 // A block whose last run took less than this is run on the worker that made it ready rather
@@ -150,12 +148,14 @@ void startChain(RunData& r, tbb::task_group& tg, int n);
 void runChain(RunData& r, tbb::task_group& tg, int n, Clock::time_point& clock) {
   while (true) {
     execNode(r, n, clock);
-    const std::vector<int>& succ = r.plan->node(n).succ;
-    if (succ.size() > kWideFanOut) {
+    const RunData::Node& done = r.node(n);
+    const int* const succ = done.succ;
+    const std::size_t succCount = static_cast<std::size_t>(done.succCount);
+    if (succCount > kWideFanOut) {
       // A wide fan-out: split the successors recursively, so idle workers steal halves of
       // the range instead of one tiny task at a time.
       handOver();
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, succ.size(), 8), [&](const tbb::blocked_range<std::size_t>& range) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, succCount, 8), [&](const tbb::blocked_range<std::size_t>& range) {
         takeOver();
         Clock::time_point c{};  // (read by the first block that is timed)
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -168,7 +168,8 @@ void runChain(RunData& r, tbb::task_group& tg, int n, Clock::time_point& clock) 
       return;
     }
     int next = -1;
-    for (int s : succ) {
+    for (std::size_t i = 0; i < succCount; ++i) {
+      const int s = succ[i];
       if (!r.inSet[at(s)]) continue;
       if (lastPredecessor(r.node(s))) {
         if (next < 0) {
@@ -205,6 +206,7 @@ void runBlocks(RunData& r, const std::vector<int>& list, WorkerArena* arena) {
     int c = 0;
     for (int pr : r.plan->node(n).preds) c += r.inSet[at(pr)];
     r.node(n).pending.store(c, std::memory_order_relaxed);
+    r.node(n).single = c == 1;
     if (c == 0) r.roots.push_back(n);
   }
   auto body = [&] {

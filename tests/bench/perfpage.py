@@ -11,6 +11,9 @@
       (tests/bench/performance.md.in), without measuring anything.
   tests/bench/perfpage.py check
       Fails if docs/performance.md is not what `render` writes (the test Docs.PerformancePage).
+  tests/bench/perfpage.py compare OLD_BUILD NEW_BUILD [--exe inet_bench] [--filter REGEX]
+      Runs one benchmark executable of two build folders alternately and prints each
+      benchmark's median same-run ratio in both: what a change did to the figures.
 
 Every figure of the page is the median over the repetitions (each repetition's own figure is
 the ratio of the medians of its iterations, framework and baseline interleaved in one process);
@@ -686,6 +689,36 @@ class Renderer:
         return out
 
 
+def compare(args):
+    """Runs the executable of two builds alternately (old, new, new, old, ...), each round one
+    repetition, and prints each benchmark's median same-run ratio in both and the change."""
+    per = {"old": {}, "new": {}}
+    env = dict(os.environ)
+    for i in range(args.rounds):
+        for which in (("old", "new") if i % 2 == 0 else ("new", "old")):
+            build = os.path.abspath(args.old_build if which == "old" else args.new_build)
+            env["INET_PLUGIN_PATH"] = os.path.join(build, "tests", "plugins")
+            exe = os.path.join(build, "bin", args.exe)
+            with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as f:
+                out = f.name
+            subprocess.run([exe, "--benchmark_filter=" + args.filter, "--benchmark_min_time=%g" % args.min_time,
+                            "--benchmark_out=" + out, "--benchmark_out_format=json"], env=env,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+            with open(out) as f:
+                for b in json.load(f)["benchmarks"]:
+                    if "ratio_median" in b:
+                        per[which].setdefault(b["run_name"], []).append(b["ratio_median"])
+            os.unlink(out)
+    print("| benchmark | old ratio | new ratio | change |")
+    print("|---|---|---|---|")
+    for name in per["old"]:
+        if name not in per["new"]:
+            continue
+        o, n = statistics.median(per["old"][name]), statistics.median(per["new"][name])
+        print("| %s | %s | %s | %+.1f %% |" % (name, fmt_ratio(per["old"][name]), fmt_ratio(per["new"][name]), 100 * (n / o - 1)))
+    return 0
+
+
 def render_page():
     with open(TEMPLATE) as f:
         template = f.read()
@@ -706,9 +739,18 @@ def main():
     r.add_argument("--min-time", type=float, default=0.5)
     r.add_argument("--pairs", type=int, default=10)
     r.add_argument("--only", nargs="*", help="only these executables (and 'processes'); the rest of the data is kept")
+    c = sub.add_parser("compare", help="an executable of two builds, alternately: ratio medians side by side")
+    c.add_argument("old_build")
+    c.add_argument("new_build")
+    c.add_argument("--exe", default="inet_bench")
+    c.add_argument("--filter", default=".")
+    c.add_argument("--rounds", type=int, default=3)
+    c.add_argument("--min-time", type=float, default=0.5)
     sub.add_parser("render", help="render the page from docs/performance.json")
     sub.add_parser("check", help="fail if the page is not what render writes")
     args = ap.parse_args()
+    if args.what == "compare":
+        return compare(args)
     if args.what == "run":
         measure(args)
     page = render_page()
