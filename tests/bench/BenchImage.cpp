@@ -120,6 +120,23 @@ void BM_Passthrough100(benchmark::State& state) {
 }
 BENCHMARK(BM_Passthrough100)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
+// A Net/Input "image" feeding two independent gray -> threshold -> blur (31 x 31) branches.
+std::unique_ptr<Net> twoBranchNet() {
+  auto net = std::make_unique<Net>();
+  int in = net->addBlock("Net/Input", "image");
+  net->block(in)->setParam("name", std::string("image"));
+  for (int br = 0; br < 2; ++br) {
+    int g = net->addBlock("Color/ConvertColor");
+    int t = net->addBlock("Segmentation/Threshold");
+    int b = net->addBlock("Filter/GaussianBlur");
+    net->block(b)->setParam("ksize", std::int64_t{31});
+    net->connect({in, "out", g, "image"});
+    net->connect({g, "image", t, "image"});
+    net->connect({t, "image", b, "image"});
+  }
+  return net;
+}
+
 // Two independent gray -> threshold -> blur branches: 2 threads against 1. With argument 0
 // OpenCV runs each call on one thread, so the speed-up is the executor's own; with 1 OpenCV's
 // parallel_for (oneTBB) runs inside the calls too and shares the same two cores.
@@ -128,18 +145,7 @@ void BM_TwoBranches(benchmark::State& state) {
   if (state.range(0) == 0) cv::setNumThreads(1);
   cv::Mat img = image1080p();
   auto build = [&](int threads) {
-    auto net = std::make_unique<Net>();
-    int in = net->addBlock("Net/Input", "image");
-    net->block(in)->setParam("name", std::string("image"));
-    for (int br = 0; br < 2; ++br) {
-      int g = net->addBlock("Color/ConvertColor");
-      int t = net->addBlock("Segmentation/Threshold");
-      int b = net->addBlock("Filter/GaussianBlur");
-      net->block(b)->setParam("ksize", std::int64_t{31});
-      net->connect({in, "out", g, "image"});
-      net->connect({g, "image", t, "image"});
-      net->connect({t, "image", b, "image"});
-    }
+    auto net = twoBranchNet();
     RunOptions o;
     o.incremental = false;
     o.threads = threads;
@@ -191,22 +197,7 @@ void BM_TwoBranchesScaling(benchmark::State& state) {
   cv::setNumThreads(1);
   const cv::Mat img = image1080p();
   bench::scaling(
-      state,
-      [] {
-        auto net = std::make_unique<Net>();
-        int in = net->addBlock("Net/Input", "image");
-        net->block(in)->setParam("name", std::string("image"));
-        for (int br = 0; br < 2; ++br) {
-          int g = net->addBlock("Color/ConvertColor");
-          int t = net->addBlock("Segmentation/Threshold");
-          int b = net->addBlock("Filter/GaussianBlur");
-          net->block(b)->setParam("ksize", std::int64_t{31});
-          net->connect({in, "out", g, "image"});
-          net->connect({g, "image", t, "image"});
-          net->connect({t, "image", b, "image"});
-        }
-        return net;
-      },
+      state, twoBranchNet,
       [&](Session& s) { s.setInput("image", Value::make<cv::Mat>(type::Image, img)); });
   cv::setNumThreads(cvThreads);
 }
