@@ -21,6 +21,7 @@
 #include "view3d/View3DPanel.h"
 #include "view3d/View3DWindow.h"
 #include "logicnet/Types.h"
+#include "logicnet/OpenCvThreads.h"
 #include "logicnet/Memory.h"
 #include "logicnet/PluginManager.h"
 
@@ -44,6 +45,7 @@ class QuitWhenExposed : public QObject {
 
 int main(int argc, char** argv) {
   inet::keepFreedMemory();  // runs reuse their buffers instead of faulting in fresh pages
+  inet::shareOpenCvThreads();  // OpenCV's loops run on the threads of the block that calls them
   QApplication app(argc, argv);
   QApplication::setApplicationName("ImageNet Designer");
   QApplication::setOrganizationName("ImageNets");

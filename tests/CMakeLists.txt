@@ -28,6 +28,7 @@ add_executable(inet_core_tests
   core/TestImgproc.cpp
   core/TestValueWriter.cpp
   core/TestChecks.cpp
+  core/TestOpenCvThreads.cpp
 )
 target_link_libraries(inet_core_tests PRIVATE LogicNet LogicNetVision GTest::gtest opencv_imgproc opencv_imgcodecs TBB::tbb)
 target_compile_definitions(inet_core_tests PRIVATE

@@ -16,6 +16,7 @@
 #include "logicnet/Types.h"
 #include "logicnet/VisionTypes.h"  // --print and --save know images, matrices, points, cameras and poses
 #include "logicnet/Executor.h"
+#include "logicnet/OpenCvThreads.h"
 #include "logicnet/Memory.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/PluginManager.h"
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSigint);
   std::signal(SIGTERM, onSigint);
   inet::keepFreedMemory();  // passes reuse their buffers instead of faulting in fresh pages
+  inet::shareOpenCvThreads();  // OpenCV's loops run on the threads of the block that calls them
   Args a;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {

@@ -18,6 +18,7 @@
 
 #include "Compare.h"
 #include "Scaling.h"
+#include "logicnet/OpenCvThreads.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Executor.h"
 #include "logicnet/Net.h"
@@ -241,6 +242,7 @@ BENCHMARK(BM_CalibrateScaling)->Apply(bench::threadCounts)->UseManualTime()->Uni
 
 int main(int argc, char** argv) {
   if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
+  inet::shareOpenCvThreads();  // as inet-run and the Designer do
   inet::PluginManager::loadGlobalOnce();
   if (!inet::BlockRegistry::global().find("Calibration/CalibrateCamera") || !inet::BlockRegistry::global().find("IO/LoadImage")) {
     std::cerr << "the calib and io plug-ins did not load\n";

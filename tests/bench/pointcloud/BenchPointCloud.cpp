@@ -10,6 +10,7 @@
 
 #include "Compare.h"
 #include "HandWrittenTablePipeline.h"
+#include "logicnet/OpenCvThreads.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/Session.h"
@@ -157,6 +158,7 @@ BENCHMARK(BM_VoxelGrid)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
+  inet::shareOpenCvThreads();  // as inet-run and the Designer do
   inet::PluginManager::loadGlobalOnce();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "Compare.h"
+#include "logicnet/OpenCvThreads.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Memory.h"
 #include "logicnet/NetFile.h"
@@ -214,6 +215,7 @@ int main(int argc, char** argv) {
       break;
     }
   if (!defaultMalloc) inet::keepFreedMemory();
+  inet::shareOpenCvThreads();  // as inet-run and the Designer do
   std::cout << "allocator: " << (defaultMalloc ? "glibc defaults" : "keepFreedMemory()") << "\n";
   if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
   inet::PluginManager::loadGlobalOnce();

@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "Compare.h"
+#include "logicnet/OpenCvThreads.h"
 #include "logicnet/Executor.h"
 #include "logicnet/Net.h"
 #include "logicnet/NetFile.h"
@@ -151,6 +152,7 @@ BENCHMARK(BM_SceneToWorld)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
+  inet::shareOpenCvThreads();  // as inet-run and the Designer do
   PluginManager& pm = PluginManager::loadGlobalOnce();
   for (const auto& f : pm.failures()) std::cerr << "plug-in not loaded: " << f.path << ": " << f.error << "\n";
   benchmark::Initialize(&argc, argv);
