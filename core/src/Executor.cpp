@@ -1,6 +1,7 @@
 #include "logicnet/Executor.h"
 
 #include <tbb/info.h>
+#include <tbb/task_arena.h>
 
 #include <thread>
 
@@ -133,6 +134,12 @@ void Executor::prepare() {
   }
   // More threads than the machine has are not created (oneTBB would refuse them anyway).
   if (threads == 0 || threads > tbb::info::default_concurrency()) threads = tbb::info::default_concurrency();
+  // The caller's arena has the threads asked for: run there, beside whatever else the caller runs
+  // with oneTBB (OpenCV's loops), so that no worker moves between arenas from pass to pass.
+  if (options_.niceness == 0 && tbb::this_task_arena::max_concurrency() == threads) {
+    arena_.reset();
+    return;
+  }
   if (!arena_ || arena_->threads() != threads || arena_->niceness() != options_.niceness)
     arena_ = std::make_shared<WorkerArena>(threads, options_.niceness);
 }
