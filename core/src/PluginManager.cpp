@@ -69,13 +69,20 @@ void PluginManager::loadDefault() {
   for (const auto& d : defaultDirectories()) loadDirectory(d);
 }
 
-void PluginManager::loadDirectory(const std::string& dir) {
+namespace {
+// The shared libraries in `dir`, sorted by name.
+std::vector<fs::path> pluginFiles(const std::string& dir) {
   std::error_code ec;
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.is_regular_file(ec) && e.path().extension() == ".so") files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) load(f.string());
+  return files;
+}
+}  // namespace
+
+void PluginManager::loadDirectory(const std::string& dir) {
+  for (const auto& f : pluginFiles(dir)) load(f.string());
 }
 
 namespace {
@@ -264,28 +271,22 @@ void PluginManager::loadDefaultOnDemand() {
     }
   }
   bool rewrite = false;
-  std::vector<std::string> files;
-  for (const auto& d : defaultDirectories()) {
-    std::error_code ec;
-    std::vector<fs::path> inDir;
-    for (const auto& e : fs::directory_iterator(d, ec))
-      if (e.is_regular_file(ec) && e.path().extension() == ".so") inDir.push_back(e.path());
-    std::sort(inDir.begin(), inDir.end());
-    for (const auto& f : inDir) files.push_back(canonical(f.string()));
-  }
+  std::vector<std::string> files;  // in the order loadDefault() loads them
+  for (const auto& d : defaultDirectories())
+    for (const auto& f : pluginFiles(d)) files.push_back(canonical(f.string()));
+  const std::set<std::string> searched(files.begin(), files.end());
+  auto hasRecord = [&](auto pred) { return std::any_of(records_.begin(), records_.end(), pred); };
   QJsonObject now;
   for (const std::string& path : files) {
-    bool known = false;
-    for (const auto& r : records_) known = known || r.path == path;
-    if (known) continue;
+    if (hasRecord([&](const PluginRecord& r) { return r.path == path; })) continue;
     std::string size, mtime;
     const bool stamped = fileStamp(path, size, mtime);
     QJsonObject c = cached.value(QString::fromStdString(path)).toObject();
     const bool fresh = stamped && !c.isEmpty() && c.value("size").toString().toStdString() == size &&
                        c.value("mtime").toString().toStdString() == mtime;
-    std::string name = fresh ? c.value("name").toString().toStdString() : std::string();
-    bool clash = false;
-    for (const auto& r : records_) clash = clash || (fresh && (r.loaded || r.deferred) && r.name == name);
+    const std::string name = c.value("name").toString().toStdString();
+    // (A name taken already: load() says so, as loadDefault() would.)
+    const bool clash = hasRecord([&](const PluginRecord& r) { return (r.loaded || r.deferred) && r.name == name; });
     if (fresh && !clash) {
       PluginRecord& rec = records_.emplace_back();
       rec.path = path;
@@ -313,14 +314,16 @@ void PluginManager::loadDefaultOnDemand() {
     now.insert(QString::fromStdString(path), e);
     rewrite = true;
   }
-  // Entries of files that are gone or changed are dropped: write again when the set changed.
-  for (auto it = cached.begin(); it != cached.end() && !rewrite; ++it)
-    rewrite = !now.contains(it.key()) && std::find(files.begin(), files.end(), it.key().toStdString()) != files.end();
+  // Entries of searched files that are gone or changed are dropped (write again then); those of
+  // other folders (another program's plug-in path) stay.
+  for (auto it = cached.begin(); it != cached.end(); ++it) {
+    if (now.contains(it.key())) continue;
+    if (searched.count(it.key().toStdString()))
+      rewrite = true;
+    else
+      now.insert(it.key(), it.value());
+  }
   if (rewrite && !cacheFile.empty()) {
-    // Entries of other folders (another program's plug-in path) stay.
-    for (auto it = cached.begin(); it != cached.end(); ++it)
-      if (!now.contains(it.key()) && std::find(files.begin(), files.end(), it.key().toStdString()) == files.end())
-        now.insert(it.key(), it.value());
     QJsonObject root;
     root.insert("format", 1);
     root.insert("iid", INET_PLUGIN_IID);
@@ -333,9 +336,8 @@ void PluginManager::loadDefaultOnDemand() {
       out.commit();
     }
   }
-  bool anyDeferred = false;
-  for (const auto& r : records_) anyDeferred = anyDeferred || r.deferred;
-  if (anyDeferred && &registry_ == &BlockRegistry::global()) g_onDemand.store(this, std::memory_order_release);
+  if (hasRecord([](const PluginRecord& r) { return r.deferred; }) && &registry_ == &BlockRegistry::global())
+    g_onDemand.store(this, std::memory_order_release);
 }
 
 void PluginManager::loadDeferred() {
@@ -372,13 +374,9 @@ bool PluginManager::provide(int what, std::string_view name) {
   // A data type no deferred plug-in is known to bring may still come with one: a library that
   // registers it may be linked by a plug-in loaded first in the process that wrote the cache
   // (its list names it) but not in this one. Load them all, as loadDefault() would have.
-  if (static_cast<demand::What>(what) == demand::What::Type) {
-    bool any = false;
-    for (auto& r : records_)
-      if (r.deferred) any = loadInto(r).loaded || any;
-    return any;
-  }
-  return false;
+  if (static_cast<demand::What>(what) != demand::What::Type || !hasDeferred()) return false;
+  loadDeferred();
+  return true;
 }
 
 struct PluginDemand {

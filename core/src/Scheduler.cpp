@@ -102,14 +102,11 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
     node.timeEvery = node.dur >= kTimeEveryRun;
     node.untimed = 0;
     clock = end;
-    node.total += node.dur;
   } else {
     clock = {};
-    if (r.timing) {
-      ++node.untimed;
-      node.total += node.dur;
-    }
+    if (r.timing) ++node.untimed;
   }
+  if (r.timing) node.total += node.dur;  // (a short block's last measured time stands for this run)
   ++node.runs;
   if (error.empty()) {
     node.status = BlockStatus::Done;

@@ -276,28 +276,23 @@ std::vector<FileFormat> fileFormats(std::string_view type) {
 std::string writeValue(const Value& v, const std::string& path, std::string& warning) {
   if (v.empty()) return "the port has no value (the block did not run or failed)";
   const std::string ext = lower(std::filesystem::path(path).extension().string());
-  auto pick = [&](std::shared_ptr<const TypeInfo>& t, const FileFormat*& chosen, const FileFormat*& any) {
-    t = resolve(v.type(), [](const TypeInfo& i) { return !i.formats.empty(); });
-    chosen = any = nullptr;
-    if (!t) return;
-    for (const FileFormat& f : t->formats)
-      for (const std::string& e : f.extensions) {
-        if (e == ext && !chosen) chosen = &f;
-        if (e == "*" && !any) any = &f;
-      }
+  auto withFormats = [&] { return resolve(v.type(), [](const TypeInfo& i) { return !i.formats.empty(); }); };
+  // The first format of `t` that takes extension `x`.
+  auto formatFor = [](const TypeInfo& t, const std::string& x) -> const FileFormat* {
+    for (const FileFormat& f : t.formats)
+      if (std::find(f.extensions.begin(), f.extensions.end(), x) != f.extensions.end()) return &f;
+    return nullptr;
   };
   // The format that names the extension, else one that takes any. A plug-in not loaded yet may
   // add the format that names it: load them before settling for less.
-  std::shared_ptr<const TypeInfo> t;
-  const FileFormat* chosen = nullptr;
-  const FileFormat* any = nullptr;
-  pick(t, chosen, any);
-  if (!chosen) {
+  auto t = withFormats();
+  if (!t || !formatFor(*t, ext)) {
     demand::provideAll();
-    pick(t, chosen, any);
+    t = withFormats();
   }
   if (!t || t->formats.empty()) return std::string("values of type '") + v.type() + "' cannot be saved to a file";
-  if (!chosen) chosen = any;
+  const FileFormat* chosen = formatFor(*t, ext);
+  if (!chosen) chosen = formatFor(*t, "*");
   if (chosen) {
     try {
       return chosen->write(v, path, warning);

@@ -6,11 +6,6 @@ namespace fs = std::filesystem;
 
 namespace inet::capture {
 
-namespace {
-// The frame index (pass) a stream block reports, as an int output.
-Value indexValue(std::int64_t i) { return Value::make<std::int64_t>(type::Int, i); }
-}  // namespace
-
 // ---- IO/VideoFile -------------------------------------------------------------------------
 
 BlockInfo VideoFile::describe() {
@@ -65,7 +60,7 @@ void VideoFile::process(ProcessContext& ctx) {
     }
   }
   ctx.out(kImage, frame);
-  ctx.setOutput(kIndex, indexValue(index_++));
+  ctx.out<std::int64_t>(kIndex, index_++);
   ctx.out(kFps, cap_.get(cv::CAP_PROP_FPS));
   if (ahead_.empty()) ctx.endOfStream();
 }
@@ -109,7 +104,7 @@ void Camera::process(ProcessContext& ctx) {
     throw Error("camera " + node + " delivered no frame");
   }
   ctx.out(kImage, std::move(frame));
-  ctx.setOutput(kIndex, indexValue(index_++));
+  ctx.out<std::int64_t>(kIndex, index_++);
 }
 
 // ---- IO/WriteVideo ------------------------------------------------------------------------

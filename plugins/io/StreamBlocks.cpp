@@ -20,8 +20,6 @@ bool isImageFile(const fs::path& p) {
   return std::any_of(std::begin(exts), std::end(exts), [&](const char* x) { return e == x; });
 }
 
-// The frame index (pass) a stream block reports, as an int output.
-Value indexValue(std::int64_t i) { return Value::make<std::int64_t>(type::Int, i); }
 }  // namespace
 
 std::vector<std::string> listImages(const std::string& pattern) {
@@ -84,7 +82,7 @@ void ImageSequence::process(ProcessContext& ctx) {
   cv::Mat img = cv::imread(file, kReadFlags[param<int>("mode")]);
   if (img.empty()) throw Error("'" + file + "' is not an image OpenCV can read");
   ctx.out(kImage, std::move(img));
-  ctx.setOutput(kIndex, indexValue(static_cast<std::int64_t>(next_)));
+  ctx.out<std::int64_t>(kIndex, static_cast<std::int64_t>(next_));
   ctx.out(kPath, file);
   ++next_;
   if (next_ >= files_.size() && !param<bool>("loop")) ctx.endOfStream();

@@ -23,6 +23,7 @@ the range over the repetitions follows in brackets. Nothing in the page is typed
 import argparse
 import datetime
 import json
+import math
 import os
 import platform
 import re
@@ -243,34 +244,22 @@ def package_version(name):
     return first_line(["dpkg-query", "-W", "-f=${Version}\n", name])
 
 
+def read_text(path):
+    """The text of a small system file, "" when it cannot be read."""
+    try:
+        with open(path) as f:
+            return f.read()
+    except OSError:
+        return ""
+
+
 def machine(build):
-    cpu = ""
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    mem = 0
-    try:
-        with open("/proc/meminfo") as f:
-            mem = int(f.readline().split()[1]) // 1024 // 1024
-    except (OSError, ValueError, IndexError):
-        pass
-    clock = ""
-    try:
-        with open("/sys/devices/system/clocksource/clocksource0/current_clocksource") as f:
-            clock = f.read().strip()
-    except OSError:
-        pass
-    debian = ""
-    try:
-        with open("/etc/debian_version") as f:
-            debian = f.read().strip()
-    except OSError:
-        pass
+    cpu = next((l.split(":", 1)[1].strip() for l in read_text("/proc/cpuinfo").splitlines()
+                if l.startswith("model name")), "")
+    mem = re.match(r"MemTotal:\s+(\d+)", read_text("/proc/meminfo"))
+    mem = int(mem.group(1)) // 1024 // 1024 if mem else 0
+    clock = read_text("/sys/devices/system/clocksource/clocksource0/current_clocksource").strip()
+    debian = read_text("/etc/debian_version").strip()
     cache = cmake_cache(build)
     commit = first_line(["git", "-C", SOURCE, "rev-parse", "--short", "HEAD"])
     return {
@@ -361,7 +350,7 @@ def fmt_num(v, digits=3):
     a = abs(v)
     if a >= 10 ** digits:
         return "{:,.0f}".format(v)
-    decimals = max(0, digits - 1 - int(__import__("math").floor(__import__("math").log10(a))))
+    decimals = max(0, digits - 1 - int(math.floor(math.log10(a))))
     return "{:,.{}f}".format(v, decimals)
 
 
@@ -432,6 +421,10 @@ class Renderer:
 
     def us_cell(self, exe, bench, counter):
         return self.cell(lambda: fmt_time_us(self.f.median(exe, bench, counter)))
+
+    def ms_cell(self, exe, bench, counter):
+        """A counter in milliseconds (as the Designer's and the scaling benchmarks report)."""
+        return self.cell(lambda: fmt_time_us(1000 * self.f.median(exe, bench, counter)))
 
     def num_cell(self, exe, bench, counter, digits=3):
         return self.cell(lambda: fmt_num(self.f.median(exe, bench, counter), digits))
@@ -522,8 +515,7 @@ class Renderer:
                 t = re.search(r"threads:(\d+)", n).group(1)
                 rows.append([label if n == names[0] else "", t,
                              self.ratio_cell(self.speedups(exe, n)) if t != "1" else "1 (reference)",
-                             self.cell(lambda: fmt_time_us(1000 * self.f.median(exe, n, "work_ms"))),
-                             self.cell(lambda: fmt_time_us(1000 * self.f.median(exe, n, "span_ms"))),
+                             self.ms_cell(exe, n, "work_ms"), self.ms_cell(exe, n, "span_ms"),
                              self.num_cell(exe, n, "bound_2"), self.num_cell(exe, n, "bound_4"), self.num_cell(exe, n, "bound_8")])
         return self.table(["Net", "Threads", "Speed-up measured", "Work", "Span", "Bound on 2", "on 4", "on 8"], rows)
 
@@ -596,7 +588,7 @@ class Renderer:
         ms_fmt = lambda x: fmt_num(x) + " ms"
 
         def ms(b, c):
-            return self.cell(lambda: fmt_time_us(1000 * self.f.median(d, b, c)))
+            return self.ms_cell(d, b, c)
 
         def add(label, b, counter, baseline, limit, short):
             ratio = self.ratio_cell(self.values(d, b, "ratio")) if baseline else ""
