@@ -749,7 +749,8 @@ bool ViewerWidget::show(const QString& what, const Value& v) {
   image_ = Value();
   shapes_ = Value();
   shown_ = QImage();
-  setTitle(what, QString::fromStdString(v.describe()));
+  const std::string stamp = v.stamp().text();
+  setTitle(what, QString::fromStdString(stamp.empty() ? v.describe() : v.describe() + "   " + stamp));
   // The value as its type's first view that this viewer shows (the types say how: Types.h).
   const Value shown = kind.empty() ? Value() : viewAs(v, kind);
   double x = 0;

@@ -25,6 +25,7 @@ add_executable(inet_core_tests
   core/TestSubNetSplit.cpp
   core/TestPlugins.cpp
   core/TestSession.cpp
+  core/TestStamps.cpp
   core/TestImgproc.cpp
   core/TestValueWriter.cpp
   core/TestChecks.cpp
@@ -102,7 +103,7 @@ function(inet_add_block_tests name)
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(plugin io imgproc segmentation shape features video detect measure scalar viz calib stereo pointcloud robot nets)
+foreach(plugin io imgproc segmentation shape features video detect measure scalar sync viz calib stereo pointcloud robot nets)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${plugin}/CMakeLists.txt)
     add_subdirectory(plugins/${plugin})
   endif()

@@ -351,7 +351,28 @@ void ProcessContext::setOutput(int i, Value v) {
   if (!v.empty() && want != v.type() && !TypeRegistry::instance().accepts(want, v.type()))
     throw Error(block_.name() + ": output '" + outs[static_cast<std::size_t>(i)].name + "' is " + want +
                 ", the block produced " + v.type());
+  if (!v.empty() && !v.stamp().valid()) {
+    const Stamp s = stamp();
+    if (s.valid()) v.setStamp(s);
+  }
   outputs_[i] = std::move(v);
+}
+
+Stamp ProcessContext::stamp() const {
+  if (!stampKnown_) {
+    stampKnown_ = true;
+    const std::size_t n = block_.inputs().size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Value* in = inputs_[i];
+      if (in && in->stamp().valid() && (!stamp_.valid() || in->stamp().ns > stamp_.ns)) stamp_ = in->stamp();
+    }
+  }
+  return stamp_;
+}
+
+void ProcessContext::setStamp(const Stamp& s) {
+  stamp_ = s;
+  stampKnown_ = true;
 }
 
 bool ProcessContext::cancelled() const { return run_ && run_->cancel && run_->cancel->load(std::memory_order_relaxed); }

@@ -47,7 +47,7 @@ void NetInputBlock::validate(std::vector<std::string>& problems) const {
 }
 
 void NetInputBlock::inject(Value v) {
-  if (v.identity() != injected_.identity()) markDirty();
+  if (v.identity() != injected_.identity() || !(v.stamp() == injected_.stamp())) markDirty();
   injected_ = std::move(v);
 }
 

@@ -86,9 +86,11 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
   BlockAccess::clearOutputs(b);
   if (r.observer) r.observer->blockStarted(b);
   std::string error;
+  bool skipped = false;
   try {
     ProcessContext ctx(b, node.in.data(), BlockAccess::outputs(b), &r.context);
     b.process(ctx);
+    skipped = ctx.skipped();
   } catch (const std::exception& e) {
     error = e.what();
     if (error.empty()) error = "failed without a message";
@@ -108,7 +110,12 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
   }
   if (r.timing) node.total += node.dur;  // (a short block's last measured time stands for this run)
   ++node.runs;
-  if (error.empty()) {
+  if (skipped && error.empty()) {
+    node.status = BlockStatus::Skipped;
+    node.ok = false;
+    b.markDirty();
+    BlockAccess::clearOutputs(b);
+  } else if (error.empty()) {
     node.status = BlockStatus::Done;
     node.ok = true;
   } else {

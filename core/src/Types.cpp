@@ -2,6 +2,7 @@
 #include "logicnet/Types.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cctype>
 #include <deque>
 #include <filesystem>
@@ -212,6 +213,17 @@ const char* TypeRegistry::intern(std::string_view id) {
 }
 
 // ---- what a value can do, through its type ----
+
+std::string Stamp::text() const {
+  if (!valid()) return {};
+  // Whole seconds and nanoseconds apart, so that epoch times keep every digit.
+  const unsigned long long mag =
+      ns < 0 ? static_cast<unsigned long long>(-(ns + 1)) + 1 : static_cast<unsigned long long>(ns);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "t=%s%llu.%09llu s #%llu", ns < 0 ? "-" : "", mag / 1000000000ULL,
+                mag % 1000000000ULL, static_cast<unsigned long long>(seq));
+  return buf;
+}
 
 std::string Value::describe() const {
   if (empty()) return "(empty)";

@@ -339,7 +339,9 @@ int main(int argc, char** argv) {
         continue;
       }
       const inet::Value* v = valueAt(k);
-      std::cout << k << " = " << (v ? v->describe() : "(no value)") << "\n";
+      std::cout << k << " = " << (v ? v->describe() : "(no value)");
+      if (v && v->stamp().valid()) std::cout << " [" << v->stamp().text() << "]";
+      std::cout << "\n";
     }
     return true;
   };

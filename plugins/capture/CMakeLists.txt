@@ -1,3 +1,9 @@
+# GStreamer's own library checks pipeline descriptions before OpenCV's GStreamer back-end plays
+# them (OpenCV can hang on a description it cannot play).
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(GSTREAMER REQUIRED IMPORTED_TARGET gstreamer-1.0)
+
 inet_add_plugin(inet_capture
-  SOURCES CapturePlugin.cpp CaptureBlocks.cpp
-  LIBRARIES LogicNetVision opencv_core opencv_imgproc opencv_videoio)
+  SOURCES CapturePlugin.cpp CaptureBlocks.cpp CaptureThread.cpp GStreamerSource.cpp
+  LIBRARIES LogicNetVision opencv_core opencv_imgproc opencv_videoio PkgConfig::GSTREAMER Threads::Threads)

@@ -1,17 +1,25 @@
 #include "CaptureBlocks.h"
 
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 
 namespace fs = std::filesystem;
 
 namespace inet::capture {
 
+std::int64_t wallClockNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
 // ---- IO/VideoFile -------------------------------------------------------------------------
 
 BlockInfo VideoFile::describe() {
   return BlockInfo("IO/VideoFile",
                    "Reads a video file (AVI, MP4, MKV, ... as the system's FFmpeg reads them): one frame per "
-                   "pass. The stream ends with the last frame unless 'loop' is on.")
+                   "pass, stamped with its time in the file. The stream ends with the last frame unless 'loop' "
+                   "is on.")
       .out(kImage, type::Image, "The current frame, 8-bit BGR")
       .out(kIndex, type::Int, "The frame number, from 0")
       .out(kFps, type::Double, "Frames per second stored in the file (0 when unknown)")
@@ -40,8 +48,19 @@ void VideoFile::open() {
   if (!cap_.open(file, cv::CAP_FFMPEG))
     throw Error("'" + file + "' cannot be opened as a video");
   if (!cap_.read(ahead_) || ahead_.empty()) throw Error("'" + file + "' has no frames");
+  aheadNs_ = positionNs();
   index_ = 0;
+  offsetNs_ = 0;
+  lastNs_ = 0;
   opened_ = true;
+}
+
+std::int64_t VideoFile::positionNs() const {
+  // The time of the frame just read, from the start of the file (its presentation time).
+  const double ms = cap_.get(cv::CAP_PROP_POS_MSEC);
+  if (std::isfinite(ms) && ms >= 0) return static_cast<std::int64_t>(std::llround(ms * 1e6));
+  const double fps = cap_.get(cv::CAP_PROP_FPS);
+  return fps > 0 ? static_cast<std::int64_t>(std::llround(static_cast<double>(index_) * 1e9 / fps)) : 0;
 }
 
 void VideoFile::process(ProcessContext& ctx) {
@@ -51,14 +70,24 @@ void VideoFile::process(ProcessContext& ctx) {
     open();
   }
   cv::Mat frame = ahead_;
+  // A looped file goes on in time: its second round starts a frame after the first one ended.
+  const Stamp stamp{offsetNs_ + aheadNs_, static_cast<std::uint64_t>(index_)};
+  lastNs_ = stamp.ns;
   ahead_ = cv::Mat();  // the next read must not overwrite the frame handed on
-  if (!cap_.read(ahead_) || ahead_.empty()) {
+  if (cap_.read(ahead_) && !ahead_.empty()) {
+    aheadNs_ = positionNs();
+  } else {
     ahead_ = cv::Mat();
     if (param<bool>("loop")) {
       cap_.set(cv::CAP_PROP_POS_FRAMES, 0);
       if (!cap_.read(ahead_)) ahead_ = cv::Mat();
+      const double fps = cap_.get(cv::CAP_PROP_FPS);
+      const std::int64_t period = fps > 0 ? static_cast<std::int64_t>(std::llround(1e9 / fps)) : 1;
+      aheadNs_ = positionNs();
+      offsetNs_ = lastNs_ + period - aheadNs_;
     }
   }
+  ctx.setStamp(stamp);
   ctx.out(kImage, frame);
   ctx.out<std::int64_t>(kIndex, index_++);
   ctx.out(kFps, cap_.get(cv::CAP_PROP_FPS));
@@ -70,7 +99,7 @@ void VideoFile::process(ProcessContext& ctx) {
 BlockInfo Camera::describe() {
   return BlockInfo("IO/Camera",
                    "Grabs frames from a camera through Video4Linux2 (/dev/videoN): one frame per pass, for as "
-                   "long as the net runs.")
+                   "long as the net runs, stamped with the time it arrived (system clock).")
       .out(kImage, type::Image, "The current frame, 8-bit BGR")
       .out(kIndex, type::Int, "The frame number, from 0")
       .param(ParamSpec::integer("device", 0, 0, 63).withDoc("The camera number N of /dev/videoN"))
@@ -103,6 +132,7 @@ void Camera::process(ProcessContext& ctx) {
     cap_.release();
     throw Error("camera " + node + " delivered no frame");
   }
+  ctx.setStamp(Stamp{wallClockNs(), static_cast<std::uint64_t>(index_)});
   ctx.out(kImage, std::move(frame));
   ctx.out<std::int64_t>(kIndex, index_++);
 }

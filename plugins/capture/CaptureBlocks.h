@@ -8,6 +8,9 @@
 
 namespace inet::capture {
 
+/// Now by the system clock, in nanoseconds from the Unix epoch: the stamp of a live frame.
+std::int64_t wallClockNs();
+
 /// IO/VideoFile: the frames of a video file, one per pass.
 class VideoFile : public Block {
   static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kFps{2, "fps"};
@@ -22,8 +25,12 @@ class VideoFile : public Block {
 
  private:
   void open();
+  std::int64_t positionNs() const;
   cv::VideoCapture cap_;
   cv::Mat ahead_;  // the next frame, read one pass early so the last pass can say so
+  std::int64_t aheadNs_ = 0;   // its time in the file
+  std::int64_t offsetNs_ = 0;  // added to the file's times (later rounds of a looped file)
+  std::int64_t lastNs_ = 0;    // the stamp of the frame handed on last
   std::int64_t index_ = 0;
   bool opened_ = false;
 };

@@ -1,6 +1,7 @@
 #include <QObject>
 
 #include "CaptureBlocks.h"
+#include "GStreamerSource.h"
 #include "logicnet/PluginManager.h"
 
 namespace inet::capture {
@@ -13,6 +14,7 @@ class CapturePlugin : public QObject, public Plugin {
   void registerBlocks(BlockRegistry& r) override {
     r.add<VideoFile>();
     r.add<Camera>();
+    r.add<GStreamerSource>();
     r.add<WriteVideo>();
   }
 };

@@ -3,6 +3,7 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
@@ -45,7 +46,8 @@ std::vector<std::string> listImages(const std::string& pattern) {
 BlockInfo ImageSequence::describe() {
   return BlockInfo("IO/ImageSequence",
                    "Reads the images of a folder, or the files matching a pattern such as 'left*.jpg', in name "
-                   "order: one image per pass. The stream ends after the last image unless 'loop' is on.")
+                   "order: one image per pass, stamped as frames at 'fps'. The stream ends after the last image "
+                   "unless 'loop' is on.")
       .out(kImage, type::Image, "The current image")
       .out(kIndex, type::Int, "Its position in the sequence, from 0")
       .out(kPath, type::String, "Its file")
@@ -55,6 +57,9 @@ BlockInfo ImageSequence::describe() {
                  .withDoc("How to read each file")
                  .withChoiceDocs({"3-channel 8-bit BGR", "1-channel 8-bit gray", "as stored"}))
       .param(ParamSpec::boolean("loop", false).withDoc("Start again after the last image instead of ending the stream"))
+      .param(ParamSpec::real("fps", 25, 0.001, 100000, 1)
+                 .withDoc("The frame rate the time stamps count: image n (from 0, over every round of a loop) is "
+                          "stamped n / fps seconds"))
       .flag(Source | Stream);
 }
 
@@ -65,6 +70,7 @@ void ImageSequence::paramChanged(std::string_view name) {
 void ImageSequence::reset() {
   files_.clear();
   next_ = 0;
+  seq_ = 0;
   listed_ = false;
 }
 
@@ -81,6 +87,8 @@ void ImageSequence::process(ProcessContext& ctx) {
   const std::string& file = files_[next_];
   cv::Mat img = cv::imread(file, kReadFlags[param<int>("mode")]);
   if (img.empty()) throw Error("'" + file + "' is not an image OpenCV can read");
+  ctx.setStamp(Stamp{static_cast<std::int64_t>(std::llround(static_cast<double>(seq_) * 1e9 / param<double>("fps"))), seq_});
+  ++seq_;
   ctx.out(kImage, std::move(img));
   ctx.out<std::int64_t>(kIndex, static_cast<std::int64_t>(next_));
   ctx.out(kPath, file);

@@ -2,6 +2,7 @@
 // Image sequences: the files of a folder or a pattern, one per pass.
 
 #include <memory>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ class ImageSequence : public Block {
  private:
   std::vector<std::string> files_;
   std::size_t next_ = 0;
+  std::uint64_t seq_ = 0;  // images handed on since the start, over every round of a loop
   bool listed_ = false;
 };
 

@@ -68,6 +68,17 @@ class ProcessContext {
   template <class T>
   void out(std::string_view port, T payload) { out<T>(outputIndex(port), std::move(payload)); }
 
+  /// The stamp this execution's outputs carry (Value.h): the one set with setStamp(), else the
+  /// latest stamp of the inputs (invalid when no input is stamped). An output value that has a
+  /// stamp of its own keeps it.
+  Stamp stamp() const;
+  /// Stream and hardware sources stamp what they capture; call it before setting the outputs.
+  void setStamp(const Stamp& s);
+  /// Ends this execution without outputs and without an error (a synchroniser with no pair
+  /// this pass): the block's dependants are skipped quietly, the next pass runs it again.
+  void skipPass() { skipped_ = true; }
+  bool skipped() const { return skipped_; }
+
   /// True once the run is being cancelled; long computations should poll it and return.
   bool cancelled() const;
   /// A Stream source calls this in the pass that outputs its last value: that pass completes,
@@ -92,6 +103,9 @@ class ProcessContext {
   const Value* const* inputs_;
   Value* outputs_;
   RunState* run_;
+  mutable Stamp stamp_;
+  mutable bool stampKnown_ = false;
+  bool skipped_ = false;
 };
 
 /// A function block. Derive, give the class a `static BlockInfo describe()`, implement

@@ -57,7 +57,7 @@ enum class BlockStatus {
   Done,
   Cached,     ///< not dirty: its previous outputs were reused
   Failed,     ///< process() threw
-  Skipped,    ///< an input came from a failed or skipped block
+  Skipped,    ///< an input came from a failed or skipped block, or it had nothing this pass
   Cancelled,  ///< the run was cancelled before it ran
   Off,        ///< designer-only block in a headless run or in a sub-net, or ignored part of a sub-net
 };

@@ -1,6 +1,7 @@
 #pragma once
 // Values: immutable shared payloads that flow along links.
 
+#include <climits>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -8,6 +9,21 @@
 #include <utility>
 
 namespace inet {
+
+/// When a value was captured, and which frame of its source it is. Live sources (cameras)
+/// count nanoseconds from the Unix epoch, recordings keep the times they recorded, files count
+/// from their start. A block's outputs carry the latest stamp of its inputs unless the block
+/// sets its own (ProcessContext::setStamp), so a result says when its data was seen.
+struct Stamp {
+  static constexpr std::int64_t kNone = INT64_MIN;
+  std::int64_t ns = kNone;  ///< capture time in nanoseconds; kNone: not stamped
+  std::uint64_t seq = 0;    ///< frame number within the source, from 0
+  bool valid() const { return ns != kNone; }
+  double seconds() const { return static_cast<double>(ns) * 1e-9; }
+  friend bool operator==(const Stamp&, const Stamp&) = default;
+  /// "t=12.345678901 s #41", or "" when not stamped.
+  std::string text() const;
+};
 
 /// An immutable, shared, typed payload. Copying a Value never copies its payload, so a
 /// fan-out to any number of inputs costs one reference count each.
@@ -59,6 +75,10 @@ class Value {
     if (!is<T>()) throw std::bad_cast();
     return std::static_pointer_cast<const T>(data_);
   }
+  /// When the payload was captured (Stamp::valid() is false for an unstamped value). The
+  /// stamp belongs to this handle, not to the shared payload.
+  const Stamp& stamp() const { return stamp_; }
+  void setStamp(const Stamp& s) { stamp_ = s; }
   /// Identity of the payload (two values that share it compare equal).
   const void* identity() const { return data_.get(); }
 
@@ -72,6 +92,7 @@ class Value {
   const char* type_ = nullptr;
   const std::type_info* cpp_ = nullptr;
   std::shared_ptr<const void> data_;
+  Stamp stamp_;
 };
 
 }  // namespace inet

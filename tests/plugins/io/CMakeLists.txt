@@ -1,2 +1,2 @@
-inet_add_block_tests(inet_io_tests SOURCES TestIo.cpp LIBRARIES opencv_videoio)
+inet_add_block_tests(inet_io_tests SOURCES TestIo.cpp TestGStreamer.cpp LIBRARIES opencv_videoio)
 add_dependencies(inet_io_tests inet_io inet_capture)

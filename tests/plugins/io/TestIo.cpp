@@ -42,6 +42,9 @@ TEST(ImageSequence, FolderModeGrayAndLoop) {
     EXPECT_EQ(h.out<cv::Mat>("image").type(), CV_8UC1);
     EXPECT_EQ(h.out<cv::Mat>("image").at<uchar>(0, 0), (i % 3) * 50);
     EXPECT_FALSE(h.result().endOfStream);
+    // Stamped as frames at 'fps' (25 by default), going on over the rounds of the loop.
+    EXPECT_EQ(h.output("image").stamp(), (Stamp{i * 40000000LL, static_cast<std::uint64_t>(i)}));
+    EXPECT_EQ(h.output("path").stamp(), h.output("image").stamp());
   }
 }
 
@@ -67,6 +70,12 @@ TEST(VideoFile, EveryFrameEqualsOpenCvsAndTheLastEndsTheStream) {
     ASSERT_TRUE(h.run()) << h.error();
     ASSERT_EQ(cv::norm(h.out<cv::Mat>("image"), want, cv::NORM_INF), 0) << "frame " << n;
     EXPECT_EQ(h.number("index"), n);
+    // Every output carries the frame's time in the file, as OpenCV reports it, and its number.
+    const Stamp s = h.output("image").stamp();
+    ASSERT_TRUE(s.valid()) << "frame " << n;
+    EXPECT_EQ(s.seq, static_cast<std::uint64_t>(n));
+    EXPECT_NEAR(s.seconds(), ref.get(cv::CAP_PROP_POS_MSEC) / 1000.0, 1e-6) << "frame " << n;
+    EXPECT_EQ(h.output("index").stamp(), s);
     ++n;
     if (h.result().endOfStream) break;
   }
@@ -74,6 +83,28 @@ TEST(VideoFile, EveryFrameEqualsOpenCvsAndTheLastEndsTheStream) {
   EXPECT_TRUE(h.result().endOfStream);
   EXPECT_GT(n, 100);
   EXPECT_GT(h.number("fps"), 0);
+  // The stamps count the file's frame rate: the last frame is at (n - 1) / fps.
+  EXPECT_NEAR(h.output("image").stamp().seconds(), (n - 1) / h.number("fps"), 0.5 / h.number("fps"));
+}
+
+TEST(VideoFile, ALoopedFileGoesOnInTime) {
+  Harness h("IO/VideoFile");
+  h.set("path", kData + "/vtest.avi").set("loop", true);
+  cv::VideoCapture ref(kData + "/vtest.avi");
+  const auto frames = static_cast<int>(ref.get(cv::CAP_PROP_FRAME_COUNT));
+  ASSERT_GT(frames, 10);
+  Stamp last;
+  for (int i = 0; i < frames + 5; ++i) {
+    ASSERT_TRUE(h.run()) << h.error();
+    const Stamp s = h.output("image").stamp();
+    ASSERT_TRUE(s.valid());
+    EXPECT_EQ(s.seq, static_cast<std::uint64_t>(i));
+    if (last.valid()) {
+      EXPECT_GT(s.ns, last.ns) << "frame " << i << " is not later than the one before";
+    }
+    last = s;
+  }
+  EXPECT_NEAR(last.seconds(), (frames + 4) / h.number("fps"), 1.0 / h.number("fps"));
 }
 
 TEST(VideoFile, MissingAndBrokenFilesAreNamed) {

@@ -42,6 +42,61 @@ class Counter : public Block {
   std::int64_t n_ = 0;
 };
 
+class Clock : public Block {
+  static constexpr Out kCount{0, "count"};
+
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Test/Clock",
+                     "Outputs 0, 1, 2, ... stamped as frames: n at offset + n x period, plus a repeatable jitter.")
+        .out(kCount, type::Int, "The frame number")
+        .param(ParamSpec::real("period", 0.04, 1e-6, 100, 0.01).withDoc("Seconds between frames"))
+        .param(ParamSpec::real("offset", 0, -100, 100, 0.01).withDoc("Stamp of frame 0 in seconds"))
+        .param(ParamSpec::real("jitter", 0, 0, 1, 0.001).withDoc("Largest deviation from the period grid, seconds"))
+        .param(ParamSpec::integer("limit", 0, 0, 1000000000).withDoc("Frames before the end of the stream; 0 = endless"))
+        .flag(Source | Stream);
+  }
+  void process(ProcessContext& ctx) override {
+    // A fixed pseudo-random sequence (a 64-bit LCG) keeps the test repeatable.
+    state_ = state_ * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state_ >> 11) / 9007199254740992.0 * 2 - 1;
+    const double t = param<double>("offset") + static_cast<double>(n_) * param<double>("period") +
+                     u * param<double>("jitter");
+    ctx.setStamp(Stamp{static_cast<std::int64_t>(std::llround(t * 1e9)), static_cast<std::uint64_t>(n_)});
+    ctx.out<std::int64_t>(kCount, n_++);
+    auto limit = param<std::int64_t>("limit");
+    if (limit > 0 && n_ >= limit) ctx.endOfStream();
+  }
+  void reset() override {
+    n_ = 0;
+    state_ = 1;
+  }
+
+ private:
+  std::int64_t n_ = 0;
+  std::uint64_t state_ = 1;
+};
+
+class SkipOdd : public Block {
+  static constexpr In kIn{0, "in"};
+  static constexpr Out kOut{0, "out"};
+
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Test/SkipOdd", "Passes its input on when it is an even number, and skips the pass when odd.")
+        .in(kIn, type::Int, "A number")
+        .out(kOut, type::Int, "The number, when even");
+  }
+  void process(ProcessContext& ctx) override {
+    const auto n = static_cast<std::int64_t>(ctx.number(kIn));
+    if (n % 2 != 0) {
+      ctx.skipPass();
+      return;
+    }
+    ctx.setOutput(kOut, ctx.value(kIn));
+  }
+};
+
 class Constant : public Block {
   static constexpr Out kValue{0, "value"};
 
@@ -268,6 +323,8 @@ class TestBlocksPlugin : public QObject, public Plugin {
  public:
   void registerBlocks(BlockRegistry& r) override {
     r.add<Counter>();
+    r.add<Clock>();
+    r.add<SkipOdd>();
     r.add<Constant>();
     r.add<Delay>();
     r.add<Throw>();

@@ -1,0 +1,3 @@
+inet_add_plugin(inet_sync
+  SOURCES SyncPlugin.cpp SyncBlocks.cpp
+  LIBRARIES LogicNet)

@@ -1,0 +1,2 @@
+inet_add_block_tests(inet_sync_tests SOURCES TestSync.cpp)
+add_dependencies(inet_sync_tests inet_sync)
