@@ -13,6 +13,10 @@ function(inet_add_plugin name)
   else()
     target_link_libraries(${name} PRIVATE ImageNets::LogicNet ${P_LIBRARIES})
   endif()
+  # Keep every library listed, used symbol or not: ImageNets::Vision registers the data types
+  # (image, points, camera, ...) when it is loaded, and a plug-in whose blocks only name them
+  # calls none of its functions. Dropped "as needed", a plug-in loaded alone would fail.
+  target_link_options(${name} PRIVATE "LINKER:--no-as-needed")
   if(COMMAND inet_set_warnings)
     inet_set_warnings(${name})
   endif()

@@ -42,6 +42,12 @@ target_include_directories(inet_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/s
 inet_set_warnings(inet_core_tests)
 add_dependencies(inet_core_tests inet_testblocks inet_io inet_capture inet_imgproc inet-run inet-inspect
   inet_broken_notaplugin inet_broken_wrongiid inet_broken_missingsymbol inet_broken_throws)
+# A program that links LogicNet alone, as the smallest robot application does.
+add_executable(inet_core_only_run core/CoreOnlyRun.cpp)
+target_link_libraries(inet_core_only_run PRIVATE LogicNet)
+inet_set_warnings(inet_core_only_run)
+add_dependencies(inet_core_tests inet_core_only_run)
+target_compile_definitions(inet_core_tests PRIVATE INET_CORE_ONLY_RUN="$<TARGET_FILE:inet_core_only_run>")
 include(GoogleTest)
 gtest_discover_tests(inet_core_tests PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
@@ -91,7 +97,7 @@ endif()
 # inet_add_block_tests(NAME SOURCES src... [LIBRARIES lib...]): a GoogleTest suite for the
 # blocks of one plug-in, with the block harness (support/BlockHarness.h) and the plug-ins loaded.
 function(inet_add_block_tests name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(T "" "RESOURCE_LOCK" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/support/PluginTestMain.cpp ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/core)
   target_link_libraries(${name} PRIVATE LogicNet LogicNetVision GTest::gtest opencv_imgproc opencv_imgcodecs ${T_LIBRARIES})
@@ -100,10 +106,15 @@ function(inet_add_block_tests name)
     INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_RUN="$<TARGET_FILE:inet-run>")
   inet_set_warnings(${name})
   add_dependencies(${name} inet_testblocks inet-run)
-  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+  if(T_RESOURCE_LOCK)  # tests that hold one resource of the machine (a loopback port) one at a time
+    gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" RESOURCE_LOCK ${T_RESOURCE_LOCK}
+      DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
-foreach(plugin io imgproc segmentation shape features video detect measure scalar sync viz calib stereo pointcloud robot nets)
+foreach(plugin io genicam imgproc segmentation shape features video detect measure scalar sync viz calib stereo pointcloud robot nets)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${plugin}/CMakeLists.txt)
     add_subdirectory(plugins/${plugin})
   endif()

@@ -2,6 +2,7 @@
 
 #include "CaptureBlocks.h"
 #include "GStreamerSource.h"
+#include "GenICamCamera.h"
 #include "logicnet/PluginManager.h"
 
 namespace inet::capture {
@@ -15,6 +16,7 @@ class CapturePlugin : public QObject, public Plugin {
     r.add<VideoFile>();
     r.add<Camera>();
     r.add<GStreamerSource>();
+    r.add<GenICamCamera>();
     r.add<WriteVideo>();
   }
 };

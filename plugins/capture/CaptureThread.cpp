@@ -43,8 +43,8 @@ CaptureThread::CaptureThread(Open open, Read read, Close close) : shared_(std::m
         }
         if (!opened) {
           result = Result::Failed;
-        } else if (read(frame) && !frame.empty()) {
-          ns = nowNs();
+        } else if (read(frame, ns) && !frame.empty()) {
+          if (ns == 0) ns = nowNs();
         } else {
           result = Result::End;
         }

@@ -22,8 +22,10 @@ class CaptureThread {
  public:
   /// Runs on the capture thread: opens the device; returns "" or why it cannot be opened.
   using Open = std::function<std::string()>;
-  /// Runs on the capture thread: the next frame; false at the end of the stream.
-  using Read = std::function<bool(cv::Mat&)>;
+  /// Runs on the capture thread: the next frame; false at the end of the stream. `ns` may be set
+  /// to the device's own capture time (nanoseconds from the Unix epoch); left 0, the frame is
+  /// stamped with the time it arrived.
+  using Read = std::function<bool(cv::Mat& frame, std::int64_t& ns)>;
   /// Runs on the capture thread when it ends (releases the device).
   using Close = std::function<void()>;
 
@@ -42,6 +44,9 @@ class CaptureThread {
   /// stuck and this object gives no more frames.
   Result next(cv::Mat& frame, std::int64_t& ns, std::chrono::milliseconds timeout, std::string& error);
   bool stuck() const { return stuck_; }
+  /// Lets the thread finish by itself (a device that failed may take long to release): the
+  /// destructor then detaches it instead of waiting.
+  void abandon() { stuck_ = true; }
 
  private:
   struct Shared;

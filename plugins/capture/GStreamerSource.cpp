@@ -93,7 +93,7 @@ void GStreamerSource::process(ProcessContext& ctx) {
                    "no element can produce)";
           return {};
         },
-        [cap](cv::Mat& frame) { return cap->read(frame); }, [cap] { cap->release(); });
+        [cap](cv::Mat& frame, std::int64_t&) { return cap->read(frame); }, [cap] { cap->release(); });
   }
   cv::Mat frame;
   std::int64_t ns = 0;

@@ -117,6 +117,36 @@ std::string readAll(const std::string& path) {
 }
 }  // namespace
 
+// With a warm cache, a net of one block loads that block's plug-in alone: it must register
+// without any other plug-in loaded first (the data types it names come with the libraries it
+// links, not with whichever plug-in happened to load before it), also in a program that links
+// LogicNet alone.
+TEST(Plugins, EveryPluginRegistersWhenItLoadsAlone) {
+  TempDir t;
+  const std::string cache = t.file("plugins.json");
+  std::vector<std::pair<std::string, std::string>> firstBlock;  // plug-in, one of its block types
+  for (const PluginRecord& r : PluginManager::loadGlobalOnce().records())
+    if (!r.blocks.empty()) firstBlock.emplace_back(r.name, r.blocks.front());
+  ASSERT_GE(firstBlock.size(), 10u);
+  const std::string warm = "INET_PLUGIN_CACHE=" + cache + " " + INET_RUN + " " + sourceDir() +
+                           "/nets/gray-threshold.inet --quiet";
+  auto [rc0, out0] = capture(warm);
+  ASSERT_EQ(rc0, 0) << out0;
+  for (const auto& [plugin, type] : firstBlock) {
+    const std::string net = t.write(plugin + ".inet", "<inet version=\"1\">\n  <block id=\"1\" type=\"" + type +
+                                                        "\" name=\"only\"/>\n</inet>\n");
+    auto [rc, out] = capture("INET_PLUGIN_CACHE=" + cache + " " + INET_CORE_ONLY_RUN + " " + net);
+    // The block may fail, or the net be refused, for want of inputs or files; the block must
+    // exist and its plug-in must have loaded.
+    EXPECT_TRUE(rc == 0 || rc == 1 || rc == 2) << plugin << " (" << type << "): " << out;
+    EXPECT_TRUE(contains(out, "ran: ") || contains(out, "not linked") || contains(out, "no value"))
+        << plugin << " (" << type << "): " << out;
+    EXPECT_FALSE(contains(out, "unknown block type")) << plugin << " (" << type << "): " << out;
+    EXPECT_FALSE(contains(out, "not loaded")) << plugin << ": " << out;
+    EXPECT_FALSE(contains(out, "unknown data type")) << plugin << ": " << out;
+  }
+}
+
 // A one-shot run loads only the plug-ins the net uses once the description cache knows them;
 // a stale or broken cache costs time, never a block.
 TEST(Plugins, OneShotRunsLoadOnlyThePluginsTheNetUses) {

@@ -1,0 +1,37 @@
+#pragma once
+// IO/GenICamCamera: a GigE Vision camera through aravis, opened by its address (never by
+// discovery, which broadcasts on every interface), read on a capture thread with a timeout.
+
+#include <memory>
+#include <string>
+
+#include "CaptureThread.h"
+#include "logicnet/Block.h"
+
+namespace inet::capture {
+
+class GenICamCamera : public Block {
+  static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kExposure{2, "exposure"}, kGain{3, "gain"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+  void reset() override;
+  void validate(std::vector<std::string>& problems) const override;
+
+  /// The local address the system routes to `device` from (no packet is sent), or "".
+  static std::string routeTo(const std::string& device);
+
+  struct Device;  // the aravis objects, owned by the capture thread
+
+ protected:
+  void paramChanged(std::string_view name) override;
+
+ private:
+  std::shared_ptr<Device> device_;
+  std::unique_ptr<CaptureThread> capture_;
+  std::string stalled_;
+  std::int64_t index_ = 0;
+};
+
+}  // namespace inet::capture
