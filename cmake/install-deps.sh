@@ -8,7 +8,8 @@ libopencv-dev opencv-doc opencv-data
 libpcl-dev libeigen3-dev libtinyxml2-dev libtbb-dev
 libgtest-dev libgmock-dev libbenchmark-dev
 liburdfdom-dev libassimp-dev
-libgstreamer1.0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good libaravis-dev
+libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good
+libaravis-dev
 xvfb xauth python3"
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
 missing=""

@@ -78,6 +78,11 @@ add_test(NAME Tools.RunBadParam COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/expect-
   ${PROJECT_SOURCE_DIR}/nets/gray-threshold.inet --set threshold.value=300)
 add_test(NAME Tools.RunFailingBlock COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/expect-exit.sh 1 $<TARGET_FILE:inet-run>
   ${PROJECT_SOURCE_DIR}/nets/gray-threshold.inet --set load.path=/no/such.png)
+# A stream whose every source fails stops at once (exit 1) instead of failing pass after pass.
+add_test(NAME Tools.RunStopsWhenEveryStreamSourceFails COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/expect-exit.sh 1
+  $<TARGET_FILE:inet-run> ${CMAKE_CURRENT_SOURCE_DIR}/nets/missing-camera.inet)
+set_tests_properties(Tools.RunStopsWhenEveryStreamSourceFails PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "/dev/video63.*every stream source failed in pass 1" FAIL_REGULAR_EXPRESSION "FAIL:")
 add_test(NAME Tools.RunSigintCancels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deps/check-sigint.sh $<TARGET_FILE:inet-run>
   ${CMAKE_CURRENT_SOURCE_DIR}/nets/sleep.inet)
 set_tests_properties(Tools.RunSigintCancels PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" TIMEOUT 120)

@@ -1,5 +1,6 @@
 // inet-run: runs an ImageNets net with no GUI.
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -196,7 +197,12 @@ int main(int argc, char** argv) {
     if (auto why = checkName(k); !why.empty()) return usage("--print " + k + ": " + why);
 
   bool hasStream = false;
-  for (int id : net->blockIds()) hasStream = hasStream || net->block(id)->info().has(inet::Stream);
+  std::vector<int> streamSources;  // when all of them fail in one pass, nothing more can come
+  for (int id : net->blockIds()) {
+    const inet::BlockInfo& info = net->block(id)->info();
+    hasStream = hasStream || info.has(inet::Stream);
+    if (info.has(inet::Stream) && info.has(inet::Source)) streamSources.push_back(id);
+  }
 
   inet::EventLog log;
   log.subscribe([&](const inet::Event& e) {
@@ -289,6 +295,16 @@ int main(int argc, char** argv) {
       t.last = ex.status(id);
     }
     for (const auto& f : r.failures) std::cerr << "inet-run: " << f.text << "\n";
+    // A stream with no source left (a camera that is not there, a pipeline that cannot play)
+    // would fail pass after pass: the run stops with the failure instead.
+    if (a.frames <= 0 && !streamSources.empty() &&
+        std::all_of(streamSources.begin(), streamSources.end(), [&](int id) {
+          return std::any_of(r.failures.begin(), r.failures.end(), [&](const auto& f) { return f.blockId == id; });
+        })) {
+      std::cerr << "inet-run: every stream source failed in pass " << frame + 1 << ": the run stops\n";
+      exitCode = 1;
+      return false;
+    }
     for (const auto& fb : r.feedback) loops[fb.blockName] = fb;
     if (!a.quiet) {
       for (const auto& fb : r.feedback) {

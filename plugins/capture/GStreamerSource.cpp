@@ -1,10 +1,16 @@
 #include "GStreamerSource.h"
 
+#include <gst/app/gstappsink.h>
 #include <gst/gst.h>
+#include <gst/video/video.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <future>
 #include <mutex>
-#include <opencv2/videoio.hpp>
+#include <thread>
+#include <opencv2/core.hpp>
 
 namespace inet::capture {
 
@@ -21,15 +27,54 @@ std::string seconds(double s) {
   return buf;
 }
 
+std::int64_t nowNs(clockid_t clock) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return static_cast<std::int64_t>(t.tv_sec) * 1000000000LL + t.tv_nsec;
+}
+
 }  // namespace
+
+// A parsed pipeline and its appsink; the pipeline is stopped (state NULL) when this goes.
+struct GStreamerSource::Pipeline {
+  GstElement* pipeline = nullptr;
+  GstAppSink* sink = nullptr;
+  bool live = false;
+  std::string text;  // as the user wrote it, for messages
+
+  ~Pipeline() {
+    if (pipeline) {
+      gst_element_set_state(pipeline, GST_STATE_NULL);  // synchronous: streaming threads are joined
+      gst_object_unref(pipeline);
+    }
+    if (sink) gst_object_unref(sink);
+  }
+
+  // The first error the pipeline posted, or "".
+  std::string busError() const {
+    GstBus* bus = gst_element_get_bus(pipeline);
+    std::string why;
+    if (GstMessage* m = gst_bus_pop_filtered(bus, GST_MESSAGE_ERROR)) {
+      GError* error = nullptr;
+      gchar* debug = nullptr;
+      gst_message_parse_error(m, &error, &debug);
+      why = std::string(GST_OBJECT_NAME(GST_MESSAGE_SRC(m))) + ": " + (error && error->message ? error->message : "error");
+      if (error) g_error_free(error);
+      g_free(debug);
+      gst_message_unref(m);
+    }
+    gst_object_unref(bus);
+    return why;
+  }
+};
 
 BlockInfo GStreamerSource::describe() {
   return BlockInfo("IO/GStreamerSource",
                    "Frames from any GStreamer pipeline (a camera, a network stream, a file, a test source), one per "
-                   "pass, stamped with the time each arrived (system clock). The pipeline is checked by "
-                   "GStreamer's parser before it starts, and a source that sends nothing within 'timeout' fails "
-                   "the block instead of hanging the net. A pipeline that ends (num-buffers, the end of a file) "
-                   "ends the stream.")
+                   "pass. A live source's frames are stamped with their capture time (system clock), others with "
+                   "their time in the stream. The pipeline is checked by GStreamer's parser, and each frame is "
+                   "pulled with a timeout: a source that sends nothing within 'timeout' fails the block instead of "
+                   "hanging the net. A pipeline that ends (num-buffers, the end of a file) ends the stream.")
       .out(kImage, type::Image, "The current frame, 8-bit BGR or gray as the pipeline delivers it")
       .out(kIndex, type::Int, "The frame number, from 0")
       .param(ParamSpec::text("pipeline", "videotestsrc ! video/x-raw,width=640,height=480,framerate=30/1")
@@ -46,68 +91,112 @@ BlockInfo GStreamerSource::describe() {
 
 std::string GStreamerSource::completePipeline(const std::string& pipeline, bool latest) {
   if (pipeline.find("appsink") != std::string::npos) return pipeline;
-  return pipeline + " ! videoconvert ! appsink" + (latest ? " drop=true max-buffers=1" : "");
-}
-
-std::string GStreamerSource::parseProblem(const std::string& pipeline) {
-  initGStreamer();
-  GError* error = nullptr;
-  GstElement* parsed = gst_parse_launch_full(pipeline.c_str(), nullptr, GST_PARSE_FLAG_FATAL_ERRORS, &error);
-  std::string problem;
-  if (error) {
-    problem = error->message ? error->message : "the pipeline cannot be parsed";
-    g_error_free(error);
-  } else if (!parsed) {
-    problem = "the pipeline cannot be parsed";
-  }
-  if (parsed) gst_object_unref(parsed);
-  return problem;
+  // sync=false: a frame is handed on when it arrives, not held until its presentation time (a
+  // live source is paced by the device, a file is read as fast as the net takes its frames).
+  // Every frame: a short queue that holds the source back while it is full (never a frame lost,
+  // never the memory of a whole file).
+  return pipeline + " ! videoconvert ! appsink name=inet_sink sync=false" +
+         (latest ? " drop=true max-buffers=1" : " max-buffers=4");
 }
 
 void GStreamerSource::validate(std::vector<std::string>& problems) const {
   if (param<std::string>("pipeline").empty()) problems.push_back("parameter 'pipeline' is empty");
 }
 
+namespace {
+
+// Stops a pipeline, waiting at most two seconds: a source blocked in the operating system (a
+// FIFO nobody writes, a network stream that is gone) keeps its streaming thread, and so the
+// pipeline, from stopping until it returns; it is then left to stop on a thread of its own.
+void retire(std::shared_ptr<GStreamerSource::Pipeline> p) {
+  if (!p) return;
+  auto stopped = std::make_shared<std::promise<void>>();
+  std::future<void> done = stopped->get_future();
+  std::thread([p = std::move(p), stopped]() mutable {
+    p.reset();
+    stopped->set_value();
+  }).detach();
+  done.wait_for(std::chrono::seconds(2));
+}
+
+}  // namespace
+
+GStreamerSource::~GStreamerSource() { retire(std::move(pipeline_)); }
+
 void GStreamerSource::paramChanged(std::string_view) { reset(); }
 
 void GStreamerSource::reset() {
-  capture_.reset();  // joins the capture thread, or leaves a stuck one behind
-  stalled_.clear();
+  retire(std::move(pipeline_));
+  pipeline_.reset();
   index_ = 0;
 }
 
-void GStreamerSource::process(ProcessContext& ctx) {
-  if (!stalled_.empty()) throw Error(stalled_);
-  const double timeout = param<double>("timeout");
-  if (!capture_) {
-    const std::string text = param<std::string>("pipeline");
-    if (text.empty()) throw Error("parameter 'pipeline' is empty: give a pipeline such as 'videotestsrc'");
-    const std::string pipeline = completePipeline(text, param<std::string>("frames") == "latest");
-    const std::string problem = parseProblem(pipeline);
-    if (!problem.empty()) throw Error("pipeline '" + text + "': " + problem);
-    auto cap = std::make_shared<cv::VideoCapture>();
-    capture_ = std::make_unique<CaptureThread>(
-        [cap, pipeline, text]() -> std::string {
-          if (!cap->open(pipeline, cv::CAP_GSTREAMER))
-            return "GStreamer cannot play the pipeline '" + text + "' (a source that is missing or busy, or caps "
-                   "no element can produce)";
-          return {};
-        },
-        [cap](cv::Mat& frame, std::int64_t&) { return cap->read(frame); }, [cap] { cap->release(); });
+namespace {
+
+// The pipeline parsed and set playing; throws an Error with GStreamer's words.
+std::shared_ptr<GStreamerSource::Pipeline> start(const std::string& text, bool latest) {
+  initGStreamer();
+  const std::string description = GStreamerSource::completePipeline(text, latest);
+  auto p = std::make_shared<GStreamerSource::Pipeline>();
+  p->text = text;
+  GError* error = nullptr;
+  p->pipeline = gst_parse_launch_full(description.c_str(), nullptr, GST_PARSE_FLAG_FATAL_ERRORS, &error);
+  if (error || !p->pipeline) {
+    std::string why = error && error->message ? error->message : "it cannot be parsed";
+    if (error) g_error_free(error);
+    throw Error("pipeline '" + text + "': " + why);
   }
-  cv::Mat frame;
-  std::int64_t ns = 0;
-  std::string error;
-  const auto wait = std::chrono::milliseconds(static_cast<std::int64_t>(std::ceil(timeout * 1000)));
-  switch (capture_->next(frame, ns, wait, error)) {
-    case CaptureThread::Result::Frame:
-      ctx.setStamp(Stamp{ns, static_cast<std::uint64_t>(index_)});
-      ctx.out(kImage, std::move(frame));
-      ctx.out<std::int64_t>(kIndex, index_++);
-      return;
-    case CaptureThread::Result::End: {
+  // The appsink: the one added, or the user's (the first appsink among the sinks).
+  if (GST_IS_BIN(p->pipeline)) {
+    GstIterator* it = gst_bin_iterate_sinks(GST_BIN(p->pipeline));
+    GValue item = G_VALUE_INIT;
+    while (!p->sink && gst_iterator_next(it, &item) == GST_ITERATOR_OK) {
+      auto* e = GST_ELEMENT(g_value_get_object(&item));
+      if (GST_IS_APP_SINK(e)) p->sink = GST_APP_SINK(gst_object_ref(e));
+      g_value_reset(&item);
+    }
+    g_value_unset(&item);
+    gst_iterator_free(it);
+  } else if (GST_IS_APP_SINK(p->pipeline)) {
+    p->sink = GST_APP_SINK(gst_object_ref(p->pipeline));
+  }
+  if (!p->sink) throw Error("pipeline '" + text + "': it has no appsink to take frames from");
+  // Frames the block can hand on without a conversion of its own.
+  GstCaps* caps = gst_caps_from_string("video/x-raw,format=(string){BGR,GRAY8}");
+  gst_app_sink_set_caps(p->sink, caps);
+  gst_caps_unref(caps);
+  // Paused first: a live source says so there (it cannot preroll), which decides the stamps.
+  GstStateChangeReturn r = gst_element_set_state(p->pipeline, GST_STATE_PAUSED);
+  p->live = r == GST_STATE_CHANGE_NO_PREROLL;
+  if (r != GST_STATE_CHANGE_FAILURE) r = gst_element_set_state(p->pipeline, GST_STATE_PLAYING);
+  if (r == GST_STATE_CHANGE_FAILURE) {
+    const std::string why = p->busError();
+    throw Error("pipeline '" + text + "' cannot play" + (why.empty() ? std::string() : ": " + why));
+  }
+  return p;
+}
+
+}  // namespace
+
+void GStreamerSource::process(ProcessContext& ctx) {
+  const std::string text = param<std::string>("pipeline");
+  if (text.empty()) throw Error("parameter 'pipeline' is empty: give a pipeline such as 'videotestsrc'");
+  if (!pipeline_) pipeline_ = start(text, param<std::string>("frames") == "latest");
+  Pipeline& p = *pipeline_;
+  const double timeout = param<double>("timeout");
+  GstSample* sample =
+      gst_app_sink_try_pull_sample(p.sink, static_cast<GstClockTime>(std::llround(timeout * 1e9)));
+  if (!sample) {
+    const std::string why = p.busError();
+    if (!why.empty()) {
+      retire(std::move(pipeline_));
+      pipeline_.reset();
+      throw Error("pipeline '" + text + "' failed: " + why);
+    }
+    if (gst_app_sink_is_eos(p.sink)) {
       const bool none = index_ == 0;
-      capture_.reset();
+      retire(std::move(pipeline_));
+      pipeline_.reset();
       index_ = 0;
       if (none) throw Error("the pipeline ended without sending a frame");
       // The previous pass had the last frame: this one ends the stream with nothing to add.
@@ -115,14 +204,38 @@ void GStreamerSource::process(ProcessContext& ctx) {
       ctx.skipPass();
       return;
     }
-    case CaptureThread::Result::Failed:
-      capture_.reset();
-      throw Error(error);
-    case CaptureThread::Result::TimedOut:
-      stalled_ = (index_ == 0 ? "the pipeline sent no frame within " : "the pipeline stopped sending frames: none within ") +
-                 seconds(timeout) + " (change a parameter or reset the net to try again)";
-      throw Error(stalled_);
+    throw Error((index_ == 0 ? "the pipeline sent no frame within " : "the pipeline stopped sending frames: none within ") +
+                seconds(timeout));
   }
+  GstCaps* caps = gst_sample_get_caps(sample);
+  GstVideoInfo info;
+  GstBuffer* buffer = gst_sample_get_buffer(sample);
+  GstMapInfo map;
+  if (!caps || !gst_video_info_from_caps(&info, caps) || !buffer || !gst_buffer_map(buffer, &map, GST_MAP_READ)) {
+    gst_sample_unref(sample);
+    throw Error("pipeline '" + text + "' sent a frame that is not raw video");
+  }
+  const int type = GST_VIDEO_INFO_FORMAT(&info) == GST_VIDEO_FORMAT_GRAY8 ? CV_8UC1 : CV_8UC3;
+  cv::Mat frame = cv::Mat(GST_VIDEO_INFO_HEIGHT(&info), GST_VIDEO_INFO_WIDTH(&info), type, map.data,
+                          static_cast<std::size_t>(GST_VIDEO_INFO_PLANE_STRIDE(&info, 0)))
+                      .clone();
+  // The capture time: a live source's buffer time on the pipeline clock (the system's monotonic
+  // clock), moved to the Unix epoch; a file's or test source's time in the stream.
+  std::int64_t ns = 0;
+  const GstClockTime pts = GST_BUFFER_PTS(buffer);
+  if (p.live && GST_CLOCK_TIME_IS_VALID(pts)) {
+    const std::int64_t monotonic = static_cast<std::int64_t>(gst_element_get_base_time(p.pipeline) + pts);
+    ns = monotonic + (nowNs(CLOCK_REALTIME) - nowNs(CLOCK_MONOTONIC));
+  } else if (GST_CLOCK_TIME_IS_VALID(pts)) {
+    ns = static_cast<std::int64_t>(pts);
+  } else {
+    ns = nowNs(CLOCK_REALTIME);
+  }
+  gst_buffer_unmap(buffer, &map);
+  gst_sample_unref(sample);
+  ctx.setStamp(Stamp{ns, static_cast<std::uint64_t>(index_)});
+  ctx.out(kImage, std::move(frame));
+  ctx.out<std::int64_t>(kIndex, index_++);
 }
 
 }  // namespace inet::capture

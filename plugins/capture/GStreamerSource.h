@@ -1,11 +1,11 @@
 #pragma once
-// IO/GStreamerSource: the frames of any GStreamer pipeline, through OpenCV's GStreamer back-end,
-// checked by GStreamer's own parser first and read on a capture thread with a timeout.
+// IO/GStreamerSource: the frames of any GStreamer pipeline, pulled from its appsink with a
+// timeout on the block's own thread, so that no pipeline can hang a net.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
-#include "CaptureThread.h"
 #include "logicnet/Block.h"
 
 namespace inet::capture {
@@ -15,22 +15,23 @@ class GStreamerSource : public Block {
 
  public:
   static BlockInfo describe();
+  ~GStreamerSource() override;
   void process(ProcessContext& ctx) override;
   void reset() override;
   void validate(std::vector<std::string>& problems) const override;
 
-  /// The pipeline OpenCV is given: `pipeline`, ending in an appsink (one is added when the text
-  /// names none: after a videoconvert, keeping only the latest frame when `latest`).
+  /// The pipeline that is played: `pipeline`, ending in an appsink (one named "inet_sink" is
+  /// added when the text names no appsink: after a videoconvert, keeping only the newest frame
+  /// when `latest`).
   static std::string completePipeline(const std::string& pipeline, bool latest);
-  /// GStreamer's parser on `pipeline` (without starting it): "" or its complaint.
-  static std::string parseProblem(const std::string& pipeline);
+
+  struct Pipeline;  // the GStreamer objects
 
  protected:
   void paramChanged(std::string_view name) override;
 
  private:
-  std::unique_ptr<CaptureThread> capture_;
-  std::string stalled_;  // why the source stopped answering; the block stays failed until reset
+  std::shared_ptr<Pipeline> pipeline_;
   std::int64_t index_ = 0;
 };
 

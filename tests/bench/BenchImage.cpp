@@ -1,9 +1,16 @@
 // Image work: the framework must run as fast as the same OpenCV calls written by hand.
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <vector>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include <gst/app/gstappsink.h>
+#include <gst/gst.h>
+#include <gst/video/video.h>
 
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
@@ -85,6 +92,82 @@ void BM_Table4FromDisk(benchmark::State& state) {
       });
 }
 BENCHMARK(BM_Table4FromDisk)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// The Table 4 task on VGA frames from a GStreamer pipeline: from the frame the pipeline's sink
+// holds to its thresholded image, through the net (IO/GStreamerSource pulling every frame, gray,
+// threshold, the scheduler) and by hand (the same appsink pull, gray and threshold in a loop).
+// Each pipeline's source runs ahead into a sink of four frames, so a frame is always waiting:
+// the figure is the processing latency of a frame that has arrived.
+struct HandPipeline {
+  GstElement* pipeline = nullptr;
+  GstAppSink* sink = nullptr;
+  explicit HandPipeline(const std::string& description) {
+    gst_init(nullptr, nullptr);
+    pipeline = gst_parse_launch(description.c_str(), nullptr);
+    if (!pipeline) return;
+    sink = GST_APP_SINK(gst_bin_get_by_name(GST_BIN(pipeline), "hand_sink"));
+    gst_element_set_state(pipeline, GST_STATE_PLAYING);
+  }
+  ~HandPipeline() {
+    if (pipeline) gst_element_set_state(pipeline, GST_STATE_NULL);
+    if (sink) gst_object_unref(sink);
+    if (pipeline) gst_object_unref(pipeline);
+  }
+  // The next frame's capture time (ns, monotonic clock) and the thresholded image.
+  std::int64_t process(cv::Mat& out) {
+    GstSample* sample = gst_app_sink_try_pull_sample(sink, 5 * GST_SECOND);
+    if (!sample) return 0;
+    GstBuffer* b = gst_sample_get_buffer(sample);
+    GstVideoInfo info;
+    gst_video_info_from_caps(&info, gst_sample_get_caps(sample));
+    GstMapInfo map;
+    gst_buffer_map(b, &map, GST_MAP_READ);
+    const auto captured = static_cast<std::int64_t>(gst_element_get_base_time(pipeline) + GST_BUFFER_PTS(b));
+    cv::Mat frame = cv::Mat(GST_VIDEO_INFO_HEIGHT(&info), GST_VIDEO_INFO_WIDTH(&info), CV_8UC3, map.data,
+                            static_cast<std::size_t>(GST_VIDEO_INFO_PLANE_STRIDE(&info, 0)))
+                        .clone();
+    gst_buffer_unmap(b, &map);
+    gst_sample_unref(sample);
+    cv::Mat g;
+    cv::cvtColor(frame, g, cv::COLOR_BGR2GRAY);
+    cv::threshold(g, out, 97, 255, cv::THRESH_BINARY);
+    return captured;
+  }
+};
+
+
+void BM_GStreamerTable4Latency(benchmark::State& state) {
+  // A uniform grey BGR frame costs the source almost nothing to make, so it never holds the sinks up.
+  const std::string source =
+      "videotestsrc pattern=solid-color foreground-color=0xff608040 ! video/x-raw,format=BGR,width=640,height=480,framerate=30/1";
+  Net net;
+  const int cam = net.addBlock("IO/GStreamerSource", "camera");
+  net.block(cam)->setParamText("pipeline", source);
+  net.block(cam)->setParamText("frames", "every");
+  const int gray = net.addBlock("Color/ConvertColor", "gray");
+  const int thr = net.addBlock("Segmentation/Threshold", "threshold");
+  net.block(thr)->setParam("value", 97.0);
+  net.connect({cam, "image", gray, "image"});
+  net.connect({gray, "image", thr, "image"});
+  RunOptions o;
+  o.incremental = false;
+  o.threads = static_cast<int>(state.range(0));
+  Executor ex(net, o);
+  HandPipeline hand(source + " ! videoconvert ! appsink name=hand_sink sync=false max-buffers=4 "
+                             "caps=video/x-raw,format=BGR");
+  if (!hand.sink || ex.run().status != RunStatus::Done) {
+    state.SkipWithError("the GStreamer test pipeline cannot be played");
+    return;
+  }
+  bench::compare(
+      state, [&] { ex.run(); },
+      [&] {
+        cv::Mat t;
+        hand.process(t);
+        benchmark::DoNotOptimize(t.data);
+      });
+}
+BENCHMARK(BM_GStreamerTable4Latency)->Arg(1)->Arg(2)->ArgName("threads")->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 // One 1080p image through 100 pass-through blocks: the pixel pointer never changes.
 void BM_Passthrough100(benchmark::State& state) {

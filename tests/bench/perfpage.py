@@ -476,6 +476,15 @@ class Renderer:
             rows.append([label, self.us_cell("inet_bench", b, "framework_median_us"),
                          self.us_cell("inet_bench", b, "baseline_median_us"), self.ratio_cell(v), "≤ 1.02",
                          self.target("Table 4, " + label.split(":")[0], v, "≤", 1.02)])
+        for threads, limit in ((2, 1.05), (1, None)):
+            b = "BM_GStreamerTable4Latency/threads:%d/manual_time" % threads
+            v = self.values("inet_bench", b, "ratio_median")
+            label = "VGA frames from a GStreamer pipeline (`IO/GStreamerSource`), %d thread%s" % (
+                threads, "s" if threads > 1 else "")
+            rows.append([label, self.us_cell("inet_bench", b, "framework_median_us"),
+                         self.us_cell("inet_bench", b, "baseline_median_us"), self.ratio_cell(v),
+                         ("≤ %s" % fmt_num(limit)) if limit else "",
+                         self.target("Table 4 on GStreamer frames, %d threads" % threads, v, "≤", limit) if limit else ""])
         return self.table(["Benchmark", "LogicNet", "By hand", "Ratio", "Target", "Holds"], rows)
 
     def t_passthrough(self):

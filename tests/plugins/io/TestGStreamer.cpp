@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 #include <thread>
 #include <vector>
 
@@ -25,7 +26,7 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 
 TEST(GStreamerSource, FramesHaveTheSizePatternAndRateAskedForWithRisingStamps) {
   Harness h("IO/GStreamerSource");
-  h.setText("pipeline", "videotestsrc pattern=red ! video/x-raw,width=320,height=240,framerate=30/1");
+  h.setText("pipeline", "videotestsrc is-live=true pattern=red ! video/x-raw,width=320,height=240,framerate=30/1");
   std::vector<Stamp> stamps;
   for (int i = 0; i < 31; ++i) {
     ASSERT_TRUE(h.run()) << h.error();
@@ -44,12 +45,12 @@ TEST(GStreamerSource, FramesHaveTheSizePatternAndRateAskedForWithRisingStamps) {
       EXPECT_GT(stamps[i].ns, stamps[i - 1].ns) << "frame " << i;
     }
   }
-  // The stamps are the system clock's: this run's frames arrived within the last minute.
+  // A live source's stamps are capture times by the system clock: within the last minute.
   const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
                        std::chrono::system_clock::now().time_since_epoch())
                        .count();
   EXPECT_LT(now - stamps.back().ns, 60'000'000'000LL);
-  // 30 frames/s within 10 %, measured after the first frame (which a pipeline delivers at once).
+  // 30 frames/s within 10 %, measured after the first frame.
   const double rate = 29.0 / (stamps[30].seconds() - stamps[1].seconds());
   EXPECT_NEAR(rate, 30.0, 3.0);
 }
@@ -112,11 +113,45 @@ TEST(GStreamerSource, ASourceThatSendsNothingFailsAfterItsTimeout) {
   EXPECT_FALSE(h.run());
   EXPECT_LT(secondsSince(t0), 5.0);
   EXPECT_TRUE(contains(h.error(), "sent no frame within 0.5 s")) << h.error();
-  // It stays failed, at once, until it is reset or changed.
+  // The next pass waits once more, and says so again; nothing is left waiting in between.
   const auto t1 = Clock::now();
   EXPECT_FALSE(h.run());
-  EXPECT_LT(secondsSince(t1), 0.4);
+  EXPECT_GE(secondsSince(t1), 0.45);
+  EXPECT_LT(secondsSince(t1), 5.0);
   EXPECT_TRUE(contains(h.error(), "sent no frame")) << h.error();
+}
+
+TEST(GStreamerSource, AMissingDeviceIsNamed) {
+  Harness h("IO/GStreamerSource");
+  h.setText("pipeline", "v4l2src device=/dev/video97").set("timeout", 2.0);
+  const auto t0 = Clock::now();
+  EXPECT_FALSE(h.run());
+  EXPECT_LT(secondsSince(t0), 2.0);
+  EXPECT_TRUE(contains(h.error(), "cannot play")) << h.error();
+  EXPECT_TRUE(contains(h.error(), "/dev/video97")) << h.error();
+}
+
+TEST(GStreamerSource, AFileIsStampedWithItsStreamTimeAndEveryFrameIsKept) {
+  // A Motion JPEG file at 10 frames/s through GStreamer's demuxer and decoder: every frame, at
+  // its time in the file, and the end of the file ends the stream.
+  TempDir t;
+  const std::string file = t.file("ramp.avi");
+  {
+    cv::VideoWriter w(file, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48), true);
+    ASSERT_TRUE(w.isOpened());
+    for (int i = 0; i < 12; ++i) w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(i * 20)));
+  }
+  Harness h("IO/GStreamerSource");
+  h.setText("pipeline", "filesrc location=" + file + " ! avidemux ! jpegdec").setText("frames", "every");
+  for (int i = 0; i < 12; ++i) {
+    ASSERT_TRUE(h.run()) << h.error();
+    EXPECT_EQ(h.out<cv::Mat>("image").size(), cv::Size(64, 48));
+    EXPECT_NEAR(cv::mean(h.out<cv::Mat>("image"))[0], i * 20, 6) << "frame " << i;
+    EXPECT_NEAR(h.output("image").stamp().seconds(), i / 10.0, 1e-3) << "frame " << i;
+    EXPECT_FALSE(h.result().endOfStream) << "frame " << i;
+  }
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_TRUE(h.result().endOfStream);
 }
 
 TEST(GStreamerSource, ASourceThatStopsSendingFailsAfterItsTimeout) {
