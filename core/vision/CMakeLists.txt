@@ -2,7 +2,7 @@
 # cv::Mat, points, shapes, histograms, camera models, poses) with their types' descriptions,
 # files and views, and the input checks for block authors. Its types register themselves when
 # the library is loaded.
-add_library(LogicNetVision SHARED src/Checks.cpp src/VisionTypes.cpp src/OpenCvThreads.cpp)
+add_library(LogicNetVision SHARED src/Checks.cpp src/VisionTypes.cpp src/OpenCvThreads.cpp src/CameraFile.cpp)
 add_library(ImageNets::Vision ALIAS LogicNetVision)
 target_include_directories(LogicNetVision PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,5 +1,7 @@
 #include "CaptureBlocks.h"
 
+#include "logicnet/CameraFile.h"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -7,6 +9,32 @@
 namespace fs = std::filesystem;
 
 namespace inet::capture {
+
+ParamSpec Calibration::param() {
+  return ParamSpec::path("calibration", "", "Camera models (*.yml *.yaml *.xml *.json)")
+      .withDoc("A camera model file (as Calibration/SaveCamera writes): output 'camera' carries it with every "
+               "frame; empty = no model. Relative to the net's folder");
+}
+
+void Calibration::output(ProcessContext& ctx, int port, const std::string& baseDir, const std::string& path,
+                         cv::Size frame) {
+  if (path.empty()) return;
+  const std::string file = resolvePath(baseDir, path);
+  std::error_code ec;
+  const auto time = std::filesystem::last_write_time(file, ec);
+  if (model_.empty() || file != file_ || (!ec && time != time_)) {
+    CameraModel cam = readCameraModel(file);  // throws, naming the file
+    size_ = cam.imageSize;
+    model_ = Value::make<CameraModel>(type::Camera, std::move(cam));
+    file_ = file;
+    time_ = ec ? std::filesystem::file_time_type{} : time;
+  }
+  if (frame != size_)
+    throw Error("the calibration '" + file_ + "' is for " + std::to_string(size_.width) + "x" +
+                std::to_string(size_.height) + " frames, the source delivers " + std::to_string(frame.width) + "x" +
+                std::to_string(frame.height));
+  ctx.setOutput(port, model_);
+}
 
 std::int64_t wallClockNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -23,9 +51,11 @@ BlockInfo VideoFile::describe() {
       .out(kImage, type::Image, "The current frame, 8-bit BGR")
       .out(kIndex, type::Int, "The frame number, from 0")
       .out(kFps, type::Double, "Frames per second stored in the file (0 when unknown)")
+      .out(kCamera, type::Camera, "The camera model of 'calibration'; no value when it is not set")
       .param(ParamSpec::path("path", "", "Videos (*.avi *.mp4 *.mkv *.mov *.webm)")
                  .withDoc("The video file; relative to the net's folder"))
       .param(ParamSpec::boolean("loop", false).withDoc("Start again after the last frame instead of ending the stream"))
+      .param(Calibration::param())
       .flag(Source | Stream);
 }
 
@@ -88,6 +118,7 @@ void VideoFile::process(ProcessContext& ctx) {
     }
   }
   ctx.setStamp(stamp);
+  calibration_.output(ctx, kCamera, baseDir(), param<std::string>("calibration"), frame.size());
   ctx.out(kImage, frame);
   ctx.out<std::int64_t>(kIndex, index_++);
   ctx.out(kFps, cap_.get(cv::CAP_PROP_FPS));
@@ -102,14 +133,18 @@ BlockInfo Camera::describe() {
                    "long as the net runs, stamped with the time it arrived (system clock).")
       .out(kImage, type::Image, "The current frame, 8-bit BGR")
       .out(kIndex, type::Int, "The frame number, from 0")
+      .out(kCamera, type::Camera, "The camera model of 'calibration'; no value when it is not set")
       .param(ParamSpec::integer("device", 0, 0, 63).withDoc("The camera number N of /dev/videoN"))
       .param(ParamSpec::integer("width", 640, 0, 8192).withDoc("Requested frame width in pixels; 0 = the camera's default"))
       .param(ParamSpec::integer("height", 480, 0, 8192).withDoc("Requested frame height in pixels; 0 = the camera's default"))
       .param(ParamSpec::real("fps", 30, 0, 1000, 1).withDoc("Requested frames per second; 0 = the camera's default"))
+      .param(Calibration::param())
       .flag(Source | Stream | Hardware);
 }
 
-void Camera::paramChanged(std::string_view) { reset(); }
+void Camera::paramChanged(std::string_view name) {
+  if (name != "calibration") reset();  // a new model needs no reopening
+}
 
 void Camera::reset() {
   cap_.release();
@@ -133,6 +168,7 @@ void Camera::process(ProcessContext& ctx) {
     throw Error("camera " + node + " delivered no frame");
   }
   ctx.setStamp(Stamp{wallClockNs(), static_cast<std::uint64_t>(index_)});
+  calibration_.output(ctx, kCamera, baseDir(), param<std::string>("calibration"), frame.size());
   ctx.out(kImage, std::move(frame));
   ctx.out<std::int64_t>(kIndex, index_++);
 }

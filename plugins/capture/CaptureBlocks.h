@@ -2,6 +2,7 @@
 // Video files, cameras and the video writer (OpenCV's videoio): their own plug-in, so that a
 // net that reads only image files never loads the video back-ends.
 
+#include <filesystem>
 #include <opencv2/videoio.hpp>
 
 #include "logicnet/Block.h"
@@ -11,9 +12,27 @@ namespace inet::capture {
 /// Now by the system clock, in nanoseconds from the Unix epoch: the stamp of a live frame.
 std::int64_t wallClockNs();
 
+/// The camera model a camera source hands on with every frame (its 'calibration' parameter), so
+/// that the blocks after it and the 3D view get the intrinsics with the image.
+class Calibration {
+ public:
+  /// The 'calibration' parameter of a source's description.
+  static ParamSpec param();
+  /// Sets output `port` to the model in `path` (read once, and again when the file changes),
+  /// after checking that it was made for frames of `frame`'s size; leaves the port without a
+  /// value when `path` is empty.
+  void output(ProcessContext& ctx, int port, const std::string& baseDir, const std::string& path, cv::Size frame);
+
+ private:
+  std::string file_;
+  std::filesystem::file_time_type time_{};
+  Value model_;
+  cv::Size size_;
+};
+
 /// IO/VideoFile: the frames of a video file, one per pass.
 class VideoFile : public Block {
-  static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kFps{2, "fps"};
+  static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kFps{2, "fps"}, kCamera{3, "camera"};
 
  public:
   static BlockInfo describe();
@@ -32,12 +51,13 @@ class VideoFile : public Block {
   std::int64_t offsetNs_ = 0;  // added to the file's times (later rounds of a looped file)
   std::int64_t lastNs_ = 0;    // the stamp of the frame handed on last
   std::int64_t index_ = 0;
+  Calibration calibration_;
   bool opened_ = false;
 };
 
 /// IO/Camera: frames from a camera (V4L2), one per pass.
 class Camera : public Block {
-  static constexpr Out kImage{0, "image"}, kIndex{1, "index"};
+  static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kCamera{2, "camera"};
 
  public:
   static BlockInfo describe();
@@ -50,6 +70,7 @@ class Camera : public Block {
  private:
   cv::VideoCapture cap_;
   std::int64_t index_ = 0;
+  Calibration calibration_;
 };
 
 /// IO/WriteVideo: appends each pass's image to a video file.

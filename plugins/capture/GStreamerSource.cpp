@@ -77,6 +77,7 @@ BlockInfo GStreamerSource::describe() {
                    "hanging the net. A pipeline that ends (num-buffers, the end of a file) ends the stream.")
       .out(kImage, type::Image, "The current frame, 8-bit BGR or gray as the pipeline delivers it")
       .out(kIndex, type::Int, "The frame number, from 0")
+      .out(kCamera, type::Camera, "The camera model of 'calibration'; no value when it is not set")
       .param(ParamSpec::text("pipeline", "videotestsrc ! video/x-raw,width=640,height=480,framerate=30/1")
                  .withDoc("A gst-launch pipeline description. When it names no appsink, "
                           "'! videoconvert ! appsink' is added"))
@@ -86,6 +87,7 @@ BlockInfo GStreamerSource::describe() {
                                   "Every frame, queued: for files and recordings, where none may be lost"}))
       .param(ParamSpec::real("timeout", 5, 0.01, 3600, 0.5)
                  .withDoc("Seconds to wait for the pipeline to start and for each frame"))
+      .param(Calibration::param())
       .flag(Source | Stream | Hardware);
 }
 
@@ -123,7 +125,9 @@ void retire(std::shared_ptr<GStreamerSource::Pipeline> p) {
 
 GStreamerSource::~GStreamerSource() { retire(std::move(pipeline_)); }
 
-void GStreamerSource::paramChanged(std::string_view) { reset(); }
+void GStreamerSource::paramChanged(std::string_view name) {
+  if (name != "calibration") reset();  // a new model needs no new pipeline
+}
 
 void GStreamerSource::reset() {
   retire(std::move(pipeline_));
@@ -234,6 +238,7 @@ void GStreamerSource::process(ProcessContext& ctx) {
   gst_buffer_unmap(buffer, &map);
   gst_sample_unref(sample);
   ctx.setStamp(Stamp{ns, static_cast<std::uint64_t>(index_)});
+  calibration_.output(ctx, kCamera, baseDir(), param<std::string>("calibration"), frame.size());
   ctx.out(kImage, std::move(frame));
   ctx.out<std::int64_t>(kIndex, index_++);
 }

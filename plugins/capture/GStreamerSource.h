@@ -6,12 +6,13 @@
 #include <memory>
 #include <string>
 
+#include "CaptureBlocks.h"
 #include "logicnet/Block.h"
 
 namespace inet::capture {
 
 class GStreamerSource : public Block {
-  static constexpr Out kImage{0, "image"}, kIndex{1, "index"};
+  static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kCamera{2, "camera"};
 
  public:
   static BlockInfo describe();
@@ -33,6 +34,7 @@ class GStreamerSource : public Block {
  private:
   std::shared_ptr<Pipeline> pipeline_;
   std::int64_t index_ = 0;
+  Calibration calibration_;
 };
 
 }  // namespace inet::capture

@@ -196,6 +196,7 @@ BlockInfo GenICamCamera::describe() {
       .out(kIndex, type::Int, "The frame number, from 0")
       .out(kExposure, type::Double, "The exposure time the camera reports, in microseconds")
       .out(kGain, type::Double, "The gain the camera reports, in dB")
+      .out(kCamera, type::Camera, "The camera model of 'calibration'; no value when it is not set")
       .param(ParamSpec::text("address", "").withDoc("The camera's IP address, e.g. 192.168.1.20"))
       .param(ParamSpec::text("interface", "")
                  .withDoc("The local address to reach the camera from; empty = the one the system routes to it"))
@@ -209,6 +210,7 @@ BlockInfo GenICamCamera::describe() {
                  .withChoiceDocs({"The newest: latency stays one frame", "The oldest: every frame, none lost"}))
       .param(ParamSpec::real("timeout", 2, 0.01, 3600, 0.5)
                  .withDoc("Seconds to wait for the camera to answer and for each frame"))
+      .param(Calibration::param())
       .flag(Source | Stream | Hardware);
 }
 
@@ -237,6 +239,7 @@ void GenICamCamera::validate(std::vector<std::string>& problems) const {
 }
 
 void GenICamCamera::paramChanged(std::string_view name) {
+  if (name == "calibration") return;  // a new model needs no reopening
   if ((name == "exposure" || name == "gain") && device_ && !capture_->stuck()) {
     std::lock_guard lock(device_->m);  // applied by the capture thread before its next frame
     device_->exposure = param<double>("exposure");
@@ -288,6 +291,7 @@ void GenICamCamera::process(ProcessContext& ctx) {
         e = device_->exposureNow;
         g = device_->gainNow;
       }
+      calibration_.output(ctx, kCamera, baseDir(), param<std::string>("calibration"), frame.size());
       ctx.out(kImage, std::move(frame));
       ctx.out<std::int64_t>(kIndex, index_++);
       ctx.out(kExposure, e);

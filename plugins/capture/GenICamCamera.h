@@ -6,12 +6,13 @@
 #include <string>
 
 #include "CaptureThread.h"
+#include "CaptureBlocks.h"
 #include "logicnet/Block.h"
 
 namespace inet::capture {
 
 class GenICamCamera : public Block {
-  static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kExposure{2, "exposure"}, kGain{3, "gain"};
+  static constexpr Out kImage{0, "image"}, kIndex{1, "index"}, kExposure{2, "exposure"}, kGain{3, "gain"}, kCamera{4, "camera"};
 
  public:
   static BlockInfo describe();
@@ -32,6 +33,7 @@ class GenICamCamera : public Block {
   std::unique_ptr<CaptureThread> capture_;
   std::string stalled_;
   std::int64_t index_ = 0;
+  Calibration calibration_;
 };
 
 }  // namespace inet::capture

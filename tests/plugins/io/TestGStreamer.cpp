@@ -74,6 +74,7 @@ TEST(GStreamerSource, AMovingPatternChangesAndAFinitePipelineEndsTheStream) {
     ++frames;
   }
   EXPECT_EQ(frames, 5);
+  EXPECT_TRUE(h.output("camera").empty()) << "no 'calibration', no model";
   EXPECT_TRUE(h.result().endOfStream);
   // A run after the end plays the pipeline again from its start.
   ASSERT_TRUE(h.run()) << h.error();

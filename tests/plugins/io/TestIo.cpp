@@ -8,6 +8,7 @@
 
 #include "BlockHarness.h"
 #include "TestUtil.h"
+#include "logicnet/CameraModel.h"
 
 using namespace inet;
 using namespace inet::test;
@@ -105,6 +106,45 @@ TEST(VideoFile, ALoopedFileGoesOnInTime) {
     last = s;
   }
   EXPECT_NEAR(last.seconds(), (frames + 4) / h.number("fps"), 1.0 / h.number("fps"));
+}
+
+// A camera model file as Calibration/SaveCamera and OpenCV's calibration sample write it.
+std::string writeCameraFile(const TempDir& t, const std::string& name, cv::Size size, double f) {
+  const std::string file = t.file(name);
+  cv::FileStorage fs(file, cv::FileStorage::WRITE);
+  fs << "camera_matrix" << cv::Mat(cv::Matx33d(f, 0, size.width / 2.0, 0, f, size.height / 2.0, 0, 0, 1));
+  fs << "distortion_coefficients" << cv::Mat(cv::Matx<double, 1, 5>(-0.1, 0.01, 0, 0, 0));
+  fs << "image_width" << size.width << "image_height" << size.height;
+  return file;
+}
+
+TEST(VideoFile, CarriesItsCalibrationWithEveryFrame) {
+  TempDir t;
+  Harness h("IO/VideoFile");
+  h.set("path", kData + "/vtest.avi").set("calibration", writeCameraFile(t, "cam.yml", {768, 576}, 700));
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(h.run()) << h.error();
+    const auto& cam = h.out<CameraModel>("camera");
+    EXPECT_EQ(cam.K(0, 0), 700);
+    EXPECT_EQ(cam.K(1, 2), 288);
+    EXPECT_EQ(cam.imageSize, cv::Size(768, 576));
+    EXPECT_EQ(cam.distortion.at<double>(0), -0.1);
+    EXPECT_EQ(h.output("camera").stamp(), h.output("image").stamp()) << "the model has its frame's stamp";
+  }
+  // A model for another size is refused, naming both sizes; a missing file is named.
+  Harness wrong("IO/VideoFile");
+  wrong.set("path", kData + "/vtest.avi").set("calibration", writeCameraFile(t, "hd.yml", {1280, 720}, 900));
+  EXPECT_FALSE(wrong.run());
+  EXPECT_TRUE(contains(wrong.error(), "is for 1280x720 frames, the source delivers 768x576")) << wrong.error();
+  Harness missing("IO/VideoFile");
+  missing.set("path", kData + "/vtest.avi").set("calibration", t.file("nothing.yml"));
+  EXPECT_FALSE(missing.run());
+  EXPECT_TRUE(contains(missing.error(), "nothing.yml' does not exist")) << missing.error();
+  // No calibration: no model, and the frames still come.
+  Harness none("IO/VideoFile");
+  none.set("path", kData + "/vtest.avi");
+  ASSERT_TRUE(none.run()) << none.error();
+  EXPECT_TRUE(none.output("camera").empty());
 }
 
 TEST(VideoFile, MissingAndBrokenFilesAreNamed) {
