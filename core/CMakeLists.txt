@@ -30,6 +30,7 @@ add_library(LogicNet SHARED
   src/Threads.cpp
   src/Types.cpp
   src/Value.cpp
+  src/ReadFile.cpp
 )
 add_library(ImageNets::LogicNet ALIAS LogicNet)
 target_include_directories(LogicNet PUBLIC

@@ -26,6 +26,7 @@ add_executable(inet_core_tests
   core/TestPlugins.cpp
   core/TestSession.cpp
   core/TestStamps.cpp
+  core/TestUnbounded.cpp
   core/TestImgproc.cpp
   core/TestValueWriter.cpp
   core/TestChecks.cpp

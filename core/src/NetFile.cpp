@@ -1,4 +1,5 @@
 #include "logicnet/NetFile.h"
+#include "logicnet/ReadFile.h"
 
 #include <tinyxml2.h>
 
@@ -476,15 +477,18 @@ std::unique_ptr<Net> loadNet(const std::string& path, const BlockRegistry& regis
   }
   if (static_cast<int>(includeStack.size()) >= limits.maxSubnetDepth)
     throw LoadError(path + ": sub-nets are nested deeper than " + std::to_string(limits.maxSubnetDepth) + " levels");
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw LoadError(path + ": cannot be opened for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read with the limit whatever the path is: /dev/zero, a FIFO or a growing file has no size.
+  std::string text;
+  try {
+    text = readFileLimited(path, limits.maxFileBytes, "net");
+  } catch (const Error& e) {
+    throw LoadError(e.what());
+  }
   includeStack.push_back(canon);
   struct Pop {
     ~Pop() { includeStack.pop_back(); }
   } pop;
-  auto net = parse(ss.str(), path, p.parent_path().string(), registry, limits);
+  auto net = parse(text, path, p.parent_path().string(), registry, limits);
   net->setFileName(path);
   return net;
 }

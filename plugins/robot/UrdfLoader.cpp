@@ -1,5 +1,7 @@
 #include "UrdfLoader.h"
 
+#include "logicnet/ReadFile.h"
+
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <tinyxml2.h>
@@ -107,6 +109,12 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
 }
 
 std::shared_ptr<const RobotMesh> readMesh(const std::string& path, const Eigen::Vector3d& scale, const std::string& where) {
+  // Assimp opens the file itself: only a regular file of at most 1 GiB.
+  try {
+    requireRegularFile(path, 1ull << 30, "mesh file");
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
+  }
   Assimp::Importer importer;
   // URDF frames are z-up whatever a Collada file's <up_axis> says: as the ROS tools do, the up
   // axis is not applied (Assimp would turn a Z_UP file to y-up); <unit> and node transforms are.
@@ -269,11 +277,8 @@ Outline checkXml(const tinyxml2::XMLDocument& doc, const Where& w) {
 
 RobotModel loadUrdf(const std::string& path, const std::string& packages) {
   Where w{path};
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error("cannot read the URDF file '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  const std::string xml = ss.str();
+  // At most 64 MiB, whatever the path is (/dev/zero, a FIFO, a file that grows).
+  const std::string xml = readFileLimited(path, 64ull << 20, "URDF file");
 
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)

@@ -19,10 +19,14 @@
 #include "PlyCheck.h"
 #include "QuietPclConsole.h"
 #include "logicnet/Error.h"
+#include "logicnet/ReadFile.h"
 
 namespace inet {
 
 namespace {
+
+// The largest cloud file read: 4 GiB.
+constexpr std::uint64_t kMaxCloudFileBytes = 4ull << 30;
 
 // Enough significant digits for a float to read back as the same float.
 constexpr int kFloatDigits = 9;
@@ -79,8 +83,8 @@ int writePly(const PointCloud& cloud, const std::string& path, CloudData data) {
 PointCloud readCloudFile(const std::string& path) {
   const std::string ext = cloud::lowerExtension(path);
   if (ext != ".pcd" && ext != ".ply") throw Error(path + ": point clouds are read from .pcd or .ply files");
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": cannot open the file (does it exist?)");
+  // PCL opens the file itself: only a regular file, whose size the checks can hold to its header.
+  requireRegularFile(path, kMaxCloudFileBytes, "point cloud file");
   cloud::QuietPclConsole quiet;
   if (ext == ".pcd") {
     const cloud::PcdHeader header = cloud::checkPcdFile(path);

@@ -3,19 +3,21 @@
 #include <filesystem>
 
 #include "logicnet/Error.h"
+#include "logicnet/ReadFile.h"
 
 namespace inet {
 
 namespace {
+constexpr std::uint64_t kMaxCameraFileBytes = 16ull << 20;
 std::string sizeText(const cv::Size& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 }  // namespace
 
 CameraModel readCameraModel(const std::string& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw Error("camera file '" + file + "' does not exist");
+  // At most 16 MiB, whatever the path is (a camera model is a few hundred bytes).
+  const std::string text = readFileLimited(file, kMaxCameraFileBytes, "camera file");
   cv::FileStorage fs;
   try {
-    fs.open(file, cv::FileStorage::READ);
+    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
   } catch (const cv::Exception& e) {
     throw Error("camera file '" + file + "' is malformed: " + e.err);
   }

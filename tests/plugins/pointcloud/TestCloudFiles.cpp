@@ -147,7 +147,7 @@ TEST(CloudFiles, MissingAndMalformedFilesNameFileAndLine) {
   TempDir dir;
   std::string missing = dir.file("nothere.pcd");
   std::string e = loadError(missing);
-  EXPECT_TRUE(contains(e, missing) && contains(e, "cannot open")) << e;
+  EXPECT_TRUE(contains(e, missing) && contains(e, "does not exist")) << e;
 
   std::string badExt = dir.write("cloud.xyz", "1 2 3\n");
   e = loadError(badExt);
