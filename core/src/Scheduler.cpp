@@ -110,21 +110,19 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
   }
   if (r.timing) node.total += node.dur;  // (a short block's last measured time stands for this run)
   ++node.runs;
-  if (skipped && error.empty()) {
-    node.status = BlockStatus::Skipped;
-    node.ok = false;
-    b.markDirty();
-    BlockAccess::clearOutputs(b);
-  } else if (error.empty()) {
+  if (error.empty() && !skipped) {
     node.status = BlockStatus::Done;
     node.ok = true;
   } else {
-    node.status = BlockStatus::Failed;
+    // Failed, or nothing to output this pass: no outputs, and run again next time.
+    node.status = error.empty() ? BlockStatus::Skipped : BlockStatus::Failed;
     node.ok = false;
     b.markDirty();
     BlockAccess::clearOutputs(b);
-    node.error = "block '" + b.name() + "' (" + b.type() + ") failed: " + error;
-    if (r.log) r.log->add(LogLevel::Error, b.id(), b.name(), node.error);
+    if (!error.empty()) {
+      node.error = "block '" + b.name() + "' (" + b.type() + ") failed: " + error;
+      if (r.log) r.log->add(LogLevel::Error, b.id(), b.name(), node.error);
+    }
   }
   if (r.observer) r.observer->blockFinished(b, node.status, node.dur);
 }

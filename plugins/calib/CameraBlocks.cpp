@@ -175,10 +175,9 @@ class LoadCamera : public Block {
   }
   void process(ProcessContext& ctx) override {
     if (param<std::string>("path").empty()) throw Error("parameter 'path' is empty: choose a camera file");
-    ctx.out(kCamera, load(resolvePath(baseDir(), param<std::string>("path"))));
+    ctx.out(kCamera, readCameraModel(resolvePath(baseDir(), param<std::string>("path"))));
   }
 
-  static CameraModel load(const std::string& file) { return readCameraModel(file); }
 };
 
 }  // namespace

@@ -7,5 +7,5 @@ pkg_check_modules(GSTREAMER REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app
 pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
 
 inet_add_plugin(inet_capture
-  SOURCES CapturePlugin.cpp CaptureBlocks.cpp CaptureThread.cpp GStreamerSource.cpp GenICamCamera.cpp
+  SOURCES CapturePlugin.cpp CaptureBlocks.cpp GStreamerSource.cpp GenICamCamera.cpp
   LIBRARIES LogicNetVision opencv_core opencv_imgproc opencv_videoio PkgConfig::GSTREAMER PkgConfig::ARAVIS Threads::Threads)

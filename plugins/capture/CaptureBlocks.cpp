@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
+#include <thread>
 
 namespace fs = std::filesystem;
 
@@ -34,6 +36,17 @@ void Calibration::output(ProcessContext& ctx, int port, const std::string& baseD
                 std::to_string(size_.height) + " frames, the source delivers " + std::to_string(frame.width) + "x" +
                 std::to_string(frame.height));
   ctx.setOutput(port, model_);
+}
+
+void releaseWithin2s(std::shared_ptr<void> device) {
+  if (!device) return;
+  auto stopped = std::make_shared<std::promise<void>>();
+  std::future<void> done = stopped->get_future();
+  std::thread([device = std::move(device), stopped]() mutable {
+    device.reset();
+    stopped->set_value();
+  }).detach();
+  done.wait_for(std::chrono::seconds(2));
 }
 
 std::int64_t wallClockNs() {

@@ -3,6 +3,7 @@
 // net that reads only image files never loads the video back-ends.
 
 #include <filesystem>
+#include <memory>
 #include <opencv2/videoio.hpp>
 
 #include "logicnet/Block.h"
@@ -11,6 +12,11 @@ namespace inet::capture {
 
 /// Now by the system clock, in nanoseconds from the Unix epoch: the stamp of a live frame.
 std::int64_t wallClockNs();
+
+/// Drops a device handle (its destructor stops the device), waiting at most two seconds: a
+/// device blocked in the operating system (a FIFO nobody writes) or in its control timeouts (a
+/// camera that is gone) is left to stop on a thread of its own, so that no net waits for it.
+void releaseWithin2s(std::shared_ptr<void> device);
 
 /// The camera model a camera source hands on with every frame (its 'calibration' parameter), so
 /// that the blocks after it and the 3D view get the intrinsics with the image.

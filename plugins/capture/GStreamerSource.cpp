@@ -4,12 +4,8 @@
 #include <gst/gst.h>
 #include <gst/video/video.h>
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <future>
 #include <mutex>
-#include <thread>
 #include <opencv2/core.hpp>
 
 namespace inet::capture {
@@ -21,11 +17,6 @@ void initGStreamer() {
   std::call_once(once, [] { gst_init(nullptr, nullptr); });
 }
 
-std::string seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g s", s);
-  return buf;
-}
 
 std::int64_t nowNs(clockid_t clock) {
   timespec t{};
@@ -105,33 +96,14 @@ void GStreamerSource::validate(std::vector<std::string>& problems) const {
   if (param<std::string>("pipeline").empty()) problems.push_back("parameter 'pipeline' is empty");
 }
 
-namespace {
-
-// Stops a pipeline, waiting at most two seconds: a source blocked in the operating system (a
-// FIFO nobody writes, a network stream that is gone) keeps its streaming thread, and so the
-// pipeline, from stopping until it returns; it is then left to stop on a thread of its own.
-void retire(std::shared_ptr<GStreamerSource::Pipeline> p) {
-  if (!p) return;
-  auto stopped = std::make_shared<std::promise<void>>();
-  std::future<void> done = stopped->get_future();
-  std::thread([p = std::move(p), stopped]() mutable {
-    p.reset();
-    stopped->set_value();
-  }).detach();
-  done.wait_for(std::chrono::seconds(2));
-}
-
-}  // namespace
-
-GStreamerSource::~GStreamerSource() { retire(std::move(pipeline_)); }
+GStreamerSource::~GStreamerSource() { releaseWithin2s(std::move(pipeline_)); }
 
 void GStreamerSource::paramChanged(std::string_view name) {
   if (name != "calibration") reset();  // a new model needs no new pipeline
 }
 
 void GStreamerSource::reset() {
-  retire(std::move(pipeline_));
-  pipeline_.reset();
+  releaseWithin2s(std::move(pipeline_));
   index_ = 0;
 }
 
@@ -193,14 +165,12 @@ void GStreamerSource::process(ProcessContext& ctx) {
   if (!sample) {
     const std::string why = p.busError();
     if (!why.empty()) {
-      retire(std::move(pipeline_));
-      pipeline_.reset();
+      releaseWithin2s(std::move(pipeline_));
       throw Error("pipeline '" + text + "' failed: " + why);
     }
     if (gst_app_sink_is_eos(p.sink)) {
       const bool none = index_ == 0;
-      retire(std::move(pipeline_));
-      pipeline_.reset();
+      releaseWithin2s(std::move(pipeline_));
       index_ = 0;
       if (none) throw Error("the pipeline ended without sending a frame");
       // The previous pass had the last frame: this one ends the stream with nothing to add.
@@ -209,7 +179,7 @@ void GStreamerSource::process(ProcessContext& ctx) {
       return;
     }
     throw Error((index_ == 0 ? "the pipeline sent no frame within " : "the pipeline stopped sending frames: none within ") +
-                seconds(timeout));
+                formatParam(timeout) + " s");
   }
   GstCaps* caps = gst_sample_get_caps(sample);
   GstVideoInfo info;
@@ -229,11 +199,11 @@ void GStreamerSource::process(ProcessContext& ctx) {
   const GstClockTime pts = GST_BUFFER_PTS(buffer);
   if (p.live && GST_CLOCK_TIME_IS_VALID(pts)) {
     const std::int64_t monotonic = static_cast<std::int64_t>(gst_element_get_base_time(p.pipeline) + pts);
-    ns = monotonic + (nowNs(CLOCK_REALTIME) - nowNs(CLOCK_MONOTONIC));
+    ns = monotonic + (wallClockNs() - nowNs(CLOCK_MONOTONIC));
   } else if (GST_CLOCK_TIME_IS_VALID(pts)) {
     ns = static_cast<std::int64_t>(pts);
   } else {
-    ns = nowNs(CLOCK_REALTIME);
+    ns = wallClockNs();
   }
   gst_buffer_unmap(buffer, &map);
   gst_sample_unref(sample);

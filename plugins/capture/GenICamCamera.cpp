@@ -7,8 +7,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
-#include <mutex>
 #include <opencv2/imgproc.hpp>
 
 namespace inet::capture {
@@ -23,11 +23,6 @@ void check(GError*& error, const std::string& what) {
   throw Error(message);
 }
 
-std::string seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g s", s);
-  return buf;
-}
 
 // A frame of a GenICam pixel format as an OpenCV image (BGR for colour, demosaiced for Bayer).
 cv::Mat toMat(ArvBuffer* buffer) {
@@ -63,29 +58,37 @@ cv::Mat toMat(ArvBuffer* buffer) {
 
 }  // namespace
 
-// The camera, its stream and the settings the block wants, shared with the capture thread.
+// The camera and its stream; the destructor stops acquisition and releases them.
 struct GenICamCamera::Device {
   std::string address, interface;
   int width = 0, height = 0;
   double fps = 0;
   bool latest = true;
-  std::mutex m;  // guards the settings below, which the block changes between passes
-  double exposure = 0, gain = -1;
+  double exposure = 0, gain = -1;   // what the block asks for; written at the next frame
   bool settingsChanged = true;
   double exposureNow = 0, gainNow = 0;  // as the camera reports them after the last change
 
   ArvCamera* camera = nullptr;
   ArvStream* stream = nullptr;
-  std::size_t payload = 0;
 
-  std::string open() {
+  ~Device() {
+    if (camera && stream) {
+      GError* error = nullptr;
+      arv_camera_stop_acquisition(camera, &error);  // a camera that is gone: its control timeouts
+      g_clear_error(&error);
+    }
+    if (stream) g_object_unref(stream);
+    if (camera) g_object_unref(camera);
+  }
+
+  void open() {
     GError* error = nullptr;
-    GInetAddress* local = g_inet_address_new_from_string(interface.c_str());
     GInetAddress* remote = g_inet_address_new_from_string(address.c_str());
-    if (!remote) return "'" + address + "' is not an IP address";
+    if (!remote) throw Error("'" + address + "' is not an IP address");
+    GInetAddress* local = g_inet_address_new_from_string(interface.c_str());
     if (!local) {
       g_object_unref(remote);
-      return "no local address reaches the camera at " + address;
+      throw Error("no local address reaches the camera at " + address);
     }
     ArvDevice* device = arv_gv_device_new(local, remote, &error);
     g_object_unref(local);
@@ -93,7 +96,7 @@ struct GenICamCamera::Device {
     if (!device) {
       std::string why = error && error->message ? error->message : "no answer";
       g_clear_error(&error);
-      return "no GigE Vision camera answers at " + address + " (" + why + ")";
+      throw Error("no GigE Vision camera answers at " + address + " (" + why + ")");
     }
     camera = arv_camera_new_with_device(device, &error);
     g_object_unref(device);
@@ -107,82 +110,58 @@ struct GenICamCamera::Device {
       check(error, "camera " + address + ": frame rate");
     }
     apply();
-    payload = arv_camera_get_payload(camera, &error);
+    const std::size_t payload = arv_camera_get_payload(camera, &error);
     check(error, "camera " + address + ": payload size");
     stream = arv_camera_create_stream(camera, nullptr, nullptr, &error);
     check(error, "camera " + address + ": stream");
     for (int i = 0; i < 4; ++i) arv_stream_push_buffer(stream, arv_buffer_new_allocate(payload));
     arv_camera_start_acquisition(camera, &error);
     check(error, "camera " + address + ": start of acquisition");
-    return {};
   }
 
   // Writes the exposure and gain the block asked for, and reads back what the camera took.
   void apply() {
-    double e = 0, g = 0;
-    {
-      std::lock_guard lock(m);
-      if (!settingsChanged) return;
-      settingsChanged = false;
-      e = exposure;
-      g = gain;
-    }
+    if (!settingsChanged) return;
+    settingsChanged = false;
     GError* error = nullptr;
-    if (e > 0) {
-      arv_camera_set_exposure_time(camera, e, &error);
-      check(error, "camera " + address + ": exposure " + std::to_string(e) + " us");
+    if (exposure > 0) {
+      arv_camera_set_exposure_time(camera, exposure, &error);
+      check(error, "camera " + address + ": exposure " + std::to_string(exposure) + " us");
     }
-    if (g >= 0) {
-      arv_camera_set_gain(camera, g, &error);
-      check(error, "camera " + address + ": gain " + std::to_string(g) + " dB");
+    if (gain >= 0) {
+      arv_camera_set_gain(camera, gain, &error);
+      check(error, "camera " + address + ": gain " + std::to_string(gain) + " dB");
     }
-    const double en = arv_camera_get_exposure_time(camera, &error);
+    exposureNow = arv_camera_get_exposure_time(camera, &error);
     g_clear_error(&error);
-    const double gn = arv_camera_get_gain(camera, &error);
+    gainNow = arv_camera_get_gain(camera, &error);
     g_clear_error(&error);
-    std::lock_guard lock(m);
-    exposureNow = en;
-    gainNow = gn;
   }
 
-  bool read(cv::Mat& frame, std::int64_t& ns, double timeout) {
+  // The next frame, waiting at most `timeout` seconds; `ns` is when aravis received it.
+  cv::Mat read(double timeout, std::int64_t& ns) {
     apply();
     const auto us = static_cast<guint64>(std::llround(timeout * 1e6));
     ArvBuffer* buffer = arv_stream_timeout_pop_buffer(stream, us);
-    if (!buffer) throw Error("camera " + address + " sent no frame within " + seconds(timeout) + " (disconnected?)");
+    if (!buffer)
+      throw Error("camera " + address + " sent no frame within " + formatParam(timeout) + " s (disconnected?)");
     if (latest) {  // frames that queued up while the net was busy: keep the newest
       while (ArvBuffer* newer = arv_stream_try_pop_buffer(stream)) {
         arv_stream_push_buffer(stream, buffer);
         buffer = newer;
       }
     }
+    struct Requeue {  // the buffer goes back to the stream however this ends
+      ArvStream* s;
+      ArvBuffer* b;
+      ~Requeue() { arv_stream_push_buffer(s, b); }
+    } requeue{stream, buffer};
     const ArvBufferStatus status = arv_buffer_get_status(buffer);
-    if (status != ARV_BUFFER_STATUS_SUCCESS) {
-      arv_stream_push_buffer(stream, buffer);
+    if (status != ARV_BUFFER_STATUS_SUCCESS)
       throw Error("camera " + address + ": a frame arrived incomplete (aravis status " + std::to_string(status) +
                   "; packets lost?)");
-    }
-    try {
-      frame = toMat(buffer);
-    } catch (...) {
-      arv_stream_push_buffer(stream, buffer);
-      throw;
-    }
     ns = static_cast<std::int64_t>(arv_buffer_get_system_timestamp(buffer));
-    arv_stream_push_buffer(stream, buffer);
-    return true;
-  }
-
-  void close() {
-    if (camera) {
-      GError* error = nullptr;
-      if (stream) arv_camera_stop_acquisition(camera, &error);
-      g_clear_error(&error);
-    }
-    if (stream) g_object_unref(stream);
-    if (camera) g_object_unref(camera);
-    stream = nullptr;
-    camera = nullptr;
+    return toMat(buffer);
   }
 };
 
@@ -238,10 +217,11 @@ void GenICamCamera::validate(std::vector<std::string>& problems) const {
   if (param<std::string>("address").empty()) problems.push_back("parameter 'address' is empty: give the camera's IP address");
 }
 
+GenICamCamera::~GenICamCamera() { releaseWithin2s(std::move(device_)); }
+
 void GenICamCamera::paramChanged(std::string_view name) {
   if (name == "calibration") return;  // a new model needs no reopening
-  if ((name == "exposure" || name == "gain") && device_ && !capture_->stuck()) {
-    std::lock_guard lock(device_->m);  // applied by the capture thread before its next frame
+  if ((name == "exposure" || name == "gain") && device_) {  // written before the next frame
     device_->exposure = param<double>("exposure");
     device_->gain = param<double>("gain");
     device_->settingsChanged = true;
@@ -251,64 +231,41 @@ void GenICamCamera::paramChanged(std::string_view name) {
 }
 
 void GenICamCamera::reset() {
-  capture_.reset();
-  device_.reset();
-  stalled_.clear();
+  releaseWithin2s(std::move(device_));
   index_ = 0;
 }
 
 void GenICamCamera::process(ProcessContext& ctx) {
-  if (!stalled_.empty()) throw Error(stalled_);
   const double timeout = param<double>("timeout");
-  if (!capture_) {
-    const std::string address = param<std::string>("address");
-    if (address.empty()) throw Error("parameter 'address' is empty: give the camera's IP address");
-    auto d = std::make_shared<Device>();
-    d->address = address;
-    d->interface = param<std::string>("interface").empty() ? routeTo(address) : param<std::string>("interface");
-    d->width = param<int>("width");
-    d->height = param<int>("height");
-    d->fps = param<double>("fps");
-    d->latest = param<std::string>("frames") == "latest";
-    d->exposure = param<double>("exposure");
-    d->gain = param<double>("gain");
-    device_ = d;
-    capture_ = std::make_unique<CaptureThread>([d] { return d->open(); },
-                                               [d, timeout](cv::Mat& f, std::int64_t& ns) { return d->read(f, ns, timeout); },
-                                               [d] { d->close(); });
-  }
   cv::Mat frame;
   std::int64_t ns = 0;
-  std::string error;
-  // The capture thread waits up to the timeout itself; give it a margin to say why.
-  const auto wait = std::chrono::milliseconds(static_cast<std::int64_t>(std::ceil(timeout * 2000)) + 2000);
-  switch (capture_->next(frame, ns, wait, error)) {
-    case CaptureThread::Result::Frame: {
-      ctx.setStamp(Stamp{ns, static_cast<std::uint64_t>(index_)});
-      double e = 0, g = 0;
-      {
-        std::lock_guard lock(device_->m);
-        e = device_->exposureNow;
-        g = device_->gainNow;
-      }
-      calibration_.output(ctx, kCamera, baseDir(), param<std::string>("calibration"), frame.size());
-      ctx.out(kImage, std::move(frame));
-      ctx.out<std::int64_t>(kIndex, index_++);
-      ctx.out(kExposure, e);
-      ctx.out(kGain, g);
-      return;
+  try {
+    if (!device_) {
+      const std::string address = param<std::string>("address");
+      if (address.empty()) throw Error("parameter 'address' is empty: give the camera's IP address");
+      device_ = std::make_shared<Device>();
+      device_->address = address;
+      device_->interface = param<std::string>("interface").empty() ? routeTo(address) : param<std::string>("interface");
+      device_->width = param<int>("width");
+      device_->height = param<int>("height");
+      device_->fps = param<double>("fps");
+      device_->latest = param<std::string>("frames") == "latest";
+      device_->exposure = param<double>("exposure");
+      device_->gain = param<double>("gain");
+      device_->open();
     }
-    case CaptureThread::Result::End:
-    case CaptureThread::Result::Failed:
-      capture_->abandon();  // releasing a camera that is gone waits for its control timeouts
-      capture_.reset();
-      device_.reset();
-      throw Error(error.empty() ? "camera " + param<std::string>("address") + " stopped" : error);
-    case CaptureThread::Result::TimedOut:
-      stalled_ = "camera " + param<std::string>("address") + " did not answer within " + seconds(timeout) +
-                 " (change a parameter or reset the net to try again)";
-      throw Error(stalled_);
+    // aravis waits with a timeout everywhere: the frame is read on the block's own thread.
+    frame = device_->read(timeout, ns);
+  } catch (...) {
+    reset();  // the next pass opens the camera again
+    throw;
   }
+  ctx.setStamp(Stamp{ns, static_cast<std::uint64_t>(index_)});
+  calibration_.output(ctx, kCamera, baseDir(), param<std::string>("calibration"), frame.size());
+  ctx.out(kImage, std::move(frame));
+  ctx.out<std::int64_t>(kIndex, index_++);
+  ctx.out(kExposure, device_->exposureNow);
+  ctx.out(kGain, device_->gainNow);
 }
 
 }  // namespace inet::capture

@@ -1,11 +1,10 @@
 #pragma once
 // IO/GenICamCamera: a GigE Vision camera through aravis, opened by its address (never by
-// discovery, which broadcasts on every interface), read on a capture thread with a timeout.
+// discovery, which broadcasts on every interface), each frame waited for with a timeout.
 
 #include <memory>
 #include <string>
 
-#include "CaptureThread.h"
 #include "CaptureBlocks.h"
 #include "logicnet/Block.h"
 
@@ -16,6 +15,7 @@ class GenICamCamera : public Block {
 
  public:
   static BlockInfo describe();
+  ~GenICamCamera() override;
   void process(ProcessContext& ctx) override;
   void reset() override;
   void validate(std::vector<std::string>& problems) const override;
@@ -23,15 +23,13 @@ class GenICamCamera : public Block {
   /// The local address the system routes to `device` from (no packet is sent), or "".
   static std::string routeTo(const std::string& device);
 
-  struct Device;  // the aravis objects, owned by the capture thread
+  struct Device;  // the aravis objects
 
  protected:
   void paramChanged(std::string_view name) override;
 
  private:
   std::shared_ptr<Device> device_;
-  std::unique_ptr<CaptureThread> capture_;
-  std::string stalled_;
   std::int64_t index_ = 0;
   Calibration calibration_;
 };
