@@ -55,7 +55,13 @@ add_executable(inet_designer_gui_tests
 set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_designer_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test opencv_imgproc
   opencv_imgcodecs opencv_videoio opencv_features2d)
-target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A process that holds a QLockFile, as another running Designer does (the autosave tests).
+add_executable(inet_lock_holder ${PROJECT_SOURCE_DIR}/tests/gui/LockHolder.cpp)
+target_link_libraries(inet_lock_holder PRIVATE Qt6::Core)
+inet_set_warnings(inet_lock_holder)
+target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INET_LOCK_HOLDER="$<TARGET_FILE:inet_lock_holder>")
+add_dependencies(inet_designer_gui_tests inet_lock_holder)
 inet_set_warnings(inet_designer_gui_tests)
 add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_capture inet_imgproc inet_segmentation inet_measure inet_viz inet_features)
 foreach(p inet_robot inet_pointcloud)

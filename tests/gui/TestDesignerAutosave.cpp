@@ -10,14 +10,12 @@
 #include <QFileInfo>
 #include <QLockFile>
 #include <QMessageBox>
+#include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
-#include <csignal>
 #include <cstdlib>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "DesignerFixture.h"
 #include "GuiTestMain.h"
@@ -129,29 +127,16 @@ class DesignerAutosaveGui : public DesignerFixture {
       src.write("/somewhere/net.inet");
     }
     QCOMPARE(MainWindow::restoreCandidates().size(), std::size_t(1));  // no lock: offered
-    int ready[2];
-    QCOMPARE(pipe(ready), 0);
-    const pid_t child = fork();
-    QVERIFY(child >= 0);
-    if (child == 0) {
-      QLockFile lock(autosave + ".lock");
-      lock.setStaleLockTime(0);
-      const char ok = lock.tryLock(0) ? 1 : 0;
-      if (write(ready[1], &ok, 1) != 1) _exit(3);
-      if (!ok) _exit(2);
-      pause();  // "running" until killed: the lock file stays behind
-      _exit(0);
-    }
-    char ok = 0;
-    QCOMPARE(read(ready[0], &ok, 1), ssize_t(1));
-    close(ready[0]);
-    close(ready[1]);
-    QCOMPARE(int(ok), 1);
+    // Another process holds the lock (a Designer that is still running).
+    QProcess holder;
+    holder.start(INET_LOCK_HOLDER, {autosave + ".lock"});
+    QVERIFY2(holder.waitForStarted(10000), "the lock holder did not start");
+    QVERIFY2(holder.waitForReadyRead(10000), "the lock holder said nothing");
+    QCOMPARE(holder.readLine().trimmed(), QByteArray("locked"));
     QVERIFY(QFile::exists(autosave + ".lock"));
     QVERIFY2(MainWindow::restoreCandidates().empty(), "the autosave of a running Designer was offered");
-    QCOMPARE(kill(child, SIGKILL), 0);
-    int status = 0;
-    QCOMPARE(waitpid(child, &status, 0), child);
+    holder.kill();  // SIGKILL: it leaves its lock file behind
+    QVERIFY(holder.waitForFinished(10000));
     QVERIFY(QFile::exists(autosave + ".lock"));  // left behind, stale now
     std::vector<AutosaveCandidate> left = MainWindow::restoreCandidates();
     QCOMPARE(left.size(), std::size_t(1));
