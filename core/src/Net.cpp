@@ -212,13 +212,19 @@ std::string Net::checkLink(const Link& l) const {
   Block* to = block(l.toBlock);
   if (!from) return "no block with id " + std::to_string(l.fromBlock);
   if (!to) return "no block with id " + std::to_string(l.toBlock);
+  // A block whose ports come from its configuration (a sub-net that cannot be loaded) says why.
+  auto why = [](const Block& b) {
+    std::vector<std::string> problems;
+    b.validate(problems);
+    return problems.empty() ? std::string() : " (" + problems.front() + ")";
+  };
   const PortSpec* out = outputSpec(l.fromBlock, l.fromPort);
-  if (!out) return "block '" + from->name() + "' (" + from->type() + ") has no output '" + l.fromPort + "'";
+  if (!out) return "block '" + from->name() + "' (" + from->type() + ") has no output '" + l.fromPort + "'" + why(*from);
   const PortSpec* in = inputSpec(l.toBlock, l.toPort);
   if (!in) {
     if (l.toPort == FeedbackInput)
       return "block '" + to->name() + "' has no feedback rule, so it has no 'feedback' input";
-    return "block '" + to->name() + "' (" + to->type() + ") has no input '" + l.toPort + "'";
+    return "block '" + to->name() + "' (" + to->type() + ") has no input '" + l.toPort + "'" + why(*to);
   }
   bool isFeedbackPort = l.toPort == FeedbackInput && feedback(l.toBlock);
   if (l.feedback != isFeedbackPort)

@@ -160,6 +160,22 @@ TEST(SubNet, MissingSubNetFileIsNamed) {
   EXPECT_TRUE(contains(allProblems(empty.validate()), "names no .inet file"));
 }
 
+TEST(SubNet, ALinkToAPortOfABrokenSubNetSaysWhyTheSubNetHasNoPorts) {
+  TempDir t;
+  // Two blocks of one name: the sub-net cannot be loaded, so its block has no ports.
+  t.write("broken.inet", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<inet version=\"1\">\n"
+                         "  <block id=\"1\" type=\"Net/Input\" name=\"x\" x=\"0\" y=\"0\"/>\n"
+                         "  <block id=\"2\" type=\"Net/Output\" name=\"x\" x=\"0\" y=\"0\"/>\n</inet>\n");
+  Net net;
+  int src = net.addBlock("Test/Constant", "c");
+  int s = net.addBlock("Net/SubNet", "sub");
+  net.block(s)->setParam("net", t.file("broken.inet"));
+  std::string why = net.connect({src, "value", s, "x"});
+  EXPECT_TRUE(contains(why, "block 'sub' (Net/SubNet) has no input 'x' (")) << "[" << why << "]";
+  EXPECT_TRUE(contains(why, "broken.inet")) << why;
+  EXPECT_TRUE(contains(why, "block name 'x' is used twice")) << why;
+}
+
 TEST(SubNet, NestingDeeperThanTheLimitIsRefused) {
   TempDir t;
   const int depth = 20;
