@@ -7,7 +7,7 @@ qt6-base-dev libqt6opengl6-dev libgl-dev
 libopencv-dev opencv-doc opencv-data
 libpcl-dev libeigen3-dev libtinyxml2-dev libtbb-dev
 libgtest-dev libgmock-dev libbenchmark-dev
-liburdfdom-dev libassimp-dev
+liburdfdom-dev libassimp-dev liborocos-kdl-dev libkdl-parser-dev
 libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good
 libaravis-dev
 xvfb xauth python3"

@@ -7,7 +7,11 @@
             -wrist_3(y)- wrist_3_link -gripper_mount(fixed)- gripper_link
      gripper_link carries finger_left (prismatic), finger_right (mimics finger_left) and
      gripper_camera (fixed): the left camera of the stereo pair, in the optical convention
-     (z forward, x to the right, y down), baseline 0.16 m to the right camera. -->
+     (z forward, x to the right, y down), baseline 0.16 m to the right camera.
+     Behind the arm a mast carries a pan-tilt head with a camera:
+            base_link -head_mount(fixed)- head_mast -head_pan(z)- head_pan_link
+            -head_tilt(y)- head_tilt_link -head_camera_mount(fixed)- head_camera
+     At zero the head camera looks along +x over the arm (optical convention as above). -->
 <robot name="imagenets_arm">
   <material name="graphite"><color rgba="0.25 0.25 0.28 1"/></material>
   <material name="orange"><color rgba="0.95 0.45 0.1 1"/></material>
@@ -115,6 +119,43 @@
     </visual>
   </link>
 
+  <link name="head_mast">
+    <visual>
+      <origin xyz="0 0 0.425" rpy="0 0 0"/>
+      <geometry><box size="0.05 0.05 0.85"/></geometry>
+      <material name="graphite"/>
+    </visual>
+  </link>
+
+  <link name="head_pan_link">
+    <visual>
+      <origin xyz="0 0 0.02" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.04"/></geometry>
+      <material name="orange"/>
+    </visual>
+  </link>
+
+  <link name="head_tilt_link">
+    <visual>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.03" length="0.09"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0.02 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.05 0.12 0.05"/></geometry>
+      <material name="graphite"/>
+    </visual>
+  </link>
+
+  <link name="head_camera">
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.02"/></geometry>
+      <material name="black"/>
+    </visual>
+  </link>
+
   <link name="gripper_camera">
     <visual>
       <origin xyz="0.08 0 -0.02" rpy="0 0 0"/>
@@ -208,5 +249,33 @@
     <parent link="gripper_link"/>
     <child link="gripper_camera"/>
     <origin xyz="-0.08 0.06 0.03" rpy="0 0 0"/>
+  </joint>
+
+  <joint name="head_mount" type="fixed">
+    <parent link="base_link"/>
+    <child link="head_mast"/>
+    <origin xyz="-0.3 0 0" rpy="0 0 0"/>
+  </joint>
+
+  <joint name="head_pan" type="revolute">
+    <parent link="head_mast"/>
+    <child link="head_pan_link"/>
+    <origin xyz="0 0 0.85" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-2.9" upper="2.9" effort="10" velocity="1.5"/>
+  </joint>
+
+  <joint name="head_tilt" type="revolute">
+    <parent link="head_pan_link"/>
+    <child link="head_tilt_link"/>
+    <origin xyz="0 0 0.08" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1.2" upper="1.2" effort="10" velocity="1.5"/>
+  </joint>
+
+  <joint name="head_camera_mount" type="fixed">
+    <parent link="head_tilt_link"/>
+    <child link="head_camera"/>
+    <origin xyz="0.05 0 0" rpy="-1.5707963267948966 0 -1.5707963267948966"/>
   </joint>
 </robot>

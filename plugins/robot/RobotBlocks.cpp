@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include <opencv2/core.hpp>
+
 #include "UrdfLoader.h"
 #include "logicnet/Pose.h"
 
@@ -300,6 +302,46 @@ void PoseToValues::process(ProcessContext& ctx) {
   ctx.out(kX, t.x());
   ctx.out(kY, t.y());
   ctx.out(kZ, t.z());
+}
+
+// ---- PoseFromMatrix -------------------------------------------------------------------------
+
+BlockInfo PoseFromMatrix::describe() {
+  return BlockInfo("Robot/PoseFromMatrix",
+                   "Makes a pose from a matrix that OpenCV gives: a 3x3 rotation (the R1 or R2 of "
+                   "Calibration/StereoRectify, a cv::Rodrigues result), a 3x4 [R | t] or a 4x4 homogeneous "
+                   "transform. The rotation must be orthonormal with determinant +1 (within 1e-6), a 4x4's last "
+                   "row 0 0 0 1. With 'invert' the inverse comes out, e.g. the rectified camera frame in the "
+                   "camera's frame from R1.")
+      .in(kMatrix, inet::type::Matrix, "The matrix, CV_64F or CV_32F, one channel")
+      .out(kPose, inet::type::Pose, "The transform (translation 0 for a 3x3)")
+      .param(ParamSpec::boolean("invert", false).withDoc("true: output the inverse transform"));
+}
+
+void PoseFromMatrix::process(ProcessContext& ctx) {
+  const cv::Mat& in = ctx.in<cv::Mat>(kMatrix);
+  auto shape = std::to_string(in.rows) + "x" + std::to_string(in.cols);
+  if (in.channels() != 1 || (in.depth() != CV_64F && in.depth() != CV_32F))
+    throw Error("input 'matrix' must be a one-channel CV_64F or CV_32F matrix");
+  if (!((in.rows == 3 && (in.cols == 3 || in.cols == 4)) || (in.rows == 4 && in.cols == 4)))
+    throw Error("input 'matrix' is " + shape + "; give a 3x3 rotation, a 3x4 [R | t] or a 4x4 transform");
+  cv::Mat m;
+  in.convertTo(m, CV_64F);
+  if (!cv::checkRange(m)) throw Error("input 'matrix' has non-finite entries");
+  Pose p = Pose::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) p.linear()(r, c) = m.at<double>(r, c);
+    if (m.cols == 4) p.translation()(r) = m.at<double>(r, 3);
+  }
+  if (m.rows == 4 && (std::abs(m.at<double>(3, 0)) > 1e-9 || std::abs(m.at<double>(3, 1)) > 1e-9 ||
+                      std::abs(m.at<double>(3, 2)) > 1e-9 || std::abs(m.at<double>(3, 3) - 1) > 1e-9))
+    throw Error("input 'matrix': the last row of a 4x4 transform must be 0 0 0 1");
+  const Eigen::Matrix3d& R = p.linear();
+  double orth = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (orth > 1e-6 || R.determinant() < 0)
+    throw Error("input 'matrix': its 3x3 part is not a rotation (R^T R differs from I by " + fmt(orth) +
+                ", det " + fmt(R.determinant()) + ")");
+  ctx.out(kPose, Pose(param<bool>("invert") ? p.inverse() : p));
 }
 
 // ---- SimulatedArm ---------------------------------------------------------------------------

@@ -53,6 +53,15 @@ class PoseToValues : public Block {
   void process(ProcessContext& ctx) override;
 };
 
+class PoseFromMatrix : public Block {
+  static constexpr In kMatrix{0, "matrix"};
+  static constexpr Out kPose{0, "pose"};
+
+ public:
+  static BlockInfo describe();
+  void process(ProcessContext& ctx) override;
+};
+
 class SimulatedArm : public Block {
   static constexpr In kTarget{0, "target"};
   static constexpr Out kJoints{0, "joints"}, kArrived{1, "arrived"}, kDistance{2, "distance"};

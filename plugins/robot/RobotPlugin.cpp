@@ -1,6 +1,8 @@
 #include <QObject>
 
+#include "DeviceBlocks.h"
 #include "RobotBlocks.h"
+#include "SimulatedCamera.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/RobotModel.h"
 #include "logicnet/Types.h"
@@ -29,7 +31,28 @@ class RobotPlugin : public QObject, public Plugin {
     r.add<ComposePose>();
     r.add<PoseFromValues>();
     r.add<PoseToValues>();
+    r.add<PoseFromMatrix>();
     r.add<SimulatedArm>();
+    TypeRegistry::instance().add({inet::type::RobotDevice, "Robot device", "#7a3fa0",
+                                  "A handle on a robot device: an arm, a pan-tilt head or another group of joints "
+                                  "that report where they are and move to targets (inet::RobotDeviceHandle)",
+                                  {},
+                                  [](const Value& v) {
+                                    const RobotDeviceHandle& d = v.get<RobotDeviceHandle>();
+                                    if (!d) return std::string("no device");
+                                    DeviceState s = d->read();
+                                    std::string text = d->name() + ": " + std::to_string(d->joints().size()) +
+                                                       " joints, " + motionName(s.motion) + ", " +
+                                                       std::to_string(d->moves()) + " moves";
+                                    if (s.motion == DeviceState::Motion::Fault) text += " (" + s.fault + ")";
+                                    return text;
+                                  }});
+    r.add<SimulatedDeviceBlock>();
+    r.add<MoveToJoints>();
+    r.add<MoveToPose>();
+    r.add<PanTilt>();
+    r.add<JointState>();
+    r.add<SimulatedCamera>();
   }
 };
 

@@ -319,6 +319,12 @@ RobotModel loadUrdf(const std::string& path, const std::string& packages) {
       RobotVisual v;
       v.origin = toPose(uv.origin);
       if (uv.material) v.color = {uv.material->color.r, uv.material->color.g, uv.material->color.b, uv.material->color.a};
+      if (uv.material && !uv.material->texture_filename.empty()) {
+        v.texture = meshPath(uv.material->texture_filename, urdfDir, packages, where);
+        std::error_code ec;
+        if (!fs::is_regular_file(v.texture, ec))
+          throw Error(where + ": texture file '" + v.texture + "' does not exist");
+      }
       if (!uv.geometry) throw Error(where + ": a visual has no geometry");
       switch (uv.geometry->type) {
         case urdf::Geometry::BOX: {

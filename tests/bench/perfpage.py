@@ -581,7 +581,9 @@ class Renderer:
         row("inet_bench_stereo", "StereoNet/files/manual_time", "the same with JPEG decoding in the net", "stereo net with JPEG decoding", ("≤", 1.03))
         row("inet_bench_pointcloud", "BM_TableObjects/manual_time", "`table-objects.inet` from the depth image on", None)
         row("inet_bench_pointcloud", "BM_VoxelGrid/manual_time", "`PointCloud/VoxelGrid` alone", None)
-        row("inet_robot_bench", "BM_ForwardKinematics/manual_time", "forward kinematics, one pass of a net for 11 links", None)
+        row("inet_robot_bench", "BM_ForwardKinematics/manual_time", "forward kinematics, one pass of a net for 15 links", None)
+        row("inet_robot_bench", "BM_InverseKinematics/manual_time",
+            "inverse kinematics, one pass of a net moving a simulated arm to a new pose (`Robot/MoveToPose`), against KDL's solver called by hand", None)
         row("inet_robot_bench", "BM_SceneToWorld/manual_time", "forward kinematics and a point cloud moved to the world frame", None)
         return self.table(["Benchmark", "LogicNet", "By hand", "Ratio", "Target", "Holds"], rows)
 

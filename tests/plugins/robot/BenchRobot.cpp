@@ -1,10 +1,16 @@
 // Benchmarks of the robot plug-in, each against a hand-written baseline in the same run:
 //  - ForwardKinematics: a net pass that takes new joint values (Net/Input) and poses the arm,
-//    against the same chain of Eigen transforms written out by hand for all 11 links.
+//    against the same chain of Eigen transforms written out by hand for all 15 links.
+//  - InverseKinematics: a net pass that takes a new gripper pose (Net/Input) and moves a
+//    simulated arm there with Robot/MoveToPose (KDL's Levenberg-Marquardt solver, started from
+//    the previous solution), against the same KDL solver called by hand on the chain written out
+//    from the URDF's numbers; poses along a smooth path, as a robot follows a target.
 //  - SceneToWorld: the last stage of nets/robot-scene.inet (forward kinematics, then
 //    PointCloud/TransformCloud of the 849k-point Aloe cloud) against Eigen + pcl::transformPointCloud.
 
 #include <benchmark/benchmark.h>
+#include <kdl/chain.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
 #include <pcl/common/transforms.h>
 
 #include <cstdlib>
@@ -18,6 +24,7 @@
 #include "logicnet/Payloads.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/PointCloud.h"
+#include "logicnet/RobotDevice.h"
 #include "logicnet/RobotModel.h"
 #include "logicnet/Session.h"
 
@@ -41,7 +48,7 @@ Pose Rot(const Eigen::Vector3d& a, double q) {
 /// All link poses of the arm by hand, from the URDF's numbers.
 void handPoses(const Numbers& q, std::vector<Pose>& out) {
   const Eigen::Vector3d Z = Eigen::Vector3d::UnitZ(), Y = Eigen::Vector3d::UnitY();
-  out.resize(11);
+  out.resize(15);
   out[0] = Pose::Identity();
   out[1] = out[0] * T(0, 0, 0.1) * Rot(Z, q[0]);
   out[2] = out[1] * T(0, 0, 0.15) * Rot(Y, q[1]);
@@ -53,6 +60,12 @@ void handPoses(const Numbers& q, std::vector<Pose>& out) {
   out[8] = out[7] * T(-0.01, 0, 0.04) * T(-q[6], 0, 0);
   out[9] = out[7] * T(0.01, 0, 0.04) * T(q[6], 0, 0);
   out[10] = out[7] * T(-0.08, 0.06, 0.03);
+  // The pan-tilt head on its mast; its camera in the optical convention.
+  static const Pose optical = Rot(Z, -M_PI / 2) * Rot(Eigen::Vector3d::UnitX(), -M_PI / 2);
+  out[11] = out[0] * T(-0.3, 0, 0);
+  out[12] = out[11] * T(0, 0, 0.85) * Rot(Z, q[7]);
+  out[13] = out[12] * T(0, 0, 0.08) * Rot(Y, q[8]);
+  out[14] = out[13] * T(0.05, 0, 0) * optical;
 }
 
 struct FkNet {
@@ -80,7 +93,7 @@ struct FkNet {
 void BM_ForwardKinematics(benchmark::State& state) {
   FkNet n;
   std::vector<Pose> hand;
-  Numbers q{0.3, -0.7, 1.1, 0.4, -1.2, 2.0, 0.02};
+  Numbers q{0.3, -0.7, 1.1, 0.4, -1.2, 2.0, 0.02, 0.1, -0.2};
   double sink = 0;
   long k = 0;
   bench::compare(
@@ -96,6 +109,84 @@ void BM_ForwardKinematics(benchmark::State& state) {
   benchmark::DoNotOptimize(sink);
 }
 BENCHMARK(BM_ForwardKinematics)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+void BM_InverseKinematics(benchmark::State& state) {
+  Net net;
+  int load = net.addBlock("Robot/LoadRobot", "robot");
+  net.block(load)->setParam("path", kArm);
+  int dev = net.addBlock("Robot/SimulatedDevice", "arm");
+  net.block(dev)->setParam("joints", std::string("shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3"));
+  net.block(dev)->setParam("speed", 10000.0);
+  int input = net.addBlock("Net/Input", "pose");
+  net.block(input)->setParam("name", std::string("pose"));
+  int move = net.addBlock("Robot/MoveToPose", "move");
+  net.block(move)->setParam("wait", false);
+  for (Link l : {Link{load, "robot", dev, "robot"}, Link{load, "robot", move, "robot"}, Link{dev, "device", move, "device"},
+                 Link{input, "out", move, "pose"}})
+    if (!net.connect(l).empty()) {
+      state.SkipWithError("cannot wire the benchmark net");
+      return;
+    }
+  Executor ex(net, RunOptions{.threads = 1});
+
+  // The path: every joint swings gently; the poses of gripper_link along it, by hand.
+  const Numbers q0{0.3, 0.5, 1.1, -0.6, 0.4, 0.2, 0, 0, 0};
+  std::vector<Pose> path, hand;
+  for (int i = 0; i < 1000; ++i) {
+    Numbers q = q0;
+    for (std::size_t k = 0; k < 6; ++k) q[k] += 0.3 * std::sin(0.0063 * i * (1.0 + 0.3 * static_cast<double>(k)));
+    handPoses(q, hand);
+    path.push_back(hand[7]);
+  }
+  // The arm's chain by hand: each joint, then the fixed shift to the next one.
+  using KDL::Frame;
+  using KDL::Joint;
+  using KDL::Segment;
+  using KDL::Vector;
+  KDL::Chain chain;
+  chain.addSegment(Segment(Joint(Joint::None), Frame(Vector(0, 0, 0.1))));
+  chain.addSegment(Segment(Joint(Joint::RotZ), Frame(Vector(0, 0, 0.15))));
+  chain.addSegment(Segment(Joint(Joint::RotY), Frame(Vector(0, 0, 0.45))));
+  chain.addSegment(Segment(Joint(Joint::RotY), Frame(Vector(0, 0, 0.4))));
+  chain.addSegment(Segment(Joint(Joint::RotY), Frame(Vector(0, 0, 0.08))));
+  chain.addSegment(Segment(Joint(Joint::RotZ), Frame(Vector(0, 0, 0.06))));
+  chain.addSegment(Segment(Joint(Joint::RotY), Frame(Vector(0, 0, 0.03))));
+  Eigen::Matrix<double, 6, 1> L;
+  L << 1, 1, 1, 0.1, 0.1, 0.1;
+  KDL::ChainIkSolverPos_LMA lma(chain, L, 1e-10, 500, 1e-15);
+  KDL::JntArray seed(6), out(6);
+  for (unsigned k = 0; k < 6; ++k) seed(k) = q0[k];
+  auto toFrame = [](const Pose& p) {
+    const Eigen::Matrix3d& R = p.linear();
+    return Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+                 Vector(p.translation().x(), p.translation().y(), p.translation().z()));
+  };
+  // Start both at q0's pose.
+  injectInput(*net.block(input), Value::make<Pose>(inet::type::Pose, path[0]));
+  if (ex.run().status != RunStatus::Done) {
+    state.SkipWithError("the inverse-kinematics net failed");
+    return;
+  }
+  std::size_t i = 0, j = 0;
+  double sink = 0;
+  bench::compare(
+      state,
+      [&] {
+        i = (i + 1) % path.size();
+        injectInput(*net.block(input), Value::make<Pose>(inet::type::Pose, path[i]));
+        RunResult r = ex.run();
+        if (r.status != RunStatus::Done) throw Error("the inverse-kinematics net failed: " + r.failures.front().text);
+        sink += net.block(move)->output("joints").get<Numbers>()[0];
+      },
+      [&] {
+        j = (j + 1) % path.size();
+        lma.CartToJnt(seed, toFrame(path[j]), out);
+        seed = out;
+        sink += out(0);
+      });
+  benchmark::DoNotOptimize(sink);
+}
+BENCHMARK(BM_InverseKinematics)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 void BM_SceneToWorld(benchmark::State& state) {
   // The camera cloud of the robot-scene net, computed once by the net itself.
@@ -125,7 +216,7 @@ void BM_SceneToWorld(benchmark::State& state) {
   }
   injectInput(*net.block(cin), cloud);
   Executor ex(net, RunOptions{.threads = 2});
-  Numbers q{0, 0.6, 0.9, 0.0707963267948966, -1.5707963267948966, 0, 0};
+  Numbers q{0, 0.6, 0.9, 0.0707963267948966, -1.5707963267948966, 0, 0, 0, 0};
   std::vector<Pose> hand;
   PointCloud out;
   double sink = 0;

@@ -50,6 +50,10 @@ Pose handGripper(const std::vector<double>& q) { return handWrist3(q) * T(0, 0, 
 Pose handCamera(const std::vector<double>& q) { return handGripper(q) * T(-0.08, 0.06, 0.03); }
 Pose handFingerLeft(const std::vector<double>& q, double f) { return handGripper(q) * T(-0.01, 0, 0.04) * T(-f, 0, 0); }
 Pose handFingerRight(const std::vector<double>& q, double f) { return handGripper(q) * T(0.01, 0, 0.04) * T(f, 0, 0); }
+/// The pan-tilt head's camera: mast, pan about z, tilt about y, then the optical frame.
+Pose handHeadCamera(double pan, double tilt) {
+  return T(-0.3, 0, 0) * T(0, 0, 0.85) * Rz(pan) * T(0, 0, 0.08) * Ry(tilt) * T(0.05, 0, 0) * Rz(-M_PI / 2) * Rx(-M_PI / 2);
+}
 
 double maxDiff(const Pose& a, const Pose& b) { return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff(); }
 
@@ -100,11 +104,11 @@ std::string jointXml(const std::string& n, const std::string& parent, const std:
 TEST(LoadRobot, ReadsTheArm) {
   const RobotModel& m = arm();
   EXPECT_EQ(m.name, "imagenets_arm");
-  EXPECT_EQ(m.links.size(), 11u);
-  EXPECT_EQ(m.joints.size(), 10u);
+  EXPECT_EQ(m.links.size(), 15u);
+  EXPECT_EQ(m.joints.size(), 14u);
   EXPECT_EQ(m.links[static_cast<std::size_t>(m.root)].name, "base_link");
   std::vector<std::string> want{"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3",
-                                "finger_left_joint"};
+                                "finger_left_joint", "head_pan", "head_tilt"};
   EXPECT_EQ(m.movableNames(), want);
   // Every joint comes after the joint that poses its parent link.
   for (std::size_t j = 0; j < m.joints.size(); ++j) {
@@ -227,7 +231,7 @@ TEST(LoadRobot, CountsMovableJointsAndPosesAtZero) {
   Harness h("Robot/LoadRobot");
   h.set("path", kArm);
   ASSERT_TRUE(h.run()) << h.error();
-  EXPECT_EQ(h.number("joints"), 7);
+  EXPECT_EQ(h.number("joints"), 9);
   const RobotModel& m = h.out<RobotModel>("robot");
   std::vector<double> zero(6, 0.0);
   EXPECT_LT(maxDiff(m.linkPoses[static_cast<std::size_t>(m.linkIndex("gripper_camera"))], handCamera(zero)), 1e-12);
@@ -339,17 +343,18 @@ TEST(LoadRobot, UrdfdomReasonIsPassedOn) {
 
 TEST(ForwardKinematics, MatchesTheHandWrittenChainForThreeConfigurations) {
   const std::vector<std::vector<double>> configs{
-      {0, 0, 0, 0, 0, 0, 0},
-      {0.3, -0.7, 1.1, 0.4, -1.2, 2.0, 0.02},
-      {-2.5, 1.9, -2.4, 3.0, 0.5, -3.0, 0.05},
+      {0, 0, 0, 0, 0, 0, 0, 0, 0},
+      {0.3, -0.7, 1.1, 0.4, -1.2, 2.0, 0.02, 0.4, -0.3},
+      {-2.5, 1.9, -2.4, 3.0, 0.5, -3.0, 0.05, -2.8, 1.1},
   };
-  const char* names[] = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3", "finger_left_joint"};
+  const char* names[] = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3", "finger_left_joint",
+                         "head_pan", "head_tilt"};
   for (const auto& c : configs) {
     std::vector<double> q(c.begin(), c.begin() + 6);
     double f = c[6];
     // Once from the text parameter, once from the numbers input.
     std::string text;
-    for (int k = 0; k < 7; ++k) text += std::string(k ? ", " : "") + names[k] + "=" + formatParam(c[static_cast<std::size_t>(k)]);
+    for (int k = 0; k < 9; ++k) text += std::string(k ? ", " : "") + names[k] + "=" + formatParam(c[static_cast<std::size_t>(k)]);
     Fk byName(text, "gripper_camera");
     ASSERT_TRUE(byName.h.run()) << byName.h.error();
     Numbers in = c;
@@ -364,13 +369,14 @@ TEST(ForwardKinematics, MatchesTheHandWrittenChainForThreeConfigurations) {
       EXPECT_LT(maxDiff(at("finger_left"), handFingerLeft(q, f)), 1e-9);
       EXPECT_LT(maxDiff(at("finger_right"), handFingerRight(q, f)), 1e-9) << "the mimic joint follows";
       EXPECT_LT(maxDiff(at("base_link"), Pose::Identity()), 1e-15);
+      EXPECT_LT(maxDiff(at("head_camera"), handHeadCamera(c[7], c[8])), 1e-9);
       EXPECT_EQ(fk->h.out<Numbers>("joints"), c);
     }
   }
 }
 
 TEST(ForwardKinematics, TextOverridesInputAndBaseMovesEverything) {
-  Numbers in{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.01};
+  Numbers in{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.01, 0, 0};
   Fk fk("elbow=-1", "wrist_3_link", &in);
   Pose base = T(1, 2, 0.5) * Rz(0.7);
   fk.h.input("base", base);
@@ -417,10 +423,10 @@ TEST(ForwardKinematics, Errors) {
     Numbers three{1, 2, 3};
     Fk fk("", "gripper_camera", &three);
     EXPECT_FALSE(fk.h.run());
-    EXPECT_TRUE(contains(fk.h.error(), "3 values") && contains(fk.h.error(), "7 movable joints")) << fk.h.error();
+    EXPECT_TRUE(contains(fk.h.error(), "3 values") && contains(fk.h.error(), "9 movable joints")) << fk.h.error();
   }
   {
-    Numbers nan{0, 0, std::nan(""), 0, 0, 0, 0};
+    Numbers nan{0, 0, std::nan(""), 0, 0, 0, 0, 0, 0};
     Fk fk("", "gripper_camera", &nan);
     EXPECT_FALSE(fk.h.run());
     EXPECT_TRUE(contains(fk.h.error(), "elbow") && contains(fk.h.error(), "not finite")) << fk.h.error();
@@ -456,7 +462,7 @@ TEST(ForwardKinematics, LimitsFailOrClamp) {
   clamp.set("link", std::string("gripper_camera")).set("limits", std::string("clamp"));
   ASSERT_TRUE(clamp.run()) << clamp.error();
   EXPECT_LT(maxDiff(clamp.out<Pose>("pose"), handCamera({0, -2.0, 2.6, 0, 0, 0})), 1e-9);
-  EXPECT_EQ(clamp.out<Numbers>("joints"), (Numbers{0, -2.0, 2.6, 0, 0, 0, 0}));
+  EXPECT_EQ(clamp.out<Numbers>("joints"), (Numbers{0, -2.0, 2.6, 0, 0, 0, 0, 0, 0}));
   int warnings = 0;
   for (const auto& ev : log.events())
     if (ev.level == LogLevel::Warning && contains(ev.text, "clamped")) ++warnings;
@@ -607,7 +613,7 @@ TEST(SimulatedArm, DrivesForwardKinematicsPassByPass) {
   int load = net.addBlock("Robot/LoadRobot", "robot");
   net.block(load)->setParam("path", kArm);
   int sim = net.addBlock("Robot/SimulatedArm", "arm");
-  net.block(sim)->setParam("target", std::string("0.5, -0.4, 1.2, 0, 0.8, 0, 0.03"));
+  net.block(sim)->setParam("target", std::string("0.5, -0.4, 1.2, 0, 0.8, 0, 0.03, 0, 0"));
   net.block(sim)->setParam("speed", 0.1);
   net.block(sim)->setParam("stopWhenArrived", true);
   int fk = net.addBlock("Robot/ForwardKinematics", "kinematics");
@@ -640,7 +646,7 @@ TEST(RobotSceneNet, WorldCloudIsTheCameraCloudMovedByTheGripperCameraPose) {
   ASSERT_TRUE(fk && cam && world);
   // The pose by hand from the net's joint values.
   const Numbers& q = fk->output("joints").get<Numbers>();
-  ASSERT_EQ(q.size(), 7u);
+  ASSERT_EQ(q.size(), 9u);
   Pose want = handCamera(std::vector<double>(q.begin(), q.begin() + 6));
   const Pose& pose = fk->output("pose").get<Pose>();
   EXPECT_LT(maxDiff(pose, want), 1e-9);

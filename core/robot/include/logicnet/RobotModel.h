@@ -36,6 +36,7 @@ struct RobotVisual {
   std::shared_ptr<const RobotMesh> mesh;  ///< Shape::Mesh only; shared by all copies of the model
   std::string meshFile;                   ///< Shape::Mesh only: the resolved file it was read from
   Eigen::Vector4d color{0.7, 0.7, 0.7, 1.0};  ///< red green blue alpha, each in [0, 1]
+  std::string texture;  ///< the material's image file, resolved (empty: none); Robot/SimulatedCamera shows it
   Pose origin = Pose::Identity();              ///< visual frame in the link frame
 };
 
