@@ -106,7 +106,13 @@ TypeRegistry::TypeRegistry() {
        [](const Value& v) {
          const auto& n = v.get<std::vector<double>>();
          std::string s = std::to_string(n.size()) + " numbers";
-         if (!n.empty()) s += " (first " + formatParam(ParamValue{n.front()}) + ")";
+         if (n.size() > 8) return s + " (first " + formatParam(ParamValue{n.front()}) + ")";
+         // A short list (a position, a pose's values, joint values) in full, 6 significant digits.
+         for (std::size_t k = 0; k < n.size(); ++k) {
+           char buf[32];
+           std::snprintf(buf, sizeof buf, "%.6g", n[k] + 0.0);  // + 0.0: no "-0"
+           s += (k ? " " : ": ") + std::string(buf);
+         }
          return s;
        },
        {{{".csv"}, "CSV, one number per row", writeNumbersCsv}},

@@ -179,7 +179,8 @@ TEST(Types, BuiltInTypesDescribeThemselves) {
   EXPECT_EQ(Value::make<std::int64_t>(type::Int, -4).describe(), "-4");
   EXPECT_EQ(Value::make<bool>(type::Bool, false).describe(), "false");
   EXPECT_EQ(Value::make<std::string>(type::String, "abc").describe(), "abc");
-  EXPECT_EQ(Value::make<Numbers>(type::Numbers, Numbers{0.25, 2}).describe(), "2 numbers (first 0.25)");
+  EXPECT_EQ(Value::make<Numbers>(type::Numbers, Numbers{0.25, 2}).describe(), "2 numbers: 0.25 2");
+  EXPECT_EQ(Value::make<Numbers>(type::Numbers, Numbers(9, 1.5)).describe(), "9 numbers (first 1.5)");
   EXPECT_EQ(Value::make<Contours>(type::Contours, Contours(3)).describe(), "3 contours");
   EXPECT_EQ(Value::make<Rects>(type::Rects, Rects(1)).describe(), "1 rectangle");
   EXPECT_EQ(Value::make<Histogram>(type::Histogram, Histogram{{1, 2, 3}, 0, 3}).describe(), "histogram of 3 bins");
