@@ -447,12 +447,17 @@ TEST(Scheduler, ShortBlocksAreTimedOneRunInSixteenLongOnesEveryRun) {
     slows.push_back(ex.duration(slow));
     EXPECT_EQ(ex.totalDuration(nop), ex.duration(nop)) << "one run per pass: the total is its time";
   }
-  // The no-op's time changes only where it was measured again: at most once in 16 passes.
-  int changes = 0;
-  for (std::size_t i = 1; i < nops.size(); ++i) changes += nops[i] != nops[i - 1];
-  EXPECT_LE(changes, 3);
+  // The no-op's time changes only where it was measured again: at most once in 16 passes. A run
+  // that the machine stretched past 5 us (a preempted thread) is timed like a long block, and
+  // so is the run after it: each such measurement allows two more changes.
+  int changes = 0, stretched = 0;
+  for (std::size_t i = 1; i < nops.size(); ++i) {
+    changes += nops[i] != nops[i - 1];
+    stretched += nops[i] != nops[i - 1] && nops[i] >= std::chrono::microseconds(5);
+  }
+  stretched += nops.front() >= std::chrono::microseconds(5);
+  EXPECT_LE(changes, 3 + 2 * stretched);
   EXPECT_GT(nops.front().count(), 0) << "its first run is measured";
-  EXPECT_LT(nops.front(), std::chrono::microseconds(5));
   // The sleeping block (1 ms) is measured every pass.
   for (auto d : slows) EXPECT_GE(d, std::chrono::microseconds(900));
   int slowChanges = 0;
