@@ -120,7 +120,7 @@ function(inet_add_block_tests name)
   endif()
 endfunction()
 
-foreach(plugin io genicam imgproc segmentation shape features video detect measure scalar sync viz calib stereo pointcloud robot nets)
+foreach(plugin io genicam imgproc segmentation shape features video detect measure scalar sync viz calib stereo pointcloud robot bag nets)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${plugin}/CMakeLists.txt)
     add_subdirectory(plugins/${plugin})
   endif()

@@ -44,6 +44,10 @@ const char* kUsage =
     "                           NAME.loop its outcome, chosen values, criterion and history\n"
     "                           (.json as JSON, any other extension as OpenCV YAML).\n"
     "  --print NAME.PORT        print an output after the run (repeatable)\n"
+    "  --record FILE            record the outputs of every stream source (cameras, videos,\n"
+    "                           devices) into a ROS 1 bag, topic /BLOCK/PORT (IO/Record)\n"
+    "  --replay FILE            replace the stream sources recorded in FILE by its recording\n"
+    "                           (IO/Replay): the run sees what the recorded run saw\n"
     "  --threads N              worker threads (default: one per core)\n"
     "  --frames N               run N passes (default: until a stream source ends, else 1)\n"
     "  --profile                print per-block execution times\n"
@@ -63,6 +67,7 @@ struct Args {
   std::string net;
   std::vector<std::pair<std::string, std::string>> sets, saves;
   std::vector<std::string> prints;
+  std::string record, replay;
   int threads = 0;
   long frames = -1;
   bool profile = false, quiet = false;
@@ -100,6 +105,110 @@ std::string ms(std::chrono::nanoseconds ns) {
 }
 
 
+
+/// A block name not yet used in `net`, from `base`.
+std::string freeName(const inet::Net& net, const std::string& base) {
+  std::string n = base;
+  for (int i = 2; net.blockByName(n); ++i) n = base + std::to_string(i);
+  return n;
+}
+
+/// The stream sources whose outputs --record and --replay cover (not the Designer's own blocks).
+std::vector<int> recordable(const inet::Net& net) {
+  std::vector<int> out;
+  for (int id : net.blockIds()) {
+    const inet::BlockInfo& info = net.block(id)->info();
+    if (info.has(inet::Stream) && !info.has(inet::DesignerOnly) && !net.block(id)->outputs().empty()) out.push_back(id);
+  }
+  return out;
+}
+
+/// --record FILE: an IO/Record block fed by every output of every stream source.
+std::string recordStreamSources(inet::Net& net, const std::string& file) {
+  if (!net.registry().find("IO/Record")) return "recording needs the bag plug-in (IO/Record), which is not installed";
+  std::vector<std::pair<int, std::string>> outs;
+  for (int id : recordable(net))
+    for (const auto& o : net.block(id)->outputs()) outs.emplace_back(id, o.name);
+  if (outs.empty()) return "the net has no stream source (camera, video, device) to record";
+  const int rec = net.addBlock("IO/Record", freeName(net, "recording"));
+  std::string inputs, topics;
+  for (std::size_t k = 0; k < outs.size(); ++k) {
+    inputs += (k ? ", in" : "in") + std::to_string(k);
+    topics += (k ? ", /" : "/") + net.block(outs[k].first)->name() + "/" + outs[k].second;
+  }
+  try {
+    inet::Block* r = net.block(rec);
+    r->setParam("file", std::filesystem::absolute(file).string());
+    r->setParam("existing", std::string("replace"));
+    r->setParam("inputs", inputs);
+    r->setParam("topics", topics);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  for (std::size_t k = 0; k < outs.size(); ++k)
+    if (auto why = net.connect({outs[k].first, outs[k].second, rec, "in" + std::to_string(k)}); !why.empty()) return why;
+  return {};
+}
+
+/// --replay FILE: every stream source with topics /BLOCK/PORT in FILE becomes an IO/Replay of
+/// them, under its own name and with its links.
+std::string replaceRecordedSources(inet::Net& net, const std::string& file) {
+  if (!net.registry().find("IO/Replay")) return "replaying needs the bag plug-in (IO/Replay), which is not installed";
+  const std::string path = std::filesystem::absolute(file).string();
+  int replaced = 0;
+  for (int id : recordable(net)) {
+    inet::Block* src = net.block(id);
+    const std::string name = src->name();
+    std::string topics;
+    for (const auto& o : src->outputs()) topics += (topics.empty() ? "" : ", ") + o.name + "=/" + name + "/" + o.name;
+    const int rid = net.addBlock("IO/Replay", freeName(net, name + "-replay"));
+    inet::Block* r = net.block(rid);
+    try {
+      r->setParam("missing", std::string("skip"));
+      r->setParam("topics", topics);
+      r->setParam("file", path);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    std::vector<std::string> problems;
+    r->validate(problems);
+    if (!problems.empty()) return problems.front();
+    if (r->outputs().empty()) {  // not recorded: it stays as it is
+      net.removeBlock(rid);
+      continue;
+    }
+    std::vector<inet::Link> links;
+    for (const auto& l : net.links())
+      if (l.fromBlock == id) {
+        if (r->outputIndex(l.fromPort) < 0)
+          return "output '" + name + "." + l.fromPort + "' is linked but was not recorded (no topic /" + name + "/" + l.fromPort + ")";
+        links.push_back(l);
+      }
+    auto [x, y] = net.position(id);
+    net.removeBlock(id);
+    net.renameBlock(rid, name);
+    net.setPosition(rid, x, y);
+    for (inet::Link l : links) {
+      l.fromBlock = rid;
+      if (auto why = net.connect(l); !why.empty()) return why;
+    }
+    ++replaced;
+  }
+  if (replaced == 0) {
+    const int probe = net.addBlock("IO/Replay", freeName(net, "replay-probe"));
+    std::string topics;
+    try {
+      net.block(probe)->setParam("file", path);
+      for (const auto& o : net.block(probe)->outputs()) topics += (topics.empty() ? "" : "; ") + o.doc;
+    } catch (const std::exception&) {
+    }
+    net.removeBlock(probe);
+    return "the bag holds no topic /BLOCK/PORT of this net's stream sources (it has: " +
+           (topics.empty() ? std::string("none") : topics) + ")";
+  }
+  return {};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -129,6 +238,10 @@ int main(int argc, char** argv) {
       const std::string* v = value("--print");
       if (!v) return usage("--print needs NAME.PORT");
       a.prints.push_back(*v);
+    } else if (s == "--record" || s == "--replay") {
+      const std::string* v = value(s.c_str());
+      if (!v || v->empty()) return usage(s + " needs a bag FILE");
+      (s == "--record" ? a.record : a.replay) = *v;
     } else if (s == "--threads" || s == "--frames") {
       const std::string* v = value(s.c_str());
       char* end = nullptr;
@@ -176,6 +289,16 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (!a.replay.empty())
+    if (auto why = replaceRecordedSources(*net, a.replay); !why.empty()) {
+      std::cerr << "inet-run: --replay " << a.replay << ": " << why << "\n";
+      return 2;
+    }
+  if (!a.record.empty())
+    if (auto why = recordStreamSources(*net, a.record); !why.empty()) {
+      std::cerr << "inet-run: --record " << a.record << ": " << why << "\n";
+      return 2;
+    }
   auto checkName = [&](const std::string& what) -> std::string {
     auto dot = what.find('.');
     if (dot == std::string::npos) return "'" + what + "' must be NAME.PORT";

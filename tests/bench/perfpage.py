@@ -51,6 +51,7 @@ BENCHMARKS = [
     ("inet_bench_stereo", False),
     ("inet_bench_pointcloud", False),
     ("inet_robot_bench", False),
+    ("inet_bag_bench", False),
     ("inet_bench_designer", True),
     ("inet_bench_view3d", True),
 ]
@@ -585,6 +586,9 @@ class Renderer:
         row("inet_robot_bench", "BM_InverseKinematics/manual_time",
             "inverse kinematics, one pass of a net moving a simulated arm to a new pose (`Robot/MoveToPose`), against KDL's solver called by hand", None)
         row("inet_robot_bench", "BM_SceneToWorld/manual_time", "forward kinematics and a point cloud moved to the world frame", None)
+        row("inet_bag_bench", "BM_ReplayVga/manual_time",
+            "replay of a 300-frame VGA bag (`IO/Replay`, as fast as possible, pass by pass) against rosbag's View read by hand",
+            "bag replay throughput", ("≤", 1.05))
         return self.table(["Benchmark", "LogicNet", "By hand", "Ratio", "Target", "Holds"], rows)
 
     def t_designer(self):
