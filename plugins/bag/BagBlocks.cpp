@@ -451,7 +451,22 @@ void Replay::process(ProcessContext& ctx) {
     std::vector<std::size_t> headerless;
     Stamp instant;
     while (!bag_->atEnd() && bag_->nextTimeNs() == t) {
-      ros1::Message m = bag_->next();
+      // A frame whose value no one holds any more (the net has moved on) lends its buffer to the
+      // next one: a replay allocates no image per pass.
+      cv::Mat spare;
+      const std::string& topic = bag_->nextTopic();
+      for (auto& p : ports_)
+        if (p.topic == topic && p.last.is<cv::Mat>()) {
+          auto sp = p.last.shared<cv::Mat>();
+          if (sp.use_count() == 2 && sp->u && sp->u->refcount == 1) {
+            spare = *sp;
+            sp.reset();
+            p.last = Value();
+          }
+          break;
+        }
+      ros1::Message m = bag_->next(spare.empty() ? nullptr : &spare);
+      spare.release();
       for (std::size_t k = 0; k < ports_.size(); ++k)
         if (ports_[k].topic == m.topic) {
           const bool hasHeader = m.kind == ros1::Kind::Image || m.kind == ros1::Kind::Camera || m.kind == ros1::Kind::Pose ||

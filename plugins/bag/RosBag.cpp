@@ -299,8 +299,9 @@ bool Reader::start(const std::vector<std::string>& topics, std::int64_t startNs)
 std::int64_t Reader::firstNs() const { return d_->first; }
 bool Reader::atEnd() const { return !d_->view || d_->it == d_->end; }
 std::int64_t Reader::nextTimeNs() const { return nanoseconds(d_->it->getTime()); }
+const std::string& Reader::nextTopic() const { return d_->it->getTopic(); }
 
-Message Reader::next() {
+Message Reader::next(cv::Mat* reuse) {
   const rosbag::MessageInstance mi = *d_->it;  // a copy: the iterator moves on below
   Message m;
   m.topic = mi.getTopic();
@@ -314,7 +315,12 @@ Message Reader::next() {
       bool rgb = false;
       int type = typeOfEncoding(p->encoding, rgb);
       if (type < 0) throw std::runtime_error("image encoding '" + p->encoding + "' is not supported");
-      cv::Mat img(static_cast<int>(p->height), static_cast<int>(p->width), type);
+      cv::Mat img;
+      if (reuse && reuse->rows == static_cast<int>(p->height) && reuse->cols == static_cast<int>(p->width) &&
+          reuse->type() == type && !rgb && reuse->u && reuse->u->refcount == 1)
+        img = *reuse;  // the buffer of an earlier frame that no one holds any more
+      else
+        img.create(static_cast<int>(p->height), static_cast<int>(p->width), type);
       const std::size_t row = static_cast<std::size_t>(img.cols) * img.elemSize();
       if (p->step < row || p->data.size() < static_cast<std::size_t>(p->step) * p->height)
         throw std::runtime_error("the image's data is shorter than its size says");

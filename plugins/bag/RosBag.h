@@ -82,8 +82,10 @@ class Reader {
   std::int64_t firstNs() const;
   bool atEnd() const;
   std::int64_t nextTimeNs() const;
-  /// The next message, read and converted; throws for an unsupported one or a broken bag.
-  Message next();
+  const std::string& nextTopic() const;
+  /// The next message, read and converted; throws for an unsupported one or a broken bag. An
+  /// image goes into `reuse` when it has the image's size and type and no one else holds it.
+  Message next(cv::Mat* reuse = nullptr);
 
  private:
   struct Impl;
