@@ -3,7 +3,8 @@
 #
 #   cmake/build.sh run    build, then run the main job: the Designer on a demo net when a
 #                         display is available (DISPLAY set), else the headless runner on it
-#   cmake/build.sh test   build everything (warnings are errors) and run all tests
+#   cmake/build.sh test   build everything (warnings are errors), run all tests, then run the
+#                         fuzzers for a bounded time (tests/fuzz)
 set -e
 cd "$(dirname "$0")/.."
 what=${1:-run}
@@ -27,6 +28,11 @@ case "$what" in
     cmake --preset ci
     cmake --build --preset ci -j "$jobs"
     ctest --preset ci -j "$jobs"
+    # Every reader of outside bytes under libFuzzer (clang, address and undefined sanitizers),
+    # each for a bounded time from the shipped files and the tests' malformed ones.
+    cmake --preset fuzz >/dev/null
+    cmake --build --preset fuzz -j "$jobs"
+    ./tests/fuzz/run-fuzzers.sh build/fuzz "${INET_FUZZ_SECONDS:-30}"
     ;;
   *)
     echo "usage: cmake/build.sh run|test" >&2

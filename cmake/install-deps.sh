@@ -11,6 +11,7 @@ liburdfdom-dev libassimp-dev liborocos-kdl-dev libkdl-parser-dev
 libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good
 libaravis-dev
 librosbag-storage-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev python3-rosbag
+clang-14 libclang-rt-14-dev
 xvfb xauth python3"
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
 missing=""

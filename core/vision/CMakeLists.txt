@@ -7,7 +7,7 @@ add_library(ImageNets::Vision ALIAS LogicNetVision)
 target_include_directories(LogicNetVision PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(LogicNetVision PUBLIC LogicNet opencv_core Eigen3::Eigen PRIVATE opencv_imgcodecs TBB::tbb)
+target_link_libraries(LogicNetVision PUBLIC LogicNet opencv_core Eigen3::Eigen PRIVATE opencv_imgcodecs TBB::tbb tinyxml2::tinyxml2)
 set_target_properties(LogicNetVision PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME Vision)
 inet_set_warnings(LogicNetVision)

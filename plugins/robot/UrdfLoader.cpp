@@ -366,12 +366,15 @@ RobotModel loadUrdf(const std::string& path, const std::string& packages) {
 
   // Joints from the root outwards, so that forward kinematics is one loop.
   std::vector<std::string> ordered;
+  if (!m->getRoot()) throw Error(path + ": urdfdom found no root link");
   std::vector<std::string> frontier{m->getRoot()->name};
   while (!frontier.empty()) {
     std::vector<std::string> next;
     for (const auto& parent : frontier)
       for (const auto& jn : o.joints) {
         const auto& uj = m->getJoint(jn);
+        if (!uj)  // urdfdom read the file differently from our checks (found by fuzzing)
+          throw Error(path + ":" + std::to_string(o.jointLine[jn]) + ": urdfdom lost joint '" + jn + "'");
         if (uj->parent_link_name == parent) {
           ordered.push_back(jn);
           next.push_back(uj->child_link_name);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <opencv2/aruco.hpp>
 #include <opencv2/aruco/charuco.hpp>
@@ -687,6 +688,16 @@ TEST(Calib, LoadCameraNamesTheFileOfEveryProblem) {
                 "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n"
                 "   dt: d\n   data: [ 500., 0., 320., 0., 500., 240., 0., 0., 1. ]\n"),
         "'distortion_coefficients' is missing");
+  // Found by the fuzzer: a std::length_error out of OpenCV's YAML parser, a null pointer in its
+  // XML parser, a 16 GiB matrix asked for by a 1 KB file, a YAML parser that never returns.
+  for (const char* name : {"length-error.yml", "xml-nul-segv.xml", "huge-matrix.yml", "dashes-hang.yml", "dashes-hang-2.yml", "dashes-hang-3.yml", "dashes-hang-4.yml",
+                           "header-hang.yml"}) {
+    std::ifstream in(sourceDir() + "/tests/fuzz/regressions/fuzz_camera/" + name, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    ASSERT_FALSE(bytes.empty()) << name;
+    const std::string ext = std::filesystem::path(name).extension().string();
+    fails(t.write(std::string("found") + ext, bytes), "camera file");
+  }
   Harness s("Calibration/SaveCamera");
   s.set("path", t.file("new/folder/cam.yml")).input("camera", leftCamera());
   EXPECT_TRUE(s.run()) << "missing folders are created: " << s.error();

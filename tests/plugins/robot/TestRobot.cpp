@@ -681,3 +681,15 @@ TEST(RobotSceneNet, RunsWithInetRun) {
   std::string cmd = std::string(INET_RUN) + " " + (t.path / "nets" / "robot-scene.inet").string() + " --frames 3 --quiet";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
+
+TEST(LoadRobot, InputsTheFuzzerFoundAreRefusedWithTheFileNamed) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(sourceDir() + "/tests/fuzz/regressions/fuzz_urdf")) {
+    Harness h("Robot/LoadRobot");
+    h.set("path", e.path().string());
+    EXPECT_FALSE(h.run()) << e.path();
+    EXPECT_TRUE(contains(h.error(), e.path().string())) << h.error();
+    ++n;
+  }
+  EXPECT_GE(n, 1);
+}

@@ -1,0 +1,5 @@
+%YAML:1.0ë†Ècieìts: !!opencä€rÿtmiax
+   s: 1
+  0 .--:-
+
+nfazge767]
