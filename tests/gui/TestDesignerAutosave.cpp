@@ -30,11 +30,21 @@ using namespace inet::designer::test;
 class DesignerAutosaveGui : public DesignerFixture {
   Q_OBJECT
 
+  // The autosave folder is under the home folder (QStandardPaths' test mode): each test process
+  // gets a home of its own, so that two autosave tests running at once do not remove each
+  // other's files.
+  QTemporaryDir home_;
+  void ownHome() {
+    QVERIFY(home_.isValid());
+    qputenv("HOME", home_.path().toUtf8());
+    QStandardPaths::setTestModeEnabled(true);
+  }
+
  private slots:
   // Autosave: a change is written to the autosave file within the interval; the next start can
   // restore it as unsaved changes of the original file; saving removes it, and so does a clean exit.
   void autosaveWrittenAndRestored() {
-    QStandardPaths::setTestModeEnabled(true);
+    ownHome();
     QDir(MainWindow::autosaveDirectory()).removeRecursively();
     QTemporaryDir dir;
     const QString file = writeFile(dir, "chain.inet", chainNet());
@@ -116,7 +126,7 @@ class DesignerAutosaveGui : public DesignerFixture {
   // file is offered. The other process is a child that takes the lock and then waits, or
   // exits without letting go of it.
   void autosaveLockOfAnotherProcess() {
-    QStandardPaths::setTestModeEnabled(true);
+    ownHome();
     QDir(MainWindow::autosaveDirectory()).removeRecursively();
     QVERIFY(QDir().mkpath(MainWindow::autosaveDirectory()));
     const QString autosave = MainWindow::autosaveFileFor("/somewhere/net.inet");
