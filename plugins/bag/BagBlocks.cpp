@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "RosBag.h"
+#include "logicnet/Clock.h"
+#include "logicnet/TextList.h"
 #include "logicnet/CameraModel.h"
 #include "logicnet/Payloads.h"
 #include "logicnet/PointCloud.h"
@@ -24,33 +26,6 @@ namespace fs = std::filesystem;
 namespace inet::bag {
 
 namespace {
-
-std::int64_t wallNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-std::int64_t steadyNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-std::string trim(const std::string& s) {
-  auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : text + ",") {
-    if (c == ',' || c == '\n') {
-      if (!trim(cur).empty()) out.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  return out;
-}
 
 /// "/camera/image_raw" -> "camera_image_raw": a port name for a topic.
 std::string portNameOf(const std::string& topic) {
@@ -131,7 +106,6 @@ const char* dataTypeOf(ros1::Kind k) {
 /// A message as a value, stamped as its header says (headerless kinds: with the bag time).
 Value toValue(ros1::Message&& m) {
   Value v;
-  bool headerless = false;
   switch (m.kind) {
     case ros1::Kind::Image: v = Value::make<cv::Mat>(type::Image, std::move(m.image)); break;
     case ros1::Kind::Camera: {
@@ -144,15 +118,15 @@ Value toValue(ros1::Message&& m) {
     }
     case ros1::Kind::Pose: v = Value::make<Pose>(type::Pose, m.pose); break;
     case ros1::Kind::Cloud: v = Value::make<PointCloud>(type::PointCloud, std::move(m.cloud)); break;
-    case ros1::Kind::Joints: v = Value::make<Numbers>(type::Numbers, std::move(m.numbers)); break;
-    case ros1::Kind::Numbers: v = Value::make<Numbers>(type::Numbers, std::move(m.numbers)), headerless = true; break;
-    case ros1::Kind::Float64: v = Value::make<double>(type::Double, m.real), headerless = true; break;
-    case ros1::Kind::Int64: v = Value::make<std::int64_t>(type::Int, m.integer), headerless = true; break;
-    case ros1::Kind::Bool: v = Value::make<bool>(type::Bool, m.boolean), headerless = true; break;
-    case ros1::Kind::String: v = Value::make<std::string>(type::String, std::move(m.text)), headerless = true; break;
+    case ros1::Kind::Joints:
+    case ros1::Kind::Numbers: v = Value::make<Numbers>(type::Numbers, std::move(m.numbers)); break;
+    case ros1::Kind::Float64: v = Value::make<double>(type::Double, m.real); break;
+    case ros1::Kind::Int64: v = Value::make<std::int64_t>(type::Int, m.integer); break;
+    case ros1::Kind::Bool: v = Value::make<bool>(type::Bool, m.boolean); break;
+    case ros1::Kind::String: v = Value::make<std::string>(type::String, std::move(m.text)); break;
   }
   Stamp s;
-  if (headerless) {
+  if (!ros1::hasHeader(m.kind)) {
     s.ns = m.timeNs;
   } else {
     s.seq = m.stamp.seq;
@@ -213,7 +187,7 @@ void Record::reset() {
 void Record::process(ProcessContext& ctx) {
   const int n = ctx.count(kIn);
   if (n == 0) throw Error("parameter 'inputs' names no input: name what to record, e.g. image");
-  std::vector<std::string> topics = splitList(param<std::string>("topics"));
+  std::vector<std::string> topics = splitItems(param<std::string>("topics"), ",\n");
   if (static_cast<int>(topics.size()) > n)
     throw Error("parameter 'topics' has " + std::to_string(topics.size()) + " topics for " + std::to_string(n) + " inputs");
   const auto& in = inputs();
@@ -250,14 +224,14 @@ void Record::process(ProcessContext& ctx) {
     }
     bag_ = std::move(bag);
     path_ = p.string();
-    lastFlushNs_ = steadyNs();
+    lastFlushNs_ = steadyClockNs();
     ctx.log(LogLevel::Info, "recording to " + path_);
   }
   // Once a second the chunk being written is closed and everything is flushed to the disk, so
   // that a killed recording loses at most the last second.
-  const std::int64_t now = steadyNs();
+  const std::int64_t now = steadyClockNs();
   const bool flush = now - lastFlushNs_ >= 1'000'000'000;
-  const std::int64_t t = wallNs();
+  const std::int64_t t = wallClockNs();
   const std::string frame = param<std::string>("frame");
   for (int k = 0; k < n; ++k) {
     const auto item = kIn[k];
@@ -355,7 +329,7 @@ void Replay::configure() {
     return s.empty() ? std::string("none") : s;
   };
   std::vector<std::pair<std::string, std::string>> wanted;  // port, topic
-  const auto items = splitList(param<std::string>("topics"));
+  const auto items = splitItems(param<std::string>("topics"), ",\n");
   if (items.empty()) {
     for (const auto& [t, m] : types) {
       ros1::Kind k;
@@ -364,8 +338,8 @@ void Replay::configure() {
   } else {
     for (const auto& item : items) {
       auto eq = item.find('=');
-      std::string port = eq == std::string::npos ? "" : trim(item.substr(0, eq));
-      std::string topic = trim(eq == std::string::npos ? item : item.substr(eq + 1));
+      std::string port = eq == std::string::npos ? "" : trimmed(item.substr(0, eq));
+      std::string topic = trimmed(eq == std::string::npos ? item : item.substr(eq + 1));
       if (topic.empty() || topic[0] != '/') topic = "/" + topic;
       if (port.empty()) port = portNameOf(topic);
       wanted.emplace_back(port, topic);
@@ -425,7 +399,7 @@ void Replay::open() {
     bag_.reset();
     throw Error(unreadable(path, e.what()));
   }
-  wall0Ns_ = steadyNs();
+  wall0Ns_ = steadyClockNs();
 }
 
 void Replay::process(ProcessContext& ctx) {
@@ -443,41 +417,41 @@ void Replay::process(ProcessContext& ctx) {
     const std::int64_t t = bag_->nextTimeNs();
     if (realtime) {
       const std::int64_t due = wall0Ns_ + (t - startNs);
-      while (steadyNs() < due && !ctx.cancelled())
-        std::this_thread::sleep_for(std::chrono::nanoseconds(std::min<std::int64_t>(due - steadyNs(), 20'000'000)));
+      while (steadyClockNs() < due && !ctx.cancelled())
+        std::this_thread::sleep_for(std::chrono::nanoseconds(std::min<std::int64_t>(due - steadyClockNs(), 20'000'000)));
     }
     // Headerless messages (std_msgs) recorded at the same instant as stamped ones of this block
     // take their stamp: a source stamps all its outputs of a pass alike.
     std::vector<std::size_t> headerless;
     Stamp instant;
     while (!bag_->atEnd() && bag_->nextTimeNs() == t) {
+      const std::string& topic = bag_->nextTopic();
+      std::size_t k = 0;
+      while (k < ports_.size() && ports_[k].topic != topic) ++k;
+      if (k == ports_.size()) {  // the view holds only the played topics; skip anything else
+        bag_->next();
+        continue;
+      }
+      Port& port = ports_[k];
       // A frame whose value no one holds any more (the net has moved on) lends its buffer to the
       // next one: a replay allocates no image per pass.
       cv::Mat spare;
-      const std::string& topic = bag_->nextTopic();
-      for (auto& p : ports_)
-        if (p.topic == topic && p.last.is<cv::Mat>()) {
-          auto sp = p.last.shared<cv::Mat>();
-          if (sp.use_count() == 2 && sp->u && sp->u->refcount == 1) {
-            spare = *sp;
-            sp.reset();
-            p.last = Value();
-          }
-          break;
+      if (port.last.is<cv::Mat>()) {
+        auto sp = port.last.shared<cv::Mat>();
+        if (sp.use_count() == 2 && sp->u && sp->u->refcount == 1) {
+          spare = *sp;
+          sp.reset();
+          port.last = Value();
         }
+      }
       ros1::Message m = bag_->next(spare.empty() ? nullptr : &spare);
       spare.release();
-      for (std::size_t k = 0; k < ports_.size(); ++k)
-        if (ports_[k].topic == m.topic) {
-          const bool hasHeader = m.kind == ros1::Kind::Image || m.kind == ros1::Kind::Camera || m.kind == ros1::Kind::Pose ||
-                                 m.kind == ros1::Kind::Cloud || m.kind == ros1::Kind::Joints;
-          ports_[k].last = toValue(std::move(m));
-          if (!hasHeader)
-            headerless.push_back(k);
-          else if (ports_[k].last.stamp().valid() && (!instant.valid() || ports_[k].last.stamp().ns > instant.ns))
-            instant = ports_[k].last.stamp();
-          break;
-        }
+      const bool header = ros1::hasHeader(m.kind);
+      port.last = toValue(std::move(m));
+      if (!header)
+        headerless.push_back(k);
+      else if (port.last.stamp().valid() && (!instant.valid() || port.last.stamp().ns > instant.ns))
+        instant = port.last.stamp();
     }
     if (instant.valid())
       for (std::size_t k : headerless) ports_[k].last.setStamp(instant);

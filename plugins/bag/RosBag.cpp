@@ -286,11 +286,11 @@ std::vector<std::pair<std::string, std::string>> Reader::topics() const {
 }
 
 bool Reader::start(const std::vector<std::string>& topics, std::int64_t startNs) {
-  rosbag::View probe(d_->bag, rosbag::TopicQuery(topics));
-  if (probe.size() == 0) return false;
-  d_->first = nanoseconds(probe.getBeginTime());
-  const std::int64_t from = d_->first + std::max<std::int64_t>(startNs, 0);
-  d_->view = std::make_unique<rosbag::View>(d_->bag, rosbag::TopicQuery(topics), rosTime(from));
+  d_->view = std::make_unique<rosbag::View>(d_->bag, rosbag::TopicQuery(topics));
+  if (d_->view->size() == 0) return false;
+  d_->first = nanoseconds(d_->view->getBeginTime());
+  if (startNs > 0)  // a second view, from the start time on
+    d_->view = std::make_unique<rosbag::View>(d_->bag, rosbag::TopicQuery(topics), rosTime(d_->first + startNs));
   d_->it = d_->view->begin();
   d_->end = d_->view->end();
   return d_->it != d_->end;

@@ -48,6 +48,11 @@ struct Message {
   std::string text;
 };
 
+/// True for the kinds whose message has a std_msgs/Header (a stamp); the std_msgs have none.
+inline bool hasHeader(Kind k) {
+  return k == Kind::Image || k == Kind::Camera || k == Kind::Pose || k == Kind::Cloud || k == Kind::Joints;
+}
+
 /// The ROS type a message of `kind` is written as.
 const char* datatypeOf(Kind kind);
 /// The kind of a ROS type; false when it is not supported.

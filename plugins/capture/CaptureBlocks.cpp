@@ -49,11 +49,6 @@ void releaseWithin2s(std::shared_ptr<void> device) {
   done.wait_for(std::chrono::seconds(2));
 }
 
-std::int64_t wallClockNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 // ---- IO/VideoFile -------------------------------------------------------------------------
 
 BlockInfo VideoFile::describe() {

@@ -7,11 +7,9 @@
 #include <opencv2/videoio.hpp>
 
 #include "logicnet/Block.h"
+#include "logicnet/Clock.h"
 
 namespace inet::capture {
-
-/// Now by the system clock, in nanoseconds from the Unix epoch: the stamp of a live frame.
-std::int64_t wallClockNs();
 
 /// Drops a device handle (its destructor stops the device), waiting at most two seconds: a
 /// device blocked in the operating system (a FIFO nobody writes) or in its control timeouts (a

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 #include <cmath>
 #include <sstream>
 #include <thread>
@@ -9,6 +10,7 @@
 #include "Kinematics.h"
 #include "RobotBlocks.h"
 #include "SimulatedDevice.h"
+#include "logicnet/Clock.h"
 #include "logicnet/Payloads.h"
 #include "logicnet/Pose.h"
 
@@ -16,31 +18,7 @@ namespace inet::robot {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : text + ",") {
-    if (c == ',' || c == ';' || c == '\n') {
-      if (!trim(cur).empty()) out.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  return out;
-}
-
-std::string jointNames(const std::vector<DeviceJoint>& js) {
-  std::string s;
-  for (const auto& j : js) s += (s.empty() ? "" : ", ") + j.name;
-  return s.empty() ? "none" : s;
-}
+using device::jointNames;
 
 int findJoint(const std::vector<DeviceJoint>& js, const std::string& name) {
   for (std::size_t k = 0; k < js.size(); ++k)
@@ -48,11 +26,29 @@ int findJoint(const std::vector<DeviceJoint>& js, const std::string& name) {
   return -1;
 }
 
+/// "elbow=0.3, wrist_1=-1": the index of each named joint in `js` and its value. `what` names
+/// the parameter in messages, `owner` the device.
+std::vector<std::pair<std::size_t, double>> namedValues(const std::string& text, const std::vector<DeviceJoint>& js,
+                                                        const std::string& what, const std::string& owner) {
+  std::vector<std::pair<std::size_t, double>> out;
+  for (const auto& item : splitItems(text)) {
+    auto eq = item.find('=');
+    if (eq == std::string::npos) throw Error(what + ": '" + item + "' is not name=value");
+    std::string name = trimmed(item.substr(0, eq));
+    int k = findJoint(js, name);
+    if (k < 0) throw Error(what + ": " + owner + " has no joint '" + name + "'; it drives " + jointNames(js));
+    Numbers v = parseNumberList(trimmed(item.substr(eq + 1)), what + " (joint '" + name + "')");
+    if (v.size() != 1) throw Error(what + ": joint '" + name + "' needs one number");
+    out.emplace_back(static_cast<std::size_t>(k), v[0]);
+  }
+  return out;
+}
+
 /// "elbow=0.3, wrist_1=-1" (the named joints; the others keep `base`) or "0.1, 0.2, ..." (one
-/// value per joint). `what` names the parameter in messages; `owner` the device.
+/// value per joint).
 std::vector<double> jointValues(const std::string& text, const std::vector<DeviceJoint>& js, std::vector<double> base,
                                 const std::string& what, const std::string& owner) {
-  if (trim(text).empty()) return base;
+  if (trimmed(text).empty()) return base;
   if (text.find('=') == std::string::npos) {
     Numbers v = parseNumberList(text, what);
     if (v.size() != js.size())
@@ -60,16 +56,7 @@ std::vector<double> jointValues(const std::string& text, const std::vector<Devic
                   std::to_string(js.size()) + " joints (" + jointNames(js) + "); give one each, or name=value");
     return v;
   }
-  for (const auto& item : splitList(text)) {
-    auto eq = item.find('=');
-    if (eq == std::string::npos) throw Error(what + ": '" + item + "' is not name=value");
-    std::string name = trim(item.substr(0, eq));
-    int k = findJoint(js, name);
-    if (k < 0) throw Error(what + ": " + owner + " has no joint '" + name + "'; it drives " + jointNames(js));
-    Numbers v = parseNumberList(trim(item.substr(eq + 1)), what + " (joint '" + name + "')");
-    if (v.size() != 1) throw Error(what + ": joint '" + name + "' needs one number");
-    base[static_cast<std::size_t>(k)] = v[0];
-  }
+  for (const auto& [k, v] : namedValues(text, js, what, owner)) base[k] = v;
   return base;
 }
 
@@ -79,16 +66,12 @@ const RobotDeviceHandle& deviceIn(const ProcessContext& ctx, int i) {
   return d;
 }
 
-std::int64_t steadyNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 /// Waits until the device is within `tolerance` of `target`: a fault, a stop by someone else,
 /// the time limit and a cancelled run end the wait with an error (a cancelled run stops the
 /// device first).
 DeviceState waitUntilReached(ProcessContext& ctx, RobotDevice& d, const std::vector<double>& target, double timeout,
                              double tolerance) {
-  const std::int64_t deadline = steadyNs() + static_cast<std::int64_t>(timeout * 1e9);
+  const std::int64_t deadline = steadyClockNs() + static_cast<std::int64_t>(timeout * 1e9);
   for (;;) {
     DeviceState s = d.read();
     if (s.motion == DeviceState::Motion::Fault) throw Error(d.name() + " has a fault: " + s.fault);
@@ -102,7 +85,7 @@ DeviceState waitUntilReached(ProcessContext& ctx, RobotDevice& d, const std::vec
       d.stop();
       throw Error("the run was cancelled while " + d.name() + " moved; it was stopped");
     }
-    std::int64_t left = deadline - steadyNs();
+    std::int64_t left = deadline - steadyClockNs();
     if (left <= 0)
       throw Error(d.name() + " did not reach the target within " + device::number(timeout) + " s (" +
                   motionName(s.motion) + "; joint '" + d.joints()[far].name + "' is " + device::number(dist) + " " +
@@ -142,12 +125,6 @@ void moveAndReport(ProcessContext& ctx, const Block& b, RobotDevice& d, const st
 std::vector<double> startingPoint(RobotDevice& d) {
   DeviceState s = d.read();
   return s.target.size() == d.joints().size() ? s.target : s.positions;
-}
-
-const RobotModel& robotIn(const ProcessContext& ctx, int i) {
-  const RobotModel& r = ctx.in<RobotModel>(i);
-  if (r.links.empty()) throw Error("input 'robot' is an empty robot model (no links)");
-  return r;
 }
 
 }  // namespace
@@ -200,8 +177,8 @@ void SimulatedDeviceBlock::reset() {
 }
 
 void SimulatedDeviceBlock::process(ProcessContext& ctx) {
-  const RobotModel& r = robotIn(ctx, kRobot);
-  std::string name = trim(param<std::string>("name"));
+  const RobotModel& r = requireRobot(ctx, kRobot);
+  std::string name = trimmed(param<std::string>("name"));
   if (name.empty()) throw Error("parameter 'name' is empty: name the device, e.g. arm");
   std::vector<DeviceJoint> js;
   auto add = [&](const RobotJoint& J) {
@@ -213,19 +190,22 @@ void SimulatedDeviceBlock::process(ProcessContext& ctx) {
     d.velocity = J.velocity;
     js.push_back(d);
   };
-  std::vector<std::string> names = splitList(param<std::string>("joints"));
+  std::vector<std::string> names = splitItems(param<std::string>("joints"));
   if (names.empty()) {
     for (int j : r.movable) add(r.joints[static_cast<std::size_t>(j)]);
   } else {
+    auto movable = [&] {
+      std::string s;
+      for (const auto& m : r.movableNames()) s += (s.empty() ? "" : ", ") + m;
+      return s;
+    };
     for (const auto& n : names) {
       int j = r.jointIndex(n);
-      std::string movable;
-      for (const auto& m : r.movableNames()) movable += (movable.empty() ? "" : ", ") + m;
-      if (j < 0) throw Error("parameter 'joints': robot '" + r.name + "' has no joint '" + n + "'; its movable joints are " + movable);
+      if (j < 0) throw Error("parameter 'joints': robot '" + r.name + "' has no joint '" + n + "'; its movable joints are " + movable());
       const RobotJoint& J = r.joints[static_cast<std::size_t>(j)];
       if (!J.movable())
         throw Error("parameter 'joints': joint '" + n + "' of robot '" + r.name + "' cannot be driven (" +
-                    (J.mimic >= 0 ? "it follows another joint" : "it is fixed") + "); its movable joints are " + movable);
+                    (J.mimic >= 0 ? "it follows another joint" : "it is fixed") + "); its movable joints are " + movable());
       if (findJoint(js, n) >= 0) throw Error("parameter 'joints' names joint '" + n + "' twice");
       add(J);
     }
@@ -237,16 +217,8 @@ void SimulatedDeviceBlock::process(ProcessContext& ctx) {
   std::string owner = "simulated device '" + name + "'";
   std::vector<double> start = jointValues(param<std::string>("start"), js, zero, "parameter 'start'", owner);
   std::vector<SimulatedDevice::Obstacle> obstacles;
-  for (const auto& item : splitList(param<std::string>("obstacle"))) {
-    auto eq = item.find('=');
-    if (eq == std::string::npos) throw Error("parameter 'obstacle': '" + item + "' is not joint=value");
-    std::string jn = trim(item.substr(0, eq));
-    int k = findJoint(js, jn);
-    if (k < 0) throw Error("parameter 'obstacle': " + owner + " has no joint '" + jn + "'; it drives " + jointNames(js));
-    Numbers v = parseNumberList(trim(item.substr(eq + 1)), "parameter 'obstacle' (joint '" + jn + "')");
-    if (v.size() != 1) throw Error("parameter 'obstacle': joint '" + jn + "' needs one number");
-    obstacles.push_back({static_cast<std::size_t>(k), v[0]});
-  }
+  for (const auto& [k, v] : namedValues(param<std::string>("obstacle"), js, "parameter 'obstacle'", owner))
+    obstacles.push_back({k, v});
   std::ostringstream key;
   key.precision(17);
   key << r.name << '\n' << r.file << '\n' << name << '\n';
@@ -255,13 +227,13 @@ void SimulatedDeviceBlock::process(ProcessContext& ctx) {
         << js[k].velocity << ' ' << start[k] << '\n';
   if (!device_ || key.str() != key_) {
     // Checked like any move, so that a start outside the limits names its joint.
-    auto dev = std::make_shared<SimulatedDevice>(name, js, zero);
+    auto dev = std::make_shared<SimulatedDevice>(name, js, start);
     try {
       device::checkTarget(*dev, start);
     } catch (const Error& e) {
       throw Error(std::string("parameter 'start': ") + e.what());
     }
-    device_ = std::make_shared<SimulatedDevice>(name, js, start);
+    device_ = std::move(dev);
     key_ = key.str();
   }
   device_->configure(param<double>("speed"), std::move(obstacles));
@@ -300,7 +272,7 @@ void MoveToJoints::process(ProcessContext& ctx) {
     target = ctx.in<Numbers>(kTarget);
   } else {
     std::string text = param<std::string>("target");
-    if (trim(text).empty()) throw Error("parameter 'target' is empty and input 'target' is not linked: give the joint values");
+    if (trimmed(text).empty()) throw Error("parameter 'target' is empty and input 'target' is not linked: give the joint values");
     target = jointValues(text, d.joints(), startingPoint(d), "parameter 'target'", d.name());
   }
   moveAndReport(ctx, *this, d, target, kRobot, kJoints, kRobotOut, kReached, kMoved);
@@ -319,7 +291,11 @@ const ChainKinematics& KinematicsCache::get(const RobotModel& model, const std::
     key.limits.push_back(j.upper);
   }
   if (!kin_ || !(key == key_)) {
-    kin_ = std::make_unique<ChainKinematics>(model, tip, device.joints());
+    try {
+      kin_ = std::make_unique<ChainKinematics>(model, tip, device.joints());
+    } catch (const Error& e) {
+      throw Error(std::string("parameter 'link': ") + e.what());
+    }
     key_ = std::move(key);
   }
   return *kin_;
@@ -356,18 +332,12 @@ BlockInfo MoveToPose::describe() {
 
 void MoveToPose::process(ProcessContext& ctx) {
   RobotDevice& d = *deviceIn(ctx, kDevice);
-  const RobotModel& r = robotIn(ctx, kRobot);
+  const RobotModel& r = requireRobot(ctx, kRobot);
   const Pose& goal = ctx.in<Pose>(kPose);
   if (!goal.matrix().allFinite()) throw Error("input 'pose' has non-finite entries");
-  std::string link = trim(param<std::string>("link"));
+  std::string link = trimmed(param<std::string>("link"));
   if (link.empty()) throw Error("parameter 'link' is empty: name the link to move, e.g. gripper_link");
-  const ChainKinematics& kin = [&]() -> const ChainKinematics& {
-    try {
-      return kin_.get(r, link, d);
-    } catch (const Error& e) {
-      throw Error(std::string("parameter 'link': ") + e.what());
-    }
-  }();
+  const ChainKinematics& kin = kin_.get(r, link, d);
   const double posTol = param<double>("positionTolerance"), angTol = param<double>("angleTolerance") * M_PI / 180;
   std::vector<double> seed = startingPoint(d);
   std::vector<double> target;
@@ -418,7 +388,7 @@ BlockInfo PanTilt::describe() {
 
 void PanTilt::process(ProcessContext& ctx) {
   RobotDevice& d = *deviceIn(ctx, kDevice);
-  const RobotModel& r = robotIn(ctx, kRobot);
+  const RobotModel& r = requireRobot(ctx, kRobot);
   if (d.joints().size() != 2)
     throw Error("input 'device': " + d.name() + " drives " + std::to_string(d.joints().size()) + " joints (" +
                 jointNames(d.joints()) + "); a pan-tilt head has two, pan then tilt");
@@ -434,14 +404,8 @@ void PanTilt::process(ProcessContext& ctx) {
       at = ctx.in<Pose>(kPose).translation();
       if (!at.allFinite()) throw Error("input 'pose' has non-finite entries");
     }
-    std::string link = trim(param<std::string>("link"));
-    const ChainKinematics& kin = [&]() -> const ChainKinematics& {
-      try {
-        return kin_.get(r, link, d);
-      } catch (const Error& e) {
-        throw Error(std::string("parameter 'link': ") + e.what());
-      }
-    }();
+    std::string link = trimmed(param<std::string>("link"));
+    const ChainKinematics& kin = kin_.get(r, link, d);
     Eigen::Vector3d axis = param<std::string>("axis") == "x" ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
     ChainKinematics::Solution s = kin.aim(at, axis, startingPoint(d), param<double>("angleTolerance") * M_PI / 180);
     if (!s.ok) throw Error(s.why);
@@ -473,7 +437,7 @@ void JointState::process(ProcessContext& ctx) {
   RobotDevice& d = *deviceIn(ctx, kDevice);
   DeviceState s = d.read();
   ctx.setStamp(s.stamp);
-  if (ctx.has(kRobot)) ctx.out(kRobotOut, poseWithDevice(robotIn(ctx, kRobot), d, s.positions));
+  if (ctx.has(kRobot)) ctx.out(kRobotOut, poseWithDevice(requireRobot(ctx, kRobot), d, s.positions));
   ctx.out(kJoints, Numbers(s.positions));
   ctx.out(kMoving, s.motion == DeviceState::Motion::Moving);
   std::string status = motionName(s.motion);

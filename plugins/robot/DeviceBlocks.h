@@ -42,6 +42,7 @@ class KinematicsCache {
  public:
   KinematicsCache();
   ~KinematicsCache();
+  /// Throws an Error that starts with "parameter 'link': " when the chain cannot be built.
   const ChainKinematics& get(const RobotModel& model, const std::string& tip, const RobotDevice& device);
 
  private:

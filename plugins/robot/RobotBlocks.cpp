@@ -20,29 +20,6 @@ std::string fmt(double x) {
   return s.str();
 }
 
-std::string trim(const std::string& s) {
-  auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
-
-/// Splits at commas, semicolons and newlines; empty items are dropped.
-std::vector<std::string> items(const std::string& text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : text + ",") {
-    if (c == ',' || c == ';' || c == '\n') {
-      std::string t = trim(cur);
-      if (!t.empty()) out.push_back(t);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  return out;
-}
-
 bool toDouble(const std::string& s, double& x) {
   const char* b = s.c_str();
   char* e = nullptr;
@@ -56,12 +33,6 @@ std::string joinNames(const std::vector<std::string>& names) {
   return s.empty() ? "none" : s;
 }
 
-const RobotModel& requireRobot(const ProcessContext& ctx, int i) {
-  const RobotModel& r = ctx.in<RobotModel>(i);
-  if (r.links.empty()) throw Error("input 'robot' is an empty robot model (no links)");
-  return r;
-}
-
 const Pose& requirePose(const ProcessContext& ctx, int i, const char* port) {
   const Pose& p = ctx.in<Pose>(i);
   if (!p.matrix().allFinite()) throw Error(std::string("input '") + port + "' has non-finite entries");
@@ -70,12 +41,18 @@ const Pose& requirePose(const ProcessContext& ctx, int i, const char* port) {
 
 }  // namespace
 
+const RobotModel& requireRobot(const ProcessContext& ctx, int i) {
+  const RobotModel& r = ctx.in<RobotModel>(i);
+  if (r.links.empty()) throw Error("input 'robot' is an empty robot model (no links)");
+  return r;
+}
+
 Numbers parseNumberList(const std::string& text, const std::string& what) {
   Numbers out;
   std::string t = text;
   std::replace(t.begin(), t.end(), ' ', ',');
   std::replace(t.begin(), t.end(), '\t', ',');
-  for (const auto& w : items(t)) {
+  for (const auto& w : splitItems(t)) {
     double x = 0;
     if (!toDouble(w, x)) throw Error(what + ": '" + w + "' is not a number");
     out.push_back(x);
@@ -181,13 +158,13 @@ void ForwardKinematics::process(ProcessContext& ctx) {
       if (!std::isfinite(in[k])) throw Error("input 'joints': value " + std::to_string(k) + " (" + names[k] + ") is not finite");
     q = in;
   }
-  for (const auto& item : items(param<std::string>("joints"))) {
+  for (const auto& item : splitItems(param<std::string>("joints"))) {
     auto eq = item.find('=');
     if (eq == std::string::npos) throw Error("parameter 'joints': '" + item + "' is not name=value");
-    std::string name = trim(item.substr(0, eq));
+    std::string name = trimmed(item.substr(0, eq));
     double x = 0;
-    if (!toDouble(trim(item.substr(eq + 1)), x))
-      throw Error("parameter 'joints': the value of '" + name + "' is not a number: '" + trim(item.substr(eq + 1)) + "'");
+    if (!toDouble(trimmed(item.substr(eq + 1)), x))
+      throw Error("parameter 'joints': the value of '" + name + "' is not a number: '" + trimmed(item.substr(eq + 1)) + "'");
     auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
       int j = r.jointIndex(name);

@@ -7,6 +7,7 @@
 #include "logicnet/Block.h"
 #include "logicnet/Payloads.h"
 #include "logicnet/RobotModel.h"
+#include "logicnet/TextList.h"
 
 namespace inet::robot {
 
@@ -74,6 +75,9 @@ class SimulatedArm : public Block {
  private:
   Numbers current_;
 };
+
+/// Input `i` as a robot model; throws when it has no links.
+const RobotModel& requireRobot(const ProcessContext& ctx, int i);
 
 /// "0.3, -1.2 0.5" -> {0.3, -1.2, 0.5}; throws naming `what` on a word that is not a number.
 Numbers parseNumberList(const std::string& text, const std::string& what);

@@ -1,19 +1,11 @@
 #include "SimulatedDevice.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
-namespace inet::robot {
+#include "logicnet/Clock.h"
 
-namespace {
-std::int64_t steadyNow() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-std::int64_t wallNow() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-}  // namespace
+namespace inet::robot {
 
 SimulatedDevice::SimulatedDevice(std::string deviceName, std::vector<DeviceJoint> joints, std::vector<double> start,
                                  Clock clock)
@@ -22,7 +14,7 @@ SimulatedDevice::SimulatedDevice(std::string deviceName, std::vector<DeviceJoint
   t0_ = now();
 }
 
-std::int64_t SimulatedDevice::now() const { return clock_ ? clock_() : steadyNow(); }
+std::int64_t SimulatedDevice::now() const { return clock_ ? clock_() : steadyClockNs(); }
 
 void SimulatedDevice::configure(double speed, std::vector<Obstacle> obstacles) {
   std::lock_guard lock(mutex_);
@@ -72,7 +64,7 @@ DeviceState SimulatedDevice::read() {
   DeviceState s;
   evaluate(now(), s.positions, s.motion, s.fault);
   s.target = target_;
-  s.stamp = Stamp{wallNow(), reads_++};
+  s.stamp = Stamp{wallClockNs(), reads_++};
   return s;
 }
 

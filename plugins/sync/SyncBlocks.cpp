@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <limits>
 
+#include "logicnet/Clock.h"
+
 namespace inet::sync {
 
 namespace {
@@ -164,9 +166,7 @@ void StampOf::process(ProcessContext& ctx) {
   const Stamp s = v.stamp();
   if (!s.valid())
     throw Error(std::string("input 'value' (") + v.type() + ") has no time stamp: it does not come from a stream source");
-  const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                       std::chrono::system_clock::now().time_since_epoch())
-                       .count();
+  const std::int64_t now = wallClockNs();
   ctx.out(kTime, s.seconds());
   ctx.out(kSeq, static_cast<std::int64_t>(s.seq));
   ctx.out(kAge, static_cast<double>(now - s.ns) * 1e-9);

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "BlockHarness.h"
+#include "RobotTestUtil.h"
 #include "Kinematics.h"
 #include "SimulatedDevice.h"
 #include "TestUtil.h"
@@ -29,23 +30,13 @@ using inet::robot::SimulatedDevice;
 
 namespace {
 
-const std::string kArm = sourceDir() + "/nets/robots/imagenets-arm.urdf";
+const std::string kArm = armUrdf();
 const std::vector<std::string> kArmJoints{"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
-
-const RobotModel& arm() {
-  static RobotModel m = [] {
-    Harness h("Robot/LoadRobot");
-    h.set("path", kArm);
-    EXPECT_TRUE(h.run()) << h.error();
-    return h.out<RobotModel>("robot");
-  }();
-  return m;
-}
 
 std::vector<DeviceJoint> deviceJoints(const std::vector<std::string>& names) {
   std::vector<DeviceJoint> out;
   for (const auto& n : names) {
-    const RobotJoint& J = arm().joints[static_cast<std::size_t>(arm().jointIndex(n))];
+    const RobotJoint& J = shippedArm().joints[static_cast<std::size_t>(shippedArm().jointIndex(n))];
     out.push_back({J.name, J.type, J.lower, J.upper, J.velocity});
   }
   return out;
@@ -69,7 +60,7 @@ std::vector<double> randomWithinLimits(std::mt19937& rng, const std::vector<Devi
 
 /// The world pose of `link` with the arm's movable joints set from `names` = `q`, by RobotModel.
 Pose modelPose(const std::vector<std::string>& names, const std::vector<double>& q, const std::string& link) {
-  RobotModel m = arm();
+  RobotModel m = shippedArm();
   std::vector<double> all(m.movable.size(), 0.0);
   auto movable = m.movableNames();
   for (std::size_t k = 0; k < names.size(); ++k)
@@ -184,14 +175,14 @@ TEST(SimulatedDevice, CheckTargetNamesTheJointAndTheLimits) {
 TEST(Kinematics, ChainEqualsTheModelsForwardKinematics) {
   std::mt19937 rng(1);
   for (const char* tip : {"gripper_link", "gripper_camera", "wrist_2_link"}) {
-    ChainKinematics kin(arm(), tip, deviceJoints(kArmJoints));
+    ChainKinematics kin(shippedArm(), tip, deviceJoints(kArmJoints));
     for (int i = 0; i < 50; ++i) {
       auto q = randomWithinLimits(rng, deviceJoints(kArmJoints));
       Pose a = kin.forward(q), b = modelPose(kArmJoints, q, tip);
       EXPECT_LT((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), 1e-12) << tip;
     }
   }
-  ChainKinematics head(arm(), "head_camera", deviceJoints({"head_pan", "head_tilt"}));
+  ChainKinematics head(shippedArm(), "head_camera", deviceJoints({"head_pan", "head_tilt"}));
   Pose a = head.forward({0.4, -0.3}), b = modelPose({"head_pan", "head_tilt"}, {0.4, -0.3}, "head_camera");
   EXPECT_LT((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), 1e-12);
 }
@@ -203,7 +194,7 @@ TEST(Kinematics, ChainEqualsTheOneRosUrdfParserBuilds) {
   ASSERT_TRUE(tree.getChain("base_link", "gripper_camera", chain));
   ASSERT_EQ(chain.getNrOfJoints(), 6u);
   KDL::ChainFkSolverPos_recursive fk(chain);
-  ChainKinematics kin(arm(), "gripper_camera", deviceJoints(kArmJoints));
+  ChainKinematics kin(shippedArm(), "gripper_camera", deviceJoints(kArmJoints));
   std::mt19937 rng(2);
   for (int i = 0; i < 100; ++i) {
     auto q = randomWithinLimits(rng, deviceJoints(kArmJoints));
@@ -221,7 +212,7 @@ TEST(Kinematics, ChainEqualsTheOneRosUrdfParserBuilds) {
 
 TEST(Kinematics, ForwardOfInverseIsThePoseOver1000RandomReachablePoses) {
   auto js = deviceJoints(kArmJoints);
-  ChainKinematics kin(arm(), "gripper_link", js);
+  ChainKinematics kin(shippedArm(), "gripper_link", js);
   std::mt19937 rng(3);
   const std::vector<double> seed(6, 0.0);
   double worstMm = 0, worstDeg = 0;
@@ -254,7 +245,7 @@ TEST(Kinematics, ForwardOfInverseIsThePoseOver1000RandomReachablePoses) {
 
 TEST(Kinematics, OutOfReachSaysHowFarAndLimitsNameTheJoint) {
   auto js = deviceJoints(kArmJoints);
-  ChainKinematics kin(arm(), "gripper_link", js);
+  ChainKinematics kin(shippedArm(), "gripper_link", js);
   Pose far = Pose::Identity();
   far.translation() = Eigen::Vector3d(2.5, 0, 0.5);
   auto s = kin.inverse(far, std::vector<double>(6, 0.0), 1e-4, 1e-4, 10);
@@ -266,7 +257,7 @@ TEST(Kinematics, OutOfReachSaysHowFarAndLimitsNameTheJoint) {
   auto narrow = js;
   narrow[2].lower = -0.5;
   narrow[2].upper = 0.5;
-  ChainKinematics limited(arm(), "gripper_link", narrow);
+  ChainKinematics limited(shippedArm(), "gripper_link", narrow);
   auto t = limited.inverse(modelPose(kArmJoints, q, "gripper_link"), std::vector<double>(6, 0.0), 1e-4, 1e-4, 20);
   EXPECT_FALSE(t.ok);
   EXPECT_NE(t.why.find("joint 'elbow'"), std::string::npos) << t.why;
@@ -275,13 +266,13 @@ TEST(Kinematics, OutOfReachSaysHowFarAndLimitsNameTheJoint) {
 
 TEST(Kinematics, UnknownLinkAndAChainTheDeviceDoesNotDrive) {
   try {
-    ChainKinematics k(arm(), "gripper", deviceJoints(kArmJoints));
+    ChainKinematics k(shippedArm(), "gripper", deviceJoints(kArmJoints));
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("has no link 'gripper'; its links are base_link"), std::string::npos) << e.what();
   }
   try {
-    ChainKinematics k(arm(), "head_camera", deviceJoints(kArmJoints));
+    ChainKinematics k(shippedArm(), "head_camera", deviceJoints(kArmJoints));
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("is driven by the device"), std::string::npos) << e.what();
@@ -320,7 +311,7 @@ TEST(MoveToJoints, MovesOnceAndAReRunSendsNothing) {
   EXPECT_EQ(h.out<Numbers>("joints"), (Numbers{0.5, 0.25}));
   EXPECT_EQ(dev->moves(), 2u);
   // The input wins over the parameter; the robot model comes out posed.
-  h.input("target", Numbers{0.1, 0.2}).input("robot", arm());
+  h.input("target", Numbers{0.1, 0.2}).input("robot", shippedArm());
   ASSERT_TRUE(h.run()) << h.error();
   const RobotModel& posed = h.out<RobotModel>("robot");
   EXPECT_DOUBLE_EQ(posed.values[static_cast<std::size_t>(posed.jointIndex("elbow"))], 0.2);
@@ -376,7 +367,7 @@ TEST(MoveToPose, ReachesThePoseAndAReRunSendsNothing) {
   std::vector<double> q{0.3, 0.5, 1.1, -0.6, 0.4, 0.2};
   Pose goal = modelPose(kArmJoints, q, "gripper_camera");
   Harness h("Robot/MoveToPose");
-  h.input("device", RobotDeviceHandle(dev)).input("robot", arm()).input("pose", goal).set("link", std::string("gripper_camera"));
+  h.input("device", RobotDeviceHandle(dev)).input("robot", shippedArm()).input("pose", goal).set("link", std::string("gripper_camera"));
   ASSERT_TRUE(h.run()) << h.error();
   EXPECT_TRUE(h.out<bool>("reached"));
   EXPECT_TRUE(h.out<bool>("moved"));
@@ -397,7 +388,7 @@ TEST(MoveToPose, OutOfReachAndUnknownLinkFailAndNothingMoves) {
   Pose far = Pose::Identity();
   far.translation() = Eigen::Vector3d(0, 2.0, 0.3);
   Harness h("Robot/MoveToPose");
-  h.input("device", RobotDeviceHandle(dev)).input("robot", arm()).input("pose", far);
+  h.input("device", RobotDeviceHandle(dev)).input("robot", shippedArm()).input("pose", far);
   EXPECT_FALSE(h.run());
   EXPECT_NE(h.error().find("the pose is out of reach of link 'gripper_link': the closest found is"), std::string::npos)
       << h.error();
@@ -410,7 +401,7 @@ TEST(MoveToPose, OutOfReachAndUnknownLinkFailAndNothingMoves) {
 TEST(PanTilt, LooksAtThePointWithinTheTolerance) {
   auto dev = fastDevice({"head_pan", "head_tilt"});
   Harness h("Robot/PanTilt");
-  h.input("device", RobotDeviceHandle(dev)).input("robot", arm());
+  h.input("device", RobotDeviceHandle(dev)).input("robot", shippedArm());
   for (auto p : {Eigen::Vector3d(1.0, 0.3, 0.2), Eigen::Vector3d(0.6, -0.5, 0.9), Eigen::Vector3d(-0.3, 1.0, 0.5),
                  Eigen::Vector3d(0.2, 0.0, 1.6)}) {
     h.input("point", Numbers{p.x(), p.y(), p.z()});
@@ -429,13 +420,13 @@ TEST(PanTilt, LooksAtThePointWithinTheTolerance) {
 TEST(PanTilt, PointOutsideTheTiltRangeNamesTheJointAnglesAndWrongDevice) {
   auto dev = fastDevice({"head_pan", "head_tilt"});
   Harness h("Robot/PanTilt");
-  h.input("device", RobotDeviceHandle(dev)).input("robot", arm());
+  h.input("device", RobotDeviceHandle(dev)).input("robot", shippedArm());
   h.input("point", Numbers{-0.3, 0.0, 0.1});  // straight below the head: tilt pi/2, the limit is 1.2
   EXPECT_FALSE(h.run());
   EXPECT_NE(h.error().find("joint 'head_tilt'"), std::string::npos) << h.error();
   EXPECT_EQ(dev->moves(), 0u);
   Harness a("Robot/PanTilt");
-  a.input("device", RobotDeviceHandle(dev)).input("robot", arm()).set("pan", 0.5).set("tilt", -0.25);
+  a.input("device", RobotDeviceHandle(dev)).input("robot", shippedArm()).set("pan", 0.5).set("tilt", -0.25);
   ASSERT_TRUE(a.run()) << a.error();
   EXPECT_EQ(a.out<Numbers>("joints"), (Numbers{0.5, -0.25}));
   a.set("tilt", 1.5);
@@ -444,7 +435,7 @@ TEST(PanTilt, PointOutsideTheTiltRangeNamesTheJointAnglesAndWrongDevice) {
             std::string::npos)
       << a.error();
   Harness w("Robot/PanTilt");
-  w.input("device", RobotDeviceHandle(fastDevice(kArmJoints))).input("robot", arm());
+  w.input("device", RobotDeviceHandle(fastDevice(kArmJoints))).input("robot", shippedArm());
   EXPECT_FALSE(w.run());
   EXPECT_NE(w.error().find("a pan-tilt head has two, pan then tilt"), std::string::npos) << w.error();
 }
@@ -454,7 +445,7 @@ TEST(JointState, StreamsTheMoveWithRisingStampsAndTheStatus) {
   auto dev = std::make_shared<SimulatedDevice>("head", deviceJoints({"head_pan", "head_tilt"}), std::vector<double>{0, 0},
                                                clock.fn());
   Harness h("Robot/JointState");
-  h.input("device", RobotDeviceHandle(dev)).input("robot", arm());
+  h.input("device", RobotDeviceHandle(dev)).input("robot", shippedArm());
   ASSERT_TRUE(h.run()) << h.error();
   EXPECT_EQ(h.out<std::string>("status"), "idle");
   Stamp last = h.output("joints").stamp();
@@ -476,7 +467,7 @@ TEST(JointState, StreamsTheMoveWithRisingStampsAndTheStatus) {
 
 TEST(SimulatedDeviceBlock, DrivesTheNamedJointsAndRefusesBadOnes) {
   Harness h("Robot/SimulatedDevice");
-  h.input("robot", arm()).set("name", std::string("head")).set("joints", std::string("head_pan, head_tilt"))
+  h.input("robot", shippedArm()).set("name", std::string("head")).set("joints", std::string("head_pan, head_tilt"))
       .set("start", std::string("head_tilt=-0.4"));
   ASSERT_TRUE(h.run()) << h.error();
   RobotDeviceHandle d = h.out<RobotDeviceHandle>("device");
@@ -492,9 +483,9 @@ TEST(SimulatedDeviceBlock, DrivesTheNamedJointsAndRefusesBadOnes) {
   EXPECT_EQ(h.out<RobotDeviceHandle>("device").get(), d.get());
   // Every movable joint by default.
   Harness all("Robot/SimulatedDevice");
-  all.input("robot", arm());
+  all.input("robot", shippedArm());
   ASSERT_TRUE(all.run()) << all.error();
-  EXPECT_EQ(all.out<RobotDeviceHandle>("device")->joints().size(), arm().movable.size());
+  EXPECT_EQ(all.out<RobotDeviceHandle>("device")->joints().size(), shippedArm().movable.size());
 
   h.set("joints", std::string("head_pan, finger_right_joint"));
   EXPECT_FALSE(h.run());

@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "BlockHarness.h"
+#include "RobotTestUtil.h"
 #include "TestUtil.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/Payloads.h"
@@ -25,7 +26,7 @@ using namespace inet::test;
 
 namespace {
 
-const std::string kArm = sourceDir() + "/nets/robots/imagenets-arm.urdf";
+const std::string kArm = armUrdf();
 
 Pose T(double x, double y, double z) {
   Pose p = Pose::Identity();
@@ -57,21 +58,11 @@ Pose handHeadCamera(double pan, double tilt) {
 
 double maxDiff(const Pose& a, const Pose& b) { return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff(); }
 
-const RobotModel& arm() {
-  static RobotModel m = [] {
-    Harness h("Robot/LoadRobot");
-    h.set("path", kArm);
-    EXPECT_TRUE(h.run()) << h.error();
-    return h.out<RobotModel>("robot");
-  }();
-  return m;
-}
-
 /// Runs ForwardKinematics on the arm; `joints` is its text parameter.
 struct Fk {
   Harness h{"Robot/ForwardKinematics"};
   Fk(const std::string& joints, const std::string& link, const Numbers* in = nullptr) {
-    h.input("robot", arm());
+    h.input("robot", shippedArm());
     if (in) h.input("joints", *in);
     h.set("joints", joints).set("link", link);
   }
@@ -102,7 +93,7 @@ std::string jointXml(const std::string& n, const std::string& parent, const std:
 // ---- LoadRobot ------------------------------------------------------------------------------
 
 TEST(LoadRobot, ReadsTheArm) {
-  const RobotModel& m = arm();
+  const RobotModel& m = shippedArm();
   EXPECT_EQ(m.name, "imagenets_arm");
   EXPECT_EQ(m.links.size(), 15u);
   EXPECT_EQ(m.joints.size(), 14u);
@@ -166,7 +157,7 @@ TEST(LoadRobot, MeshEqualsTheStlFileTriangleByTriangle) {
       corners.push_back(v);
     }
   ASSERT_EQ(corners.size() % 3, 0u);
-  const RobotMesh& mesh = *arm().links[static_cast<std::size_t>(arm().linkIndex("finger_right"))].visuals[1].mesh;
+  const RobotMesh& mesh = *shippedArm().links[static_cast<std::size_t>(shippedArm().linkIndex("finger_right"))].visuals[1].mesh;
   ASSERT_EQ(mesh.triangles.size(), corners.size() / 3);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k)
@@ -458,7 +449,7 @@ TEST(ForwardKinematics, LimitsFailOrClamp) {
 
   EventLog log;
   Harness clamp("Robot/ForwardKinematics", RunOptions{.log = &log});
-  clamp.input("robot", arm()).set("joints", std::string("elbow=2.7, shoulder_lift=-3"));
+  clamp.input("robot", shippedArm()).set("joints", std::string("elbow=2.7, shoulder_lift=-3"));
   clamp.set("link", std::string("gripper_camera")).set("limits", std::string("clamp"));
   ASSERT_TRUE(clamp.run()) << clamp.error();
   EXPECT_LT(maxDiff(clamp.out<Pose>("pose"), handCamera({0, -2.0, 2.6, 0, 0, 0})), 1e-9);

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "BlockHarness.h"
+#include "RobotTestUtil.h"
 #include "TestUtil.h"
 #include "logicnet/CameraModel.h"
 #include "logicnet/Payloads.h"
@@ -24,14 +25,7 @@ using namespace inet::test;
 
 namespace {
 
-const std::string kArm = sourceDir() + "/nets/robots/imagenets-arm.urdf";
-
-RobotModel load(const std::string& path) {
-  Harness h("Robot/LoadRobot");
-  h.set("path", path);
-  EXPECT_TRUE(h.run()) << h.error();
-  return h.out<RobotModel>("robot");
-}
+const std::string kArm = armUrdf();
 
 std::string oneBox(const std::string& size, const std::string& xyz, const std::string& rpy, const std::string& material) {
   return "<?xml version=\"1.0\"?>\n<robot name=\"scene\">\n" + material +
@@ -69,7 +63,7 @@ std::vector<cv::Point2f> project(const std::vector<Eigen::Vector3d>& world, cons
 TEST(SimulatedCamera, BoxSilhouetteIsTheHullOfProjectedCornersAndDepthLiesOnTheBox) {
   TempDir t;
   const Eigen::Vector3d half(0.15, 0.1, 0.05), centre(1.0, 0.05, -0.02);
-  RobotModel scene = load(t.write("box.urdf", oneBox("0.3 0.2 0.1", "1.0 0.05 -0.02", "0.3 0.2 0.5",
+  RobotModel scene = loadRobotFile(t.write("box.urdf", oneBox("0.3 0.2 0.1", "1.0 0.05 -0.02", "0.3 0.2 0.5",
                                                      "  <material name=\"m\"><color rgba=\"0.9 0.2 0.1 1\"/></material>\n")));
   Harness h("Robot/SimulatedCamera");
   h.input("scene", scene).input("pose", lookingAlongX(Eigen::Vector3d::Zero()));
@@ -127,7 +121,7 @@ TEST(SimulatedCamera, ChessboardTextureCornersAreWhereProjectPointsPutsThem) {
   // The plane: 0.58 x 0.43 m (the image's aspect), thinnest along z, facing the camera with +z.
   const double W = 0.58, H = W * board.rows / board.cols;
   std::string size = std::to_string(W) + " " + std::to_string(H) + " 0.002";
-  RobotModel scene = load(t.write("board.urdf", oneBox(size, "0.9 0.05 0.1", "0.1 -1.35 0.25",
+  RobotModel scene = loadRobotFile(t.write("board.urdf", oneBox(size, "0.9 0.05 0.1", "0.1 -1.35 0.25",
                                                        "  <material name=\"m\"><color rgba=\"1 1 1 1\"/><texture filename=\"board.png\"/></material>\n")));
   ASSERT_EQ(scene.links[1].visuals[0].texture, t.file("board.png"));
   Harness h("Robot/SimulatedCamera");
@@ -163,7 +157,7 @@ TEST(SimulatedCamera, ChessboardTextureCornersAreWhereProjectPointsPutsThem) {
 }
 
 TEST(SimulatedCamera, HeadCameraSeesTheArmAndNotWithoutIt) {
-  RobotModel arm = load(kArm);  // posed at zero: the arm stands straight up at x = 0
+  RobotModel arm = loadRobotFile(kArm);  // posed at zero: the arm stands straight up at x = 0
   Harness h("Robot/SimulatedCamera");
   h.input("robot", arm).set("link", std::string("head_camera"));
   ASSERT_TRUE(h.run()) << h.error();
@@ -179,7 +173,7 @@ TEST(SimulatedCamera, HeadCameraSeesTheArmAndNotWithoutIt) {
 }
 
 TEST(SimulatedCamera, ShelfSceneShowsTheBookCoverAtItsDepth) {
-  RobotModel scene = load(sourceDir() + "/nets/scenes/shelf.urdf");
+  RobotModel scene = loadRobotFile(sourceDir() + "/nets/scenes/shelf.urdf");
   Harness h("Robot/SimulatedCamera");
   Eigen::Vector3d at(0.3, 0.08, 0.72);  // level with the book's centre, 0.545 m from its cover
   h.input("scene", scene).input("pose", lookingAlongX(at));
@@ -203,7 +197,7 @@ TEST(SimulatedCamera, BadInputNamesTheThing) {
   }
   {
     std::ofstream(t.file("broken.png")) << "not an image";
-    RobotModel scene = load(t.write("b.urdf", oneBox("1 1 1", "2 0 0", "0 0 0",
+    RobotModel scene = loadRobotFile(t.write("b.urdf", oneBox("1 1 1", "2 0 0", "0 0 0",
                                                      "  <material name=\"m\"><texture filename=\"broken.png\"/></material>\n")));
     Harness h("Robot/SimulatedCamera");
     h.input("scene", scene).input("pose", lookingAlongX(Eigen::Vector3d::Zero()));
@@ -212,13 +206,13 @@ TEST(SimulatedCamera, BadInputNamesTheThing) {
   }
   {
     Harness h("Robot/SimulatedCamera");
-    h.input("robot", load(kArm)).set("link", std::string("eye"));
+    h.input("robot", loadRobotFile(kArm)).set("link", std::string("eye"));
     EXPECT_FALSE(h.run());
     EXPECT_TRUE(contains(h.error(), "parameter 'link': robot 'imagenets_arm' has no link 'eye'")) << h.error();
   }
   {
     Harness h("Robot/SimulatedCamera");
-    h.input("scene", load(kArm));
+    h.input("scene", loadRobotFile(kArm));
     EXPECT_FALSE(h.run());
     EXPECT_TRUE(contains(h.error(), "input 'robot'") && contains(h.error(), "input 'pose'")) << h.error();
   }

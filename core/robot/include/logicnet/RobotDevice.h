@@ -100,13 +100,19 @@ inline std::string number(double x) {
   return s.str();
 }
 
+/// "shoulder_pan, elbow": the joints' names for messages ("none" for none).
+inline std::string jointNames(const std::vector<DeviceJoint>& js) {
+  std::string s;
+  for (const auto& j : js) s += (s.empty() ? "" : ", ") + j.name;
+  return s.empty() ? "none" : s;
+}
+
 /// Throws an inet::Error naming the device and the first joint whose target is not finite or
 /// outside its limits, or when the number of values is not one per joint.
 inline void checkTarget(const RobotDevice& d, const std::vector<double>& target) {
   const auto& js = d.joints();
   if (target.size() != js.size()) {
-    std::string names;
-    for (const auto& j : js) names += (names.empty() ? "" : ", ") + j.name;
+    const std::string names = jointNames(js);
     throw Error("the target has " + std::to_string(target.size()) + " values but " + d.name() + " drives " +
                 std::to_string(js.size()) + " joints (" + names + ")");
   }
