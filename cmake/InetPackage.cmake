@@ -3,7 +3,8 @@
 #   target_link_libraries(app PRIVATE ImageNets::LogicNet ImageNets::Vision)
 #   inet_add_plugin(myblocks SOURCES ... LIBRARIES ImageNets::Vision)
 # Targets: LogicNet (the engine), Vision (images, points, cameras, poses, checks), Robot (robot
-# models); with the PointCloud component, PointCloud (cloud payloads) and CloudFiles (PCD, PLY).
+# models), Remote (the engine service and its client); with the PointCloud component, PointCloud
+# (cloud payloads) and CloudFiles (PCD, PLY).
 include(CMakePackageConfigHelpers)
 set(INET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ImageNets)
 install(EXPORT ImageNetsTargets NAMESPACE ImageNets:: DESTINATION ${INET_CMAKE_DIR})

@@ -12,6 +12,7 @@ libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-plugins-base g
 libaravis-dev
 librosbag-storage-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev python3-rosbag
 clang-14 libclang-rt-14-dev
+libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc openssl python3-grpcio python3-protobuf
 xvfb xauth python3"
 if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
 missing=""

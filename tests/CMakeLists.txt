@@ -126,6 +126,8 @@ foreach(plugin io genicam imgproc segmentation shape features video detect measu
   endif()
 endforeach()
 
+add_subdirectory(remote)
+
 if(INET_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -19,21 +19,39 @@ void injectInput(Block& netInput, Value v) {
   in->inject(std::move(v));
 }
 
-Session::Session(const std::string& netFile, RunOptions options) {
+Session::Session(const std::string& netFile, RunOptions options) : options_(options) {
   PluginManager::loadGlobalOnce();
   net_ = loadNet(netFile, BlockRegistry::global());
-  executor_ = std::make_unique<Executor>(*net_, options);
+  init();
 }
 
-Session::Session(std::unique_ptr<Net> net, RunOptions options) : net_(std::move(net)) {
-  executor_ = std::make_unique<Executor>(*net_, options);
+Session::Session(std::unique_ptr<Net> net, RunOptions options) : net_(std::move(net)), options_(options) { init(); }
+
+void Session::init() {
+  if (!net_) throw Error("Session: no net");
+  if (!options_.log) {
+    ownLog_ = std::make_unique<EventLog>();
+    options_.log = ownLog_.get();
+  }
+  log_ = options_.log;
+  executor_ = std::make_unique<Executor>(*net_, options_);
 }
 
-Session::~Session() = default;
+Session::~Session() { stop(); }
 
-void Session::set(std::string_view blockDotParam, std::string_view value) { net_->setParamText(blockDotParam, value); }
+void Session::set(std::string_view blockDotParam, std::string_view value) {
+  if (!isShared()) {
+    net_->setParamText(blockDotParam, value);
+    return;
+  }
+  std::lock_guard lock(mutex_);
+  net_->setParamText(blockDotParam, value);
+  notifyChanged(std::string(blockDotParam) + " = " + std::string(value));
+}
 
 void Session::setInput(std::string_view input, Value value) {
+  std::unique_lock lock(mutex_, std::defer_lock);
+  if (isShared()) lock.lock();
   std::string names;
   for (int id : net_->blockIds())
     if (auto* in = dynamic_cast<NetInputBlock*>(net_->block(id))) {
@@ -47,17 +65,169 @@ void Session::setInput(std::string_view input, Value value) {
               (names.empty() ? std::string(" (it has no Net/Input blocks)") : " (its inputs: " + names + ")"));
 }
 
-RunResult Session::run() { return executor_->run(); }
-RunResult Session::run(const Passes& passes, PassObserver* observer) { return executor_->run(passes, observer); }
+RunResult Session::run() { return isShared() ? runShared(Passes::once(), nullptr, false) : executor_->run(); }
 
-const Value& Session::output(std::string_view blockDotPort) const {
+RunResult Session::run(const Passes& passes, PassObserver* observer) {
+  return isShared() ? runShared(passes, observer, false) : executor_->run(passes, observer);
+}
+
+void Session::cancel() { executor_->cancel(); }
+
+Value Session::output(std::string_view blockDotPort) const {
   auto [name, port] = splitBlockDot(blockDotPort);
+  std::unique_lock lock(mutex_, std::defer_lock);
+  if (isShared()) lock.lock();
   Block* b = net_->blockByName(name);
   if (!b) throw Error("no block named '" + name + "' in the net");
   if (port == HistoryOutput && net_->feedback(b->id()) && b->outputIndex(port) < 0) {
     if (const Value* h = executor_->history(b->id())) return *h;
   }
   return b->output(port);
+}
+
+// --- Sharing ------------------------------------------------------------------------------
+
+// Brings the executor's copy up to date before each pass and hands the results back after
+// it, under the session's lock, around the caller's own observer.
+class Session::Hooks : public PassObserver {
+ public:
+  Hooks(Session& s, PassObserver* inner) : s_(s), inner_(inner) {}
+  bool beforePass(std::uint64_t pass) override {
+    // The caller's observer first: what it feeds in (setInput) belongs to this pass.
+    if (inner_ && !inner_->beforePass(pass)) return false;
+    std::lock_guard lock(s_.mutex_);
+    if (s_.stopRequested_) return false;
+    s_.executor_->update();  // problems make the pass Invalid, which ends the run
+    return true;
+  }
+  bool afterPass(std::uint64_t pass, const RunResult& r) override {
+    {
+      std::lock_guard lock(s_.mutex_);
+      s_.executor_->publish();
+      for (SessionListener* l : s_.listeners_) l->passFinished(*s_.net_, *s_.executor_, r);
+      if (s_.stopRequested_) return false;
+    }
+    return !inner_ || inner_->afterPass(pass, r);
+  }
+
+ private:
+  Session& s_;
+  PassObserver* inner_;
+};
+
+bool Session::isShared() const { return shared_.load(std::memory_order_acquire); }
+
+void Session::share() {
+  std::lock_guard lock(mutex_);
+  if (shared_) return;
+  if (executor_->isRunning()) throw Error("a session can be shared only while it does not run");
+  options_.detached = true;
+  executor_ = std::make_unique<Executor>(*net_, options_);
+  shared_.store(true, std::memory_order_release);
+}
+
+RunResult Session::runShared(const Passes& passes, PassObserver* observer, bool claimed) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!claimed) {
+      if (running_) throw Error("the net is already running (started by another client of the session)");
+      running_ = true;
+      stopRequested_ = false;
+    }
+    for (SessionListener* l : listeners_) l->runChanged(*net_, *executor_, true, nullptr);
+  }
+  Hooks hooks(*this, observer);
+  RunResult r;
+  try {
+    r = executor_->run(passes, &hooks);
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    running_ = false;
+    for (SessionListener* l : listeners_) l->runChanged(*net_, *executor_, false, nullptr);
+    throw;
+  }
+  std::lock_guard lock(mutex_);
+  running_ = false;
+  for (SessionListener* l : listeners_) l->runChanged(*net_, *executor_, false, &r);
+  return r;
+}
+
+std::string Session::start(const Passes& passes) {
+  share();
+  std::lock_guard guard(runnerMutex_);
+  {
+    std::lock_guard lock(mutex_);
+    if (running_) return "the net is already running";
+    running_ = true;  // claimed here, so that no other run slips in before the thread starts
+    stopRequested_ = false;
+  }
+  if (runner_.joinable()) runner_.join();
+  runner_ = std::thread([this, passes] {
+    try {
+      runShared(passes, nullptr, true);
+    } catch (const std::exception& e) {
+      log_->add(LogLevel::Error, -1, "", std::string("the run ended: ") + e.what());
+    }
+  });
+  return {};
+}
+
+void Session::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    if (running_) stopRequested_ = true;
+  }
+  executor_->cancel();
+  std::lock_guard guard(runnerMutex_);
+  if (runner_.joinable()) runner_.join();
+}
+
+bool Session::isRunning() const {
+  if (!isShared()) return executor_->isRunning();
+  std::lock_guard lock(mutex_);
+  return running_;
+}
+
+std::string Session::text() const {
+  std::unique_lock lock(mutex_, std::defer_lock);
+  if (isShared()) lock.lock();
+  return saveNetToString(*net_);
+}
+
+void Session::replace(std::unique_ptr<Net> net) {
+  if (!net) throw Error("Session::replace: no net");
+  std::unique_lock lock(mutex_, std::defer_lock);
+  if (isShared()) lock.lock();
+  else if (executor_->isRunning()) throw Error("the net cannot be replaced while it runs (share the session first)");
+  net_->assign(std::move(*net));
+  notifyChanged("the net was replaced");
+}
+
+void Session::withNet(const std::function<void(const Net&, const Executor&)>& fn) const {
+  std::unique_lock lock(mutex_, std::defer_lock);
+  if (isShared()) lock.lock();
+  fn(*net_, *executor_);
+}
+
+void Session::edit(const std::function<std::string(Net&)>& fn) {
+  std::unique_lock lock(mutex_, std::defer_lock);
+  if (isShared()) lock.lock();
+  const std::string what = fn(*net_);
+  if (!what.empty()) notifyChanged(what);
+}
+
+void Session::addListener(SessionListener* l) {
+  std::lock_guard lock(mutex_);
+  listeners_.push_back(l);
+}
+
+void Session::removeListener(SessionListener* l) {
+  std::lock_guard lock(mutex_);
+  std::erase(listeners_, l);
+}
+
+void Session::notifyChanged(const std::string& what) {
+  for (SessionListener* l : listeners_) l->netChanged(*net_, what);
 }
 
 }  // namespace inet

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <dlfcn.h>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -21,6 +23,7 @@
 #include "logicnet/Memory.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/PluginManager.h"
+#include "logicnet/RemoteServer.h"  // ServerOptions only: the library is loaded when --serve asks for it
 #include "logicnet/Session.h"
 
 namespace {
@@ -48,6 +51,15 @@ const char* kUsage =
     "                           devices) into a ROS 1 bag, topic /BLOCK/PORT (IO/Record)\n"
     "  --replay FILE            replace the stream sources recorded in FILE by its recording\n"
     "                           (IO/Replay): the run sees what the recorded run saw\n"
+    "  --serve ADDRESS          serve the net (docs/remote.md): run it as the other options say,\n"
+    "                           then go on serving until SIGINT; clients (the Designer's File >\n"
+    "                           Attach to engine) watch it, set parameters, replace, run, stop.\n"
+    "                           ADDRESS: 127.0.0.1:PORT (port 0: any free one, printed),\n"
+    "                           unix:/path/engine.sock, or another address with a token\n"
+    "  --token-file FILE        the token every client must give (its first line); also read\n"
+    "                           from the environment variable INET_ENGINE_TOKEN\n"
+    "  --tls-cert FILE --tls-key FILE   serve TLS with this PEM certificate and key\n"
+    "  --idle                   with --serve: run nothing until a client asks\n"
     "  --threads N              worker threads (default: one per core)\n"
     "  --frames N               run N passes (default: until a stream source ends, else 1)\n"
     "  --profile                print per-block execution times\n"
@@ -68,6 +80,8 @@ struct Args {
   std::vector<std::pair<std::string, std::string>> sets, saves;
   std::vector<std::string> prints;
   std::string record, replay;
+  std::string serve, tokenFile, tlsCert, tlsKey;
+  bool idle = false;
   int threads = 0;
   long frames = -1;
   bool profile = false, quiet = false;
@@ -209,6 +223,60 @@ std::string replaceRecordedSources(inet::Net& net, const std::string& file) {
   return {};
 }
 
+/// libLogicNetRemote, beside the engine library (or where the loader finds it).
+void* openRemoteLibrary(std::string& error) {
+  std::vector<std::string> tries;
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&inet::PluginManager::defaultDirectories), &info) && info.dli_fname)
+    tries.push_back((std::filesystem::path(info.dli_fname).parent_path() / "libLogicNetRemote.so.0").string());
+  tries.emplace_back("libLogicNetRemote.so.0");
+  for (const std::string& t : tries)
+    if (void* lib = dlopen(t.c_str(), RTLD_NOW | RTLD_LOCAL)) return lib;
+  const char* why = dlerror();
+  error = "cannot load the engine service library (" + tries.front() + "): " + (why ? why : "not found");
+  return nullptr;
+}
+
+/// --serve: the net runs in a shared session that the service offers to its clients.
+int serveNet(const Args& a, std::unique_ptr<inet::Net> net, const inet::RunOptions& opt) {
+  inet::remote::ServerOptions so;
+  so.address = a.serve;
+  so.tlsCertFile = a.tlsCert;
+  so.tlsKeyFile = a.tlsKey;
+  if (const char* env = std::getenv("INET_ENGINE_TOKEN")) so.token = env;
+  if (!a.tokenFile.empty()) {
+    std::ifstream f(a.tokenFile);
+    if (!f || !std::getline(f, so.token) || so.token.empty()) {
+      std::cerr << "inet-run: --token-file " << a.tokenFile << ": cannot read a token from its first line\n";
+      return 2;
+    }
+  }
+  std::string error;
+  void* lib = openRemoteLibrary(error);
+  auto create = lib ? reinterpret_cast<decltype(&inet_remote_server_create)>(dlsym(lib, "inet_remote_server_create")) : nullptr;
+  auto destroy = lib ? reinterpret_cast<decltype(&inet_remote_server_destroy)>(dlsym(lib, "inet_remote_server_destroy")) : nullptr;
+  if (!create || !destroy) {
+    std::cerr << "inet-run: --serve: " << (error.empty() ? "the engine service library has no server" : error) << "\n";
+    return 2;
+  }
+  const bool single = a.frames <= 0;
+  inet::Session session(std::move(net), opt);
+  std::string message;
+  void* server = create(&session, &so, &message);
+  if (!server) {
+    std::cerr << "inet-run: --serve " << a.serve << ": " << message << "\n";
+    return 2;
+  }
+  std::cout << "serving " << a.net << " at " << message << (so.token.empty() ? "" : " (token required)") << std::endl;
+  if (!a.idle)
+    session.start(single ? inet::Passes::untilEndOfStream() : inet::Passes::count(static_cast<std::uint64_t>(a.frames)));
+  while (!g_cancel.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  destroy(server);  // the streams end first, then the run
+  session.stop();
+  if (!a.quiet) std::cout << "stopped serving " << a.net << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -242,6 +310,12 @@ int main(int argc, char** argv) {
       const std::string* v = value(s.c_str());
       if (!v || v->empty()) return usage(s + " needs a bag FILE");
       (s == "--record" ? a.record : a.replay) = *v;
+    } else if (s == "--serve" || s == "--token-file" || s == "--tls-cert" || s == "--tls-key") {
+      const std::string* v = value(s.c_str());
+      if (!v || v->empty()) return usage(s + (s == "--serve" ? " needs an ADDRESS" : " needs a FILE"));
+      (s == "--serve" ? a.serve : s == "--token-file" ? a.tokenFile : s == "--tls-cert" ? a.tlsCert : a.tlsKey) = *v;
+    } else if (s == "--idle") {
+      a.idle = true;
     } else if (s == "--threads" || s == "--frames") {
       const std::string* v = value(s.c_str());
       char* end = nullptr;
@@ -262,6 +336,10 @@ int main(int argc, char** argv) {
     }
   }
   if (a.net.empty()) return usage("no net given");
+  if (a.serve.empty() && (a.idle || !a.tokenFile.empty() || !a.tlsCert.empty() || !a.tlsKey.empty()))
+    return usage("--idle, --token-file, --tls-cert and --tls-key go with --serve");
+  if (!a.serve.empty() && (!a.saves.empty() || !a.prints.empty() || a.profile))
+    return usage("--save, --print and --profile do not go with --serve (clients watch the values)");
 
   // Plug-ins the description cache knows load when the net first needs one of their blocks.
   inet::PluginManager& pm = inet::PluginManager::loadGlobalOnce();
@@ -329,13 +407,14 @@ int main(int argc, char** argv) {
 
   inet::EventLog log;
   log.subscribe([&](const inet::Event& e) {
-    if (e.level == inet::LogLevel::Error) return;  // failures are reported below, once
+    if (e.level == inet::LogLevel::Error && a.serve.empty()) return;  // failures are reported below, once
     if (a.quiet && e.level != inet::LogLevel::Warning) return;
     std::cerr << "[" << inet::toString(e.level) << "] " << (e.blockName.empty() ? "" : e.blockName + ": ") << e.text << "\n";
   });
   inet::RunOptions opt;
   opt.threads = a.threads;
   opt.log = &log;
+  if (!a.serve.empty()) return serveNet(a, std::move(net), opt);
   inet::Executor ex(*net, opt);
   ex.setCancelFlag(&g_cancel);  // set by onSigint, installed at the start of main
 

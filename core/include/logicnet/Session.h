@@ -1,15 +1,35 @@
 #pragma once
 // The embedding API for robot applications: load a net, set parameters, feed inputs, run,
-// read outputs, cancel.
+// read outputs, cancel; and, once shared, all of it from several threads at once (a service
+// that lets another program watch and tune the net while the application runs it).
 
+#include <atomic>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <thread>
+#include <vector>
 
 #include "logicnet/Executor.h"
 #include "logicnet/Net.h"
 
 namespace inet {
+
+/// Hears about a shared session (Session::share()). Calls come with the session locked: copy
+/// what you need (values are cheap to copy), return at once and never call back into the
+/// session.
+class SessionListener {
+ public:
+  virtual ~SessionListener() = default;
+  /// After each pass, on the thread that ran it, with the pass's results in `net`.
+  virtual void passFinished(const Net& /*net*/, const Executor& /*ex*/, const RunResult& /*r*/) {}
+  /// A run began (running) or ended (its last result in `last`, null when it threw).
+  virtual void runChanged(const Net& /*net*/, const Executor& /*ex*/, bool /*running*/, const RunResult* /*last*/) {}
+  /// The net was edited through the session (set(), replace()); `what` says how, in words.
+  virtual void netChanged(const Net& /*net*/, const std::string& /*what*/) {}
+};
 
 /// A loaded net with its executor, addressed by block names.
 ///
@@ -19,7 +39,9 @@ namespace inet {
 ///   if (s.run().status == inet::RunStatus::Done)
 ///     cv::Mat out = s.output("threshold.image").get<cv::Mat>();
 ///
-/// Thread-safety: cancel() may be called from any thread; everything else from one thread.
+/// Thread-safety: cancel() may be called from any thread; everything else from one thread,
+/// until share() is called. From then on every member may be called from any thread: edits
+/// made while a pass runs apply from the next pass (the executor runs a copy of the net).
 class Session {
  public:
   /// Loads the default plug-ins (once per process) and the net; throws LoadError.
@@ -27,7 +49,10 @@ class Session {
   /// Wraps a net built in memory.
   explicit Session(std::unique_ptr<Net> net, RunOptions options = {});
   ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
 
+  /// The net and the executor themselves; once shared, use them only inside withNet().
   Net& net() { return *net_; }
   Executor& executor() { return *executor_; }
 
@@ -35,18 +60,64 @@ class Session {
   void set(std::string_view blockDotParam, std::string_view value);
   /// Feeds a value into the net's Net/Input block whose `name` parameter is `input`.
   void setInput(std::string_view input, Value value);
-  /// One pass.
+  /// One pass. Throws Error when the session is shared and a run goes on already.
   RunResult run();
   /// Pass after pass (Passes::count(n), untilEndOfStream(), untilCancelled()), telling
   /// `observer` about each: the place to feed the next frame or read the outputs.
   RunResult run(const Passes& passes, PassObserver* observer = nullptr);
-  void cancel() { executor_->cancel(); }
-  /// The value at "block.port" after the last run; throws Error for an unknown name.
-  const Value& output(std::string_view blockDotPort) const;
+  void cancel();
+  /// The value at "block.port" after the last run (NAME.history: the history of the feedback
+  /// loop on NAME); throws Error for an unknown name.
+  Value output(std::string_view blockDotPort) const;
+
+  // --- Sharing ------------------------------------------------------------------------
+
+  /// Makes the session usable from several threads at once (a remote engine service does
+  /// this). The executor is made again to run a copy of the net (RunOptions::detached), so
+  /// the next pass computes every block again. Call while no run goes on; calling it again
+  /// does nothing.
+  void share();
+  bool isShared() const;
+  /// Runs `passes` on a thread of the session's own (shares the session first). Returns ""
+  /// or why not ("the net is already running").
+  std::string start(const Passes& passes);
+  /// Ends the current run, whoever started it, and waits for a run started by start().
+  void stop();
+  bool isRunning() const;
+  /// The net as .inet text.
+  std::string text() const;
+  /// Puts `net` in the place of the session's net (Net::assign: the net object stays, so a
+  /// run going on takes it from its next pass, keeping the results of unchanged blocks).
+  void replace(std::unique_ptr<Net> net);
+  /// Calls `fn` with the net and the executor, locked against edits and the end of passes.
+  void withNet(const std::function<void(const Net&, const Executor&)>& fn) const;
+  /// Edits the net under the lock; `fn` returns what it changed, in words, for the listeners'
+  /// netChanged() ("" when it changed nothing).
+  void edit(const std::function<std::string(Net&)>& fn);
+  void addListener(SessionListener* l);
+  void removeListener(SessionListener* l);
+  /// Where the executor's events go: RunOptions::log, else a log of the session's own.
+  EventLog& log() { return *log_; }
 
  private:
+  class Hooks;
+  void init();
+  RunResult runShared(const Passes& passes, PassObserver* observer, bool claimed);
+  void notifyChanged(const std::string& what);
+
   std::unique_ptr<Net> net_;
   std::unique_ptr<Executor> executor_;
+  RunOptions options_;
+  std::unique_ptr<EventLog> ownLog_;
+  EventLog* log_ = nullptr;
+
+  mutable std::mutex mutex_;  // shared sessions: the net, the listeners, the run state
+  std::atomic<bool> shared_{false};
+  bool running_ = false;
+  bool stopRequested_ = false;
+  std::vector<SessionListener*> listeners_;
+  std::thread runner_;
+  std::mutex runnerMutex_;  // start() and stop() on the runner thread
 };
 
 /// Feeds `v` into a Net/Input block (the value it outputs from the next run on, until

@@ -1,0 +1,163 @@
+#pragma once
+// A client of the engine service (logicnet/RemoteServer.h): reads a remote net, edits its
+// parameters, replaces it, runs and stops it, and watches its events, passes and values.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "logicnet/Error.h"
+#include "logicnet/Events.h"
+#include "logicnet/Value.h"
+
+namespace inet::remote {
+
+/// A call that failed: the engine refused it (its message is the engine's, as a local run
+/// gives it), the token was wrong, or the engine could not be reached.
+class RemoteError : public Error {
+ public:
+  enum class Kind { Refused, Unauthenticated, Unavailable, Other };
+  RemoteError(Kind kind, const std::string& what) : Error(what), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
+struct ClientOptions {
+  std::string token = {};      ///< the service's token, if it has one
+  std::string tlsRootCertFile = {};  ///< PEM: connect with TLS, trusting this certificate
+  std::chrono::milliseconds timeout{5000};  ///< per call (not for watch streams)
+  std::size_t maxMessageBytes = 64u << 20;
+};
+
+struct RemoteBlock {
+  int id = 0;
+  std::string name, type;
+  BlockStatus status = BlockStatus::Idle;
+  std::chrono::nanoseconds duration{0}, totalDuration{0};
+  int runs = 0;
+  std::string message;  ///< why it failed
+};
+
+struct RemoteNet {
+  std::string text;      ///< .inet text
+  std::string fileName;  ///< on the engine's machine
+  std::string host;      ///< "robot1 (pid 4242)"
+  std::string version;
+  bool running = false;
+  std::uint64_t passes = 0;
+  std::vector<RemoteBlock> blocks;
+};
+
+struct RemoteFeedback {
+  std::string block;
+  std::vector<std::string> params;
+  std::string outcome, message;
+  std::vector<double> chosen;
+  std::optional<double> criterion;
+  int iterations = 0;
+};
+
+struct RemotePass {
+  std::uint64_t pass = 0;
+  std::string status;  ///< "done", "failed", "cancelled", "invalid"
+  bool endOfStream = false, running = true;
+  std::chrono::nanoseconds duration{0};
+  int blocksRun = 0;
+  std::vector<RemoteBlock> blocks;
+  std::vector<std::string> problems, failures;
+  std::vector<RemoteFeedback> feedback;
+  std::uint64_t skipped = 0;  ///< reports the engine left out since the last (a slow client)
+};
+
+/// A port's value as it came over: its identity and each view of it, decoded into the
+/// payload of that view kind (logicnet/Types.h viewkind: "image" a cv::Mat, "scalar" a double,
+/// "cloud" an inet::PointCloud ...).
+struct RemoteValue {
+  std::string port;  ///< "block.port"
+  std::uint64_t pass = 0;
+  bool empty = true;
+  std::string type, description;
+  Stamp stamp;
+  std::vector<std::pair<std::string, Value>> views;
+  std::uint64_t skipped = 0;  ///< values of the port the engine left out since the last
+  bool current = false;       ///< sent as the stream started: the port's value then
+  /// The payload of view `kind`, or an empty value.
+  Value view(std::string_view kind) const;
+};
+
+enum class ImageEncoding { Png, Jpeg, Raw };
+
+namespace detail {
+struct ClientImpl;
+}
+
+struct WatchOptions {
+  bool events = false;
+  bool passes = false;
+  std::vector<std::string> ports = {};  ///< "block.port"
+  ImageEncoding encoding = ImageEncoding::Png;
+  int jpegQuality = 90;
+  double maxRate = 0;      ///< values at most this many times a second; 0: every pass
+  bool allViews = false;   ///< every view, not only the first 2D and the first 3D one
+  bool netChanges = false;
+};
+
+/// What a watch stream delivers, on the stream's own thread.
+struct WatchHandler {
+  std::function<void(const Event&)> event = {};
+  std::function<void(std::uint64_t dropped)> eventsDropped = {};
+  std::function<void(const RemotePass&)> pass = {};
+  std::function<void(const RemoteValue&)> value = {};
+  std::function<void(const std::string& what, const std::string& text)> netChanged = {};
+  /// The stream ended: "" when the client ended it, else why (the engine went away).
+  std::function<void(const std::string& why)> ended = {};
+};
+
+/// A watch stream; destroying it ends the stream and waits for its thread.
+class Watch {
+ public:
+  virtual ~Watch() = default;
+  virtual bool active() const = 0;
+};
+
+/// A connection to an engine. Calls are synchronous and thread-safe; they throw RemoteError.
+///
+///   inet::remote::Client c("127.0.0.1:50051");
+///   c.set("threshold.value", "97");
+///   auto w = c.watch({.ports = {"threshold.image"}}, {.value = [](const RemoteValue& v) {...}});
+class Client {
+ public:
+  explicit Client(std::string address, ClientOptions options = {});
+  ~Client();
+  Client(const Client&) = delete;
+  Client& operator=(const Client&) = delete;
+
+  const std::string& address() const;
+  /// Waits until the engine answers (true) or `timeout` passes.
+  bool waitForEngine(std::chrono::milliseconds timeout);
+
+  RemoteNet net();
+  /// Sets "block.param" = text, all or nothing; applies from the next pass.
+  void set(const std::vector<std::pair<std::string, std::string>>& assignments);
+  void set(const std::string& blockDotParam, const std::string& value) { set({{blockDotParam, value}}); }
+  /// Puts `text` in the place of the engine's net; returns what keeps it from running.
+  std::vector<std::string> replaceNet(const std::string& text, const std::string& sourceName = "remote.inet");
+  enum class RunMode { Once, Count, UntilEndOfStream, Continuously };
+  void run(RunMode mode = RunMode::Once, std::uint64_t count = 0, std::chrono::milliseconds minPeriod = std::chrono::milliseconds(0));
+  /// Ends the run going on; returns the engine's pass count.
+  std::uint64_t stop();
+  std::unique_ptr<Watch> watch(const WatchOptions& options, WatchHandler handler);
+
+ private:
+  std::shared_ptr<detail::ClientImpl> impl_;
+};
+
+}  // namespace inet::remote

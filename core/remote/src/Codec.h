@@ -1,0 +1,43 @@
+#pragma once
+// Internal: values, block states and events to and from the service's messages.
+
+#include <string>
+#include <vector>
+
+#include "engine.pb.h"
+#include "logicnet/Events.h"
+#include "logicnet/Executor.h"
+#include "logicnet/RemoteClient.h"
+#include "logicnet/Value.h"
+
+namespace inet::remote {
+
+namespace pb = imagenets::remote::v1;
+
+struct EncodeOptions {
+  pb::ImageEncoding encoding = pb::PNG;
+  int jpegQuality = 90;
+  bool allViews = false;
+};
+
+/// `v`'s views (the first 2D and the first 3D one, or all of them) into `out`.
+void encodeValue(const Value& v, const EncodeOptions& options, pb::PortValue& out);
+/// One view's payload (`payload` is viewAs(v, kind)); false when the kind has no message.
+bool encodeView(const std::string& kind, const Value& payload, const EncodeOptions& options, pb::View& out);
+/// A view back into its kind's payload; an empty value, with `error` set, when the message is
+/// malformed (sizes that do not add up, an image that does not decode).
+Value decodeView(const pb::View& view, std::string& error);
+RemoteValue decodeValue(const pb::PortValue& in);
+
+/// Point clouds (CloudCodec.cpp, the only file that includes PCL).
+bool encodeCloudView(const std::string& kind, const Value& payload, pb::View& out);
+Value decodeCloudView(const pb::View& view, std::string& error);
+
+pb::BlockStatus toProto(BlockStatus s);
+BlockStatus fromProto(pb::BlockStatus s);
+void toProto(const Event& e, pb::Event& out);
+Event fromProto(const pb::Event& e);
+RemoteBlock fromProto(const pb::BlockState& b);
+RemotePass fromProto(const pb::PassReport& p);
+
+}  // namespace inet::remote

@@ -1,0 +1,602 @@
+#include "logicnet/RemoteServer.h"
+
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/resource_quota.h>
+#include <unistd.h>
+
+#include <condition_variable>
+#include <cstring>
+#include <filesystem>
+#include <deque>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "Codec.h"
+#include "engine.grpc.pb.h"
+#include "logicnet/NetFile.h"
+#include "logicnet/Session.h"
+
+namespace inet::remote {
+
+namespace {
+
+using grpc::ServerContext;
+using grpc::Status;
+using grpc::StatusCode;
+
+constexpr std::size_t kMaxPorts = 64;          // ports one watch may ask for
+constexpr std::size_t kMaxName = 512;          // characters of a port or parameter name
+constexpr std::size_t kMaxAssignments = 1024;  // parameters one call may set
+constexpr std::size_t kEventQueue = 10000;     // events kept for a slow watcher
+constexpr std::size_t kChangeQueue = 8;        // net changes kept for a slow watcher
+constexpr auto kPoll = std::chrono::milliseconds(100);  // how often a stream checks for its end
+
+std::string readFile(const std::string& path, const char* what) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Error(std::string("cannot read the ") + what + " file '" + path + "'");
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Takes a time that depends only on the length of `expected`, so that timing tells nothing.
+bool sameToken(std::string_view given, std::string_view expected) {
+  std::size_t diff = given.size() ^ expected.size();
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    diff |= static_cast<unsigned char>(i < given.size() ? given[i] : 0) ^ static_cast<unsigned char>(expected[i]);
+  return diff == 0;
+}
+
+std::string hostAndPid() {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "localhost");
+  return std::string(host) + " (pid " + std::to_string(getpid()) + ")";
+}
+
+const char* statusWord(RunStatus s) {
+  switch (s) {
+    case RunStatus::Done: return "done";
+    case RunStatus::Failed: return "failed";
+    case RunStatus::Cancelled: return "cancelled";
+    case RunStatus::Invalid: return "invalid";
+  }
+  return "?";
+}
+
+const char* outcomeWord(FeedbackOutcome o) {
+  switch (o) {
+    case FeedbackOutcome::Converged: return "converged";
+    case FeedbackOutcome::LimitReached: return "limit reached";
+    case FeedbackOutcome::Cancelled: return "cancelled";
+    case FeedbackOutcome::Failed: return "failed";
+  }
+  return "?";
+}
+
+std::string problemText(const Net& net, const Problem& p) {
+  if (p.blockId < 0) return p.text;
+  const Block* b = net.block(p.blockId);
+  return (b ? b->name() : "block " + std::to_string(p.blockId)) + ": " + p.text;
+}
+
+/// A port a watcher asked for: "block.port", or "block.history" of a feedback loop.
+Value portValue(const Net& net, const Executor& ex, const std::string& name) {
+  const auto dot = name.find('.');
+  const Block* b = net.blockByName(std::string_view(name).substr(0, dot));
+  if (!b) return {};
+  const std::string port = name.substr(dot + 1);
+  if (b->outputIndex(port) >= 0) return b->output(port);
+  if (port == HistoryOutput && net.feedback(b->id()))
+    if (const Value* h = ex.history(b->id())) return *h;
+  return {};
+}
+
+/// Why `name` is no port of the net, or "".
+std::string checkPort(const Net& net, const std::string& name) {
+  if (name.size() > kMaxName) return "a port name of " + std::to_string(name.size()) + " characters";
+  const auto dot = name.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == name.size())
+    return "'" + name + "' must be BLOCK.PORT (a block's name, a dot, an output)";
+  const std::string block = name.substr(0, dot), port = name.substr(dot + 1);
+  const Block* b = net.blockByName(block);
+  if (!b) return "no block named '" + block + "' in the net";
+  if (b->outputIndex(port) >= 0 || (port == HistoryOutput && net.feedback(b->id()))) return {};
+  std::string outs;
+  for (const PortSpec& o : b->outputs()) outs += (outs.empty() ? "" : ", ") + o.name;
+  return "block '" + block + "' has no output '" + port + "'" + (outs.empty() ? std::string() : " (its outputs: " + outs + ")");
+}
+
+void fillBlocks(const Net& net, const Executor& ex, const std::map<int, std::string>& failures,
+                google::protobuf::RepeatedPtrField<pb::BlockState>& out) {
+  for (int id : net.blockIds()) {
+    const Block* b = net.block(id);
+    pb::BlockState* s = out.Add();
+    s->set_id(id);
+    s->set_name(b->name());
+    s->set_type(b->type());
+    s->set_status(toProto(ex.status(id)));
+    s->set_duration_ns(ex.duration(id).count());
+    s->set_total_duration_ns(ex.totalDuration(id).count());
+    s->set_runs(ex.runCount(id));
+    if (auto it = failures.find(id); it != failures.end()) s->set_message(it->second);
+  }
+}
+
+/// One Watch stream: what is waiting to be sent to it. The session's threads fill it, the
+/// stream's thread empties it; values and pass reports keep only the latest.
+struct Watcher {
+  bool events = false, passes = false, changes = false;
+  std::vector<std::string> ports;
+  EncodeOptions encode;
+  std::chrono::nanoseconds period{0};
+
+  std::mutex m;
+  std::condition_variable cv;
+  std::deque<pb::Event> eventQueue;
+  std::uint64_t eventsDropped = 0;
+  std::shared_ptr<const pb::PassReport> pass;
+  std::uint64_t passesSkipped = 0;
+  struct Slot {
+    Value value;
+    bool fresh = false;
+    bool current = false;  // the value when the stream started
+    std::uint64_t pass = 0, skipped = 0;
+  };
+  std::vector<Slot> slots;
+  std::deque<pb::NetChanged> changeQueue;
+};
+
+}  // namespace
+
+struct Server::Impl final : pb::Engine::Service, SessionListener {
+  Session& session;
+  ServerOptions options;
+  std::string address;
+  std::string host = hostAndPid();
+  std::unique_ptr<grpc::Server> server;
+  std::atomic<bool> stopping{false};
+  std::atomic<std::uint64_t> refused{0};
+  int logSubscription = 0;
+
+  std::mutex watchersMutex;
+  std::vector<std::shared_ptr<Watcher>> watchers;
+  // Under the session's lock (the listener calls come with it):
+  std::map<int, std::string> failures;  // the last pass's failed blocks
+
+  Impl(Session& s, ServerOptions o) : session(s), options(std::move(o)) {}
+
+  Status authorize(ServerContext* ctx, const char* call) {
+    if (options.token.empty()) return Status::OK;
+    const auto& md = ctx->client_metadata();
+    auto it = md.find("authorization");
+    const std::string_view given = it == md.end() ? std::string_view() : std::string_view(it->second.data(), it->second.size());
+    if (sameToken(given, "Bearer " + options.token)) return Status::OK;
+    ++refused;
+    session.log().add(LogLevel::Warning, -1, "",
+                      std::string("refused a ") + call + " request from " + ctx->peer() +
+                          (it == md.end() ? ": it carries no token" : ": wrong token"));
+    return {StatusCode::UNAUTHENTICATED, "this engine needs its token (authorization: Bearer TOKEN)"};
+  }
+
+  // --- The session's news, with the session locked ----------------------------------
+
+  std::shared_ptr<pb::PassReport> report(const Net& net, const Executor& ex, const RunResult& r, bool running) {
+    auto rep = std::make_shared<pb::PassReport>();
+    rep->set_pass_number(ex.passes() > 0 ? ex.passes() - 1 : 0);
+    rep->set_status(statusWord(r.status));
+    rep->set_end_of_stream(r.endOfStream);
+    rep->set_duration_ns(r.duration.count());
+    rep->set_blocks_run(r.blocksRun);
+    rep->set_running(running);
+    fillBlocks(net, ex, failures, *rep->mutable_blocks());
+    for (const Problem& p : r.problems) rep->add_problems(problemText(net, p));
+    for (const Problem& p : r.failures) rep->add_failures(problemText(net, p));
+    for (const FeedbackResult& f : r.feedback) {
+      pb::FeedbackReport* fr = rep->add_feedback();
+      fr->set_block(f.blockName);
+      for (const auto& n : f.paramNames) fr->add_params(n);
+      fr->set_outcome(outcomeWord(f.outcome));
+      for (double c : f.chosen) fr->add_chosen(c);
+      fr->set_has_criterion(f.criterion.has_value());
+      if (f.criterion) fr->set_criterion(*f.criterion);
+      fr->set_iterations(f.iterations);
+      fr->set_message(f.message);
+    }
+    return rep;
+  }
+
+  void passFinished(const Net& net, const Executor& ex, const RunResult& r) override {
+    failures.clear();
+    for (const Problem& p : r.failures)
+      if (p.blockId >= 0) failures[p.blockId] = p.text;
+    std::lock_guard lock(watchersMutex);
+    std::shared_ptr<const pb::PassReport> rep;
+    const std::uint64_t pass = ex.passes() > 0 ? ex.passes() - 1 : 0;
+    for (const auto& w : watchers) {
+      if (w->passes && !rep) rep = report(net, ex, r, true);
+      std::lock_guard wl(w->m);
+      if (w->passes) {
+        if (w->pass) ++w->passesSkipped;
+        w->pass = rep;
+      }
+      for (std::size_t i = 0; i < w->ports.size(); ++i) {
+        Watcher::Slot& s = w->slots[i];
+        if (s.fresh) ++s.skipped;
+        s.value = portValue(net, ex, w->ports[i]);
+        s.fresh = true;
+        s.current = false;
+        s.pass = pass;
+      }
+      w->cv.notify_one();
+    }
+  }
+
+  void runChanged(const Net& net, const Executor& ex, bool running, const RunResult* last) override {
+    if (running || !last) return;
+    // The report that ends a run: the client learns that nothing runs any more.
+    std::lock_guard lock(watchersMutex);
+    std::shared_ptr<const pb::PassReport> rep;
+    for (const auto& w : watchers) {
+      if (!w->passes) continue;
+      if (!rep) rep = report(net, ex, *last, false);
+      std::lock_guard wl(w->m);
+      if (w->pass) ++w->passesSkipped;
+      w->pass = rep;
+      w->cv.notify_one();
+    }
+  }
+
+  void netChanged(const Net& net, const std::string& what) override {
+    std::lock_guard lock(watchersMutex);
+    std::string text;
+    for (const auto& w : watchers) {
+      if (!w->changes) continue;
+      if (text.empty()) text = saveNetToString(net);
+      std::lock_guard wl(w->m);
+      if (w->changeQueue.size() >= kChangeQueue) w->changeQueue.pop_front();  // the newest has the whole text
+      pb::NetChanged& c = w->changeQueue.emplace_back();
+      c.set_what(what);
+      c.set_text(text);
+      w->cv.notify_one();
+    }
+  }
+
+  void eventAdded(const Event& e) {
+    std::lock_guard lock(watchersMutex);
+    for (const auto& w : watchers) {
+      if (!w->events) continue;
+      std::lock_guard wl(w->m);
+      if (w->eventQueue.size() >= kEventQueue) {
+        w->eventQueue.pop_front();
+        ++w->eventsDropped;
+      }
+      toProto(e, w->eventQueue.emplace_back());
+      w->cv.notify_one();
+    }
+  }
+
+  // --- The calls ---------------------------------------------------------------------
+
+  Status GetNet(ServerContext* ctx, const pb::GetNetRequest*, pb::NetState* reply) override {
+    if (Status s = authorize(ctx, "GetNet"); !s.ok()) return s;
+    reply->set_host(host);
+    reply->set_version(INET_VERSION);
+    reply->set_running(session.isRunning());
+    session.withNet([&](const Net& net, const Executor& ex) {
+      reply->set_text(saveNetToString(net));
+      reply->set_file_name(net.fileName());
+      reply->set_passes(ex.passes());
+      fillBlocks(net, ex, failures, *reply->mutable_blocks());
+    });
+    return Status::OK;
+  }
+
+  Status SetParameters(ServerContext* ctx, const pb::SetParametersRequest* req, pb::SetParametersReply*) override {
+    if (Status s = authorize(ctx, "SetParameters"); !s.ok()) return s;
+    if (static_cast<std::size_t>(req->assignments_size()) > kMaxAssignments)
+      return {StatusCode::INVALID_ARGUMENT, std::to_string(req->assignments_size()) + " parameters in one call (at most " +
+                                                std::to_string(kMaxAssignments) + ")"};
+    std::string error, said;
+    session.edit([&](Net& net) -> std::string {
+      struct Before {
+        Block* block;
+        std::string param;
+        ParamValue value;
+        bool set;
+      };
+      std::vector<Before> undo;
+      for (const auto& a : req->assignments()) {
+        try {
+          if (a.name().size() > kMaxName || a.value().size() > (1u << 20))
+            throw ParamError("a parameter name of " + std::to_string(a.name().size()) + " characters or a value of " +
+                             std::to_string(a.value().size()));
+          // The message is the local one: Net::setParamText() gives it.
+          const auto dot = a.name().find('.');
+          Block* b = dot == std::string::npos ? nullptr : net.blockByName(std::string_view(a.name()).substr(0, dot));
+          const std::string param = dot == std::string::npos ? std::string() : a.name().substr(dot + 1);
+          if (b && b->findParam(param)) undo.push_back({b, param, b->paramValue(param), b->isParamSet(param)});
+          net.setParamText(a.name(), a.value());
+          said += (said.empty() ? "" : ", ") + a.name() + " = " + a.value();
+        } catch (const std::exception& e) {
+          error = e.what();
+          for (auto it = undo.rbegin(); it != undo.rend(); ++it) {
+            if (it->set) it->block->setParam(it->param, it->value);
+            else it->block->resetParam(it->param);
+          }
+          return {};
+        }
+      }
+      return said;
+    });
+    if (!error.empty()) return {StatusCode::INVALID_ARGUMENT, error};
+    if (!said.empty()) session.log().add(LogLevel::Info, -1, "", "set " + said + " (from " + ctx->peer() + ")");
+    return Status::OK;
+  }
+
+  Status ReplaceNet(ServerContext* ctx, const pb::ReplaceNetRequest* req, pb::ReplaceNetReply* reply) override {
+    if (Status s = authorize(ctx, "ReplaceNet"); !s.ok()) return s;
+    std::string baseDir, fileName;
+    session.withNet([&](const Net& net, const Executor&) {
+      fileName = net.fileName();
+      baseDir = fileName.empty() ? std::string(".") : std::filesystem::path(fileName).parent_path().string();
+    });
+    const std::string source = req->source_name().empty() ? "remote.inet" : req->source_name().substr(0, kMaxName);
+    std::unique_ptr<Net> net;
+    try {
+      net = loadNetFromString(req->text(), source, baseDir.empty() ? "." : baseDir);
+    } catch (const std::exception& e) {
+      return {StatusCode::INVALID_ARGUMENT, e.what()};
+    }
+    for (const Problem& p : net->validate()) reply->add_problems(problemText(*net, p));
+    net->setFileName(fileName);
+    session.replace(std::move(net));
+    session.log().add(LogLevel::Info, -1, "", "the net was replaced by " + source + " (from " + ctx->peer() + ")");
+    return Status::OK;
+  }
+
+  Status Run(ServerContext* ctx, const pb::RunRequest* req, pb::RunReply*) override {
+    if (Status s = authorize(ctx, "Run"); !s.ok()) return s;
+    Passes passes;
+    switch (req->mode()) {
+      case pb::RunRequest::COUNT:
+        if (req->count() == 0) return {StatusCode::INVALID_ARGUMENT, "a run of 0 passes"};
+        passes = Passes::count(req->count());
+        break;
+      case pb::RunRequest::UNTIL_END_OF_STREAM: passes = Passes::untilEndOfStream(); break;
+      case pb::RunRequest::CONTINUOUSLY: passes = Passes::untilCancelled(); break;
+      default: passes = Passes::once(); break;
+    }
+    if (req->min_period_ms() > 3'600'000) return {StatusCode::INVALID_ARGUMENT, "a period over an hour between passes"};
+    passes.minPeriod = std::chrono::milliseconds(req->min_period_ms());
+    if (std::string why = session.start(passes); !why.empty()) return {StatusCode::FAILED_PRECONDITION, why};
+    return Status::OK;
+  }
+
+  Status Stop(ServerContext* ctx, const pb::StopRequest*, pb::StopReply* reply) override {
+    if (Status s = authorize(ctx, "Stop"); !s.ok()) return s;
+    session.stop();
+    session.withNet([&](const Net&, const Executor& ex) { reply->set_passes(ex.passes()); });
+    return Status::OK;
+  }
+
+  Status Watch(ServerContext* ctx, const pb::WatchRequest* req, grpc::ServerWriter<pb::Update>* writer) override {
+    if (Status s = authorize(ctx, "Watch"); !s.ok()) return s;
+    if (static_cast<std::size_t>(req->ports_size()) > kMaxPorts)
+      return {StatusCode::INVALID_ARGUMENT, std::to_string(req->ports_size()) + " ports in one watch (at most " +
+                                                std::to_string(kMaxPorts) + ")"};
+    if (!(req->max_rate() >= 0) || req->max_rate() > 1e6) return {StatusCode::INVALID_ARGUMENT, "a rate out of [0, 1e6]"};
+    auto w = std::make_shared<Watcher>();
+    w->events = req->events();
+    w->passes = req->passes();
+    w->changes = req->net_changes();
+    w->ports.assign(req->ports().begin(), req->ports().end());
+    w->encode.encoding = pb::ImageEncoding_IsValid(req->encoding()) ? req->encoding() : pb::PNG;
+    w->encode.jpegQuality = req->jpeg_quality() == 0 ? 90 : req->jpeg_quality();
+    w->encode.allViews = req->all_views();
+    if (req->max_rate() > 0) w->period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / req->max_rate()));
+    w->slots.resize(w->ports.size());
+    std::string badPort;
+    // Registered with the session locked, so that no pass falls between the current values
+    // and the first news.
+    bool full = false;
+    std::uint64_t startPasses = 0;
+    session.withNet([&](const Net& net, const Executor& ex) {
+      startPasses = ex.passes();
+      for (const std::string& p : w->ports)
+        if (badPort.empty()) badPort = checkPort(net, p);
+      if (!badPort.empty()) return;
+      for (std::size_t i = 0; i < w->ports.size(); ++i) {
+        w->slots[i].value = portValue(net, ex, w->ports[i]);
+        w->slots[i].fresh = true;
+        w->slots[i].current = true;
+        w->slots[i].pass = ex.passes() > 0 ? ex.passes() - 1 : 0;
+      }
+      std::lock_guard lock(watchersMutex);
+      if (static_cast<int>(watchers.size()) >= options.maxWatchers) {
+        full = true;
+        return;
+      }
+      watchers.push_back(w);
+    });
+    if (!badPort.empty()) return {StatusCode::INVALID_ARGUMENT, badPort};
+    if (full)
+      return {StatusCode::RESOURCE_EXHAUSTED, "the engine serves " + std::to_string(options.maxWatchers) + " watch streams already"};
+    pb::Update hello;
+    hello.mutable_started()->set_passes(startPasses);
+    hello.mutable_started()->set_running(session.isRunning());
+    Status result = writer->Write(hello) ? stream(ctx, *w, *writer) : Status::OK;
+    std::lock_guard lock(watchersMutex);
+    std::erase(watchers, w);
+    return result;
+  }
+
+  Status stream(ServerContext* ctx, Watcher& w, grpc::ServerWriter<pb::Update>& writer) {
+    auto lastValues = std::chrono::steady_clock::time_point{};
+    for (;;) {
+      std::vector<pb::Update> out;
+      std::vector<std::pair<std::size_t, Watcher::Slot>> values;
+      {
+        std::unique_lock lock(w.m);
+        auto due = [&] {
+          const auto now = std::chrono::steady_clock::now();
+          return w.period.count() == 0 || now - lastValues >= w.period;
+        };
+        auto anyFresh = [&] {
+          for (const auto& s : w.slots)
+            if (s.fresh) return true;
+          return false;
+        };
+        auto ready = [&] {
+          return stopping.load() || !w.eventQueue.empty() || w.eventsDropped || w.pass || !w.changeQueue.empty() ||
+                 (anyFresh() && due());
+        };
+        auto wait = kPoll;
+        if (anyFresh() && !due())
+          wait = std::min<std::chrono::milliseconds>(
+              kPoll, std::chrono::duration_cast<std::chrono::milliseconds>(lastValues + w.period - std::chrono::steady_clock::now()) +
+                         std::chrono::milliseconds(1));
+        w.cv.wait_for(lock, wait, ready);
+        if (stopping.load() || ctx->IsCancelled()) return Status::OK;
+        if (w.eventsDropped) {
+          out.emplace_back().mutable_dropped()->set_events(w.eventsDropped);
+          w.eventsDropped = 0;
+        }
+        while (!w.eventQueue.empty()) {
+          *out.emplace_back().mutable_event() = std::move(w.eventQueue.front());
+          w.eventQueue.pop_front();
+        }
+        while (!w.changeQueue.empty()) {
+          *out.emplace_back().mutable_net_changed() = std::move(w.changeQueue.front());
+          w.changeQueue.pop_front();
+        }
+        if (w.pass) {
+          pb::PassReport* p = out.emplace_back().mutable_pass_report();
+          *p = *w.pass;
+          p->set_skipped(w.passesSkipped);
+          w.pass.reset();
+          w.passesSkipped = 0;
+        }
+        if (anyFresh() && due()) {
+          for (std::size_t i = 0; i < w.slots.size(); ++i)
+            if (w.slots[i].fresh) {
+              values.emplace_back(i, w.slots[i]);
+              w.slots[i].fresh = false;
+              w.slots[i].skipped = 0;
+              w.slots[i].value = {};
+            }
+          lastValues = std::chrono::steady_clock::now();
+        }
+      }
+      for (pb::Update& u : out)
+        if (!writer.Write(u)) return Status::OK;  // the client went away
+      for (auto& [i, slot] : values) {
+        pb::Update u;
+        pb::PortValue* v = u.mutable_value();
+        v->set_port(w.ports[i]);
+        v->set_pass_number(slot.pass);
+        v->set_skipped(slot.skipped);
+        v->set_current(slot.current);
+        encodeValue(slot.value, w.encode, *v);
+        if (!writer.Write(u)) return Status::OK;
+      }
+    }
+  }
+};
+
+bool isLocalAddress(std::string_view a) {
+  if (a.starts_with("unix:") || a.starts_with("unix-abstract:")) return true;
+  if (a.starts_with("ipv4:") || a.starts_with("ipv6:")) a.remove_prefix(5);
+  if (a.starts_with("[::1]:") || a.starts_with("localhost:")) return true;
+  if (!a.starts_with("127.")) return false;
+  const auto colon = a.find(':');
+  const std::string_view host = a.substr(0, colon);
+  return host.find_first_not_of("0123456789.") == std::string_view::npos;
+}
+
+Server::Server(Session& session, ServerOptions options) : impl_(std::make_unique<Impl>(session, std::move(options))) {
+  // A hostile request (text that is not UTF-8, say) makes protobuf log to stderr; the engine's
+  // answer to the request says it instead.
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { google::protobuf::SetLogHandler([](google::protobuf::LogLevel, const char*, int, const std::string&) {}); });
+  Impl& m = *impl_;
+  const std::string& addr = m.options.address;
+  if (addr.empty()) throw Error("the engine service needs an address to listen on");
+  if (!isLocalAddress(addr) && m.options.token.empty())
+    throw Error("listening on " + addr + ", which is not loopback or a Unix socket, needs a token");
+  if (m.options.tlsCertFile.empty() != m.options.tlsKeyFile.empty())
+    throw Error("TLS needs both a certificate and its key");
+  std::shared_ptr<grpc::ServerCredentials> creds = grpc::InsecureServerCredentials();
+  if (!m.options.tlsCertFile.empty()) {
+    grpc::SslServerCredentialsOptions ssl;
+    ssl.pem_key_cert_pairs.push_back({readFile(m.options.tlsKeyFile, "TLS key"), readFile(m.options.tlsCertFile, "TLS certificate")});
+    creds = grpc::SslServerCredentials(ssl);
+  }
+  session.share();
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(addr, creds, &port);
+  builder.RegisterService(&m);
+  const int limit = static_cast<int>(std::min<std::size_t>(m.options.maxMessageBytes, INT32_MAX));
+  builder.SetMaxReceiveMessageSize(limit);
+  builder.SetMaxSendMessageSize(limit);
+  builder.AddChannelArgument(GRPC_ARG_MAX_METADATA_SIZE, 16 * 1024);
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);  // a port in use is an error, not shared
+  grpc::ResourceQuota quota("imagenets-engine");
+  quota.SetMaxThreads(m.options.maxWatchers + 16);  // every stream holds a thread; calls get the rest
+  builder.SetResourceQuota(quota);
+  m.server = builder.BuildAndStart();
+  if (!m.server || (port == 0 && !addr.starts_with("unix"))) {
+    if (m.server) m.server->Shutdown();
+    throw Error("cannot listen on " + addr + " (taken, or not an address of this machine)");
+  }
+  m.address = addr;
+  if (!addr.starts_with("unix")) {
+    const auto colon = addr.rfind(':');
+    m.address = addr.substr(0, colon + 1) + std::to_string(port);
+  }
+  m.logSubscription = session.log().subscribe([&m](const Event& e) { m.eventAdded(e); });
+  session.addListener(&m);
+}
+
+Server::~Server() { shutdown(); }
+
+const std::string& Server::address() const { return impl_->address; }
+
+std::uint64_t Server::refusedRequests() const { return impl_->refused.load(); }
+
+std::size_t Server::watchStreams() const {
+  std::lock_guard lock(impl_->watchersMutex);
+  return impl_->watchers.size();
+}
+
+void Server::shutdown() {
+  Impl& m = *impl_;
+  if (!m.server) return;
+  m.stopping = true;
+  {
+    std::lock_guard lock(m.watchersMutex);
+    for (const auto& w : m.watchers) w->cv.notify_all();
+  }
+  m.server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
+  m.server->Wait();
+  m.server.reset();
+  m.session.removeListener(&m);
+  m.session.log().unsubscribe(m.logSubscription);
+}
+
+}  // namespace inet::remote
+
+extern "C" void* inet_remote_server_create(inet::Session* session, const inet::remote::ServerOptions* options,
+                                           std::string* message) {
+  try {
+    auto* s = new inet::remote::Server(*session, *options);
+    *message = s->address();
+    return s;
+  } catch (const std::exception& e) {
+    *message = e.what();
+    return nullptr;
+  }
+}
+
+extern "C" void inet_remote_server_destroy(void* server) { delete static_cast<inet::remote::Server*>(server); }
