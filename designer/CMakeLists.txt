@@ -20,6 +20,7 @@ add_library(imagenet_designer_lib STATIC
   Commands.cpp
   BlockSearchPopup.cpp
   ResultViews.cpp
+  RemoteEngine.cpp
 )
 set_target_properties(imagenet_designer_lib PROPERTIES AUTOMOC ON)
 # The 3D viewer (OpenGL core profile): its sources and libraries.
@@ -27,7 +28,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/view3d/View3D.cmake OPTIONAL)
 # The 2D viewer's parts (plots, histograms) and the minimap.
 include(${CMAKE_CURRENT_SOURCE_DIR}/Viewer2D.cmake OPTIONAL)
 target_include_directories(imagenet_designer_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imagenet_designer_lib PUBLIC LogicNet LogicNetVision LogicNetRobot Qt6::Widgets Qt6::Concurrent opencv_imgproc)
+target_link_libraries(imagenet_designer_lib PUBLIC LogicNet LogicNetVision LogicNetRobot LogicNetRemote Qt6::Widgets Qt6::Concurrent opencv_imgproc)
 target_compile_definitions(imagenet_designer_lib PRIVATE INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 inet_set_warnings(imagenet_designer_lib)
 

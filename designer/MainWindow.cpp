@@ -25,6 +25,10 @@
 #include <QMenu>
 #include <QUndoGroup>
 #include <QInputDialog>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QLabel>
 
 #include "Autosave.h"
 #include "BlockSearchPopup.h"
@@ -35,6 +39,7 @@
 #include "NetView.h"
 #include "PaletteWidget.h"
 #include "PropertyWidget.h"
+#include "RemoteEngine.h"
 #include "EventLogWidget.h"
 #include "Minimap.h"
 #include "ResultViews.h"
@@ -109,6 +114,11 @@ MainWindow::MainWindow() : doc_(std::make_unique<Document>(std::make_unique<Net>
     scene_->setStatus(id, static_cast<BlockStatus>(s), ns);
   });
   connect(runner_, &RunController::finished, this, [this] { runDisplay_->passFinished(); });
+  // Attached: results of passes this Designer did not start (the engine's application runs them).
+  connect(runner_, &RunController::resultsArrived, this, [this] {
+    results_->refresh();
+    updateThumbnails();
+  });
   connect(runner_, &RunController::continuousEnded, this, [this] { runDisplay_->continuousEnded(); });
   connect(runDisplay_.get(), &RunDisplay::passShown, this, &MainWindow::runFinished);
   connect(runner_, &RunController::logEvent, this, &MainWindow::appendLog);
@@ -134,6 +144,7 @@ QUndoStack* MainWindow::undoStack() { return doc_->undoStack(); }
 QString MainWindow::fileName() const { return doc_->file(); }
 
 MainWindow::~MainWindow() {
+  detach();  // the engine's run goes on
   runner_->stop();
   // The scene goes after the net: it must not report the loss of its items to this window.
   disconnect(scene_, nullptr, this, nullptr);
@@ -258,6 +269,31 @@ void MainWindow::buildMenus() {
     QSettings("ImageNets", "Designer").setValue("autosaveSeconds", s);
   });
   autosave->setStatusTip(tr("How often unsaved changes are written to the autosave folder"));
+  file->addSeparator();
+  file->addAction(tr("Attach to &engine..."), this, [this] {
+    QDialog d(this);
+    d.setWindowTitle(tr("Attach to engine"));
+    auto* form = new QFormLayout(&d);
+    auto* address = new QLineEdit(QSettings("ImageNets", "Designer").value("engineAddress", "127.0.0.1:50051").toString());
+    auto* token = new QLineEdit;
+    token->setEchoMode(QLineEdit::Password);
+    token->setPlaceholderText(tr("needed unless the engine listens on loopback"));
+    form->addRow(new QLabel(tr("The net that runs on an engine (inet-run NET --serve ADDRESS, or an application's\n"
+                               "server) is shown here; runs and edits go to the engine.")));
+    form->addRow(tr("&Address:"), address);
+    form->addRow(tr("&Token:"), token);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    if (d.exec() != QDialog::Accepted || !maybeSave()) return;
+    QSettings("ImageNets", "Designer").setValue("engineAddress", address->text());
+    attach(address->text().trimmed(), token->text());
+  });
+  detachAction_ = file->addAction(tr("&Detach from engine"), this, [this] { detach(); });
+  detachAction_->setEnabled(false);
+  detachAction_->setStatusTip(tr("Leave the engine: its net goes on running there, and stays here as a net of your own"));
+  file->addSeparator();
   QAction* insert = file->addAction(tr("&Insert net as block..."), this, [this] { navigator_->insertNetWithDialog(); });
   insert->setStatusTip(tr("Add a Net/SubNet block that runs an .inet file"));
   file->addSeparator();
@@ -379,6 +415,7 @@ void MainWindow::newNet() {
     return;
   }
   // Unsaved levels were asked about before (maybeSave); their edits go.
+  detach();
   runner_->setNet(nullptr);
   navigator_->forgetLevels();
   doc_->undoStack()->clear();
@@ -406,6 +443,7 @@ bool MainWindow::openFile(const QString& path, bool quiet) {
     appendLog(static_cast<int>(LogLevel::Error), -1, {}, QString::fromStdString(e.what()));
     return false;
   }
+  detach();
   runner_->setNet(nullptr);
   // The same file again (File > Open of the net shown): the viewers keep their ports, shown
   // out of date until the net runs.
@@ -462,12 +500,90 @@ bool MainWindow::maybeSave() {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   if (qApp->property("inetQuitting").toBool() || maybeSave()) {
+    detach();  // the engine's run goes on
     runner_->stop();
     e->accept();
     autosave_->removeAll();  // a clean exit: what was autosaved is either saved or given up now
   } else {
     e->ignore();
   }
+}
+
+bool MainWindow::attach(const QString& address, const QString& token, bool quiet) {
+  auto fail = [&](const QString& why) {
+    if (quiet)
+      std::fprintf(stderr, "imagenet-designer: %s\n", why.toUtf8().constData());
+    else
+      QMessageBox::warning(this, tr("Cannot attach to the engine"), why);
+    appendLog(static_cast<int>(LogLevel::Error), -1, {}, why);
+    return false;
+  };
+  if (!remote_ && (runner_->isRunning() || runner_->isContinuous())) return fail(tr("Stop the run before attaching to an engine"));
+  std::unique_ptr<RemoteEngine> engine;
+  std::unique_ptr<Net> n;
+  std::vector<std::string> leftOut;
+  try {
+    engine = std::make_unique<RemoteEngine>(address, token);
+    // Sub-nets and relative paths resolve as on the engine's machine, where they exist here.
+    const std::string file = engine->net().fileName;
+    const std::string dir = file.empty() ? std::string() : QFileInfo(QString::fromStdString(file)).absolutePath().toStdString();
+    n = loadNetFromStringKeepingWhatFits(engine->net().text, address.toStdString(), dir, leftOut);
+  } catch (const std::exception& e) {
+    return fail(tr("The engine at %1: %2").arg(address, QString::fromStdString(e.what())));
+  }
+  detach();
+  runner_->setNet(nullptr);
+  navigator_->forgetLevels();
+  undoGroup_.setActiveStack(doc_->undoStack());
+  remote_ = std::move(engine);
+  runner_->attach(remote_.get());
+  setNetShown(std::move(n));
+  doc_->setFile({});
+  doc_->undoStack()->clear();
+  clearViewer();
+  navigator_->updateBreadcrumbs();
+  connect(remote_.get(), &RemoteEngine::connectionChanged, this, [this](bool connected, const QString& why) {
+    updateWhere();
+    appendLog(static_cast<int>(connected ? LogLevel::Info : LogLevel::Warning), -1, {},
+              connected ? tr("Connected again to the engine at %1").arg(remote_->address())
+                        : tr("Lost the engine at %1 (%2): retrying every second; the net shown is kept").arg(remote_->address(), why));
+  });
+  for (const std::string& l : leftOut) appendLog(static_cast<int>(LogLevel::Warning), -1, {}, QString::fromStdString(l));
+  appendLog(static_cast<int>(LogLevel::Info), -1, {},
+            tr("Attached to the engine at %1, %2: the net runs there%3")
+                .arg(remote_->address(), remote_->host(), remote_->net().running ? tr(" (running now)") : QString()));
+  detachAction_->setEnabled(true);
+  updateWhere();
+  updateTitle();
+  return true;
+}
+
+void MainWindow::detach() {
+  if (!remote_) return;
+  const QString address = remote_->address();
+  runner_->attach(nullptr);
+  remote_.reset();
+  runner_->setNet(net());
+  if (detachAction_) detachAction_->setEnabled(false);
+  appendLog(static_cast<int>(LogLevel::Info), -1, {}, tr("Detached from the engine at %1: its net goes on running there").arg(address));
+  updateWhere();
+  updateTitle();
+}
+
+QString MainWindow::whereText() const {
+  if (!remote_) return {};
+  return remote_->isConnected() ? tr("Runs on %1 at %2").arg(remote_->host(), remote_->address())
+                                : tr("Lost the engine at %1: retrying").arg(remote_->address());
+}
+
+void MainWindow::updateWhere() {
+  if (!where_) {
+    where_ = new QLabel;
+    statusBar()->addPermanentWidget(where_);
+  }
+  where_->setText(whereText());
+  where_->setStyleSheet(remote_ && !remote_->isConnected() ? "color: #c62828; font-weight: bold" : "");
+  where_->setVisible(remote_ != nullptr);
 }
 
 void MainWindow::refreshViewsSoon() {
@@ -698,6 +814,7 @@ void MainWindow::appendLog(int level, int blockId, const QString& block, const Q
 
 void MainWindow::updateTitle() {
   QString name = doc_->file().isEmpty() ? tr("untitled") : QFileInfo(doc_->file()).fileName();
+  if (remote_) name = tr("%1 on %2").arg(QFileInfo(QString::fromStdString(remote_->net().fileName)).fileName(), remote_->address());
   if (navigator_->depth() > 0) {
     const QString root = navigator_->outermostFile();
     name += tr(" (sub-net of %1)").arg(root.isEmpty() ? tr("untitled") : QFileInfo(root).fileName());

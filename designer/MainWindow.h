@@ -19,6 +19,7 @@ class QTextBrowser;
 class QAction;
 class QMenu;
 class QCheckBox;
+class QLabel;
 
 namespace inet::designer {
 
@@ -30,6 +31,7 @@ class NetScene;
 class NetView;
 class PaletteWidget;
 class PropertyWidget;
+class RemoteEngine;
 class RunController;
 class RunDisplay;
 class SubNetNavigator;
@@ -47,6 +49,19 @@ class MainWindow : public QMainWindow {
 
   /// Opens a net; false (with a message box unless quiet) when it cannot be loaded.
   bool openFile(const QString& path, bool quiet = false);
+  /// File > Attach to engine: shows the net that runs on the engine at `address` (inet-run
+  /// --serve, an application's server) as if it were opened here. Runs, parameter edits and
+  /// other edits go to the engine; the viewers, the 3D view and the log show its results and
+  /// events; the status bar says where the net runs. False (with a message box unless quiet)
+  /// when the engine does not answer or refuses the token.
+  bool attach(const QString& address, const QString& token, bool quiet = false);
+  /// Leaves the engine: its net goes on running there; the net shown stays, as a net of this
+  /// Designer's own.
+  void detach();
+  bool isAttached() const { return remote_ != nullptr; }
+  RemoteEngine* remoteEngine() const { return remote_.get(); }
+  /// The status bar's note of where the net runs ("" when it runs here).
+  QString whereText() const;
   bool saveFile(const QString& path);
   Net* net() const;
   NetScene* scene() const { return scene_; }
@@ -250,6 +265,10 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<Clipboard> clipboard_;
   std::unique_ptr<Autosave> autosave_;
   std::unique_ptr<RunDisplay> runDisplay_;
+  std::unique_ptr<RemoteEngine> remote_;
+  QLabel* where_ = nullptr;
+  QAction* detachAction_ = nullptr;
+  void updateWhere();
 };
 
 

@@ -66,6 +66,7 @@ void ResultViews::setNet(Net* net, Keep keep) {
   // (The previous net may be gone already: only the new one is read.)
   net_ = net;
   if (keep == Keep::Ports) return;
+  pending3D_.clear();
   for (ViewerWidget* v : viewers_) {
     const Block* b = keep == Keep::PortsOutOfDate && net_ && v->sourceBlock() ? net_->block(v->sourceBlock()) : nullptr;
     // The same block: same id, and the viewer's title is its name and the port.
@@ -183,12 +184,14 @@ void ResultViews::showPort(int blockId, const QString& port, Show3D mode) {
   if (auto* d = qobject_cast<QDockWidget*>(target->parentWidget())) d->raise();
 
   Value v = valueOf(blockId, port);
+  if (v.empty() && mode != Show3D::No) pending3D_[what] = {{blockId, port}, mode};
   bool wanted = mode == Show3D::Force || (mode == Show3D::Spatial && Scene3D::isSpatial(v));
   if (!v.empty() && wanted && View3DPanel::canShow(v)) {
     show3D(blockId, port, v);
     view3DDock_->show();
     view3DDock_->raise();
   }
+  updateWatched();  // (a net attached to an engine: the engine sends what is shown)
 }
 
 void ResultViews::updateWatched() {
@@ -205,6 +208,7 @@ void ResultViews::updateWatched() {
   for (ViewerWidget* v : viewers_)
     if (v->sourceBlock()) add(v->sourceBlock());
   for (const auto& [key, src] : layers_) add(src.first);
+  for (const auto& [key, pending] : pending3D_) add(pending.first.first);
   runner_->setWatched(std::move(ids));
 }
 
@@ -272,6 +276,20 @@ void ResultViews::refresh() {
       continue;
     }
     show(v, id, v->sourcePort());
+  }
+  for (auto it = pending3D_.begin(); it != pending3D_.end();) {
+    const auto& [src, mode] = it->second;
+    const Value v = net_ && net_->block(src.first) ? valueOf(src.first, src.second) : Value();
+    if (v.empty() && net_ && net_->block(src.first)) {
+      ++it;
+      continue;
+    }
+    if (!v.empty() && (mode == Show3D::Force || Scene3D::isSpatial(v)) && View3DPanel::canShow(v)) {
+      show3D(src.first, src.second, v);
+      view3DDock_->show();
+      view3DDock_->raise();
+    }
+    it = pending3D_.erase(it);
   }
   auto layers = layers_;  // show3D() may change layers_
   for (const auto& [key, src] : layers) {

@@ -114,6 +114,9 @@ class ResultViews : public QObject {
   Minimap* minimap_ = nullptr;
   /// The port each 3D layer shows, by layer key.
   std::map<QString, std::pair<int, QString>> layers_;
+  /// Ports clicked for the 3D view before they had a value (a net attached to an engine sends
+  /// it a moment later): shown there once it is in, as the click asked.
+  std::map<QString, std::pair<std::pair<int, QString>, Show3D>> pending3D_;
   /// The run going on: the outputs of the watched blocks that have finished, the blocks whose
   /// views are still to be updated, the timer that does it.
   std::map<int, std::vector<Value>> live_;

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <future>
 
+#include "RemoteEngine.h"
+#include "logicnet/RemoteClient.h"
+
 namespace inet::designer {
 
 class RunController::Observer : public ExecutionObserver {
@@ -80,12 +83,23 @@ RunController::RunController(QObject* parent) : QObject(parent), observer_(std::
 }
 
 RunController::~RunController() {
+  if (remote_) {  // the engine's run goes on without this Designer
+    disconnect(remote_, nullptr, this, nullptr);
+    remote_ = nullptr;
+  }
   wasContinuous_ = false;
   stop();
   watcher_.waitForFinished();
 }
 
 void RunController::setNet(Net* net) {
+  if (remote_) {  // the local copy of the engine's net
+    net_ = net;
+    executor_.reset();
+    remote_->setNet(net);
+    updateRemotePorts();
+    return;
+  }
   if (isRunning()) return;
   if (watcher_.isRunning()) {  // a continuous run between two passes: it ends with its net
     stop();
@@ -104,11 +118,190 @@ void RunController::setNet(Net* net) {
   }
 }
 
-bool RunController::isRunning() const { return watcher_.isRunning() && !betweenPasses_; }
+bool RunController::isRunning() const {
+  if (remote_) return remoteRunning_;
+  return watcher_.isRunning() && !betweenPasses_;
+}
 
 void RunController::setWatched(std::set<int> blockIds) {
-  std::lock_guard lock(watchedMutex_);
-  watched_ = std::move(blockIds);
+  {
+    std::lock_guard lock(watchedMutex_);
+    watched_ = std::move(blockIds);
+  }
+  if (remote_) updateRemotePorts();
+}
+
+void RunController::endRemoteRun() {
+  if (!remoteRunning_) return;
+  remoteRunning_ = false;
+  last_.status = RunStatus::Cancelled;
+  if (wasContinuous_) {
+    continuous_ = wasContinuous_ = false;
+    emit continuousEnded();
+  } else {
+    emit finished();
+  }
+}
+
+void RunController::attach(RemoteEngine* engine) {
+  if (remote_ == engine) return;
+  if (!remote_ && watcher_.isRunning()) {
+    stop();
+    watcher_.waitForFinished();
+  }
+  endRemoteRun();  // a run followed on the engine left (it goes on there)
+  if (remote_) disconnect(remote_, nullptr, this, nullptr);
+  remote_ = engine;
+  remoteRunning_ = false;
+  continuous_ = wasContinuous_ = false;
+  remoteShown_ = UINT64_MAX;
+  executor_.reset();
+  if (!remote_) {
+    // The outputs are the engine's (some only as the views it sent): everything runs here again.
+    if (net_)
+      for (int id : net_->blockIds()) net_->block(id)->markDirty();
+    setNet(net_);  // a local executor again
+    return;
+  }
+  connect(remote_, &RemoteEngine::passReport, this, &RunController::remotePass);
+  connect(remote_, &RemoteEngine::valueArrived, this, [this](int blockId, const Value&) {
+    if (!net_ || !net_->block(blockId)) return;
+    if (remoteRunning_) {
+      if (watched().count(blockId)) emit blockResult(blockId, net_->block(blockId)->outputValues());
+    } else {
+      emit resultsArrived();
+    }
+  });
+  connect(remote_, &RemoteEngine::eventArrived, this, [this](const Event& e) {
+    emit logEvent(static_cast<int>(e.level), e.blockId, QString::fromStdString(e.blockName), QString::fromStdString(e.text));
+  });
+  connect(remote_, &RemoteEngine::refused, this, [this](const QString& what, const QString& why) {
+    emit logEvent(static_cast<int>(LogLevel::Warning), -1, {}, tr("The engine refused %1: %2").arg(what, why));
+    if (!remoteRunning_ || (what != RemoteEngine::tr("run") && what != RemoteEngine::tr("run continuously"))) return;
+    // The run did not start (the engine runs already, say).
+    remoteRunning_ = false;
+    last_ = RunResult{};
+    last_.status = RunStatus::Invalid;
+    last_.problems.push_back({-1, why.toStdString()});
+    if (wasContinuous_) {
+      continuous_ = wasContinuous_ = false;
+      emit continuousEnded();
+    } else {
+      emit finished();
+    }
+  });
+  connect(remote_, &RemoteEngine::connectionChanged, this, [this](bool connected, const QString&) {
+    if (!connected) endRemoteRun();  // it cannot be followed any more (the engine may go on with it)
+  });
+  remote_->setNet(net_);
+  updateRemotePorts();
+}
+
+void RunController::updateRemotePorts() {
+  if (!remote_ || !net_) return;
+  std::set<int> ids = watched();
+  // The net's result, which a run shows when nothing was chosen: the last block with an image.
+  const std::vector<int> all = net_->blockIds();
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    const Block* b = net_->block(*it);
+    if (!b->outputs().empty() && b->outputs()[0].type == type::Image) {
+      ids.insert(*it);
+      break;
+    }
+  }
+  std::vector<std::string> ports;
+  for (int id : ids)
+    if (const Block* b = net_->block(id))
+      for (const auto& o : b->outputs()) ports.push_back(b->name() + "." + o.name);
+  remote_->setWatchedPorts(std::move(ports));
+}
+
+namespace {
+RunStatus statusOf(const std::string& s) {
+  if (s == "failed") return RunStatus::Failed;
+  if (s == "cancelled") return RunStatus::Cancelled;
+  if (s == "invalid") return RunStatus::Invalid;
+  return RunStatus::Done;
+}
+FeedbackOutcome outcomeOf(const std::string& s) {
+  if (s == "limit reached") return FeedbackOutcome::LimitReached;
+  if (s == "cancelled") return FeedbackOutcome::Cancelled;
+  if (s == "failed") return FeedbackOutcome::Failed;
+  return FeedbackOutcome::Converged;
+}
+}  // namespace
+
+void RunController::remotePass(const remote::RemotePass& p) {
+  if (!net_) return;
+  for (const auto& b : p.blocks) {
+    if (!net_->block(b.id)) continue;
+    // What the engine ran or reused is current: its values are this block's results now.
+    if (b.status == BlockStatus::Done || b.status == BlockStatus::Cached) net_->markCurrent(b.id);
+    emit blockStatus(b.id, static_cast<int>(b.status), static_cast<qint64>(b.duration.count()));
+  }
+  RunResult r;
+  r.status = statusOf(p.status);
+  r.endOfStream = p.endOfStream;
+  r.duration = p.duration;
+  r.blocksRun = p.blocksRun;
+  // "name: text" back to the block it names.
+  auto problem = [this](const std::string& line) {
+    const auto colon = line.find(": ");
+    const Block* b = colon == std::string::npos ? nullptr : net_->blockByName(line.substr(0, colon));
+    return Problem{b ? b->id() : -1, b ? line.substr(colon + 2) : line};
+  };
+  for (const auto& s : p.problems) r.problems.push_back(problem(s));
+  for (const auto& s : p.failures) r.failures.push_back(problem(s));
+  for (const auto& f : p.feedback) {
+    FeedbackResult fr;
+    const Block* b = net_->blockByName(f.block);
+    fr.block = b ? b->id() : 0;
+    fr.blockName = f.block;
+    fr.paramNames = f.params;
+    fr.outcome = outcomeOf(f.outcome);
+    fr.chosen = f.chosen;
+    fr.criterion = f.criterion;
+    fr.iterations = f.iterations;
+    fr.message = f.message;
+    r.feedback.push_back(std::move(fr));
+  }
+  const bool fresh = p.pass != remoteShown_;
+  if (p.running) {
+    // A pass within a run: shown as it comes for a continuous run, or for passes the engine's
+    // own application runs; a single run of this Designer is shown at its end.
+    if (remoteRunning_ && !continuous_) return;
+    last_ = r;
+    remoteShown_ = p.pass;
+    ++passes_;
+    if (remoteRunning_) {
+      betweenPasses_ = true;
+      emit finished();
+      betweenPasses_ = false;
+    } else {
+      emit resultsArrived();
+    }
+    return;
+  }
+  // The report that ends a run.
+  const bool ours = remoteRunning_;
+  remoteRunning_ = false;
+  last_ = r;
+  remoteShown_ = p.pass;
+  if (!ours) {
+    emit resultsArrived();
+    return;
+  }
+  if (wasContinuous_) {
+    continuous_ = wasContinuous_ = false;
+    if (fresh) {
+      ++passes_;
+      emit finished();
+    }
+    emit continuousEnded();
+    return;
+  }
+  if (r.status != RunStatus::Cancelled) ++passes_;
+  emit finished();
 }
 
 std::set<int> RunController::watched() const {
@@ -117,6 +310,14 @@ std::set<int> RunController::watched() const {
 }
 
 void RunController::run() {
+  if (remote_) {
+    if (remoteRunning_) return;
+    passes_ = 0;
+    remoteRunning_ = true;
+    emit started();
+    remote_->run();
+    return;
+  }
   if (!executor_ || watcher_.isRunning()) return;
   passes_ = 0;
   if (!clock_.isValid()) clock_.start();
@@ -127,6 +328,16 @@ void RunController::run() {
 }
 
 void RunController::startContinuous() {
+  if (remote_) {
+    if (remoteRunning_) return;
+    passes_ = 0;
+    continuous_ = wasContinuous_ = true;
+    remoteRunning_ = true;
+    clock_.start();
+    emit started();
+    remote_->startContinuous(minPeriodMs_);
+    return;
+  }
   if (!executor_ || watcher_.isRunning()) return;
   passes_ = 0;
   continuous_ = true;
@@ -145,6 +356,10 @@ void RunController::startContinuous() {
 }
 
 void RunController::restart() {
+  if (remote_) {  // the engine takes an edit from its next pass
+    if (!remoteRunning_) run();
+    return;
+  }
   if (!watcher_.isRunning()) {
     run();
   } else if (!wasContinuous_) {
@@ -175,6 +390,11 @@ double RunController::passesPerSecond() const {
 }
 
 void RunController::stop() {
+  if (remote_) {
+    if (remoteRunning_) remote_->stop();
+    continuous_ = false;
+    return;
+  }
   continuous_ = false;
   restartPending_ = false;
   stopRequested_.store(true);

@@ -13,7 +13,13 @@
 #include "logicnet/Events.h"
 #include "logicnet/Executor.h"
 
+namespace inet::remote {
+struct RemotePass;
+}
+
 namespace inet::designer {
+
+class RemoteEngine;
 
 /// Owns the executor of the edited net. The executor is detached: it runs a copy of the net, so
 /// the net may be edited at any time; a pass takes the net as it was when the pass started, and
@@ -31,6 +37,11 @@ class RunController : public QObject {
 
   /// Uses `net` from now on (nullptr: none). Not while running.
   void setNet(Net* net);
+  /// Runs go to an engine elsewhere from now on (File > Attach to engine): its passes, statuses,
+  /// values and events come back as this class's signals, as a local run's do, and the net set
+  /// is its local copy. nullptr: back to this process. The controller does not own `engine`.
+  void attach(RemoteEngine* engine);
+  RemoteEngine* remote() const { return remote_; }
   EventLog& log() { return log_; }
   bool isRunning() const;
   Executor* executor() { return executor_.get(); }
@@ -50,7 +61,8 @@ class RunController : public QObject {
   int minimumPeriod() const { return minPeriodMs_; }
   /// The blocks whose results the views want as they come: when one of them finishes (feedback
   /// re-runs included), blockResult() brings its outputs to the GUI thread while the run goes on.
-  /// May be called at any time, also during a run.
+  /// May be called at any time, also during a run. Attached to an engine: the blocks whose
+  /// values the engine sends (with the net's result, the last block with an image output).
   void setWatched(std::set<int> blockIds);
   std::set<int> watched() const;
 
@@ -75,6 +87,9 @@ class RunController : public QObject {
   /// A continuous run ended (after the finished() of its last pass).
   void continuousEnded();
   void logEvent(int level, int blockId, QString block, QString text);
+  /// Attached: values came from the engine outside a run of this Designer (the current values
+  /// when a port is first watched, the passes the engine's own application runs).
+  void resultsArrived();
 
  private:
   class Observer;
@@ -97,6 +112,13 @@ class RunController : public QObject {
   bool restartPending_ = false;  // restart(): run again when the cancelled pass has ended  // a continuous run waits for the GUI thread to handle its pass
   /// On the GUI thread after each pass of a continuous run: true when the next one may start.
   bool passEnded(const RunResult& r);
+  void remotePass(const remote::RemotePass& p);
+  /// The engine's run shown ends here (the engine left or lost): a finished() or continuousEnded().
+  void endRemoteRun();
+  void updateRemotePorts();
+  RemoteEngine* remote_ = nullptr;
+  bool remoteRunning_ = false;
+  std::uint64_t remoteShown_ = UINT64_MAX;  // the engine's last pass shown
 };
 
 }  // namespace inet::designer

@@ -132,6 +132,10 @@ void SubNetNavigator::groupSelectionWithDialog() {
 
 bool SubNetNavigator::enterSubNet(int blockId) {
   QStatusBar* status = window_.statusBar();
+  if (window_.isAttached()) {
+    status->showMessage(tr("The sub-nets of a net that runs on an engine elsewhere are not opened here: detach first"), 8000);
+    return false;
+  }
   const Block* b = window_.net()->block(blockId);
   if (!b || b->type() != kSubNetType) {
     status->showMessage(tr("Only a Net/SubNet block can be entered"), 5000);

@@ -1,9 +1,11 @@
-// imagenet-designer [NET] [--run] [--show NAME.PORT]... [--save NAME.PORT=FILE]... [--screenshot FILE] [--quit]
+// imagenet-designer [NET | --attach ADDRESS [--token-file FILE]] [--run] [--show NAME.PORT]... [--save NAME.PORT=FILE]...
+//                   [--screenshot FILE] [--quit]
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QScreen>
 #include <QThread>
+#include <QFile>
 #include <QTimer>
 #include <QWindow>
 #include <functional>
@@ -61,7 +63,13 @@ int main(int argc, char** argv) {
                               "point clouds, poses, cameras and robots in the 3D view too.",
                               "NAME.PORT");
   QCommandLineOption quit("quit", "Exit after the run and the screenshot.");
-  cli.addOptions({run, shot, showPort, save, quit});
+  QCommandLineOption attach("attach",
+                            "Attach to the engine at ADDRESS (inet-run NET --serve ADDRESS) instead of opening a file: "
+                            "its net is shown, and runs and edits go to it.",
+                            "ADDRESS");
+  QCommandLineOption tokenFile("token-file", "With --attach: the engine's token, the first line of FILE "
+                                             "(also read from the environment variable INET_ENGINE_TOKEN).", "FILE");
+  cli.addOptions({run, shot, showPort, save, quit, attach, tokenFile});
   cli.process(app);
 
   // Plug-ins the description cache knows load when the net needs them; the window comes up
@@ -77,7 +85,18 @@ int main(int argc, char** argv) {
     std::cerr << "imagenet-designer: plug-in " << f.path << " not loaded: " << f.error << "\n";
   app.setProperty("inetQuitting", batch);
   int exitCode = 0;
-  if (!cli.positionalArguments().isEmpty() && !w.openFile(cli.positionalArguments().first(), batch)) {
+  if (cli.isSet(attach)) {
+    QString token = qEnvironmentVariable("INET_ENGINE_TOKEN");
+    if (cli.isSet(tokenFile)) {
+      QFile f(cli.value(tokenFile));
+      if (!f.open(QIODevice::ReadOnly)) {
+        std::cerr << "imagenet-designer: --token-file: cannot read " << cli.value(tokenFile).toStdString() << "\n";
+        return 2;
+      }
+      token = QString::fromUtf8(f.readLine()).trimmed();
+    }
+    if (!w.attach(cli.value(attach), token, batch) && batch) return 2;
+  } else if (!cli.positionalArguments().isEmpty() && !w.openFile(cli.positionalArguments().first(), batch)) {
     if (batch) return 2;
   }
   w.show();
@@ -146,6 +165,11 @@ int main(int argc, char** argv) {
       QTimer::singleShot(300, &app, finish);
     });
     QTimer::singleShot(200, &w, [&] {
+      if (w.isAttached())  // the engine sends the values of the ports shown: shown before the run
+        for (const QString& s : cli.values(showPort)) {
+          const int dot = s.indexOf('.');
+          if (inet::Block* b = dot > 0 ? w.net()->blockByName(s.left(dot).toStdString()) : nullptr) w.showPort(b->id(), s.mid(dot + 1));
+        }
       if (w.runNet()) return;
       // The net has problems (the event log has them): nothing ran.
       for (const inet::Problem& p : w.net()->validate()) std::cerr << "imagenet-designer: not run: " << p.text << "\n";

@@ -22,7 +22,7 @@ target_include_directories(LogicNetRemoteProto PUBLIC ${_gen})
 target_link_libraries(LogicNetRemoteProto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 set_target_properties(LogicNetRemoteProto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(LogicNetRemote SHARED src/Server.cpp src/Client.cpp src/Codec.cpp src/CloudCodec.cpp
+add_library(LogicNetRemote SHARED src/Server.cpp src/Client.cpp src/Codec.cpp src/CloudCodec.cpp src/RemoteValue.cpp src/RobotCodec.cpp
   $<TARGET_OBJECTS:LogicNetRemoteProto>)
 add_library(ImageNets::Remote ALIAS LogicNetRemote)
 target_include_directories(LogicNetRemote PUBLIC
@@ -31,7 +31,7 @@ target_include_directories(LogicNetRemote PUBLIC
 target_include_directories(LogicNetRemote SYSTEM PRIVATE ${_gen})
 target_link_libraries(LogicNetRemote
   PUBLIC LogicNet
-  PRIVATE LogicNetVision LogicNetPointCloud opencv_imgcodecs protobuf::libprotobuf gRPC::grpc++)
+  PRIVATE LogicNetVision LogicNetPointCloud LogicNetRobot opencv_imgcodecs protobuf::libprotobuf gRPC::grpc++)
 target_compile_definitions(LogicNetRemote PRIVATE INET_VERSION="${PROJECT_VERSION}")
 set_target_properties(LogicNetRemote PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME Remote)

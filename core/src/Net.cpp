@@ -376,6 +376,21 @@ int Net::adoptOutputs(const Net& other) {
   return n;
 }
 
+bool Net::showResult(int blockId, std::string_view port, Value v) {
+  Block* b = block(blockId);
+  const int k = b ? b->outputIndex(port) : -1;
+  if (k < 0) return false;
+  BlockAccess::outputs(*b)[k] = std::move(v);
+  return true;
+}
+
+bool Net::markCurrent(int blockId) {
+  Block* b = block(blockId);
+  if (!b) return false;
+  BlockAccess::clean(*b);
+  return true;
+}
+
 void Net::assign(Net&& other) {
   if (&other == this) return;
   // The links into each block, before and after: a block stays clean only with the same ones.

@@ -52,6 +52,7 @@ BENCHMARKS = [
     ("inet_bench_pointcloud", False),
     ("inet_robot_bench", False),
     ("inet_bag_bench", False),
+    ("inet_remote_bench", False),
     ("inet_bench_designer", True),
     ("inet_bench_view3d", True),
 ]
@@ -591,6 +592,25 @@ class Renderer:
             "bag replay throughput", ("≤", 1.05))
         return self.table(["Benchmark", "LogicNet", "By hand", "Ratio", "Target", "Holds"], rows)
 
+    def t_remote(self):
+        rows = []
+        r = "inet_remote_bench"
+        ms_fmt = lambda x: fmt_num(x) + " ms"
+        for b, label in (("BM_VgaStreamRaw/manual_time", "30 passes of a VGA stream as fast as the engine goes, each frame sent raw"),
+                         ("BM_VgaStreamJpeg/manual_time", "the same, frames sent as JPEG (quality 90)"),
+                         ("BM_VgaStreamRawUnix/manual_time", "the same, raw, over a Unix socket (a client on the same machine)"),
+                         ("BM_VgaStreamAt30Hz/manual_time", "10 passes at a camera's 30 frames a second, frames sent raw")):
+            rows.append(["`%s`: %s" % (r, label), self.us_cell(r, b, "framework_median_us"),
+                         self.us_cell(r, b, "baseline_median_us"), self.ratio_cell(self.values(r, b, "ratio_median")),
+                         self.num_cell(r, b, "delivered"), self.ms_cell(r, b, "latency_ms"), "", ""])
+        b = "BM_EditToValue/manual_time"
+        v = self.values(r, b, "framework_median_us")
+        edit = [x / 1000 for x in v] if v else None
+        rows.append(["`%s`: a parameter set by the client until it has the value of a pass that used it (engine running continuously)" % r,
+                     self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"), "", "", "",
+                     "≤ 50 ms", self.target("a remote parameter edit until its result is back", edit, "≤", 50, fmt=ms_fmt)])
+        return self.table(["Benchmark", "Remote", "Local", "Ratio", "Frames delivered", "Added latency", "Target", "Holds"], rows)
+
     def t_designer(self):
         rows = []
         v3 = "inet_bench_view3d"
@@ -623,6 +643,12 @@ class Renderer:
         add("pan step at 50 % zoom", "BM_PanStep/1", "pan_ms", "handdrawn_ms", 16, "a pan step at 50 % zoom")
         add("one parameter edited in a net of 500 blocks, against redrawing everything", "BM_EditOneParam", "edit_ms",
             "redraw_all_ms", None, None)
+        b = "BM_RemoteEditToViewer/iterations:40/manual_time"
+        v = self.values(d, b, "framework_median_us")
+        rows.append(["a parameter edited in the Designer attached to an engine over loopback and the net run (F5), until the viewer shows the new result, against the same in a Designer that runs the net itself",
+                     self.us_cell(d, b, "framework_median_us"), self.us_cell(d, b, "baseline_median_us"),
+                     self.ratio_cell(self.values(d, b, "ratio_median")), "≤ 50 ms",
+                     self.target("a remote parameter edit until the Designer's viewer shows it", [x / 1000 for x in v] if v else None, "≤", 50, fmt=ms_fmt)])
         g = self.data.get("processes", {}).get("heavy_run_gap")
         label = "largest gap of the Designer's event loop while a net keeps the cores busy"
         if g:

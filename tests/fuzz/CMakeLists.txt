@@ -28,3 +28,10 @@ if(INET_FUZZ_URDFDOM_FOUND AND INET_FUZZ_ASSIMP_FOUND)
     INCLUDES ${PROJECT_SOURCE_DIR}/plugins/robot
     LIBRARIES LogicNet LogicNetRobot PkgConfig::INET_FUZZ_URDFDOM PkgConfig::INET_FUZZ_ASSIMP tinyxml2::tinyxml2)
 endif()
+if(TARGET LogicNetRemote)
+  inet_add_fuzzer(fuzz_remote SOURCES FuzzRemoteUpdate.cpp
+    INCLUDES ${PROJECT_SOURCE_DIR}/core/remote/src $<TARGET_PROPERTY:LogicNetRemoteProto,INTERFACE_INCLUDE_DIRECTORIES>
+    LIBRARIES LogicNetRemote LogicNetVision)
+  find_package(Protobuf REQUIRED)
+  target_link_libraries(fuzz_remote PRIVATE protobuf::libprotobuf)
+endif()

@@ -34,8 +34,9 @@ seed fuzz_net "$src"/tests/malformed/*.inet "$src"/nets/*.inet "$src"/nets/subne
 seed fuzz_camera "$data"/*.yml "$data"/*.xml "$src"/tests/fuzz/seeds/camera/*
 seed fuzz_cloud "$src"/tests/fuzz/seeds/cloud/*
 seed fuzz_urdf "$src"/nets/robots/*.urdf "$src"/nets/scenes/*.urdf
+seed fuzz_remote "$src"/tests/fuzz/seeds/remote/*.bin
 status=0
-for h in fuzz_net fuzz_camera fuzz_cloud fuzz_urdf; do
+for h in fuzz_net fuzz_camera fuzz_cloud fuzz_urdf fuzz_remote; do
   exe="$build/bin/$h"
   [ -x "$exe" ] || { echo "run-fuzzers: $exe not built"; status=1; continue; }
   echo "== $h: $seconds s from $(ls "$work/$h" | wc -l) seeds"

@@ -85,3 +85,5 @@ include(${PROJECT_SOURCE_DIR}/tests/gui/DesignerFeedback.cmake OPTIONAL)
 include(${PROJECT_SOURCE_DIR}/tests/gui/EventLog.cmake OPTIONAL)
 # Editing while the net runs continuously (its own executable).
 include(${PROJECT_SOURCE_DIR}/tests/gui/DesignerRunEdits.cmake OPTIONAL)
+# The Designer attached to an engine elsewhere (its own executable).
+include(${PROJECT_SOURCE_DIR}/tests/gui/DesignerRemote.cmake OPTIONAL)

@@ -1,10 +1,13 @@
 // Benchmarks of the engine service over loopback, each against the same net run locally in the
 // same run (engine, server and client in this process, talking TCP on 127.0.0.1):
-//  - VgaStream/ENCODING: 30 passes of a VGA stream (Test/Frames 640x480 gray, then a threshold)
-//    run by a client (Run COUNT 30) until the client has the value of the last pass, against the
-//    same 30 passes run locally with the result read after each (what a local viewer does).
-//    Counters: frames delivered per pass, and the added latency of a frame: from the end of its
-//    pass on the engine to its arrival, decoded, at the client (median).
+//  - VgaStreamRaw, VgaStreamJpeg: 30 passes of a VGA stream (Test/Frames 640x480 gray, then a
+//    threshold), as fast as the engine goes, run by a client (Run COUNT 30) until the client has
+//    the value of the last pass, against the same 30 passes run locally with the result read
+//    after each (what a local viewer does). Counters: the frames the client got per pass made
+//    (a client slower than the net gets the latest, not all), and the added latency of a frame:
+//    from the end of its pass on the engine to its arrival, decoded, at the client (median).
+//  - VgaStreamAt30Hz: the same at a camera's rate (a pass every 33 ms, 10 passes): every frame
+//    should arrive, a few milliseconds after its pass.
 //  - EditToValue: a parameter set by the client until the client has the value of a pass that
 //    used it, the engine running continuously (Test/Constant, whose output is its parameter);
 //    against the same edit made locally (Session::set, a pass, the output read).
@@ -15,6 +18,7 @@
 #include <map>
 #include <mutex>
 #include <thread>
+#include <unistd.h>
 
 #include "Compare.h"
 #include "logicnet/OpenCvThreads.h"
@@ -90,12 +94,12 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-void VgaStream(benchmark::State& state, remote::ImageEncoding encoding) {
-  constexpr int kPasses = 30;
+void VgaStream(benchmark::State& state, remote::ImageEncoding encoding, int passes = 30,
+               std::chrono::milliseconds period = std::chrono::milliseconds(0), std::string address = "127.0.0.1:0") {
   Session remoteSide(vgaNet()), local(vgaNet());
   PassClock clock;
   remoteSide.addListener(&clock);
-  remote::Server server(remoteSide, {.address = "127.0.0.1:0"});
+  remote::Server server(remoteSide, {.address = address});
   remote::Client client(server.address());
   Received got;
   got.clock = &clock;
@@ -105,26 +109,35 @@ void VgaStream(benchmark::State& state, remote::ImageEncoding encoding) {
       state,
       [&] {
         const std::uint64_t first = remoteSide.executor().passes();
-        client.run(remote::Client::RunMode::Count, kPasses);
-        got.waitFor([&] { return got.any && got.lastPass >= first + kPasses - 1; });
+        client.run(remote::Client::RunMode::Count, static_cast<std::uint64_t>(passes), period);
+        got.waitFor([&] { return got.any && got.lastPass >= first + passes - 1; });
         while (remoteSide.isRunning()) std::this_thread::yield();  // the run's end follows its last value
         ++runs;
       },
       [&] {
-        local.run(Passes::count(kPasses), nullptr);
+        Passes p = Passes::count(static_cast<std::uint64_t>(passes));
+        p.minPeriod = period;
+        local.run(p, nullptr);
         benchmark::DoNotOptimize(local.output("threshold.image"));
       },
-      kPasses);
+      passes);
   std::lock_guard l(got.m);
-  state.counters["delivered"] = runs ? static_cast<double>(got.values) / static_cast<double>(runs * kPasses) : 0;
+  state.counters["delivered"] = runs ? static_cast<double>(got.values) / static_cast<double>(runs * passes) : 0;
   state.counters["latency_ms"] = median(got.latencyMs);
   remoteSide.removeListener(&clock);
 }
 
 void BM_VgaStreamRaw(benchmark::State& s) { VgaStream(s, remote::ImageEncoding::Raw); }
 void BM_VgaStreamJpeg(benchmark::State& s) { VgaStream(s, remote::ImageEncoding::Jpeg); }
+void BM_VgaStreamAt30Hz(benchmark::State& s) { VgaStream(s, remote::ImageEncoding::Raw, 10, std::chrono::milliseconds(33)); }
+void BM_VgaStreamRawUnix(benchmark::State& s) {
+  const std::string sock = "unix:/tmp/inet-bench-" + std::to_string(getpid()) + ".sock";
+  VgaStream(s, remote::ImageEncoding::Raw, 30, std::chrono::milliseconds(0), sock);
+}
+BENCHMARK(BM_VgaStreamRawUnix)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VgaStreamRaw)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VgaStreamJpeg)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VgaStreamAt30Hz)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 void BM_EditToValue(benchmark::State& state) {
   auto constant = [] {

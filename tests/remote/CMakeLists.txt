@@ -6,10 +6,11 @@ find_package(gRPC CONFIG REQUIRED)
 # The remote engine: server and client in one process, and across processes (inet-run --serve).
 # The messages' classes come from LogicNetRemote itself (linking the generated objects twice
 # would register the protocol twice): only their headers are added here.
-inet_add_block_tests(inet_remote_tests SOURCES TestRemote.cpp
-  LIBRARIES LogicNetRemote gRPC::grpc++ protobuf::libprotobuf)
+inet_add_block_tests(inet_remote_tests SOURCES TestRemote.cpp TestRemoteCodec.cpp
+  LIBRARIES LogicNetRemote LogicNetPointCloud LogicNetRobot gRPC::grpc++ protobuf::libprotobuf)
 target_include_directories(inet_remote_tests SYSTEM PRIVATE $<TARGET_PROPERTY:LogicNetRemoteProto,INTERFACE_INCLUDE_DIRECTORIES>)
-add_dependencies(inet_remote_tests inet_io inet_imgproc inet_segmentation)
+target_include_directories(inet_remote_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/remote/src)
+add_dependencies(inet_remote_tests inet_io inet_imgproc inet_segmentation inet_robot)
 
 add_executable(inet_remote_watch_client WatchClient.cpp)
 target_link_libraries(inet_remote_watch_client PRIVATE LogicNetRemote)

@@ -196,6 +196,14 @@ class Net {
   /// blocks got outputs.
   int adoptOutputs(const Net& other);
   const std::vector<ExposedParam>& exposedParams() const { return exposed_; }
+  /// Puts `v` in output `port` of block `blockId` as if the block had computed it: a result
+  /// computed elsewhere (by a remote engine running this net), to be shown. The block stays as
+  /// dirty as it was. False when there is no such block or output.
+  bool showResult(int blockId, std::string_view port, Value v);
+  /// Marks the block clean: its outputs are its results for the parameters and inputs it has now,
+  /// computed elsewhere (a remote engine's pass reported it done). False when there is no such
+  /// block.
+  bool markCurrent(int blockId);
 
   /// Takes over all that `other` holds (blocks, links, rules, exposed parameters, layout,
   /// description, Designer state, file name) and leaves it empty; this stays the object that

@@ -79,6 +79,13 @@ class Value {
   /// stamp belongs to this handle, not to the shared payload.
   const Stamp& stamp() const { return stamp_; }
   void setStamp(const Stamp& s) { stamp_ = s; }
+  /// The same payload (shared, not copied) and stamp as a value of data type `typeId` (a
+  /// string that outlives the value): for a program that learns a value's type separately.
+  Value withType(const char* typeId) const {
+    Value v = *this;
+    v.type_ = typeId;
+    return v;
+  }
   /// Identity of the payload (two values that share it compare equal).
   const void* identity() const { return data_.get(); }
 

@@ -111,6 +111,20 @@ cv::Mat getImage(const pb::Image& in, std::string& error) {
   return m;
 }
 
+template <class T, class Field>
+std::vector<T> evenGroups(const Field& f, int group, std::string& error, const char* what) {
+  if (f.size() % group != 0) {
+    error = std::string("a list of ") + what + " with " + std::to_string(f.size()) + " numbers";
+    return {};
+  }
+  std::vector<T> out(f.size() / group);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (int k = 0; k < group; ++k) out[i][k] = f[static_cast<int>(i) * group + k];
+  return out;
+}
+
+}  // namespace
+
 void putPose(const Pose& p, pb::Pose& out) {
   const Eigen::Matrix4d m = p.matrix();
   for (int r = 0; r < 4; ++r)
@@ -128,20 +142,6 @@ bool getPose(const pb::Pose& in, Pose& out, std::string& error) {
   out.matrix() = m;
   return true;
 }
-
-template <class T, class Field>
-std::vector<T> evenGroups(const Field& f, int group, std::string& error, const char* what) {
-  if (f.size() % group != 0) {
-    error = std::string("a list of ") + what + " with " + std::to_string(f.size()) + " numbers";
-    return {};
-  }
-  std::vector<T> out(f.size() / group);
-  for (std::size_t i = 0; i < out.size(); ++i)
-    for (int k = 0; k < group; ++k) out[i][k] = f[static_cast<int>(i) * group + k];
-  return out;
-}
-
-}  // namespace
 
 bool encodeView(const std::string& kind, const Value& payload, const EncodeOptions& o, pb::View& out) {
   out.set_kind(kind);
@@ -212,6 +212,8 @@ bool encodeView(const std::string& kind, const Value& payload, const EncodeOptio
     putPose(c.pose, *pc->mutable_pose());
   } else if (kind == viewkind::Cloud || kind == viewkind::Clouds) {
     return encodeCloudView(kind, payload, out);
+  } else if (kind == viewkind::Robot) {
+    return encodeRobotView(payload, out);
   } else {
     return false;  // a kind without a message (robot), or a payload that is not the kind's
   }
@@ -295,6 +297,8 @@ Value decodeView(const pb::View& view, std::string& error) {
     case pb::View::kCloud:
     case pb::View::kClouds:
       return decodeCloudView(view, error);
+    case pb::View::kRobot:
+      return decodeRobotView(view, error);
     case pb::View::kFrame: {
       Pose p;
       return getPose(view.frame(), p, error) ? Value::make<Pose>(type::Pose, p) : Value();

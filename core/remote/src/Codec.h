@@ -8,6 +8,7 @@
 #include "logicnet/Events.h"
 #include "logicnet/Executor.h"
 #include "logicnet/RemoteClient.h"
+#include "logicnet/Pose.h"
 #include "logicnet/Value.h"
 
 namespace inet::remote {
@@ -28,6 +29,14 @@ bool encodeView(const std::string& kind, const Value& payload, const EncodeOptio
 /// malformed (sizes that do not add up, an image that does not decode).
 Value decodeView(const pb::View& view, std::string& error);
 RemoteValue decodeValue(const pb::PortValue& in);
+
+/// Poses as 4 x 4 matrices, row by row; getPose() is false (with `error`) for another count.
+void putPose(const Pose& p, pb::Pose& out);
+bool getPose(const pb::Pose& in, Pose& out, std::string& error);
+
+/// Robot models (RobotCodec.cpp).
+bool encodeRobotView(const Value& payload, pb::View& out);
+Value decodeRobotView(const pb::View& view, std::string& error);
 
 /// Point clouds (CloudCodec.cpp, the only file that includes PCL).
 bool encodeCloudView(const std::string& kind, const Value& payload, pb::View& out);

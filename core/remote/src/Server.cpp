@@ -10,6 +10,7 @@
 #include <deque>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "Codec.h"
@@ -435,6 +436,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     auto lastValues = std::chrono::steady_clock::time_point{};
     for (;;) {
       std::vector<pb::Update> out;
+      std::optional<pb::Update> passUpdate;  // after the values, so that a pass's report finds them there
       std::vector<std::pair<std::size_t, Watcher::Slot>> values;
       {
         std::unique_lock lock(w.m);
@@ -447,12 +449,13 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
             if (s.fresh) return true;
           return false;
         };
+        // Values and pass reports come at most `period` apart; events and net changes at once.
+        auto news = [&] { return anyFresh() || w.pass != nullptr; };
         auto ready = [&] {
-          return stopping.load() || !w.eventQueue.empty() || w.eventsDropped || w.pass || !w.changeQueue.empty() ||
-                 (anyFresh() && due());
+          return stopping.load() || !w.eventQueue.empty() || w.eventsDropped || !w.changeQueue.empty() || (news() && due());
         };
         auto wait = kPoll;
-        if (anyFresh() && !due())
+        if (news() && !due())
           wait = std::min<std::chrono::milliseconds>(
               kPoll, std::chrono::duration_cast<std::chrono::milliseconds>(lastValues + w.period - std::chrono::steady_clock::now()) +
                          std::chrono::milliseconds(1));
@@ -470,14 +473,15 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
           *out.emplace_back().mutable_net_changed() = std::move(w.changeQueue.front());
           w.changeQueue.pop_front();
         }
-        if (w.pass) {
-          pb::PassReport* p = out.emplace_back().mutable_pass_report();
+        const bool sendNews = news() && due();
+        if (sendNews && w.pass) {
+          pb::PassReport* p = passUpdate.emplace().mutable_pass_report();
           *p = *w.pass;
           p->set_skipped(w.passesSkipped);
           w.pass.reset();
           w.passesSkipped = 0;
         }
-        if (anyFresh() && due()) {
+        if (sendNews) {
           for (std::size_t i = 0; i < w.slots.size(); ++i)
             if (w.slots[i].fresh) {
               values.emplace_back(i, w.slots[i]);
@@ -500,6 +504,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
         encodeValue(slot.value, w.encode, *v);
         if (!writer.Write(u)) return Status::OK;
       }
+      if (passUpdate && !writer.Write(*passUpdate)) return Status::OK;
     }
   }
 };

@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QElapsedTimer>
 #include <QGraphicsItem>
 #include <QPainter>
@@ -19,7 +20,13 @@
 #include <ctime>
 #include <memory>
 
+#include "MainWindow.h"
 #include "Minimap.h"
+#include "ViewerWidget.h"
+#include "logicnet/RemoteServer.h"
+#include "logicnet/Session.h"
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include "NetScene.h"
 #include "NetView.h"
 #include "logicnet/BlockRegistry.h"
@@ -336,6 +343,84 @@ void BM_MinimapRedraw(benchmark::State& state) {
 }
 BENCHMARK(BM_MinimapRedraw)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 }  // namespace
+
+/// A parameter edited in the Designer and the net run (F5), until the viewer shows the result of
+/// the pass that used it: attached to an engine in this process over loopback TCP (the edit and
+/// the run go to it, the value comes back as PNG and is decoded), against the same Designer
+/// running the net itself, interleaved. The paper's Table 4 net; the threshold's level
+/// alternates. The edits are 100 ms apart, as a person's are at the fastest (the engine sends a
+/// watched port at most 25 times a second).
+void BM_RemoteEditToViewer(benchmark::State& state) {
+  Session session(INET_SOURCE_DIR "/nets/gray-threshold.inet");
+  remote::Server server(session, {.address = "127.0.0.1:0"});
+  MainWindow attached, local;
+  if (!attached.attach(QString::fromStdString(server.address()), {}, true) ||
+      !local.openFile(INET_SOURCE_DIR "/nets/gray-threshold.inet", true)) {
+    state.SkipWithError("cannot attach or open");
+    return;
+  }
+  attached.show();
+  local.show();
+  auto prepare = [](MainWindow& w) {
+    const int thr = w.net()->blockByName("threshold")->id();
+    w.showPort(thr, "image");
+    return thr;
+  };
+  const int thrA = prepare(attached), thrL = prepare(local);
+  int level = 100;
+  bool ok = true;
+  auto wait = [](int ms) {
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < ms) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+  };
+  auto editAndRun = [&](MainWindow& w, int thr) {
+    int done = 0;
+    auto c = QObject::connect(&w, &MainWindow::runFinished, [&] { ++done; });
+    w.setParam(thr, "value", QString::number(level));
+    w.runNet();
+    QElapsedTimer limit;
+    limit.start();
+    while (done == 0 && limit.elapsed() < 10000) QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+    QObject::disconnect(c);
+    ok = ok && done > 0;
+  };
+  editAndRun(attached, thrA);  // the first runs fill the caches of both
+  editAndRun(local, thrL);
+  std::vector<double> remoteMs, localMs;
+  for (auto _ : state) {
+    level = level == 100 ? 150 : 100;
+    wait(100);
+    QElapsedTimer t;
+    t.start();
+    editAndRun(attached, thrA);
+    const double r = static_cast<double>(t.nsecsElapsed()) / 1e6;
+    t.restart();
+    editAndRun(local, thrL);
+    const double l = static_cast<double>(t.nsecsElapsed()) / 1e6;
+    remoteMs.push_back(r);
+    localMs.push_back(l);
+    state.SetIterationTime(r / 1000);
+  }
+  if (!ok) state.SkipWithError("a run did not end within 10 s");
+  // What the attached viewer shows is the threshold at the last level, as OpenCV computes it.
+  cv::Mat g, t;
+  cv::cvtColor(cv::imread("/usr/share/doc/opencv-doc/examples/data/fruits.jpg"), g, cv::COLOR_BGR2GRAY);
+  cv::threshold(g, t, level, 255, cv::THRESH_BINARY);
+  const QImage shown = attached.viewer()->image().convertToFormat(QImage::Format_Grayscale8);
+  cv::Mat s(shown.height(), shown.width(), CV_8UC1, const_cast<uchar*>(shown.constBits()), static_cast<std::size_t>(shown.bytesPerLine()));
+  if (s.size() != t.size() || cv::norm(s, t, cv::NORM_INF) != 0) state.SkipWithError("the attached viewer does not show the expected result");
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
+  if (remoteMs.empty()) return;
+  const double rm = median(remoteMs), lm = median(localMs);
+  state.counters["framework_median_us"] = rm * 1000;
+  state.counters["baseline_median_us"] = lm * 1000;
+  state.counters["ratio_median"] = lm > 0 ? rm / lm : 0;
+}
+BENCHMARK(BM_RemoteEditToViewer)->UseManualTime()->Iterations(40)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);

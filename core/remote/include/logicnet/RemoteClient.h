@@ -77,6 +77,14 @@ struct RemotePass {
   std::uint64_t skipped = 0;  ///< reports the engine left out since the last (a slow client)
 };
 
+/// The payload of a value that came over as its views only: one of a type this program does
+/// not know, or does not show as it is (contours come as shapes). Its data type
+/// ("remote:TYPE:KIND,KIND") shows exactly those views and describes it as the engine did.
+struct RemoteViews {
+  std::string type, description;
+  std::vector<std::pair<std::string, Value>> views;
+};
+
 /// A port's value as it came over: its identity and each view of it, decoded into the
 /// payload of that view kind (logicnet/Types.h viewkind: "image" a cv::Mat, "scalar" a double,
 /// "cloud" an inet::PointCloud ...).
@@ -91,6 +99,10 @@ struct RemoteValue {
   bool current = false;       ///< sent as the stream started: the port's value then
   /// The payload of view `kind`, or an empty value.
   Value view(std::string_view kind) const;
+  /// The value as this program can hold it, stamped as it was: the value itself when one of its
+  /// views is the value as it is (an image, a camera model, a cloud, a number, a text of a type
+  /// this program knows), else a RemoteViews value that shows as what came. Empty when empty.
+  Value toValue() const;
 };
 
 enum class ImageEncoding { Png, Jpeg, Raw };

@@ -1,0 +1,211 @@
+#include "RemoteEngine.h"
+
+#include <algorithm>
+
+#include "logicnet/NetFile.h"
+#include "logicnet/Param.h"
+
+namespace inet::designer {
+
+using namespace std::chrono_literals;
+
+RemoteEngine::RemoteEngine(const QString& address, const QString& token, QObject* parent)
+    : QObject(parent), address_(address) {
+  remote::ClientOptions o;
+  o.token = token.toStdString();
+  o.timeout = 3s;  // a call to a lost engine gives up soon (detaching waits for the one going on)
+  client_ = std::make_unique<remote::Client>(address.toStdString(), o);
+  net_ = client_->net();  // throws when the engine is not there or refuses the token
+  host_ = QString::fromStdString(net_.host);
+  worker_ = std::thread([this] {
+    std::unique_lock lock(m_);
+    for (;;) {
+      cv_.wait(lock, [this] { return quit_ || !calls_.empty(); });
+      if (quit_) return;
+      auto [call, what] = std::move(calls_.front());
+      calls_.pop_front();
+      lock.unlock();
+      try {
+        call();
+      } catch (const remote::RemoteError& e) {
+        const QString why = QString::fromStdString(e.what());
+        if (e.kind() == remote::RemoteError::Kind::Unavailable)
+          QMetaObject::invokeMethod(this, [this, why] { lost(why); }, Qt::QueuedConnection);
+        else
+          QMetaObject::invokeMethod(this, [this, what, why] { emit refused(what, why); }, Qt::QueuedConnection);
+      } catch (const std::exception& e) {
+        const QString why = QString::fromStdString(e.what());
+        QMetaObject::invokeMethod(this, [this, what, why] { emit refused(what, why); }, Qt::QueuedConnection);
+      }
+      lock.lock();
+    }
+  });
+  replaceTimer_.setSingleShot(true);
+  replaceTimer_.setInterval(200);
+  connect(&replaceTimer_, &QTimer::timeout, this, [this] {
+    if (!local_) return;
+    if (!connected_) {
+      editedWhileLost_ = true;
+      return;
+    }
+    const std::string text = saveNetToString(*local_);
+    post([this, text] { client_->replaceNet(text, "designer.inet"); }, tr("the edited net"));
+  });
+  retryTimer_.setInterval(1000);
+  connect(&retryTimer_, &QTimer::timeout, this, &RemoteEngine::retry);
+  openWatch();
+}
+
+RemoteEngine::~RemoteEngine() {
+  watch_.reset();
+  if (local_) local_->unobserve(observer_);
+  {
+    std::lock_guard lock(m_);
+    quit_ = true;
+  }
+  cv_.notify_all();
+  worker_.join();
+}
+
+void RemoteEngine::post(std::function<void()> call, QString what) {
+  {
+    std::lock_guard lock(m_);
+    calls_.emplace_back(std::move(call), std::move(what));
+  }
+  cv_.notify_one();
+}
+
+void RemoteEngine::setNet(Net* net) {
+  if (local_) local_->unobserve(observer_);
+  local_ = net;
+  if (local_) observer_ = local_->observe([this](const NetChange& c) { netChanged(c); });
+}
+
+void RemoteEngine::netChanged(const NetChange& c) {
+  if (c.kind == NetChange::Kind::Destroyed) {
+    local_ = nullptr;
+    return;
+  }
+  if (!connected_) {
+    editedWhileLost_ = true;
+    return;
+  }
+  if (c.kind == NetChange::Kind::ParamChanged && !replaceTimer_.isActive()) {
+    const Block* b = local_->block(c.block);
+    if (!b || !b->findParam(c.param)) return;
+    const std::string name = b->name() + "." + c.param, text = formatParam(b->paramValue(c.param));
+    post([this, name, text] { client_->set(name, text); }, QString::fromStdString(name));
+    return;
+  }
+  replaceTimer_.start();  // blocks, links, rules, layout: the whole net, once the edits settle
+}
+
+void RemoteEngine::setWatchedPorts(std::vector<std::string> ports) {
+  std::sort(ports.begin(), ports.end());
+  ports.erase(std::unique(ports.begin(), ports.end()), ports.end());
+  if (ports.size() > 64) ports.resize(64);  // what one stream may watch
+  if (ports == ports_) return;
+  ports_ = std::move(ports);
+  if (connected_) openWatch();
+}
+
+void RemoteEngine::openWatch() {
+  const std::uint64_t gen = ++generation_;
+  watch_.reset();
+  remote::WatchOptions o;
+  o.events = true;
+  o.passes = true;
+  o.ports = ports_;
+  o.encoding = remote::ImageEncoding::Png;
+  o.maxRate = 25;
+  remote::WatchHandler h;
+  // The stream's thread decodes; the GUI thread gets the news, in order.
+  h.value = [this, gen](const remote::RemoteValue& v) {
+    Value value = v.toValue();
+    QMetaObject::invokeMethod(
+        this,
+        [this, gen, port = v.port, value] {
+          if (gen != generation_ || !local_) return;
+          const auto dot = port.find('.');
+          Block* b = local_->blockByName(port.substr(0, dot));
+          if (!b || !local_->showResult(b->id(), port.substr(dot + 1), value)) return;
+          emit valueArrived(b->id(), value);
+        },
+        Qt::QueuedConnection);
+  };
+  h.pass = [this, gen](const remote::RemotePass& p) {
+    QMetaObject::invokeMethod(
+        this, [this, gen, p] { if (gen == generation_) emit passReport(p); }, Qt::QueuedConnection);
+  };
+  h.event = [this, gen](const Event& e) {
+    QMetaObject::invokeMethod(
+        this, [this, gen, e] { if (gen == generation_) emit eventArrived(e); }, Qt::QueuedConnection);
+  };
+  h.ended = [this, gen](const std::string& why) {
+    if (why.empty()) return;  // ended by this side
+    QMetaObject::invokeMethod(
+        this, [this, gen, w = QString::fromStdString(why)] { if (gen == generation_) lost(w); }, Qt::QueuedConnection);
+  };
+  watch_ = client_->watch(o, std::move(h));
+}
+
+void RemoteEngine::lost(const QString& why) {
+  if (!connected_) return;
+  connected_ = false;
+  emit connectionChanged(false, why);
+  retryTimer_.start();
+}
+
+void RemoteEngine::retry() {
+  if (retrying_ || connected_) return;
+  retrying_ = true;
+  post(
+      [this] {
+        bool ok = false;
+        try {
+          ok = client_->waitForEngine(800ms) && !client_->net().text.empty();
+        } catch (const std::exception&) {
+        }
+        QMetaObject::invokeMethod(
+            this,
+            [this, ok] {
+              retrying_ = false;
+              if (!ok || connected_) return;
+              connected_ = true;
+              retryTimer_.stop();
+              // The Designer's copy is what the configurator worked on meanwhile: the engine gets it.
+              if (editedWhileLost_ && local_) {
+                editedWhileLost_ = false;
+                const std::string text = saveNetToString(*local_);
+                post([this, text] { client_->replaceNet(text, "designer.inet"); }, tr("the net edited while the engine was away"));
+              }
+              openWatch();
+              emit connectionChanged(true, {});
+            },
+            Qt::QueuedConnection);
+      },
+      tr("reconnect"));
+}
+
+void RemoteEngine::run() {
+  if (replaceTimer_.isActive()) {  // edits not sent yet belong to this run
+    replaceTimer_.stop();
+    emit replaceTimer_.timeout({});
+  }
+  post([this] { client_->run(remote::Client::RunMode::Once); }, tr("run"));
+}
+
+void RemoteEngine::startContinuous(int minPeriodMs) {
+  if (replaceTimer_.isActive()) {
+    replaceTimer_.stop();
+    emit replaceTimer_.timeout({});
+  }
+  post([this, minPeriodMs] { client_->run(remote::Client::RunMode::Continuously, 0, std::chrono::milliseconds(minPeriodMs)); },
+       tr("run continuously"));
+}
+
+void RemoteEngine::stop() {
+  post([this] { client_->stop(); }, tr("stop"));
+}
+
+}  // namespace inet::designer

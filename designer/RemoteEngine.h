@@ -1,0 +1,88 @@
+#pragma once
+// The Designer's side of an engine that runs elsewhere (File > Attach to engine): the client
+// of its service, the watch stream whose news reach the GUI thread, the edits of the local copy
+// of the net sent to it in order, and the connection, which is retried when lost.
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "logicnet/Net.h"
+#include "logicnet/RemoteClient.h"
+
+namespace inet::designer {
+
+class RemoteEngine : public QObject {
+  Q_OBJECT
+ public:
+  /// Connects to the engine at `address`; throws remote::RemoteError when it does not answer
+  /// or refuses the token. `net()` is then the engine's net as it was.
+  RemoteEngine(const QString& address, const QString& token, QObject* parent = nullptr);
+  ~RemoteEngine() override;
+
+  QString address() const { return address_; }
+  /// "robot1 (pid 4242)"
+  QString host() const { return host_; }
+  bool isConnected() const { return connected_; }
+  /// The engine's net when the connection was made (its text, blocks, whether it runs).
+  const remote::RemoteNet& net() const { return net_; }
+
+  /// The local copy of the engine's net: its edits go to the engine (parameters as they are
+  /// made, other changes as the whole net a moment later), and the engine's values are put in
+  /// its blocks' outputs. nullptr: none (detached).
+  void setNet(Net* net);
+  /// The outputs ("block.port") whose values the engine sends after each pass.
+  void setWatchedPorts(std::vector<std::string> ports);
+  const std::vector<std::string>& watchedPorts() const { return ports_; }
+
+  void run();
+  void startContinuous(int minPeriodMs);
+  void stop();
+
+ signals:
+  void passReport(const inet::remote::RemotePass& report);
+  /// A value arrived and is in the local net's block now.
+  void valueArrived(int blockId, const inet::Value& value);
+  void eventArrived(const inet::Event& e);
+  /// The connection was lost (with why) or made again.
+  void connectionChanged(bool connected, const QString& why);
+  /// The engine refused a command or an edit (its message).
+  void refused(const QString& what, const QString& why);
+
+ private:
+  void post(std::function<void()> call, QString what);
+  void openWatch();
+  void netChanged(const NetChange& c);
+  void lost(const QString& why);
+  void retry();
+
+  QString address_, host_;
+  std::unique_ptr<remote::Client> client_;
+  remote::RemoteNet net_;
+  std::unique_ptr<remote::Watch> watch_;
+  std::vector<std::string> ports_;
+  Net* local_ = nullptr;
+  int observer_ = 0;
+  bool connected_ = true;
+  bool editedWhileLost_ = false;
+  bool retrying_ = false;
+  QTimer replaceTimer_, retryTimer_;
+  std::uint64_t generation_ = 0;  // of the watch stream: news of an old stream are dropped
+
+  // The calls, in order, on a thread of their own: the GUI never waits for the network.
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<std::pair<std::function<void()>, QString>> calls_;
+  bool quit_ = false;
+  std::thread worker_;
+};
+
+}  // namespace inet::designer
