@@ -111,6 +111,11 @@ cv::Mat getImage(const pb::Image& in, std::string& error) {
   return m;
 }
 
+template <class Field, class T>
+void putAll(Field* field, std::initializer_list<T> xs) {
+  for (T x : xs) field->Add(x);
+}
+
 template <class T, class Field>
 std::vector<T> evenGroups(const Field& f, int group, std::string& error, const char* what) {
   if (f.size() % group != 0) {
@@ -186,16 +191,13 @@ bool encodeView(const std::string& kind, const Value& payload, const EncodeOptio
   } else if (kind == viewkind::Shapes && payload.is<Overlay>()) {
     const Overlay& s = payload.get<Overlay>();
     pb::Overlay* po = out.mutable_shapes();
-    auto put = [](auto* field, std::initializer_list<auto> xs) {
-      for (auto x : xs) field->Add(x);
-    };
-    for (const auto& p : s.markers) put(po->mutable_markers(), {p.x, p.y});
-    for (const auto& c : s.circles) put(po->mutable_circles(), {c[0], c[1], c[2]});
-    for (const auto& l : s.lines) put(po->mutable_lines(), {l[0], l[1], l[2], l[3]});
-    for (const auto& r : s.rects) put(po->mutable_rects(), {r.x, r.y, r.width, r.height});
+    for (const auto& p : s.markers) putAll(po->mutable_markers(), {p.x, p.y});
+    for (const auto& c : s.circles) putAll(po->mutable_circles(), {c[0], c[1], c[2]});
+    for (const auto& l : s.lines) putAll(po->mutable_lines(), {l[0], l[1], l[2], l[3]});
+    for (const auto& r : s.rects) putAll(po->mutable_rects(), {r.x, r.y, r.width, r.height});
     for (const auto& poly : s.polygons) {
       auto* pp = po->add_polygons();
-      for (const auto& p : poly) put(pp->mutable_points(), {p.x, p.y});
+      for (const auto& p : poly) putAll(pp->mutable_points(), {p.x, p.y});
     }
     po->set_count(s.count);
   } else if (kind == viewkind::Frame && payload.is<Pose>()) {
