@@ -295,7 +295,7 @@ TEST(RemoteEngine, ASlowWatcherGetsTheLatestValuesNotAQueue) {
   EXPECT_GE(limited.values.size(), 2u);
 }
 
-TEST(RemoteEngine, EventsFailuresAndFeedbackReachTheWatcher) {
+TEST(RemoteEngine, EventsAndFailuresReachTheWatcher) {
   auto net = std::make_unique<Net>();
   const int k = net->addBlock("Test/Constant", "k");
   const int t = net->addBlock("Test/Throw", "boom");
@@ -327,6 +327,33 @@ TEST(RemoteEngine, EventsFailuresAndFeedbackReachTheWatcher) {
       EXPECT_TRUE(contains(b.message, "the part is missing"));
     }
   EXPECT_TRUE(got.waitForValue("boom.out", [](const RemoteValue& v) { return v.empty && v.pass == 0; }));
+}
+
+TEST(RemoteEngine, FeedbackLoopsReportTheirOutcomeAndHistory) {
+  // The Fig. 6 net: a sweep of the threshold for the least entropy of the result.
+  Session s(sourceDir() + "/nets/entropy-threshold.inet");
+  Session local(sourceDir() + "/nets/entropy-threshold.inet");
+  const RunResult here = local.run();
+  ASSERT_EQ(here.feedback.size(), 1u);
+  Server server(s, {.address = "127.0.0.1:0"});
+  Client c(server.address());
+  Collector got;
+  auto w = c.watch({.passes = true, .ports = {"threshold.history"}}, got.handler());
+  c.run();
+  ASSERT_TRUE(got.waitFor([&] { return !got.passes.empty() && !got.passes.back().running; }));
+  const remote::RemotePass& p = got.passes.back();
+  ASSERT_EQ(p.feedback.size(), 1u);
+  EXPECT_EQ(p.feedback[0].block, "threshold");
+  EXPECT_EQ(p.feedback[0].params, here.feedback[0].paramNames);
+  EXPECT_EQ(p.feedback[0].chosen, here.feedback[0].chosen) << "the engine chose what a local run chooses";
+  EXPECT_EQ(p.feedback[0].iterations, here.feedback[0].iterations);
+  ASSERT_TRUE(p.feedback[0].criterion.has_value());
+  EXPECT_DOUBLE_EQ(*p.feedback[0].criterion, *here.feedback[0].criterion);
+  RemoteValue h;
+  ASSERT_TRUE(got.waitForValue("threshold.history", [](const RemoteValue& v) { return !v.empty; }, &h));
+  const Value table = h.view("table");
+  ASSERT_FALSE(table.empty()) << "the history comes as a table";
+  EXPECT_EQ(table.get<Table>().rows.size(), here.feedback[0].history.size()) << "one row per evaluation";
 }
 
 TEST(RemoteEngine, TheApplicationRunsTheNetWhileAClientTunesIt) {
