@@ -6,6 +6,7 @@ add_library(LogicNet SHARED
   src/BlockInfo.cpp
   src/BlockRegistry.cpp
   src/CoreBlocks.cpp
+  src/CrashReport.cpp
   src/Events.cpp
   src/Executor.cpp
   src/FeedbackDriver.cpp

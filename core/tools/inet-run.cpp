@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <dlfcn.h>
+#include <unistd.h>
 #include <thread>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 
 #include "logicnet/Types.h"
 #include "logicnet/VisionTypes.h"  // --print and --save know images, matrices, points, cameras and poses
+#include "logicnet/CrashReport.h"
 #include "logicnet/Executor.h"
 #include "logicnet/OpenCvThreads.h"
 #include "logicnet/Memory.h"
@@ -414,6 +416,9 @@ int main(int argc, char** argv) {
   inet::RunOptions opt;
   opt.threads = a.threads;
   opt.log = &log;
+  // A block that takes the process down is named on stderr before it goes (a parent that runs
+  // this process as its isolated engine reads the line).
+  opt.observer = &inet::CrashReport::install(STDERR_FILENO, "inet-run");
   if (!a.serve.empty()) return serveNet(a, std::move(net), opt);
   inet::Executor ex(*net, opt);
   ex.setCancelFlag(&g_cancel);  // set by onSigint, installed at the start of main

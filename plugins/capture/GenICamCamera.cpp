@@ -1,3 +1,4 @@
+#include <chrono>
 #include "GenICamCamera.h"
 
 #include <arpa/inet.h>
@@ -138,31 +139,43 @@ struct GenICamCamera::Device {
     g_clear_error(&error);
   }
 
-  // The next frame, waiting at most `timeout` seconds; `ns` is when aravis received it.
+  // The next complete frame, waiting at most `timeout` seconds; `ns` is when aravis received
+  // it. Frames that arrive incomplete (packets lost on a busy network or machine) are given
+  // back and counted in `incomplete`; the wait goes on for a whole one until the time is up.
   cv::Mat read(double timeout, std::int64_t& ns) {
     apply();
-    const auto us = static_cast<guint64>(std::llround(timeout * 1e6));
-    ArvBuffer* buffer = arv_stream_timeout_pop_buffer(stream, us);
-    if (!buffer)
-      throw Error("camera " + address + " sent no frame within " + formatParam(timeout) + " s (disconnected?)");
-    if (latest) {  // frames that queued up while the net was busy: keep the newest
-      while (ArvBuffer* newer = arv_stream_try_pop_buffer(stream)) {
-        arv_stream_push_buffer(stream, buffer);
-        buffer = newer;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::microseconds(std::llround(timeout * 1e6));
+    int lost = 0;
+    for (;;) {
+      const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - std::chrono::steady_clock::now());
+      ArvBuffer* buffer = left.count() > 0 ? arv_stream_timeout_pop_buffer(stream, static_cast<guint64>(left.count())) : nullptr;
+      if (!buffer) {
+        if (lost > 0)
+          throw Error("camera " + address + ": no complete frame within " + formatParam(timeout) + " s (" +
+                      std::to_string(lost) + " arrived incomplete: packets lost, or a network too slow for the frame rate?)");
+        throw Error("camera " + address + " sent no frame within " + formatParam(timeout) + " s (disconnected?)");
       }
+      if (latest) {  // frames that queued up while the net was busy: keep the newest
+        while (ArvBuffer* newer = arv_stream_try_pop_buffer(stream)) {
+          arv_stream_push_buffer(stream, buffer);
+          buffer = newer;
+        }
+      }
+      struct Requeue {  // the buffer goes back to the stream however this ends
+        ArvStream* s;
+        ArvBuffer* b;
+        ~Requeue() { arv_stream_push_buffer(s, b); }
+      } requeue{stream, buffer};
+      if (arv_buffer_get_status(buffer) != ARV_BUFFER_STATUS_SUCCESS) {
+        ++lost;
+        ++incomplete;
+        continue;
+      }
+      ns = static_cast<std::int64_t>(arv_buffer_get_system_timestamp(buffer));
+      return toMat(buffer);
     }
-    struct Requeue {  // the buffer goes back to the stream however this ends
-      ArvStream* s;
-      ArvBuffer* b;
-      ~Requeue() { arv_stream_push_buffer(s, b); }
-    } requeue{stream, buffer};
-    const ArvBufferStatus status = arv_buffer_get_status(buffer);
-    if (status != ARV_BUFFER_STATUS_SUCCESS)
-      throw Error("camera " + address + ": a frame arrived incomplete (aravis status " + std::to_string(status) +
-                  "; packets lost?)");
-    ns = static_cast<std::int64_t>(arv_buffer_get_system_timestamp(buffer));
-    return toMat(buffer);
   }
+  std::uint64_t incomplete = 0;  ///< frames given back because they arrived incomplete
 };
 
 BlockInfo GenICamCamera::describe() {
@@ -255,7 +268,12 @@ void GenICamCamera::process(ProcessContext& ctx) {
       device_->open();
     }
     // aravis waits with a timeout everywhere: the frame is read on the block's own thread.
+    const std::uint64_t incompleteBefore = device_->incomplete;
     frame = device_->read(timeout, ns);
+    if (const std::uint64_t dropped = device_->incomplete - incompleteBefore)
+      ctx.log(LogLevel::Warning, std::to_string(dropped) + (dropped == 1 ? " frame" : " frames") +
+                                     " arrived incomplete (packets lost) and " + (dropped == 1 ? "was" : "were") +
+                                     " dropped for the next whole one");
   } catch (...) {
     reset();  // the next pass opens the camera again
     throw;

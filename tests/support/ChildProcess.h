@@ -19,13 +19,14 @@ namespace inet::test {
 class ChildProcess {
  public:
   /// Starts `program` with `args`; its standard output comes through a pipe (readLine), its
-  /// standard error goes to the test's.
-  ChildProcess(const std::string& program, const std::vector<std::string>& args) {
+  /// standard error goes to the test's, or into the same pipe with `withStderr`.
+  ChildProcess(const std::string& program, const std::vector<std::string>& args, bool withStderr = false) {
     int fds[2];
     if (pipe(fds) != 0) return;
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_adddup2(&fa, fds[1], 1);
+    if (withStderr) posix_spawn_file_actions_adddup2(&fa, fds[1], 2);
     posix_spawn_file_actions_addclose(&fa, fds[0]);
     std::vector<std::string> all{program};
     all.insert(all.end(), args.begin(), args.end());

@@ -1,5 +1,9 @@
 // Blocks for the engine's own tests. Not installed; the tests load them through INET_PLUGIN_PATH.
 
+#include <vector>
+#include <cstdlib>
+#include <memory>
+#include <cstring>
 #include <QObject>
 #include <chrono>
 #include <cmath>
@@ -240,6 +244,47 @@ class Sleep : public Block {
   }
 };
 
+// The ways a block can take its process down, for the crash report and the isolated runs.
+class Crash : public Block {
+  static constexpr In kIn{0, "in"};
+  static constexpr Out kOut{0, "out"};
+
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Test/Crash", "Takes the process down as 'how' says (segfault, abort, divide by zero, hang, "
+                                   "allocate); with 'how' none it passes a 1 on.")
+        .in(kIn, type::Any, "Anything", true)
+        .out(kOut, type::Int, "1, when it did not crash")
+        .param(ParamSpec::choice("how", {"none", "segfault", "abort", "divide", "hang", "allocate"})
+                   .withChoiceDocs({"pass 1 on", "write through a null pointer (SIGSEGV)", "std::abort() (SIGABRT)",
+                                    "an integer division by zero (SIGFPE)", "sleep forever, deaf to cancel",
+                                    "allocate and touch memory until 'megabytes' or an allocation fails"}))
+        .param(ParamSpec::integer("megabytes", 64, 1, 1 << 20).withDoc("allocate: how much at most"));
+  }
+  void process(ProcessContext& ctx) override {
+    const std::string how = param<std::string>("how");
+    if (how == "segfault") {
+      volatile int* nowhere = nullptr;
+      *nowhere = 1;
+    } else if (how == "abort") {
+      std::abort();
+    } else if (how == "divide") {
+      volatile int seven = 7, zero = 0;  // both read at run time: a real division (1 / x is folded)
+      volatile int x = seven / zero;
+      (void)x;
+    } else if (how == "hang") {
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    } else if (how == "allocate") {
+      std::vector<std::unique_ptr<char[]>> chunks;
+      for (std::int64_t mb = 0; mb < param<std::int64_t>("megabytes"); ++mb) {
+        chunks.emplace_back(new char[1 << 20]);
+        std::memset(chunks.back().get(), 1, 1 << 20);  // touched: really in memory
+      }
+    }
+    ctx.out<std::int64_t>(kOut, 1);
+  }
+};
+
 class MakeImage : public Block {
   static constexpr Out kImage{0, "image"};
 
@@ -333,6 +378,7 @@ class TestBlocksPlugin : public QObject, public Plugin {
     r.add<Function>();
     r.add<Add>();
     r.add<Sleep>();
+    r.add<Crash>();
     r.add<MakeImage>();
     r.add<Show>();
     r.add<Frames>();

@@ -1,0 +1,36 @@
+#pragma once
+// Which blocks were running when the process died of a signal.
+
+#include <chrono>
+
+#include "logicnet/Events.h"
+
+namespace inet {
+
+/// An ExecutionObserver that keeps the blocks running now and, once installed, handles the
+/// fatal signals (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT): it writes one line per running
+/// block to a file descriptor, then lets the signal take its default course (so the exit status
+/// still says which):
+///
+///   inet-run: crashed in block 'boom' (Test/Crash): SIGSEGV (invalid memory access)
+///
+/// A parent process that runs nets in a child (an isolated engine) reads the line; a person
+/// reads it in the terminal. Only async-signal-safe calls are made in the handler.
+///
+///   inet::RunOptions o;
+///   o.observer = &inet::CrashReport::install(STDERR_FILENO, "inet-run");
+class CrashReport : public ExecutionObserver {
+ public:
+  /// The process's report, with its signal handlers installed on the first call; its lines go
+  /// to `fd` and start with `prefix` (at most 63 characters kept). Later calls return it as it is.
+  static CrashReport& install(int fd = 2, const char* prefix = "inet");
+  void blockStarted(const Block& b) override;
+  void blockFinished(const Block& b, BlockStatus s, std::chrono::nanoseconds d) override;
+  /// Blocks running now (for tests).
+  int running() const;
+
+ private:
+  CrashReport() = default;
+};
+
+}  // namespace inet
