@@ -218,15 +218,13 @@ void RunController::updateRemotePorts() {
 
 namespace {
 RunStatus statusOf(const std::string& s) {
-  if (s == "failed") return RunStatus::Failed;
-  if (s == "cancelled") return RunStatus::Cancelled;
-  if (s == "invalid") return RunStatus::Invalid;
+  for (auto r : {RunStatus::Failed, RunStatus::Cancelled, RunStatus::Invalid})
+    if (s == toString(r)) return r;
   return RunStatus::Done;
 }
 FeedbackOutcome outcomeOf(const std::string& s) {
-  if (s == "limit reached") return FeedbackOutcome::LimitReached;
-  if (s == "cancelled") return FeedbackOutcome::Cancelled;
-  if (s == "failed") return FeedbackOutcome::Failed;
+  for (auto o : {FeedbackOutcome::LimitReached, FeedbackOutcome::Cancelled, FeedbackOutcome::Failed})
+    if (s == toString(o)) return o;
   return FeedbackOutcome::Converged;
 }
 }  // namespace

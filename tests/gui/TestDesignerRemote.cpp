@@ -16,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "ChildProcess.h"
+#include "ServedEngine.h"
 #include "DesignerFixture.h"
 #include "GuiTestMain.h"
 #include "RemoteEngine.h"
@@ -33,17 +34,6 @@ using namespace inet::designer;
 using namespace inet::designer::test;
 
 namespace {
-
-/// inet-run serving `net` on a free loopback port; its address ("" when it did not start).
-std::string serve(inet::test::ChildProcess& p) {
-  std::string line;
-  if (!p.started() || !p.readUntil("serving ", line)) return {};
-  const auto at = line.find(" at ");
-  if (at == std::string::npos) return {};
-  std::string addr = line.substr(at + 4);
-  if (auto sp = addr.find(' '); sp != std::string::npos) addr.resize(sp);
-  return addr;
-}
 
 cv::Mat thresholdRgb(double level) {
   cv::Mat g, t, rgb;
@@ -73,7 +63,7 @@ class DesignerRemoteGui : public DesignerFixture {
   // run's result follows it; the engine's events are in the log.
   void attachRunsAndTunesTheRemoteNet() {
     inet::test::ChildProcess engine(INET_RUN, {INET_SOURCE_DIR "/nets/gray-threshold.inet", "--serve", "127.0.0.1:0", "--idle", "--quiet"});
-    const std::string address = serve(engine);
+    const std::string address = inet::test::servedAddress(engine);
     QVERIFY(!address.empty());
     const QString addr = QString::fromStdString(address);
     QVERIFY(w_->attach(addr, {}, true));
@@ -117,7 +107,7 @@ class DesignerRemoteGui : public DesignerFixture {
   // run of the same net gives.
   void theThreeDViewShowsTheEnginesClouds() {
     inet::test::ChildProcess engine(INET_RUN, {INET_SOURCE_DIR "/nets/table-objects.inet", "--serve", "127.0.0.1:0", "--idle", "--quiet"});
-    const std::string address = serve(engine);
+    const std::string address = inet::test::servedAddress(engine);
     QVERIFY(!address.empty());
     QVERIFY(w_->attach(QString::fromStdString(address), {}, true));
     const int down = w_->net()->blockByName("downsample")->id(), objects = w_->net()->blockByName("objects")->id();
@@ -162,7 +152,7 @@ class DesignerRemoteGui : public DesignerFixture {
 </inet>
 )");
     auto engine = std::make_unique<inet::test::ChildProcess>(INET_RUN, std::vector<std::string>{file.toStdString(), "--serve", "127.0.0.1:0", "--idle", "--quiet"});
-    const std::string address = serve(*engine);
+    const std::string address = inet::test::servedAddress(*engine);
     QVERIFY(!address.empty());
     QVERIFY(w_->attach(QString::fromStdString(address), {}, true));
     QSignalSpy passes(w_->runner(), &RunController::finished);
@@ -179,7 +169,7 @@ class DesignerRemoteGui : public DesignerFixture {
     QCOMPARE(w_->setParam(counter, "limit", "5"), QString());
     // An engine at the same address again (the robot restarted it).
     engine = std::make_unique<inet::test::ChildProcess>(INET_RUN, std::vector<std::string>{file.toStdString(), "--serve", address, "--idle", "--quiet"});
-    QVERIFY(!serve(*engine).empty());
+    QVERIFY(!inet::test::servedAddress(*engine).empty());
     QTRY_VERIFY_WITH_TIMEOUT(w_->whereText().contains("Runs on"), 20000);
     remote::Client probe(address);
     QTRY_VERIFY_WITH_TIMEOUT(QString::fromStdString(probe.net().text).contains("<param name=\"limit\">5</param>"), 10000);
@@ -190,7 +180,7 @@ class DesignerRemoteGui : public DesignerFixture {
   // of the Designer's own, which runs here again.
   void detachLeavesTheEngineRunning() {
     inet::test::ChildProcess engine(INET_RUN, {INET_SOURCE_DIR "/nets/gray-threshold.inet", "--serve", "127.0.0.1:0", "--idle", "--quiet"});
-    const std::string address = serve(engine);
+    const std::string address = inet::test::servedAddress(engine);
     QVERIFY(!address.empty());
     QVERIFY(w_->attach(QString::fromStdString(address), {}, true));
     QSignalSpy passes(w_->runner(), &RunController::finished);
@@ -215,7 +205,7 @@ class DesignerRemoteGui : public DesignerFixture {
     qputenv("INET_ENGINE_TOKEN", "the-right-token");
     inet::test::ChildProcess engine(INET_RUN, {INET_SOURCE_DIR "/nets/gray-threshold.inet", "--serve", "127.0.0.1:0", "--idle", "--quiet"});
     qunsetenv("INET_ENGINE_TOKEN");
-    const std::string address = serve(engine);
+    const std::string address = inet::test::servedAddress(engine);
     QVERIFY(!address.empty());
     QVERIFY(!w_->attach(QString::fromStdString(address), "a-wrong-token", true));
     QVERIFY(!w_->isAttached());

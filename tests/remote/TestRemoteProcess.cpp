@@ -2,6 +2,7 @@
 #include <thread>
 
 #include "ChildProcess.h"
+#include "ServedEngine.h"
 #include "RemoteTestUtil.h"
 #include "TestUtil.h"
 #include "logicnet/NetFile.h"
@@ -16,20 +17,9 @@ using remote::RemoteError;
 using remote::RemoteValue;
 using namespace std::chrono_literals;
 
-/// Starts inet-run --serve on a free loopback port; its address, or "" when it did not start.
-std::string startEngine(ChildProcess& p) {
-  std::string line;
-  if (!p.started() || !p.readUntil("serving ", line)) return {};
-  const auto at = line.find(" at ");
-  if (at == std::string::npos) return {};
-  std::string addr = line.substr(at + 4);
-  if (auto sp = addr.find(' '); sp != std::string::npos) addr.resize(sp);
-  return addr;
-}
-
 TEST(RemoteEngineProcess, InetRunServesANetUntilSigint) {
   ChildProcess engine(INET_RUN, {sourceDir() + "/nets/gray-threshold.inet", "--serve", "127.0.0.1:0", "--idle"});
-  const std::string address = startEngine(engine);
+  const std::string address = servedAddress(engine);
   ASSERT_FALSE(address.empty());
   Client c(address);
   EXPECT_TRUE(contains(c.net().host, "pid " + std::to_string(engine.pid())));
@@ -53,7 +43,7 @@ TEST(RemoteEngineProcess, AnEngineKilledMidStreamIsNoticedByItsClient) {
   const std::string file = dir.file("counter.inet");
   saveNet(*net, file);
   ChildProcess engine(INET_RUN, {file, "--serve", "127.0.0.1:0", "--quiet"});
-  const std::string address = startEngine(engine);
+  const std::string address = servedAddress(engine);
   ASSERT_FALSE(address.empty());
   Client c(address);
   Collector got;
@@ -95,7 +85,7 @@ TEST(RemoteEngineProcess, AClientKilledMidStreamLeavesTheEngineRunning) {
 TEST(RemoteEngineProcess, ThePythonExampleClientTunesAServedNet) {
   TempDir dir;
   ChildProcess engine(INET_RUN, {sourceDir() + "/nets/gray-threshold.inet", "--serve", "127.0.0.1:0", "--idle", "--quiet"});
-  const std::string address = startEngine(engine);
+  const std::string address = servedAddress(engine);
   ASSERT_FALSE(address.empty());
   setenv("PYTHONPATH", INET_REMOTE_PYTHON_DIR, 1);
   ChildProcess client("/usr/bin/python3", {sourceDir() + "/docs/examples/remote-client/tune.py", address, "--set",

@@ -55,26 +55,6 @@ std::string hostAndPid() {
   return std::string(host) + " (pid " + std::to_string(getpid()) + ")";
 }
 
-const char* statusWord(RunStatus s) {
-  switch (s) {
-    case RunStatus::Done: return "done";
-    case RunStatus::Failed: return "failed";
-    case RunStatus::Cancelled: return "cancelled";
-    case RunStatus::Invalid: return "invalid";
-  }
-  return "?";
-}
-
-const char* outcomeWord(FeedbackOutcome o) {
-  switch (o) {
-    case FeedbackOutcome::Converged: return "converged";
-    case FeedbackOutcome::LimitReached: return "limit reached";
-    case FeedbackOutcome::Cancelled: return "cancelled";
-    case FeedbackOutcome::Failed: return "failed";
-  }
-  return "?";
-}
-
 std::string problemText(const Net& net, const Problem& p) {
   if (p.blockId < 0) return p.text;
   const Block* b = net.block(p.blockId);
@@ -185,7 +165,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
   std::shared_ptr<pb::PassReport> report(const Net& net, const Executor& ex, const RunResult& r, bool running) {
     auto rep = std::make_shared<pb::PassReport>();
     rep->set_pass_number(ex.passes() > 0 ? ex.passes() - 1 : 0);
-    rep->set_status(statusWord(r.status));
+    rep->set_status(toString(r.status));
     rep->set_end_of_stream(r.endOfStream);
     rep->set_duration_ns(r.duration.count());
     rep->set_blocks_run(r.blocksRun);
@@ -197,7 +177,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
       pb::FeedbackReport* fr = rep->add_feedback();
       fr->set_block(f.blockName);
       for (const auto& n : f.paramNames) fr->add_params(n);
-      fr->set_outcome(outcomeWord(f.outcome));
+      fr->set_outcome(toString(f.outcome));
       for (double c : f.chosen) fr->add_chosen(c);
       fr->set_has_criterion(f.criterion.has_value());
       if (f.criterion) fr->set_criterion(*f.criterion);
