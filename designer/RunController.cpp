@@ -5,6 +5,7 @@
 #include <future>
 
 #include "RemoteEngine.h"
+#include "logicnet/CrashReport.h"
 #include "logicnet/RemoteClient.h"
 
 namespace inet::designer {
@@ -13,10 +14,12 @@ class RunController::Observer : public ExecutionObserver {
  public:
   explicit Observer(RunController* c) : c_(c) {}
   void blockStarted(const Block& b) override {
+    crash_.blockStarted(b);  // a block that takes the Designer down is named on stderr
     QMetaObject::invokeMethod(c_, "blockStatus", Qt::QueuedConnection, Q_ARG(int, b.id()),
                               Q_ARG(int, static_cast<int>(BlockStatus::Running)), Q_ARG(qint64, 0));
   }
   void blockFinished(const Block& b, BlockStatus s, std::chrono::nanoseconds d) override {
+    crash_.blockFinished(b, s, d);
     QMetaObject::invokeMethod(c_, "blockStatus", Qt::QueuedConnection, Q_ARG(int, b.id()),
                               Q_ARG(int, static_cast<int>(s)), Q_ARG(qint64, static_cast<qint64>(d.count())));
     if (s != BlockStatus::Done) return;
@@ -34,6 +37,7 @@ class RunController::Observer : public ExecutionObserver {
 
  private:
   RunController* c_;
+  CrashReport& crash_ = CrashReport::install(2, "imagenet-designer");
 };
 
 // The GUI thread's turn between two passes of a continuous run: each pass's end is handed to

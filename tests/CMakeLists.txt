@@ -144,7 +144,8 @@ if(TARGET imagenet-designer)
   add_test(NAME Gui.DesignerRunsTheTable4Net
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/check-designer.sh $<TARGET_FILE:imagenet-designer> $<TARGET_FILE:inet-run>
             ${PROJECT_SOURCE_DIR}/nets/gray-threshold.inet ${PROJECT_BINARY_DIR}/screenshots)
-  set_tests_properties(Gui.DesignerRunsTheTable4Net PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  set_tests_properties(Gui.DesignerRunsTheTable4Net PROPERTIES TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;INET_PLUGIN_PATH=${INET_TEST_PLUGIN_DIR}")
 endif()
 
 # docs/blocks is generated from the blocks' own descriptions and must match them.

@@ -29,4 +29,22 @@ code=$?
 set -e
 echo "$msg" | grep -q "broken.inet:1: not well-formed XML" || { echo "FAIL: no clear message: $msg"; exit 1; }
 [ "$code" -eq 2 ] || { echo "FAIL: exit code $code for a broken net"; exit 1; }
+# A block that crashes the Designer (until runs are isolated): the block and the signal are named.
+cat > "$tmp/crash.inet" <<'NET'
+<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="Test/Crash" name="boom" x="0" y="0">
+    <param name="how">segfault</param>
+  </block>
+</inet>
+NET
+if [ -n "${INET_PLUGIN_PATH:-}" ]; then
+  set +e
+  msg=$(timeout 60 "$xvfb" "$designer" "$tmp/crash.inet" --run --quit 2>&1)
+  code=$?
+  set -e
+  echo "$msg" | grep -q "imagenet-designer: crashed in block 'boom' (Test/Crash): SIGSEGV" ||
+    { echo "FAIL: the crash does not name its block: $msg"; exit 1; }
+  [ "$code" -ne 0 ] || { echo "FAIL: exit code 0 after a crash"; exit 1; }
+fi
 echo "ok: the Designer ran the net and computed the same pixels; screenshot in $out/designer.png"
