@@ -188,18 +188,18 @@ void RemoteEngine::retry() {
 }
 
 void RemoteEngine::run() {
-  if (replaceTimer_.isActive()) {  // edits not sent yet belong to this run
-    replaceTimer_.stop();
-    emit replaceTimer_.timeout({});
-  }
+  flushEdits();
   post([this] { client_->run(remote::Client::RunMode::Once); }, tr("run"));
 }
 
+void RemoteEngine::flushEdits() {
+  if (!replaceTimer_.isActive()) return;  // edits not sent yet belong to the run that starts
+  replaceTimer_.stop();
+  emit replaceTimer_.timeout({});
+}
+
 void RemoteEngine::startContinuous(int minPeriodMs) {
-  if (replaceTimer_.isActive()) {
-    replaceTimer_.stop();
-    emit replaceTimer_.timeout({});
-  }
+  flushEdits();
   post([this, minPeriodMs] { client_->run(remote::Client::RunMode::Continuously, 0, std::chrono::milliseconds(minPeriodMs)); },
        tr("run continuously"));
 }

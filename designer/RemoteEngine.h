@@ -59,6 +59,8 @@ class RemoteEngine : public QObject {
 
  private:
   void post(std::function<void()> call, QString what);
+  /// Sends the whole-net edit the timer still holds back, now.
+  void flushEdits();
   void openWatch();
   void netChanged(const NetChange& c);
   void lost(const QString& why);

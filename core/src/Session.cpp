@@ -6,6 +6,13 @@
 
 namespace inet {
 
+namespace {
+// The session's lock, taken only once the session is shared (an unshared one is single-threaded).
+std::unique_lock<std::mutex> lockIfShared(std::mutex& m, bool shared) {
+  return shared ? std::unique_lock(m) : std::unique_lock(m, std::defer_lock);
+}
+}  // namespace
+
 std::pair<std::string, std::string> splitBlockDot(std::string_view text) {
   auto dot = text.find('.');
   if (dot == std::string_view::npos || dot == 0 || dot + 1 == text.size())
@@ -50,8 +57,7 @@ void Session::set(std::string_view blockDotParam, std::string_view value) {
 }
 
 void Session::setInput(std::string_view input, Value value) {
-  std::unique_lock lock(mutex_, std::defer_lock);
-  if (isShared()) lock.lock();
+  auto lock = lockIfShared(mutex_, isShared());
   std::string names;
   for (int id : net_->blockIds())
     if (auto* in = dynamic_cast<NetInputBlock*>(net_->block(id))) {
@@ -75,8 +81,7 @@ void Session::cancel() { executor_->cancel(); }
 
 Value Session::output(std::string_view blockDotPort) const {
   auto [name, port] = splitBlockDot(blockDotPort);
-  std::unique_lock lock(mutex_, std::defer_lock);
-  if (isShared()) lock.lock();
+  auto lock = lockIfShared(mutex_, isShared());
   Block* b = net_->blockByName(name);
   if (!b) throw Error("no block named '" + name + "' in the net");
   if (port == HistoryOutput && net_->feedback(b->id()) && b->outputIndex(port) < 0) {
@@ -189,29 +194,26 @@ bool Session::isRunning() const {
 }
 
 std::string Session::text() const {
-  std::unique_lock lock(mutex_, std::defer_lock);
-  if (isShared()) lock.lock();
+  auto lock = lockIfShared(mutex_, isShared());
   return saveNetToString(*net_);
 }
 
 void Session::replace(std::unique_ptr<Net> net) {
   if (!net) throw Error("Session::replace: no net");
-  std::unique_lock lock(mutex_, std::defer_lock);
-  if (isShared()) lock.lock();
-  else if (executor_->isRunning()) throw Error("the net cannot be replaced while it runs (share the session first)");
+  auto lock = lockIfShared(mutex_, isShared());
+  if (!lock.owns_lock() && executor_->isRunning())
+    throw Error("the net cannot be replaced while it runs (share the session first)");
   net_->assign(std::move(*net));
   notifyChanged("the net was replaced");
 }
 
 void Session::withNet(const std::function<void(const Net&, const Executor&)>& fn) const {
-  std::unique_lock lock(mutex_, std::defer_lock);
-  if (isShared()) lock.lock();
+  auto lock = lockIfShared(mutex_, isShared());
   fn(*net_, *executor_);
 }
 
 void Session::edit(const std::function<std::string(Net&)>& fn) {
-  std::unique_lock lock(mutex_, std::defer_lock);
-  if (isShared()) lock.lock();
+  auto lock = lockIfShared(mutex_, isShared());
   const std::string what = fn(*net_);
   if (!what.empty()) notifyChanged(what);
 }

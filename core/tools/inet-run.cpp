@@ -261,7 +261,7 @@ int serveNet(const Args& a, std::unique_ptr<inet::Net> net, const inet::RunOptio
     std::cerr << "inet-run: --serve: " << (error.empty() ? "the engine service library has no server" : error) << "\n";
     return 2;
   }
-  const bool single = a.frames <= 0;
+  const bool untilEnd = a.frames <= 0;
   inet::Session session(std::move(net), opt);
   std::string message;
   void* server = create(&session, &so, &message);
@@ -271,7 +271,7 @@ int serveNet(const Args& a, std::unique_ptr<inet::Net> net, const inet::RunOptio
   }
   std::cout << "serving " << a.net << " at " << message << (so.token.empty() ? "" : " (token required)") << std::endl;
   if (!a.idle)
-    session.start(single ? inet::Passes::untilEndOfStream() : inet::Passes::count(static_cast<std::uint64_t>(a.frames)));
+    session.start(untilEnd ? inet::Passes::untilEndOfStream() : inet::Passes::count(static_cast<std::uint64_t>(a.frames)));
   while (!g_cancel.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   destroy(server);  // the streams end first, then the run
   session.stop();

@@ -46,7 +46,7 @@ struct detail::ClientImpl {
   std::string address;
   ClientOptions options;
   std::shared_ptr<grpc::Channel> channel;
-  std::unique_ptr<pb::Engine::Stub> stub;
+  std::unique_ptr<pb::Engine::Stub> rpc;  // gRPC's generated client of the Engine service
 
   void prepare(grpc::ClientContext& ctx, bool deadline) const {
     if (!options.token.empty()) ctx.AddMetadata("authorization", "Bearer " + options.token);
@@ -58,7 +58,7 @@ struct detail::ClientImpl {
     grpc::ClientContext ctx;
     prepare(ctx, true);
     Rep rep;
-    grpc::Status s = ((*stub).*method)(&ctx, req, &rep);
+    grpc::Status s = ((*rpc).*method)(&ctx, req, &rep);
     if (!s.ok()) throw toError(s, address);
     return rep;
   }
@@ -87,7 +87,7 @@ Client::Client(std::string address, ClientOptions options) : impl_(std::make_sha
   args.SetInt(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
   args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, 1000);
   impl_->channel = grpc::CreateCustomChannel(impl_->address, creds, args);
-  impl_->stub = pb::Engine::NewStub(impl_->channel);
+  impl_->rpc = pb::Engine::NewStub(impl_->channel);
 }
 
 Client::~Client() = default;
@@ -168,7 +168,7 @@ class StreamWatch final : public Watch {
 
  private:
   void loop(const pb::WatchRequest& req) {
-    auto reader = client_->stub->Watch(&ctx_, req);
+    auto reader = client_->rpc->Watch(&ctx_, req);
     pb::Update u;
     while (reader->Read(&u)) {
       try {
