@@ -3,11 +3,16 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
+#include <cstdint>
 #include <cstring>
+#include <string>
+#include <thread>
 
 #include "logicnet/Block.h"
+#include "logicnet/Clock.h"
 
 namespace inet {
 
@@ -15,6 +20,10 @@ namespace {
 
 constexpr int kSlots = 256;  // blocks running at once that a report names
 std::array<std::atomic<const Block*>, kSlots> g_running{};
+// When each slot's block started (steady clock, ns; 0: not known yet). Set after the block
+// and cleared before it, so a stamp read with a block is that block's or 0.
+std::array<std::atomic<std::int64_t>, kSlots> g_started{};
+std::atomic<std::int64_t> g_limitMs{0};
 int g_fd = 2;
 char g_prefix[64] = "inet";
 
@@ -90,23 +99,57 @@ CrashReport& CrashReport::install(int fd, const char* prefix) {
 }
 
 void CrashReport::blockStarted(const Block& b) {
-  for (auto& slot : g_running) {
+  for (std::size_t i = 0; i < g_running.size(); ++i) {
+    auto& slot = g_running[i];
     const Block* none = nullptr;
     if (slot.load(std::memory_order_relaxed) == nullptr &&
-        slot.compare_exchange_strong(none, &b, std::memory_order_acq_rel))
+        slot.compare_exchange_strong(none, &b, std::memory_order_acq_rel)) {
+      if (g_limitMs.load(std::memory_order_relaxed) > 0) g_started[i].store(steadyClockNs(), std::memory_order_release);
       return;
+    }
   }
 }
 
 void CrashReport::blockFinished(const Block& b, BlockStatus s, std::chrono::nanoseconds) {
   // Blocks reused, skipped or off never started.
   if (s == BlockStatus::Cached || s == BlockStatus::Skipped || s == BlockStatus::Off) return;
-  for (auto& slot : g_running)
-    if (slot.load(std::memory_order_relaxed) == &b) {  // only this block's thread clears its slot
-      slot.store(nullptr, std::memory_order_release);
+  for (std::size_t i = 0; i < g_running.size(); ++i)
+    if (g_running[i].load(std::memory_order_relaxed) == &b) {  // only this block's thread clears its slot
+      g_started[i].store(0, std::memory_order_release);
+      g_running[i].store(nullptr, std::memory_order_release);
       return;
     }
 }
+
+void CrashReport::setTimeLimit(std::chrono::milliseconds limit) {
+  const std::int64_t before = g_limitMs.exchange(std::max<std::int64_t>(0, limit.count()));
+  if (before != 0 || limit.count() <= 0) return;  // the watchdog runs already, or is not wanted
+  std::thread([] {
+    for (;;) {
+      const std::int64_t ms = g_limitMs.load();
+      std::this_thread::sleep_for(std::chrono::milliseconds(ms <= 0 ? 100 : std::clamp<std::int64_t>(ms / 10, 1, 100)));
+      if (ms <= 0) continue;
+      const std::int64_t now = steadyClockNs();
+      for (std::size_t i = 0; i < g_running.size(); ++i) {
+        const Block* b = g_running[i].load(std::memory_order_acquire);
+        const std::int64_t t = g_started[i].load(std::memory_order_acquire);
+        if (!b || t == 0 || now - t <= ms * 1000000) continue;
+        std::string limitText = ms % 1000 == 0 ? std::to_string(ms / 1000) + " s" : std::to_string(ms) + " ms";
+        writeText(g_prefix);
+        writeText(": hung in block '");
+        writeAll(b->name().data(), b->name().size());
+        writeText("' (");
+        writeAll(b->type().data(), b->type().size());
+        writeText("): ran past the time limit of ");
+        writeText(limitText.c_str());
+        writeText("\n");
+        ::_exit(kTimeLimitExit);
+      }
+    }
+  }).detach();
+}
+
+std::chrono::milliseconds CrashReport::timeLimit() const { return std::chrono::milliseconds(g_limitMs.load()); }
 
 int CrashReport::running() const {
   int n = 0;

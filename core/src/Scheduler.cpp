@@ -4,7 +4,11 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
 
+#include <new>
+#include <string>
+
 #include "BlockAccess.h"
+#include "logicnet/Memory.h"
 #include "logicnet/Threads.h"
 
 namespace inet {
@@ -52,6 +56,12 @@ using Clock = RunData::Clock;
 
 std::size_t at(int n) { return static_cast<std::size_t>(n); }
 
+std::string outOfMemoryText() {
+  const std::size_t limit = memoryLimit();
+  if (limit == 0) return "ran out of memory (an allocation failed)";
+  return "ran out of memory: the process's memory limit of " + std::to_string(limit >> 20) + " MiB was reached";
+}
+
 // Timing: a block whose last measured run took kTimeEveryRun or more is timed at every run (a
 // clock read costs some 30 ns, under 1 % of such a block). A shorter one is timed at one run in
 // kTimingSample, and its last measured time stands for the runs in between (in its total too):
@@ -91,6 +101,8 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
     ProcessContext ctx(b, node.in.data(), BlockAccess::outputs(b), &r.context);
     b.process(ctx);
     skipped = ctx.skipped();
+  } catch (const std::bad_alloc&) {
+    error = outOfMemoryText();
   } catch (const std::exception& e) {
     error = e.what();
     if (error.empty()) error = "failed without a message";

@@ -35,6 +35,7 @@ extern "C" void onSigint(int) { g_cancel.store(true); }
 
 const char* kUsage =
     "Usage: inet-run NET [options]\n"
+    "       inet-run --serve ADDRESS [options]   (an empty net that clients replace)\n"
     "Runs an ImageNets net (.inet) with no GUI and prints what it computed.\n"
     "\n"
     "Options:\n"
@@ -62,6 +63,10 @@ const char* kUsage =
     "                           from the environment variable INET_ENGINE_TOKEN\n"
     "  --tls-cert FILE --tls-key FILE   serve TLS with this PEM certificate and key\n"
     "  --idle                   with --serve: run nothing until a client asks\n"
+    "  --memory-limit MIB       limit the process's memory (address space) to MIB MiB: a block\n"
+    "                           that exhausts it fails with \"ran out of memory\"\n"
+    "  --block-time-limit S     end the process when a block runs longer than S seconds (a\n"
+    "                           block that hangs cannot be stopped otherwise); exit code 4\n"
     "  --threads N              worker threads (default: one per core)\n"
     "  --frames N               run N passes (default: until a stream source ends, else 1)\n"
     "  --profile                print per-block execution times\n"
@@ -75,7 +80,9 @@ const char* kUsage =
     "  0  the net ran and every block succeeded\n"
     "  1  a block failed (its message is printed; independent branches still ran)\n"
     "  2  usage error, or the net could not be loaded or is not valid\n"
-    "  3  cancelled (SIGINT)\n";
+    "  3  cancelled (SIGINT)\n"
+    "  4  a block ran past --block-time-limit (named on stderr)\n"
+    "  128+N  a block crashed with signal N (named on stderr: \"crashed in block ...\")\n";
 
 struct Args {
   std::string net;
@@ -86,6 +93,8 @@ struct Args {
   bool idle = false;
   int threads = 0;
   long frames = -1;
+  long memoryLimitMiB = 0;
+  double blockTimeLimit = 0;
   bool profile = false, quiet = false;
 };
 
@@ -269,13 +278,13 @@ int serveNet(const Args& a, std::unique_ptr<inet::Net> net, const inet::RunOptio
     std::cerr << "inet-run: --serve " << a.serve << ": " << message << "\n";
     return 2;
   }
-  std::cout << "serving " << a.net << " at " << message << (so.token.empty() ? "" : " (token required)") << std::endl;
+  std::cout << "serving " << (a.net.empty() ? "an empty net" : a.net) << " at " << message << (so.token.empty() ? "" : " (token required)") << std::endl;
   if (!a.idle)
     session.start(untilEnd ? inet::Passes::untilEndOfStream() : inet::Passes::count(static_cast<std::uint64_t>(a.frames)));
   while (!g_cancel.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   destroy(server);  // the streams end first, then the run
   session.stop();
-  if (!a.quiet) std::cout << "stopped serving " << a.net << "\n";
+  if (!a.quiet) std::cout << "stopped serving " << (a.net.empty() ? "the net" : a.net) << "\n";
   return 0;
 }
 
@@ -325,6 +334,18 @@ int main(int argc, char** argv) {
       if (!v || *end || n < (s == "--threads" ? 1 : 1) || n > 100000000) return usage(s + " needs a positive integer");
       if (s == "--threads") a.threads = static_cast<int>(std::min(n, 1024L));
       else a.frames = n;
+    } else if (s == "--memory-limit") {
+      const std::string* v = value(s.c_str());
+      char* end = nullptr;
+      const long n = v ? std::strtol(v->c_str(), &end, 10) : -1;
+      if (!v || *end || n < 16 || n > (1L << 30)) return usage("--memory-limit needs a number of MiB, at least 16");
+      a.memoryLimitMiB = n;
+    } else if (s == "--block-time-limit") {
+      const std::string* v = value(s.c_str());
+      char* end = nullptr;
+      const double t = v ? std::strtod(v->c_str(), &end) : -1;
+      if (!v || *end || !(t >= 0.01 && t <= 1e6)) return usage("--block-time-limit needs a number of seconds, at least 0.01");
+      a.blockTimeLimit = t;
     } else if (s == "--profile") {
       a.profile = true;
     } else if (s == "--quiet" || s == "-q") {
@@ -337,7 +358,7 @@ int main(int argc, char** argv) {
       return usage("more than one net given ('" + a.net + "' and '" + s + "')");
     }
   }
-  if (a.net.empty()) return usage("no net given");
+  if (a.net.empty() && a.serve.empty()) return usage("no net given");
   if (a.serve.empty() && (a.idle || !a.tokenFile.empty() || !a.tlsCert.empty() || !a.tlsKey.empty()))
     return usage("--idle, --token-file, --tls-cert and --tls-key go with --serve");
   if (!a.serve.empty() && (!a.saves.empty() || !a.prints.empty() || a.profile))
@@ -354,9 +375,16 @@ int main(int argc, char** argv) {
   };
   reportFailures();
 
+  if (a.memoryLimitMiB > 0) {
+    std::string why;
+    if (!inet::limitMemory(static_cast<std::size_t>(a.memoryLimitMiB) << 20, &why)) {
+      std::cerr << "inet-run: --memory-limit " << a.memoryLimitMiB << ": " << why << "\n";
+      return 2;
+    }
+  }
   std::unique_ptr<inet::Net> net;
   try {
-    net = inet::loadNet(a.net);
+    net = a.net.empty() ? std::make_unique<inet::Net>() : inet::loadNet(a.net);
   } catch (const std::exception& e) {
     std::cerr << "inet-run: " << e.what() << "\n";
     return 2;
@@ -418,7 +446,10 @@ int main(int argc, char** argv) {
   opt.log = &log;
   // A block that takes the process down is named on stderr before it goes (a parent that runs
   // this process as its isolated engine reads the line).
-  opt.observer = &inet::CrashReport::install(STDERR_FILENO, "inet-run");
+  inet::CrashReport& crashReport = inet::CrashReport::install(STDERR_FILENO, "inet-run");
+  opt.observer = &crashReport;
+  if (a.blockTimeLimit > 0)
+    crashReport.setTimeLimit(std::chrono::milliseconds(std::max<long long>(10, std::llround(a.blockTimeLimit * 1000))));
   if (!a.serve.empty()) return serveNet(a, std::move(net), opt);
   inet::Executor ex(*net, opt);
   ex.setCancelFlag(&g_cancel);  // set by onSigint, installed at the start of main

@@ -3,7 +3,10 @@
 // stderr that names the block, its type and the signal.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
+#include <string>
+#include <vector>
 
 #include "ChildProcess.h"
 #include "TestUtil.h"
@@ -43,6 +46,70 @@ INSTANTIATE_TEST_SUITE_P(Signals, CrashReportTest,
                                            Case{"abort", SIGABRT, "SIGABRT (aborted)"},
                                            Case{"divide", SIGFPE, "SIGFPE"}),
                          [](const auto& p) { return std::string(p.param.how); });
+
+/// A net of a constant into Test/Crash "boom" with `how`, saved in `dir`.
+std::string crashNet(TempDir& dir, const std::string& how, int megabytes = 64) {
+  Net net;
+  const int k = net.addBlock("Test/Constant", "source");
+  const int boom = net.addBlock("Test/Crash", "boom");
+  net.block(boom)->setParamText("how", how);
+  net.block(boom)->setParamText("megabytes", std::to_string(megabytes));
+  EXPECT_EQ(net.connect({k, "value", boom, "in"}), "");
+  const std::string file = dir.file(how + ".inet");
+  saveNet(net, file);
+  return file;
+}
+
+TEST(CrashReportLimits, ABlockThatHangsIsEndedAtTheTimeLimit) {
+  TempDir dir;
+  const auto t0 = std::chrono::steady_clock::now();
+  ChildProcess run(INET_RUN, {crashNet(dir, "hang"), "--block-time-limit", "0.5"}, true);
+  std::string line, all;
+  while (run.readLine(line)) all += line + "\n";
+  EXPECT_EQ(run.wait(), CrashReport::kTimeLimitExit) << all;
+  EXPECT_TRUE(contains(all, "inet-run: hung in block 'boom' (Test/Crash): ran past the time limit of 500 ms")) << all;
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(15));  // bounded, not a wall-time figure
+}
+
+TEST(CrashReportLimits, BlocksWithinTheTimeLimitRunAsBefore) {
+  TempDir dir;
+  ChildProcess run(INET_RUN, {crashNet(dir, "none"), "--block-time-limit", "5", "--print", "boom.out"}, true);
+  std::string line, all;
+  while (run.readLine(line)) all += line + "\n";
+  EXPECT_EQ(run.wait(), 0) << all;
+  EXPECT_TRUE(contains(all, "boom.out")) << all;
+}
+
+TEST(CrashReportLimits, ABlockThatExhaustsTheMemoryLimitFailsAndSaysSo) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: an address-space limit stops it";
+#endif
+  TempDir dir;
+  // 4 GiB asked for, 1 GiB allowed: the block fails, the process reports it and ends normally.
+  ChildProcess run(INET_RUN, {crashNet(dir, "allocate", 4096), "--memory-limit", "1024"}, true);
+  std::string line, all;
+  while (run.readLine(line)) all += line + "\n";
+  EXPECT_EQ(run.wait(), 1) << all;
+  EXPECT_TRUE(contains(all, "boom")) << all;
+  EXPECT_TRUE(contains(all, "ran out of memory: the process's memory limit of 1024 MiB was reached")) << all;
+}
+
+TEST(CrashReportLimits, WrongLimitsAreRefused) {
+  TempDir dir;
+  const std::string file = crashNet(dir, "none");
+  for (const auto& args : std::vector<std::vector<std::string>>{{"--memory-limit", "0"},
+                                                                 {"--memory-limit", "lots"},
+                                                                 {"--block-time-limit", "-1"},
+                                                                 {"--block-time-limit"}}) {
+    std::vector<std::string> all{file};
+    all.insert(all.end(), args.begin(), args.end());
+    ChildProcess run(INET_RUN, all, true);
+    std::string line, out;
+    while (run.readLine(line)) out += line + "\n";
+    EXPECT_EQ(run.wait(), 2) << out;
+    EXPECT_TRUE(contains(out, args.front())) << out;
+  }
+}
 
 TEST(CrashReport, KeepsOnlyTheBlocksRunningNow) {
   Net net;

@@ -29,6 +29,18 @@ class CrashReport : public ExecutionObserver {
   /// Blocks running now (for tests).
   int running() const;
 
+  /// The exit status of a process ended by the time limit.
+  static constexpr int kTimeLimitExit = 4;
+  /// Ends the process when a block has been running for longer than `limit` (zero: never, the
+  /// default): a block that hangs, deaf to cancel, cannot be stopped any other way. It writes
+  ///
+  ///   inet-run: hung in block 'spin' (Test/Crash): ran past the time limit of 5 s
+  ///
+  /// and exits at once with kTimeLimitExit. A thread of the report's own looks every tenth of
+  /// the limit (at most every 100 ms). A feedback loop's block is timed per run, not per loop.
+  void setTimeLimit(std::chrono::milliseconds limit);
+  std::chrono::milliseconds timeLimit() const;
+
  private:
   CrashReport() = default;
 };

@@ -1,4 +1,7 @@
 #pragma once
+
+#include <cstddef>
+#include <string>
 // Process-wide memory settings for programs that run nets again and again (video, cameras,
 // benchmarks, feedback loops).
 
@@ -13,5 +16,13 @@ namespace inet {
 /// the memory of its largest pass. Call it once, early in main(), before threads start;
 /// inet-run and the Designer do. Returns false where the allocator offers no such setting.
 bool keepFreedMemory();
+
+/// Limits the process's address space to `bytes` (setrlimit RLIMIT_AS): an allocation beyond it
+/// fails, so a block that exhausts the memory fails with "ran out of memory (the memory limit of
+/// N MiB)" instead of taking the machine's memory. inet-run --memory-limit and the Designer's
+/// engine process use it. Returns false with the reason in `why` when the system refuses.
+bool limitMemory(std::size_t bytes, std::string* why = nullptr);
+/// The limit set by limitMemory(), 0 when none was.
+std::size_t memoryLimit();
 
 }  // namespace inet

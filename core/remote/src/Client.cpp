@@ -121,10 +121,12 @@ void Client::set(const std::vector<std::pair<std::string, std::string>>& assignm
   impl_->call<pb::SetParametersRequest, pb::SetParametersReply>(req, &pb::Engine::Stub::SetParameters);
 }
 
-std::vector<std::string> Client::replaceNet(const std::string& text, const std::string& sourceName) {
+std::vector<std::string> Client::replaceNet(const std::string& text, const std::string& sourceName,
+                                            const std::string& fileName) {
   pb::ReplaceNetRequest req;
   req.set_text(text);
   req.set_source_name(sourceName);
+  req.set_file_name(fileName);
   const auto rep = impl_->call<pb::ReplaceNetRequest, pb::ReplaceNetReply>(req, &pb::Engine::Stub::ReplaceNet);
   return {rep.problems().begin(), rep.problems().end()};
 }

@@ -28,6 +28,7 @@ using grpc::StatusCode;
 
 constexpr std::size_t kMaxPorts = 64;          // ports one watch may ask for
 constexpr std::size_t kMaxName = 512;          // characters of a port or parameter name
+constexpr std::size_t kMaxPath = 4096;         // characters of a file name
 constexpr std::size_t kMaxAssignments = 1024;  // parameters one call may set
 constexpr std::size_t kEventQueue = 10000;     // events kept for a slow watcher
 constexpr std::size_t kChangeQueue = 8;        // net changes kept for a slow watcher
@@ -319,7 +320,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     if (Status s = authorize(ctx, "ReplaceNet"); !s.ok()) return s;
     std::string baseDir, fileName;
     session.withNet([&](const Net& net, const Executor&) {
-      fileName = net.fileName();
+      fileName = req->file_name().empty() ? net.fileName() : req->file_name().substr(0, kMaxPath);
       baseDir = fileName.empty() ? std::string(".") : std::filesystem::path(fileName).parent_path().string();
     });
     const std::string source = req->source_name().empty() ? "remote.inet" : req->source_name().substr(0, kMaxName);

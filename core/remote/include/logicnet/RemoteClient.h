@@ -161,7 +161,10 @@ class Client {
   void set(const std::vector<std::pair<std::string, std::string>>& assignments);
   void set(const std::string& blockDotParam, const std::string& value) { set({{blockDotParam, value}}); }
   /// Puts `text` in the place of the engine's net; returns what keeps it from running.
-  std::vector<std::string> replaceNet(const std::string& text, const std::string& sourceName = "remote.inet");
+  /// `fileName`, when given, is where the net is from then on (its folder resolves relative
+  /// paths), else it stays where the engine's net was.
+  std::vector<std::string> replaceNet(const std::string& text, const std::string& sourceName = "remote.inet",
+                                      const std::string& fileName = {});
   enum class RunMode { Once, Count, UntilEndOfStream, Continuously };
   void run(RunMode mode = RunMode::Once, std::uint64_t count = 0, std::chrono::milliseconds minPeriod = std::chrono::milliseconds(0));
   /// Ends the run going on; returns the engine's pass count.
