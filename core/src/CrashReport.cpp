@@ -1,5 +1,6 @@
 #include "logicnet/CrashReport.h"
 
+#include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 #include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -23,6 +25,9 @@ std::array<std::atomic<const Block*>, kSlots> g_running{};
 // When each slot's block started (steady clock, ns; 0: not known yet). Set after the block
 // and cleared before it, so a stamp read with a block is that block's or 0.
 std::array<std::atomic<std::int64_t>, kSlots> g_started{};
+// The thread that runs each slot's block: the handler of a fault names the block of the
+// thread that faulted (pthread_self() reads a register, safe in a handler).
+std::array<std::atomic<pthread_t>, kSlots> g_thread{};
 std::atomic<std::int64_t> g_limitMs{0};
 int g_fd = 2;
 char g_prefix[64] = "inet";
@@ -48,18 +53,35 @@ const char* signalText(int sig) {
   return "a fatal signal";
 }
 
+void writeBlock(const char* what, const Block& b, const char* after) {
+  writeText(g_prefix);
+  writeText(what);
+  writeAll(b.name().data(), b.name().size());
+  writeText("' (");
+  writeAll(b.type().data(), b.type().size());
+  writeText(after);
+}
+
 extern "C" void onFatalSignal(int sig) {
+  // The block of the thread that faulted, when a block's own thread did; the others running
+  // then are named as such. A fault on another thread (one a block started) names them all.
+  const pthread_t self = pthread_self();
+  int own = -1;
+  for (int i = 0; i < kSlots; ++i)
+    if (g_running[i].load(std::memory_order_acquire) && pthread_equal(g_thread[i].load(std::memory_order_acquire), self)) {
+      own = i;
+      break;
+    }
   bool any = false;
-  for (const auto& slot : g_running) {
-    const Block* b = slot.load(std::memory_order_acquire);
+  for (int i = 0; i < kSlots; ++i) {
+    const Block* b = g_running[i].load(std::memory_order_acquire);
     if (!b) continue;
     any = true;
-    writeText(g_prefix);
-    writeText(": crashed in block '");
-    writeAll(b->name().data(), b->name().size());
-    writeText("' (");
-    writeAll(b->type().data(), b->type().size());
-    writeText("): ");
+    if (own >= 0 && i != own) {
+      writeBlock(": block '", *b, ") was running too\n");
+      continue;
+    }
+    writeBlock(": crashed in block '", *b, "): ");
     writeText(signalText(sig));
     writeText("\n");
   }
@@ -104,6 +126,7 @@ void CrashReport::blockStarted(const Block& b) {
     const Block* none = nullptr;
     if (slot.load(std::memory_order_relaxed) == nullptr &&
         slot.compare_exchange_strong(none, &b, std::memory_order_acq_rel)) {
+      g_thread[i].store(pthread_self(), std::memory_order_release);
       if (g_limitMs.load(std::memory_order_relaxed) > 0) g_started[i].store(steadyClockNs(), std::memory_order_release);
       return;
     }
@@ -122,9 +145,10 @@ void CrashReport::blockFinished(const Block& b, BlockStatus s, std::chrono::nano
 }
 
 void CrashReport::setTimeLimit(std::chrono::milliseconds limit) {
-  const std::int64_t before = g_limitMs.exchange(std::max<std::int64_t>(0, limit.count()));
-  if (before != 0 || limit.count() <= 0) return;  // the watchdog runs already, or is not wanted
-  std::thread([] {
+  g_limitMs.store(std::max<std::int64_t>(0, limit.count()));
+  if (limit.count() <= 0) return;
+  static std::once_flag watchdog;
+  std::call_once(watchdog, [] { std::thread([] {
     for (;;) {
       const std::int64_t ms = g_limitMs.load();
       std::this_thread::sleep_for(std::chrono::milliseconds(ms <= 0 ? 100 : std::clamp<std::int64_t>(ms / 10, 1, 100)));
@@ -135,18 +159,13 @@ void CrashReport::setTimeLimit(std::chrono::milliseconds limit) {
         const std::int64_t t = g_started[i].load(std::memory_order_acquire);
         if (!b || t == 0 || now - t <= ms * 1000000) continue;
         std::string limitText = ms % 1000 == 0 ? std::to_string(ms / 1000) + " s" : std::to_string(ms) + " ms";
-        writeText(g_prefix);
-        writeText(": hung in block '");
-        writeAll(b->name().data(), b->name().size());
-        writeText("' (");
-        writeAll(b->type().data(), b->type().size());
-        writeText("): ran past the time limit of ");
+        writeBlock(": hung in block '", *b, "): ran past the time limit of ");
         writeText(limitText.c_str());
         writeText("\n");
         ::_exit(kTimeLimitExit);
       }
     }
-  }).detach();
+  }).detach(); });
 }
 
 std::chrono::milliseconds CrashReport::timeLimit() const { return std::chrono::milliseconds(g_limitMs.load()); }

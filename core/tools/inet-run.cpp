@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -67,6 +68,8 @@ const char* kUsage =
     "                           that exhausts it fails with \"ran out of memory\"\n"
     "  --block-time-limit S     end the process when a block runs longer than S seconds (a\n"
     "                           block that hangs cannot be stopped otherwise); exit code 4\n"
+    "  --end-with-stdin         stop as SIGINT does when standard input closes (a program that\n"
+    "                           runs this one as its engine holds it open while it lives)\n"
     "  --threads N              worker threads (default: one per core)\n"
     "  --frames N               run N passes (default: until a stream source ends, else 1)\n"
     "  --profile                print per-block execution times\n"
@@ -90,7 +93,7 @@ struct Args {
   std::vector<std::string> prints;
   std::string record, replay;
   std::string serve, tokenFile, tlsCert, tlsKey;
-  bool idle = false;
+  bool idle = false, endWithStdin = false;
   int threads = 0;
   long frames = -1;
   long memoryLimitMiB = 0;
@@ -327,6 +330,8 @@ int main(int argc, char** argv) {
       (s == "--serve" ? a.serve : s == "--token-file" ? a.tokenFile : s == "--tls-cert" ? a.tlsCert : a.tlsKey) = *v;
     } else if (s == "--idle") {
       a.idle = true;
+    } else if (s == "--end-with-stdin") {
+      a.endWithStdin = true;
     } else if (s == "--threads" || s == "--frames") {
       const std::string* v = value(s.c_str());
       char* end = nullptr;
@@ -375,6 +380,20 @@ int main(int argc, char** argv) {
   };
   reportFailures();
 
+  if (a.endWithStdin) {
+    // The parent's end of the pipe closes when the parent goes, however it goes: stop as SIGINT
+    // would, and if the run does not end within 3 s, end the process.
+    std::thread([] {
+      char buf[256];
+      for (;;) {
+        const ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
+        if (n == 0 || (n < 0 && errno != EINTR)) break;
+      }
+      g_cancel.store(true);
+      std::this_thread::sleep_for(std::chrono::seconds(3));
+      std::_Exit(3);
+    }).detach();
+  }
   if (a.memoryLimitMiB > 0) {
     std::string why;
     if (!inet::limitMemory(static_cast<std::size_t>(a.memoryLimitMiB) << 20, &why)) {

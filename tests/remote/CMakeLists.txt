@@ -12,6 +12,9 @@ target_include_directories(inet_remote_tests SYSTEM PRIVATE $<TARGET_PROPERTY:Lo
 target_include_directories(inet_remote_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/remote/src)
 add_dependencies(inet_remote_tests inet_io inet_imgproc inet_segmentation inet_robot)
 
+# Engines in processes of their own (logicnet/ChildEngine.h): crashes, hangs, memory limits.
+inet_add_block_tests(inet_isolation_tests SOURCES TestChildEngine.cpp LIBRARIES LogicNetRemote)
+
 add_executable(inet_remote_watch_client WatchClient.cpp)
 target_link_libraries(inet_remote_watch_client PRIVATE LogicNetRemote)
 inet_set_warnings(inet_remote_watch_client)
