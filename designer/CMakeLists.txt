@@ -21,6 +21,7 @@ add_library(imagenet_designer_lib STATIC
   BlockSearchPopup.cpp
   ResultViews.cpp
   RemoteEngine.cpp
+  EngineProcess.cpp
 )
 set_target_properties(imagenet_designer_lib PROPERTIES AUTOMOC ON)
 # The 3D viewer (OpenGL core profile): its sources and libraries.
@@ -35,5 +36,7 @@ inet_set_warnings(imagenet_designer_lib)
 add_executable(imagenet-designer main.cpp)
 set_target_properties(imagenet-designer PROPERTIES AUTOMOC ON)
 target_link_libraries(imagenet-designer PRIVATE imagenet_designer_lib)
+# Nets run in an inet-run child process (EngineProcess), found beside the Designer.
+add_dependencies(imagenet-designer inet-run)
 inet_set_warnings(imagenet-designer)
 install(TARGETS imagenet-designer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

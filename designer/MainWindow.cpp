@@ -17,6 +17,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTextBrowser>
@@ -39,6 +40,7 @@
 #include "NetView.h"
 #include "PaletteWidget.h"
 #include "PropertyWidget.h"
+#include "EngineProcess.h"
 #include "RemoteEngine.h"
 #include "EventLogWidget.h"
 #include "Minimap.h"
@@ -133,6 +135,7 @@ MainWindow::MainWindow() : doc_(std::make_unique<Document>(std::make_unique<Net>
   runner_->setNet(net());
   scene_->setNet(net());
   results_->setNet(net());
+  setIsolatedRuns(QSettings("ImageNets", "Designer").value("isolatedRuns", true).toBool());
   resize(1400, 860);
   updateTitle();
 }
@@ -375,6 +378,47 @@ void MainWindow::buildMenus() {
   continuousAction_->setToolTip(tr("Run pass after pass (a video frame by frame) until Stop, a failure or the end of the stream"));
   continuousAction_->setStatusTip(continuousAction_->toolTip());
   connect(continuousAction_, &QAction::toggled, this, [this](bool on) { runContinuously(on); });
+  run->addSeparator();
+  isolatedAction_ = run->addAction(tr("Run in a separate &process"));
+  isolatedAction_->setCheckable(true);
+  isolatedAction_->setChecked(isolatedRuns());
+  isolatedAction_->setStatusTip(tr("Nets run in an engine process of their own: a block that crashes, hangs or exhausts the "
+                                   "memory takes that process down, never the Designer"));
+  connect(isolatedAction_, &QAction::toggled, this, [this](bool on) {
+    setIsolatedRuns(on);
+    QSettings("ImageNets", "Designer").setValue("isolatedRuns", isolatedRuns());
+  });
+  run->addAction(tr("Engine &limits..."), this, [this] {
+    QDialog d(this);
+    d.setWindowTitle(tr("Engine limits"));
+    auto* form = new QFormLayout(&d);
+    const EngineProcess::Limits now = engineProcess_ ? engineProcess_->limits() : EngineProcess::savedLimits();
+    form->addRow(new QLabel(tr("Limits of the engine process that runs the nets (Run in a separate process).\n"
+                               "A block that exhausts the memory fails; one that runs too long ends the process.")));
+    auto* memory = new QSpinBox;
+    memory->setRange(0, 1 << 24);
+    memory->setSuffix(tr(" MiB"));
+    memory->setSpecialValueText(tr("3/4 of the machine (%1 MiB)").arg(EngineProcess::defaultMemoryLimitMiB()));
+    memory->setValue(now.memoryLimitMiB);
+    auto* time = new QSpinBox;
+    time->setRange(0, 24 * 3600);
+    time->setSuffix(tr(" s"));
+    time->setSpecialValueText(tr("none"));
+    time->setValue(now.blockTimeLimitSeconds);
+    form->addRow(tr("&Memory:"), memory);
+    form->addRow(tr("A block may run for at &most:"), time);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    if (d.exec() != QDialog::Accepted) return;
+    const EngineProcess::Limits l{memory->value(), time->value()};
+    EngineProcess::saveLimits(l);
+    if (engineProcess_ && !runner_->isRunning() && !runner_->isContinuous()) {
+      if (runner_->remote() && runner_->remote() == engineProcess_->current()) runner_->attach(nullptr);
+      engineProcess_->setLimits(l);  // the next run starts an engine with them
+    }
+  });
 
   demos_ = new DemosMenu(demoDirectory(), this);
   menuBar()->addMenu(demos_);
@@ -756,6 +800,7 @@ void MainWindow::showPort(int blockId, const QString& port, bool in3D) {
 bool MainWindow::runNet() {
   if (runner_->isRunning() || runner_->isContinuous()) return false;
   if (!runDisplay_->checkBeforeRun()) return false;
+  if (!prepareRun()) return false;
   runDisplay_->passStarting();
   runner_->run();
   return true;
@@ -793,7 +838,7 @@ void MainWindow::runContinuously(bool on) {
     statusBar()->showMessage(tr("Wait for the pass to end (or stop it) before running continuously"), 5000);
     return;
   }
-  if (!runDisplay_->checkBeforeRun()) {
+  if (!runDisplay_->checkBeforeRun() || !prepareRun()) {
     runDisplay_->showContinuous(false);
     return;
   }
@@ -805,6 +850,82 @@ void MainWindow::runContinuously(bool on) {
 }
 
 void MainWindow::updateThumbnails() { runDisplay_->updateThumbnails(); }
+
+void MainWindow::setIsolatedRuns(bool on) {
+  if (on == isolatedRuns()) return;
+  if (runner_->isRunning() || runner_->isContinuous()) {
+    statusBar()->showMessage(tr("Stop the run before changing where nets run"), 5000);
+    if (isolatedAction_) isolatedAction_->setChecked(isolatedRuns());
+    return;
+  }
+  if (on) {
+    engineProcess_ = new EngineProcess(this);
+    connect(engineProcess_, &EngineProcess::ended, this, &MainWindow::engineEnded);
+  } else {
+    if (engineProcess_ && runner_->remote() && runner_->remote() == engineProcess_->current()) runner_->attach(nullptr);
+    delete engineProcess_;
+    engineProcess_ = nullptr;
+  }
+  if (isolatedAction_) isolatedAction_->setChecked(on);
+}
+
+bool MainWindow::prepareRun() {
+  if (remote_ || !engineProcess_) return true;  // attached to an engine elsewhere, or runs here
+  const QString file = doc_->file().isEmpty() ? QString() : QFileInfo(doc_->file()).absoluteFilePath();
+  RemoteEngine* current = engineProcess_->current();
+  if (current && runner_->remote() == current) {
+    current->setFileName(file);
+    return true;
+  }
+  try {
+    const bool starting = current == nullptr;
+    RemoteEngine* engine = engineProcess_->engine(net(), file);
+    runner_->attach(engine);
+    if (starting)
+      appendLog(static_cast<int>(LogLevel::Info), -1, {},
+                tr("Nets run in an engine process of their own (pid %1, started in %2 ms): a block that crashes cannot "
+                   "take the Designer down")
+                    .arg(engineProcess_->pid())
+                    .arg(engineProcess_->lastStartMs()));
+    return true;
+  } catch (const std::exception& e) {
+    appendLog(static_cast<int>(LogLevel::Error), -1, {},
+              tr("The engine process does not start (%1): turn off Run > Run in a separate process to run nets in the "
+                 "Designer's own process")
+                  .arg(QString::fromStdString(e.what())));
+    statusBar()->showMessage(tr("The engine process does not start: see the event log"), 8000);
+    return false;
+  }
+}
+
+void MainWindow::engineEnded(const remote::EngineExit& x) {
+  const bool ours = engineProcess_->current() && runner_->remote() == engineProcess_->current();
+  const Block* b = x.block.empty() ? nullptr : net()->blockByName(x.block);
+  const int id = b && b->type() == x.blockType ? b->id() : 0;
+  QString why;
+  RemoteEngine* next = ours ? engineProcess_->restart(&why) : nullptr;
+  QString text = QString::fromStdString(x.text());
+  if (ours)
+    text += next ? tr("; the engine process was started again (%1 ms)").arg(engineProcess_->lastStartMs())
+                 : tr("; the engine process does not start again (%1)").arg(why);
+  if (!x.lastLines.empty() && x.kind == remote::EngineExit::Kind::Exited)
+    text += tr(" - its last words: %1").arg(QString::fromStdString(x.lastLines.back()));
+  if (ours) {
+    runner_->engineLost(id, text);
+    runner_->attach(next);  // nullptr (it does not start): runs are in this process until it does
+  } else {
+    appendLog(static_cast<int>(LogLevel::Warning), id ? id : -1, b ? QString::fromStdString(b->name()) : QString(), text);
+    engineProcess_->stop();
+  }
+  if (id) {
+    const QString note = x.kind == remote::EngineExit::Kind::Hung ? tr("hung: past the time limit")
+                         : x.kind == remote::EngineExit::Kind::Crashed
+                             ? tr("crashed: %1").arg(QString::fromStdString(x.reason).section(' ', 0, 0))
+                             : tr("its engine ended");
+    scene_->setNote(id, note, text);
+  }
+  statusBar()->showMessage(text, 15000);
+}
 
 QTableWidget* MainWindow::logTable() const { return eventLog_->table(); }
 

@@ -12,6 +12,7 @@
 
 #include "Autosave.h"
 #include "ResultViews.h"
+#include "logicnet/ChildEngine.h"
 #include "logicnet/Net.h"
 
 class QTableWidget;
@@ -31,6 +32,7 @@ class NetScene;
 class NetView;
 class PaletteWidget;
 class PropertyWidget;
+class EngineProcess;
 class RemoteEngine;
 class RunController;
 class RunDisplay;
@@ -62,6 +64,13 @@ class MainWindow : public QMainWindow {
   RemoteEngine* remoteEngine() const { return remote_.get(); }
   /// The status bar's note of where the net runs ("" when it runs here).
   QString whereText() const;
+  /// Run > Run in a separate process: nets run in an engine process of the Designer's own
+  /// (EngineProcess), so that a block that crashes or hangs cannot take the Designer down.
+  /// On by default (setting "isolatedRuns"); the command line's --in-process turns it off.
+  void setIsolatedRuns(bool on);
+  bool isolatedRuns() const { return engineProcess_ != nullptr; }
+  EngineProcess* engineProcess() const { return engineProcess_; }
+  QAction* isolatedRunsAction() const { return isolatedAction_; }
   bool saveFile(const QString& path);
   Net* net() const;
   NetScene* scene() const { return scene_; }
@@ -269,6 +278,13 @@ class MainWindow : public QMainWindow {
   QLabel* where_ = nullptr;
   QAction* detachAction_ = nullptr;
   void updateWhere();
+  /// Isolated runs: the run controller on the engine process (started for the net shown when
+  /// none runs). False when a run must not start (the engine does not start: said in the log).
+  bool prepareRun();
+  /// The engine process ended under the Designer: its block marked, the log told, a new one.
+  void engineEnded(const remote::EngineExit& exit);
+  EngineProcess* engineProcess_ = nullptr;
+  QAction* isolatedAction_ = nullptr;
 };
 
 

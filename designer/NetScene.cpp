@@ -208,6 +208,15 @@ void BlockItem::paint(QPainter* p, const QStyleOptionGraphicsItem* opt, QWidget*
   p->setPen(QColor("#9e9e9e"));
   QString foot = type_;
   if (designerOnly_) foot += "  (designer only)";
+  if (!note_.isEmpty()) {
+    p->drawText(QRectF(8, height_ - 15, width_ - 16, 13), Qt::AlignLeft | Qt::AlignVCenter, foot);
+    p->setPen(QColor("#ef5350"));
+    QFont bold = p->font();
+    bold.setBold(true);
+    p->setFont(bold);
+    p->drawText(QRectF(8, height_ - 15, width_ - 16, 13), Qt::AlignRight | Qt::AlignVCenter, note_);
+    return;
+  }
   // A failure before the block ran (the net did not validate) has no time.
   if (status_ == BlockStatus::Done || (status_ == BlockStatus::Failed && ns_ > 0))
     foot += QString("  %1 ms").arg(static_cast<double>(ns_) / 1e6, 0, 'f', ns_ < 10000000 ? 2 : 0);
@@ -219,6 +228,13 @@ QPointF BlockItem::badgeCentre() const { return {width_ - 11, kHeader / 2}; }
 void BlockItem::setStatus(BlockStatus s, qint64 ns) {
   status_ = s;
   if (s != BlockStatus::Running) ns_ = ns;
+  if ((s == BlockStatus::Running || s == BlockStatus::Done) && !note_.isEmpty()) setNote({}, {});
+  update();
+}
+
+void BlockItem::setNote(const QString& note, const QString& tip) {
+  note_ = note;
+  setToolTip(tip);
   update();
 }
 
@@ -307,6 +323,7 @@ void NetScene::setNet(const Net* net) {
     if (net_ && observer_) const_cast<Net*>(net_)->unobserve(observer_);
     observer_ = 0;
     thumbs_.clear();  // another net: its pictures are not this one's
+    notes_.clear();
     // The net tells what changes; sync() updates the items concerned. (The scene only reads
     // the net; observing is not an edit.)
     if (net)
@@ -349,6 +366,7 @@ BlockItem* NetScene::addBlockItem(int id) {
   addItem(item);
   blocks_[id] = item;
   if (auto t = thumbs_.find(id); t != thumbs_.end()) item->setThumbnail(t->second);
+  if (auto n = notes_.find(id); n != notes_.end()) item->setNote(n->second.first, n->second.second);
   for (PortItem* port : item->ports())
     if (port->isInput()) port->setMissing(!port->isOptional() && !net_->linkInto(id, port->name()));
   return item;
@@ -476,11 +494,24 @@ std::vector<int> NetScene::selectedBlocks() const {
 }
 
 void NetScene::setStatus(int id, BlockStatus s, qint64 ns) {
+  if (s == BlockStatus::Running || s == BlockStatus::Done) notes_.erase(id);
   if (BlockItem* b = blockItem(id)) b->setStatus(s, ns);
 }
 
+void NetScene::setNote(int id, const QString& note, const QString& tip) {
+  if (note.isEmpty())
+    notes_.erase(id);
+  else
+    notes_[id] = {note, tip};
+  if (BlockItem* b = blockItem(id)) b->setNote(note, tip);
+}
+
 void NetScene::clearStatus() {
-  for (auto& [id, b] : blocks_) b->setStatus(BlockStatus::Idle, 0);
+  notes_.clear();
+  for (auto& [id, b] : blocks_) {
+    b->setStatus(BlockStatus::Idle, 0);
+    b->setNote({}, {});
+  }
 }
 
 void NetScene::setThumbnails(bool on) {

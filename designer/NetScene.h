@@ -74,6 +74,10 @@ class BlockItem : public QGraphicsItem {
   int blockId() const { return id_; }
   void setStatus(BlockStatus s, qint64 ns);
   BlockStatus status() const { return status_; }
+  /// A word on the block in red in place of its time ("crashed: SIGSEGV"), with `tip` on hover;
+  /// empty: none. A run of the block clears it.
+  void setNote(const QString& note, const QString& tip);
+  const QString& note() const { return note_; }
   /// The centre of the status badge, in item coordinates.
   QPointF badgeCentre() const;
   PortItem* port(bool input, const std::string& name) const;
@@ -101,6 +105,7 @@ class BlockItem : public QGraphicsItem {
   std::vector<PortItem*> ports_;
   BlockStatus status_ = BlockStatus::Idle;
   qint64 ns_ = 0;
+  QString note_;
 };
 
 class NetScene : public QGraphicsScene {
@@ -128,6 +133,8 @@ class NetScene : public QGraphicsScene {
   /// The item drawn for the link into input `toPort` of block `toBlock` (nullptr: none).
   QGraphicsPathItem* linkItem(int toBlock, const std::string& toPort) const;
   void setStatus(int id, BlockStatus s, qint64 ns);
+  /// See BlockItem::setNote(); kept when the items are rebuilt, until the block runs again.
+  void setNote(int id, const QString& note, const QString& tip);
   void clearStatus();
   /// Thumbnails on blocks: off removes them (the blocks get their size back).
   void setThumbnails(bool on);
@@ -177,6 +184,7 @@ class NetScene : public QGraphicsScene {
   std::map<std::pair<int, std::string>, QGraphicsPathItem*> links_;  // by (toBlock, toPort)
   bool thumbnails_ = false;
   std::map<int, QImage> thumbs_;  // by block id, while thumbnails are on
+  std::map<int, std::pair<QString, QString>> notes_;  // by block id: note and tip
   PortItem* dragFrom_ = nullptr;
   QGraphicsPathItem* dragLine_ = nullptr;
 };

@@ -9,8 +9,8 @@ namespace inet::designer {
 
 using namespace std::chrono_literals;
 
-RemoteEngine::RemoteEngine(const QString& address, const QString& token, QObject* parent)
-    : QObject(parent), address_(address) {
+RemoteEngine::RemoteEngine(const QString& address, const QString& token, bool isolated, QObject* parent)
+    : QObject(parent), address_(address), isolated_(isolated) {
   remote::ClientOptions o;
   o.token = token.toStdString();
   o.timeout = 3s;  // a call to a lost engine gives up soon (detaching waits for the one going on)
@@ -48,8 +48,7 @@ RemoteEngine::RemoteEngine(const QString& address, const QString& token, QObject
       editedWhileLost_ = true;
       return;
     }
-    const std::string text = saveNetToString(*local_);
-    post([this, text] { client_->replaceNet(text, "designer.inet"); }, tr("the edited net"));
+    sendNet(tr("the edited net"));
   });
   retryTimer_.setInterval(1000);
   connect(&retryTimer_, &QTimer::timeout, this, &RemoteEngine::retry);
@@ -57,7 +56,6 @@ RemoteEngine::RemoteEngine(const QString& address, const QString& token, QObject
 }
 
 RemoteEngine::~RemoteEngine() {
-  watch_.reset();
   if (local_) local_->unobserve(observer_);
   {
     std::lock_guard lock(m_);
@@ -65,6 +63,7 @@ RemoteEngine::~RemoteEngine() {
   }
   cv_.notify_all();
   worker_.join();
+  watch_.reset();  // (made and replaced on the worker's thread)
 }
 
 void RemoteEngine::post(std::function<void()> call, QString what) {
@@ -79,6 +78,34 @@ void RemoteEngine::setNet(Net* net) {
   if (local_) local_->unobserve(observer_);
   local_ = net;
   if (local_) observer_ = local_->observe([this](const NetChange& c) { netChanged(c); });
+  if (local_ && isolated_) {
+    replaceTimer_.stop();
+    sendNet(tr("the net"));
+  }
+}
+
+void RemoteEngine::sendNet(const QString& what) {
+  if (!local_) return;
+  const std::string text = saveNetToString(*local_);
+  // The net's own file first (a sub-net shown alone), else the document's.
+  std::string file = isolated_ ? local_->fileName() : std::string();
+  if (isolated_ && file.empty()) file = fileName_.toStdString();
+  post([this, text, file, quiet = isolated_] { client_->replaceNet(text, "designer.inet", file, quiet); }, what);
+}
+
+void RemoteEngine::applyParams(const std::vector<remote::RemotePass::ParamChange>& changes) {
+  if (!local_ || changes.empty()) return;
+  applying_ = true;
+  for (const auto& c : changes) {
+    Block* b = local_->blockByName(c.block);
+    if (!b || !b->findParam(c.param)) continue;
+    try {
+      if (formatParam(b->paramValue(c.param)) != c.value) b->setParamText(c.param, c.value);
+    } catch (const std::exception&) {
+      // A value this Designer's block refuses (another version of the plug-in): kept as it is.
+    }
+  }
+  applying_ = false;
 }
 
 void RemoteEngine::netChanged(const NetChange& c) {
@@ -86,6 +113,7 @@ void RemoteEngine::netChanged(const NetChange& c) {
     local_ = nullptr;
     return;
   }
+  if (applying_) return;  // the engine's own change, coming back
   if (!connected_) {
     editedWhileLost_ = true;
     return;
@@ -106,18 +134,25 @@ void RemoteEngine::setWatchedPorts(std::vector<std::string> ports) {
   if (ports.size() > 64) ports.resize(64);  // what one stream may watch
   if (ports == ports_) return;
   ports_ = std::move(ports);
-  if (connected_) openWatch();
+  if (connected_ && !isolated_) openWatch();  // (the Designer's own engine sends every value)
 }
 
 void RemoteEngine::openWatch() {
   const std::uint64_t gen = ++generation_;
-  watch_.reset();
   remote::WatchOptions o;
   o.events = true;
   o.passes = true;
   o.ports = ports_;
-  o.encoding = remote::ImageEncoding::Png;
-  o.maxRate = 25;
+  if (isolated_) {
+    // The Designer's own engine: every value of every pass, as it is, as a run in this process
+    // would leave it.
+    o.mirror = true;
+    o.encoding = remote::ImageEncoding::Raw;
+    o.maxRate = 0;
+  } else {
+    o.encoding = remote::ImageEncoding::Png;
+    o.maxRate = 25;
+  }
   remote::WatchHandler h;
   // The stream's thread decodes; the GUI thread gets the news, in order.
   h.value = [this, gen](const remote::RemoteValue& v) {
@@ -128,14 +163,25 @@ void RemoteEngine::openWatch() {
           if (gen != generation_ || !local_) return;
           const auto dot = port.find('.');
           Block* b = local_->blockByName(port.substr(0, dot));
-          if (!b || !local_->showResult(b->id(), port.substr(dot + 1), value)) return;
+          if (!b) return;
+          if (port.compare(dot + 1, std::string::npos, HistoryOutput) == 0 && b->outputIndex(HistoryOutput) < 0) {
+            emit historyArrived(b->id(), value);
+            return;
+          }
+          if (!local_->showResult(b->id(), port.substr(dot + 1), value)) return;
           emit valueArrived(b->id(), value);
         },
         Qt::QueuedConnection);
   };
   h.pass = [this, gen](const remote::RemotePass& p) {
     QMetaObject::invokeMethod(
-        this, [this, gen, p] { if (gen == generation_) emit passReport(p); }, Qt::QueuedConnection);
+        this,
+        [this, gen, p] {
+          if (gen != generation_) return;
+          applyParams(p.paramsChanged);
+          emit passReport(p);
+        },
+        Qt::QueuedConnection);
   };
   h.event = [this, gen](const Event& e) {
     QMetaObject::invokeMethod(
@@ -146,12 +192,19 @@ void RemoteEngine::openWatch() {
     QMetaObject::invokeMethod(
         this, [this, gen, w = QString::fromStdString(why)] { if (gen == generation_) lost(w); }, Qt::QueuedConnection);
   };
-  watch_ = client_->watch(o, std::move(h));
+  // In order with the calls: a net sent before names the ports watched now.
+  post(
+      [this, o, h] {
+        watch_.reset();
+        watch_ = client_->watch(o, h);
+      },
+      tr("the watch of the results"));
 }
 
 void RemoteEngine::lost(const QString& why) {
   if (!connected_) return;
   connected_ = false;
+  if (isolated_) return;  // its owner sees the process end and starts another
   emit connectionChanged(false, why);
   retryTimer_.start();
 }
@@ -176,8 +229,7 @@ void RemoteEngine::retry() {
               // The Designer's copy is what the configurator worked on meanwhile: the engine gets it.
               if (editedWhileLost_ && local_) {
                 editedWhileLost_ = false;
-                const std::string text = saveNetToString(*local_);
-                post([this, text] { client_->replaceNet(text, "designer.inet"); }, tr("the net edited while the engine was away"));
+                sendNet(tr("the net edited while the engine was away"));
               }
               openWatch();
               emit connectionChanged(true, {});

@@ -25,7 +25,8 @@ class RemoteEngine : public QObject {
  public:
   /// Connects to the engine at `address`; throws remote::RemoteError when it does not answer
   /// or refuses the token. `net()` is then the engine's net as it was.
-  RemoteEngine(const QString& address, const QString& token, QObject* parent = nullptr);
+  /// `isolated`: see setIsolated().
+  RemoteEngine(const QString& address, const QString& token, bool isolated = false, QObject* parent = nullptr);
   ~RemoteEngine() override;
 
   QString address() const { return address_; }
@@ -39,6 +40,14 @@ class RemoteEngine : public QObject {
   /// made, other changes as the whole net a moment later), and the engine's values are put in
   /// its blocks' outputs. nullptr: none (detached).
   void setNet(Net* net);
+  /// Isolated: the engine is this Designer's own (an engine process): the local net is the one
+  /// that counts. setNet() sends it whole at once, with fileName (where it is saved: its folder
+  /// resolves relative paths); every value of every pass comes back; a lost connection is not
+  /// retried (the engine's owner starts another).
+  bool isIsolated() const { return isolated_; }
+  /// Where the local net is saved (isolated: sent with every whole net).
+  void setFileName(const QString& fileName) { fileName_ = fileName; }
+
   /// The outputs ("block.port") whose values the engine sends after each pass.
   void setWatchedPorts(std::vector<std::string> ports);
   const std::vector<std::string>& watchedPorts() const { return ports_; }
@@ -51,6 +60,8 @@ class RemoteEngine : public QObject {
   void passReport(const inet::remote::RemotePass& report);
   /// A value arrived and is in the local net's block now.
   void valueArrived(int blockId, const inet::Value& value);
+  /// The history of the feedback loop on a block arrived (a watched "block.history").
+  void historyArrived(int blockId, const inet::Value& history);
   void eventArrived(const inet::Event& e);
   /// The connection was lost (with why) or made again.
   void connectionChanged(bool connected, const QString& why);
@@ -65,6 +76,10 @@ class RemoteEngine : public QObject {
   void netChanged(const NetChange& c);
   void lost(const QString& why);
   void retry();
+  /// Sends the local net whole.
+  void sendNet(const QString& what);
+  /// Puts the parameters the engine's run changed into the local net (not sent back).
+  void applyParams(const std::vector<remote::RemotePass::ParamChange>& changes);
 
   QString address_, host_;
   std::unique_ptr<remote::Client> client_;
@@ -76,6 +91,9 @@ class RemoteEngine : public QObject {
   bool connected_ = true;
   bool editedWhileLost_ = false;
   bool retrying_ = false;
+  bool isolated_ = false;
+  bool applying_ = false;  // applyParams() is changing the local net
+  QString fileName_;
   QTimer replaceTimer_, retryTimer_;
   std::uint64_t generation_ = 0;  // of the watch stream: news of an old stream are dropped
 

@@ -119,8 +119,8 @@ Value ResultViews::valueOf(int blockId, const QString& port) const {
   if (!b) return {};
   if (running()) return liveValue(blockId, port.toStdString());
   if (b->outputIndex(port.toStdString()) >= 0) return b->output(port.toStdString());
-  if (runner_ && runner_->executor())
-    if (const Value* h = runner_->executor()->history(blockId)) return *h;
+  if (runner_)
+    if (const Value* h = runner_->history(blockId)) return *h;
   return {};
 }
 

@@ -1,5 +1,7 @@
 #include "RunController.h"
 
+#include <QTimer>
+
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <future>
@@ -138,6 +140,7 @@ void RunController::setWatched(std::set<int> blockIds) {
 void RunController::endRemoteRun() {
   if (!remoteRunning_) return;
   remoteRunning_ = false;
+  lockstep_ = lockstepInFlight_ = false;
   last_.status = RunStatus::Cancelled;
   if (wasContinuous_) {
     continuous_ = wasContinuous_ = false;
@@ -158,7 +161,9 @@ void RunController::attach(RemoteEngine* engine) {
   remote_ = engine;
   remoteRunning_ = false;
   continuous_ = wasContinuous_ = false;
+  lockstep_ = lockstepInFlight_ = false;
   remoteShown_ = UINT64_MAX;
+  remoteHistories_.clear();
   executor_.reset();
   if (!remote_) {
     // The outputs are the engine's (some only as the views it sent): everything runs here again.
@@ -175,6 +180,10 @@ void RunController::attach(RemoteEngine* engine) {
     } else {
       emit resultsArrived();
     }
+  });
+  connect(remote_, &RemoteEngine::historyArrived, this, [this](int blockId, const Value& h) {
+    remoteHistories_[blockId] = h;
+    if (!remoteRunning_) emit resultsArrived();
   });
   connect(remote_, &RemoteEngine::eventArrived, this, [this](const Event& e) {
     emit logEvent(static_cast<int>(e.level), e.blockId, QString::fromStdString(e.blockName), QString::fromStdString(e.text));
@@ -215,9 +224,36 @@ void RunController::updateRemotePorts() {
   }
   std::vector<std::string> ports;
   for (int id : ids)
-    if (const Block* b = net_->block(id))
+    if (const Block* b = net_->block(id)) {
       for (const auto& o : b->outputs()) ports.push_back(b->name() + "." + o.name);
+      if (net_->feedback(id) && b->outputIndex(HistoryOutput) < 0) ports.push_back(b->name() + "." + HistoryOutput);
+    }
   remote_->setWatchedPorts(std::move(ports));
+}
+
+const Value* RunController::history(int blockId) const {
+  if (executor_) return executor_->history(blockId);
+  auto it = remoteHistories_.find(blockId);
+  return it == remoteHistories_.end() ? nullptr : &it->second;
+}
+
+void RunController::engineLost(int blockId, const QString& why) {
+  const Block* b = net_ ? net_->block(blockId) : nullptr;
+  if (b) emit blockStatus(blockId, static_cast<int>(BlockStatus::Failed), 0);
+  emit logEvent(static_cast<int>(LogLevel::Error), b ? blockId : -1, b ? QString::fromStdString(b->name()) : QString(), why);
+  if (!remoteRunning_) return;
+  remoteRunning_ = false;
+  lockstep_ = lockstepInFlight_ = false;
+  last_ = RunResult{};
+  last_.status = RunStatus::Failed;
+  last_.failures.push_back({b ? blockId : -1, why.toStdString()});
+  if (wasContinuous_) {
+    continuous_ = wasContinuous_ = false;
+    emit finished();
+    emit continuousEnded();
+  } else {
+    emit finished();
+  }
 }
 
 namespace {
@@ -233,8 +269,16 @@ FeedbackOutcome outcomeOf(const std::string& s) {
 }
 }  // namespace
 
+void RunController::endLockstep() {
+  lockstep_ = lockstepInFlight_ = false;
+  remoteRunning_ = false;
+  continuous_ = wasContinuous_ = false;
+  emit continuousEnded();
+}
+
 void RunController::remotePass(const remote::RemotePass& p) {
   if (!net_) return;
+  if (lockstep_ && p.running) return;  // the report that ends the pass's run says the same
   for (const auto& b : p.blocks) {
     if (!net_->block(b.id)) continue;
     // What the engine ran or reused is current: its values are this block's results now.
@@ -282,6 +326,28 @@ void RunController::remotePass(const remote::RemotePass& p) {
     } else {
       emit resultsArrived();
     }
+    return;
+  }
+  if (lockstep_) {
+    lockstepInFlight_ = false;
+    last_ = r;
+    remoteShown_ = p.pass;
+    if (r.status != RunStatus::Cancelled) ++passes_;
+    betweenPasses_ = true;
+    emit finished();
+    betweenPasses_ = false;
+    if (!continuous_ || r.status != RunStatus::Done || r.endOfStream) {
+      endLockstep();
+      return;
+    }
+    // The next pass, at most every minimumPeriod() from the start of the last one.
+    const qint64 wait = std::max<qint64>(0, minPeriodMs_ - passStart_.elapsed());
+    QTimer::singleShot(static_cast<int>(wait), this, [this] {
+      if (!lockstep_ || !continuous_ || !remote_) return;
+      lockstepInFlight_ = true;
+      passStart_.start();
+      remote_->run();
+    });
     return;
   }
   // The report that ends a run.
@@ -337,7 +403,15 @@ void RunController::startContinuous() {
     remoteRunning_ = true;
     clock_.start();
     emit started();
-    remote_->startContinuous(minPeriodMs_);
+    if (remote_->isIsolated()) {
+      // The Designer's own engine runs pass by pass, as a run in this process does: each pass
+      // is shown, and the edits made meanwhile taken, before the next one starts.
+      lockstep_ = lockstepInFlight_ = true;
+      passStart_.start();
+      remote_->run();
+    } else {
+      remote_->startContinuous(minPeriodMs_);
+    }
     return;
   }
   if (!executor_ || watcher_.isRunning()) return;
@@ -393,6 +467,10 @@ double RunController::passesPerSecond() const {
 
 void RunController::stop() {
   if (remote_) {
+    if (lockstep_ && !lockstepInFlight_) {  // between two passes: the run ends here
+      endLockstep();
+      return;
+    }
     if (remoteRunning_) remote_->stop();
     continuous_ = false;
     return;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -65,6 +66,13 @@ class RunController : public QObject {
   /// values the engine sends (with the net's result, the last block with an image output).
   void setWatched(std::set<int> blockIds);
   std::set<int> watched() const;
+  /// The history of the feedback loop on `blockId` after the last pass (nullptr: none). From
+  /// the executor, or attached, as the engine sent it for a watched block.
+  const Value* history(int blockId) const;
+  /// Attached to an engine process of this Designer's own that ended under it (a crash, a
+  /// block past the time limit): the run shown ends failed in `blockId` (0: none known), with
+  /// `why` in the log. The engine's owner attaches the next engine.
+  void engineLost(int blockId, const QString& why);
 
  public slots:
   /// Starts one pass (incremental: only dirty blocks run). Ignored while running.
@@ -119,6 +127,12 @@ class RunController : public QObject {
   RemoteEngine* remote_ = nullptr;
   bool remoteRunning_ = false;
   std::uint64_t remoteShown_ = UINT64_MAX;  // the engine's last pass shown
+  std::map<int, Value> remoteHistories_;     // attached: the feedback histories the engine sent
+  // A continuous run on the Designer's own engine: pass by pass, each one asked for once the
+  // last one was shown.
+  bool lockstep_ = false, lockstepInFlight_ = false;
+  QElapsedTimer passStart_;
+  void endLockstep();
 };
 
 }  // namespace inet::designer

@@ -15,7 +15,7 @@
 namespace inet::designer {
 
 bool RunDisplay::checkBeforeRun() {
-  if (window_.runner()->remote()) return true;  // the engine checks its net (the run's report says why not)
+  if (window_.isAttached()) return true;  // the engine checks its net (the run's report says why not)
   const std::vector<Problem> problems = window_.net()->validate();
   if (problems.empty()) return true;
   // Nothing would run: say why now, on the blocks and in the log, instead of starting a run.

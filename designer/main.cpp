@@ -1,4 +1,4 @@
-// imagenet-designer [NET | --attach ADDRESS [--token-file FILE]] [--run] [--show NAME.PORT]... [--save NAME.PORT=FILE]...
+// imagenet-designer [NET | --attach ADDRESS [--token-file FILE]] [--in-process] [--run] [--show NAME.PORT]... [--save NAME.PORT=FILE]...
 //                   [--screenshot FILE] [--quit]
 
 #include <QApplication>
@@ -69,7 +69,10 @@ int main(int argc, char** argv) {
                             "ADDRESS");
   QCommandLineOption tokenFile("token-file", "With --attach: the engine's token, the first line of FILE "
                                              "(also read from the environment variable INET_ENGINE_TOKEN).", "FILE");
-  cli.addOptions({run, shot, showPort, save, quit, attach, tokenFile});
+  QCommandLineOption inProcess("in-process", "Run nets in the Designer's own process, not in an engine process of their "
+                                            "own (Run > Run in a separate process; the setting is kept).");
+  QCommandLineOption isolated("isolated", "Run nets in an engine process of their own (the default).");
+  cli.addOptions({run, shot, showPort, save, quit, attach, tokenFile, inProcess, isolated});
   cli.process(app);
 
   // Plug-ins the description cache knows load when the net needs them; the window comes up
@@ -81,6 +84,8 @@ int main(int argc, char** argv) {
   std::optional<inet::PluginManager::ListLoadedOnly> listLoadedOnly;
   listLoadedOnly.emplace();
   MainWindow w;
+  if (cli.isSet(inProcess)) w.setIsolatedRuns(false);
+  if (cli.isSet(isolated)) w.setIsolatedRuns(true);
   for (const auto& f : pm.failures())
     std::cerr << "imagenet-designer: plug-in " << f.path << " not loaded: " << f.error << "\n";
   app.setProperty("inetQuitting", batch);

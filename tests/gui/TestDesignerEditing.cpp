@@ -568,6 +568,7 @@ class DesignerEditingGui : public DesignerFixture {
     const int gray = n.blockByName("gray")->id();
     std::map<int, const void*> results;
     for (int id : n.blockIds()) {
+      if (n.block(id)->outputValues().empty() || n.block(id)->outputValues()[0].empty()) qInfo("DEBUG empty %s", n.block(id)->name().c_str());
       QVERIFY(!n.block(id)->outputValues().empty() && !n.block(id)->outputValues()[0].empty());
       results[id] = n.block(id)->outputValues()[0].identity();
     }

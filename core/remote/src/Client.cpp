@@ -122,8 +122,9 @@ void Client::set(const std::vector<std::pair<std::string, std::string>>& assignm
 }
 
 std::vector<std::string> Client::replaceNet(const std::string& text, const std::string& sourceName,
-                                            const std::string& fileName) {
+                                            const std::string& fileName, bool quiet) {
   pb::ReplaceNetRequest req;
+  req.set_quiet(quiet);
   req.set_text(text);
   req.set_source_name(sourceName);
   req.set_file_name(fileName);
@@ -236,6 +237,7 @@ std::unique_ptr<Watch> Client::watch(const WatchOptions& o, WatchHandler handler
   req.set_max_rate(o.maxRate);
   req.set_all_views(o.allViews);
   req.set_net_changes(o.netChanges);
+  req.set_mirror(o.mirror);
   return std::make_unique<StreamWatch>(impl_, std::move(req), std::move(handler));
 }
 

@@ -401,6 +401,7 @@ RemotePass fromProto(const pb::PassReport& p) {
     out.feedback.push_back(std::move(rf));
   }
   out.skipped = p.skipped();
+  for (const auto& c : p.params_changed()) out.paramsChanged.push_back({c.block(), c.param(), c.value()});
   return out;
 }
 

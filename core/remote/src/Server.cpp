@@ -10,12 +10,15 @@
 #include <deque>
 #include <fstream>
 #include <map>
+#include <unordered_map>
+#include <functional>
 #include <optional>
 #include <sstream>
 
 #include "Codec.h"
 #include "engine.grpc.pb.h"
 #include "logicnet/NetFile.h"
+#include "logicnet/Param.h"
 #include "logicnet/Session.h"
 
 namespace inet::remote {
@@ -108,8 +111,9 @@ void fillBlocks(const Net& net, const Executor& ex, const std::map<int, std::str
 /// One Watch stream: what is waiting to be sent to it. The session's threads fill it, the
 /// stream's thread empties it; values and pass reports keep only the latest.
 struct Watcher {
-  bool events = false, passes = false, changes = false;
+  bool events = false, passes = false, changes = false, mirror = false;
   std::vector<std::string> ports;
+  std::unordered_map<std::string, std::size_t> portIndex;  // mirror: the slot of each port
   EncodeOptions encode;
   std::chrono::nanoseconds period{0};
 
@@ -119,6 +123,16 @@ struct Watcher {
   std::uint64_t eventsDropped = 0;
   std::shared_ptr<const pb::PassReport> pass;
   std::uint64_t passesSkipped = 0;
+  // The parameter changes of the reports waiting, skipped ones included: they reach the client
+  // with the next report sent (by block and name, the newest value).
+  std::map<std::pair<std::string, std::string>, std::string> paramsChanged;
+
+  /// Keeps `rep` as the report to send (the one waiting is skipped, not its parameters).
+  void keep(std::shared_ptr<const pb::PassReport> rep) {
+    if (pass) ++passesSkipped;
+    for (const pb::ParamChange& c : rep->params_changed()) paramsChanged[{c.block(), c.param()}] = c.value();
+    pass = std::move(rep);
+  }
   struct Slot {
     Value value;
     bool fresh = false;
@@ -127,7 +141,23 @@ struct Watcher {
   };
   std::vector<Slot> slots;
   std::deque<pb::NetChanged> changeQueue;
+
+  /// Mirror: the slot of `port`, made when the port is new (a block added by a new net).
+  Slot& slotOf(const std::string& port) {
+    auto [it, added] = portIndex.try_emplace(port, ports.size());
+    if (added) {
+      ports.push_back(port);
+      slots.emplace_back();
+    }
+    return slots[it->second];
+  }
 };
+
+/// Every output of `b`, and its feedback history, as "block.port".
+void forEachPort(const Net& net, const Block& b, const std::function<void(std::string)>& fn) {
+  for (const PortSpec& o : b.outputs()) fn(b.name() + "." + o.name);
+  if (net.feedback(b.id()) && b.outputIndex(HistoryOutput) < 0) fn(b.name() + "." + HistoryOutput);
+}
 
 }  // namespace
 
@@ -145,6 +175,27 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
   std::vector<std::shared_ptr<Watcher>> watchers;
   // Under the session's lock (the listener calls come with it):
   std::map<int, std::string> failures;  // the last pass's failed blocks
+  // The parameters as the clients last heard of them (text by block id and name): a pass
+  // report carries those the run changed since.
+  std::map<std::pair<int, std::string>, std::string> knownParams;
+
+  /// Adds the parameters that differ from knownParams to `out` (null: none, only remember).
+  void diffParams(const Net& net, google::protobuf::RepeatedPtrField<pb::ParamChange>* out) {
+    for (int id : net.blockIds()) {
+      const Block* b = net.block(id);
+      for (const ParamSpec& p : b->params()) {
+        std::string text = formatParam(b->paramValue(p.name));
+        auto [it, added] = knownParams.try_emplace({id, p.name}, text);
+        if (added || it->second == text) continue;
+        it->second = text;
+        if (!out) continue;
+        pb::ParamChange* c = out->Add();
+        c->set_block(b->name());
+        c->set_param(p.name);
+        c->set_value(it->second);
+      }
+    }
+  }
 
   Impl(Session& s, ServerOptions o) : session(s), options(std::move(o)) {}
 
@@ -172,6 +223,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     rep->set_blocks_run(r.blocksRun);
     rep->set_running(running);
     fillBlocks(net, ex, failures, *rep->mutable_blocks());
+    diffParams(net, rep->mutable_params_changed());
     for (const Problem& p : r.problems) rep->add_problems(problemText(net, p));
     for (const Problem& p : r.failures) rep->add_failures(problemText(net, p));
     for (const FeedbackResult& f : r.feedback) {
@@ -198,17 +250,23 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     for (const auto& w : watchers) {
       if (w->passes && !rep) rep = report(net, ex, r, true);
       std::lock_guard wl(w->m);
-      if (w->passes) {
-        if (w->pass) ++w->passesSkipped;
-        w->pass = rep;
-      }
-      for (std::size_t i = 0; i < w->ports.size(); ++i) {
-        Watcher::Slot& s = w->slots[i];
+      if (w->passes) w->keep(rep);
+      auto take = [&](Watcher::Slot& s, const std::string& port) {
         if (s.fresh) ++s.skipped;
-        s.value = portValue(net, ex, w->ports[i]);
+        s.value = portValue(net, ex, port);
         s.fresh = true;
         s.current = false;
         s.pass = pass;
+      };
+      if (w->mirror) {
+        // The blocks that ran (or failed, or were skipped: their outputs are empty now).
+        for (int id : net.blockIds()) {
+          const BlockStatus st = ex.status(id);
+          if (st == BlockStatus::Cached || st == BlockStatus::Idle || st == BlockStatus::Off) continue;
+          forEachPort(net, *net.block(id), [&](std::string port) { take(w->slotOf(port), port); });
+        }
+      } else {
+        for (std::size_t i = 0; i < w->ports.size(); ++i) take(w->slots[i], w->ports[i]);
       }
       w->cv.notify_one();
     }
@@ -223,13 +281,13 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
       if (!w->passes) continue;
       if (!rep) rep = report(net, ex, *last, false);
       std::lock_guard wl(w->m);
-      if (w->pass) ++w->passesSkipped;
-      w->pass = rep;
+      w->keep(rep);
       w->cv.notify_one();
     }
   }
 
   void netChanged(const Net& net, const std::string& what) override {
+    diffParams(net, nullptr);  // a client's edit: the clients know it already
     std::lock_guard lock(watchersMutex);
     std::string text;
     for (const auto& w : watchers) {
@@ -333,7 +391,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     for (const Problem& p : net->validate()) reply->add_problems(problemText(*net, p));
     net->setFileName(fileName);
     session.replace(std::move(net));
-    session.log().add(LogLevel::Info, -1, "", "the net was replaced by " + source + " (from " + ctx->peer() + ")");
+    if (!req->quiet()) session.log().add(LogLevel::Info, -1, "", "the net was replaced by " + source + " (from " + ctx->peer() + ")");
     return Status::OK;
   }
 
@@ -372,6 +430,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     w->events = req->events();
     w->passes = req->passes();
     w->changes = req->net_changes();
+    w->mirror = req->mirror();
     w->ports.assign(req->ports().begin(), req->ports().end());
     w->encode.encoding = pb::ImageEncoding_IsValid(req->encoding()) ? req->encoding() : pb::PNG;
     w->encode.jpegQuality = req->jpeg_quality() == 0 ? 90 : req->jpeg_quality();
@@ -388,7 +447,13 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
       for (const std::string& p : w->ports)
         if (badPort.empty()) badPort = checkPort(net, p);
       if (!badPort.empty()) return;
-      for (std::size_t i = 0; i < w->ports.size(); ++i) {
+      if (w->mirror) {
+        for (std::size_t i = 0; i < w->ports.size(); ++i) w->portIndex.emplace(w->ports[i], i);
+        for (int id : net.blockIds()) forEachPort(net, *net.block(id), [&](std::string port) { w->slotOf(port); });
+        diffParams(net, nullptr);
+      }
+      // (A mirror's client has its own copy of the values: it hears of the passes from now on.)
+      for (std::size_t i = 0; i < w->ports.size() && !w->mirror; ++i) {
         w->slots[i].value = portValue(net, ex, w->ports[i]);
         w->slots[i].fresh = true;
         w->slots[i].current = true;
@@ -418,7 +483,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     for (;;) {
       std::vector<pb::Update> out;
       std::optional<pb::Update> passUpdate;  // after the values, so that a pass's report finds them there
-      std::vector<std::pair<std::size_t, Watcher::Slot>> values;
+      std::vector<std::pair<std::string, Watcher::Slot>> values;  // (a mirror's ports grow under w.m)
       {
         std::unique_lock lock(w.m);
         auto due = [&] {
@@ -459,13 +524,21 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
           pb::PassReport* p = passUpdate.emplace().mutable_pass_report();
           *p = *w.pass;
           p->set_skipped(w.passesSkipped);
+          p->clear_params_changed();
+          for (const auto& [key, value] : w.paramsChanged) {
+            pb::ParamChange* c = p->add_params_changed();
+            c->set_block(key.first);
+            c->set_param(key.second);
+            c->set_value(value);
+          }
+          w.paramsChanged.clear();
           w.pass.reset();
           w.passesSkipped = 0;
         }
         if (sendNews) {
           for (std::size_t i = 0; i < w.slots.size(); ++i)
             if (w.slots[i].fresh) {
-              values.emplace_back(i, w.slots[i]);
+              values.emplace_back(w.ports[i], w.slots[i]);
               w.slots[i].fresh = false;
               w.slots[i].skipped = 0;
               w.slots[i].value = {};
@@ -475,10 +548,10 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
       }
       for (pb::Update& u : out)
         if (!writer.Write(u)) return Status::OK;  // the client went away
-      for (auto& [i, slot] : values) {
+      for (auto& [port, slot] : values) {
         pb::Update u;
         pb::PortValue* v = u.mutable_value();
-        v->set_port(w.ports[i]);
+        v->set_port(port);
         v->set_pass_number(slot.pass);
         v->set_skipped(slot.skipped);
         v->set_current(slot.current);

@@ -75,6 +75,11 @@ struct RemotePass {
   std::vector<std::string> problems, failures;
   std::vector<RemoteFeedback> feedback;
   std::uint64_t skipped = 0;  ///< reports the engine left out since the last (a slow client)
+  struct ParamChange {
+    std::string block, param, value;
+  };
+  /// Parameters the run changed since the last report (feedback loops, rules), as text.
+  std::vector<ParamChange> paramsChanged;
 };
 
 /// The payload of a value that came over as its views only: one of a type this program does
@@ -120,6 +125,9 @@ struct WatchOptions {
   double maxRate = 0;      ///< values at most this many times a second; 0: every pass
   bool allViews = false;   ///< every view, not only the first 2D and the first 3D one
   bool netChanges = false;
+  /// Every output of every block that ran, and the feedback histories, after each pass: for a
+  /// client that keeps a copy of the whole net (see engine.proto).
+  bool mirror = false;
 };
 
 /// What a watch stream delivers, on the stream's own thread.
@@ -162,9 +170,10 @@ class Client {
   void set(const std::string& blockDotParam, const std::string& value) { set({{blockDotParam, value}}); }
   /// Puts `text` in the place of the engine's net; returns what keeps it from running.
   /// `fileName`, when given, is where the net is from then on (its folder resolves relative
-  /// paths), else it stays where the engine's net was.
+  /// paths), else it stays where the engine's net was. `quiet`: no event in the engine's log
+  /// (for the engine's owner, which says itself what it does).
   std::vector<std::string> replaceNet(const std::string& text, const std::string& sourceName = "remote.inet",
-                                      const std::string& fileName = {});
+                                      const std::string& fileName = {}, bool quiet = false);
   enum class RunMode { Once, Count, UntilEndOfStream, Continuously };
   void run(RunMode mode = RunMode::Once, std::uint64_t count = 0, std::chrono::milliseconds minPeriod = std::chrono::milliseconds(0));
   /// Ends the run going on; returns the engine's pass count.

@@ -1,0 +1,103 @@
+#include "EngineProcess.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QMetaObject>
+#include <QSettings>
+#include <unistd.h>
+
+#include "RemoteEngine.h"
+#include "logicnet/Error.h"
+#include "logicnet/Net.h"
+
+namespace inet::designer {
+
+EngineProcess::Limits EngineProcess::savedLimits() {
+  QSettings s("ImageNets", "Designer");
+  Limits l;
+  l.memoryLimitMiB = std::max(0, s.value("engineMemoryLimitMiB", 0).toInt());
+  l.blockTimeLimitSeconds = std::max(0, s.value("engineBlockTimeLimitSeconds", 60).toInt());
+  return l;
+}
+
+void EngineProcess::saveLimits(const Limits& l) {
+  QSettings s("ImageNets", "Designer");
+  s.setValue("engineMemoryLimitMiB", l.memoryLimitMiB);
+  s.setValue("engineBlockTimeLimitSeconds", l.blockTimeLimitSeconds);
+}
+
+int EngineProcess::defaultMemoryLimitMiB() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  const long long mib = pages > 0 && page > 0 ? static_cast<long long>(pages) * page / (1024 * 1024) : 4096;
+  return static_cast<int>(std::max<long long>(1024, mib * 3 / 4));
+}
+
+EngineProcess::EngineProcess(QObject* parent) : QObject(parent), limits_(savedLimits()) {
+  qRegisterMetaType<inet::remote::EngineExit>();
+}
+
+EngineProcess::~EngineProcess() { stop(); }
+
+int EngineProcess::pid() const { return child_ ? child_->pid() : 0; }
+
+void EngineProcess::stop() {
+  remote_.reset();  // the client first: the engine's service then ends at once
+  if (child_) child_->stop();
+  child_.reset();
+}
+
+void EngineProcess::setLimits(const Limits& l) {
+  limits_ = l;
+  if (!child_) return;
+  // The running engine has the old limits: the next run starts one with the new ones.
+  stop();
+}
+
+RemoteEngine* EngineProcess::engine(Net* net, const QString& fileName) {
+  if (remote_ && child_ && child_->isRunning()) {
+    net_ = net;  // (the run controller gives it the net it shows)
+    fileName_ = fileName;
+    remote_->setFileName(fileName);
+    return remote_.get();
+  }
+  return startFor(net, fileName);
+}
+
+RemoteEngine* EngineProcess::startFor(Net* net, const QString& fileName) {
+  QElapsedTimer clock;
+  clock.start();
+  stop();
+  net_ = net;
+  fileName_ = fileName;
+  remote::ChildEngineOptions o;
+  o.memoryLimitMiB = static_cast<std::size_t>(limits_.memoryLimitMiB > 0 ? limits_.memoryLimitMiB : defaultMemoryLimitMiB());
+  o.blockTimeLimit = std::chrono::seconds(limits_.blockTimeLimitSeconds);
+  child_ = std::make_unique<remote::ChildEngine>(o);
+  const quint64 gen = ++generation_;
+  child_->setExitHandler([this, gen](const remote::EngineExit& x) {
+    QMetaObject::invokeMethod(
+        this, [this, gen, x] { if (gen == generation_) emit ended(x); }, Qt::QueuedConnection);
+  });
+  child_->start();  // throws with the engine's words
+  const QString address = QString::fromStdString(child_->address());
+  remote_ = std::make_unique<RemoteEngine>(address, QString(), true);
+  remote_->setFileName(fileName);  // (the run controller attached to it gives it the net)
+  lastStartMs_ = clock.elapsed();
+  return remote_.get();
+}
+
+RemoteEngine* EngineProcess::restart(QString* why) {
+  // The run controller may still hold the old client: it goes once the event loop has run.
+  if (remote_) remote_.release()->deleteLater();
+  if (child_) child_->stop();
+  try {
+    return startFor(net_, fileName_);
+  } catch (const std::exception& e) {
+    if (why) *why = QString::fromStdString(e.what());
+    stop();
+    return nullptr;
+  }
+}
+
+}  // namespace inet::designer
