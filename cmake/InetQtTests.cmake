@@ -16,7 +16,8 @@
 set(INET_QTEST_FUNCTIONS_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/InetQtTestFunctions.cmake)
 
 function(inet_discover_qtests target)
-  cmake_parse_arguments(Q "" "PREFIX;TIMEOUT" "LAUNCHER;ENVIRONMENT" ${ARGN})
+  # VARIANT: the same functions once more under another PREFIX (another ENVIRONMENT, say).
+  cmake_parse_arguments(Q "" "PREFIX;TIMEOUT;VARIANT" "LAUNCHER;ENVIRONMENT" ${ARGN})
   if(NOT Q_PREFIX)
     message(FATAL_ERROR "inet_discover_qtests(${target}): PREFIX is required")
   endif()
@@ -24,13 +25,15 @@ function(inet_discover_qtests target)
     set(Q_TIMEOUT 1500)  # ctest's own default
   endif()
   set(list_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_functions.cmake)
-  set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_tests.cmake)
-  add_custom_command(TARGET ${target} POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -D EXECUTABLE=$<TARGET_FILE:${target}> -D OUTPUT=${list_file}
-            -P ${INET_QTEST_FUNCTIONS_SCRIPT}
-    COMMENT "Listing the test functions of ${target}"
-    BYPRODUCTS ${list_file}
-    VERBATIM)
+  set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${target}${Q_VARIANT}_tests.cmake)
+  if(NOT Q_VARIANT)
+    add_custom_command(TARGET ${target} POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -D EXECUTABLE=$<TARGET_FILE:${target}> -D OUTPUT=${list_file}
+              -P ${INET_QTEST_FUNCTIONS_SCRIPT}
+      COMMENT "Listing the test functions of ${target}"
+      BYPRODUCTS ${list_file}
+      VERBATIM)
+  endif()
 
   # Read by ctest (TEST_INCLUDE_FILES): the tests, with the properties of this configuration.
   set(launcher "")

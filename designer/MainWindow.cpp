@@ -135,7 +135,7 @@ MainWindow::MainWindow() : doc_(std::make_unique<Document>(std::make_unique<Net>
   runner_->setNet(net());
   scene_->setNet(net());
   results_->setNet(net());
-  setIsolatedRuns(QSettings("ImageNets", "Designer").value("isolatedRuns", true).toBool());
+  setIsolatedRuns(QSettings("ImageNets", "Designer").value("isolatedRuns", false).toBool());
   resize(1400, 860);
   updateTitle();
 }
@@ -861,6 +861,11 @@ void MainWindow::setIsolatedRuns(bool on) {
   if (on) {
     engineProcess_ = new EngineProcess(this);
     connect(engineProcess_, &EngineProcess::ended, this, &MainWindow::engineEnded);
+    connect(engineProcess_, &EngineProcess::failed, this, [this](const QString& why) {
+      appendLog(static_cast<int>(LogLevel::Warning), -1, {},
+                tr("The engine process does not start (%1): the first run tries again").arg(why));
+    });
+    engineProcess_->startInBackground();  // the first run finds it serving
   } else {
     if (engineProcess_ && runner_->remote() && runner_->remote() == engineProcess_->current()) runner_->attach(nullptr);
     delete engineProcess_;
@@ -878,7 +883,7 @@ bool MainWindow::prepareRun() {
     return true;
   }
   try {
-    const bool starting = current == nullptr;
+    const bool starting = current == nullptr || !runner_->remote();
     RemoteEngine* engine = engineProcess_->engine(net(), file);
     runner_->attach(engine);
     if (starting)
@@ -925,6 +930,8 @@ void MainWindow::engineEnded(const remote::EngineExit& x) {
     scene_->setNote(id, note, text);
   }
   statusBar()->showMessage(text, 15000);
+  // Also where a terminal sees it (the Designer started from one, or by a script).
+  std::fprintf(stderr, "imagenet-designer: %s\n", text.toUtf8().constData());
 }
 
 QTableWidget* MainWindow::logTable() const { return eventLog_->table(); }

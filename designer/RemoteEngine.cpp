@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "SubNetNavigator.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/Param.h"
 
@@ -79,18 +80,26 @@ void RemoteEngine::setNet(Net* net) {
   local_ = net;
   if (local_) observer_ = local_->observe([this](const NetChange& c) { netChanged(c); });
   if (local_ && isolated_) {
+    // Another net (a sub-net level entered or left, another file): nothing of the engine's
+    // results is its, however alike the blocks are, as a new executor here has none.
     replaceTimer_.stop();
-    sendNet(tr("the net"));
+    sendNet(tr("the net"), true);
   }
 }
 
-void RemoteEngine::sendNet(const QString& what) {
+void RemoteEngine::sendNet(const QString& what, bool allDirty) {
   if (!local_) return;
   const std::string text = saveNetToString(*local_);
   // The net's own file first (a sub-net shown alone), else the document's.
   std::string file = isolated_ ? local_->fileName() : std::string();
   if (isolated_ && file.empty()) file = fileName_.toStdString();
-  post([this, text, file, quiet = isolated_] { client_->replaceNet(text, "designer.inet", file, quiet); }, what);
+  // The blocks this copy will compute again (a sub-net whose file was saved): so will the engine.
+  std::vector<int> dirty;
+  if (isolated_)
+    for (int id : local_->blockIds())
+      if (allDirty || local_->block(id)->isDirty()) dirty.push_back(id);
+  post([this, text, file, quiet = isolated_, dirty] { client_->replaceNet(text, "designer.inet", file, quiet, dirty); }, what);
+
 }
 
 void RemoteEngine::applyParams(const std::vector<remote::RemotePass::ParamChange>& changes) {
@@ -241,6 +250,14 @@ void RemoteEngine::retry() {
 
 void RemoteEngine::run() {
   flushEdits();
+  // A sub-net block of the copy marked to run again with no edit the engine heard of (its file
+  // was saved at its own level): the engine is told.
+  if (isolated_ && local_ && !replaceTimer_.isActive())
+    for (int id : local_->blockIds())
+      if (local_->block(id)->isDirty() && local_->block(id)->type() == kSubNetType) {
+        sendNet(tr("the net"));
+        break;
+      }
   post([this] { client_->run(remote::Client::RunMode::Once); }, tr("run"));
 }
 

@@ -76,8 +76,8 @@ class RemoteEngine : public QObject {
   void netChanged(const NetChange& c);
   void lost(const QString& why);
   void retry();
-  /// Sends the local net whole.
-  void sendNet(const QString& what);
+  /// Sends the local net whole; `allDirty`: every block computed again (another net).
+  void sendNet(const QString& what, bool allDirty = false);
   /// Puts the parameters the engine's run changed into the local net (not sent back).
   void applyParams(const std::vector<remote::RemotePass::ParamChange>& changes);
 

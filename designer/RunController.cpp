@@ -125,7 +125,7 @@ void RunController::setNet(Net* net) {
 }
 
 bool RunController::isRunning() const {
-  if (remote_) return remoteRunning_;
+  if (remote_) return remoteRunning_ && !betweenPasses_;
   return watcher_.isRunning() && !betweenPasses_;
 }
 
@@ -346,6 +346,7 @@ void RunController::remotePass(const remote::RemotePass& p) {
       if (!lockstep_ || !continuous_ || !remote_) return;
       lockstepInFlight_ = true;
       passStart_.start();
+      emit started();  // as each pass of a continuous run here does
       remote_->run();
     });
     return;

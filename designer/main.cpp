@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
                                              "(also read from the environment variable INET_ENGINE_TOKEN).", "FILE");
   QCommandLineOption inProcess("in-process", "Run nets in the Designer's own process, not in an engine process of their "
                                             "own (Run > Run in a separate process; the setting is kept).");
-  QCommandLineOption isolated("isolated", "Run nets in an engine process of their own (the default).");
+  QCommandLineOption isolated("isolated", "Run nets in an engine process of their own, which a block that crashes takes "
+                                         "down instead of the Designer (Run > Run in a separate process).");
   cli.addOptions({run, shot, showPort, save, quit, attach, tokenFile, inProcess, isolated});
   cli.process(app);
 

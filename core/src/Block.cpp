@@ -232,8 +232,9 @@ const Value& Block::output(std::string_view port) const {
 void Block::refreshInstance() {
   NetChange c{NetChange::Kind::PortsChanged, id_, {}, {}};
   rebuildSlots(&c.dropped);
-  ++shapeVersion_;
-  g_shapeEpoch.fetch_add(1, std::memory_order_acq_rel);
+  // Unique among all blocks: a block that takes another's place in a net (Net::assign) has
+  // another shape version unless it is the same block.
+  shapeVersion_ = static_cast<unsigned>(g_shapeEpoch.fetch_add(1, std::memory_order_acq_rel) + 1);
   markDirty();
   if (net_) net_->notify(c);
 }

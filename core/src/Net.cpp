@@ -402,16 +402,32 @@ void Net::assign(Net&& other) {
     return into;
   };
   const auto intoOld = byTarget(links_), intoNew = byTarget(other.links_);
+  auto samePorts = [](const std::vector<PortSpec>& x, const std::vector<PortSpec>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i].name != y[i].name || x[i].type != y[i].type) return false;
+    return true;
+  };
   for (auto& [id, node] : other.nodes_) {
     auto it = nodes_.find(id);
     if (it == nodes_.end()) continue;
     const Block& old = *it->second.block;
     Block& b = *node.block;
-    if (old.type() != b.type() || old.outputs_.size() != b.outputs_.size() || old.values_.size() != b.values_.size())
+    // Another kind of block, or another shape: new to whoever copies this net (an executor's
+    // mirror compares shape versions, which no two shapes share).
+    if (old.type() != b.type() || old.values_.size() != b.values_.size() || !samePorts(old.inputs(), b.inputs()) ||
+        !samePorts(old.outputs(), b.outputs()))
       continue;
     bool same = true;
     for (std::size_t i = 0; i < b.values_.size() && same; ++i)
       same = old.values_[i] == b.values_[i] && old.params()[i].name == b.params()[i].name;
+    // A sub-net block may run another net than the old one (its file was saved since): new too.
+    if (const Net* oldInner = subNetInner(old)) {
+      const Net* newInner = subNetInner(b);
+      if (!newInner || saveNetToString(*oldInner) != saveNetToString(*newInner)) continue;
+    }
+    // The same block but for its parameter values: the copies take those.
+    b.shapeVersion_ = old.shapeVersion_;
     if (!same) continue;
     b.outputs_ = old.outputs_;
     // Clean only when its inputs are linked as they were: a link the step changed leaves the

@@ -34,10 +34,11 @@ set_tests_properties(TestTools.QtTestMainListsRunsAndRefuses PROPERTIES TIMEOUT 
 # One ctest test PREFIX<function> per test function of GUI test program `target`, run under Xvfb
 # with the test plug-ins and a configuration and runtime folder of the tests' own.
 function(inet_discover_gui_tests target prefix)
-  inet_discover_qtests(${target} PREFIX ${prefix}
+  cmake_parse_arguments(G "" "VARIANT" "ENVIRONMENT" ${ARGN})
+  inet_discover_qtests(${target} PREFIX ${prefix} VARIANT "${G_VARIANT}"
     LAUNCHER ${PROJECT_SOURCE_DIR}/tests/gui/xvfb-run.sh TIMEOUT 180
     ENVIRONMENT QT_QPA_PLATFORM=xcb INET_PLUGIN_PATH=${PROJECT_BINARY_DIR}/tests/plugins
-                XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime)
+                XDG_CONFIG_HOME=${INET_GUI_TEST_DIR}/config XDG_RUNTIME_DIR=${INET_GUI_TEST_DIR}/runtime ${G_ENVIRONMENT})
 endfunction()
 
 # The Designer's main window, one QTest class per area over one fixture, in one executable (one
@@ -72,6 +73,9 @@ endforeach()
 # One ctest test Gui.Designer.<function> per test function; those tagged INET_RUN_SERIAL (they
 # measure the event loop's gaps) run alone, not beside other tests on the cores.
 inet_discover_gui_tests(inet_designer_gui_tests Gui.Designer.)
+# The same tests with the nets run in an engine process of the Designer's own (Run > Run in a
+# separate process): every feature of a run, through the engine service.
+inet_discover_gui_tests(inet_designer_gui_tests Gui.DesignerIsolated. VARIANT _isolated ENVIRONMENT INET_DESIGNER_ISOLATED=1)
 file(MAKE_DIRECTORY ${INET_GUI_TEST_DIR}/runtime)
 file(CHMOD ${INET_GUI_TEST_DIR}/runtime PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 

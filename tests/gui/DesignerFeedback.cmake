@@ -11,3 +11,4 @@ inet_set_warnings(inet_designer_feedback_gui_tests)
 add_dependencies(inet_designer_feedback_gui_tests inet_testblocks)
 
 inet_discover_gui_tests(inet_designer_feedback_gui_tests Gui.DesignerFeedback.)
+inet_discover_gui_tests(inet_designer_feedback_gui_tests Gui.DesignerIsolatedFeedback. VARIANT _isolated ENVIRONMENT INET_DESIGNER_ISOLATED=1)

@@ -53,6 +53,8 @@ void DesignerFixture::initTestCase() {
 void DesignerFixture::init() {
   QSettings("ImageNets", "Designer").remove("thumbnails");  // the default: off
   w_ = std::make_unique<MainWindow>();
+  // Where the nets run: in this process, or (INET_DESIGNER_ISOLATED=1) in an engine process.
+  w_->setIsolatedRuns(qEnvironmentVariableIntValue("INET_DESIGNER_ISOLATED") == 1);
   QVERIFY(test::showAndActivate(w_.get()));
 }
 

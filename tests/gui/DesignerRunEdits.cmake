@@ -11,3 +11,4 @@ inet_set_warnings(inet_designer_runedits_gui_tests)
 add_dependencies(inet_designer_runedits_gui_tests inet_testblocks)
 
 inet_discover_gui_tests(inet_designer_runedits_gui_tests Gui.DesignerRunEdits.)
+inet_discover_gui_tests(inet_designer_runedits_gui_tests Gui.DesignerIsolatedRunEdits. VARIANT _isolated ENVIRONMENT INET_DESIGNER_ISOLATED=1)

@@ -148,6 +148,7 @@ class DesignerFeedbackGui : public QObject {
   }
   void init() {
     w_ = std::make_unique<MainWindow>();
+    w_->setIsolatedRuns(qEnvironmentVariableIntValue("INET_DESIGNER_ISOLATED") == 1);
     QVERIFY(test::showAndActivate(w_.get()));
   }
   void cleanup() { test::closeWindow(w_); }
@@ -192,6 +193,8 @@ class DesignerFeedbackGui : public QObject {
   // and saved with no edit of the Designer.
   void strategyBoxListsEveryRegisteredStrategy() {
     CompassRegistered compass;
+    // Registered in this process only (a plug-in's strategy would be in the engine process too).
+    w_->setIsolatedRuns(false);
     QVERIFY(open());
     const int f1 = w_->net()->blockByName("f1")->id(), f2 = w_->net()->blockByName("f2")->id();
     select(f1);

@@ -19,6 +19,7 @@
 #include "ServedEngine.h"
 #include "DesignerFixture.h"
 #include "GuiTestMain.h"
+#include "EngineProcess.h"
 #include "RemoteEngine.h"
 #include "RunController.h"
 #include "ViewerWidget.h"
@@ -194,9 +195,10 @@ class DesignerRemoteGui : public DesignerFixture {
     QTRY_VERIFY_WITH_TIMEOUT(probe.net().passes > before + 2, 10000);
     QVERIFY(probe.net().running);
     probe.stop();
-    QVERIFY(run());  // here, with the Designer's own executor
+    QVERIFY(run());  // here, with the Designer's own engine (its process, or this one)
     QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
-    QVERIFY(w_->runner()->executor() != nullptr);
+    QVERIFY(w_->runner()->executor() != nullptr ||
+            (w_->engineProcess() && w_->runner()->remote() == w_->engineProcess()->current()));
   }
 
   // An engine that needs a token: attaching without the right one is refused with a message

@@ -103,6 +103,8 @@ class DesignerRunEditsGui : public QObject {
     }
     auto running = std::make_unique<MainWindow>();
     auto still = std::make_unique<MainWindow>();  // the same edits, never run
+    // In this process, or (INET_DESIGNER_ISOLATED=1) in an engine process of the Designer's own.
+    running->setIsolatedRuns(qEnvironmentVariableIntValue("INET_DESIGNER_ISOLATED") == 1);
     QVERIFY(test::showAndActivate(running.get()));
     QVERIFY(running->openFile(file, true));
     QVERIFY(still->openFile(file, true));

@@ -399,6 +399,9 @@ class DesignerSubNetsGui : public DesignerFixture {
   // run (the threshold's mask is cv::threshold(97) of the gray fruits) and show it in the
   // viewer at a click, before the level runs on its own.
   void enteredSubNetShowsTheOuterRunsValues() {
+    // The values inside a sub-net block are kept by the process that ran it: this one here
+    // (an engine process sends the values of the outer blocks only).
+    w_->setIsolatedRuns(false);
     QTemporaryDir dir;
     const int sub = openAndGroupChain(dir);
     QVERIFY(sub);

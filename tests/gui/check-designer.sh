@@ -29,7 +29,9 @@ code=$?
 set -e
 echo "$msg" | grep -q "broken.inet:1: not well-formed XML" || { echo "FAIL: no clear message: $msg"; exit 1; }
 [ "$code" -eq 2 ] || { echo "FAIL: exit code $code for a broken net"; exit 1; }
-# A block that crashes the Designer (until runs are isolated): the block and the signal are named.
+# A block that crashes: run in the Designer's own process (--in-process), it takes the Designer
+# down, which names the block and the signal first; run in the engine process (the default), the
+# Designer stays up, names them, starts the engine again and the run ends failed (exit code 1).
 cat > "$tmp/crash.inet" <<'NET'
 <?xml version="1.0" encoding="UTF-8"?>
 <inet version="1">
@@ -40,11 +42,18 @@ cat > "$tmp/crash.inet" <<'NET'
 NET
 if [ -n "${INET_PLUGIN_PATH:-}" ]; then
   set +e
-  msg=$(timeout 60 "$xvfb" "$designer" "$tmp/crash.inet" --run --quit 2>&1)
+  msg=$(timeout 60 "$xvfb" "$designer" "$tmp/crash.inet" --in-process --run --quit 2>&1)
   code=$?
   set -e
   echo "$msg" | grep -q "imagenet-designer: crashed in block 'boom' (Test/Crash): SIGSEGV" ||
     { echo "FAIL: the crash does not name its block: $msg"; exit 1; }
-  [ "$code" -ne 0 ] || { echo "FAIL: exit code 0 after a crash"; exit 1; }
+  [ "$code" -gt 128 ] || { echo "FAIL: exit code $code after a crash in the Designer's process"; exit 1; }
+  set +e
+  msg=$(timeout 60 "$xvfb" "$designer" "$tmp/crash.inet" --isolated --run --quit 2>&1)
+  code=$?
+  set -e
+  echo "$msg" | grep -q "imagenet-designer: block 'boom' (Test/Crash) crashed: SIGSEGV (invalid memory access); the engine process was started again" ||
+    { echo "FAIL: the isolated crash is not told: $msg"; exit 1; }
+  [ "$code" -eq 1 ] || { echo "FAIL: exit code $code after a crash in the engine process (the Designer must survive: 1)"; exit 1; }
 fi
 echo "ok: the Designer ran the net and computed the same pixels; screenshot in $out/designer.png"

@@ -122,9 +122,10 @@ void Client::set(const std::vector<std::pair<std::string, std::string>>& assignm
 }
 
 std::vector<std::string> Client::replaceNet(const std::string& text, const std::string& sourceName,
-                                            const std::string& fileName, bool quiet) {
+                                            const std::string& fileName, bool quiet, const std::vector<int>& dirty) {
   pb::ReplaceNetRequest req;
   req.set_quiet(quiet);
+  for (int id : dirty) req.add_dirty(id);
   req.set_text(text);
   req.set_source_name(sourceName);
   req.set_file_name(fileName);

@@ -390,7 +390,15 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     }
     for (const Problem& p : net->validate()) reply->add_problems(problemText(*net, p));
     net->setFileName(fileName);
+    std::vector<int> dirty(req->dirty().begin(), req->dirty().end());
+    if (dirty.size() > kMaxPorts * 64) dirty.resize(kMaxPorts * 64);
     session.replace(std::move(net));
+    if (!dirty.empty())
+      session.edit([&](Net& n) {
+        for (int id : dirty)
+          if (Block* b = n.block(id)) b->markDirty();
+        return std::string();
+      });
     if (!req->quiet()) session.log().add(LogLevel::Info, -1, "", "the net was replaced by " + source + " (from " + ctx->peer() + ")");
     return Status::OK;
   }

@@ -171,9 +171,11 @@ class Client {
   /// Puts `text` in the place of the engine's net; returns what keeps it from running.
   /// `fileName`, when given, is where the net is from then on (its folder resolves relative
   /// paths), else it stays where the engine's net was. `quiet`: no event in the engine's log
-  /// (for the engine's owner, which says itself what it does).
+  /// (for the engine's owner, which says itself what it does). `dirty`: blocks (by id) to
+  /// compute again at the next run, even where the new net has them unchanged.
   std::vector<std::string> replaceNet(const std::string& text, const std::string& sourceName = "remote.inet",
-                                      const std::string& fileName = {}, bool quiet = false);
+                                      const std::string& fileName = {}, bool quiet = false,
+                                      const std::vector<int>& dirty = {});
   enum class RunMode { Once, Count, UntilEndOfStream, Continuously };
   void run(RunMode mode = RunMode::Once, std::uint64_t count = 0, std::chrono::milliseconds minPeriod = std::chrono::milliseconds(0));
   /// Ends the run going on; returns the engine's pass count.
