@@ -26,6 +26,7 @@
 #include "logicnet/Memory.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/PluginManager.h"
+#include "logicnet/ChildEngine.h"   // IsolatedRunOptions only: the library is loaded for --isolate
 #include "logicnet/RemoteServer.h"  // ServerOptions only: the library is loaded when --serve asks for it
 #include "logicnet/Session.h"
 
@@ -64,6 +65,10 @@ const char* kUsage =
     "                           from the environment variable INET_ENGINE_TOKEN\n"
     "  --tls-cert FILE --tls-key FILE   serve TLS with this PEM certificate and key\n"
     "  --idle                   with --serve: run nothing until a client asks\n"
+    "  --isolate                run the net in an engine process of its own: a pass in which a\n"
+    "                           block crashes it (or hangs past --block-time-limit) is reported,\n"
+    "                           the engine started again and the next pass runs there; three\n"
+    "                           crashes in a row end the run (exit code 5)\n"
     "  --memory-limit MIB       limit the process's memory (address space) to MIB MiB: a block\n"
     "                           that exhausts it fails with \"ran out of memory\"\n"
     "  --block-time-limit S     end the process when a block runs longer than S seconds (a\n"
@@ -85,6 +90,7 @@ const char* kUsage =
     "  2  usage error, or the net could not be loaded or is not valid\n"
     "  3  cancelled (SIGINT)\n"
     "  4  a block ran past --block-time-limit (named on stderr)\n"
+    "  5  --isolate: the engine crashed in three passes in a row\n"
     "  128+N  a block crashed with signal N (named on stderr: \"crashed in block ...\")\n";
 
 struct Args {
@@ -93,7 +99,7 @@ struct Args {
   std::vector<std::string> prints;
   std::string record, replay;
   std::string serve, tokenFile, tlsCert, tlsKey;
-  bool idle = false, endWithStdin = false;
+  bool idle = false, endWithStdin = false, isolate = false;
   int threads = 0;
   long frames = -1;
   long memoryLimitMiB = 0;
@@ -332,6 +338,8 @@ int main(int argc, char** argv) {
       a.idle = true;
     } else if (s == "--end-with-stdin") {
       a.endWithStdin = true;
+    } else if (s == "--isolate") {
+      a.isolate = true;
     } else if (s == "--threads" || s == "--frames") {
       const std::string* v = value(s.c_str());
       char* end = nullptr;
@@ -366,6 +374,8 @@ int main(int argc, char** argv) {
   if (a.net.empty() && a.serve.empty()) return usage("no net given");
   if (a.serve.empty() && (a.idle || !a.tokenFile.empty() || !a.tlsCert.empty() || !a.tlsKey.empty()))
     return usage("--idle, --token-file, --tls-cert and --tls-key go with --serve");
+  if (a.isolate && (!a.serve.empty() || a.profile))
+    return usage("--isolate does not go with --serve or --profile (the engine process runs the blocks)");
   if (!a.serve.empty() && (!a.saves.empty() || !a.prints.empty() || a.profile))
     return usage("--save, --print and --profile do not go with --serve (clients watch the values)");
 
@@ -394,7 +404,7 @@ int main(int argc, char** argv) {
       std::_Exit(3);
     }).detach();
   }
-  if (a.memoryLimitMiB > 0) {
+  if (a.memoryLimitMiB > 0 && !a.isolate) {  // (--isolate: the engine process's limit)
     std::string why;
     if (!inet::limitMemory(static_cast<std::size_t>(a.memoryLimitMiB) << 20, &why)) {
       std::cerr << "inet-run: --memory-limit " << a.memoryLimitMiB << ": " << why << "\n";
@@ -467,7 +477,7 @@ int main(int argc, char** argv) {
   // this process as its isolated engine reads the line).
   inet::CrashReport& crashReport = inet::CrashReport::install(STDERR_FILENO, "inet-run");
   opt.observer = &crashReport;
-  if (a.blockTimeLimit > 0)
+  if (a.blockTimeLimit > 0 && !a.isolate)
     crashReport.setTimeLimit(std::chrono::milliseconds(std::max<long long>(10, std::llround(a.blockTimeLimit * 1000))));
   if (!a.serve.empty()) return serveNet(a, std::move(net), opt);
   inet::Executor ex(*net, opt);
@@ -537,6 +547,47 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   // One file name per --save unless more than one pass can come.
   const bool single = a.frames == 1 || (a.frames <= 0 && !hasStream);
+  // The values of a pass to save and print; `valueOf` finds NAME.PORT.
+  auto emitOutputs = [&](std::uint64_t frame, const std::function<const inet::Value*(const std::string&)>& valueOf) {
+    for (const auto& [k, pattern] : a.saves) {
+      std::string file = single ? pattern : frameName(pattern, frame);
+      if (isLoop(k)) {
+        std::string err = writeLoop(k, file);
+        if (!err.empty()) {
+          std::cerr << "inet-run: --save " << k << "=" << file << ": " << err << "\n";
+          exitCode = std::max(exitCode, 1);
+        } else if (!a.quiet) {
+          std::cout << "wrote " << k << " (the loop's result) to " << file << "\n";
+        }
+        continue;
+      }
+      const inet::Value* v = valueOf(k);
+      std::string warning;
+      std::string err = v ? inet::writeValue(*v, file, warning) : "no value";
+      if (!err.empty()) {
+        std::cerr << "inet-run: --save " << k << "=" << file << ": " << err << "\n";
+        exitCode = std::max(exitCode, 1);
+      } else {
+        if (!warning.empty()) std::cerr << "inet-run: warning: " << file << ": " << warning << "\n";
+        if (!a.quiet) std::cout << "wrote " << k << " (" << v->describe() << ") to " << file << "\n";
+      }
+    }
+    for (const auto& k : a.prints) {
+      if (isLoop(k)) {
+        auto it = loops.find(k.substr(0, k.find('.')));
+        std::cout << k << " = "
+                  << (it == loops.end() ? std::string("(the loop did not run)")
+                                        : std::string(inet::toString(it->second.outcome)) + " after " +
+                                              std::to_string(it->second.iterations) + " iterations")
+                  << "\n";
+        continue;
+      }
+      const inet::Value* v = valueOf(k);
+      std::cout << k << " = " << (v ? v->describe() : "(no value)");
+      if (v && v->stamp().valid()) std::cout << " [" << v->stamp().text() << "]";
+      std::cout << "\n";
+    }
+  };
   // After each pass: the profile, the loops, and the values to save and print.
   struct Reporter : inet::PassObserver {
     std::function<bool(std::uint64_t, const inet::RunResult&)> after;
@@ -578,46 +629,78 @@ int main(int argc, char** argv) {
       return false;
     }
     if (r.status == inet::RunStatus::Failed) exitCode = 1;
-    for (const auto& [k, pattern] : a.saves) {
-      std::string file = single ? pattern : frameName(pattern, frame);
-      if (isLoop(k)) {
-        std::string err = writeLoop(k, file);
-        if (!err.empty()) {
-          std::cerr << "inet-run: --save " << k << "=" << file << ": " << err << "\n";
-          exitCode = std::max(exitCode, 1);
-        } else if (!a.quiet) {
-          std::cout << "wrote " << k << " (the loop's result) to " << file << "\n";
-        }
-        continue;
-      }
-      const inet::Value* v = valueAt(k);
-      std::string warning;
-      std::string err = v ? inet::writeValue(*v, file, warning) : "no value";
-      if (!err.empty()) {
-        std::cerr << "inet-run: --save " << k << "=" << file << ": " << err << "\n";
-        exitCode = std::max(exitCode, 1);
-      } else {
-        if (!warning.empty()) std::cerr << "inet-run: warning: " << file << ": " << warning << "\n";
-        if (!a.quiet) std::cout << "wrote " << k << " (" << v->describe() << ") to " << file << "\n";
-      }
-    }
-    for (const auto& k : a.prints) {
-      if (isLoop(k)) {
-        auto it = loops.find(k.substr(0, k.find('.')));
-        std::cout << k << " = "
-                  << (it == loops.end() ? std::string("(the loop did not run)")
-                                        : std::string(inet::toString(it->second.outcome)) + " after " +
-                                              std::to_string(it->second.iterations) + " iterations")
-                  << "\n";
-        continue;
-      }
-      const inet::Value* v = valueAt(k);
-      std::cout << k << " = " << (v ? v->describe() : "(no value)");
-      if (v && v->stamp().valid()) std::cout << " [" << v->stamp().text() << "]";
-      std::cout << "\n";
-    }
+    emitOutputs(frame, valueAt);
     return true;
   };
+  if (a.isolate) {
+    for (const auto& k : a.prints)
+      if (k.substr(k.find('.') + 1) == inet::HistoryOutput || isLoop(k)) return usage("--isolate: --print " + k + ": only block outputs");
+    for (const auto& [k, f] : a.saves)
+      if (k.substr(k.find('.') + 1) == inet::HistoryOutput || isLoop(k)) return usage("--isolate: --save " + k + ": only block outputs");
+    std::string error;
+    void* lib = openRemoteLibrary(error);
+    auto run = lib ? reinterpret_cast<decltype(&inet_remote_run_isolated)>(dlsym(lib, "inet_remote_run_isolated")) : nullptr;
+    if (!run) {
+      std::cerr << "inet-run: --isolate: " << (error.empty() ? "the engine service library has no isolated runs" : error) << "\n";
+      return 2;
+    }
+    inet::remote::IsolatedRunOptions io;
+    io.engine.memoryLimitMiB = static_cast<std::size_t>(std::max(0L, a.memoryLimitMiB));
+    io.engine.blockTimeLimit = std::chrono::milliseconds(std::llround(a.blockTimeLimit * 1000));
+    io.engine.threads = a.threads;
+    io.netText = inet::saveNetToString(*net);
+    io.netFile = std::filesystem::absolute(a.net).string();
+    for (const auto& [k, f] : a.saves) io.ports.push_back(k);
+    for (const auto& k : a.prints) io.ports.push_back(k);
+    io.frames = a.frames;
+    io.stream = hasStream;
+    io.cancel = &g_cancel;
+    io.afterPass = [&](const inet::remote::IsolatedPass& p) {
+      if (p.crash) {
+        std::cerr << "inet-run: pass " << p.pass + 1 << ": " << p.crashText << "\n";
+        exitCode = 1;
+        return true;
+      }
+      for (const auto& f : p.failures) std::cerr << "inet-run: " << f << "\n";
+      if (p.status == "failed") exitCode = 1;
+      if (p.status == "cancelled") return false;
+      // The values into this process's copy of the net, where the saves and prints find them.
+      for (const auto& [port, v] : p.values) {
+        const auto dot = port.find('.');
+        if (inet::Block* b = net->blockByName(port.substr(0, dot))) net->showResult(b->id(), port.substr(dot + 1), v);
+      }
+      emitOutputs(p.pass, [&](const std::string& k) -> const inet::Value* {
+        const auto dot = k.find('.');
+        const inet::Block* b = net->blockByName(k.substr(0, dot));
+        const inet::Value* v = b ? &b->output(k.substr(dot + 1)) : nullptr;
+        return v && !v->empty() ? v : nullptr;
+      });
+      return true;
+    };
+    inet::remote::IsolatedRunSummary sum;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!run(&io, &sum, &error)) {
+      std::cerr << "inet-run: --isolate: " << error << "\n";
+      return 2;
+    }
+    if (!sum.invalid.empty()) {
+      std::cerr << "inet-run: " << a.net << " is not valid:\n  " << sum.invalid << "\n";
+      return 2;
+    }
+    if (sum.cancelled) {
+      std::cerr << "inet-run: cancelled after pass " << sum.passes << "\n";
+      return 3;
+    }
+    if (!a.quiet)
+      std::cout << a.net << ": " << sum.passes << (sum.passes == 1 ? " pass" : " passes") << " in an engine process, "
+                << sum.crashes << (sum.crashes == 1 ? " crash" : " crashes") << ", in "
+                << ms(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)) << "\n";
+    if (sum.gaveUp) {
+      std::cerr << "inet-run: the engine crashed in " << io.maxCrashesInARow << " passes in a row: the run stops\n";
+      return 5;
+    }
+    return exitCode;
+  }
   auto wall0 = std::chrono::steady_clock::now();
   const inet::RunResult last =
       ex.run(a.frames > 0 ? inet::Passes::count(static_cast<std::uint64_t>(a.frames)) : inet::Passes::untilEndOfStream(),

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
 #include "ChildProcess.h"
 #include "TestUtil.h"
 #include "logicnet/CrashReport.h"
@@ -109,6 +112,93 @@ TEST(CrashReportLimits, WrongLimitsAreRefused) {
     EXPECT_EQ(run.wait(), 2) << out;
     EXPECT_TRUE(contains(out, args.front())) << out;
   }
+}
+
+/// A stream of small frames into Test/Crash "boom" (`how` at every `every`-th run), saved in `dir`.
+std::string streamCrashNet(TempDir& dir, const std::string& how, int every) {
+  Net net;
+  const int frames = net.addBlock("Test/Frames", "frames");
+  net.block(frames)->setParamText("width", "16");
+  net.block(frames)->setParamText("height", "16");
+  const int boom = net.addBlock("Test/Crash", "boom");
+  net.block(boom)->setParamText("how", how);
+  net.block(boom)->setParamText("every", std::to_string(every));
+  EXPECT_EQ(net.connect({frames, "image", boom, "in"}), "");
+  const std::string file = dir.file(how + std::to_string(every) + ".inet");
+  saveNet(net, file);
+  return file;
+}
+
+std::string runAll(const std::vector<std::string>& args, int& code) {
+  ChildProcess run(INET_RUN, args, true);
+  std::string line, all;
+  while (run.readLine(line, std::chrono::seconds(60))) all += line + "\n";
+  code = run.wait(std::chrono::seconds(60));
+  return all;
+}
+
+int countOf(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+TEST(IsolatedRun, APassThatCrashesIsReportedAndTheNextOneRuns) {
+  TempDir dir;
+  int code = 0;
+  const std::string out =
+      runAll({streamCrashNet(dir, "segfault", 3), "--isolate", "--frames", "7", "--print", "boom.out"}, code);
+  EXPECT_EQ(code, 1) << out;
+  // Runs 3 and 6 of the block crash (the counter starts again with each engine process).
+  EXPECT_TRUE(contains(out, "inet-run: pass 3: block 'boom' (Test/Crash) crashed: SIGSEGV (invalid memory access)")) << out;
+  EXPECT_TRUE(contains(out, "inet-run: pass 6: block 'boom' (Test/Crash) crashed: SIGSEGV")) << out;
+  EXPECT_EQ(countOf(out, "boom.out = "), 5) << out;
+  EXPECT_TRUE(contains(out, "7 passes in an engine process, 2 crashes")) << out;
+}
+
+TEST(IsolatedRun, ThreeCrashesInARowEndTheRun) {
+  TempDir dir;
+  int code = 0;
+  const std::string out = runAll({streamCrashNet(dir, "abort", 0), "--isolate", "--frames", "10"}, code);
+  EXPECT_EQ(code, 5) << out;
+  EXPECT_EQ(countOf(out, "crashed: SIGABRT"), 3) << out;
+  EXPECT_TRUE(contains(out, "the engine crashed in 3 passes in a row: the run stops")) << out;
+}
+
+TEST(IsolatedRun, ABlockThatHangsEndsItsPassOnly) {
+  TempDir dir;
+  int code = 0;
+  const std::string out = runAll(
+      {streamCrashNet(dir, "hang", 2), "--isolate", "--frames", "3", "--block-time-limit", "0.3", "--print", "boom.out"}, code);
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_TRUE(contains(out, "inet-run: pass 2: block 'boom' (Test/Crash) ran past the time limit of 300 ms")) << out;
+  EXPECT_EQ(countOf(out, "boom.out = "), 2) << out;
+}
+
+TEST(IsolatedRun, GivesWhatARunInThisProcessGives) {
+  TempDir dir;
+  const std::string net = std::string(INET_SOURCE_DIR) + "/nets/gray-threshold.inet";
+  int code = 0;
+  const std::string here = dir.file("here.png"), there = dir.file("there.png");
+  std::string out = runAll({net, "--set", "threshold.value=97", "--save", "threshold.image=" + here}, code);
+  ASSERT_EQ(code, 0) << out;
+  out = runAll({net, "--isolate", "--set", "threshold.value=97", "--save", "threshold.image=" + there, "--print",
+                "threshold.threshold"},
+               code);
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_TRUE(contains(out, "threshold.threshold = 97")) << out;
+  const cv::Mat a = cv::imread(here, cv::IMREAD_UNCHANGED), b = cv::imread(there, cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(a.empty());
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(cv::countNonZero(a != b), 0);
+}
+
+TEST(IsolatedRun, RefusesWhatTheEngineProcessCannotGive) {
+  TempDir dir;
+  int code = 0;
+  std::string out = runAll({crashNet(dir, "none"), "--isolate", "--profile"}, code);
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_TRUE(contains(out, "--isolate does not go with")) << out;
 }
 
 TEST(CrashReport, KeepsOnlyTheBlocksRunningNow) {

@@ -259,10 +259,13 @@ class Crash : public Block {
                    .withChoiceDocs({"pass 1 on", "write through a null pointer (SIGSEGV)", "std::abort() (SIGABRT)",
                                     "an integer division by zero (SIGFPE)", "sleep forever, deaf to cancel",
                                     "allocate and touch memory until 'megabytes' or an allocation fails"}))
-        .param(ParamSpec::integer("megabytes", 64, 1, 1 << 20).withDoc("allocate: how much at most"));
+        .param(ParamSpec::integer("megabytes", 64, 1, 1 << 20).withDoc("allocate: how much at most"))
+        .param(ParamSpec::integer("every", 0, 0, 1000000)
+                   .withDoc("0: at every run; N: only at every N-th run of the block in its process (the others pass 1 on)"));
   }
   void process(ProcessContext& ctx) override {
-    const std::string how = param<std::string>("how");
+    const std::int64_t every = param<std::int64_t>("every");
+    const std::string how = every > 0 && ++runs_ % every != 0 ? std::string("none") : param<std::string>("how");
     if (how == "segfault") {
       volatile int* nowhere = nullptr;
       *nowhere = 1;
@@ -283,6 +286,9 @@ class Crash : public Block {
     }
     ctx.out<std::int64_t>(kOut, 1);
   }
+
+ private:
+  std::int64_t runs_ = 0;
 };
 
 class MakeImage : public Block {

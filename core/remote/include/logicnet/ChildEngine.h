@@ -4,12 +4,18 @@
 // A block that crashes, hangs past a time limit or exhausts a memory limit takes that process
 // down, not this one; what ended it is told here, with the block that did it.
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "logicnet/Value.h"
 
 namespace inet::remote {
 
@@ -91,4 +97,47 @@ class ChildEngine {
   std::shared_ptr<Impl> impl_;
 };
 
+// --- A whole run in an engine process (inet-run --isolate) --------------------------------
+
+/// One pass of an isolated run, as the engine reported it, or the crash that ended it.
+struct IsolatedPass {
+  std::uint64_t pass = 0;  ///< from 0, counted by the owner (engines that crashed included)
+  std::string status;      ///< "done", "failed", "cancelled", "invalid"; "crashed" when the engine went
+  bool endOfStream = false;
+  std::vector<std::string> failures, problems;  ///< "block: text"
+  std::vector<std::pair<std::string, Value>> values;  ///< the ports asked for, as they came
+  std::optional<EngineExit> crash;
+  std::string crashText;  ///< crash->text(), for programs that load this library at run time
+};
+
+struct IsolatedRunOptions {
+  ChildEngineOptions engine;
+  std::string netText;   ///< the net, as .inet text
+  std::string netFile;   ///< where it is (its folder resolves relative paths)
+  std::vector<std::string> ports;  ///< "block.port": their values after each pass
+  long frames = -1;      ///< passes; -1: until the end of the stream, or one without a stream
+  bool stream = false;   ///< the net has a stream source
+  int maxCrashesInARow = 3;        ///< then the run gives up
+  const std::atomic<bool>* cancel = nullptr;
+  /// After each pass (and each crash); false ends the run.
+  std::function<bool(const IsolatedPass&)> afterPass;
+};
+
+struct IsolatedRunSummary {
+  std::uint64_t passes = 0, crashes = 0, failed = 0;
+  bool gaveUp = false, cancelled = false;
+  std::string invalid;  ///< why the net cannot run (its problems), when it cannot
+};
+
+/// Runs the net in an engine process, pass by pass: a pass that crashes it (or hangs past the
+/// time limit) is reported as such, a new engine is started with the net, and the next pass
+/// runs there (a stream source starts again with it: a camera gives its next frame, a video
+/// starts over). Throws inet::Error when the engine does not start or refuses the net.
+IsolatedRunSummary runIsolated(const IsolatedRunOptions& options);
+
 }  // namespace inet::remote
+
+/// runIsolated() for programs that load the library only when they need it (inet-run
+/// --isolate): false with the reason in `error` when it throws.
+extern "C" bool inet_remote_run_isolated(const inet::remote::IsolatedRunOptions* options,
+                                         inet::remote::IsolatedRunSummary* summary, std::string* error);
