@@ -73,7 +73,8 @@ std::unique_ptr<remote::ChildEngine> EngineProcess::makeChild() {
 }
 
 RemoteEngine* EngineProcess::attachClient(const QString& fileName) {
-  remote_ = std::make_unique<RemoteEngine>(QString::fromStdString(child_->address()), QString(), true);
+  remote_ = std::make_unique<RemoteEngine>(QString::fromStdString(child_->address()), QString(), true,
+                                           child_->sharedMemoryFd());
   remote_->setFileName(fileName);  // (the run controller attached to it gives it the net)
   return remote_.get();
 }

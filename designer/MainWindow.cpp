@@ -923,7 +923,8 @@ void MainWindow::engineEnded(const remote::EngineExit& x) {
     engineProcess_->stop();
   }
   if (id) {
-    const QString note = x.kind == remote::EngineExit::Kind::Hung ? tr("hung: past the time limit")
+    const QString note = x.kind == remote::EngineExit::Kind::Hung          ? tr("hung: past the time limit")
+                         : x.kind == remote::EngineExit::Kind::OutOfMemory ? tr("out of memory")
                          : x.kind == remote::EngineExit::Kind::Crashed
                              ? tr("crashed: %1").arg(QString::fromStdString(x.reason).section(' ', 0, 0))
                              : tr("its engine ended");

@@ -10,10 +10,11 @@ namespace inet::designer {
 
 using namespace std::chrono_literals;
 
-RemoteEngine::RemoteEngine(const QString& address, const QString& token, bool isolated, QObject* parent)
+RemoteEngine::RemoteEngine(const QString& address, const QString& token, bool isolated, int sharedMemoryFd, QObject* parent)
     : QObject(parent), address_(address), isolated_(isolated) {
   remote::ClientOptions o;
   o.token = token.toStdString();
+  o.sharedMemoryFd = sharedMemoryFd;
   o.timeout = 3s;  // a call to a lost engine gives up soon (detaching waits for the one going on)
   client_ = std::make_unique<remote::Client>(address.toStdString(), o);
   net_ = client_->net();  // throws when the engine is not there or refuses the token

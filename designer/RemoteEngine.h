@@ -25,8 +25,9 @@ class RemoteEngine : public QObject {
  public:
   /// Connects to the engine at `address`; throws remote::RemoteError when it does not answer
   /// or refuses the token. `net()` is then the engine's net as it was.
-  /// `isolated`: see setIsolated().
-  RemoteEngine(const QString& address, const QString& token, bool isolated = false, QObject* parent = nullptr);
+  /// `isolated`: see isIsolated(); `sharedMemoryFd`: the engine process's shared memory (-1: none).
+  RemoteEngine(const QString& address, const QString& token, bool isolated = false, int sharedMemoryFd = -1,
+               QObject* parent = nullptr);
   ~RemoteEngine() override;
 
   QString address() const { return address_; }

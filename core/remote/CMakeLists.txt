@@ -22,7 +22,7 @@ target_include_directories(LogicNetRemoteProto PUBLIC ${_gen})
 target_link_libraries(LogicNetRemoteProto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 set_target_properties(LogicNetRemoteProto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(LogicNetRemote SHARED src/ChildEngine.cpp src/IsolatedRun.cpp src/Server.cpp src/Client.cpp src/Codec.cpp src/CloudCodec.cpp src/RemoteValue.cpp src/RobotCodec.cpp
+add_library(LogicNetRemote SHARED src/ChildEngine.cpp src/IsolatedRun.cpp src/SharedArena.cpp src/Server.cpp src/Client.cpp src/Codec.cpp src/CloudCodec.cpp src/RemoteValue.cpp src/RobotCodec.cpp
   $<TARGET_OBJECTS:LogicNetRemoteProto>)
 add_library(ImageNets::Remote ALIAS LogicNetRemote)
 target_include_directories(LogicNetRemote PUBLIC

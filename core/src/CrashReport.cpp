@@ -15,6 +15,7 @@
 
 #include "logicnet/Block.h"
 #include "logicnet/Clock.h"
+#include "logicnet/Memory.h"
 
 namespace inet {
 
@@ -29,6 +30,7 @@ std::array<std::atomic<std::int64_t>, kSlots> g_started{};
 // thread that faulted (pthread_self() reads a register, safe in a handler).
 std::array<std::atomic<pthread_t>, kSlots> g_thread{};
 std::atomic<std::int64_t> g_limitMs{0};
+std::atomic<bool> g_installed{false};
 int g_fd = 2;
 char g_prefix[64] = "inet";
 
@@ -115,6 +117,7 @@ CrashReport& CrashReport::install(int fd, const char* prefix) {
     sa.sa_flags = SA_RESETHAND | SA_ONSTACK;
     sigemptyset(&sa.sa_mask);
     for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::sigaction(sig, &sa, nullptr);
+    g_installed.store(true);
     return new CrashReport();
   }();
   return *report;
@@ -166,6 +169,15 @@ void CrashReport::setTimeLimit(std::chrono::milliseconds limit) {
       }
     }
   }).detach(); });
+}
+
+void CrashReport::memoryExhausted(const Block& b) {
+  const std::size_t limit = memoryLimit();
+  if (!g_installed.load() || limit == 0) return;
+  const std::string text = std::to_string(limit >> 20) + " MiB\n";
+  writeBlock(": out of memory in block '", b, "): exhausted the memory limit of ");
+  writeText(text.c_str());
+  ::_exit(kMemoryLimitExit);
 }
 
 std::chrono::milliseconds CrashReport::timeLimit() const { return std::chrono::milliseconds(g_limitMs.load()); }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "BlockAccess.h"
+#include "logicnet/CrashReport.h"
 #include "logicnet/Memory.h"
 #include "logicnet/Threads.h"
 
@@ -102,6 +103,9 @@ void execNode(RunData& r, int n, Clock::time_point& clock) {
     b.process(ctx);
     skipped = ctx.skipped();
   } catch (const std::bad_alloc&) {
+    // A process that reports its crashes (inet-run, an engine process) ends here when it has a
+    // memory limit: the memory it keeps would starve it from now on. Others fail the block.
+    CrashReport::memoryExhausted(b);
     error = outOfMemoryText();
   } catch (const std::exception& e) {
     error = e.what();

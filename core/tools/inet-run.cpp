@@ -70,9 +70,12 @@ const char* kUsage =
     "                           the engine started again and the next pass runs there; three\n"
     "                           crashes in a row end the run (exit code 5)\n"
     "  --memory-limit MIB       limit the process's memory (address space) to MIB MiB: a block\n"
-    "                           that exhausts it fails with \"ran out of memory\"\n"
+    "                           that exhausts it ends the process, named on stderr; exit code 6\n"
     "  --block-time-limit S     end the process when a block runs longer than S seconds (a\n"
     "                           block that hangs cannot be stopped otherwise); exit code 4\n"
+    "  --shared-memory-fd N     with --serve: raw images to the clients that ask go through the\n"
+    "                           shared memory file N (inherited from the program that started\n"
+    "                           this one, which maps it too)\n"
     "  --end-with-stdin         stop as SIGINT does when standard input closes (a program that\n"
     "                           runs this one as its engine holds it open while it lives)\n"
     "  --threads N              worker threads (default: one per core)\n"
@@ -91,6 +94,7 @@ const char* kUsage =
     "  3  cancelled (SIGINT)\n"
     "  4  a block ran past --block-time-limit (named on stderr)\n"
     "  5  --isolate: the engine crashed in three passes in a row\n"
+    "  6  a block exhausted --memory-limit (named on stderr)\n"
     "  128+N  a block crashed with signal N (named on stderr: \"crashed in block ...\")\n";
 
 struct Args {
@@ -103,6 +107,7 @@ struct Args {
   int threads = 0;
   long frames = -1;
   long memoryLimitMiB = 0;
+  int sharedMemoryFd = -1;
   double blockTimeLimit = 0;
   bool profile = false, quiet = false;
 };
@@ -263,6 +268,7 @@ int serveNet(const Args& a, std::unique_ptr<inet::Net> net, const inet::RunOptio
   so.address = a.serve;
   so.tlsCertFile = a.tlsCert;
   so.tlsKeyFile = a.tlsKey;
+  so.sharedMemoryFd = a.sharedMemoryFd;
   if (const char* env = std::getenv("INET_ENGINE_TOKEN")) so.token = env;
   if (!a.tokenFile.empty()) {
     std::ifstream f(a.tokenFile);
@@ -353,6 +359,12 @@ int main(int argc, char** argv) {
       const long n = v ? std::strtol(v->c_str(), &end, 10) : -1;
       if (!v || *end || n < 16 || n > (1L << 30)) return usage("--memory-limit needs a number of MiB, at least 16");
       a.memoryLimitMiB = n;
+    } else if (s == "--shared-memory-fd") {
+      const std::string* v = value(s.c_str());
+      char* end = nullptr;
+      const long n = v ? std::strtol(v->c_str(), &end, 10) : -1;
+      if (!v || *end || n < 3 || n > 1 << 20) return usage("--shared-memory-fd needs a file descriptor, 3 or more");
+      a.sharedMemoryFd = static_cast<int>(n);
     } else if (s == "--block-time-limit") {
       const std::string* v = value(s.c_str());
       char* end = nullptr;

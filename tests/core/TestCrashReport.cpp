@@ -83,18 +83,17 @@ TEST(CrashReportLimits, BlocksWithinTheTimeLimitRunAsBefore) {
   EXPECT_TRUE(contains(all, "boom.out")) << all;
 }
 
-TEST(CrashReportLimits, ABlockThatExhaustsTheMemoryLimitFailsAndSaysSo) {
+TEST(CrashReportLimits, ABlockThatExhaustsTheMemoryLimitEndsTheProcessNamingIt) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: an address-space limit stops it";
 #endif
   TempDir dir;
-  // 4 GiB asked for, 1 GiB allowed: the block fails, the process reports it and ends normally.
-  ChildProcess run(INET_RUN, {crashNet(dir, "allocate", 4096), "--memory-limit", "1024"}, true);
+  // 8 GiB asked for, 2 GiB allowed: the process names the block and ends.
+  ChildProcess run(INET_RUN, {crashNet(dir, "allocate", 8192), "--memory-limit", "2048"}, true);
   std::string line, all;
   while (run.readLine(line)) all += line + "\n";
-  EXPECT_EQ(run.wait(), 1) << all;
-  EXPECT_TRUE(contains(all, "boom")) << all;
-  EXPECT_TRUE(contains(all, "ran out of memory: the process's memory limit of 1024 MiB was reached")) << all;
+  EXPECT_EQ(run.wait(), CrashReport::kMemoryLimitExit) << all;
+  EXPECT_TRUE(contains(all, "inet-run: out of memory in block 'boom' (Test/Crash): exhausted the memory limit of 2048 MiB")) << all;
 }
 
 TEST(CrashReportLimits, WrongLimitsAreRefused) {

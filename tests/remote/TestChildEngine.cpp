@@ -143,24 +143,25 @@ TEST(ChildEngine, ABlockThatHangsIsEndedAtTheTimeLimitAndNamed) {
   EXPECT_EQ(exit->text(), "block 'boom' (Test/Crash) ran past the time limit of 300 ms");
 }
 
-TEST(ChildEngine, ABlockThatExhaustsTheMemoryLimitFailsAndTheEngineGoesOn) {
+TEST(ChildEngine, ABlockThatExhaustsTheMemoryLimitIsNamedAndANewEngineRuns) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: an address-space limit stops it";
 #endif
-  Engine e({.memoryLimitMiB = 1024});
+  Engine e({.memoryLimitMiB = 2048});
   auto c = e.startWith("allocate");  // 4096 MiB asked for
+  try {
+    c->run();
+  } catch (const remote::RemoteError&) {
+  }
+  auto exit = e.waitForExit();
+  ASSERT_TRUE(exit);
+  EXPECT_EQ(exit->kind, EngineExit::Kind::OutOfMemory);
+  EXPECT_EQ(exit->block, "boom");
+  EXPECT_EQ(exit->text(), "block 'boom' (Test/Crash) exhausted the memory limit of 2048 MiB");
+  c = e.startWith("none");
   auto p = runOnce(*c);
   ASSERT_TRUE(p);
-  EXPECT_EQ(p->status, "failed");
-  std::string all;
-  for (const auto& f : p->failures) all += f + "\n";
-  EXPECT_TRUE(contains(all, "boom")) << all;
-  EXPECT_TRUE(contains(all, "memory limit of 1024 MiB")) << all;
-  c->set("boom.how", "none");
-  p = runOnce(*c);
-  ASSERT_TRUE(p);
-  EXPECT_EQ(p->status, "done") << "the same engine runs on";
-  EXPECT_FALSE(e.waitForExit(100ms));
+  EXPECT_EQ(p->status, "done");
 }
 
 TEST(ChildEngine, AProgramThatIsNotThereIsNamed) {

@@ -6,6 +6,10 @@
 #include "logicnet/Events.h"
 
 namespace inet {
+class Block;
+}
+
+namespace inet {
 
 /// An ExecutionObserver that keeps the blocks running now and, once installed, handles the
 /// fatal signals (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT): it writes one line per running
@@ -31,6 +35,16 @@ class CrashReport : public ExecutionObserver {
 
   /// The exit status of a process ended by the time limit.
   static constexpr int kTimeLimitExit = 4;
+  /// The exit status of a process whose block exhausted its memory limit.
+  static constexpr int kMemoryLimitExit = 6;
+  /// A block ran out of memory. In a process with a memory limit (limitMemory()) and an
+  /// installed report, this writes
+  ///
+  ///   inet-run: out of memory in block 'big' (Test/Crash): exhausted the memory limit of 1024 MiB
+  ///
+  /// and ends the process with kMemoryLimitExit (the memory its allocator keeps would starve it
+  /// from then on; its owner starts another). Elsewhere it does nothing: the block fails.
+  static void memoryExhausted(const Block& b);
   /// Ends the process when a block has been running for longer than `limit` (zero: never, the
   /// default): a block that hangs, deaf to cancel, cannot be stopped any other way. It writes
   ///

@@ -17,6 +17,7 @@
 #include <mutex>
 #include <thread>
 
+#include "SharedArena.h"
 #include "logicnet/Error.h"
 
 extern char** environ;
@@ -76,6 +77,7 @@ std::string EngineExit::text() const {
       return (who.empty() ? "the engine crashed outside any block: " : who + "crashed: ") +
              (reason.empty() ? signalName(signal) : reason);
     case Kind::Hung: return (who.empty() ? "a block " : who) + (reason.empty() ? "hung" : reason);
+    case Kind::OutOfMemory: return (who.empty() ? "a block " : who) + (reason.empty() ? "ran out of memory" : reason);
     case Kind::Exited: break;
   }
   if (signal != 0) return "the engine was ended by " + signalName(signal);
@@ -86,7 +88,8 @@ bool parseCrashLine(const std::string& line, EngineExit& exit) {
   // "PREFIX: crashed in block 'NAME' (TYPE): REASON", "PREFIX: hung in block ...",
   // "PREFIX: crashed outside any block: REASON"
   for (const auto& [marker, kind] : {std::pair{": crashed in block '", EngineExit::Kind::Crashed},
-                                     std::pair{": hung in block '", EngineExit::Kind::Hung}}) {
+                                     std::pair{": hung in block '", EngineExit::Kind::Hung},
+                                     std::pair{": out of memory in block '", EngineExit::Kind::OutOfMemory}}) {
     const auto at = line.find(marker);
     if (at == std::string::npos) continue;
     const auto nameStart = at + std::strlen(marker);
@@ -121,6 +124,7 @@ struct ChildEngine::Impl {
   pid_t reaped = 0;  // the last child the reader has reaped
   int stdinFd = -1;  // our end of the engine's standard input
   std::string dir, address;
+  int sharedFd = -1;  // the memfd the engine inherited as its descriptor 3
   bool stopping = false;
   std::thread reader;  // reads the engine's output, then reaps it
   std::function<void(const EngineExit&)> onExit;
@@ -163,6 +167,11 @@ int ChildEngine::pid() const {
 std::string ChildEngine::address() const {
   std::lock_guard lock(impl_->m);
   return impl_->address;
+}
+
+int ChildEngine::sharedMemoryFd() const {
+  std::lock_guard lock(impl_->m);
+  return impl_->pid > 0 ? impl_->sharedFd : -1;
 }
 
 void ChildEngine::Impl::read(pid_t child, int outFd, std::string socketDir, std::shared_ptr<std::promise<std::string>> ready) {
@@ -283,6 +292,10 @@ void ChildEngine::Impl::endLocked(std::unique_lock<std::mutex>& lock) {
       reapedCv.wait(lock, [&] { return reaped == child; });
     }
   }
+  if (sharedFd >= 0) {
+    ::close(sharedFd);
+    sharedFd = -1;
+  }
   if (reader.joinable()) {
     std::thread t = std::move(reader);
     lock.unlock();
@@ -309,6 +322,16 @@ void ChildEngine::start() {
   if (o.blockTimeLimit.count() > 0)
     args.insert(args.end(), {"--block-time-limit", std::to_string(static_cast<double>(o.blockTimeLimit.count()) / 1000.0)});
   if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
+  int shared = -1;
+  if (o.sharedMemoryBytes > 0) {
+    shared = SharedArena::create(o.sharedMemoryBytes, nullptr);
+    if (shared >= 0 && shared <= 3) {  // (a dup2 onto itself would keep it close-on-exec)
+      const int moved = ::fcntl(shared, F_DUPFD_CLOEXEC, 10);
+      ::close(shared);
+      shared = moved;
+    }
+    if (shared >= 0) args.insert(args.end(), {"--shared-memory-fd", "3"});  // (else images take the socket)
+  }
 
   int in[2], out[2];
   if (::pipe2(in, O_CLOEXEC) != 0) throw Error(std::string("cannot start the engine: ") + std::strerror(errno));
@@ -322,6 +345,7 @@ void ChildEngine::start() {
   posix_spawn_file_actions_adddup2(&fa, in[0], 0);
   posix_spawn_file_actions_adddup2(&fa, out[1], 1);
   posix_spawn_file_actions_adddup2(&fa, out[1], 2);
+  if (shared >= 0) posix_spawn_file_actions_adddup2(&fa, shared, 3);  // (dup2 clears close-on-exec)
   // Its own process group: a Ctrl+C in the terminal reaches this process, which ends the engine.
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -344,12 +368,14 @@ void ChildEngine::start() {
   if (rc != 0) {
     ::close(in[1]);
     ::close(out[0]);
+    if (shared >= 0) ::close(shared);
     std::error_code ec;
     fs::remove_all(dir, ec);
     throw Error("cannot start the engine (" + impl_->program + "): " + std::strerror(rc));
   }
   impl_->pid = child;
   impl_->stdinFd = in[1];
+  impl_->sharedFd = shared;
   impl_->dir = dir;
   auto ready = std::make_shared<std::promise<std::string>>();
   std::future<std::string> served = ready->get_future();

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "Codec.h"
+#include "SharedArena.h"
 #include "engine.grpc.pb.h"
 
 namespace inet::remote {
@@ -45,6 +46,7 @@ pb::ImageEncoding toProto(ImageEncoding e) {
 struct detail::ClientImpl {
   std::string address;
   ClientOptions options;
+  std::unique_ptr<SharedArena> arena;  // the engine process's shared memory, when given
   std::shared_ptr<grpc::Channel> channel;
   std::unique_ptr<pb::Engine::Stub> rpc;  // gRPC's generated client of the Engine service
 
@@ -67,6 +69,7 @@ struct detail::ClientImpl {
 Client::Client(std::string address, ClientOptions options) : impl_(std::make_shared<detail::ClientImpl>()) {
   impl_->address = std::move(address);
   impl_->options = std::move(options);
+  if (impl_->options.sharedMemoryFd >= 0) impl_->arena = std::make_unique<SharedArena>(impl_->options.sharedMemoryFd, false);
   std::shared_ptr<grpc::ChannelCredentials> creds = grpc::InsecureChannelCredentials();
   if (!impl_->options.tlsRootCertFile.empty()) {
     std::ifstream f(impl_->options.tlsRootCertFile, std::ios::binary);
@@ -197,7 +200,7 @@ class StreamWatch final : public Watch {
         if (handler_.pass) handler_.pass(fromProto(u.pass_report()));
         break;
       case pb::Update::kValue:
-        if (handler_.value) handler_.value(decodeValue(u.value()));
+        if (handler_.value) handler_.value(decodeValue(u.value(), client_->arena.get()));
         break;
       case pb::Update::kNetChanged:
         if (handler_.netChanged) handler_.netChanged(u.net_changed().what(), u.net_changed().text());
@@ -239,6 +242,7 @@ std::unique_ptr<Watch> Client::watch(const WatchOptions& o, WatchHandler handler
   req.set_all_views(o.allViews);
   req.set_net_changes(o.netChanges);
   req.set_mirror(o.mirror);
+  req.set_shared_memory(impl_->arena != nullptr);
   return std::make_unique<StreamWatch>(impl_, std::move(req), std::move(handler));
 }
 

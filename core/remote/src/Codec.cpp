@@ -1,5 +1,7 @@
 #include "Codec.h"
 
+#include "SharedArena.h"
+
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
 
@@ -75,12 +77,23 @@ void putImage(const cv::Mat& img, const EncodeOptions& o, pb::Image& out) {
     return;
   }
   const std::size_t row = img.cols * img.elemSize();
+  SharedArena::Ref ref;
+  if (o.arena && row * img.rows >= o.sharedMinBytes &&
+      o.arena->write(row * img.rows, [&](unsigned char* to) {
+        for (int r = 0; r < img.rows; ++r) std::memcpy(to + r * row, img.ptr(r), row);
+      }, ref)) {
+    pb::SharedRef* s = out.mutable_shared();
+    s->set_offset(ref.offset);
+    s->set_size(ref.size);
+    s->set_seq(ref.seq);
+    return;
+  }
   std::string* data = out.mutable_data();
   data->resize(row * img.rows);
   for (int r = 0; r < img.rows; ++r) std::memcpy(data->data() + r * row, img.ptr(r), row);
 }
 
-cv::Mat getImage(const pb::Image& in, std::string& error) {
+cv::Mat getImage(const pb::Image& in, std::string& error, const SharedArena* arena) {
   const int w = in.width(), h = in.height(), ch = in.channels(), depth = in.depth();
   if (w <= 0 || h <= 0 || w > kMaxSide || h > kMaxSide || ch < 1 || ch > 4 || depth < CV_8U || depth > CV_16F) {
     error = "an image of " + std::to_string(w) + " x " + std::to_string(h) + ", " + std::to_string(ch) +
@@ -88,6 +101,23 @@ cv::Mat getImage(const pb::Image& in, std::string& error) {
     return {};
   }
   const int type = CV_MAKETYPE(depth, ch);
+  if (in.has_shared()) {
+    cv::Mat m(h, w, type);
+    const SharedArena::Ref ref{in.shared().offset(), in.shared().size(), in.shared().seq()};
+    if (ref.size != m.total() * m.elemSize()) {
+      error = "a shared image of " + std::to_string(w) + " x " + std::to_string(h) + " with " + std::to_string(ref.size) + " bytes";
+      return {};
+    }
+    if (!arena) {
+      error = "an image in shared memory that this client has not mapped";
+      return {};
+    }
+    if (!arena->read(ref, m.data)) {
+      error = "an image overwritten in shared memory before it was read";
+      return {};
+    }
+    return m;
+  }
   if (in.encoding() == pb::RAW) {
     cv::Mat m(h, w, type);
     if (in.data().size() != m.total() * m.elemSize()) {
@@ -244,7 +274,7 @@ void encodeValue(const Value& v, const EncodeOptions& o, pb::PortValue& out) {
   }
 }
 
-Value decodeView(const pb::View& view, std::string& error) {
+Value decodeView(const pb::View& view, std::string& error, const SharedArena* arena) {
   const std::string& kind = view.kind();
   switch (view.payload_case()) {
     case pb::View::kText:
@@ -278,7 +308,7 @@ Value decodeView(const pb::View& view, std::string& error) {
       return Value::make<Histogram>(type::Histogram, std::move(h));
     }
     case pb::View::kImage: {
-      cv::Mat m = getImage(view.image(), error);
+      cv::Mat m = getImage(view.image(), error, arena);
       return m.empty() ? Value() : Value::make<cv::Mat>(type::Image, std::move(m));
     }
     case pb::View::kShapes: {
@@ -326,7 +356,7 @@ Value decodeView(const pb::View& view, std::string& error) {
   return {};
 }
 
-RemoteValue decodeValue(const pb::PortValue& in) {
+RemoteValue decodeValue(const pb::PortValue& in, const SharedArena* arena) {
   RemoteValue v;
   v.port = in.port();
   v.pass = in.pass_number();
@@ -339,7 +369,7 @@ RemoteValue decodeValue(const pb::PortValue& in) {
   v.current = in.current();
   for (const pb::View& view : in.views()) {
     std::string error;
-    Value payload = decodeView(view, error);
+    Value payload = decodeView(view, error, arena);
     if (!payload.empty()) v.views.emplace_back(view.kind(), std::move(payload));
   }
   return v;

@@ -15,10 +15,15 @@ namespace inet::remote {
 
 namespace pb = imagenets::remote::v1;
 
+class SharedArena;
+
 struct EncodeOptions {
   pb::ImageEncoding encoding = pb::PNG;
   int jpegQuality = 90;
   bool allViews = false;
+  /// Raw images of at least sharedMinBytes go there (null: through the message).
+  SharedArena* arena = nullptr;
+  std::size_t sharedMinBytes = 64u << 10;
 };
 
 /// `v`'s views (the first 2D and the first 3D one, or all of them) into `out`.
@@ -27,8 +32,9 @@ void encodeValue(const Value& v, const EncodeOptions& options, pb::PortValue& ou
 bool encodeView(const std::string& kind, const Value& payload, const EncodeOptions& options, pb::View& out);
 /// A view back into its kind's payload; an empty value, with `error` set, when the message is
 /// malformed (sizes that do not add up, an image that does not decode).
-Value decodeView(const pb::View& view, std::string& error);
-RemoteValue decodeValue(const pb::PortValue& in);
+/// `arena`: the shared memory images may be in (null: none mapped).
+Value decodeView(const pb::View& view, std::string& error, const SharedArena* arena = nullptr);
+RemoteValue decodeValue(const pb::PortValue& in, const SharedArena* arena = nullptr);
 
 /// Poses as 4 x 4 matrices, row by row; getPose() is false (with `error`) for another count.
 void putPose(const Pose& p, pb::Pose& out);

@@ -51,6 +51,7 @@ IsolatedRunSummary runIsolated(const IsolatedRunOptions& o) {
     engine.start();
     ClientOptions co;
     co.timeout = 10s;
+    co.sharedMemoryFd = engine.sharedMemoryFd();
     client = std::make_unique<Client>(engine.address(), co);
     const std::vector<std::string> problems = client->replaceNet(o.netText, "isolated.inet", o.netFile, true);
     if (!problems.empty() && sum.invalid.empty())

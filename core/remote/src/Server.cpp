@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "Codec.h"
+#include "SharedArena.h"
 #include "engine.grpc.pb.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/Param.h"
@@ -173,6 +174,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
 
   std::mutex watchersMutex;
   std::vector<std::shared_ptr<Watcher>> watchers;
+  std::unique_ptr<SharedArena> arena;  // options.sharedMemoryFd, mapped
   // Under the session's lock (the listener calls come with it):
   std::map<int, std::string> failures;  // the last pass's failed blocks
   // The parameters as the clients last heard of them (text by block id and name): a pass
@@ -443,6 +445,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     w->encode.encoding = pb::ImageEncoding_IsValid(req->encoding()) ? req->encoding() : pb::PNG;
     w->encode.jpegQuality = req->jpeg_quality() == 0 ? 90 : req->jpeg_quality();
     w->encode.allViews = req->all_views();
+    if (req->shared_memory()) w->encode.arena = arena.get();
     if (req->max_rate() > 0) w->period = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / req->max_rate()));
     w->slots.resize(w->ports.size());
     std::string badPort;
@@ -589,6 +592,7 @@ Server::Server(Session& session, ServerOptions options) : impl_(std::make_unique
   Impl& m = *impl_;
   const std::string& addr = m.options.address;
   if (addr.empty()) throw Error("the engine service needs an address to listen on");
+  if (m.options.sharedMemoryFd >= 0) m.arena = std::make_unique<SharedArena>(m.options.sharedMemoryFd, true);
   if (!isLocalAddress(addr) && m.options.token.empty())
     throw Error("listening on " + addr + ", which is not loopback or a Unix socket, needs a token");
   if (m.options.tlsCertFile.empty() != m.options.tlsKeyFile.empty())

@@ -31,6 +31,9 @@ struct ChildEngineOptions {
   int threads = 0;
   /// How long start() waits for the engine to serve.
   std::chrono::milliseconds startTimeout{20000};
+  /// Shared memory for raw images from the engine to its owner (a memfd of this many bytes,
+  /// inherited by the engine); 0: images go through the socket.
+  std::size_t sharedMemoryBytes = 64u << 20;
 };
 
 /// How an engine process ended without being asked to.
@@ -38,6 +41,7 @@ struct EngineExit {
   enum class Kind {
     Crashed,  ///< a fatal signal (signal, and the block that caught it when one did)
     Hung,     ///< a block ran past the time limit (block)
+    OutOfMemory,  ///< a block exhausted the memory limit (block)
     Exited,   ///< it ended by itself (exitCode), or was killed from outside (signal)
   };
   Kind kind = Kind::Exited;
@@ -85,6 +89,9 @@ class ChildEngine {
   const ChildEngineOptions& options() const;
   /// The program it starts (options().program, or the one found).
   std::string program() const;
+  /// The shared memory file of the engine running now (for ClientOptions::sharedMemoryFd), -1
+  /// when it has none. Valid until the next start() or stop().
+  int sharedMemoryFd() const;
 
   /// Called once when the engine process ends without stop(), on a thread of this object's own:
   /// copy what you need and return (do not call start() or stop() from it).

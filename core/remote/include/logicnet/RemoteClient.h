@@ -35,6 +35,9 @@ struct ClientOptions {
   std::string tlsRootCertFile = {};  ///< PEM: connect with TLS, trusting this certificate
   std::chrono::milliseconds timeout{5000};  ///< per call (not for watch streams)
   std::size_t maxMessageBytes = 64u << 20;
+  /// The shared memory the engine was started with (ChildEngine::sharedMemoryFd(), mapped here
+  /// at once; the descriptor is not taken over): raw images come through it. -1: none.
+  int sharedMemoryFd = -1;
 };
 
 struct RemoteBlock {

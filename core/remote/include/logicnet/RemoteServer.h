@@ -27,6 +27,9 @@ struct ServerOptions {
   std::size_t maxMessageBytes = 64u << 20;
   /// Watch streams served at once; more are refused (RESOURCE_EXHAUSTED).
   int maxWatchers = 16;
+  /// A shared memory file the owner of this process maps too (inet-run --shared-memory-fd): raw
+  /// images to the streams that ask for it go there. -1: none.
+  int sharedMemoryFd = -1;
 };
 
 /// True for loopback addresses ("127.0.0.1:1", "localhost:1", "[::1]:1") and Unix sockets.
