@@ -611,6 +611,25 @@ class Renderer:
                      "≤ 50 ms", self.target("a remote parameter edit until its result is back", edit, "≤", 50, fmt=ms_fmt)])
         return self.table(["Benchmark", "Remote", "Local", "Ratio", "Frames delivered", "Added latency", "Target", "Holds"], rows)
 
+    def t_isolated(self):
+        rows = []
+        r = "inet_remote_bench"
+        ms_fmt = lambda x: fmt_num(x) + " ms"
+        b = "BM_Table4Isolated/manual_time"
+        rows.append(["`%s`: the Table 4 net (`gray-threshold.inet`) computed whole with its result shown, in an engine process against in this process" % r,
+                     self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),
+                     self.ratio_cell(self.values(r, b, "ratio_median")), "≤ 1.1",
+                     self.target("the Table 4 net in an engine process against in this one", self.values(r, b, "ratio_median"), "≤", 1.1)])
+        b = "BM_ThresholdEditIsolated/manual_time"
+        rows.append(["`%s`: the threshold edited alone (the other blocks reused), the same way" % r,
+                     self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),
+                     self.ratio_cell(self.values(r, b, "ratio_median")), "", ""])
+        b = "BM_CrashToReady/iterations:10/manual_time"
+        rows.append(["`%s`: a block segfaults the engine process: until the exit is told and a new engine serves with the net" % r,
+                     self.ms_cell(r, b, "restart_ms"), "", "", "≤ 1 s",
+                     self.target("a crash detected and the engine ready again", self.values(r, b, "restart_ms"), "≤", 1000, fmt=ms_fmt)])
+        return self.table(["Benchmark", "Engine process", "This process", "Ratio", "Target", "Holds"], rows)
+
     def t_designer(self):
         rows = []
         v3 = "inet_bench_view3d"
