@@ -121,7 +121,7 @@ function(inet_add_block_tests name)
 endfunction()
 
 # Blocks that take their process down (Test/Crash), named by the crash report of inet-run.
-inet_add_block_tests(inet_crash_tests SOURCES core/TestCrashReport.cpp)
+inet_add_block_tests(inet_crash_tests SOURCES core/TestCrashReport.cpp core/TestFaults.cpp)
 
 foreach(plugin io genicam imgproc segmentation shape features video detect measure scalar sync viz calib stereo pointcloud robot bag nets)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${plugin}/CMakeLists.txt)

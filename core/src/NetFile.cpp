@@ -586,8 +586,12 @@ void saveNet(const Net& net, const std::string& path) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(path + ": cannot be written (cannot create " + tmp.string() + ")");
     out << text;
-    out.flush();
-    if (!out) throw Error(path + ": writing failed");
+    out.close();  // (a write that fails at the end fails here, not in a destructor that says nothing)
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);  // the file as it was stays
+      throw Error(path + ": writing failed (the disk is full, or a limit was reached): the file is as it was");
+    }
   }
   std::error_code ec;
   fs::rename(tmp, p, ec);

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <deque>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 #include <unordered_set>
@@ -312,11 +313,28 @@ std::string writeValue(const Value& v, const std::string& path, std::string& war
   const FileFormat* chosen = formatFor(*t, ext);
   if (!chosen) chosen = formatFor(*t, "*");
   if (chosen) {
+    // Written beside the file under another name (with its extension, which the format may go
+    // by), then renamed over it: a full disk, a limit or a kill while writing leaves the file
+    // as it was, never half-written.
+    const std::filesystem::path target(path);
+    std::filesystem::path tmp = target.parent_path() / ("." + target.stem().string() + ".tmp-" + std::to_string(::getpid()) +
+                                                        target.extension().string());
+    std::string error;
     try {
-      return chosen->write(v, path, warning);
+      error = chosen->write(v, tmp.string(), warning);
     } catch (const std::exception& e) {
-      return e.what();
+      error = e.what();
     }
+    std::error_code ec;
+    if (error.empty() && !std::filesystem::exists(tmp, ec)) error = "nothing was written";
+    if (error.empty()) {
+      std::filesystem::rename(tmp, target, ec);
+      if (ec) error = "cannot replace it: " + ec.message();
+    }
+    if (!error.empty()) std::filesystem::remove(tmp, ec);
+    // (A format's message names the file it wrote: the one asked for, not the temporary one.)
+    for (std::size_t at; (at = error.find(tmp.string())) != std::string::npos;) error.replace(at, tmp.string().size(), path);
+    return error;
   }
   std::string name = lower(t->name), list;
   for (const FileFormat& f : t->formats) {

@@ -1,6 +1,7 @@
 // The image-processing vocabulary's types: what each value says of itself, the files it can be
 // written to and how the Designer shows it. Registered when the library is loaded.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -11,6 +12,8 @@
 #include "logicnet/Pose.h"
 #include "logicnet/Types.h"
 #include "logicnet/VisionTypes.h"
+
+#include <filesystem>
 
 namespace inet {
 namespace {
@@ -59,8 +62,23 @@ std::string writeMatCsv(const Value& v, const std::string& path, std::string&) {
 ValueWriteFn imageWriter(std::vector<int> opts, const char* warning = nullptr) {
   return [opts, warning](const Value& v, const std::string& path, std::string& warn) -> std::string {
     if (warning) warn = warning;
-    if (!cv::imwrite(path, v.get<cv::Mat>(), opts)) return "OpenCV could not write this image in this format";
-    return {};
+    // Encoded first, then written: a format that cannot take the image and a disk that cannot
+    // take the file are told apart. (Encoders that write only to files get the file itself.)
+    std::vector<uchar> bytes;
+    bool encoded = false;
+    try {
+      encoded = cv::imencode(std::filesystem::path(path).extension().string(), v.get<cv::Mat>(), bytes, opts);
+    } catch (const cv::Exception&) {
+    }
+    if (!encoded) {
+      if (cv::imwrite(path, v.get<cv::Mat>(), opts)) return {};
+      return "OpenCV could not write this image in this format";
+    }
+    std::ofstream o(path, std::ios::binary | std::ios::trunc);
+    if (!o) return "cannot open for writing";
+    o.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    o.close();
+    return o ? "" : "writing it failed (the disk is full, or a file-size limit was reached)";
   };
 }
 
