@@ -38,7 +38,9 @@ SharedArena::SharedArena(int fd, bool writable) : writable_(writable) {
   if (::fstat(fd, &st) != 0 || st.st_size < static_cast<off_t>(4 * kAlign))
     throw Error("the shared memory descriptor " + std::to_string(fd) + " is not a shared memory file of some size");
   size_ = static_cast<std::size_t>(st.st_size) / kAlign * kAlign;
-  void* p = ::mmap(nullptr, size_, writable ? PROT_READ | PROT_WRITE : PROT_READ, MAP_SHARED, fd, 0);
+  // Populated at once: a page touched for the first time costs a fault (some 10 us on a virtual
+  // machine), 60 of them for a VGA image, as the ring goes round the first time.
+  void* p = ::mmap(nullptr, size_, writable ? PROT_READ | PROT_WRITE : PROT_READ, MAP_SHARED | MAP_POPULATE, fd, 0);
   if (p == MAP_FAILED) throw Error(std::string("cannot map the shared memory: ") + std::strerror(errno));
   base_ = static_cast<unsigned char*>(p);
 }

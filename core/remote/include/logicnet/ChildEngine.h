@@ -33,7 +33,7 @@ struct ChildEngineOptions {
   std::chrono::milliseconds startTimeout{20000};
   /// Shared memory for raw images from the engine to its owner (a memfd of this many bytes,
   /// inherited by the engine); 0: images go through the socket.
-  std::size_t sharedMemoryBytes = 64u << 20;
+  std::size_t sharedMemoryBytes = 16u << 20;
 };
 
 /// How an engine process ended without being asked to.
