@@ -139,15 +139,22 @@ void RunController::setWatched(std::set<int> blockIds) {
 
 void RunController::endRemoteRun() {
   if (!remoteRunning_) return;
+  RunResult r = last_;
+  r.status = RunStatus::Cancelled;
+  closeRemoteRun(r);
+}
+
+void RunController::closeRemoteRun(const RunResult& r, bool showPass) {
   remoteRunning_ = false;
   lockstep_ = lockstepInFlight_ = false;
-  last_.status = RunStatus::Cancelled;
-  if (wasContinuous_) {
-    continuous_ = wasContinuous_ = false;
-    emit continuousEnded();
-  } else {
+  last_ = r;
+  if (!wasContinuous_) {
     emit finished();
+    return;
   }
+  continuous_ = wasContinuous_ = false;
+  if (showPass) emit finished();
+  emit continuousEnded();
 }
 
 void RunController::attach(RemoteEngine* engine) {
@@ -192,16 +199,10 @@ void RunController::attach(RemoteEngine* engine) {
     emit logEvent(static_cast<int>(LogLevel::Warning), -1, {}, tr("The engine refused %1: %2").arg(what, why));
     if (!remoteRunning_ || (what != RemoteEngine::tr("run") && what != RemoteEngine::tr("run continuously"))) return;
     // The run did not start (the engine runs already, say).
-    remoteRunning_ = false;
-    last_ = RunResult{};
-    last_.status = RunStatus::Invalid;
-    last_.problems.push_back({-1, why.toStdString()});
-    if (wasContinuous_) {
-      continuous_ = wasContinuous_ = false;
-      emit continuousEnded();
-    } else {
-      emit finished();
-    }
+    RunResult r;
+    r.status = RunStatus::Invalid;
+    r.problems.push_back({-1, why.toStdString()});
+    closeRemoteRun(r);
   });
   connect(remote_, &RemoteEngine::connectionChanged, this, [this](bool connected, const QString&) {
     if (!connected) endRemoteRun();  // it cannot be followed any more (the engine may go on with it)
@@ -242,18 +243,10 @@ void RunController::engineLost(int blockId, const QString& why) {
   if (b) emit blockStatus(blockId, static_cast<int>(BlockStatus::Failed), 0);
   emit logEvent(static_cast<int>(LogLevel::Error), b ? blockId : -1, b ? QString::fromStdString(b->name()) : QString(), why);
   if (!remoteRunning_) return;
-  remoteRunning_ = false;
-  lockstep_ = lockstepInFlight_ = false;
-  last_ = RunResult{};
-  last_.status = RunStatus::Failed;
-  last_.failures.push_back({b ? blockId : -1, why.toStdString()});
-  if (wasContinuous_) {
-    continuous_ = wasContinuous_ = false;
-    emit finished();
-    emit continuousEnded();
-  } else {
-    emit finished();
-  }
+  RunResult r;
+  r.status = RunStatus::Failed;
+  r.failures.push_back({b ? blockId : -1, why.toStdString()});
+  closeRemoteRun(r, true);  // (the failed pass is shown, then the continuous run's end)
 }
 
 namespace {
@@ -269,12 +262,6 @@ FeedbackOutcome outcomeOf(const std::string& s) {
 }
 }  // namespace
 
-void RunController::endLockstep() {
-  lockstep_ = lockstepInFlight_ = false;
-  remoteRunning_ = false;
-  continuous_ = wasContinuous_ = false;
-  emit continuousEnded();
-}
 
 void RunController::remotePass(const remote::RemotePass& p) {
   if (!net_) return;
@@ -337,7 +324,7 @@ void RunController::remotePass(const remote::RemotePass& p) {
     emit finished();
     betweenPasses_ = false;
     if (!continuous_ || r.status != RunStatus::Done || r.endOfStream) {
-      endLockstep();
+      closeRemoteRun(last_);
       return;
     }
     // The next pass, at most every minimumPeriod() from the start of the last one.
@@ -469,7 +456,7 @@ double RunController::passesPerSecond() const {
 void RunController::stop() {
   if (remote_) {
     if (lockstep_ && !lockstepInFlight_) {  // between two passes: the run ends here
-      endLockstep();
+      closeRemoteRun(last_);
       return;
     }
     if (remoteRunning_) remote_->stop();

@@ -132,7 +132,9 @@ class RunController : public QObject {
   // last one was shown.
   bool lockstep_ = false, lockstepInFlight_ = false;
   QElapsedTimer passStart_;
-  void endLockstep();
+  /// The engine's run shown ends with `r`: finished(), or for a continuous run continuousEnded()
+  /// (after a finished() for `r` itself with `showPass`).
+  void closeRemoteRun(const RunResult& r, bool showPass = false);
 };
 
 }  // namespace inet::designer

@@ -44,16 +44,6 @@ void writeAll(const char* s, std::size_t n) {
 }
 void writeText(const char* s) { writeAll(s, std::strlen(s)); }
 
-const char* signalText(int sig) {
-  switch (sig) {
-    case SIGSEGV: return "SIGSEGV (invalid memory access)";
-    case SIGBUS: return "SIGBUS (bus error)";
-    case SIGFPE: return "SIGFPE (arithmetic error, such as a division by zero)";
-    case SIGILL: return "SIGILL (illegal instruction)";
-    case SIGABRT: return "SIGABRT (aborted)";
-  }
-  return "a fatal signal";
-}
 
 void writeBlock(const char* what, const Block& b, const char* after) {
   writeText(g_prefix);
@@ -68,6 +58,7 @@ extern "C" void onFatalSignal(int sig) {
   // The block of the thread that faulted, when a block's own thread did; the others running
   // then are named as such. A fault on another thread (one a block started) names them all.
   const pthread_t self = pthread_self();
+  const char* what = CrashReport::signalText(sig) ? CrashReport::signalText(sig) : "a fatal signal";
   int own = -1;
   for (int i = 0; i < kSlots; ++i)
     if (g_running[i].load(std::memory_order_acquire) && pthread_equal(g_thread[i].load(std::memory_order_acquire), self)) {
@@ -84,13 +75,13 @@ extern "C" void onFatalSignal(int sig) {
       continue;
     }
     writeBlock(": crashed in block '", *b, "): ");
-    writeText(signalText(sig));
+    writeText(what);
     writeText("\n");
   }
   if (!any) {
     writeText(g_prefix);
     writeText(": crashed outside any block: ");
-    writeText(signalText(sig));
+    writeText(what);
     writeText("\n");
   }
   // The handler was reset on entry (SA_RESETHAND): the signal, raised again or met again when
@@ -181,6 +172,19 @@ void CrashReport::memoryExhausted(const Block& b) {
 }
 
 std::chrono::milliseconds CrashReport::timeLimit() const { return std::chrono::milliseconds(g_limitMs.load()); }
+
+const char* CrashReport::signalText(int sig) {
+  switch (sig) {
+    case SIGSEGV: return "SIGSEGV (invalid memory access)";
+    case SIGBUS: return "SIGBUS (bus error)";
+    case SIGFPE: return "SIGFPE (arithmetic error, such as a division by zero)";
+    case SIGILL: return "SIGILL (illegal instruction)";
+    case SIGABRT: return "SIGABRT (aborted)";
+    case SIGKILL: return "SIGKILL (killed)";
+    case SIGTERM: return "SIGTERM (terminated)";
+  }
+  return nullptr;
+}
 
 int CrashReport::running() const {
   int n = 0;

@@ -32,6 +32,9 @@ class CrashReport : public ExecutionObserver {
   void blockFinished(const Block& b, BlockStatus s, std::chrono::nanoseconds d) override;
   /// Blocks running now (for tests).
   int running() const;
+  /// "SIGSEGV (invalid memory access)" and the like for the fatal signals, SIGKILL and SIGTERM;
+  /// nullptr for others. Safe in a signal handler.
+  static const char* signalText(int sig);
 
   /// The exit status of a process ended by the time limit.
   static constexpr int kTimeLimitExit = 4;

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "SharedArena.h"
+#include "logicnet/CrashReport.h"
 #include "logicnet/Error.h"
 
 extern char** environ;
@@ -32,15 +33,7 @@ namespace {
 constexpr std::size_t kLastLines = 20;
 
 std::string signalName(int sig) {
-  switch (sig) {
-    case SIGSEGV: return "SIGSEGV (invalid memory access)";
-    case SIGBUS: return "SIGBUS (bus error)";
-    case SIGFPE: return "SIGFPE (arithmetic error, such as a division by zero)";
-    case SIGILL: return "SIGILL (illegal instruction)";
-    case SIGABRT: return "SIGABRT (aborted)";
-    case SIGKILL: return "SIGKILL (killed)";
-    case SIGTERM: return "SIGTERM (terminated)";
-  }
+  if (const char* known = CrashReport::signalText(sig)) return known;
   const char* d = ::strsignal(sig);
   return "signal " + std::to_string(sig) + (d ? std::string(" (") + d + ")" : std::string());
 }
@@ -125,7 +118,6 @@ struct ChildEngine::Impl {
   int stdinFd = -1;  // our end of the engine's standard input
   std::string dir, address;
   int sharedFd = -1;  // the memfd the engine inherited as its descriptor 3
-  bool stopping = false;
   std::thread reader;  // reads the engine's output, then reaps it
   std::function<void(const EngineExit&)> onExit;
   std::function<void(const std::string&)> onOutput;
@@ -273,7 +265,7 @@ void ChildEngine::Impl::read(pid_t child, int outFd, std::string socketDir, std:
     address.clear();
     if (stdinFd >= 0) ::close(stdinFd);
     stdinFd = -1;
-    if (stopping || !served) return;
+    if (!served) return;
     handler = onExit;
   }
   if (handler) handler(exit);
@@ -282,8 +274,7 @@ void ChildEngine::Impl::read(pid_t child, int outFd, std::string socketDir, std:
 void ChildEngine::Impl::endLocked(std::unique_lock<std::mutex>& lock) {
   const pid_t child = pid;
   if (child > 0) {
-    stopping = true;
-    pid = 0;
+    pid = 0;  // (so the reader tells no exit: it was asked for)
     address.clear();
     if (stdinFd >= 0) ::close(stdinFd);  // inet-run --end-with-stdin: it stops as SIGINT does
     stdinFd = -1;
@@ -303,7 +294,6 @@ void ChildEngine::Impl::endLocked(std::unique_lock<std::mutex>& lock) {
     else t.join();
     lock.lock();
   }
-  stopping = false;
 }
 
 void ChildEngine::stop() {

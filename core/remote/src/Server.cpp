@@ -177,24 +177,30 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
   std::unique_ptr<SharedArena> arena;  // options.sharedMemoryFd, mapped
   // Under the session's lock (the listener calls come with it):
   std::map<int, std::string> failures;  // the last pass's failed blocks
-  // The parameters as the clients last heard of them (text by block id and name): a pass
-  // report carries those the run changed since.
-  std::map<std::pair<int, std::string>, std::string> knownParams;
+  // The parameters as the clients last heard of them (by block id, in the block's order): a pass
+  // report carries those the run changed since. Compared as values; only a change is formatted.
+  std::map<int, std::vector<ParamValue>> knownParams;
 
   /// Adds the parameters that differ from knownParams to `out` (null: none, only remember).
   void diffParams(const Net& net, google::protobuf::RepeatedPtrField<pb::ParamChange>* out) {
     for (int id : net.blockIds()) {
       const Block* b = net.block(id);
-      for (const ParamSpec& p : b->params()) {
-        std::string text = formatParam(b->paramValue(p.name));
-        auto [it, added] = knownParams.try_emplace({id, p.name}, text);
-        if (added || it->second == text) continue;
-        it->second = text;
+      const std::vector<ParamSpec>& specs = b->params();
+      std::vector<ParamValue>& known = knownParams[id];
+      if (known.size() != specs.size()) {  // a block new to the clients, or of another shape
+        known.clear();
+        for (const ParamSpec& p : specs) known.push_back(b->paramValue(p.name));
+        continue;
+      }
+      for (std::size_t i = 0; i < specs.size(); ++i) {
+        const ParamValue& now = b->paramValue(specs[i].name);
+        if (now == known[i]) continue;
+        known[i] = now;
         if (!out) continue;
         pb::ParamChange* c = out->Add();
         c->set_block(b->name());
-        c->set_param(p.name);
-        c->set_value(it->second);
+        c->set_param(specs[i].name);
+        c->set_value(formatParam(now));
       }
     }
   }
