@@ -1,5 +1,6 @@
 #include "RemoteEngine.h"
 
+#include <QStringList>
 #include <algorithm>
 
 #include "SubNetNavigator.h"
@@ -16,6 +17,7 @@ RemoteEngine::RemoteEngine(const QString& address, const QString& token, bool is
   o.token = token.toStdString();
   o.sharedMemoryFd = sharedMemoryFd;
   o.timeout = 3s;  // a call to a lost engine gives up soon (detaching waits for the one going on)
+  o.quiet = isolated;  // the Designer's own engine: its log says what the Designer did, not the engine
   client_ = std::make_unique<remote::Client>(address.toStdString(), o);
   net_ = client_->net();  // throws when the engine is not there or refuses the token
   host_ = QString::fromStdString(net_.host);
@@ -52,6 +54,9 @@ RemoteEngine::RemoteEngine(const QString& address, const QString& token, bool is
     }
     sendNet(tr("the edited net"));
   });
+  setsTimer_.setSingleShot(true);
+  setsTimer_.setInterval(0);
+  connect(&setsTimer_, &QTimer::timeout, this, &RemoteEngine::flushSets);
   retryTimer_.setInterval(1000);
   connect(&retryTimer_, &QTimer::timeout, this, &RemoteEngine::retry);
   openWatch();
@@ -69,6 +74,7 @@ RemoteEngine::~RemoteEngine() {
 }
 
 void RemoteEngine::post(std::function<void()> call, QString what) {
+  flushSets();
   {
     std::lock_guard lock(m_);
     calls_.emplace_back(std::move(call), std::move(what));
@@ -86,6 +92,16 @@ void RemoteEngine::setNet(Net* net) {
     replaceTimer_.stop();
     sendNet(tr("the net"), true);
   }
+}
+
+void RemoteEngine::flushSets() {
+  setsTimer_.stop();
+  if (pendingSets_.empty()) return;
+  auto sets = std::move(pendingSets_);
+  pendingSets_.clear();
+  QStringList names;
+  for (const auto& a : sets) names << QString::fromStdString(a.first);
+  post([this, sets] { client_->set(sets); }, names.join(", "));
 }
 
 void RemoteEngine::sendNet(const QString& what, bool allDirty) {
@@ -132,7 +148,10 @@ void RemoteEngine::netChanged(const NetChange& c) {
     const Block* b = local_->block(c.block);
     if (!b || !b->findParam(c.param)) return;
     const std::string name = b->name() + "." + c.param, text = formatParam(b->paramValue(c.param));
-    post([this, name, text] { client_->set(name, text); }, QString::fromStdString(name));
+    auto same = std::find_if(pendingSets_.begin(), pendingSets_.end(), [&](const auto& a) { return a.first == name; });
+    if (same != pendingSets_.end()) same->second = text;
+    else pendingSets_.emplace_back(name, text);
+    setsTimer_.start();
     return;
   }
   replaceTimer_.start();  // blocks, links, rules, layout: the whole net, once the edits settle
@@ -259,7 +278,12 @@ void RemoteEngine::run() {
         sendNet(tr("the net"));
         break;
       }
-  post([this] { client_->run(remote::Client::RunMode::Once); }, tr("run"));
+  // The edits made just before (Live) go with the run, in one call.
+  setsTimer_.stop();
+  auto sets = std::move(pendingSets_);
+  pendingSets_.clear();
+  const QString what = sets.empty() ? tr("run") : tr("run with %1").arg(QString::fromStdString(sets.front().first));
+  post([this, sets] { client_->run({.mode = remote::Client::RunMode::Once, .set = sets}); }, what);
 }
 
 void RemoteEngine::flushEdits() {

@@ -70,7 +70,11 @@ class RemoteEngine : public QObject {
   void refused(const QString& what, const QString& why);
 
  private:
+  /// Queues a call for the worker; parameter edits not sent yet go first.
   void post(std::function<void()> call, QString what);
+  /// Sends the parameter edits held back (the run that follows in the same turn of the event
+  /// loop takes them with it: one call instead of two), now.
+  void flushSets();
   /// Sends the whole-net edit the timer still holds back, now.
   void flushEdits();
   void openWatch();
@@ -95,7 +99,8 @@ class RemoteEngine : public QObject {
   bool isolated_ = false;
   bool applying_ = false;  // applyParams() is changing the local net
   QString fileName_;
-  QTimer replaceTimer_, retryTimer_;
+  QTimer replaceTimer_, retryTimer_, setsTimer_;
+  std::vector<std::pair<std::string, std::string>> pendingSets_;  // "block.param", text
   std::uint64_t generation_ = 0;  // of the watch stream: news of an old stream are dropped
 
   // The calls, in order, on a thread of their own: the GUI never waits for the network.

@@ -44,7 +44,15 @@ void Session::init() {
   executor_ = std::make_unique<Executor>(*net_, options_);
 }
 
-Session::~Session() { stop(); }
+Session::~Session() {
+  stop();
+  {
+    std::lock_guard lock(mutex_);
+    quit_ = true;
+  }
+  runChanged_.notify_all();
+  if (runner_.joinable()) runner_.join();
+}
 
 void Session::set(std::string_view blockDotParam, std::string_view value) {
   if (!isShared()) {
@@ -96,7 +104,8 @@ Value Session::output(std::string_view blockDotPort) const {
 // it, under the session's lock, around the caller's own observer.
 class Session::Hooks : public PassObserver {
  public:
-  Hooks(Session& s, PassObserver* inner) : s_(s), inner_(inner) {}
+  Hooks(Session& s, const Passes& passes, PassObserver* inner, bool onRunner)
+      : s_(s), passes_(passes), inner_(inner), onRunner_(onRunner) {}
   bool beforePass(std::uint64_t pass) override {
     // The caller's observer first: what it feeds in (setInput) belongs to this pass.
     if (inner_ && !inner_->beforePass(pass)) return false;
@@ -109,7 +118,14 @@ class Session::Hooks : public PassObserver {
     {
       std::lock_guard lock(s_.mutex_);
       s_.executor_->publish();
-      for (SessionListener* l : s_.listeners_) l->passFinished(*s_.net_, *s_.executor_, r);
+      // (The executor's own reasons to end the run, as Executor::run() has them.)
+      const bool last = s_.stopRequested_ || r.status == RunStatus::Invalid || r.status == RunStatus::Cancelled ||
+                        r.endOfStream || (r.status == RunStatus::Failed && passes_.stopOnFailure) ||
+                        (passes_.limit > 0 && pass + 1 >= passes_.limit) ||
+                        (passes_.limit == 0 && !passes_.unbounded && !s_.executor_->hasStream());
+      // Once told that the run ends, a client may start the next: the runner takes it next.
+      if (last && onRunner_) s_.ending_ = true;
+      for (SessionListener* l : s_.listeners_) l->passFinished(*s_.net_, *s_.executor_, r, last);
       if (s_.stopRequested_) return false;
     }
     return !inner_ || inner_->afterPass(pass, r);
@@ -117,7 +133,9 @@ class Session::Hooks : public PassObserver {
 
  private:
   Session& s_;
+  Passes passes_;
   PassObserver* inner_;
+  bool onRunner_;
 };
 
 bool Session::isShared() const { return shared_.load(std::memory_order_acquire); }
@@ -139,52 +157,82 @@ RunResult Session::runShared(const Passes& passes, PassObserver* observer, bool 
       running_ = true;
       stopRequested_ = false;
     }
+    ending_ = false;
     for (SessionListener* l : listeners_) l->runChanged(*net_, *executor_, true, nullptr);
   }
-  Hooks hooks(*this, observer);
+  Hooks hooks(*this, passes, observer, claimed);
   RunResult r;
   try {
     r = executor_->run(passes, &hooks);
   } catch (...) {
     std::lock_guard lock(mutex_);
-    running_ = false;
+    running_ = job_.has_value();  // (a run started after this one's last pass: still claimed)
+    ending_ = false;
     for (SessionListener* l : listeners_) l->runChanged(*net_, *executor_, false, nullptr);
+    runChanged_.notify_all();
     throw;
   }
   std::lock_guard lock(mutex_);
-  running_ = false;
+  running_ = job_.has_value();
+  ending_ = false;
   for (SessionListener* l : listeners_) l->runChanged(*net_, *executor_, false, &r);
+  runChanged_.notify_all();
   return r;
 }
 
-std::string Session::start(const Passes& passes) {
+std::string Session::start(const Passes& passes, const std::function<std::string(Net&)>& edit) {
   share();
-  std::lock_guard guard(runnerMutex_);
-  {
-    std::lock_guard lock(mutex_);
-    if (running_) return "the net is already running";
-    running_ = true;  // claimed here, so that no other run slips in before the thread starts
-    stopRequested_ = false;
+  std::lock_guard lock(mutex_);
+  // (A run whose last pass has been reported is ending: the next one is taken after it.)
+  if (running_ && (!ending_ || job_)) return "the net is already running";
+  if (quit_) return "the session is ending";
+  if (edit) {
+    std::string what;
+    try {
+      what = edit(*net_);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    if (!what.empty()) notifyChanged(what);
   }
-  if (runner_.joinable()) runner_.join();
-  runner_ = std::thread([this, passes] {
+  running_ = true;  // claimed here, so that no other run slips in before the runner takes it
+  stopRequested_ = false;
+  ending_ = false;
+  job_ = passes;
+  runnerBusy_ = true;
+  if (!runner_.joinable()) runner_ = std::thread([this] { runnerLoop(); });
+  runChanged_.notify_all();
+  return {};
+}
+
+void Session::runnerLoop() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    runChanged_.wait(lock, [this] { return quit_ || job_; });
+    if (!job_) return;  // (a run handed over before the end still runs: stop() cancels it)
+    const Passes passes = *job_;
+    job_.reset();
+    lock.unlock();
     try {
       runShared(passes, nullptr, true);
     } catch (const std::exception& e) {
       log_->add(LogLevel::Error, -1, "", std::string("the run ended: ") + e.what());
     }
-  });
-  return {};
+    lock.lock();
+    runnerBusy_ = job_.has_value();
+    runChanged_.notify_all();
+  }
 }
 
 void Session::stop() {
-  {
-    std::lock_guard lock(mutex_);
-    if (running_) stopRequested_ = true;
-  }
+  std::unique_lock lock(mutex_);
+  if (running_) stopRequested_ = true;
+  const bool onRunner = std::this_thread::get_id() == runner_.get_id();  // (a listener of the run)
+  lock.unlock();
   executor_->cancel();
-  std::lock_guard guard(runnerMutex_);
-  if (runner_.joinable()) runner_.join();
+  if (onRunner) return;
+  lock.lock();
+  runChanged_.wait(lock, [this] { return !runnerBusy_; });
 }
 
 bool Session::isRunning() const {

@@ -614,12 +614,17 @@ class Renderer:
     def t_isolated(self):
         rows = []
         r = "inet_remote_bench"
+        d = "inet_bench_designer"
         ms_fmt = lambda x: fmt_num(x) + " ms"
+        b = "BM_IsolatedTable4ToViewer/iterations:200/manual_time"
+        rows.append(["`%s`: the Table 4 net (`gray-threshold.inet`) computed whole and its result shown in the viewer, in a Designer that runs it in an engine process against one that runs it itself" % d,
+                     self.us_cell(d, b, "framework_median_us"), self.us_cell(d, b, "baseline_median_us"),
+                     self.ratio_cell(self.values(d, b, "ratio_median")), "≤ 1.1",
+                     self.target("the Table 4 net with its result shown, in an engine process against in the Designer's", self.values(d, b, "ratio_median"), "≤", 1.1)])
         b = "BM_Table4Isolated/manual_time"
-        rows.append(["`%s`: the Table 4 net (`gray-threshold.inet`) computed whole with its result shown, in an engine process against in this process" % r,
+        rows.append(["`%s`: the same net computed whole, its image at hand, in an engine process against a `Session` called on the benchmark's own thread (no Designer on either side)" % r,
                      self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),
-                     self.ratio_cell(self.values(r, b, "ratio_median")), "≤ 1.1",
-                     self.target("the Table 4 net in an engine process against in this one", self.values(r, b, "ratio_median"), "≤", 1.1)])
+                     self.ratio_cell(self.values(r, b, "ratio_median")), "", ""])
         b = "BM_ThresholdEditIsolated/manual_time"
         rows.append(["`%s`: the threshold edited alone (the other blocks reused), the same way" % r,
                      self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),

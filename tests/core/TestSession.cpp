@@ -2,6 +2,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 
 #include "TestUtil.h"
@@ -76,4 +78,77 @@ TEST(EventLog, IsThreadSafeAndNotifiesListeners) {
   log.add(LogLevel::Info, -1, "", "last");
   EXPECT_EQ(log.size(), 10u);
   EXPECT_EQ(log.events().back().text, "last");
+}
+
+namespace {
+/// Each pass the session reports, with whether it said the run ends there.
+struct PassLog : SessionListener {
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<bool> last;
+  int runsEnded = 0;
+  void passFinished(const Net&, const Executor&, const RunResult&, bool isLast) override {
+    std::lock_guard l(m);
+    last.push_back(isLast);
+    cv.notify_all();
+  }
+  void runChanged(const Net&, const Executor&, bool running, const RunResult*) override {
+    std::lock_guard l(m);
+    runsEnded += !running;
+    cv.notify_all();
+  }
+  bool waitForRunsEnded(int n) {
+    std::unique_lock l(m);
+    return cv.wait_for(l, std::chrono::seconds(20), [&] { return runsEnded >= n; });
+  }
+};
+}  // namespace
+
+TEST(Session, StartTakesAnEditUnderTheSameLockAndTellsTheLastPass) {
+  Session s(sourceDir() + "/nets/gray-threshold.inet");
+  PassLog log;
+  s.addListener(&log);
+  ASSERT_EQ(s.start(Passes::count(3), [](Net& n) {
+    n.setParamText("threshold.value", "97");
+    return std::string("threshold.value = 97");
+  }), "");
+  ASSERT_TRUE(log.waitForRunsEnded(1));
+  {
+    std::lock_guard l(log.m);
+    EXPECT_EQ(log.last, (std::vector<bool>{false, false, true}));
+  }
+  cv::Mat gray, want;
+  cv::cvtColor(cv::imread(kData + "/fruits.jpg"), gray, cv::COLOR_BGR2GRAY);
+  cv::threshold(gray, want, 97, 255, cv::THRESH_BINARY);
+  EXPECT_EQ(cv::norm(s.output("threshold.image").get<cv::Mat>(), want, cv::NORM_INF), 0);
+
+  // An edit that throws refuses the run with its message.
+  const std::string why = s.start(Passes::once(), [](Net& n) -> std::string {
+    n.setParamText("threshold.value", "300");
+    return "never";
+  });
+  EXPECT_TRUE(why.find("threshold.value") != std::string::npos) << why;
+  EXPECT_FALSE(s.isRunning());
+
+  // While a run goes on, another start is refused and its edit is not made.
+  ASSERT_EQ(s.start(Passes::untilCancelled()), "");
+  bool edited = false;
+  EXPECT_EQ(s.start(Passes::once(), [&](Net&) {
+    edited = true;
+    return std::string();
+  }), "the net is already running");
+  EXPECT_FALSE(edited);
+  s.stop();
+  EXPECT_FALSE(s.isRunning());
+  // Run after run on the same runner, each started the moment the last one ended.
+  for (int i = 0; i < 10; ++i) {
+    int ended = 0;
+    {
+      std::lock_guard l(log.m);
+      ended = log.runsEnded;
+    }
+    ASSERT_EQ(s.start(Passes::once()), "") << i;
+    ASSERT_TRUE(log.waitForRunsEnded(ended + 1)) << i;
+  }
+  s.removeListener(&log);
 }

@@ -2,9 +2,10 @@
 // same net run in this process, in the same run:
 //  - Table4Isolated: the paper's Table 4 net (nets/gray-threshold.inet: imread, gray, threshold)
 //    computed whole each time (its file changes between two names of the same image) with its
-//    result shown, the way the Designer's engine process gives it: the path set, a pass run,
-//    until the thresholded image is here (through shared memory) and the pass has ended;
-//    against a Session in this process doing the same (set, run, the output read).
+//    image at hand, the way the Designer's engine process gives it: the path set and a pass run
+//    in one call, until the thresholded image is here (through shared memory) and the pass has
+//    ended; against a Session called on this thread doing the same (set, run, the output read).
+//    (inet_bench_designer's IsolatedTable4ToViewer has the same with a Designer on both sides.)
 //  - ThresholdEditIsolated: the same with only the threshold edited (the net's other blocks
 //    reused): what the engine process adds to a small edit, in microseconds.
 //  - CrashToReady: a block segfaults the engine process; the time from the run that crashes
@@ -69,8 +70,8 @@ void Table4(benchmark::State& state, bool wholeNet) {
   const std::string other = secondName(image);
   remote::ChildEngine engine({.program = INET_RUN});
   engine.start();
-  remote::Client client(engine.address(), {.sharedMemoryFd = engine.sharedMemoryFd()});
-  client.replaceNet(saveNetToString(local.net()), "gray-threshold.inet", table4(), true);
+  remote::Client client(engine.address(), {.sharedMemoryFd = engine.sharedMemoryFd(), .quiet = true});
+  client.replaceNet(saveNetToString(local.net()), "gray-threshold.inet", table4());
   News news;
   auto watch = client.watch({.passes = true, .ports = {"threshold.image"}, .encoding = remote::ImageEncoding::Raw},
                             news.handler());
@@ -85,8 +86,7 @@ void Table4(benchmark::State& state, bool wholeNet) {
       state,
       [&] {
         const std::uint64_t before = news.passes;
-        client.set(now.first, now.second);
-        client.run();
+        client.run({.set = {now}});
         news.waitForPass(before + 1);
       },
       [&] {

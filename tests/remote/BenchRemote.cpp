@@ -46,7 +46,7 @@ std::unique_ptr<Net> vgaNet() {
 struct PassClock : SessionListener {
   std::mutex m;
   std::map<std::uint64_t, Clock::time_point> ended;
-  void passFinished(const Net&, const Executor& ex, const RunResult&) override {
+  void passFinished(const Net&, const Executor& ex, const RunResult&, bool) override {
     std::lock_guard l(m);
     ended[ex.passes() - 1] = Clock::now();
   }

@@ -161,6 +161,56 @@ TEST(RemoteEngine, ParameterEditsApplyFromTheNextPassWithTheLocalMessages) {
   EXPECT_TRUE(logged);
 }
 
+TEST(RemoteEngine, ARunTakesTheValuesSentWithItAndEndsWithOneReport) {
+  Session s(tableFour());
+  Server server(s, {.address = "127.0.0.1:0"});
+  Client quiet(server.address(), {.quiet = true});
+  Collector got;
+  auto w = quiet.watch({.passes = true, .ports = {"threshold.image"}, .encoding = remote::ImageEncoding::Raw}, got.handler());
+  auto ended = [&](std::size_t n) {
+    return got.waitFor([&] {
+      std::size_t e = 0;
+      for (const auto& p : got.passes) e += !p.running;
+      return e >= n;
+    });
+  };
+  // Run after run, each started as soon as the last one said it ended, each with its own
+  // threshold: never "already running", each image the one of its value.
+  const cv::Mat gray = grayOfFruits();
+  for (int i = 0; i < 20; ++i) {
+    const int level = 60 + 7 * i;
+    ASSERT_NO_THROW(quiet.run({.set = {{"threshold.value", std::to_string(level)}}})) << "run " << i;
+    ASSERT_TRUE(ended(i + 1)) << "run " << i;
+    cv::Mat want;
+    cv::threshold(gray, want, level, 255, cv::THRESH_BINARY);
+    std::lock_guard l(got.m);
+    ASSERT_TRUE(sameImage(imageOf(got.values.back()), want)) << "run " << i << " at " << level;
+  }
+  {
+    // A single pass ends with a single report: the end of the pass is the end of the run.
+    std::lock_guard l(got.m);
+    EXPECT_EQ(got.passes.size(), 20u);
+  }
+  // A value refused refuses the run, with the local message; the net is as it was.
+  auto local = tableFour();
+  const std::string outOfRange = thrownBy([&] { local->setParamText("threshold.value", "300"); });
+  const std::string before = quiet.net().text;
+  const std::uint64_t passes = quiet.net().passes;
+  EXPECT_EQ(thrownBy([&] { quiet.run({.set = {{"threshold.type", "binary_inv"}, {"threshold.value", "300"}}}); }), outOfRange);
+  EXPECT_EQ(kindThrownBy([&] { quiet.run({.set = {{"threshold.value", "300"}}}); }), RemoteError::Kind::Refused);
+  EXPECT_EQ(quiet.net().text, before) << "all or nothing";
+  EXPECT_EQ(quiet.net().passes, passes) << "no run";
+  EXPECT_FALSE(quiet.net().running);
+  // A quiet client leaves no word in the engine's log; another does.
+  for (const Event& e : s.log().events()) EXPECT_FALSE(contains(e.text, "set threshold.value")) << e.text;
+  Client loud(server.address());
+  loud.run({.set = {{"threshold.value", "99"}}});
+  ASSERT_TRUE(ended(21));
+  bool logged = false;
+  for (const Event& e : s.log().events()) logged = logged || contains(e.text, "set threshold.value = 99");
+  EXPECT_TRUE(logged);
+}
+
 TEST(RemoteEngine, ReplacesTheNetAndRefusesTextThatDoesNotLoad) {
   Session s(tableFour());
   Server server(s, {.address = "127.0.0.1:0"});

@@ -4,9 +4,11 @@
 // that lets another program watch and tune the net while the application runs it).
 
 #include <atomic>
+#include <condition_variable>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -23,8 +25,10 @@ namespace inet {
 class SessionListener {
  public:
   virtual ~SessionListener() = default;
-  /// After each pass, on the thread that ran it, with the pass's results in `net`.
-  virtual void passFinished(const Net& /*net*/, const Executor& /*ex*/, const RunResult& /*r*/) {}
+  /// After each pass, on the thread that ran it, with the pass's results in `net`. `last`: the
+  /// run ends with it, as far as the session knows (runChanged() follows at once; a run whose
+  /// caller's observer ends it hears false here).
+  virtual void passFinished(const Net& /*net*/, const Executor& /*ex*/, const RunResult& /*r*/, bool /*last*/) {}
   /// A run began (running) or ended (its last result in `last`, null when it threw).
   virtual void runChanged(const Net& /*net*/, const Executor& /*ex*/, bool /*running*/, const RunResult* /*last*/) {}
   /// The net was edited through the session (set(), replace()); `what` says how, in words.
@@ -78,9 +82,12 @@ class Session {
   /// does nothing.
   void share();
   bool isShared() const;
-  /// Runs `passes` on a thread of the session's own (shares the session first). Returns ""
-  /// or why not ("the net is already running").
-  std::string start(const Passes& passes);
+  /// Runs `passes` on a thread of the session's own (shares the session first; the thread is
+  /// made once and waits for the next run). Returns "" or why not ("the net is already
+  /// running"). `edit`, when given, edits the net first, as edit() does, under the same lock
+  /// that claims the run, so that the run takes exactly that net; an exception from it
+  /// refuses the run (its message is the answer) and must leave the net as it was.
+  std::string start(const Passes& passes, const std::function<std::string(Net&)>& edit = {});
   /// Ends the current run, whoever started it, and waits for a run started by start().
   void stop();
   bool isRunning() const;
@@ -116,8 +123,13 @@ class Session {
   bool running_ = false;
   bool stopRequested_ = false;
   std::vector<SessionListener*> listeners_;
+  std::condition_variable runChanged_;  // with mutex_: running_ or job_ changed, or quit_
+  std::optional<Passes> job_;           // the run start() handed to the runner
+  bool runnerBusy_ = false;             // from start() until the runner has ended that run
+  bool ending_ = false;                 // the runner's run has reported its last pass
+  bool quit_ = false;
   std::thread runner_;
-  std::mutex runnerMutex_;  // start() and stop() on the runner thread
+  void runnerLoop();
 };
 
 /// Feeds `v` into a Net/Input block (the value it outputs from the next run on, until

@@ -116,6 +116,7 @@ RemoteNet Client::net() {
 
 void Client::set(const std::vector<std::pair<std::string, std::string>>& assignments) {
   pb::SetParametersRequest req;
+  req.set_quiet(impl_->options.quiet);
   for (const auto& [name, value] : assignments) {
     auto* a = req.add_assignments();
     a->set_name(name);
@@ -127,7 +128,7 @@ void Client::set(const std::vector<std::pair<std::string, std::string>>& assignm
 std::vector<std::string> Client::replaceNet(const std::string& text, const std::string& sourceName,
                                             const std::string& fileName, bool quiet, const std::vector<int>& dirty) {
   pb::ReplaceNetRequest req;
-  req.set_quiet(quiet);
+  req.set_quiet(quiet || impl_->options.quiet);
   for (int id : dirty) req.add_dirty(id);
   req.set_text(text);
   req.set_source_name(sourceName);
@@ -136,16 +137,22 @@ std::vector<std::string> Client::replaceNet(const std::string& text, const std::
   return {rep.problems().begin(), rep.problems().end()};
 }
 
-void Client::run(RunMode mode, std::uint64_t count, std::chrono::milliseconds minPeriod) {
+void Client::run(const RunSpec& spec) {
   pb::RunRequest req;
-  switch (mode) {
+  switch (spec.mode) {
     case RunMode::Once: req.set_mode(pb::RunRequest::ONCE); break;
     case RunMode::Count: req.set_mode(pb::RunRequest::COUNT); break;
     case RunMode::UntilEndOfStream: req.set_mode(pb::RunRequest::UNTIL_END_OF_STREAM); break;
     case RunMode::Continuously: req.set_mode(pb::RunRequest::CONTINUOUSLY); break;
   }
-  req.set_count(count);
-  req.set_min_period_ms(static_cast<std::uint32_t>(std::max<std::int64_t>(0, minPeriod.count())));
+  req.set_count(spec.count);
+  req.set_min_period_ms(static_cast<std::uint32_t>(std::max<std::int64_t>(0, spec.minPeriod.count())));
+  req.set_quiet(impl_->options.quiet);
+  for (const auto& [name, value] : spec.set) {
+    auto* a = req.add_assignments();
+    a->set_name(name);
+    a->set_value(value);
+  }
   impl_->call<pb::RunRequest, pb::RunReply>(req, &pb::Engine::Stub::Run);
 }
 

@@ -177,6 +177,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
   std::unique_ptr<SharedArena> arena;  // options.sharedMemoryFd, mapped
   // Under the session's lock (the listener calls come with it):
   std::map<int, std::string> failures;  // the last pass's failed blocks
+  bool endReported = false;             // the last pass's report said that the run ends
   // The parameters as the clients last heard of them (by block id, in the block's order): a pass
   // report carries those the run changed since. Compared as values; only a change is formatted.
   std::map<int, std::vector<ParamValue>> knownParams;
@@ -248,7 +249,8 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     return rep;
   }
 
-  void passFinished(const Net& net, const Executor& ex, const RunResult& r) override {
+  void passFinished(const Net& net, const Executor& ex, const RunResult& r, bool last) override {
+    endReported = last;  // the run's last report: runChanged() has nothing to add
     failures.clear();
     for (const Problem& p : r.failures)
       if (p.blockId >= 0) failures[p.blockId] = p.text;
@@ -256,7 +258,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     std::shared_ptr<const pb::PassReport> rep;
     const std::uint64_t pass = ex.passes() > 0 ? ex.passes() - 1 : 0;
     for (const auto& w : watchers) {
-      if (w->passes && !rep) rep = report(net, ex, r, true);
+      if (w->passes && !rep) rep = report(net, ex, r, !last);
       std::lock_guard wl(w->m);
       if (w->passes) w->keep(rep);
       auto take = [&](Watcher::Slot& s, const std::string& port) {
@@ -281,7 +283,8 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
   }
 
   void runChanged(const Net& net, const Executor& ex, bool running, const RunResult* last) override {
-    if (running || !last) return;
+    if (running) endReported = false;
+    if (running || !last || std::exchange(endReported, false)) return;
     // The report that ends a run: the client learns that nothing runs any more.
     std::lock_guard lock(watchersMutex);
     std::shared_ptr<const pb::PassReport> rep;
@@ -340,45 +343,65 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     return Status::OK;
   }
 
+  using Assignments = google::protobuf::RepeatedPtrField<pb::SetParametersRequest::Assignment>;
+
+  /// Sets every assignment, all or nothing; returns them in words ("a.b = 1, c.d = 2"). Throws
+  /// ParamError with the local message (Net::setParamText()'s), the net as it was.
+  static std::string assign(Net& net, const Assignments& assignments) {
+    struct Before {
+      Block* block;
+      std::string param;
+      ParamValue value;
+      bool set;
+    };
+    std::vector<Before> undo;
+    std::string said;
+    for (const auto& a : assignments) {
+      try {
+        if (a.name().size() > kMaxName || a.value().size() > (1u << 20))
+          throw ParamError("a parameter name of " + std::to_string(a.name().size()) + " characters or a value of " +
+                           std::to_string(a.value().size()));
+        const auto dot = a.name().find('.');
+        Block* b = dot == std::string::npos ? nullptr : net.blockByName(std::string_view(a.name()).substr(0, dot));
+        const std::string param = dot == std::string::npos ? std::string() : a.name().substr(dot + 1);
+        if (b && b->findParam(param)) undo.push_back({b, param, b->paramValue(param), b->isParamSet(param)});
+        net.setParamText(a.name(), a.value());
+        said += (said.empty() ? "" : ", ") + a.name() + " = " + a.value();
+      } catch (const std::exception& e) {
+        for (auto it = undo.rbegin(); it != undo.rend(); ++it) {
+          if (it->set) it->block->setParam(it->param, it->value);
+          else it->block->resetParam(it->param);
+        }
+        throw ParamError(e.what());
+      }
+    }
+    return said;
+  }
+
+  static Status checkCount(const Assignments& a) {
+    if (static_cast<std::size_t>(a.size()) <= kMaxAssignments) return Status::OK;
+    return {StatusCode::INVALID_ARGUMENT,
+            std::to_string(a.size()) + " parameters in one call (at most " + std::to_string(kMaxAssignments) + ")"};
+  }
+
+  void saySet(ServerContext* ctx, const std::string& said) {
+    if (!said.empty()) session.log().add(LogLevel::Info, -1, "", "set " + said + " (from " + ctx->peer() + ")");
+  }
+
   Status SetParameters(ServerContext* ctx, const pb::SetParametersRequest* req, pb::SetParametersReply*) override {
     if (Status s = authorize(ctx, "SetParameters"); !s.ok()) return s;
-    if (static_cast<std::size_t>(req->assignments_size()) > kMaxAssignments)
-      return {StatusCode::INVALID_ARGUMENT, std::to_string(req->assignments_size()) + " parameters in one call (at most " +
-                                                std::to_string(kMaxAssignments) + ")"};
+    if (Status s = checkCount(req->assignments()); !s.ok()) return s;
     std::string error, said;
     session.edit([&](Net& net) -> std::string {
-      struct Before {
-        Block* block;
-        std::string param;
-        ParamValue value;
-        bool set;
-      };
-      std::vector<Before> undo;
-      for (const auto& a : req->assignments()) {
-        try {
-          if (a.name().size() > kMaxName || a.value().size() > (1u << 20))
-            throw ParamError("a parameter name of " + std::to_string(a.name().size()) + " characters or a value of " +
-                             std::to_string(a.value().size()));
-          // The message is the local one: Net::setParamText() gives it.
-          const auto dot = a.name().find('.');
-          Block* b = dot == std::string::npos ? nullptr : net.blockByName(std::string_view(a.name()).substr(0, dot));
-          const std::string param = dot == std::string::npos ? std::string() : a.name().substr(dot + 1);
-          if (b && b->findParam(param)) undo.push_back({b, param, b->paramValue(param), b->isParamSet(param)});
-          net.setParamText(a.name(), a.value());
-          said += (said.empty() ? "" : ", ") + a.name() + " = " + a.value();
-        } catch (const std::exception& e) {
-          error = e.what();
-          for (auto it = undo.rbegin(); it != undo.rend(); ++it) {
-            if (it->set) it->block->setParam(it->param, it->value);
-            else it->block->resetParam(it->param);
-          }
-          return {};
-        }
+      try {
+        said = assign(net, req->assignments());
+      } catch (const std::exception& e) {
+        error = e.what();
       }
       return said;
     });
     if (!error.empty()) return {StatusCode::INVALID_ARGUMENT, error};
-    if (!said.empty()) session.log().add(LogLevel::Info, -1, "", "set " + said + " (from " + ctx->peer() + ")");
+    if (!req->quiet()) saySet(ctx, said);
     return Status::OK;
   }
 
@@ -425,7 +448,22 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     }
     if (req->min_period_ms() > 3'600'000) return {StatusCode::INVALID_ARGUMENT, "a period over an hour between passes"};
     passes.minPeriod = std::chrono::milliseconds(req->min_period_ms());
-    if (std::string why = session.start(passes); !why.empty()) return {StatusCode::FAILED_PRECONDITION, why};
+    if (Status s = checkCount(req->assignments()); !s.ok()) return s;
+    std::string said;
+    bool refusedValue = false;
+    std::function<std::string(Net&)> edit;
+    if (req->assignments_size() > 0)
+      edit = [&](Net& net) {
+        try {
+          return said = assign(net, req->assignments());
+        } catch (const std::exception&) {
+          refusedValue = true;
+          throw;
+        }
+      };
+    if (std::string why = session.start(passes, edit); !why.empty())
+      return {refusedValue ? StatusCode::INVALID_ARGUMENT : StatusCode::FAILED_PRECONDITION, why};
+    if (!req->quiet()) saySet(ctx, said);
     return Status::OK;
   }
 
@@ -563,19 +601,21 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
           lastValues = std::chrono::steady_clock::now();
         }
       }
-      for (pb::Update& u : out)
-        if (!writer.Write(u)) return Status::OK;  // the client went away
       for (auto& [port, slot] : values) {
-        pb::Update u;
-        pb::PortValue* v = u.mutable_value();
+        pb::PortValue* v = out.emplace_back().mutable_value();
         v->set_port(port);
         v->set_pass_number(slot.pass);
         v->set_skipped(slot.skipped);
         v->set_current(slot.current);
         encodeValue(slot.value, w.encode, *v);
-        if (!writer.Write(u)) return Status::OK;
       }
-      if (passUpdate && !writer.Write(*passUpdate)) return Status::OK;
+      if (passUpdate) out.push_back(std::move(*passUpdate));
+      // Sent together: every update but the last may wait in gRPC's buffer for the next one.
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        grpc::WriteOptions o;
+        if (i + 1 < out.size()) o.set_buffer_hint();
+        if (!writer.Write(out[i], o)) return Status::OK;  // the client went away
+      }
     }
   }
 };

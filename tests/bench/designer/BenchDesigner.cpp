@@ -12,12 +12,15 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
 #include <QGraphicsItem>
 #include <QPainter>
 #include <QPainterPath>
 #include <QScrollBar>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <memory>
 
 #include "MainWindow.h"
@@ -31,6 +34,7 @@
 #include "NetView.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/NetFile.h"
+#include "logicnet/Param.h"
 #include "logicnet/PluginManager.h"
 
 using namespace inet;
@@ -421,6 +425,93 @@ void BM_RemoteEditToViewer(benchmark::State& state) {
   state.counters["ratio_median"] = lm > 0 ? rm / lm : 0;
 }
 BENCHMARK(BM_RemoteEditToViewer)->UseManualTime()->Iterations(40)->Unit(benchmark::kMillisecond);
+
+/// The paper's Table 4 net computed whole and its result shown, in a Designer that runs its nets
+/// in an engine process of its own (Run > Run in a separate process) against one that runs them
+/// in this process, interleaved: the image's file name alternates between two names of the same
+/// file (so every block runs again), the net is run (F5), until the run has ended and the viewer
+/// shows the thresholded image. What isolation costs the person at the Designer.
+void BM_IsolatedTable4ToViewer(benchmark::State& state) {
+  MainWindow isolated, local;
+  isolated.setIsolatedRuns(true);
+  local.setIsolatedRuns(false);
+  if (!isolated.openFile(INET_SOURCE_DIR "/nets/gray-threshold.inet", true) ||
+      !local.openFile(INET_SOURCE_DIR "/nets/gray-threshold.inet", true)) {
+    state.SkipWithError("cannot open the net");
+    return;
+  }
+  isolated.show();
+  local.show();
+  const std::string image = formatParam(local.net()->blockByName("load")->paramValue("path"));
+  const auto link = std::filesystem::temp_directory_path() / "imagenets-bench-viewer-fruits.jpg";
+  std::error_code ec;
+  std::filesystem::remove(link, ec);
+  std::filesystem::create_symlink(image, link, ec);
+  auto prepare = [](MainWindow& w) {
+    const int thr = w.net()->blockByName("threshold")->id();
+    w.showPort(thr, "image");
+    return w.net()->blockByName("load")->id();
+  };
+  const int loadI = prepare(isolated), loadL = prepare(local);
+  bool ok = true;
+  long i = 0;
+  auto loadAndRun = [&](MainWindow& w, int load) {
+    // Waited for in an event loop that sleeps, as the Designer's does (a loop that polls would
+    // take a core from the run).
+    QEventLoop loop;
+    bool done = false;
+    auto c = QObject::connect(&w, &MainWindow::runFinished, &loop, [&] {
+      done = true;
+      loop.quit();
+    });
+    QTimer::singleShot(20000, &loop, &QEventLoop::quit);
+    w.setParam(load, "path", QString::fromStdString(i % 2 ? link.string() : image));
+    w.runNet();
+    if (!done) loop.exec();
+    QObject::disconnect(c);
+    ok = ok && done;
+  };
+  for (int k = 0; k < 3; ++k) {  // the engine process started, the caches of both filled
+    ++i;
+    loadAndRun(isolated, loadI);
+    loadAndRun(local, loadL);
+  }
+  std::vector<double> isolatedMs, localMs;
+  for (auto _ : state) {
+    ++i;
+    QElapsedTimer t;
+    t.start();
+    loadAndRun(isolated, loadI);
+    const double r = static_cast<double>(t.nsecsElapsed()) / 1e6;
+    t.restart();
+    loadAndRun(local, loadL);
+    const double l = static_cast<double>(t.nsecsElapsed()) / 1e6;
+    isolatedMs.push_back(r);
+    localMs.push_back(l);
+    state.SetIterationTime(r / 1000);
+  }
+  std::filesystem::remove(link, ec);
+  if (!ok) state.SkipWithError("a run did not end within 20 s");
+  // Both viewers show the threshold of the image, as OpenCV computes it.
+  cv::Mat g, want;
+  cv::cvtColor(cv::imread(image), g, cv::COLOR_BGR2GRAY);
+  cv::threshold(g, want, local.net()->blockByName("threshold")->param<double>("value"), 255, cv::THRESH_BINARY);
+  for (MainWindow* w : {&isolated, &local}) {
+    const QImage shown = w->viewer()->image().convertToFormat(QImage::Format_Grayscale8);
+    cv::Mat s(shown.height(), shown.width(), CV_8UC1, const_cast<uchar*>(shown.constBits()), static_cast<std::size_t>(shown.bytesPerLine()));
+    if (s.size() != want.size() || cv::norm(s, want, cv::NORM_INF) != 0) state.SkipWithError("a viewer does not show the expected result");
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
+  if (isolatedMs.empty()) return;
+  const double rm = median(isolatedMs), lm = median(localMs);
+  state.counters["framework_median_us"] = rm * 1000;
+  state.counters["baseline_median_us"] = lm * 1000;
+  state.counters["ratio_median"] = lm > 0 ? rm / lm : 0;
+}
+BENCHMARK(BM_IsolatedTable4ToViewer)->UseManualTime()->Iterations(200)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);

@@ -38,6 +38,9 @@ struct ClientOptions {
   /// The shared memory the engine was started with (ChildEngine::sharedMemoryFd(), mapped here
   /// at once; the descriptor is not taken over): raw images come through it. -1: none.
   int sharedMemoryFd = -1;
+  /// This client's set(), run() and replaceNet() leave no event in the engine's log: for the
+  /// engine's owner, which says itself what it does.
+  bool quiet = false;
 };
 
 struct RemoteBlock {
@@ -180,7 +183,18 @@ class Client {
                                       const std::string& fileName = {}, bool quiet = false,
                                       const std::vector<int>& dirty = {});
   enum class RunMode { Once, Count, UntilEndOfStream, Continuously };
-  void run(RunMode mode = RunMode::Once, std::uint64_t count = 0, std::chrono::milliseconds minPeriod = std::chrono::milliseconds(0));
+  struct RunSpec {
+    RunMode mode = RunMode::Once;
+    std::uint64_t count = 0;  ///< RunMode::Count
+    std::chrono::milliseconds minPeriod{0};  ///< the shortest time from one pass's start to the next's
+    /// Set first, all or nothing, in the same call: the run takes exactly these values. A value
+    /// the engine refuses refuses the run (RemoteError::Kind::Refused, the engine's message).
+    std::vector<std::pair<std::string, std::string>> set = {};
+  };
+  void run(const RunSpec& spec);
+  void run(RunMode mode = RunMode::Once, std::uint64_t count = 0, std::chrono::milliseconds minPeriod = std::chrono::milliseconds(0)) {
+    run(RunSpec{.mode = mode, .count = count, .minPeriod = minPeriod});
+  }
   /// Ends the run going on; returns the engine's pass count.
   std::uint64_t stop();
   std::unique_ptr<Watch> watch(const WatchOptions& options, WatchHandler handler);
