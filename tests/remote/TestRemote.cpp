@@ -345,6 +345,63 @@ TEST(RemoteEngine, ASlowWatcherGetsTheLatestValuesNotAQueue) {
   EXPECT_GE(limited.values.size(), 2u);
 }
 
+TEST(RemoteEngine, APassComesAsFewMessagesEachBoundedAndInOrder) {
+  // Six images of 11.8 MB (raw, no shared memory) and a small one: more than one message may
+  // hold (64 MiB), so they come in several, every value before the report of its pass.
+  auto net = tableFour();
+  const int big = net->addBlock("Geometry/Resize", "big");
+  net->block(big)->setParamText("mode", "scale");
+  net->block(big)->setParamText("fx", "4");
+  net->block(big)->setParamText("fy", "4");
+  ASSERT_TRUE(net->connect({net->blockByName("load")->id(), "image", big, "image"}).empty());
+  for (const char* name : {"big2", "big3", "big4", "big5", "big6"}) {
+    const int b = net->addBlock("Geometry/Resize", name);
+    net->block(b)->setParamText("mode", "scale");
+    net->block(b)->setParamText("fx", "1");
+    net->block(b)->setParamText("fy", "1");
+    ASSERT_TRUE(net->connect({big, "image", b, "image"}).empty());
+  }
+  Session s(std::move(net));
+  Server server(s, {.address = "127.0.0.1:0"});
+  Client c(server.address());
+  std::mutex m;
+  std::vector<std::string> order;
+  cv::Mat bigImage;
+  remote::WatchHandler h;
+  h.value = [&](const RemoteValue& v) {
+    std::lock_guard l(m);
+    order.push_back(v.port);
+    if (v.port == "big6.image") bigImage = imageOf(v);
+  };
+  h.pass = [&](const remote::RemotePass& p) {
+    std::lock_guard l(m);
+    order.push_back(p.running ? "pass" : "end");
+  };
+  auto w = c.watch({.passes = true,
+                    .ports = {"big.image", "big2.image", "big3.image", "big4.image", "big5.image", "big6.image", "threshold.image"},
+                    .encoding = remote::ImageEncoding::Raw},
+                   h);
+  c.run();
+  const auto until = std::chrono::steady_clock::now() + 30s;
+  for (;;) {
+    {
+      std::lock_guard l(m);
+      if (!order.empty() && order.back() == "end") break;
+    }
+    ASSERT_LT(std::chrono::steady_clock::now(), until) << "no end report";
+    std::this_thread::sleep_for(10ms);
+  }
+  std::lock_guard l(m);
+  // (The values the stream started with, then the pass's.)
+  ASSERT_GE(order.size(), 8u);
+  EXPECT_EQ(std::vector<std::string>(order.end() - 8, order.end()),
+            (std::vector<std::string>{"big.image", "big2.image", "big3.image", "big4.image", "big5.image", "big6.image",
+                                      "threshold.image", "end"}));
+  cv::Mat want;
+  cv::resize(cv::imread(kFruits, cv::IMREAD_COLOR), want, {}, 4, 4, cv::INTER_LINEAR);
+  EXPECT_TRUE(sameImage(bigImage, want));
+}
+
 TEST(RemoteEngine, EventsAndFailuresReachTheWatcher) {
   auto net = std::make_unique<Net>();
   const int k = net->addBlock("Test/Constant", "k");

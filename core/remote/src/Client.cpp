@@ -198,8 +198,18 @@ class StreamWatch final : public Watch {
                                                                      : toError(s, client_->address).what());
   }
 
-  void dispatch(const pb::Update& u) {
+  void dispatch(const pb::Update& u, bool inBatch = false) {
     switch (u.what_case()) {
+      case pb::Update::kBatch:
+        if (inBatch) break;  // (never nested: a hostile engine's)
+        for (const pb::Update& one : u.batch().updates()) {
+          try {
+            dispatch(one, true);
+          } catch (const std::exception&) {
+            // A handler's failure is its own; the rest of the batch goes on.
+          }
+        }
+        break;
       case pb::Update::kEvent:
         if (handler_.event) handler_.event(fromProto(u.event()));
         break;
@@ -250,6 +260,7 @@ std::unique_ptr<Watch> Client::watch(const WatchOptions& o, WatchHandler handler
   req.set_net_changes(o.netChanges);
   req.set_mirror(o.mirror);
   req.set_shared_memory(impl_->arena != nullptr);
+  req.set_batched(true);
   return std::make_unique<StreamWatch>(impl_, std::move(req), std::move(handler));
 }
 

@@ -36,6 +36,7 @@ constexpr std::size_t kMaxPath = 4096;         // characters of a file name
 constexpr std::size_t kMaxAssignments = 1024;  // parameters one call may set
 constexpr std::size_t kEventQueue = 10000;     // events kept for a slow watcher
 constexpr std::size_t kChangeQueue = 8;        // net changes kept for a slow watcher
+constexpr std::size_t kBatchBytes = 4u << 20;  // updates sent as one message, up to this size
 constexpr auto kPoll = std::chrono::milliseconds(100);  // how often a stream checks for its end
 
 std::string readFile(const std::string& path, const char* what) {
@@ -112,7 +113,7 @@ void fillBlocks(const Net& net, const Executor& ex, const std::map<int, std::str
 /// One Watch stream: what is waiting to be sent to it. The session's threads fill it, the
 /// stream's thread empties it; values and pass reports keep only the latest.
 struct Watcher {
-  bool events = false, passes = false, changes = false, mirror = false;
+  bool events = false, passes = false, changes = false, mirror = false, batched = false;
   std::vector<std::string> ports;
   std::unordered_map<std::string, std::size_t> portIndex;  // mirror: the slot of each port
   EncodeOptions encode;
@@ -485,6 +486,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     w->passes = req->passes();
     w->changes = req->net_changes();
     w->mirror = req->mirror();
+    w->batched = req->batched();
     w->ports.assign(req->ports().begin(), req->ports().end());
     w->encode.encoding = pb::ImageEncoding_IsValid(req->encoding()) ? req->encoding() : pb::PNG;
     w->encode.jpegQuality = req->jpeg_quality() == 0 ? 90 : req->jpeg_quality();
@@ -610,6 +612,24 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
         encodeValue(slot.value, w.encode, *v);
       }
       if (passUpdate) out.push_back(std::move(*passUpdate));
+      if (w.batched && out.size() > 1) {
+        // As few messages as can be (each write costs a round through gRPC's threads), each
+        // of at most kBatchBytes unless one update alone is larger.
+        pb::Update batch;
+        std::size_t bytes = 0;
+        for (std::size_t i = 0; i < out.size(); ++i) {
+          const std::size_t size = out[i].ByteSizeLong();
+          if (bytes > 0 && bytes + size > kBatchBytes) {
+            if (!writer.Write(batch)) return Status::OK;
+            batch.Clear();
+            bytes = 0;
+          }
+          *batch.mutable_batch()->add_updates() = std::move(out[i]);
+          bytes += size;
+        }
+        if (!writer.Write(batch)) return Status::OK;
+        continue;
+      }
       // Sent together: every update but the last may wait in gRPC's buffer for the next one.
       for (std::size_t i = 0; i < out.size(); ++i) {
         grpc::WriteOptions o;
