@@ -30,6 +30,10 @@ function(inet_add_plugin name)
   if(NOT P_NO_INSTALL AND DEFINED INET_PLUGIN_SUBDIR)
     install(TARGETS ${name} LIBRARY DESTINATION ${INET_PLUGIN_SUBDIR})
   endif()
+  # The program that describes a plug-in in a process of its own (PluginManager), built with them.
+  if(TARGET inet-plugin-scan)
+    add_dependencies(${name} inet-plugin-scan)
+  endif()
   # The product's plug-ins, so that `cmake --build . --target inet_plugins` builds them all.
   if(NOT P_NO_INSTALL AND TARGET inet_plugins)
     add_dependencies(inet_plugins ${name})

@@ -26,6 +26,7 @@ add_library(LogicNet SHARED
   src/NetFile.cpp
   src/Param.cpp
   src/PluginManager.cpp
+  src/PluginScan.cpp
   src/Session.cpp
   src/SubNetSplit.cpp
   src/Threads.cpp

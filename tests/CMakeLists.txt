@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 
 add_subdirectory(plugins/testblocks)
 add_subdirectory(plugins/broken)
+add_subdirectory(plugins/hostile)
 
 set(INET_TEST_ENV
   "INET_PLUGIN_PATH=${INET_TEST_PLUGIN_DIR}"
@@ -37,12 +38,14 @@ target_compile_definitions(inet_core_tests PRIVATE
   INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INET_BINARY_DIR="${PROJECT_BINARY_DIR}"
   INET_BROKEN_PLUGIN_DIR="${INET_BROKEN_PLUGIN_DIR}"
+  INET_HOSTILE_PLUGIN_DIR="${INET_HOSTILE_PLUGIN_DIR}"
   INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}"
   INET_RUN="$<TARGET_FILE:inet-run>")
 target_include_directories(inet_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 inet_set_warnings(inet_core_tests)
 add_dependencies(inet_core_tests inet_testblocks inet_io inet_capture inet_imgproc inet-run inet-inspect
-  inet_broken_notaplugin inet_broken_wrongiid inet_broken_missingsymbol inet_broken_throws)
+  inet_broken_notaplugin inet_broken_wrongiid inet_broken_missingsymbol inet_broken_throws
+  inet_hostile_crash inet_hostile_exit inet_hostile_hang)
 # A program that links LogicNet alone, as the smallest robot application does.
 add_executable(inet_core_only_run core/CoreOnlyRun.cpp)
 target_link_libraries(inet_core_only_run PRIVATE LogicNet)
@@ -50,7 +53,8 @@ inet_set_warnings(inet_core_only_run)
 add_dependencies(inet_core_tests inet_core_only_run)
 target_compile_definitions(inet_core_tests PRIVATE INET_CORE_ONLY_RUN="$<TARGET_FILE:inet_core_only_run>")
 include(GoogleTest)
-gtest_discover_tests(inet_core_tests PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+# (Labels: tests/sanitizers.sh runs the suites labelled core and blocks under AddressSanitizer.)
+gtest_discover_tests(inet_core_tests PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" LABELS core DISCOVERY_TIMEOUT 60)
 
 # Dependency rules, checked on the built files.
 add_test(NAME Deps.NoBinaryLoadsQt5
@@ -114,9 +118,9 @@ function(inet_add_block_tests name)
   add_dependencies(${name} inet_testblocks inet-run)
   if(T_RESOURCE_LOCK)  # tests that hold one resource of the machine (a loopback port) one at a time
     gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" RESOURCE_LOCK ${T_RESOURCE_LOCK}
-      DISCOVERY_TIMEOUT 60)
+      LABELS blocks DISCOVERY_TIMEOUT 60)
   else()
-    gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" LABELS blocks DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 

@@ -13,9 +13,12 @@
 #include <filesystem>
 #include <atomic>
 #include <mutex>
+#include <map>
 #include <set>
+#include <thread>
 
 #include "Demand.h"
+#include "PluginScan.h"
 #include "logicnet/FeedbackStrategyRegistry.h"
 #include "logicnet/Types.h"
 
@@ -276,18 +279,78 @@ void PluginManager::loadDefaultOnDemand() {
     for (const auto& f : pluginFiles(d)) files.push_back(canonical(f.string()));
   const std::set<std::string> searched(files.begin(), files.end());
   auto hasRecord = [&](auto pred) { return std::any_of(records_.begin(), records_.end(), pred); };
+  auto isFresh = [&](const std::string& path) {
+    std::string size, mtime;
+    const QJsonObject c = cached.value(QString::fromStdString(path)).toObject();
+    return fileStamp(path, size, mtime) && !c.isEmpty() && c.value("size").toString().toStdString() == size &&
+           c.value("mtime").toString().toStdString() == mtime;
+  };
+  // The plug-ins the cache does not know are described by a process of their own each, all
+  // before any is taken: one that crashes, ends the process or hangs takes that process down.
+  std::vector<std::string> unknown;
+  for (const std::string& path : files)
+    if (!hasRecord([&](const PluginRecord& r) { return r.path == path; }) && !isFresh(path)) unknown.push_back(path);
+  std::map<std::string, scan::Outcome> scanned;
+  if (!unknown.empty()) {
+    const std::string scanner = scan::scannerPath();
+    const int parallel = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+    std::vector<scan::Outcome> outcomes = scan::describe(unknown, scanner, scan::timeout(), parallel);
+    for (std::size_t i = 0; i < unknown.size(); ++i) scanned.emplace(unknown[i], std::move(outcomes[i]));
+  }
   QJsonObject now;
   for (const std::string& path : files) {
     if (hasRecord([&](const PluginRecord& r) { return r.path == path; })) continue;
     std::string size, mtime;
     const bool stamped = fileStamp(path, size, mtime);
     QJsonObject c = cached.value(QString::fromStdString(path)).toObject();
-    const bool fresh = stamped && !c.isEmpty() && c.value("size").toString().toStdString() == size &&
-                       c.value("mtime").toString().toStdString() == mtime;
+    auto it = scanned.find(path);
+    const bool fresh = it == scanned.end() && isFresh(path);
+    if (fresh && c.contains("error")) {
+      // Known to take its process down while it loads: told again, never loaded.
+      PluginRecord& rec = records_.emplace_back();
+      rec.path = path;
+      rec.name = stemName(path);
+      rec.error = c.value("error").toString().toStdString();
+      now.insert(QString::fromStdString(path), c);
+      continue;
+    }
+    QJsonObject e;
+    e.insert("size", QString::fromStdString(size));
+    e.insert("mtime", QString::fromStdString(mtime));
+    if (it != scanned.end()) {
+      const scan::Outcome& o = it->second;
+      using K = scan::Outcome::Kind;
+      if (o.kind == K::Crashed || o.kind == K::Exited || o.kind == K::Hung) {
+        PluginRecord& rec = records_.emplace_back();
+        rec.path = path;
+        rec.name = stemName(path);
+        rec.error = o.why;
+        if (stamped) {
+          e.insert("error", QString::fromStdString(o.why));
+          now.insert(QString::fromStdString(path), e);
+          rewrite = true;
+        }
+        continue;
+      }
+      if (o.kind == K::Described) {
+        // Taken as the cache would give it: deferred, loaded here when asked for.
+        c = QJsonObject();
+        c.insert("size", QString::fromStdString(size));
+        c.insert("mtime", QString::fromStdString(mtime));
+        c.insert("name", QString::fromStdString(o.record.name));
+        c.insert("version", QString::fromStdString(o.record.version));
+        c.insert("description", QString::fromStdString(o.record.description));
+        c.insert("blocks", toJson(o.record.blocks));
+        c.insert("types", toJson(o.record.types));
+        c.insert("strategies", toJson(o.record.strategies));
+      }
+      // (Refused, or no scanner: loaded here, which says why exactly as loadDefault() does.)
+    }
+    const bool described = fresh || (it != scanned.end() && it->second.kind == scan::Outcome::Kind::Described);
     const std::string name = c.value("name").toString().toStdString();
     // (A name taken already: load() says so, as loadDefault() would.)
     const bool clash = hasRecord([&](const PluginRecord& r) { return (r.loaded || r.deferred) && r.name == name; });
-    if (fresh && !clash) {
+    if (described && stamped && !clash) {
       PluginRecord& rec = records_.emplace_back();
       rec.path = path;
       rec.name = name;
@@ -298,13 +361,11 @@ void PluginManager::loadDefaultOnDemand() {
       rec.strategies = fromJson(c.value("strategies"));
       rec.deferred = true;
       now.insert(QString::fromStdString(path), c);
+      if (!fresh) rewrite = true;
       continue;
     }
     const PluginRecord& rec = load(path);
     if (!rec.loaded || !stamped) continue;
-    QJsonObject e;
-    e.insert("size", QString::fromStdString(size));
-    e.insert("mtime", QString::fromStdString(mtime));
     e.insert("name", QString::fromStdString(rec.name));
     e.insert("version", QString::fromStdString(rec.version));
     e.insert("description", QString::fromStdString(rec.description));

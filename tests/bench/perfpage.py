@@ -188,6 +188,17 @@ def measure_processes(build, xvfb, pairs):
             out["oneshot"] = {"framework_s": ta, "baseline_s": tb, "same_output": same,
                               "framework_libraries": libraries_loaded(a, env),
                               "baseline_libraries": libraries_loaded(b, env)}
+            # A cold plug-in cache (a plug-in new or changed since the last start): every plug-in
+            # described by a process of its own, against loaded in this process, alternately.
+            log("timing a one-shot inet-run with a cold plug-in cache, scanned and in-process, %d pairs" % pairs)
+            scanned, inproc = [], []
+            for i in range(pairs):
+                for mode in (("scan", "off") if i % 2 == 0 else ("off", "scan")):
+                    cold = dict(env, INET_PLUGIN_CACHE=os.path.join(tmp, "cold-%d-%s.json" % (i, mode)))
+                    if mode == "off":
+                        cold["INET_PLUGIN_SCANNER"] = "off"
+                    (scanned if mode == "scan" else inproc).append(time_process(a, cold))
+            out["oneshot_cold"] = {"framework_s": scanned, "baseline_s": inproc}
         designer = os.path.join(build, "bin", "imagenet-designer")
         floor = os.path.join(build, "bin", "inet_start_baseline")
         if xvfb.display and os.path.exists(designer) and os.path.exists(floor):
@@ -711,6 +722,14 @@ class Renderer:
                 holds = self.target("Designer start-up", r["framework_s"], "≤", 0.8, fmt=lambda x: fmt_num(x) + " s")
                 rows.append([label, fmt_num(a) + " s (target ≤ 0.8 s)", base, fmt_num(b) + " s", libs,
                              fmt_ratio([x / y for x, y in zip(r["framework_s"], r["baseline_s"])]), holds])
+        c = p.get("oneshot_cold")
+        label = "the same with a cold plug-in cache (the first start after plug-ins were added or changed): each plug-in described by a process of its own"
+        if c:
+            a, b = statistics.median(c["framework_s"]), statistics.median(c["baseline_s"])
+            rows.insert(1, [label, fmt_num(a) + " s", "each loaded in the process instead (`INET_PLUGIN_SCANNER=off`)",
+                            fmt_num(b) + " s", "", fmt_ratio([x / y for x, y in zip(c["framework_s"], c["baseline_s"])]), ""])
+        else:
+            rows.insert(1, [label, "not measured", "", "", "", "", ""])
         if p.get("oneshot") and not p["oneshot"].get("same_output"):
             rows.append(["**the two programs wrote different images**", "", "", "", "", "", ""])
         return self.table(["Program", "Time (median)", "Baseline", "Baseline time", "Libraries loaded", "Ratio", "Holds"], rows)

@@ -147,24 +147,38 @@ TEST(Plugins, EveryPluginRegistersWhenItLoadsAlone) {
   }
 }
 
-// A one-shot run loads only the plug-ins the net uses once the description cache knows them;
-// a stale or broken cache costs time, never a block.
+// A one-shot run loads only the plug-ins the net uses: the others are described by the cache,
+// or, when it does not know them, each by a process of its own (inet-plugin-scan). A stale or
+// broken cache costs time, never a block.
 TEST(Plugins, OneShotRunsLoadOnlyThePluginsTheNetUses) {
   TempDir t;
   const std::string cache = t.file("plugins.json");
   const std::string run = "INET_PLUGIN_CACHE=" + cache + " " + INET_RUN + " " + sourceDir() +
                           "/nets/gray-threshold.inet --profile --save threshold.image=";
-  // No cache yet: every plug-in loads, and the cache is written.
-  auto [rc1, out1] = capture(run + t.file("first.pgm"));
-  ASSERT_EQ(rc1, 0) << out1;
-  ASSERT_TRUE(std::filesystem::exists(cache)) << out1;
-  const std::string all = out1.substr(out1.find("plug-ins loaded: "));
+  // With no scanner, every plug-in the cache does not know loads in the process, as it must to
+  // be described; the cache is written.
+  auto [rc0, out0] = capture("INET_PLUGIN_SCANNER=off " + run + t.file("zero.pgm"));
+  ASSERT_EQ(rc0, 0) << out0;
+  ASSERT_TRUE(std::filesystem::exists(cache)) << out0;
+  const std::string all = out0.substr(out0.find("plug-ins loaded: "));
   int loaded = 0, found = 0;
   ASSERT_EQ(std::sscanf(all.c_str(), "plug-ins loaded: %d of %d", &loaded, &found), 2) << all;
   EXPECT_EQ(loaded, found) << all;
   EXPECT_GE(found, 10) << all;
+  const std::string described = readAll(cache);
+  std::filesystem::remove(cache);
 
-  // With the cache: the three plug-ins of the net's blocks, and the same image.
+  // No cache yet, with the scanner: every plug-in is described by a process of its own, the
+  // same way, and only the three of the net's blocks load here.
+  auto [rc1, out1] = capture(run + t.file("first.pgm"));
+  ASSERT_EQ(rc1, 0) << out1;
+  EXPECT_TRUE(contains(out1, "plug-ins loaded: 3 of " + std::to_string(found) + " (")) << out1;
+  ASSERT_TRUE(std::filesystem::exists(cache)) << out1;
+  for (const char* block : {"Segmentation/Threshold", "PointCloud/VoxelGrid", "Stereo/Disparity"})
+    EXPECT_EQ(contains(readAll(cache), block), contains(described, block)) << block;
+  EXPECT_EQ(readAll(t.file("zero.pgm")), readAll(t.file("first.pgm")));
+
+  // With the cache: the same three plug-ins, and the same image.
   auto [rc2, out2] = capture(run + t.file("second.pgm"));
   ASSERT_EQ(rc2, 0) << out2;
   EXPECT_TRUE(contains(out2, "plug-ins loaded: 3 of " + std::to_string(found) + " (")) << out2;
@@ -173,19 +187,21 @@ TEST(Plugins, OneShotRunsLoadOnlyThePluginsTheNetUses) {
   EXPECT_EQ(readAll(t.file("first.pgm")), readAll(t.file("second.pgm")));
 
   // A cache entry that no longer matches its file (size or time) is not believed: that plug-in
-  // loads at once and the entry is written again.
+  // is described again (not loaded here) and the entry is written again.
   std::string text = readAll(cache);
   const std::string key = "libinet_pointcloud.so";
   auto at = text.find(key);
   ASSERT_NE(at, std::string::npos) << text;
   auto size = text.find("\"size\": \"", at);
   ASSERT_NE(size, std::string::npos);
+  const std::string right = text.substr(size, text.find('"', size + 9) + 1 - size);
   text.insert(size + 9, "9");
   { std::ofstream(cache) << text; }
   auto [rc3, out3] = capture(run + t.file("third.pgm"));
   ASSERT_EQ(rc3, 0) << out3;
-  EXPECT_TRUE(contains(out3, "plug-ins loaded: 4 of ")) << out3;
-  EXPECT_TRUE(contains(out3, "pointcloud")) << out3;
+  EXPECT_TRUE(contains(out3, "plug-ins loaded: 3 of ")) << out3;
+  EXPECT_FALSE(contains(out3, "pointcloud")) << out3;
+  EXPECT_TRUE(contains(readAll(cache), right)) << "the entry was written again";
   auto [rc4, out4] = capture(run + t.file("fourth.pgm"));
   EXPECT_TRUE(contains(out4, "plug-ins loaded: 3 of ")) << out4;
 
@@ -193,7 +209,8 @@ TEST(Plugins, OneShotRunsLoadOnlyThePluginsTheNetUses) {
   { std::ofstream(cache) << "{ not json"; }
   auto [rc5, out5] = capture(run + t.file("fifth.pgm"));
   ASSERT_EQ(rc5, 0) << out5;
-  EXPECT_TRUE(contains(out5, "plug-ins loaded: " + std::to_string(found) + " of " + std::to_string(found))) << out5;
+  EXPECT_TRUE(contains(out5, "plug-ins loaded: 3 of " + std::to_string(found))) << out5;
+  EXPECT_TRUE(contains(readAll(cache), "\"iid\"")) << readAll(cache);
   EXPECT_EQ(readAll(t.file("first.pgm")), readAll(t.file("fifth.pgm")));
 
   // A block no plug-in has is reported as before, by name.
@@ -215,4 +232,46 @@ TEST(Plugins, InspectListsEveryPluginWithACache) {
   EXPECT_EQ(first, second);
   EXPECT_FALSE(contains(second, "NOT LOADED: \n"));
   EXPECT_TRUE(contains(second, "PointCloud/VoxelGrid")) << second;
+}
+
+// Plug-ins the cache does not know are described by a process of their own each: one that
+// crashes, ends its process or hangs while it loads is reported with its path and why, the
+// program goes on with every other plug-in, and the cache remembers it, so that the next start
+// neither waits for it again nor loads it.
+TEST(Plugins, APluginThatCrashesExitsOrHangsWhileLoadingIsReportedAndSkipped) {
+  TempDir t;
+  const std::string cache = t.file("plugins.json");
+  const std::string inspect = std::string(INET_BINARY_DIR) + "/bin/inet-inspect";
+  const std::string env = "INET_PLUGIN_CACHE=" + cache + " INET_PLUGIN_SCAN_TIMEOUT=2 INET_PLUGIN_PATH=" +
+                          INET_HOSTILE_PLUGIN_DIR + ":" + INET_TEST_PLUGIN_DIR + " ";
+  const std::string dir = std::filesystem::weakly_canonical(INET_HOSTILE_PLUGIN_DIR).string();
+  auto expectReported = [&](const std::string& out) {
+    EXPECT_TRUE(contains(out, "path: " + dir + "/libinet_hostile_crash.so\n")) << out;
+    EXPECT_TRUE(contains(out, "NOT LOADED: crashed while loading: SIGSEGV")) << out;
+    EXPECT_TRUE(contains(out, "path: " + dir + "/libinet_hostile_exit.so\n")) << out;
+    EXPECT_TRUE(contains(out, "NOT LOADED: ended the process while loading (exit code 3)")) << out;
+    EXPECT_TRUE(contains(out, "path: " + dir + "/libinet_hostile_hang.so\n")) << out;
+    EXPECT_TRUE(contains(out, "NOT LOADED: did not finish loading within 2 s: it hangs while it loads")) << out;
+    EXPECT_FALSE(contains(out, "Hostile/Never")) << out;
+  };
+  auto [rc1, first] = capture("timeout 120 env " + env + inspect + " --plugins");
+  ASSERT_EQ(rc1, 0) << first;
+  expectReported(first);
+  // Every other plug-in is there: the test blocks and the product's.
+  auto [rcb, blocks] = capture("timeout 120 env " + env + inspect);
+  ASSERT_EQ(rcb, 0) << blocks;
+  EXPECT_TRUE(contains(blocks, "Test/Crash")) << blocks;
+  EXPECT_TRUE(contains(blocks, "Segmentation/Threshold")) << blocks;
+
+  // The next start takes the verdicts from the cache: with no scanner at all (a plug-in not
+  // described would be loaded in the process, and take it down), the process lives and says
+  // the same.
+  auto [rc2, second] = capture("timeout 120 env " + env + "INET_PLUGIN_SCANNER=/no/such/scanner " + inspect + " --plugins");
+  ASSERT_EQ(rc2, 0) << second;
+  expectReported(second);
+  EXPECT_TRUE(contains(readAll(cache), "crashed while loading: SIGSEGV"));
+
+  // A net runs beside them.
+  auto [rc3, run] = capture("timeout 120 env " + env + INET_RUN + " " + sourceDir() + "/tests/nets/counter.inet --print n.count");
+  EXPECT_EQ(rc3, 0) << run;
 }

@@ -245,6 +245,13 @@ class Sleep : public Block {
 };
 
 // The ways a block can take its process down, for the crash report and the isolated runs.
+// (Not instrumented: a sanitizer build would report the division itself instead of the signal.)
+__attribute__((no_sanitize("undefined"))) void divideByZero() {
+  volatile int seven = 7, zero = 0;  // both read at run time: a real division (1 / x is folded)
+  volatile int x = seven / zero;
+  (void)x;
+}
+
 class Crash : public Block {
   static constexpr In kIn{0, "in"};
   static constexpr Out kOut{0, "out"};
@@ -272,9 +279,7 @@ class Crash : public Block {
     } else if (how == "abort") {
       std::abort();
     } else if (how == "divide") {
-      volatile int seven = 7, zero = 0;  // both read at run time: a real division (1 / x is folded)
-      volatile int x = seven / zero;
-      (void)x;
+      divideByZero();
     } else if (how == "hang") {
       for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
     } else if (how == "allocate") {
