@@ -9,6 +9,7 @@ add_library(imagenet_designer_lib STATIC
   DemosMenu.cpp
   Clipboard.cpp
   Autosave.cpp
+  DiskWatch.cpp
   SubNetNavigator.cpp
   RunDisplay.cpp
   NetScene.cpp

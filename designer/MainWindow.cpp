@@ -16,6 +16,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -77,6 +78,14 @@ MainWindow::MainWindow() : doc_(std::make_unique<Document>(std::make_unique<Net>
   runner_ = new RunController(this);
   clipboard_ = std::make_unique<Clipboard>(*this);
   autosave_ = std::make_unique<Autosave>(*this);
+  diskWatch_ = new DiskWatch(this);
+  diskWatch_->setBusy([this] { return runner_->isRunning() || runner_->isContinuous() || QApplication::activeModalWidget(); });
+  connect(diskWatch_, &DiskWatch::changed, this, &MainWindow::askAboutDiskChange);
+  connect(diskWatch_, &DiskWatch::removed, this, [this](const QString& file) {
+    const QString text = tr("%1 was removed or renamed on disk: the net stays open here, and Save writes it again").arg(file);
+    appendLog(static_cast<int>(LogLevel::Warning), -1, {}, text);
+    statusBar()->showMessage(text, 15000);
+  });
   runDisplay_ = std::make_unique<RunDisplay>(*this);
   buildDocks();
   buildMenus();
@@ -498,6 +507,8 @@ bool MainWindow::openFile(const QString& path, bool quiet) {
   setNetShown(std::move(n), again ? ResultViews::Keep::PortsOutOfDate : ResultViews::Keep::Nothing);
   doc_->setFile(QFileInfo(path).absoluteFilePath());
   doc_->undoStack()->clear();
+  diskWatch_->watch(doc_->file());
+  diskWatch_->takeAsKnown();  // (the same file opened again: as it is now)
   if (!again) clearViewer();
   navigator_->updateBreadcrumbs();
   view_->frameAll();
@@ -518,6 +529,8 @@ bool MainWindow::saveFile(const QString& path) {
   const QString was = doc_->file();
   doc_->setFile(QFileInfo(path).absoluteFilePath());
   doc_->setSaved();
+  diskWatch_->watch(doc_->file());
+  diskWatch_->takeAsKnown();  // (this window's own bytes: no question about them)
   autosave_->remove(was);
   autosave_->remove(doc_->file());
   addRecent(doc_->file());
@@ -949,6 +962,31 @@ void MainWindow::updateTitle() {
     name += tr(" (sub-net of %1)").arg(root.isEmpty() ? tr("untitled") : QFileInfo(root).fileName());
   }
   setWindowTitle(name + (doc_->isModified() ? " *" : "") + " — ImageNet Designer");
+  diskWatch_->watch(remote_ ? QString() : doc_->file());  // (the level shown: its own file)
+}
+
+bool MainWindow::isModified() const { return doc_->isModified(); }
+
+void MainWindow::askAboutDiskChange(const QString& file) {
+  if (remote_ || file != doc_->file()) return;
+  QMessageBox box(QMessageBox::Question, tr("The net changed on disk"),
+                  tr("%1 was changed by another program.").arg(QFileInfo(file).fileName()), QMessageBox::NoButton, this);
+  box.setInformativeText(doc_->isModified()
+                             ? tr("Reload it from the disk? The changes made here since it was last saved are lost.")
+                             : tr("Reload it from the disk?"));
+  QPushButton* reload = box.addButton(tr("Reload"), QMessageBox::AcceptRole);
+  box.addButton(tr("Keep this version"), QMessageBox::RejectRole);
+  box.setDefaultButton(reload);
+  box.exec();
+  if (box.clickedButton() == reload) {
+    if (openFile(file, false)) appendLog(static_cast<int>(LogLevel::Info), -1, {}, tr("reloaded %1, changed on disk").arg(file));
+    return;
+  }
+  // The disk's version is not taken: the net here differs from its file, and Save writes it.
+  doc_->setUnsaved();
+  updateTitle();
+  appendLog(static_cast<int>(LogLevel::Warning), -1, {},
+            tr("%1 was changed on disk; this window keeps its own version (Save writes it over the other)").arg(file));
 }
 
 void MainWindow::addRecent(const QString& path) {

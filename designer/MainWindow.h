@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "Autosave.h"
+#include "DiskWatch.h"
 #include "ResultViews.h"
 #include "logicnet/ChildEngine.h"
 #include "logicnet/Net.h"
@@ -96,6 +97,8 @@ class MainWindow : public QMainWindow {
   QString link(const Link& l);
   /// Sets a parameter from text as one undoable edit; returns "" or why it was refused.
   QString setParam(int blockId, const QString& param, const QString& value);
+  /// The net shown differs from its file.
+  bool isModified() const;
   /// Adds a block of `type` at `pos` with its first input that accepts output `fromPort` of
   /// `fromBlock` linked to it, as one undoable edit; returns its id (0 on failure).
   int addLinkedBlock(const QString& type, QPointF pos, int fromBlock, const QString& fromPort);
@@ -274,6 +277,9 @@ class MainWindow : public QMainWindow {
   QString searchFromPort_;
   std::unique_ptr<Clipboard> clipboard_;
   std::unique_ptr<Autosave> autosave_;
+  DiskWatch* diskWatch_ = nullptr;  // the file of the net shown, changed by another program
+  /// The file of the net shown was changed by another program: reload it, or keep this net.
+  void askAboutDiskChange(const QString& file);
   std::unique_ptr<RunDisplay> runDisplay_;
   std::unique_ptr<RemoteEngine> remote_;
   QLabel* where_ = nullptr;

@@ -5,7 +5,10 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <random>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
@@ -90,6 +93,87 @@ TEST(Faults, ADiskFullWhileANetIsSavedLeavesThePreviousFile) {
   EXPECT_TRUE(contains(message, "the file is as it was")) << message;
   EXPECT_EQ(bytesOf(file), before);
   EXPECT_EQ(filesIn(dir.path.string()), std::vector<std::string>{"net.inet"});
+}
+
+
+// SIGKILL at 200 random moments while a program saves over an older file (a net of 3,000 blocks
+// rewritten by inet-inspect --format, an image written by inet-run --save, in turn): the file is
+// always the old one or the new one, byte for byte, never part of either.
+TEST(Faults, AKillAtAnyMomentOfASaveLeavesTheOldFileOrTheNew) {
+  TempDir dir;
+  const std::string net = dir.file("net.inet"), image = dir.file("out.png");
+  Net large;
+  for (int i = 0; i < 3000; ++i) large.addBlock("Test/Constant", "k" + std::to_string(i));
+  const std::string canonical = saveNetToString(large);
+  // The old net: the same blocks, written another way (what --format rewrites).
+  std::string old = canonical;
+  for (std::size_t at = old.find("\n  <block"); at != std::string::npos; at = old.find("\n  <block", at + 4)) old.insert(at + 1, "  ");
+  ASSERT_NE(old, canonical);
+  const std::string inspect = std::string(INET_BINARY_DIR) + "/bin/inet-inspect";
+  const std::string table4 = std::string(INET_SOURCE_DIR) + "/nets/gray-threshold.inet";
+  auto saveImage = [&](const char* level) {
+    return std::vector<std::string>{table4, "--quiet", "--set", std::string("threshold.value=") + level, "--save",
+                                    "threshold.image=" + image};
+  };
+  auto runToEnd = [](const std::string& program, const std::vector<std::string>& args) {
+    ChildProcess p(program, args, true);
+    std::string line;
+    while (p.readLine(line)) {
+    }
+    return p.wait(std::chrono::seconds(60));
+  };
+  auto put = [](const std::string& file, const std::string& bytes) { std::ofstream(file, std::ios::binary) << bytes; };
+
+  // Each program once to its end: its new file, and how long it takes.
+  put(net, old);
+  auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(runToEnd(inspect, {"--format", net}), 0);
+  const auto netTime = std::chrono::steady_clock::now() - t0;
+  ASSERT_EQ(bytesOf(net), canonical);
+  ASSERT_EQ(runToEnd(INET_RUN, saveImage("60")), 0);
+  const std::string oldImage = bytesOf(image);
+  t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(runToEnd(INET_RUN, saveImage("200")), 0);
+  const auto imageTime = std::chrono::steady_clock::now() - t0;
+  const std::string newImage = bytesOf(image);
+  ASSERT_NE(oldImage, newImage);
+
+  std::mt19937 random(20261225);
+  int sawOld = 0, sawNew = 0, leftBehind = 0;
+  for (int i = 0; i < 200; ++i) {
+    const bool isNet = i % 2 == 0;
+    const std::string& file = isNet ? net : image;
+    const std::string& before = isNet ? old : oldImage;
+    const std::string& after = isNet ? canonical : newImage;
+    put(file, before);
+    // Anywhere from the start of the process to a little past its usual end, every other time in
+    // its last third, where the file is written.
+    const auto whole = std::chrono::duration_cast<std::chrono::microseconds>(isNet ? netTime : imageTime).count();
+    const long long from = i % 4 < 2 ? 0 : whole * 2 / 3;
+    const auto wait = std::chrono::microseconds(std::uniform_int_distribution<long long>(from, whole * 6 / 5)(random));
+    {
+      ChildProcess p(isNet ? inspect : std::string(INET_RUN), isNet ? std::vector<std::string>{"--format", net} : saveImage("200"), true);
+      ASSERT_TRUE(p.started());
+      std::this_thread::sleep_for(wait);
+      p.signal(SIGKILL);
+      p.wait(std::chrono::seconds(30));
+    }
+    const std::string now = bytesOf(file);
+    ASSERT_TRUE(now == before || now == after) << "kill " << i << " after " << wait.count() << " us left " << now.size()
+                                               << " bytes, neither file";
+    (now == before ? sawOld : sawNew)++;
+    // A kill while the new file was being written leaves its temporary beside it (the next save
+    // writes over it); counted, then removed, so that each round starts alike.
+    for (const auto& e : fs::directory_iterator(dir.path))
+      if (e.path() != net && e.path() != image) {
+        ++leftBehind;
+        fs::remove(e.path());
+      }
+  }
+  EXPECT_GT(sawOld, 0) << "no kill came before the file was replaced";
+  EXPECT_GT(sawNew, 0) << "no kill came after it";
+  std::printf("200 kills: %d left the old file, %d the new one; %d left a partial file beside it\n", sawOld, sawNew,
+              leftBehind);
 }
 
 }  // namespace

@@ -130,7 +130,10 @@ TEST(Net, DownstreamIsTopologicalAndStartsAtTheBlock) {
 // reported before the block. A link's target becomes dirty: its outputs are not the net's now.
 TEST(Net, ChangesSayWhatTheyReplaced) {
   // What an undo needs: each change carries the state it replaced, and a removed block can be
-  // kept, results and all, and put back.
+  // kept, results and all, and put back. (What the observers fill outlives the net, which tells
+  // them when it goes.)
+  std::vector<NetChange> seen;
+  std::unique_ptr<Block> kept;
   Net net;
   const int c = net.addBlock("Test/Constant", "c");
   const int add = net.addBlock("Test/Add", "add");
@@ -145,8 +148,6 @@ TEST(Net, ChangesSayWhatTheyReplaced) {
   rule.maxIterations = 5;
   ASSERT_EQ(net.setFeedback(rule), "");
   ASSERT_EQ(net.exposeParam({add, "bias", "offset"}), "");
-  std::vector<NetChange> seen;
-  std::unique_ptr<Block> kept;
   const int h = net.observe([&](const NetChange& ch) {
     seen.push_back(ch);
     if (ch.kind == NetChange::Kind::BlockRemoved && ch.taken) kept = std::move(*ch.taken);

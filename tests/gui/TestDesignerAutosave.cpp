@@ -12,6 +12,7 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -152,6 +153,75 @@ class DesignerAutosaveGui : public DesignerFixture {
     QCOMPARE(left.size(), std::size_t(1));
     QCOMPARE(left[0].original, QString("/somewhere/net.inet"));
     QDir(MainWindow::autosaveDirectory()).removeRecursively();
+  }
+
+  // A net changed on disk by another program while it is open: the window notices and asks;
+  // Reload takes the disk's net, Keep keeps the window's (then unsaved); its own saves ask
+  // nothing, and a file removed is told in the log.
+  void netChangedOnDiskIsNoticedAndAsked() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("net.inet");
+    auto write = [&](const char* level) {
+      auto n = loadNet(INET_SOURCE_DIR "/nets/gray-threshold.inet");
+      n->setParamText("threshold.value", level);
+      saveNet(*n, file.toStdString());
+    };
+    write("90");
+    QVERIFY(w_->openFile(file, true));
+    auto level = [&] { return w_->net()->blockByName("threshold")->param<double>("value"); };
+    QCOMPARE(level(), 90.0);
+    // Answers the next question with `button`; what it asked lands in `asked`.
+    QString asked;
+    auto answer = [&](const QString& button) {
+      asked.clear();
+      auto* poll = new QTimer(this);
+      poll->setInterval(50);
+      connect(poll, &QTimer::timeout, this, [this, poll, button, &asked] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box) return;
+        asked = box->text() + " " + box->informativeText();
+        if (const char* shot = std::getenv("INET_GUI_SCREENSHOT_DIR"))
+          box->grab().save(QString(shot) + "/designer-changed-on-disk.png");
+        for (QAbstractButton* b : box->buttons())
+          if (b->text() == button) QTest::mouseClick(b, Qt::LeftButton);
+        poll->deleteLater();
+      });
+      poll->start();
+    };
+
+    // The window's own save asks nothing.
+    w_->setParam(w_->net()->blockByName("threshold")->id(), "value", "100");
+    QVERIFY(w_->saveFile(file));
+    QTest::qWait(1000);
+    QVERIFY2(!QApplication::activeModalWidget(), "the window's own save was taken for another program's");
+
+    // Another program writes the net: Reload takes it.
+    answer("Reload");
+    write("77");
+    QTRY_VERIFY_WITH_TIMEOUT(asked.contains("was changed by another program"), 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(level(), 77.0, 5000);
+    QVERIFY(!w_->isModified());
+    qInfo("the window asked: %s", qPrintable(asked));
+
+    // Again, with an edit made here: the question says what Reload loses; Keep keeps this net.
+    w_->setParam(w_->net()->blockByName("threshold")->id(), "value", "60");
+    answer("Keep this version");
+    write("55");
+    QTRY_VERIFY_WITH_TIMEOUT(asked.contains("are lost"), 10000);
+    QTest::qWait(200);
+    QCOMPARE(level(), 60.0);
+    QVERIFY(w_->isModified());
+    QVERIFY(w_->windowTitle().contains("*"));
+    // The same bytes are not asked about twice.
+    QTest::qWait(1000);
+    QVERIFY(!QApplication::activeModalWidget());
+
+    // Removed: told, the net stays.
+    QVERIFY(QFile::remove(file));
+    QTRY_VERIFY_WITH_TIMEOUT(w_->statusBar()->currentMessage().contains("was removed or renamed on disk"), 10000);
+    QCOMPARE(level(), 60.0);
+    QVERIFY(w_->saveFile(file));  // and Save writes it again
+    QVERIFY(QFile::exists(file));
   }
 };
 

@@ -15,7 +15,8 @@ class Never : public inet::Block {
   void process(inet::ProcessContext&) override {}
 };
 
-void takeTheProcessDown() {
+// (Not instrumented: a sanitizer would report the store itself and exit instead of the signal.)
+__attribute__((no_sanitize("address", "undefined"))) void takeTheProcessDown() {
 #if HOSTILE_HOW == 1
   volatile int* nowhere = nullptr;
   *nowhere = 1;  // SIGSEGV

@@ -245,8 +245,14 @@ class Sleep : public Block {
 };
 
 // The ways a block can take its process down, for the crash report and the isolated runs.
-// (Not instrumented: a sanitizer build would report the division itself instead of the signal.)
-__attribute__((no_sanitize("undefined"))) void divideByZero() {
+// (Not instrumented: a sanitizer build would report the store or the division itself, and end
+// the process with its own exit code instead of the signal.)
+__attribute__((no_sanitize("address", "undefined"))) void writeThroughNull() {
+  volatile int* nowhere = nullptr;
+  *nowhere = 1;
+}
+
+__attribute__((no_sanitize("address", "undefined"))) void divideByZero() {
   volatile int seven = 7, zero = 0;  // both read at run time: a real division (1 / x is folded)
   volatile int x = seven / zero;
   (void)x;
@@ -274,8 +280,7 @@ class Crash : public Block {
     const std::int64_t every = param<std::int64_t>("every");
     const std::string how = every > 0 && ++runs_ % every != 0 ? std::string("none") : param<std::string>("how");
     if (how == "segfault") {
-      volatile int* nowhere = nullptr;
-      *nowhere = 1;
+      writeThroughNull();
     } else if (how == "abort") {
       std::abort();
     } else if (how == "divide") {
