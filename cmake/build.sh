@@ -3,8 +3,8 @@
 #
 #   cmake/build.sh run    build, then run the main job: the Designer on a demo net when a
 #                         display is available (DISPLAY set), else the headless runner on it
-#   cmake/build.sh test   build everything (warnings are errors), run all tests, then run the
-#                         fuzzers for a bounded time (tests/fuzz)
+#   cmake/build.sh test   build everything (warnings are errors), run all tests, run the
+#                         fuzzers for a bounded time (tests/fuzz), then the sanitizer suites
 set -e
 cd "$(dirname "$0")/.."
 what=${1:-run}
@@ -33,6 +33,10 @@ case "$what" in
     cmake --preset fuzz >/dev/null
     cmake --build --preset fuzz -j "$jobs"
     ./tests/fuzz/run-fuzzers.sh build/fuzz "${INET_FUZZ_SECONDS:-30}"
+    # The core and every plug-in's block tests under AddressSanitizer + UndefinedBehaviorSanitizer,
+    # and the scheduler, session and feedback tests under ThreadSanitizer (each suite once: the
+    # Designer's and the remote engine's run in the ci build only). tests/sanitizers.sh says how.
+    ./tests/sanitizers.sh "$jobs"
     ;;
   *)
     echo "usage: cmake/build.sh run|test" >&2

@@ -43,7 +43,7 @@ target_compile_definitions(inet_core_tests PRIVATE
   INET_RUN="$<TARGET_FILE:inet-run>")
 target_include_directories(inet_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 inet_set_warnings(inet_core_tests)
-add_dependencies(inet_core_tests inet_testblocks inet_io inet_capture inet_imgproc inet-run inet-inspect
+add_dependencies(inet_core_tests inet_testblocks inet_io inet_capture inet_imgproc inet_segmentation inet-run inet-inspect
   inet_broken_notaplugin inet_broken_wrongiid inet_broken_missingsymbol inet_broken_throws
   inet_hostile_crash inet_hostile_exit inet_hostile_hang)
 # A program that links LogicNet alone, as the smallest robot application does.
