@@ -2,7 +2,6 @@
 
 #include <QFile>
 #include <QFileInfo>
-#include <utility>
 
 namespace inet::designer {
 
@@ -60,9 +59,8 @@ void DiskWatch::check() {
   }
   if (!watcher_.files().contains(file_)) watcher_.addPath(file_);
   const QByteArray now = read();
-  const bool wasGone = std::exchange(gone_, false);
+  gone_ = false;
   if (now == known_) return;  // (its own save, or the same bytes written again)
-  (void)wasGone;
   known_ = now;  // told once; the window takes it or keeps its own
   emit changed(file_);
 }

@@ -258,6 +258,20 @@ std::vector<std::string> fromJson(const QJsonValue& v) {
   return out;
 }
 
+/// The cache entry of a plug-in file: its stamp and what it registers.
+QJsonObject cacheEntry(const std::string& size, const std::string& mtime, const PluginRecord& r) {
+  QJsonObject e;
+  e.insert("size", QString::fromStdString(size));
+  e.insert("mtime", QString::fromStdString(mtime));
+  e.insert("name", QString::fromStdString(r.name));
+  e.insert("version", QString::fromStdString(r.version));
+  e.insert("description", QString::fromStdString(r.description));
+  e.insert("blocks", toJson(r.blocks));
+  e.insert("types", toJson(r.types));
+  e.insert("strategies", toJson(r.strategies));
+  return e;
+}
+
 }  // namespace
 
 void PluginManager::loadDefaultOnDemand() {
@@ -288,8 +302,12 @@ void PluginManager::loadDefaultOnDemand() {
   // The plug-ins the cache does not know are described by a process of their own each, all
   // before any is taken: one that crashes, ends the process or hangs takes that process down.
   std::vector<std::string> unknown;
-  for (const std::string& path : files)
-    if (!hasRecord([&](const PluginRecord& r) { return r.path == path; }) && !isFresh(path)) unknown.push_back(path);
+  std::set<std::string> fresh;  // (each file stamped once)
+  for (const std::string& path : files) {
+    if (hasRecord([&](const PluginRecord& r) { return r.path == path; })) continue;
+    if (isFresh(path)) fresh.insert(path);
+    else unknown.push_back(path);
+  }
   std::map<std::string, scan::Outcome> scanned;
   if (!unknown.empty()) {
     const std::string scanner = scan::scannerPath();
@@ -304,8 +322,8 @@ void PluginManager::loadDefaultOnDemand() {
     const bool stamped = fileStamp(path, size, mtime);
     QJsonObject c = cached.value(QString::fromStdString(path)).toObject();
     auto it = scanned.find(path);
-    const bool fresh = it == scanned.end() && isFresh(path);
-    if (fresh && c.contains("error")) {
+    const bool isFreshEntry = fresh.count(path) > 0;
+    if (isFreshEntry && c.contains("error")) {
       // Known to take its process down while it loads: told again, never loaded.
       PluginRecord& rec = records_.emplace_back();
       rec.path = path;
@@ -314,9 +332,6 @@ void PluginManager::loadDefaultOnDemand() {
       now.insert(QString::fromStdString(path), c);
       continue;
     }
-    QJsonObject e;
-    e.insert("size", QString::fromStdString(size));
-    e.insert("mtime", QString::fromStdString(mtime));
     if (it != scanned.end()) {
       const scan::Outcome& o = it->second;
       using K = scan::Outcome::Kind;
@@ -326,27 +341,20 @@ void PluginManager::loadDefaultOnDemand() {
         rec.name = stemName(path);
         rec.error = o.why;
         if (stamped) {
+          QJsonObject e;
+          e.insert("size", QString::fromStdString(size));
+          e.insert("mtime", QString::fromStdString(mtime));
           e.insert("error", QString::fromStdString(o.why));
           now.insert(QString::fromStdString(path), e);
           rewrite = true;
         }
         continue;
       }
-      if (o.kind == K::Described) {
-        // Taken as the cache would give it: deferred, loaded here when asked for.
-        c = QJsonObject();
-        c.insert("size", QString::fromStdString(size));
-        c.insert("mtime", QString::fromStdString(mtime));
-        c.insert("name", QString::fromStdString(o.record.name));
-        c.insert("version", QString::fromStdString(o.record.version));
-        c.insert("description", QString::fromStdString(o.record.description));
-        c.insert("blocks", toJson(o.record.blocks));
-        c.insert("types", toJson(o.record.types));
-        c.insert("strategies", toJson(o.record.strategies));
-      }
+      // Described: taken as the cache would give it, deferred, loaded here when asked for.
+      if (o.kind == K::Described) c = cacheEntry(size, mtime, o.record);
       // (Refused, or no scanner: loaded here, which says why exactly as loadDefault() does.)
     }
-    const bool described = fresh || (it != scanned.end() && it->second.kind == scan::Outcome::Kind::Described);
+    const bool described = isFreshEntry || (it != scanned.end() && it->second.kind == scan::Outcome::Kind::Described);
     const std::string name = c.value("name").toString().toStdString();
     // (A name taken already: load() says so, as loadDefault() would.)
     const bool clash = hasRecord([&](const PluginRecord& r) { return (r.loaded || r.deferred) && r.name == name; });
@@ -361,18 +369,12 @@ void PluginManager::loadDefaultOnDemand() {
       rec.strategies = fromJson(c.value("strategies"));
       rec.deferred = true;
       now.insert(QString::fromStdString(path), c);
-      if (!fresh) rewrite = true;
+      if (!isFreshEntry) rewrite = true;
       continue;
     }
     const PluginRecord& rec = load(path);
     if (!rec.loaded || !stamped) continue;
-    e.insert("name", QString::fromStdString(rec.name));
-    e.insert("version", QString::fromStdString(rec.version));
-    e.insert("description", QString::fromStdString(rec.description));
-    e.insert("blocks", toJson(rec.blocks));
-    e.insert("types", toJson(rec.types));
-    e.insert("strategies", toJson(rec.strategies));
-    now.insert(QString::fromStdString(path), e);
+    now.insert(QString::fromStdString(path), cacheEntry(size, mtime, rec));
     rewrite = true;
   }
   // Entries of searched files that are gone or changed are dropped (write again then); those of

@@ -348,6 +348,26 @@ void BM_MinimapRedraw(benchmark::State& state) {
 BENCHMARK(BM_MinimapRedraw)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 }  // namespace
 
+/// Whether the window's viewer shows exactly the 8-bit gray image `want`.
+bool viewerShows(MainWindow& w, const cv::Mat& want) {
+  const QImage shown = w.viewer()->image().convertToFormat(QImage::Format_Grayscale8);
+  cv::Mat s(shown.height(), shown.width(), CV_8UC1, const_cast<uchar*>(shown.constBits()), static_cast<std::size_t>(shown.bytesPerLine()));
+  return s.size() == want.size() && cv::norm(s, want, cv::NORM_INF) == 0;
+}
+
+/// The medians of the framework's and the baseline's times (ms) and their ratio, as counters.
+void setMedianCounters(benchmark::State& state, std::vector<double> frameworkMs, std::vector<double> baselineMs) {
+  if (frameworkMs.empty() || baselineMs.empty()) return;
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double rm = median(frameworkMs), lm = median(baselineMs);
+  state.counters["framework_median_us"] = rm * 1000;
+  state.counters["baseline_median_us"] = lm * 1000;
+  state.counters["ratio_median"] = lm > 0 ? rm / lm : 0;
+}
+
 /// A parameter edited in the Designer and the net run (F5), until the viewer shows the result of
 /// the pass that used it: attached to an engine in this process over loopback TCP (the edit and
 /// the run go to it, the value comes back as PNG and is decoded), against the same Designer
@@ -411,18 +431,8 @@ void BM_RemoteEditToViewer(benchmark::State& state) {
   cv::Mat g, t;
   cv::cvtColor(cv::imread("/usr/share/doc/opencv-doc/examples/data/fruits.jpg"), g, cv::COLOR_BGR2GRAY);
   cv::threshold(g, t, level, 255, cv::THRESH_BINARY);
-  const QImage shown = attached.viewer()->image().convertToFormat(QImage::Format_Grayscale8);
-  cv::Mat s(shown.height(), shown.width(), CV_8UC1, const_cast<uchar*>(shown.constBits()), static_cast<std::size_t>(shown.bytesPerLine()));
-  if (s.size() != t.size() || cv::norm(s, t, cv::NORM_INF) != 0) state.SkipWithError("the attached viewer does not show the expected result");
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-  };
-  if (remoteMs.empty()) return;
-  const double rm = median(remoteMs), lm = median(localMs);
-  state.counters["framework_median_us"] = rm * 1000;
-  state.counters["baseline_median_us"] = lm * 1000;
-  state.counters["ratio_median"] = lm > 0 ? rm / lm : 0;
+  if (!viewerShows(attached, t)) state.SkipWithError("the attached viewer does not show the expected result");
+  setMedianCounters(state, remoteMs, localMs);
 }
 BENCHMARK(BM_RemoteEditToViewer)->UseManualTime()->Iterations(40)->Unit(benchmark::kMillisecond);
 
@@ -496,20 +506,9 @@ void BM_IsolatedTable4ToViewer(benchmark::State& state) {
   cv::Mat g, want;
   cv::cvtColor(cv::imread(image), g, cv::COLOR_BGR2GRAY);
   cv::threshold(g, want, local.net()->blockByName("threshold")->param<double>("value"), 255, cv::THRESH_BINARY);
-  for (MainWindow* w : {&isolated, &local}) {
-    const QImage shown = w->viewer()->image().convertToFormat(QImage::Format_Grayscale8);
-    cv::Mat s(shown.height(), shown.width(), CV_8UC1, const_cast<uchar*>(shown.constBits()), static_cast<std::size_t>(shown.bytesPerLine()));
-    if (s.size() != want.size() || cv::norm(s, want, cv::NORM_INF) != 0) state.SkipWithError("a viewer does not show the expected result");
-  }
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-  };
-  if (isolatedMs.empty()) return;
-  const double rm = median(isolatedMs), lm = median(localMs);
-  state.counters["framework_median_us"] = rm * 1000;
-  state.counters["baseline_median_us"] = lm * 1000;
-  state.counters["ratio_median"] = lm > 0 ? rm / lm : 0;
+  for (MainWindow* w : {&isolated, &local})
+    if (!viewerShows(*w, want)) state.SkipWithError("a viewer does not show the expected result");
+  setMedianCounters(state, isolatedMs, localMs);
 }
 BENCHMARK(BM_IsolatedTable4ToViewer)->UseManualTime()->Iterations(200)->Unit(benchmark::kMillisecond);
 
