@@ -112,6 +112,7 @@ class Session::Hooks : public PassObserver {
     std::lock_guard lock(s_.mutex_);
     if (s_.stopRequested_) return false;
     s_.executor_->update();  // problems make the pass Invalid, which ends the run
+    for (SessionListener* l : s_.listeners_) l->passStarted(*s_.net_, s_.executor_->passes());
     return true;
   }
   bool afterPass(std::uint64_t pass, const RunResult& r) override {
@@ -138,6 +139,30 @@ class Session::Hooks : public PassObserver {
   bool onRunner_;
 };
 
+// The executor's observer of a shared session: the caller's own (RunOptions::observer), then
+// the listeners.
+class Session::BlockHooks : public ExecutionObserver {
+ public:
+  BlockHooks(Session& s, ExecutionObserver* inner) : s_(s), inner_(inner) {}
+  void blockStarted(const Block& b) override {
+    if (inner_) inner_->blockStarted(b);
+    std::shared_lock lock(s_.blockMutex_);
+    for (SessionListener* l : s_.blockListeners_) l->blockStarted(b);
+  }
+  void blockFinished(const Block& b, BlockStatus st, std::chrono::nanoseconds d) override {
+    if (inner_) inner_->blockFinished(b, st, d);
+    std::shared_lock lock(s_.blockMutex_);
+    for (SessionListener* l : s_.blockListeners_) l->blockFinished(b, st, d);
+  }
+  void feedbackIteration(const Block& b, int iteration, const std::vector<double>& params, double criterion) override {
+    if (inner_) inner_->feedbackIteration(b, iteration, params, criterion);
+  }
+
+ private:
+  Session& s_;
+  ExecutionObserver* inner_;
+};
+
 bool Session::isShared() const { return shared_.load(std::memory_order_acquire); }
 
 void Session::share() {
@@ -145,6 +170,8 @@ void Session::share() {
   if (shared_) return;
   if (executor_->isRunning()) throw Error("a session can be shared only while it does not run");
   options_.detached = true;
+  blockHooks_ = std::make_unique<BlockHooks>(*this, options_.observer);
+  options_.observer = blockHooks_.get();
   executor_ = std::make_unique<Executor>(*net_, options_);
   shared_.store(true, std::memory_order_release);
 }
@@ -269,11 +296,15 @@ void Session::edit(const std::function<std::string(Net&)>& fn) {
 void Session::addListener(SessionListener* l) {
   std::lock_guard lock(mutex_);
   listeners_.push_back(l);
+  std::lock_guard blocks(blockMutex_);
+  blockListeners_ = listeners_;
 }
 
 void Session::removeListener(SessionListener* l) {
   std::lock_guard lock(mutex_);
   std::erase(listeners_, l);
+  std::lock_guard blocks(blockMutex_);
+  blockListeners_ = listeners_;
 }
 
 void Session::notifyChanged(const std::string& what) {

@@ -4,7 +4,9 @@
 #include <grpcpp/grpcpp.h>
 
 #include <future>
+#include <optional>
 #include <random>
+#include <set>
 #include <thread>
 
 #include "ChildProcess.h"
@@ -400,6 +402,147 @@ TEST(RemoteEngine, APassComesAsFewMessagesEachBoundedAndInOrder) {
   cv::Mat want;
   cv::resize(cv::imread(kFruits, cv::IMREAD_COLOR), want, {}, 4, 4, cv::INTER_LINEAR);
   EXPECT_TRUE(sameImage(bigImage, want));
+}
+
+TEST(RemoteEngine, ALongPassTellsWhichBlocksRunAndMirrorsEachValueAsItsBlockEnds) {
+  // k -> slow (400 ms) -> after: k's value and "slow runs" reach a mirroring client while slow
+  // still runs, well before the pass's report; after's value comes with the report.
+  auto owned = std::make_unique<Net>();
+  Net& net = *owned;
+  const int k = net.addBlock("Test/Constant", "k");
+  net.block(k)->setParamText("value", "7");
+  const int slow = net.addBlock("Test/Delay", "slow");
+  net.block(slow)->setParamText("ms", "400");
+  const int after = net.addBlock("Test/Delay", "after");
+  net.block(after)->setParamText("ms", "0");
+  ASSERT_TRUE(net.connect({k, "value", slow, "a"}).empty());
+  ASSERT_TRUE(net.connect({k, "value", after, "a"}).empty());
+  ASSERT_TRUE(net.connect({slow, "out", after, "b"}).empty());
+  Session s(std::move(owned));
+  Server server(s, {.address = "127.0.0.1:0"});
+  Client c(server.address());
+  using Clock = std::chrono::steady_clock;
+  std::mutex m;
+  std::condition_variable cv;
+  std::optional<Clock::time_point> kValueAt, slowRunningAt, slowDoneAt, endAt, afterValueAt;
+  double kValue = 0;
+  remote::WatchHandler h;
+  h.value = [&](const RemoteValue& v) {
+    std::lock_guard l(m);
+    if (v.port == "k.value" && !v.empty) {
+      kValueAt = Clock::now();
+      kValue = v.toValue().get<double>();
+    }
+    if (v.port == "after.out" && !v.empty) afterValueAt = Clock::now();
+  };
+  h.progress = [&](const remote::RemoteProgress& p) {
+    std::lock_guard l(m);
+    for (const auto& b : p.blocks) {
+      if (b.id == slow && b.status == BlockStatus::Running && !slowRunningAt) slowRunningAt = Clock::now();
+      if (b.id == slow && b.status == BlockStatus::Done) slowDoneAt = Clock::now();
+    }
+  };
+  h.pass = [&](const remote::RemotePass& p) {
+    std::lock_guard l(m);
+    if (!p.running) endAt = Clock::now();
+    cv.notify_all();
+  };
+  auto w = c.watch({.passes = true, .encoding = remote::ImageEncoding::Raw, .mirror = true, .progress = true}, h);
+  c.run();
+  std::unique_lock l(m);
+  ASSERT_TRUE(cv.wait_for(l, 20s, [&] { return endAt.has_value(); })) << "no end report";
+  ASSERT_TRUE(kValueAt) << "the mirror never sent k's value";
+  ASSERT_TRUE(slowRunningAt) << "no progress said that 'slow' runs";
+  EXPECT_EQ(kValue, 7);
+  // Both came while 'slow' slept its 400 ms: at least 200 ms before the report.
+  EXPECT_GE(*endAt - *kValueAt, 200ms);
+  EXPECT_GE(*endAt - *slowRunningAt, 200ms);
+  // 'slow' ended in the pass: its end comes in the report (or a progress just before it).
+  EXPECT_TRUE(!slowDoneAt || *slowDoneAt <= *endAt);
+  ASSERT_TRUE(afterValueAt) << "after's value never came";
+  EXPECT_LE(*afterValueAt, *endAt);
+}
+
+TEST(RemoteEngine, GivesTheValuesOfAnyPortInsideSubNetsOnRequest) {
+  // fruits -> gray -> segment (nets/subnets/otsu-threshold.inet: smoothing, then a threshold
+  // whose level an inner feedback loop sweeps for the largest between-class variance).
+  auto owned = std::make_unique<Net>();
+  Net& net = *owned;
+  const int load = net.addBlock("IO/LoadImage", "load");
+  net.block(load)->setParamText("path", kFruits);
+  const int gray = net.addBlock("Color/ConvertColor", "gray");
+  const int segment = net.addBlock("Net/SubNet", "segment");
+  net.block(segment)->setParamText("net", sourceDir() + "/nets/subnets/otsu-threshold.inet");
+  ASSERT_TRUE(net.connect({load, "image", gray, "image"}).empty());
+  ASSERT_EQ(net.connect({gray, "image", segment, "image"}), "");
+  Session s(std::move(owned));
+  Server server(s, {.address = "127.0.0.1:0"});
+  Client c(server.address());
+  Collector got;
+  auto w = c.watch({.passes = true}, got.handler());
+  c.run();
+  ASSERT_TRUE(got.waitFor([&] { return !got.passes.empty() && !got.passes.back().running; }));
+  ASSERT_EQ(got.passes.back().status, "done") << (got.passes.back().failures.empty() ? "" : got.passes.back().failures[0]);
+
+  const std::vector<RemoteValue> v = c.values({"segment.mask", "segment/threshold.image", "segment/threshold.threshold"});
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[1].port, "segment/threshold.image");
+  // The inner threshold's image is what the sub-net gives out, at Otsu's level.
+  const cv::Mat mask = imageOf(v[0]), inner = imageOf(v[1]);
+  EXPECT_TRUE(sameImage(inner, mask));
+  cv::Mat g = grayOfFruits(), otsu;
+  const double level = cv::threshold(g, otsu, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+  EXPECT_NEAR(v[2].toValue().get<double>(), level, 1.0);
+  EXPECT_GT(cv::countNonZero(inner), 0);
+
+  // Wildcards: every output of every block inside.
+  std::set<std::string> ports;
+  for (const RemoteValue& one : c.values({"segment/*.*"})) ports.insert(one.port);
+  for (const char* p : {"segment/smooth.image", "segment/threshold.image", "segment/threshold.threshold",
+                        "segment/variance.variance", "segment/image.out"})
+    EXPECT_TRUE(ports.count(p)) << p;
+  std::set<std::string> all;
+  for (const RemoteValue& one : c.values({"*.*"})) all.insert(one.port);
+  EXPECT_TRUE(all.count("gray.image") && all.count("segment.mask") && !all.count("segment/smooth.image"));
+
+  // Names that name nothing, in the engine's words.
+  auto refusal = [&](const std::string& port) { return thrownBy([&] { c.values({port}); }); };
+  EXPECT_NE(refusal("nope/x.image").find("no block named 'nope' in the net"), std::string::npos);
+  EXPECT_NE(refusal("gray/x.image").find("block 'gray' runs no net"), std::string::npos);
+  EXPECT_NE(refusal("segment/threshold.nope").find("block 'segment/threshold' has no output 'nope' (its outputs: image"),
+            std::string::npos);
+  EXPECT_NE(refusal("segment/nope.image").find("no block named 'nope' in the net of 'segment'"), std::string::npos);
+  EXPECT_NE(refusal("gray").find("must be BLOCK.PORT"), std::string::npos);
+}
+
+TEST(RemoteEngine, AnApplicationFeedsTheNetsInputsFromAnotherProcess) {
+  auto owned = std::make_unique<Net>();
+  Net& net = *owned;
+  const int in = net.addBlock("Net/Input", "frame");
+  net.block(in)->setParamText("name", "frame");
+  net.block(in)->setParamText("type", "image");
+  const int gray = net.addBlock("Color/ConvertColor", "gray");
+  ASSERT_TRUE(net.connect({in, "out", gray, "image"}).empty());
+  Session s(std::move(owned));
+  Server server(s, {.address = "127.0.0.1:0"});
+  Client c(server.address());
+  Collector got;
+  auto w = c.watch({.passes = true}, got.handler());
+  const cv::Mat fruits = cv::imread(kFruits, cv::IMREAD_COLOR);
+  for (int k = 0; k < 2; ++k) {
+    const cv::Mat frame = k == 0 ? fruits : cv::Mat(fruits, cv::Rect(10, 20, 200, 100)).clone();
+    c.setInput("frame", Value::make<cv::Mat>(type::Image, frame));
+    const std::size_t before = got.passes.size();
+    c.run();
+    ASSERT_TRUE(got.waitFor([&] { return got.passes.size() > before && !got.passes.back().running; }));
+    ASSERT_EQ(got.passes.back().status, "done");
+    cv::Mat want;
+    cv::cvtColor(frame, want, cv::COLOR_BGR2GRAY);
+    EXPECT_TRUE(sameImage(imageOf(c.values({"gray.image"}).at(0)), want)) << "frame " << k;
+  }
+  EXPECT_NE(thrownBy([&] { c.setInput("nope", Value::make<double>(type::Double, 1.0)); })
+                .find("the net has no input named 'nope' (its inputs: frame)"),
+            std::string::npos);
 }
 
 TEST(RemoteEngine, EventsAndFailuresReachTheWatcher) {

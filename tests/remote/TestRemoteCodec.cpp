@@ -3,9 +3,13 @@
 // as it is, else a value that shows as what came. Malformed messages are refused, not trusted.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "Codec.h"
+#include "SharedArena.h"
 #include "logicnet/CameraModel.h"
 #include "logicnet/Payloads.h"
 #include "logicnet/PointCloud.h"
@@ -98,6 +102,70 @@ TEST(RemoteCodec, NumbersTextCamerasPosesAndClouds) {
   Histogram h{{1, 5, 2}, 0, 256};
   const Value hv = roundTrip(Value::make<Histogram>(type::Histogram, h)).toValue();
   EXPECT_EQ(viewAs(hv, viewkind::Histogram).get<Histogram>().bins, h.bins);
+}
+
+TEST(RemoteCodec, LargeImagesAndCloudsTravelThroughSharedMemory) {
+  std::string why;
+  const int fd = remote::SharedArena::create(8u << 20, &why);
+  ASSERT_GE(fd, 0) << why;
+  remote::SharedArena writer(fd, true), reader(fd, false);
+  ::close(fd);
+  cv::Mat img(480, 640, CV_8UC3);
+  cv::randu(img, 0, 256);
+  PointCloud cloud;
+  for (int k = 0; k < 20000; ++k) {
+    pcl::PointXYZRGB q;
+    q.x = static_cast<float>(k) * 0.01f;
+    q.y = std::sin(q.x);
+    q.z = 2.0f;
+    q.r = static_cast<std::uint8_t>(k % 256);
+    q.g = 3;
+    q.b = static_cast<std::uint8_t>(255 - k % 256);
+    cloud.push_back(q);
+  }
+  const EncodeOptions o{.encoding = remote::pb::RAW, .arena = &writer};
+  auto through = [&](const Value& v, const char* kind, bool* shared) {
+    remote::pb::PortValue msg;
+    msg.set_port("b.p");
+    remote::encodeValue(v, o, msg);
+    const remote::pb::View& view = msg.views(0);
+    *shared = view.kind() == kind && (view.has_image() ? view.image().has_shared() && view.image().data().empty()
+                                                       : view.cloud().has_shared() && view.cloud().xyz().empty());
+    remote::pb::PortValue back;
+    EXPECT_TRUE(back.ParseFromString(msg.SerializeAsString()));
+    EXPECT_LT(back.ByteSizeLong(), 1024u) << "only the place travels";
+    return remote::decodeValue(back, &reader).toValue();
+  };
+  bool shared = false;
+  const Value gotImage = through(Value::make<cv::Mat>(type::Image, img), viewkind::Image, &shared);
+  EXPECT_TRUE(shared);
+  ASSERT_TRUE(gotImage.is<cv::Mat>());
+  EXPECT_EQ(cv::norm(gotImage.get<cv::Mat>(), img, cv::NORM_INF), 0);
+  const Value gotCloud = through(Value::make<PointCloud>(type::PointCloud, cloud), viewkind::Cloud, &shared);
+  EXPECT_TRUE(shared);
+  ASSERT_TRUE(gotCloud.is<PointCloud>());
+  const PointCloud& c = gotCloud.get<PointCloud>();
+  ASSERT_EQ(c.size(), cloud.size());
+  for (std::size_t i = 0; i < c.size(); i += 997) {
+    EXPECT_EQ(c.points[i].x, cloud.points[i].x);
+    EXPECT_EQ(c.points[i].y, cloud.points[i].y);
+    EXPECT_EQ(c.points[i].r, cloud.points[i].r);
+    EXPECT_EQ(c.points[i].b, cloud.points[i].b);
+  }
+
+  // A record the writer has overwritten since (the ring came round) is refused, never half-read;
+  // a client without the memory mapped says so.
+  remote::pb::PortValue old;
+  remote::encodeValue(Value::make<PointCloud>(type::PointCloud, cloud), o, old);
+  for (int k = 0; k < 40; ++k) {
+    remote::pb::PortValue later;
+    remote::encodeValue(Value::make<cv::Mat>(type::Image, img), o, later);
+  }
+  EXPECT_TRUE(remote::decodeValue(old, &reader).views.empty());
+  remote::pb::PortValue fresh;
+  remote::encodeValue(Value::make<PointCloud>(type::PointCloud, cloud), o, fresh);
+  EXPECT_TRUE(remote::decodeValue(fresh, nullptr).views.empty());
+  EXPECT_FALSE(remote::decodeValue(fresh, &reader).views.empty());
 }
 
 TEST(RemoteCodec, ATypeShownThroughAConversionComesAsItsViews) {

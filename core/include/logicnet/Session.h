@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <shared_mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,6 +34,17 @@ class SessionListener {
   virtual void runChanged(const Net& /*net*/, const Executor& /*ex*/, bool /*running*/, const RunResult* /*last*/) {}
   /// The net was edited through the session (set(), replace()); `what` says how, in words.
   virtual void netChanged(const Net& /*net*/, const std::string& /*what*/) {}
+
+  // While a pass runs (listeners that show its progress):
+  /// A pass of a shared session begins: the executor's copy has taken the net's edits, no block
+  /// runs yet; `pass` is its number (Executor::passes() before it). With the session locked.
+  virtual void passStarted(const Net& /*net*/, std::uint64_t /*pass*/) {}
+  /// A block of the pass began or ended (ExecutionObserver's calls, feedback re-runs and blocks
+  /// of every run included), on the thread that runs it, while other blocks run: the session is
+  /// not locked; read only `block` itself (the executor's copy of it: its outputs are the ones
+  /// it has just made).
+  virtual void blockStarted(const Block& /*block*/) {}
+  virtual void blockFinished(const Block& /*block*/, BlockStatus /*status*/, std::chrono::nanoseconds /*duration*/) {}
 };
 
 /// A loaded net with its executor, addressed by block names.
@@ -108,6 +120,7 @@ class Session {
 
  private:
   class Hooks;
+  class BlockHooks;
   void init();
   RunResult runShared(const Passes& passes, PassObserver* observer, bool claimed);
   void notifyChanged(const std::string& what);
@@ -123,6 +136,10 @@ class Session {
   bool running_ = false;
   bool stopRequested_ = false;
   std::vector<SessionListener*> listeners_;
+  // The listeners' copy the block hooks read (under blockMutex_, not mutex_: a pass runs unlocked).
+  std::shared_mutex blockMutex_;
+  std::vector<SessionListener*> blockListeners_;
+  std::unique_ptr<BlockHooks> blockHooks_;
   std::condition_variable runChanged_;  // with mutex_: running_ or job_ changed, or quit_
   std::optional<Passes> job_;           // the run start() handed to the runner
   bool runnerBusy_ = false;             // from start() until the runner has ended that run

@@ -156,6 +156,27 @@ void Client::run(const RunSpec& spec) {
   impl_->call<pb::RunRequest, pb::RunReply>(req, &pb::Engine::Stub::Run);
 }
 
+std::vector<RemoteValue> Client::values(const std::vector<std::string>& ports, ImageEncoding encoding) {
+  pb::GetValuesRequest req;
+  for (const auto& p : ports) req.add_ports(p);
+  req.set_encoding(toProto(encoding));
+  req.set_shared_memory(impl_->arena != nullptr);
+  const auto rep = impl_->call<pb::GetValuesRequest, pb::GetValuesReply>(req, &pb::Engine::Stub::GetValues);
+  std::vector<RemoteValue> out;
+  out.reserve(rep.values_size());
+  for (const auto& v : rep.values()) out.push_back(decodeValue(v, impl_->arena.get()));
+  return out;
+}
+
+void Client::setInput(const std::string& input, const Value& value) {
+  pb::SetInputRequest req;
+  req.set_input(input);
+  EncodeOptions o;
+  o.encoding = pb::RAW;  // the pixels as they are: the net computes with exactly them
+  encodeValue(value, o, *req.mutable_value());
+  impl_->call<pb::SetInputRequest, pb::SetInputReply>(req, &pb::Engine::Stub::SetInput);
+}
+
 std::uint64_t Client::stop() {
   return impl_->call<pb::StopRequest, pb::StopReply>(pb::StopRequest(), &pb::Engine::Stub::Stop).passes();
 }
@@ -219,6 +240,15 @@ class StreamWatch final : public Watch {
       case pb::Update::kValue:
         if (handler_.value) handler_.value(decodeValue(u.value(), client_->arena.get()));
         break;
+      case pb::Update::kProgress:
+        if (handler_.progress) {
+          RemoteProgress p;
+          p.pass = u.progress().pass_number();
+          for (const auto& b : u.progress().blocks())
+            p.blocks.push_back({b.id(), fromProto(b.status()), std::chrono::nanoseconds(b.duration_ns())});
+          handler_.progress(p);
+        }
+        break;
       case pb::Update::kNetChanged:
         if (handler_.netChanged) handler_.netChanged(u.net_changed().what(), u.net_changed().text());
         break;
@@ -259,6 +289,7 @@ std::unique_ptr<Watch> Client::watch(const WatchOptions& o, WatchHandler handler
   req.set_all_views(o.allViews);
   req.set_net_changes(o.netChanges);
   req.set_mirror(o.mirror);
+  req.set_progress(o.progress);
   req.set_shared_memory(impl_->arena != nullptr);
   req.set_batched(true);
   return std::make_unique<StreamWatch>(impl_, std::move(req), std::move(handler));

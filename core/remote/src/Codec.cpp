@@ -243,7 +243,7 @@ bool encodeView(const std::string& kind, const Value& payload, const EncodeOptio
     pc->set_height(c.imageSize.height);
     putPose(c.pose, *pc->mutable_pose());
   } else if (kind == viewkind::Cloud || kind == viewkind::Clouds) {
-    return encodeCloudView(kind, payload, out);
+    return encodeCloudView(kind, payload, o, out);
   } else if (kind == viewkind::Robot) {
     return encodeRobotView(payload, out);
   } else {
@@ -328,7 +328,7 @@ Value decodeView(const pb::View& view, std::string& error, const SharedArena* ar
     }
     case pb::View::kCloud:
     case pb::View::kClouds:
-      return decodeCloudView(view, error);
+      return decodeCloudView(view, error, arena);
     case pb::View::kRobot:
       return decodeRobotView(view, error);
     case pb::View::kFrame: {

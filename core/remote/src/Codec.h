@@ -45,8 +45,9 @@ bool encodeRobotView(const Value& payload, pb::View& out);
 Value decodeRobotView(const pb::View& view, std::string& error);
 
 /// Point clouds (CloudCodec.cpp, the only file that includes PCL).
-bool encodeCloudView(const std::string& kind, const Value& payload, pb::View& out);
-Value decodeCloudView(const pb::View& view, std::string& error);
+/// Large clouds go through `o.arena` when there is one.
+bool encodeCloudView(const std::string& kind, const Value& payload, const EncodeOptions& o, pb::View& out);
+Value decodeCloudView(const pb::View& view, std::string& error, const SharedArena* arena);
 
 pb::BlockStatus toProto(BlockStatus s);
 BlockStatus fromProto(pb::BlockStatus s);

@@ -53,6 +53,11 @@ const char* remoteType(const std::string& type, const std::vector<std::string>& 
 
 }  // namespace
 
+std::string engineType(const Value& v) {
+  if (v.is<RemoteViews>()) return v.get<RemoteViews>().type;
+  return v.empty() ? std::string() : std::string(v.type());
+}
+
 Value RemoteValue::toValue() const {
   if (empty) return {};
   if (auto info = TypeRegistry::instance().find(type))

@@ -4,6 +4,7 @@
 #include <grpcpp/resource_quota.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstring>
 #include <filesystem>
@@ -36,8 +37,11 @@ constexpr std::size_t kMaxPath = 4096;         // characters of a file name
 constexpr std::size_t kMaxAssignments = 1024;  // parameters one call may set
 constexpr std::size_t kEventQueue = 10000;     // events kept for a slow watcher
 constexpr std::size_t kChangeQueue = 8;        // net changes kept for a slow watcher
+constexpr std::size_t kMaxValues = 4096;  // values of one GetValues call
 constexpr std::size_t kBatchBytes = 4u << 20;  // updates sent as one message, up to this size
 constexpr auto kPoll = std::chrono::milliseconds(100);  // how often a stream checks for its end
+// A pass's progress is sent once it has run this long: a shorter pass says it all in its report.
+constexpr auto kProgressAfter = std::chrono::milliseconds(40);
 
 std::string readFile(const std::string& path, const char* what) {
   std::ifstream f(path, std::ios::binary);
@@ -113,7 +117,7 @@ void fillBlocks(const Net& net, const Executor& ex, const std::map<int, std::str
 /// One Watch stream: what is waiting to be sent to it. The session's threads fill it, the
 /// stream's thread empties it; values and pass reports keep only the latest.
 struct Watcher {
-  bool events = false, passes = false, changes = false, mirror = false, batched = false;
+  bool events = false, passes = false, changes = false, mirror = false, batched = false, progress = false;
   std::vector<std::string> ports;
   std::unordered_map<std::string, std::size_t> portIndex;  // mirror: the slot of each port
   EncodeOptions encode;
@@ -139,8 +143,18 @@ struct Watcher {
     Value value;
     bool fresh = false;
     bool current = false;  // the value when the stream started
+    bool duringPass = false;  // mirror: taken as its block ended, in the pass going on
     std::uint64_t pass = 0, skipped = 0;
   };
+  // Progress: the pass going on, since when, and the blocks that began or ended in it since
+  // the last Progress sent (the latest of each).
+  bool inPass = false;
+  std::uint64_t passNumber = 0;
+  std::chrono::steady_clock::time_point passStart;
+  std::map<int, std::pair<BlockStatus, std::chrono::nanoseconds>> progressBlocks;
+  bool progressDue(std::chrono::steady_clock::time_point now) const {
+    return inPass && now - passStart >= kProgressAfter;
+  }
   std::vector<Slot> slots;
   std::deque<pb::NetChanged> changeQueue;
 
@@ -175,6 +189,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
 
   std::mutex watchersMutex;
   std::vector<std::shared_ptr<Watcher>> watchers;
+  std::atomic<int> progressWatchers{0};  // of `watchers`, those that asked for progress
   std::unique_ptr<SharedArena> arena;  // options.sharedMemoryFd, mapped
   // Under the session's lock (the listener calls come with it):
   std::map<int, std::string> failures;  // the last pass's failed blocks
@@ -269,17 +284,68 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
         s.current = false;
         s.pass = pass;
       };
+      // The report says what the progress would have said.
+      w->inPass = false;
+      w->progressBlocks.clear();
       if (w->mirror) {
-        // The blocks that ran (or failed, or were skipped: their outputs are empty now).
+        // The blocks that ran (or failed, or were skipped: their outputs are empty now); those
+        // done were taken as they ended.
         for (int id : net.blockIds()) {
           const BlockStatus st = ex.status(id);
           if (st == BlockStatus::Cached || st == BlockStatus::Idle || st == BlockStatus::Off) continue;
-          forEachPort(net, *net.block(id), [&](std::string port) { take(w->slotOf(port), port); });
+          forEachPort(net, *net.block(id), [&](std::string port) {
+            Watcher::Slot& slot = w->slotOf(port);
+            if (!(slot.duringPass && st == BlockStatus::Done)) take(slot, port);
+          });
         }
+        for (Watcher::Slot& slot : w->slots) slot.duringPass = false;
       } else {
         for (std::size_t i = 0; i < w->ports.size(); ++i) take(w->slots[i], w->ports[i]);
       }
       w->cv.notify_one();
+    }
+  }
+
+  void passStarted(const Net&, std::uint64_t pass) override {
+    if (progressWatchers.load(std::memory_order_relaxed) == 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    std::lock_guard lock(watchersMutex);
+    for (const auto& w : watchers) {
+      if (!w->progress) continue;
+      std::lock_guard wl(w->m);
+      w->inPass = true;
+      w->passNumber = pass;
+      w->passStart = now;
+      w->progressBlocks.clear();
+    }
+  }
+
+  void blockStarted(const Block& b) override { blockProgress(b, BlockStatus::Running, {}); }
+  void blockFinished(const Block& b, BlockStatus st, std::chrono::nanoseconds d) override { blockProgress(b, st, d); }
+
+  /// On the block's thread, while the pass goes on.
+  void blockProgress(const Block& b, BlockStatus st, std::chrono::nanoseconds d) {
+    if (progressWatchers.load(std::memory_order_relaxed) == 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    std::lock_guard lock(watchersMutex);
+    for (const auto& w : watchers) {
+      if (!w->progress) continue;
+      std::lock_guard wl(w->m);
+      if (!w->inPass) continue;
+      w->progressBlocks[b.id()] = {st, d};
+      if (w->mirror && st == BlockStatus::Done)
+        // Its outputs are final for this pass (a feedback re-run takes them again): nothing
+        // writes them while its successors read them.
+        for (const PortSpec& o : b.outputs()) {
+          Watcher::Slot& slot = w->slotOf(b.name() + "." + o.name);
+          if (slot.fresh) ++slot.skipped;
+          slot.value = b.output(o.name);
+          slot.fresh = true;
+          slot.current = false;
+          slot.duringPass = true;
+          slot.pass = w->passNumber;
+        }
+      if (w->progressDue(now)) w->cv.notify_one();
     }
   }
 
@@ -475,6 +541,99 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     return Status::OK;
   }
 
+  /// The values `name` stands for ("block.port", "sub/inner.port", "*" for blocks or ports),
+  /// appended to `out`; "" or why it names none.
+  static std::string resolve(const Net& net, const Executor& ex, const std::string& name,
+                             std::vector<std::pair<std::string, Value>>& out) {
+    if (name.size() > kMaxName) return "a port name of " + std::to_string(name.size()) + " characters";
+    const auto dot = name.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == name.size())
+      return "'" + name + "' must be BLOCK.PORT (a block's name, a dot, an output)";
+    const std::string path = name.substr(0, dot), port = name.substr(dot + 1);
+    const Net* at = &net;
+    std::string prefix, where = "the net";
+    std::size_t from = 0;
+    for (auto slash = path.find('/'); slash != std::string::npos; slash = path.find('/', from)) {
+      const std::string sub = path.substr(from, slash - from);
+      const Block* b = at->blockByName(sub);
+      if (!b) return "no block named '" + sub + "' in " + where;
+      at = subNetInner(*b);
+      if (!at) return "block '" + sub + "' runs no net (it is a " + b->type() + ", or its net did not load)";
+      prefix += sub + "/";
+      where = "the net of '" + prefix.substr(0, prefix.size() - 1) + "'";
+      from = slash + 1;
+    }
+    const std::string blockName = path.substr(from);
+    if (blockName != "*" && port != "*" && at == &net) {
+      if (std::string why = checkPort(net, name); !why.empty()) return why;
+      out.emplace_back(name, portValue(net, ex, name));
+      return {};
+    }
+    std::vector<const Block*> blocks;
+    if (blockName == "*") {
+      for (int id : at->blockIds()) blocks.push_back(at->block(id));
+    } else if (const Block* b = at->blockByName(blockName)) {
+      blocks.push_back(b);
+    } else {
+      return "no block named '" + blockName + "' in " + where;
+    }
+    for (const Block* b : blocks) {
+      if (port != "*" && b->outputIndex(port) < 0) {
+        if (blockName == "*") continue;
+        std::string outs;
+        for (const PortSpec& o : b->outputs()) outs += (outs.empty() ? "" : ", ") + o.name;
+        return "block '" + prefix + b->name() + "' has no output '" + port + "'" +
+               (outs.empty() ? std::string() : " (its outputs: " + outs + ")");
+      }
+      for (const PortSpec& o : b->outputs())
+        if (port == "*" || o.name == port) out.emplace_back(prefix + b->name() + "." + o.name, b->output(o.name));
+      if (out.size() > kMaxValues) return "more than " + std::to_string(kMaxValues) + " values in one call";
+    }
+    return {};
+  }
+
+  Status GetValues(ServerContext* ctx, const pb::GetValuesRequest* req, pb::GetValuesReply* reply) override {
+    if (Status s = authorize(ctx, "GetValues"); !s.ok()) return s;
+    if (static_cast<std::size_t>(req->ports_size()) > kMaxPorts)
+      return {StatusCode::INVALID_ARGUMENT, std::to_string(req->ports_size()) + " ports in one call (at most " +
+                                                std::to_string(kMaxPorts) + ")"};
+    EncodeOptions enc;
+    enc.encoding = pb::ImageEncoding_IsValid(req->encoding()) ? req->encoding() : pb::PNG;
+    enc.jpegQuality = req->jpeg_quality() == 0 ? 90 : std::clamp(req->jpeg_quality(), 1, 100);
+    enc.allViews = req->all_views();
+    if (req->shared_memory()) enc.arena = arena.get();
+    std::vector<std::pair<std::string, Value>> values;
+    std::string error;
+    std::uint64_t pass = 0;
+    session.withNet([&](const Net& net, const Executor& ex) {
+      pass = ex.passes() > 0 ? ex.passes() - 1 : 0;
+      for (const std::string& name : req->ports())
+        if (error.empty()) error = resolve(net, ex, name, values);
+    });
+    if (!error.empty()) return {StatusCode::INVALID_ARGUMENT, error};
+    for (auto& [port, value] : values) {  // (encoded outside the lock: the values share their payloads)
+      pb::PortValue* v = reply->add_values();
+      v->set_port(port);
+      v->set_pass_number(pass);
+      encodeValue(value, enc, *v);
+    }
+    return Status::OK;
+  }
+
+  Status SetInput(ServerContext* ctx, const pb::SetInputRequest* req, pb::SetInputReply*) override {
+    if (Status s = authorize(ctx, "SetInput"); !s.ok()) return s;
+    if (req->input().size() > kMaxName) return {StatusCode::INVALID_ARGUMENT, "an input name of " + std::to_string(req->input().size()) + " characters"};
+    const RemoteValue got = decodeValue(req->value());
+    if (!got.empty && got.views.empty())
+      return {StatusCode::INVALID_ARGUMENT, "the value for input '" + req->input() + "' has no view this engine can read"};
+    try {
+      session.setInput(req->input(), got.toValue());
+    } catch (const std::exception& e) {
+      return {StatusCode::INVALID_ARGUMENT, e.what()};
+    }
+    return Status::OK;
+  }
+
   Status Watch(ServerContext* ctx, const pb::WatchRequest* req, grpc::ServerWriter<pb::Update>* writer) override {
     if (Status s = authorize(ctx, "Watch"); !s.ok()) return s;
     if (static_cast<std::size_t>(req->ports_size()) > kMaxPorts)
@@ -487,6 +646,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     w->changes = req->net_changes();
     w->mirror = req->mirror();
     w->batched = req->batched();
+    w->progress = req->progress();
     w->ports.assign(req->ports().begin(), req->ports().end());
     w->encode.encoding = pb::ImageEncoding_IsValid(req->encoding()) ? req->encoding() : pb::PNG;
     w->encode.jpegQuality = req->jpeg_quality() == 0 ? 90 : req->jpeg_quality();
@@ -522,6 +682,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
         return;
       }
       watchers.push_back(w);
+      if (w->progress) ++progressWatchers;
     });
     if (!badPort.empty()) return {StatusCode::INVALID_ARGUMENT, badPort};
     if (full)
@@ -532,6 +693,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     Status result = writer->Write(hello) ? stream(ctx, *w, *writer) : Status::OK;
     std::lock_guard lock(watchersMutex);
     std::erase(watchers, w);
+    if (w->progress) --progressWatchers;
     return result;
   }
 
@@ -554,14 +716,22 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
         };
         // Values and pass reports come at most `period` apart; events and net changes at once.
         auto news = [&] { return anyFresh() || w.pass != nullptr; };
+        // A pass's progress once it has run a while; its values then as they come.
+        auto progressReady = [&] {
+          return w.progressDue(std::chrono::steady_clock::now()) && (!w.progressBlocks.empty() || anyFresh());
+        };
         auto ready = [&] {
-          return stopping.load() || !w.eventQueue.empty() || w.eventsDropped || !w.changeQueue.empty() || (news() && due());
+          return stopping.load() || !w.eventQueue.empty() || w.eventsDropped || !w.changeQueue.empty() ||
+                 (news() && due() && (!w.inPass || w.pass)) || progressReady();
         };
         auto wait = kPoll;
-        if (news() && !due())
+        const auto now = std::chrono::steady_clock::now();
+        auto until = [&](std::chrono::steady_clock::time_point t) {
           wait = std::min<std::chrono::milliseconds>(
-              kPoll, std::chrono::duration_cast<std::chrono::milliseconds>(lastValues + w.period - std::chrono::steady_clock::now()) +
-                         std::chrono::milliseconds(1));
+              wait, std::chrono::duration_cast<std::chrono::milliseconds>(t - now) + std::chrono::milliseconds(1));
+        };
+        if (news() && !due()) until(lastValues + w.period);
+        if (w.inPass && !w.progressDue(now)) until(w.passStart + kProgressAfter);
         w.cv.wait_for(lock, wait, ready);
         if (stopping.load() || ctx->IsCancelled()) return Status::OK;
         if (w.eventsDropped) {
@@ -575,6 +745,17 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
         while (!w.changeQueue.empty()) {
           *out.emplace_back().mutable_net_changed() = std::move(w.changeQueue.front());
           w.changeQueue.pop_front();
+        }
+        if (!w.progressBlocks.empty() && w.progressDue(std::chrono::steady_clock::now())) {
+          pb::Progress* p = out.emplace_back().mutable_progress();
+          p->set_pass_number(w.passNumber);
+          for (const auto& [id, st] : w.progressBlocks) {
+            pb::Progress::Block* b = p->add_blocks();
+            b->set_id(id);
+            b->set_status(toProto(st.first));
+            b->set_duration_ns(st.second.count());
+          }
+          w.progressBlocks.clear();
         }
         const bool sendNews = news() && due();
         if (sendNews && w.pass) {

@@ -88,6 +88,17 @@ struct RemotePass {
   std::vector<ParamChange> paramsChanged;
 };
 
+/// The blocks of the pass going on that began or ended (WatchOptions::progress).
+struct RemoteProgress {
+  std::uint64_t pass = 0;
+  struct Block {
+    int id = 0;
+    BlockStatus status = BlockStatus::Idle;  ///< Running: it runs now
+    std::chrono::nanoseconds duration{0};
+  };
+  std::vector<Block> blocks;
+};
+
 /// The payload of a value that came over as its views only: one of a type this program does
 /// not know, or does not show as it is (contours come as shapes). Its data type
 /// ("remote:TYPE:KIND,KIND") shows exactly those views and describes it as the engine did.
@@ -95,6 +106,10 @@ struct RemoteViews {
   std::string type, description;
   std::vector<std::pair<std::string, Value>> views;
 };
+
+/// The engine's own data type of `v`: TYPE for a RemoteViews value (of type "remote:TYPE:KINDS"),
+/// else v's type ("keypoints" whether the keypoints were computed here or came as shapes).
+std::string engineType(const Value& v);
 
 /// A port's value as it came over: its identity and each view of it, decoded into the
 /// payload of that view kind (logicnet/Types.h viewkind: "image" a cv::Mat, "scalar" a double,
@@ -134,6 +149,10 @@ struct WatchOptions {
   /// Every output of every block that ran, and the feedback histories, after each pass: for a
   /// client that keeps a copy of the whole net (see engine.proto).
   bool mirror = false;
+  /// While a pass runs: which blocks begin and end (WatchHandler::progress), and with `mirror`
+  /// each block's outputs once it is done. Only once a pass has run about 40 ms: a short one
+  /// says it all in its report.
+  bool progress = false;
 };
 
 /// What a watch stream delivers, on the stream's own thread.
@@ -141,6 +160,7 @@ struct WatchHandler {
   std::function<void(const Event&)> event = {};
   std::function<void(std::uint64_t dropped)> eventsDropped = {};
   std::function<void(const RemotePass&)> pass = {};
+  std::function<void(const RemoteProgress&)> progress = {};
   std::function<void(const RemoteValue&)> value = {};
   std::function<void(const std::string& what, const std::string& text)> netChanged = {};
   /// The stream ended: "" when the client ended it, else why (the engine went away).
@@ -195,6 +215,13 @@ class Client {
   void run(RunMode mode = RunMode::Once, std::uint64_t count = 0, std::chrono::milliseconds minPeriod = std::chrono::milliseconds(0)) {
     run(RunSpec{.mode = mode, .count = count, .minPeriod = minPeriod});
   }
+  /// The values of `ports` as the last pass left them: "block.port", "sub/inner.port" (inside
+  /// Net/SubNet block "sub", any depth), "*" for every block or every output ("sub/*.*").
+  /// Throws RemoteError (Refused, with the engine's words) for a name that names nothing.
+  std::vector<RemoteValue> values(const std::vector<std::string>& ports, ImageEncoding encoding = ImageEncoding::Raw);
+  /// Feeds `value` into the engine's Net/Input block named `input` (as Session::setInput()
+  /// there): the net's input from the next pass. Images travel as they are.
+  void setInput(const std::string& input, const Value& value);
   /// Ends the run going on; returns the engine's pass count.
   std::uint64_t stop();
   std::unique_ptr<Watch> watch(const WatchOptions& options, WatchHandler handler);
