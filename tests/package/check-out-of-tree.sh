@@ -59,6 +59,10 @@ echo "$out" | grep -q "Segmentation/Threshold" || { echo "FAIL: installed plug-i
 INET_PLUGIN_PATH="$work/plugin" "$work/robot-app/robot-app" "$src/nets/gray-threshold.inet" \
    /usr/share/doc/opencv-doc/examples/data/fruits.jpg "$work/out.png"
 test -s "$work/out.png" || { echo "FAIL: the robot application wrote nothing"; exit 1; }
+# The same in an engine process of its own (the installed inet-run): the same pixels.
+INET_PLUGIN_PATH="$work/plugin" INET_ENGINE_PROGRAM="$work/prefix/bin/inet-run" "$work/robot-app/robot-app" --isolated \
+   "$src/nets/gray-threshold.inet" /usr/share/doc/opencv-doc/examples/data/fruits.jpg "$work/out-isolated.png"
+cmp "$work/out.png" "$work/out-isolated.png" || { echo "FAIL: the isolated robot application computed other pixels"; exit 1; }
 
 # The plug-in's own data type, known to nothing but the plug-in: its values print, save and
 # show in the Designer through what the type registers (description, CSV format, table view).

@@ -12,6 +12,7 @@
 #include "RemoteTestUtil.h"
 #include "TestUtil.h"
 #include "logicnet/ChildEngine.h"
+#include "logicnet/IsolatedSession.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/RemoteClient.h"
 
@@ -196,6 +197,93 @@ TEST(ChildEngine, TheEngineEndsWithItsOwner) {
     ASSERT_GT(pid, 0);
   }
   EXPECT_NE(::kill(pid, 0), 0);
+}
+
+TEST(IsolatedSession, ACrashedPassIsReportedAndTheNextRunsWithTheNetAsTheApplicationLeftIt) {
+  // An application's net: its camera frame in, gray out, and a block that crashes when told.
+  Net net;
+  const int in = net.addBlock("Net/Input", "frame");
+  net.block(in)->setParamText("name", "frame");
+  net.block(in)->setParamText("type", "image");
+  const int gray = net.addBlock("Color/ConvertColor", "gray");
+  EXPECT_EQ(net.connect({in, "out", gray, "image"}), "");
+  const int k = net.addBlock("Test/Constant", "source");
+  const int boom = net.addBlock("Test/Crash", "boom");
+  EXPECT_EQ(net.connect({k, "value", boom, "in"}), "");
+  remote::IsolatedSessionOptions o;
+  o.engine.program = INET_RUN;
+  remote::IsolatedSession s(saveNetToString(net), "", o);
+  EXPECT_TRUE(s.problems().empty());
+  const cv::Mat fruits = cv::imread(kFruits, cv::IMREAD_COLOR);
+  cv::Mat want;
+  cv::cvtColor(fruits, want, cv::COLOR_BGR2GRAY);
+  s.setInput("frame", Value::make<cv::Mat>(type::Image, fruits));
+  const int firstPid = s.enginePid();
+  EXPECT_GT(firstPid, 0);
+  remote::IsolatedPass p = s.run();
+  EXPECT_EQ(p.status, "done");
+  Value g = s.output("gray.image");
+  ASSERT_TRUE(g.is<cv::Mat>());
+  EXPECT_TRUE(sameImage(g.get<cv::Mat>(), want));
+
+  s.set("boom.how", "segfault");
+  p = s.run();
+  EXPECT_EQ(p.status, "crashed");
+  ASSERT_TRUE(p.crash);
+  EXPECT_EQ(p.crash->kind, EngineExit::Kind::Crashed);
+  EXPECT_EQ(p.crash->signal, SIGSEGV);
+  EXPECT_EQ(p.crash->block, "boom");
+  EXPECT_NE(p.crashText.find("block 'boom' (Test/Crash) crashed"), std::string::npos) << p.crashText;
+  EXPECT_TRUE(s.output("gray.image").empty()) << "nothing is left of a crashed pass";
+  EXPECT_EQ(s.enginePid(), 0);
+
+  // The next engine has the net, the frame and the parameters as the application left them.
+  s.set("boom.how", "none");
+  EXPECT_NE(s.enginePid(), firstPid);
+  p = s.run();
+  EXPECT_EQ(p.status, "done");
+  g = s.output("gray.image");
+  ASSERT_TRUE(g.is<cv::Mat>());
+  EXPECT_TRUE(sameImage(g.get<cv::Mat>(), want)) << "the frame fed before the crash is the input still";
+  EXPECT_EQ(s.passes(), 3u);
+  EXPECT_EQ(s.crashes(), 1u);
+
+  // Refusals in the engine's words; the session goes on.
+  std::string why;
+  try {
+    s.set("boom.how", "sideways");
+  } catch (const remote::RemoteError& e) {
+    why = e.what();
+  }
+  EXPECT_NE(why.find("sideways"), std::string::npos) << why;
+  EXPECT_NE(why.find("segfault"), std::string::npos) << "the choices are named: " << why;
+  EXPECT_THROW(s.output("nope.image"), remote::RemoteError);
+  EXPECT_EQ(s.run().status, "done");
+}
+
+TEST(IsolatedSession, ANetThatCannotBeReadOrLoadedIsNamed) {
+  remote::IsolatedSessionOptions o;
+  o.engine.program = INET_RUN;
+  std::string why;
+  try {
+    remote::IsolatedSession s("/nonexistent/net.inet", o);
+  } catch (const Error& e) {
+    why = e.what();
+  }
+  EXPECT_NE(why.find("'/nonexistent/net.inet' does not exist"), std::string::npos) << why;
+  why.clear();
+  try {
+    remote::IsolatedSession s("<inet version=\"1\"><block id=", "/tmp/bad.inet", o);
+  } catch (const LoadError& e) {
+    why = e.what();
+  }
+  EXPECT_NE(why.find("/tmp/bad.inet:1:"), std::string::npos) << why;
+  // A net that loads but cannot run: the session is made, and says why it cannot run.
+  remote::IsolatedSession unknown("<inet version=\"1\"><block id=\"1\" type=\"No/Such\" name=\"odd\"/></inet>",
+                                  "/tmp/odd.inet", o);
+  ASSERT_FALSE(unknown.problems().empty());
+  EXPECT_NE(unknown.problems().front().find("No/Such"), std::string::npos) << unknown.problems().front();
+  EXPECT_EQ(unknown.run().status, "invalid");
 }
 
 TEST(ChildEngine, ReadsTheCrashReportsLines) {
