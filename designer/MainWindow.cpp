@@ -144,7 +144,7 @@ MainWindow::MainWindow() : doc_(std::make_unique<Document>(std::make_unique<Net>
   runner_->setNet(net());
   scene_->setNet(net());
   results_->setNet(net());
-  setIsolatedRuns(QSettings("ImageNets", "Designer").value("isolatedRuns", false).toBool());
+  setIsolatedRuns(QSettings("ImageNets", "Designer").value("isolatedRuns", true).toBool());
   resize(1400, 860);
   updateTitle();
 }
@@ -878,7 +878,9 @@ void MainWindow::setIsolatedRuns(bool on) {
       appendLog(static_cast<int>(LogLevel::Warning), -1, {},
                 tr("The engine process does not start (%1): the first run tries again").arg(why));
     });
-    engineProcess_->startInBackground();  // the first run finds it serving
+    // The first run finds it serving (started once the event loop runs: a choice made on the
+    // command line right after the window is made starts none).
+    QTimer::singleShot(0, engineProcess_, &EngineProcess::startInBackground);
   } else {
     if (engineProcess_ && runner_->remote() && runner_->remote() == engineProcess_->current()) runner_->attach(nullptr);
     delete engineProcess_;
@@ -907,12 +909,14 @@ bool MainWindow::prepareRun() {
                     .arg(engineProcess_->lastStartMs()));
     return true;
   } catch (const std::exception& e) {
-    appendLog(static_cast<int>(LogLevel::Error), -1, {},
-              tr("The engine process does not start (%1): turn off Run > Run in a separate process to run nets in the "
-                 "Designer's own process")
+    // The run goes on here rather than not at all.
+    if (runner_->remote()) runner_->attach(nullptr);
+    appendLog(static_cast<int>(LogLevel::Warning), -1, {},
+              tr("The engine process does not start (%1): this run is in the Designer's own process, where a block "
+                 "that crashes takes the Designer down")
                   .arg(QString::fromStdString(e.what())));
-    statusBar()->showMessage(tr("The engine process does not start: see the event log"), 8000);
-    return false;
+    statusBar()->showMessage(tr("The engine process does not start: the net runs in the Designer's own process"), 8000);
+    return true;
   }
 }
 

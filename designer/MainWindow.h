@@ -67,8 +67,8 @@ class MainWindow : public QMainWindow {
   QString whereText() const;
   /// Run > Run in a separate process: nets run in an engine process of the Designer's own
   /// (EngineProcess), so that a block that crashes or hangs cannot take the Designer down.
-  /// Setting "isolatedRuns" (off by default for now: a pass's values come at its end, not block
-  /// by block); the command line's --isolated and --in-process choose for one session.
+  /// Setting "isolatedRuns" (on by default); the command line's --isolated and --in-process
+  /// choose for one session. When the engine process does not start, runs are here.
   void setIsolatedRuns(bool on);
   bool isolatedRuns() const { return engineProcess_ != nullptr; }
   EngineProcess* engineProcess() const { return engineProcess_; }

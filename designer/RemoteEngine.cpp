@@ -172,6 +172,7 @@ void RemoteEngine::openWatch() {
   o.events = true;
   o.passes = true;
   o.ports = ports_;
+  o.progress = true;  // a long pass shows which blocks run (and, mirrored, each result as it comes)
   if (isolated_) {
     // The Designer's own engine: every value of every pass, as it is, as a run in this process
     // would leave it.
@@ -209,6 +210,17 @@ void RemoteEngine::openWatch() {
           if (gen != generation_) return;
           applyParams(p.paramsChanged);
           emit passReport(p);
+        },
+        Qt::QueuedConnection);
+  };
+  h.progress = [this, gen](const remote::RemoteProgress& p) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, gen, p] {
+          if (gen != generation_ || !local_) return;
+          for (const auto& b : p.blocks)
+            if (local_->block(b.id))
+              emit blockProgress(b.id, static_cast<int>(b.status), static_cast<qint64>(b.duration.count()));
         },
         Qt::QueuedConnection);
   };
@@ -266,6 +278,31 @@ void RemoteEngine::retry() {
             Qt::QueuedConnection);
       },
       tr("reconnect"));
+}
+
+void RemoteEngine::showSubNetValues(const std::string& block, const Net* into) {
+  const std::string file = into ? into->fileName() : std::string();
+  post(
+      [this, block, into, file] {
+        std::vector<std::pair<std::string, Value>> got;
+        for (const remote::RemoteValue& v : client_->values({block + "/*.*"}))
+          if (!v.empty) got.emplace_back(v.port.substr(block.size() + 1), v.toValue());
+        QMetaObject::invokeMethod(
+            this,
+            [this, into, file, got = std::move(got)] {
+              // (Left again meanwhile: another net, or another level's.)
+              if (!local_ || local_ != into || local_->fileName() != file) return;
+              int n = 0;
+              for (const auto& [port, value] : got) {
+                const auto dot = port.find('.');
+                if (Block* b = local_->blockByName(port.substr(0, dot)))
+                  n += local_->showResult(b->id(), port.substr(dot + 1), value);
+              }
+              emit subNetValuesArrived(n);
+            },
+            Qt::QueuedConnection);
+      },
+      tr("the values inside %1").arg(QString::fromStdString(block)));
 }
 
 void RemoteEngine::run() {

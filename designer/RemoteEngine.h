@@ -53,17 +53,26 @@ class RemoteEngine : public QObject {
   void setWatchedPorts(std::vector<std::string> ports);
   const std::vector<std::string>& watchedPorts() const { return ports_; }
 
+  /// Asks the engine for the values inside its Net/SubNet block `block` (as its last pass left
+  /// them) and puts them in the blocks of `into`, that block's net shown one level deeper, when
+  /// they come (if it is still the local net then): subNetValuesArrived().
+  void showSubNetValues(const std::string& block, const Net* into);
+
   void run();
   void startContinuous(int minPeriodMs);
   void stop();
 
  signals:
   void passReport(const inet::remote::RemotePass& report);
+  /// A block of the pass going on began (BlockStatus::Running) or ended (its status and time).
+  void blockProgress(int blockId, int status, qint64 nanoseconds);
   /// A value arrived and is in the local net's block now.
   void valueArrived(int blockId, const inet::Value& value);
   /// The history of the feedback loop on a block arrived (a watched "block.history").
   void historyArrived(int blockId, const inet::Value& history);
   void eventArrived(const inet::Event& e);
+  /// showSubNetValues() put `count` values in the local net.
+  void subNetValuesArrived(int count);
   /// The connection was lost (with why) or made again.
   void connectionChanged(bool connected, const QString& why);
   /// The engine refused a command or an edit (its message).

@@ -188,6 +188,10 @@ void RunController::attach(RemoteEngine* engine) {
       emit resultsArrived();
     }
   });
+  connect(remote_, &RemoteEngine::blockProgress, this, &RunController::blockStatus);
+  connect(remote_, &RemoteEngine::subNetValuesArrived, this, [this](int n) {
+    if (n > 0) emit resultsArrived();
+  });
   connect(remote_, &RemoteEngine::historyArrived, this, [this](int blockId, const Value& h) {
     remoteHistories_[blockId] = h;
     if (!remoteRunning_) emit resultsArrived();

@@ -18,6 +18,7 @@
 #include "EventLogWidget.h"
 #include "NetScene.h"
 #include "NetView.h"
+#include "RemoteEngine.h"
 #include "RunController.h"
 #include "logicnet/Error.h"
 #include "logicnet/NetFile.h"
@@ -167,7 +168,13 @@ bool SubNetNavigator::enterSubNet(int blockId) {
   // The blocks inside show what they computed in the outer net's last run (until this level
   // runs on its own).
   const Net* ran = subNetInner(*b);
-  const int adopted = ran ? inner->adoptOutputs(*ran) : 0;
+  int adopted = ran ? inner->adoptOutputs(*ran) : 0;
+  // Run in an engine process: the values are there; they come a moment after this level is shown.
+  RemoteEngine* engine = window_.runner()->remote();
+  if (engine && engine->isIsolated() && !b->isDirty()) {
+    engine->showSubNetValues(b->name(), inner.get());
+    adopted = 1;
+  }
   NetView* view = window_.view();
   Level up;
   up.label = label_;

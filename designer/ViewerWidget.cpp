@@ -28,6 +28,7 @@
 #include "logicnet/Block.h"
 #include "logicnet/Net.h"
 #include "logicnet/Payloads.h"
+#include "logicnet/RemoteClient.h"
 #include "logicnet/Types.h"
 
 namespace inet::designer {
@@ -706,7 +707,7 @@ void ViewerWidget::renderImageOrThrow() {
     QColor c = overlayColour();
     cv::Mat& rgb = picture->mat;
     int n = drawShapes(rgb, shapes_, cv::Scalar(c.red(), c.green(), c.blue()), overlayThickness(QSize(rgb.cols, rgb.rows)));
-    overlayNote_ = tr("   %1 %2 drawn%3").arg(n).arg(QString(shapes_.type())).arg(haveImage ? QString() : tr(" (no image)"));
+    overlayNote_ = tr("   %1 %2 drawn%3").arg(n).arg(QString::fromStdString(remote::engineType(shapes_))).arg(haveImage ? QString() : tr(" (no image)"));
   }
   shown_ = picture->done();
   canvas_->setImage(shown_);

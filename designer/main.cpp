@@ -73,7 +73,11 @@ int main(int argc, char** argv) {
                                             "own (Run > Run in a separate process; the setting is kept).");
   QCommandLineOption isolated("isolated", "Run nets in an engine process of their own, which a block that crashes takes "
                                          "down instead of the Designer (Run > Run in a separate process).");
-  cli.addOptions({run, shot, showPort, save, quit, attach, tokenFile, inProcess, isolated});
+  QCommandLineOption set("set",
+                         "After opening the net, set parameter NAME.PARAM to VALUE (as inet-run --set), as an edit that "
+                         "is not saved until File > Save; may be given several times.",
+                         "NAME.PARAM=VALUE");
+  cli.addOptions({run, shot, showPort, save, quit, attach, tokenFile, inProcess, isolated, set});
   cli.process(app);
 
   // Plug-ins the description cache knows load when the net needs them; the window comes up
@@ -103,6 +107,16 @@ int main(int argc, char** argv) {
     }
     if (!w.attach(cli.value(attach), token, batch) && batch) return 2;
   } else if (!cli.positionalArguments().isEmpty() && !w.openFile(cli.positionalArguments().first(), batch)) {
+    if (batch) return 2;
+  }
+  for (const QString& a : cli.values(set)) {
+    const int eq = a.indexOf('='), dot = a.indexOf('.');
+    const inet::Block* b = dot > 0 && eq > dot ? w.net()->blockByName(a.left(dot).toStdString()) : nullptr;
+    const QString why = eq < 0 || dot < 0 || dot > eq ? QString("needs NAME.PARAM=VALUE")
+                        : !b                         ? QString("no block named '%1' in the net").arg(a.left(dot))
+                                                     : w.setParam(b->id(), a.mid(dot + 1, eq - dot - 1), a.mid(eq + 1));
+    if (why.isEmpty()) continue;
+    std::cerr << "imagenet-designer: --set " << a.toStdString() << ": " << why.toStdString() << "\n";
     if (batch) return 2;
   }
   w.show();

@@ -10,7 +10,9 @@
 #include <QFileInfo>
 #include <QLockFile>
 #include <QMessageBox>
+#include <QElapsedTimer>
 #include <QProcess>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -153,6 +155,94 @@ class DesignerAutosaveGui : public DesignerFixture {
     QCOMPARE(left.size(), std::size_t(1));
     QCOMPARE(left[0].original, QString("/somewhere/net.inet"));
     QDir(MainWindow::autosaveDirectory()).removeRecursively();
+  }
+
+  // A real Designer process killed (SIGKILL) after an edit it did not save: the next start offers
+  // its autosave, which holds that edit. The edit is made in that process as the property editor
+  // makes it (--set threshold.value=55: one undoable, unsaved edit); its nets run in its own
+  // process or in an engine process, as the test's variant says.
+  void aDesignerKilledAfterAnEditOffersItsLastEdit() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("table4.inet");
+    QVERIFY(QFile::copy(QString(INET_SOURCE_DIR) + "/nets/gray-threshold.inet", file));
+    const double before = loadNet(file.toStdString())->blockByName("threshold")->param<double>("value");
+    QVERIFY(before != 55);
+    const QString config = dir.filePath("config"), data = dir.filePath("data");
+    {
+      QSettings s(config + "/ImageNets/Designer.conf", QSettings::IniFormat);
+      s.setValue("autosaveSeconds", 1);
+      s.setValue("isolatedRuns", qEnvironmentVariableIntValue("INET_DESIGNER_ISOLATED") == 1);
+    }
+    QProcess designer;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_CONFIG_HOME", config);
+    env.insert("XDG_DATA_HOME", data);
+    designer.setProcessEnvironment(env);
+    designer.setProcessChannelMode(QProcess::ForwardedChannels);
+    QElapsedTimer clock;
+    clock.start();
+    designer.start(INET_DESIGNER, {file, "--set", "threshold.value=55", "--run"});
+    QVERIFY2(designer.waitForStarted(10000), "the Designer did not start");
+    const QString autosaves = data + "/ImageNets/ImageNet Designer/autosave";
+    auto autosavedValue = [&]() -> double {
+      for (const QFileInfo& f : QDir(autosaves).entryInfoList({"*.inet"}, QDir::Files)) {
+        try {
+          return loadNet(f.absoluteFilePath().toStdString())->blockByName("threshold")->param<double>("value");
+        } catch (const std::exception&) {
+        }
+      }
+      return -1;
+    };
+    // Written within the interval (1 s here) of the edit.
+    QTRY_COMPARE_WITH_TIMEOUT(autosavedValue(), 55.0, 30000);
+    const qint64 savedAfter = clock.elapsed();
+    QVERIFY2(designer.state() == QProcess::Running, "the Designer ended by itself");
+    designer.kill();  // SIGKILL: no clean exit, its lock is left behind
+    QVERIFY(designer.waitForFinished(10000));
+    QCOMPARE(designer.exitStatus(), QProcess::CrashExit);
+    QVERIFY(!QDir(autosaves).entryList({"*.lock"}, QDir::Files).isEmpty());
+    qInfo("the killed Designer had autosaved its edit %lld ms after it started", static_cast<long long>(savedAfter));
+
+    // The next start (a window of this process, looking where that Designer wrote) offers it.
+    QStandardPaths::setTestModeEnabled(false);
+    qputenv("XDG_DATA_HOME", data.toUtf8());
+    const QString app = QCoreApplication::applicationName(), org = QCoreApplication::organizationName();
+    QCoreApplication::setApplicationName("ImageNet Designer");  // (where the Designer keeps them)
+    QCoreApplication::setOrganizationName("ImageNets");
+    struct Back {
+      QString app, org;
+      ~Back() {
+        QCoreApplication::setApplicationName(app);
+        QCoreApplication::setOrganizationName(org);
+        qunsetenv("XDG_DATA_HOME");
+      }
+    } back{app, org};
+    std::vector<AutosaveCandidate> left = MainWindow::restoreCandidates();
+    QCOMPARE(left.size(), std::size_t(1));
+    QCOMPARE(left[0].original, QFileInfo(file).absoluteFilePath());
+    auto next = std::make_unique<MainWindow>();
+    next->setIsolatedRuns(false);
+    next->show();
+    QVERIFY(QTest::qWaitForWindowExposed(next.get()));
+    bool clicked = false;
+    QTimer::singleShot(300, this, [&] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box) return;
+      for (QAbstractButton* b : box->buttons())
+        if (b->text() == "Restore") {
+          QTest::mouseClick(b, Qt::LeftButton);
+          clicked = true;
+        }
+    });
+    next->offerRestore();
+    QVERIFY2(clicked, "no dialog with a Restore button");
+    QCOMPARE(next->fileName(), QFileInfo(file).absoluteFilePath());
+    QVERIFY(next->windowTitle().contains('*'));
+    QCOMPARE(next->net()->blockByName("threshold")->param<double>("value"), 55.0);
+    // The file on disk was never touched: the edit lives in the autosave only, until saved.
+    QCOMPARE(loadNet(file.toStdString())->blockByName("threshold")->param<double>("value"), before);
+    next->abandonAutosaves();
+    next.reset();
   }
 
   // A net changed on disk by another program while it is open: the window notices and asks;

@@ -20,6 +20,7 @@
 #include "DesignerFixture.h"
 #include "GuiTestMain.h"
 #include "EngineProcess.h"
+#include "NetScene.h"
 #include "RemoteEngine.h"
 #include "RunController.h"
 #include "ViewerWidget.h"
@@ -179,6 +180,65 @@ class DesignerRemoteGui : public DesignerFixture {
 
   // Detach while the engine runs continuously: its run goes on; the net stays shown as a net
   // of the Designer's own, which runs here again.
+  // Runs in the engine process (the default): a block that segfaults, aborts, divides by zero,
+  // hangs past the time limit or exhausts the memory limit takes that process down, never the
+  // Designer: the block is marked with the signal or the limit, the log says so, every edit
+  // stays, and the next run goes to a new engine at once.
+  void anEngineProcessSurvivesEveryWayABlockCanCrash() {
+    w_->setIsolatedRuns(true);
+    QVERIFY(w_->engineProcess());
+    w_->engineProcess()->setLimits({.memoryLimitMiB = 1024, .blockTimeLimitSeconds = 1});
+    QTemporaryDir dir;
+    const QByteArray net = R"(<?xml version="1.0" encoding="UTF-8"?>
+<inet version="1">
+  <block id="1" type="Test/Constant" name="source" x="0" y="0"/>
+  <block id="2" type="Test/Crash" name="boom" x="300" y="0">
+    <param name="megabytes">8192</param>
+  </block>
+  <link from="1" out="value" to="2" in="in"/>
+</inet>
+)";
+    QVERIFY(w_->openFile(writeFile(dir, "crash.inet", net), true));
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    const int boom = w_->net()->blockByName("boom")->id();
+    struct Way {
+      const char* how;
+      const char* note;  // on the block
+      const char* log;   // in the event log
+    };
+    const Way ways[] = {
+        {"segfault", "crashed: SIGSEGV", "block 'boom' (Test/Crash) crashed: SIGSEGV"},
+        {"abort", "crashed: SIGABRT", "block 'boom' (Test/Crash) crashed: SIGABRT"},
+        {"divide", "crashed: SIGFPE", "block 'boom' (Test/Crash) crashed: SIGFPE"},
+        {"hang", "hung: past the time limit", "block 'boom' (Test/Crash) ran past the time limit"},
+        {"allocate", "out of memory", "block 'boom' (Test/Crash) exhausted the memory limit of 1024 MiB"},
+    };
+    int pid = w_->engineProcess()->pid();
+    for (const Way& way : ways) {
+      QVERIFY(w_->setParam(boom, "how", way.how).isEmpty());
+      QVERIFY2(run(), way.how);
+      QCOMPARE(w_->runner()->lastResult().status, RunStatus::Failed);
+      QVERIFY2(w_->scene()->blockItem(boom)->note().startsWith(way.note),
+               qPrintable(QString("%1: %2").arg(way.how, w_->scene()->blockItem(boom)->note())));
+      QVERIFY2(logHas(*w_, way.log), way.how);
+      // Every edit is there; the engine is a new one, ready for the next run.
+      QCOMPARE(w_->net()->block(boom)->param<std::string>("how"), std::string(way.how));
+      QVERIFY(w_->isModified());
+      QTRY_VERIFY_WITH_TIMEOUT(w_->engineProcess()->pid() != 0 && w_->engineProcess()->pid() != pid, 5000);
+      pid = w_->engineProcess()->pid();
+      qInfo("%s: engine started again in %lld ms", way.how, static_cast<long long>(w_->engineProcess()->lastStartMs()));
+    }
+    // The undo history is whole: one step back gives the net as it was before the edits.
+    w_->undoStack()->undo();
+    QCOMPARE(w_->net()->block(boom)->param<std::string>("how"), std::string("none"));
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    QVERIFY(w_->scene()->blockItem(boom)->note().isEmpty());  // (it ran again: the mark is gone)
+    QCOMPARE(w_->net()->block(boom)->outputValues().at(0).get<std::int64_t>(), std::int64_t{1});
+    w_->grab().save(QDir(INET_BINARY_DIR).filePath("tests/gui/designer-survived-crashes.png"));
+  }
+
   void detachLeavesTheEngineRunning() {
     inet::test::ChildProcess engine(INET_RUN, {INET_SOURCE_DIR "/nets/gray-threshold.inet", "--serve", "127.0.0.1:0", "--idle", "--quiet"});
     const std::string address = inet::test::servedAddress(engine);

@@ -387,8 +387,6 @@ class DesignerRunsGui : public DesignerFixture {
     };
     writeFile(dir, "three.ply", ply(3));
     writeFile(dir, "five.ply", ply(5));
-    if (w_->isolatedRuns())
-      QSKIP("an engine process sends the values of a pass at its end, not block by block yet");
     QVERIFY(w_->openFile(writeFile(dir, "live.inet", net), true));
     QVERIFY(run());
     const Net& n = *w_->net();
@@ -433,6 +431,10 @@ class DesignerRunsGui : public DesignerFixture {
     QVERIFY(w_->runner()->isRunning());
     QCOMPARE(corners->value().get<cv::Mat>().size(), gray.size());  // drawn on the gray image
     QTRY_COMPARE_WITH_TIMEOUT(scene.layer("cloud.cloud")->geometry.points.size(), std::size_t(5), 1200);
+    QVERIFY(w_->runner()->isRunning());
+    // The badges say which block runs and which are done.
+    QTRY_COMPARE_WITH_TIMEOUT(w_->scene()->blockItem(sleep)->status(), BlockStatus::Running, 1200);
+    QCOMPARE(w_->scene()->blockItem(thr)->status(), BlockStatus::Done);
     QVERIFY(w_->runner()->isRunning());
     qInfo("the new mask was shown %.0f ms after F5, the run lasted 1500 ms; %zu corners drawn", maskAfter, kp.size());
 

@@ -398,10 +398,8 @@ class DesignerSubNetsGui : public DesignerFixture {
   // Entering a sub-net after the outer net ran: its blocks hold what they computed in that
   // run (the threshold's mask is cv::threshold(97) of the gray fruits) and show it in the
   // viewer at a click, before the level runs on its own.
+  // Run in an engine process, the values come from it a moment after the level is shown.
   void enteredSubNetShowsTheOuterRunsValues() {
-    // The values inside a sub-net block are kept by the process that ran it: this one here
-    // (an engine process sends the values of the outer blocks only).
-    w_->setIsolatedRuns(false);
     QTemporaryDir dir;
     const int sub = openAndGroupChain(dir);
     QVERIFY(sub);
@@ -413,7 +411,7 @@ class DesignerSubNetsGui : public DesignerFixture {
     cv::Mat gray, ref;
     cv::cvtColor(cv::imread(kFruits.toStdString()), gray, cv::COLOR_BGR2GRAY);
     cv::threshold(gray, ref, 97, 255, cv::THRESH_BINARY);
-    QCOMPARE(differing(imageAt(thr, "image"), ref), 0);
+    QTRY_COMPARE_WITH_TIMEOUT(differing(imageAt(thr, "image"), ref), 0, 5000);
     QVERIFY(w_->net()->block(thr)->isDirty());  // its own run computes it again
     key(Qt::Key_F);
     QTest::mouseClick(viewport(), Qt::LeftButton, {}, portAt(thr, false, "image"));
