@@ -648,7 +648,8 @@ TEST(RemoteEngine, SurvivesAThousandHostileRequests) {
   Server server(s, {.address = "127.0.0.1:0", .maxMessageBytes = 1 << 20});
   auto channel = grpc::CreateChannel(server.address(), grpc::InsecureChannelCredentials());
   grpc::GenericStub stub(channel);
-  const std::vector<std::string> methods = {"GetNet", "SetParameters", "ReplaceNet", "Run", "Stop", "Watch", "NoSuchMethod"};
+  const std::vector<std::string> methods = {"GetNet", "SetParameters", "ReplaceNet", "Run",       "Stop",
+                                            "Watch",  "GetValues",     "SetInput",   "NoSuchMethod"};
   // Well-formed requests to mutate.
   namespace pb = imagenets::remote::v1;
   std::vector<std::string> seeds;
@@ -668,7 +669,26 @@ TEST(RemoteEngine, SurvivesAThousandHostileRequests) {
     pb::WatchRequest wr;
     wr.add_ports("threshold.image");
     wr.set_max_rate(5);
+    wr.set_progress(true);
+    wr.set_mirror(true);
     seeds.push_back(wr.SerializeAsString());
+    pb::GetValuesRequest gv;
+    gv.add_ports("threshold.image");
+    gv.add_ports("*.*");
+    gv.set_encoding(pb::RAW);
+    seeds.push_back(gv.SerializeAsString());
+    pb::SetInputRequest si;
+    si.set_input("image");
+    pb::View* view = si.mutable_value()->add_views();
+    view->set_kind("image");
+    pb::Image* img = view->mutable_image();
+    img->set_width(4);
+    img->set_height(3);
+    img->set_channels(1);
+    img->set_encoding(pb::RAW);
+    img->set_data(std::string(12, '\x7f'));
+    si.mutable_value()->set_type("image");
+    seeds.push_back(si.SerializeAsString());
   }
   std::mt19937 rng(1);
   int answered = 0;
