@@ -1,5 +1,9 @@
 #include "RosBag.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <geometry_msgs/PoseStamped.h>
 #include <pcl/conversions.h>
 #include <rosbag/bag.h>
@@ -17,9 +21,16 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <functional>
 #include <map>
+#include <mutex>
+#include <set>
 #include <stdexcept>
+#include <tuple>
 
 namespace inet::bag::ros1 {
 
@@ -268,6 +279,196 @@ void Writer::write(const Message& m, const std::string& frame) {
 
 // ---- Reader ---------------------------------------------------------------------------------
 
+namespace {
+
+// rosbag's reader trusts the lengths a file gives: a record that says it holds 2 GiB makes it
+// allocate them before it finds the file shorter. The records of the file's top level (chunks,
+// connections, the index) are walked first, and a file whose lengths do not add up, whose index
+// or chunk positions start no record, or whose chunk would unpack to more than 1 GiB is
+// refused, saying where. (Version 2.0, the only one rosbag writes; other files are left to
+// rosbag, which says what they are.)
+void checkStructure(const std::string& path) {
+  constexpr std::uint64_t kMaxChunk = 1ull << 30;
+  // Read with pread, a few bytes per record: the walk costs some microseconds per message.
+  struct File {
+    int fd = -1;
+    ~File() {
+      if (fd >= 0) ::close(fd);
+    }
+  } file;
+  file.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat st {};
+  if (file.fd < 0 || ::fstat(file.fd, &st) != 0 || !S_ISREG(st.st_mode)) return;  // (rosbag says what it is)
+  const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
+  // A file checked already, unchanged since (a replay that starts over, a loop): not again.
+  using Version = std::tuple<dev_t, ino_t, std::uint64_t, std::int64_t, std::int64_t>;
+  const Version version{st.st_dev, st.st_ino, size, static_cast<std::int64_t>(st.st_mtim.tv_sec),
+                        static_cast<std::int64_t>(st.st_mtim.tv_nsec)};
+  static std::mutex checkedMutex;
+  static std::map<std::string, Version> checked;
+  {
+    std::lock_guard<std::mutex> lock(checkedMutex);
+    auto it = checked.find(path);
+    if (it != checked.end() && it->second == version) return;
+  }
+  auto readAt = [&](std::uint64_t pos, void* to, std::size_t n) {
+    for (std::size_t done = 0; done < n;) {
+      const ssize_t got = ::pread(file.fd, static_cast<char*>(to) + done, n - done, static_cast<off_t>(pos + done));
+      if (got <= 0) {
+        if (got < 0 && errno == EINTR) continue;
+        throw std::runtime_error("the bag cannot be read at byte " + std::to_string(pos + done));
+      }
+      done += static_cast<std::size_t>(got);
+    }
+  };
+  // The version line as rosbag reads it ("#ROS%*s V%d.%d": "#ROSBAG V2.0", then a newline).
+  char start[4096];
+  const std::size_t startBytes = static_cast<std::size_t>(std::min<std::uint64_t>(size, sizeof start));
+  readAt(0, start, startBytes);
+  const char* newline = static_cast<const char*>(std::memchr(start, '\n', startBytes));
+  if (!newline) return;  // (rosbag: not a bag)
+  const std::string line(start, static_cast<std::size_t>(newline - start));
+  int major = 0, minor = 0;
+  if (std::sscanf(line.c_str(), "#ROS%*s V%d.%d", &major, &minor) != 2) return;
+  if (major != 2 || minor != 0)
+    throw std::runtime_error("it is a bag of version " + std::to_string(major) + "." + std::to_string(minor) +
+                             ", and only version 2.0 is read");
+  const std::uint64_t first = line.size() + 1;
+  auto damaged = [](std::uint64_t at, const std::string& what) {
+    return std::runtime_error("the bag is damaged: the record at byte " + std::to_string(at) + " " + what);
+  };
+  auto le32 = [](const void* at) {
+    const auto* b = static_cast<const unsigned char*>(at);
+    return std::uint32_t{b[0]} | std::uint32_t{b[1]} << 8 | std::uint32_t{b[2]} << 16 | std::uint32_t{b[3]} << 24;
+  };
+  auto u32 = [&](std::uint64_t pos) {
+    unsigned char b[4];
+    readAt(pos, b, 4);
+    return le32(b);
+  };
+  // The fields of a record's header: (length, "name=value") each.
+  auto field = [](const std::string& h, const std::string& name, std::string& value) {
+    for (std::size_t p = 0; p + 4 <= h.size();) {
+      std::uint32_t n = 0;
+      std::memcpy(&n, h.data() + p, 4);  // (little-endian: x86 and ARM as the bag)
+      if (n > h.size() - p - 4) return false;
+      const std::size_t eq = h.find('=', p + 4);
+      if (eq != std::string::npos && eq < p + 4 + n && h.compare(p + 4, eq - p - 4, name) == 0) {
+        value = h.substr(eq + 1, p + 4 + n - eq - 1);
+        return true;
+      }
+      p += 4 + n;
+    }
+    return false;
+  };
+  auto number = [](const std::string& v) {
+    std::uint64_t x = 0;
+    for (std::size_t i = 0; i < v.size() && i < 8; ++i) x |= std::uint64_t{static_cast<unsigned char>(v[i])} << (8 * i);
+    return x;
+  };
+  // Every field of a header is (length, "name=value"), and they fill it exactly: ROS's own
+  // header parser reads past a field that says it is longer.
+  auto checkHeader = [&](const std::string& h, std::uint64_t at) {
+    for (std::size_t p = 0; p < h.size();) {
+      std::uint32_t n = 0;
+      if (h.size() - p < 4) throw damaged(at, "has a header that ends in the middle of a field");
+      std::memcpy(&n, h.data() + p, 4);
+      if (n > h.size() - p - 4) throw damaged(at, "has a header field of " + std::to_string(n) + " bytes, longer than the header");
+      if (std::memchr(h.data() + p + 4, '=', n) == nullptr) throw damaged(at, "has a header field without '='");
+      p += 4 + std::size_t{n};
+    }
+  };
+  std::set<std::uint64_t> records, chunks;
+  std::vector<std::uint64_t> wanted, wantedChunks;  // positions other records name
+  std::string header;
+  // The records of the last uncompressed chunk, by their offset in it: the index data records
+  // after a chunk give the offsets of its messages, and rosbag reads a record at each.
+  std::set<std::uint64_t> inChunk;
+  bool plainChunk = false;
+  // The records in [from, to): the file's top level, or the records inside a chunk that is not
+  // compressed (those of a compressed chunk are rosbag's to read).
+  std::function<void(std::uint64_t, std::uint64_t, bool)> walk = [&](std::uint64_t from, std::uint64_t to, bool top) {
+    for (std::uint64_t at = from; at < to;) {
+      if (to - at < 8) throw damaged(at, "is cut off");
+      const std::uint32_t headerLength = u32(at);
+      if (headerLength > to - at - 8)
+        throw damaged(at, "has a header of " + std::to_string(headerLength) + " bytes, more than " +
+                              (top ? "the file holds" : "its chunk holds"));
+      header.resize(headerLength + 4);  // the header, then the data's length
+      readAt(at + 4, header.data(), header.size());
+      const std::uint32_t dataLength = le32(header.data() + headerLength);
+      header.resize(headerLength);
+      checkHeader(header, at);
+      if (dataLength > to - at - 8 - headerLength)
+        throw damaged(at, "has " + std::to_string(dataLength) + " bytes of data, more than " +
+                              (top ? "the file holds" : "its chunk holds"));
+      const std::uint64_t data = at + 8 + headerLength;
+      std::string op, v;
+      // A connection record's data is a header too (the connection's), read by the same parser.
+      if (field(header, "op", op) && op.size() == 1 && op[0] == 0x07) {
+        std::string connection(dataLength, '\0');
+        readAt(data, connection.data(), connection.size());
+        checkHeader(connection, at);
+      }
+      if (!top) inChunk.insert(at - from);
+      if (top && field(header, "op", op) && op.size() == 1) {
+        if (op[0] == 0x03 && field(header, "index_pos", v) && number(v) != 0) wanted.push_back(number(v));
+        if (op[0] == 0x06 && field(header, "chunk_pos", v)) wantedChunks.push_back(number(v));
+        if (op[0] == 0x05) {
+          std::string compression;
+          const std::uint64_t unpacked = field(header, "size", v) ? number(v) : 0;
+          if (unpacked > kMaxChunk) throw damaged(at, "is a chunk of " + std::to_string(unpacked) + " bytes (at most 1 GiB)");
+          const bool plain = field(header, "compression", compression) && compression == "none";
+          if (plain && unpacked != dataLength)
+            throw damaged(at, "is a chunk of " + std::to_string(unpacked) + " bytes with " + std::to_string(dataLength) + " bytes of data");
+          chunks.insert(at);
+          inChunk.clear();
+          plainChunk = plain;
+          if (plain) walk(data, data + dataLength, false);
+        }
+        if (op[0] == 0x04) {  // index data: (sec, nsec, offset) per message of the chunk before
+          if (dataLength % 12 != 0) throw damaged(at, "is an index of " + std::to_string(dataLength) + " bytes, not 12 per message");
+          std::string entries(plainChunk ? dataLength : 0, '\0');
+          if (plainChunk) readAt(data, entries.data(), entries.size());
+          for (std::size_t e = 0; e < entries.size(); e += 12) {
+            const std::uint32_t offset = le32(entries.data() + e + 8);
+            if (!inChunk.count(offset))
+              throw damaged(at, "is an index that names a message at byte " + std::to_string(offset) +
+                                    " of its chunk, where no record starts");
+          }
+        }
+      }
+      if (top) records.insert(at);
+      at = data + dataLength;
+    }
+  };
+  walk(first, size, true);
+  for (std::uint64_t p : wanted)
+    if (!records.count(p)) throw std::runtime_error("the bag is damaged: its index is at byte " + std::to_string(p) + ", where no record starts");
+  for (std::uint64_t p : wantedChunks)
+    if (!chunks.count(p)) throw std::runtime_error("the bag is damaged: its index names a chunk at byte " + std::to_string(p) + ", where none starts");
+  std::lock_guard<std::mutex> lock(checkedMutex);
+  if (checked.size() > 256) checked.clear();
+  checked[path] = version;
+}
+
+}  // namespace
+
+namespace {
+
+// The message as T; rosbag gives null when the connection's type or checksum is not T's (a
+// damaged or hostile file), which is refused here, not dereferenced.
+template <class T>
+boost::shared_ptr<T> instantiated(const rosbag::MessageInstance& mi) {
+  boost::shared_ptr<T> p = mi.instantiate<T>();
+  if (!p)
+    throw std::runtime_error("the message at " + std::to_string(nanoseconds(mi.getTime())) + " ns on '" + mi.getTopic() +
+                             "' is not the " + mi.getDataType() + " its connection says");
+  return p;
+}
+
+}  // namespace
+
 struct Reader::Impl {
   rosbag::Bag bag;
   std::unique_ptr<rosbag::View> view;
@@ -275,7 +476,10 @@ struct Reader::Impl {
   std::int64_t first = 0;
 };
 
-Reader::Reader(const std::string& path) : d_(std::make_unique<Impl>()) { d_->bag.open(path, rosbag::bagmode::Read); }
+Reader::Reader(const std::string& path) : d_(std::make_unique<Impl>()) {
+  checkStructure(path);
+  d_->bag.open(path, rosbag::bagmode::Read);
+}
 Reader::~Reader() = default;
 
 std::vector<std::pair<std::string, std::string>> Reader::topics() const {
@@ -311,19 +515,21 @@ Message Reader::next(cv::Mat* reuse) {
   if (!kindOf(m.datatype, m.kind)) throw std::runtime_error("messages of type '" + m.datatype + "' are not supported");
   switch (m.kind) {
     case Kind::Image: {
-      auto p = mi.instantiate<sensor_msgs::Image>();
+      auto p = instantiated<sensor_msgs::Image>(mi);
       bool rgb = false;
       int type = typeOfEncoding(p->encoding, rgb);
       if (type < 0) throw std::runtime_error("image encoding '" + p->encoding + "' is not supported");
+      // (Checked before the image is made: a hostile size must not allocate what it says.)
+      const std::size_t row = static_cast<std::size_t>(p->width) * CV_ELEM_SIZE(type);
+      if (p->width > (1u << 20) || p->height > (1u << 20) || p->step < row ||
+          p->data.size() < static_cast<std::size_t>(p->step) * p->height)
+        throw std::runtime_error("the image's data is shorter than its size says");
       cv::Mat img;
       if (reuse && reuse->rows == static_cast<int>(p->height) && reuse->cols == static_cast<int>(p->width) &&
           reuse->type() == type && !rgb && reuse->u && reuse->u->refcount == 1)
         img = *reuse;  // the buffer of an earlier frame that no one holds any more
       else
         img.create(static_cast<int>(p->height), static_cast<int>(p->width), type);
-      const std::size_t row = static_cast<std::size_t>(img.cols) * img.elemSize();
-      if (p->step < row || p->data.size() < static_cast<std::size_t>(p->step) * p->height)
-        throw std::runtime_error("the image's data is shorter than its size says");
       if (p->is_bigendian && img.elemSize1() > 1) throw std::runtime_error("big-endian images are not supported");
       for (int r = 0; r < img.rows; ++r) std::memcpy(img.ptr(r), p->data.data() + static_cast<std::size_t>(p->step) * r, row);
       if (rgb) cv::cvtColor(img, img, img.channels() == 3 ? cv::COLOR_RGB2BGR : cv::COLOR_RGBA2BGRA);
@@ -332,7 +538,7 @@ Message Reader::next(cv::Mat* reuse) {
       break;
     }
     case Kind::Camera: {
-      auto p = mi.instantiate<sensor_msgs::CameraInfo>();
+      auto p = instantiated<sensor_msgs::CameraInfo>(mi);
       for (int i = 0; i < 9; ++i) m.K.val[i] = p->K[static_cast<std::size_t>(i)];
       m.size = cv::Size(static_cast<int>(p->width), static_cast<int>(p->height));
       if (!p->D.empty()) m.distortion = cv::Mat(1, static_cast<int>(p->D.size()), CV_64F, p->D.data()).clone();
@@ -340,7 +546,7 @@ Message Reader::next(cv::Mat* reuse) {
       break;
     }
     case Kind::Pose: {
-      auto p = mi.instantiate<geometry_msgs::PoseStamped>();
+      auto p = instantiated<geometry_msgs::PoseStamped>(mi);
       m.pose.translation() = Eigen::Vector3d(p->pose.position.x, p->pose.position.y, p->pose.position.z);
       m.pose.linear() = Eigen::Quaterniond(p->pose.orientation.w, p->pose.orientation.x, p->pose.orientation.y,
                                            p->pose.orientation.z)
@@ -350,7 +556,7 @@ Message Reader::next(cv::Mat* reuse) {
       break;
     }
     case Kind::Cloud: {
-      auto p = mi.instantiate<sensor_msgs::PointCloud2>();
+      auto p = instantiated<sensor_msgs::PointCloud2>(mi);
       pcl::PCLPointCloud2 pc;
       pc.height = p->height;
       pc.width = p->width;
@@ -369,22 +575,34 @@ Message Reader::next(cv::Mat* reuse) {
       pc.is_dense = p->is_dense;
       if (pc.data.size() < static_cast<std::size_t>(pc.row_step) * pc.height)
         throw std::runtime_error("the cloud's data is shorter than its size says");
+      // PCL reads each field at its offset in every point: they must lie inside the point, and
+      // the points inside the rows (a hostile file says otherwise).
+      if (static_cast<std::uint64_t>(pc.point_step) * pc.width > pc.row_step)
+        throw std::runtime_error("the cloud's rows are shorter than its points say");
+      for (const auto& f : pc.fields) {
+        static const unsigned bytes[] = {0, 1, 1, 2, 2, 4, 4, 4, 8};  // sensor_msgs/PointField datatypes 1..8
+        if (f.datatype < 1 || f.datatype > 8)
+          throw std::runtime_error("the cloud's field '" + f.name + "' has the unknown datatype " + std::to_string(f.datatype));
+        if (static_cast<std::uint64_t>(f.offset) + static_cast<std::uint64_t>(bytes[f.datatype]) * std::max<std::uint32_t>(f.count, 1) >
+            pc.point_step)
+          throw std::runtime_error("the cloud's field '" + f.name + "' lies outside its points");
+      }
       pcl::fromPCLPointCloud2(pc, m.cloud);
       m.stamp = stampOf(p->header, mi);
       break;
     }
     case Kind::Joints: {
-      auto p = mi.instantiate<sensor_msgs::JointState>();
+      auto p = instantiated<sensor_msgs::JointState>(mi);
       m.names = p->name;
       m.numbers.assign(p->position.begin(), p->position.end());
       m.stamp = stampOf(p->header, mi);
       break;
     }
-    case Kind::Numbers: m.numbers = mi.instantiate<std_msgs::Float64MultiArray>()->data; break;
-    case Kind::Float64: m.real = mi.instantiate<std_msgs::Float64>()->data; break;
-    case Kind::Int64: m.integer = mi.instantiate<std_msgs::Int64>()->data; break;
-    case Kind::Bool: m.boolean = mi.instantiate<std_msgs::Bool>()->data != 0; break;
-    case Kind::String: m.text = mi.instantiate<std_msgs::String>()->data; break;
+    case Kind::Numbers: m.numbers = instantiated<std_msgs::Float64MultiArray>(mi)->data; break;
+    case Kind::Float64: m.real = instantiated<std_msgs::Float64>(mi)->data; break;
+    case Kind::Int64: m.integer = instantiated<std_msgs::Int64>(mi)->data; break;
+    case Kind::Bool: m.boolean = instantiated<std_msgs::Bool>(mi)->data != 0; break;
+    case Kind::String: m.text = instantiated<std_msgs::String>(mi)->data; break;
   }
   return m;
 }

@@ -35,8 +35,9 @@ seed fuzz_camera "$data"/*.yml "$data"/*.xml "$src"/tests/fuzz/seeds/camera/*
 seed fuzz_cloud "$src"/tests/fuzz/seeds/cloud/*
 seed fuzz_urdf "$src"/nets/robots/*.urdf "$src"/nets/scenes/*.urdf
 seed fuzz_remote "$src"/tests/fuzz/seeds/remote/*.bin
+seed fuzz_bag "$src"/tests/fuzz/seeds/bag/*.bag
 status=0
-for h in fuzz_net fuzz_camera fuzz_cloud fuzz_urdf fuzz_remote; do
+for h in fuzz_net fuzz_camera fuzz_cloud fuzz_urdf fuzz_remote fuzz_bag; do
   exe="$build/bin/$h"
   [ -x "$exe" ] || { echo "run-fuzzers: $exe not built"; status=1; continue; }
   echo "== $h: $seconds s from $(ls "$work/$h" | wc -l) seeds"

@@ -13,6 +13,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <cstring>
 #include <fstream>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -341,6 +342,17 @@ TEST(Bag, BadBagsAndTopicsAreNamed) {
   std::string p = problem(t.file("half.bag"));
   EXPECT_TRUE(contains(p, "cannot read bag '" + t.file("half.bag") + "'")) << p;
   EXPECT_TRUE(contains(p, "rosbag reindex")) << p;
+  // A record that says it is larger than the file (rosbag would allocate what it says first).
+  {
+    std::ifstream in(good, std::ios::binary);
+    std::string data((std::istreambuf_iterator<char>(in)), {});
+    const std::uint32_t huge = 0x7fffffff;
+    std::memcpy(data.data() + 13, &huge, 4);  // the header length of the first record, after "#ROSBAG V2.0\n"
+    std::ofstream(t.file("lies.bag"), std::ios::binary) << data;
+  }
+  p = problem(t.file("lies.bag"));
+  EXPECT_TRUE(contains(p, "cannot read bag '" + t.file("lies.bag") + "'")) << p;
+  EXPECT_TRUE(contains(p, "the record at byte 13 has a header of 2147483647 bytes, more than the file holds")) << p;
   t.write("text.bag", "this is not a bag\n");
   p = problem(t.file("text.bag"));
   EXPECT_TRUE(contains(p, "cannot read bag '" + t.file("text.bag") + "': it is not a ROS 1 bag")) << p;
