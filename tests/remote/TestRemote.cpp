@@ -405,14 +405,14 @@ TEST(RemoteEngine, APassComesAsFewMessagesEachBoundedAndInOrder) {
 }
 
 TEST(RemoteEngine, ALongPassTellsWhichBlocksRunAndMirrorsEachValueAsItsBlockEnds) {
-  // k -> slow (400 ms) -> after: k's value and "slow runs" reach a mirroring client while slow
+  // k -> slow (800 ms) -> after: k's value and "slow runs" reach a mirroring client while slow
   // still runs, well before the pass's report; after's value comes with the report.
   auto owned = std::make_unique<Net>();
   Net& net = *owned;
   const int k = net.addBlock("Test/Constant", "k");
   net.block(k)->setParamText("value", "7");
   const int slow = net.addBlock("Test/Delay", "slow");
-  net.block(slow)->setParamText("ms", "400");
+  net.block(slow)->setParamText("ms", "800");
   const int after = net.addBlock("Test/Delay", "after");
   net.block(after)->setParamText("ms", "0");
   ASSERT_TRUE(net.connect({k, "value", slow, "a"}).empty());
@@ -454,9 +454,10 @@ TEST(RemoteEngine, ALongPassTellsWhichBlocksRunAndMirrorsEachValueAsItsBlockEnds
   ASSERT_TRUE(kValueAt) << "the mirror never sent k's value";
   ASSERT_TRUE(slowRunningAt) << "no progress said that 'slow' runs";
   EXPECT_EQ(kValue, 7);
-  // Both came while 'slow' slept its 400 ms: at least 200 ms before the report.
-  EXPECT_GE(*endAt - *kValueAt, 200ms);
-  EXPECT_GE(*endAt - *slowRunningAt, 200ms);
+  // Both came while 'slow' slept (they are sent within about 100 ms of the pass's start): at
+  // least 300 ms before the report.
+  EXPECT_GE(*endAt - *kValueAt, 300ms);
+  EXPECT_GE(*endAt - *slowRunningAt, 300ms);
   // 'slow' ended in the pass: its end comes in the report (or a progress just before it).
   EXPECT_TRUE(!slowDoneAt || *slowDoneAt <= *endAt);
   ASSERT_TRUE(afterValueAt) << "after's value never came";
