@@ -878,10 +878,10 @@ void MainWindow::setIsolatedRuns(bool on) {
       appendLog(static_cast<int>(LogLevel::Warning), -1, {},
                 tr("The engine process does not start (%1): the first run tries again").arg(why));
     });
-    // The first run finds it serving: started a moment after the window is up, so that it
-    // does not take a core from the window's start (a run before then starts it at once; a
-    // choice made on the command line right after the window is made starts none).
-    QTimer::singleShot(1000, engineProcess_, &EngineProcess::startInBackground);
+    // The first run finds it serving (started once the event loop runs: a choice made on the
+    // command line right after the window is made starts none). Not later: a run that came
+    // first would wait for the start on the GUI thread.
+    QTimer::singleShot(0, engineProcess_, &EngineProcess::startInBackground);
   } else {
     if (engineProcess_ && runner_->remote() && runner_->remote() == engineProcess_->current()) runner_->attach(nullptr);
     delete engineProcess_;

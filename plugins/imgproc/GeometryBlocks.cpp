@@ -260,7 +260,8 @@ BlockInfo Remap::describe() {
           "fixed-point maps from cv::convertMaps")
       .in(kMap2, type::Matrix,
           "CV_32FC1 y coordinates for a CV_32FC1 map1; the CV_16UC1 interpolation table for a CV_16SC2 "
-          "map1 (optional); not used with CV_32FC2",
+          "map1 (without it the map holds whole pixels: nearest neighbour, whatever 'interpolation' "
+          "says); not used with CV_32FC2",
           true)
       .out(kResult, type::Image, "Remapped image, the maps' size, the input's type")
       .param(interpolationParam(false))
@@ -293,7 +294,10 @@ void Remap::run(ProcessContext& ctx) {
   }
   if (!map2.empty()) requireSameSize(ctx, kMap1, kMap2);
   cv::Mat out;
-  cv::remap(in, out, map1, map2, interpolationFlag(*this), borderFlag(*this), cv::Scalar::all(param<double>("value")));
+  // A CV_16SC2 map alone holds whole pixels (cv::convertMaps' nearest-neighbour form): OpenCV
+  // interpolating it without its fraction table reads memory it does not have.
+  const int interpolation = map1.type() == CV_16SC2 && map2.empty() ? cv::INTER_NEAREST : interpolationFlag(*this);
+  cv::remap(in, out, map1, map2, interpolation, borderFlag(*this), cv::Scalar::all(param<double>("value")));
   ctx.out(kResult, std::move(out));
 }
 

@@ -212,7 +212,10 @@ TEST(Geometry, RemapMatchesForEveryMapFormat) {
     h.setText("border", "wrap").input("map1", c.map1);
     if (!c.map2.empty()) h.input("map2", c.map2);
     cv::Mat want;
-    cv::remap(bgr, want, c.map1, c.map2, cv::INTER_LINEAR, cv::BORDER_WRAP);
+    // (A fixed-point map alone is the nearest-neighbour form: OpenCV's linear interpolation
+    // of it without its fraction table is undefined, so the block uses nearest.)
+    const bool whole = c.map1.type() == CV_16SC2 && c.map2.empty();
+    cv::remap(bgr, want, c.map1, c.map2, whole ? cv::INTER_NEAREST : cv::INTER_LINEAR, cv::BORDER_WRAP);
     EXPECT_TRUE(sameMat(runOn(h, bgr), want)) << c.name;
   }
   Harness h("Geometry/Remap");
