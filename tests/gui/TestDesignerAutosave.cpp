@@ -43,6 +43,26 @@ class DesignerAutosaveGui : public DesignerFixture {
     QStandardPaths::setTestModeEnabled(true);
   }
 
+  // w.offerRestore(), its dialog answered with a click on "Restore": the dialog's question;
+  // `clicked` says whether it had the button. `shot`: a screenshot of it under
+  // $INET_GUI_SCREENSHOT_DIR by that name.
+  QString restoreThroughTheDialog(MainWindow& w, bool& clicked, const char* shot = nullptr) {
+    QString asked;
+    QTimer::singleShot(300, this, [&] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box) return;
+      asked = box->text();
+      if (const char* dir = std::getenv("INET_GUI_SCREENSHOT_DIR"); dir && shot) box->grab().save(QString(dir) + "/" + shot);
+      for (QAbstractButton* b : box->buttons())
+        if (b->text() == "Restore") {
+          QTest::mouseClick(b, Qt::LeftButton);
+          clicked = true;
+        }
+    });
+    w.offerRestore();
+    return asked;
+  }
+
  private slots:
   // Autosave: a change is written to the autosave file within the interval; the next start can
   // restore it as unsaved changes of the original file; saving removes it, and so does a clean exit.
@@ -85,20 +105,8 @@ class DesignerAutosaveGui : public DesignerFixture {
     // At start the window offers it in a dialog; "Restore" takes it (restore(), as the API).
     next->show();
     QVERIFY(QTest::qWaitForWindowExposed(next.get()));
-    QString asked;
     bool clicked = false;
-    QTimer::singleShot(300, this, [&] {
-      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      if (!box) return;
-      asked = box->text();
-      if (const char* shot = std::getenv("INET_GUI_SCREENSHOT_DIR")) box->grab().save(QString(shot) + "/designer-restore.png");
-      for (QAbstractButton* b : box->buttons())
-        if (b->text() == "Restore") {
-          QTest::mouseClick(b, Qt::LeftButton);
-          clicked = true;
-        }
-    });
-    next->offerRestore();
+    const QString asked = restoreThroughTheDialog(*next, clicked, "designer-restore.png");
     QVERIFY2(clicked, "no dialog with a Restore button");
     qInfo("the dialog asked: %s", qPrintable(asked));
     QVERIFY(asked.contains(QFileInfo(file).absoluteFilePath()));
@@ -225,16 +233,7 @@ class DesignerAutosaveGui : public DesignerFixture {
     next->show();
     QVERIFY(QTest::qWaitForWindowExposed(next.get()));
     bool clicked = false;
-    QTimer::singleShot(300, this, [&] {
-      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      if (!box) return;
-      for (QAbstractButton* b : box->buttons())
-        if (b->text() == "Restore") {
-          QTest::mouseClick(b, Qt::LeftButton);
-          clicked = true;
-        }
-    });
-    next->offerRestore();
+    restoreThroughTheDialog(*next, clicked);
     QVERIFY2(clicked, "no dialog with a Restore button");
     QCOMPARE(next->fileName(), QFileInfo(file).absoluteFilePath());
     QVERIFY(next->windowTitle().contains('*'));

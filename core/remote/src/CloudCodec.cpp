@@ -49,14 +49,8 @@ void unpack(std::size_t n, const unsigned char* xyz, const unsigned char* rgb, P
 void putCloud(const PointCloud& c, const EncodeOptions& o, pb::Cloud& out) {
   const std::size_t n = c.points.size();
   out.set_points(static_cast<std::uint32_t>(n));
-  const std::size_t bytes = n * 15;
-  SharedArena::Ref ref;
-  if (o.arena && bytes >= o.sharedMinBytes &&
-      o.arena->write(bytes, [&](unsigned char* to) { pack(c, to, to + n * 12); }, ref)) {
-    pb::SharedRef* s = out.mutable_shared();
-    s->set_offset(ref.offset);
-    s->set_size(ref.size);
-    s->set_seq(ref.seq);
+  if (auto shared = writeShared(o, n * 15, [&](unsigned char* to) { pack(c, to, to + n * 12); })) {
+    *out.mutable_shared() = *shared;
     return;
   }
   std::string* xyz = out.mutable_xyz();

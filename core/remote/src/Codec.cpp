@@ -11,6 +11,17 @@
 
 namespace inet::remote {
 
+std::optional<pb::SharedRef> writeShared(const EncodeOptions& o, std::size_t bytes,
+                                         const std::function<void(unsigned char*)>& fill) {
+  SharedArena::Ref ref;
+  if (!o.arena || bytes < o.sharedMinBytes || !o.arena->write(bytes, fill, ref)) return std::nullopt;
+  pb::SharedRef s;
+  s.set_offset(ref.offset);
+  s.set_size(ref.size);
+  s.set_seq(ref.seq);
+  return s;
+}
+
 namespace {
 
 constexpr int kMaxSide = 1 << 16;       // the widest and tallest image a message may describe
@@ -77,15 +88,10 @@ void putImage(const cv::Mat& img, const EncodeOptions& o, pb::Image& out) {
     return;
   }
   const std::size_t row = img.cols * img.elemSize();
-  SharedArena::Ref ref;
-  if (o.arena && row * img.rows >= o.sharedMinBytes &&
-      o.arena->write(row * img.rows, [&](unsigned char* to) {
+  if (auto shared = writeShared(o, row * img.rows, [&](unsigned char* to) {
         for (int r = 0; r < img.rows; ++r) std::memcpy(to + r * row, img.ptr(r), row);
-      }, ref)) {
-    pb::SharedRef* s = out.mutable_shared();
-    s->set_offset(ref.offset);
-    s->set_size(ref.size);
-    s->set_seq(ref.seq);
+      })) {
+    *out.mutable_shared() = *shared;
     return;
   }
   std::string* data = out.mutable_data();

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+#include <optional>
+
 #include "engine.pb.h"
 #include "logicnet/Events.h"
 #include "logicnet/Executor.h"
@@ -27,6 +30,10 @@ struct EncodeOptions {
 };
 
 /// `v`'s views (the first 2D and the first 3D one, or all of them) into `out`.
+/// Puts `bytes` bytes, written by `fill`, in options.arena when there is one and they are at
+/// least options.sharedMinBytes and fit: their place, else nothing (they go in the message).
+std::optional<pb::SharedRef> writeShared(const EncodeOptions& options, std::size_t bytes,
+                                         const std::function<void(unsigned char*)>& fill);
 void encodeValue(const Value& v, const EncodeOptions& options, pb::PortValue& out);
 /// One view's payload (`payload` is viewAs(v, kind)); false when the kind has no message.
 bool encodeView(const std::string& kind, const Value& payload, const EncodeOptions& options, pb::View& out);

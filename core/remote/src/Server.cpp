@@ -145,6 +145,14 @@ struct Watcher {
     bool current = false;  // the value when the stream started
     bool duringPass = false;  // mirror: taken as its block ended, in the pass going on
     std::uint64_t pass = 0, skipped = 0;
+    /// Takes `v`, made by pass `p` (a value not sent yet is counted as skipped).
+    void set(Value v, std::uint64_t p) {
+      if (fresh) ++skipped;
+      value = std::move(v);
+      fresh = true;
+      current = false;
+      pass = p;
+    }
   };
   // Progress: the pass going on, since when, and the blocks that began or ended in it since
   // the last Progress sent (the latest of each).
@@ -277,13 +285,7 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
       if (w->passes && !rep) rep = report(net, ex, r, !last);
       std::lock_guard wl(w->m);
       if (w->passes) w->keep(rep);
-      auto take = [&](Watcher::Slot& s, const std::string& port) {
-        if (s.fresh) ++s.skipped;
-        s.value = portValue(net, ex, port);
-        s.fresh = true;
-        s.current = false;
-        s.pass = pass;
-      };
+      auto take = [&](Watcher::Slot& s, const std::string& port) { s.set(portValue(net, ex, port), pass); };
       // The report says what the progress would have said.
       w->inPass = false;
       w->progressBlocks.clear();
@@ -306,18 +308,26 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
     }
   }
 
-  void passStarted(const Net&, std::uint64_t pass) override {
+  /// Calls `fn` with each watcher that asked for progress, locked.
+  template <class Fn>
+  void forEachProgressWatcher(Fn&& fn) {
     if (progressWatchers.load(std::memory_order_relaxed) == 0) return;
-    const auto now = std::chrono::steady_clock::now();
     std::lock_guard lock(watchersMutex);
     for (const auto& w : watchers) {
       if (!w->progress) continue;
       std::lock_guard wl(w->m);
-      w->inPass = true;
-      w->passNumber = pass;
-      w->passStart = now;
-      w->progressBlocks.clear();
+      fn(*w);
     }
+  }
+
+  void passStarted(const Net&, std::uint64_t pass) override {
+    const auto now = std::chrono::steady_clock::now();
+    forEachProgressWatcher([&](Watcher& w) {
+      w.inPass = true;
+      w.passNumber = pass;
+      w.passStart = now;
+      w.progressBlocks.clear();
+    });
   }
 
   void blockStarted(const Block& b) override { blockProgress(b, BlockStatus::Running, {}); }
@@ -325,28 +335,20 @@ struct Server::Impl final : pb::Engine::Service, SessionListener {
 
   /// On the block's thread, while the pass goes on.
   void blockProgress(const Block& b, BlockStatus st, std::chrono::nanoseconds d) {
-    if (progressWatchers.load(std::memory_order_relaxed) == 0) return;
     const auto now = std::chrono::steady_clock::now();
-    std::lock_guard lock(watchersMutex);
-    for (const auto& w : watchers) {
-      if (!w->progress) continue;
-      std::lock_guard wl(w->m);
-      if (!w->inPass) continue;
-      w->progressBlocks[b.id()] = {st, d};
-      if (w->mirror && st == BlockStatus::Done)
+    forEachProgressWatcher([&](Watcher& w) {
+      if (!w.inPass) return;
+      w.progressBlocks[b.id()] = {st, d};
+      if (w.mirror && st == BlockStatus::Done)
         // Its outputs are final for this pass (a feedback re-run takes them again): nothing
         // writes them while its successors read them.
         for (const PortSpec& o : b.outputs()) {
-          Watcher::Slot& slot = w->slotOf(b.name() + "." + o.name);
-          if (slot.fresh) ++slot.skipped;
-          slot.value = b.output(o.name);
-          slot.fresh = true;
-          slot.current = false;
+          Watcher::Slot& slot = w.slotOf(b.name() + "." + o.name);
+          slot.set(b.output(o.name), w.passNumber);
           slot.duringPass = true;
-          slot.pass = w->passNumber;
         }
-      if (w->progressDue(now)) w->cv.notify_one();
-    }
+      if (w.progressDue(now)) w.cv.notify_one();
+    });
   }
 
   void runChanged(const Net& net, const Executor& ex, bool running, const RunResult* last) override {
