@@ -7,6 +7,7 @@
 #include <set>
 #include <thread>
 
+#include "MessageValues.h"
 #include "RosBag.h"
 #include "logicnet/Clock.h"
 #include "logicnet/TextList.h"
@@ -47,93 +48,6 @@ std::string unreadable(const std::string& path, const std::string& why) {
   if (!bag) return "cannot read bag '" + path + "': it is not a ROS 1 bag (" + why + ")";
   return "cannot read bag '" + path + "': " + why + "; if its recording was cut short, 'rosbag reindex " + path +
          "' repairs it";
-}
-
-/// The message a value is written as; false when its type has none.
-bool toMessage(const Value& v, ros1::Message& m) {
-  const std::string t = v.type() ? v.type() : "";
-  const Stamp& s = v.stamp();
-  m.stamp = ros1::StampInfo{s.valid(), s.valid() ? s.ns : 0, s.seq};
-  if (v.is<cv::Mat>() && TypeRegistry::instance().accepts(type::Image, t)) {
-    m.kind = ros1::Kind::Image;
-    m.image = v.get<cv::Mat>();
-    return m.image.dims <= 2;
-  }
-  if (v.is<CameraModel>()) {
-    const CameraModel& c = v.get<CameraModel>();
-    m.kind = ros1::Kind::Camera;
-    m.K = c.K;
-    m.distortion = c.distortion;
-    m.size = c.imageSize;
-    return true;
-  }
-  if (v.is<Pose>()) return m.kind = ros1::Kind::Pose, m.pose = v.get<Pose>(), true;
-  if (v.is<PointCloud>()) return m.kind = ros1::Kind::Cloud, m.cloud = v.get<PointCloud>(), true;
-  if (v.is<RobotModel>()) {
-    const RobotModel& r = v.get<RobotModel>();
-    m.kind = ros1::Kind::Joints;
-    for (int j : r.movable) {
-      m.names.push_back(r.joints[static_cast<std::size_t>(j)].name);
-      m.numbers.push_back(static_cast<std::size_t>(j) < r.values.size() ? r.values[static_cast<std::size_t>(j)] : 0.0);
-    }
-    return true;
-  }
-  if (v.is<Numbers>()) return m.kind = ros1::Kind::Numbers, m.numbers = v.get<Numbers>(), true;
-  if (v.is<double>()) return m.kind = ros1::Kind::Float64, m.real = v.get<double>(), true;
-  if (v.is<std::int64_t>()) return m.kind = ros1::Kind::Int64, m.integer = v.get<std::int64_t>(), true;
-  if (v.is<bool>()) return m.kind = ros1::Kind::Bool, m.boolean = v.get<bool>(), true;
-  if (v.is<std::string>()) return m.kind = ros1::Kind::String, m.text = v.get<std::string>(), true;
-  return false;
-}
-
-/// The data type a message is read as.
-const char* dataTypeOf(ros1::Kind k) {
-  switch (k) {
-    case ros1::Kind::Image: return type::Image;
-    case ros1::Kind::Camera: return type::Camera;
-    case ros1::Kind::Pose: return type::Pose;
-    case ros1::Kind::Cloud: return type::PointCloud;
-    case ros1::Kind::Joints:
-    case ros1::Kind::Numbers: return type::Numbers;
-    case ros1::Kind::Float64: return type::Double;
-    case ros1::Kind::Int64: return type::Int;
-    case ros1::Kind::Bool: return type::Bool;
-    case ros1::Kind::String: return type::String;
-  }
-  return type::Any;
-}
-
-/// A message as a value, stamped as its header says (headerless kinds: with the bag time).
-Value toValue(ros1::Message&& m) {
-  Value v;
-  switch (m.kind) {
-    case ros1::Kind::Image: v = Value::make<cv::Mat>(type::Image, std::move(m.image)); break;
-    case ros1::Kind::Camera: {
-      CameraModel c;
-      c.K = m.K;
-      c.distortion = m.distortion;
-      c.imageSize = m.size;
-      v = Value::make<CameraModel>(type::Camera, std::move(c));
-      break;
-    }
-    case ros1::Kind::Pose: v = Value::make<Pose>(type::Pose, m.pose); break;
-    case ros1::Kind::Cloud: v = Value::make<PointCloud>(type::PointCloud, std::move(m.cloud)); break;
-    case ros1::Kind::Joints:
-    case ros1::Kind::Numbers: v = Value::make<Numbers>(type::Numbers, std::move(m.numbers)); break;
-    case ros1::Kind::Float64: v = Value::make<double>(type::Double, m.real); break;
-    case ros1::Kind::Int64: v = Value::make<std::int64_t>(type::Int, m.integer); break;
-    case ros1::Kind::Bool: v = Value::make<bool>(type::Bool, m.boolean); break;
-    case ros1::Kind::String: v = Value::make<std::string>(type::String, std::move(m.text)); break;
-  }
-  Stamp s;
-  if (!ros1::hasHeader(m.kind)) {
-    s.ns = m.timeNs;
-  } else {
-    s.seq = m.stamp.seq;
-    if (m.stamp.stamped) s.ns = m.stamp.ns;
-  }
-  v.setStamp(s);
-  return v;
 }
 
 }  // namespace
@@ -238,7 +152,7 @@ void Record::process(ProcessContext& ctx) {
     if (!ctx.has(item)) continue;
     const Value& v = ctx.value(item);
     ros1::Message m;
-    if (!toMessage(v, m)) {
+    if (!ros1::toMessage(v, m)) {
       const std::string& name = in[static_cast<std::size_t>(first + k)].name;
       if (std::find(warned_.begin(), warned_.end(), name) == warned_.end()) {
         warned_.push_back(name);
@@ -249,9 +163,10 @@ void Record::process(ProcessContext& ctx) {
     }
     m.topic = topics[static_cast<std::size_t>(k)];
     m.timeNs = t;
+    m.frame = frame;
     try {
       if (flush && k == n - 1) bag_->closeChunkAfterNext();
-      bag_->write(m, frame);
+      bag_->write(m);
       ++messages_;
     } catch (const std::exception& e) {
       throw Error("cannot write bag '" + path_ + "' (topic " + m.topic + "): " + e.what());
@@ -271,7 +186,7 @@ BlockInfo Replay::describe() {
   return BlockInfo("IO/Replay",
                    "Plays topics of a ROS 1 bag back as a stream (read with rosbag's own storage library): one "
                    "output per topic, of the data type its messages have (sensor_msgs/Image an image, "
-                   "CameraInfo a camera, PoseStamped a pose, PointCloud2 a cloud, JointState and "
+                   "CompressedImage (JPEG, PNG) an image too, CameraInfo a camera, PoseStamped a pose, PointCloud2 a cloud, JointState and "
                    "Float64MultiArray numbers, the std_msgs numbers and text). A pass is one recorded instant: "
                    "the messages with the next bag time; a topic without a message then keeps its last value, "
                    "so every output has a value from the first pass on. Values keep the stamps of their "
@@ -362,7 +277,7 @@ void Replay::configure() {
       problem_ = "parameter 'topics': '" + port + "' is not a usable output name (letters, digits, '_' and '-', once each)";
       break;
     }
-    outs_.push_back({port, dataTypeOf(kind), "Topic " + topic + " (" + it->second + ")"});
+    outs_.push_back({port, ros1::dataTypeOf(kind), "Topic " + topic + " (" + it->second + ")"});
     ports_.push_back({topic, {}});
   }
   if (!problem_.empty()) {
@@ -447,7 +362,7 @@ void Replay::process(ProcessContext& ctx) {
       ros1::Message m = bag_->next(spare.empty() ? nullptr : &spare);
       spare.release();
       const bool header = ros1::hasHeader(m.kind);
-      port.last = toValue(std::move(m));
+      port.last = ros1::toValue(std::move(m));
       if (!header)
         headerless.push_back(k);
       else if (port.last.stamp().valid() && (!instant.valid() || port.last.stamp().ns > instant.ns))

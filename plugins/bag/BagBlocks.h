@@ -10,12 +10,12 @@
 
 #include "logicnet/Block.h"
 
-namespace inet::bag {
-
-namespace ros1 {
+namespace inet::ros1 {
 class Writer;
 class Reader;
-}  // namespace ros1
+}  // namespace inet::ros1
+
+namespace inet::bag {
 
 class Record : public Block {
   static constexpr InGroup kIn{0, "inputs"};

@@ -4,20 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <geometry_msgs/PoseStamped.h>
-#include <pcl/conversions.h>
 #include <rosbag/bag.h>
 #include <rosbag/query.h>
 #include <rosbag/view.h>
-#include <sensor_msgs/CameraInfo.h>
-#include <sensor_msgs/Image.h>
-#include <sensor_msgs/JointState.h>
-#include <sensor_msgs/PointCloud2.h>
-#include <std_msgs/Bool.h>
-#include <std_msgs/Float64.h>
-#include <std_msgs/Float64MultiArray.h>
-#include <std_msgs/Int64.h>
-#include <std_msgs/String.h>
+
+#include "Convert.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -31,8 +22,9 @@
 #include <set>
 #include <stdexcept>
 #include <tuple>
+#include <type_traits>
 
-namespace inet::bag::ros1 {
+namespace inet::ros1 {
 
 namespace {
 
@@ -40,87 +32,13 @@ namespace {
 // video file) is written with this connection-header field, so that it comes back stamped.
 const char* const kStampField = "inet_stamp";
 
-ros::Time rosTime(std::int64_t ns) {
-  if (ns <= 0) return ros::Time(0, 0);
-  return ros::Time(static_cast<std::uint32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000));
-}
-std::int64_t nanoseconds(const ros::Time& t) { return static_cast<std::int64_t>(t.sec) * 1000000000 + t.nsec; }
-
-std_msgs::Header header(const StampInfo& s, const std::string& frame) {
-  std_msgs::Header h;
-  h.seq = static_cast<std::uint32_t>(s.seq);
-  h.stamp = s.stamped ? rosTime(s.ns) : ros::Time(0, 0);
-  h.frame_id = frame;
-  return h;
-}
-
-std::string encodingOf(const cv::Mat& m) {
-  switch (m.type()) {
-    case CV_8UC1: return "mono8";
-    case CV_8UC3: return "bgr8";
-    case CV_8UC4: return "bgra8";
-    case CV_16UC1: return "mono16";
-    default: break;
-  }
-  static const char* depths[] = {"8U", "8S", "16U", "16S", "32S", "32F", "64F", "16F"};
-  return std::string(depths[m.depth()]) + "C" + std::to_string(m.channels());
-}
-
-int typeOfEncoding(const std::string& e, bool& rgb) {
-  rgb = false;
-  if (e == "mono8" || e == "8UC1") return CV_8UC1;
-  if (e == "bgr8" || e == "8UC3") return CV_8UC3;
-  if (e == "bgra8" || e == "8UC4") return CV_8UC4;
-  if (e == "rgb8") return rgb = true, CV_8UC3;
-  if (e == "rgba8") return rgb = true, CV_8UC4;
-  if (e == "mono16" || e == "16UC1") return CV_16UC1;
-  static const std::map<std::string, int> depths{{"8U", CV_8U},   {"8S", CV_8S},   {"16U", CV_16U}, {"16S", CV_16S},
-                                                 {"32S", CV_32S}, {"32F", CV_32F}, {"64F", CV_64F}};
-  auto c = e.find('C');
-  if (c != std::string::npos && depths.count(e.substr(0, c))) {
-    int n = std::atoi(e.c_str() + c + 1);
-    if (n >= 1 && n <= 4) return CV_MAKETYPE(depths.at(e.substr(0, c)), n);
-  }
-  return -1;
-}
-
-StampInfo stampOf(const std_msgs::Header& h, const rosbag::MessageInstance& m) {
-  StampInfo s;
-  s.seq = h.seq;
-  if (h.stamp.sec != 0 || h.stamp.nsec != 0) {
-    s.stamped = true;
-    s.ns = nanoseconds(h.stamp);
-  } else {
-    auto ch = m.getConnectionHeader();
-    if (ch && ch->count(kStampField)) s.stamped = true;
-  }
-  return s;
-}
-
-const std::map<std::string, Kind>& kinds() {
-  static const std::map<std::string, Kind> k{
-      {"sensor_msgs/Image", Kind::Image},           {"sensor_msgs/CameraInfo", Kind::Camera},
-      {"geometry_msgs/PoseStamped", Kind::Pose},    {"sensor_msgs/PointCloud2", Kind::Cloud},
-      {"sensor_msgs/JointState", Kind::Joints},     {"std_msgs/Float64MultiArray", Kind::Numbers},
-      {"std_msgs/Float64", Kind::Float64},          {"std_msgs/Int64", Kind::Int64},
-      {"std_msgs/Bool", Kind::Bool},                {"std_msgs/String", Kind::String}};
-  return k;
+/// The connection header's word for a stamp of exactly 0 ns (see kStampField).
+bool stampedZero(const rosbag::MessageInstance& m) {
+  auto ch = m.getConnectionHeader();
+  return ch && ch->count(kStampField);
 }
 
 }  // namespace
-
-const char* datatypeOf(Kind kind) {
-  for (const auto& [name, k] : kinds())
-    if (k == kind) return name.c_str();
-  return "";
-}
-
-bool kindOf(const std::string& datatype, Kind& kind) {
-  auto it = kinds().find(datatype);
-  if (it == kinds().end()) return false;
-  kind = it->second;
-  return true;
-}
 
 // ---- Writer ---------------------------------------------------------------------------------
 
@@ -166,115 +84,12 @@ void Writer::close() {
 
 void Writer::closeChunkAfterNext() { d_->closeChunk = true; }
 
-void Writer::write(const Message& m, const std::string& frame) {
-  switch (m.kind) {
-    case Kind::Image: {
-      const cv::Mat& img = m.image;
-      sensor_msgs::Image msg;
-      msg.header = header(m.stamp, frame);
-      msg.height = static_cast<std::uint32_t>(img.rows);
-      msg.width = static_cast<std::uint32_t>(img.cols);
-      msg.encoding = encodingOf(img);
-      msg.is_bigendian = 0;
-      const std::size_t row = static_cast<std::size_t>(img.cols) * img.elemSize();
-      msg.step = static_cast<std::uint32_t>(row);
-      msg.data.resize(row * static_cast<std::size_t>(img.rows));
-      for (int r = 0; r < img.rows; ++r) std::memcpy(msg.data.data() + row * static_cast<std::size_t>(r), img.ptr(r), row);
-      d_->put(m, msg);
-      return;
-    }
-    case Kind::Camera: {
-      sensor_msgs::CameraInfo msg;
-      msg.header = header(m.stamp, frame);
-      msg.width = static_cast<std::uint32_t>(m.size.width);
-      msg.height = static_cast<std::uint32_t>(m.size.height);
-      cv::Mat d;
-      if (!m.distortion.empty()) m.distortion.reshape(1, 1).convertTo(d, CV_64F);
-      if (!d.empty()) msg.D.assign(d.begin<double>(), d.end<double>());
-      msg.distortion_model = msg.D.size() <= 5 ? "plumb_bob" : msg.D.size() == 8 ? "rational_polynomial" : "opencv";
-      for (int i = 0; i < 9; ++i) msg.K[static_cast<std::size_t>(i)] = m.K.val[i];
-      msg.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-      for (int r = 0; r < 3; ++r)
-        for (int k = 0; k < 3; ++k) msg.P[static_cast<std::size_t>(r * 4 + k)] = m.K(r, k);
-      d_->put(m, msg);
-      return;
-    }
-    case Kind::Pose: {
-      geometry_msgs::PoseStamped msg;
-      msg.header = header(m.stamp, frame);
-      msg.pose.position.x = m.pose.translation().x();
-      msg.pose.position.y = m.pose.translation().y();
-      msg.pose.position.z = m.pose.translation().z();
-      Eigen::Quaterniond q(m.pose.linear());
-      msg.pose.orientation.x = q.x();
-      msg.pose.orientation.y = q.y();
-      msg.pose.orientation.z = q.z();
-      msg.pose.orientation.w = q.w();
-      d_->put(m, msg);
-      return;
-    }
-    case Kind::Cloud: {
-      pcl::PCLPointCloud2 pc;
-      pcl::toPCLPointCloud2(m.cloud, pc);
-      sensor_msgs::PointCloud2 msg;
-      msg.header = header(m.stamp, frame);
-      msg.height = pc.height;
-      msg.width = pc.width;
-      for (const auto& f : pc.fields) {
-        sensor_msgs::PointField pf;
-        pf.name = f.name;
-        pf.offset = f.offset;
-        pf.datatype = f.datatype;
-        pf.count = f.count;
-        msg.fields.push_back(pf);
-      }
-      msg.is_bigendian = pc.is_bigendian;
-      msg.point_step = pc.point_step;
-      msg.row_step = pc.row_step;
-      msg.data = std::move(pc.data);
-      msg.is_dense = pc.is_dense;
-      d_->put(m, msg);
-      return;
-    }
-    case Kind::Joints: {
-      sensor_msgs::JointState msg;
-      msg.header = header(m.stamp, frame);
-      msg.name = m.names;
-      msg.position = m.numbers;
-      d_->put(m, msg);
-      return;
-    }
-    case Kind::Numbers: {
-      std_msgs::Float64MultiArray msg;
-      msg.data = m.numbers;
-      d_->put(m, msg);
-      return;
-    }
-    case Kind::Float64: {
-      std_msgs::Float64 msg;
-      msg.data = m.real;
-      d_->put(m, msg);
-      return;
-    }
-    case Kind::Int64: {
-      std_msgs::Int64 msg;
-      msg.data = m.integer;
-      d_->put(m, msg);
-      return;
-    }
-    case Kind::Bool: {
-      std_msgs::Bool msg;
-      msg.data = m.boolean;
-      d_->put(m, msg);
-      return;
-    }
-    case Kind::String: {
-      std_msgs::String msg;
-      msg.data = m.text;
-      d_->put(m, msg);
-      return;
-    }
-  }
+void Writer::write(const Message& m) {
+  withType(m.kind, [&](auto* type) {
+    std::remove_pointer_t<decltype(type)> msg;
+    encode(m, msg);
+    d_->put(m, msg);
+  });
 }
 
 // ---- Reader ---------------------------------------------------------------------------------
@@ -513,98 +328,9 @@ Message Reader::next(cv::Mat* reuse) {
   m.timeNs = nanoseconds(mi.getTime());
   ++d_->it;
   if (!kindOf(m.datatype, m.kind)) throw std::runtime_error("messages of type '" + m.datatype + "' are not supported");
-  switch (m.kind) {
-    case Kind::Image: {
-      auto p = instantiated<sensor_msgs::Image>(mi);
-      bool rgb = false;
-      int type = typeOfEncoding(p->encoding, rgb);
-      if (type < 0) throw std::runtime_error("image encoding '" + p->encoding + "' is not supported");
-      // (Checked before the image is made: a hostile size must not allocate what it says.)
-      const std::size_t row = static_cast<std::size_t>(p->width) * CV_ELEM_SIZE(type);
-      if (p->width > (1u << 20) || p->height > (1u << 20) || p->step < row ||
-          p->data.size() < static_cast<std::size_t>(p->step) * p->height)
-        throw std::runtime_error("the image's data is shorter than its size says");
-      cv::Mat img;
-      if (reuse && reuse->rows == static_cast<int>(p->height) && reuse->cols == static_cast<int>(p->width) &&
-          reuse->type() == type && !rgb && reuse->u && reuse->u->refcount == 1)
-        img = *reuse;  // the buffer of an earlier frame that no one holds any more
-      else
-        img.create(static_cast<int>(p->height), static_cast<int>(p->width), type);
-      if (p->is_bigendian && img.elemSize1() > 1) throw std::runtime_error("big-endian images are not supported");
-      for (int r = 0; r < img.rows; ++r) std::memcpy(img.ptr(r), p->data.data() + static_cast<std::size_t>(p->step) * r, row);
-      if (rgb) cv::cvtColor(img, img, img.channels() == 3 ? cv::COLOR_RGB2BGR : cv::COLOR_RGBA2BGRA);
-      m.image = img;
-      m.stamp = stampOf(p->header, mi);
-      break;
-    }
-    case Kind::Camera: {
-      auto p = instantiated<sensor_msgs::CameraInfo>(mi);
-      for (int i = 0; i < 9; ++i) m.K.val[i] = p->K[static_cast<std::size_t>(i)];
-      m.size = cv::Size(static_cast<int>(p->width), static_cast<int>(p->height));
-      if (!p->D.empty()) m.distortion = cv::Mat(1, static_cast<int>(p->D.size()), CV_64F, p->D.data()).clone();
-      m.stamp = stampOf(p->header, mi);
-      break;
-    }
-    case Kind::Pose: {
-      auto p = instantiated<geometry_msgs::PoseStamped>(mi);
-      m.pose.translation() = Eigen::Vector3d(p->pose.position.x, p->pose.position.y, p->pose.position.z);
-      m.pose.linear() = Eigen::Quaterniond(p->pose.orientation.w, p->pose.orientation.x, p->pose.orientation.y,
-                                           p->pose.orientation.z)
-                            .normalized()
-                            .toRotationMatrix();
-      m.stamp = stampOf(p->header, mi);
-      break;
-    }
-    case Kind::Cloud: {
-      auto p = instantiated<sensor_msgs::PointCloud2>(mi);
-      pcl::PCLPointCloud2 pc;
-      pc.height = p->height;
-      pc.width = p->width;
-      for (const auto& f : p->fields) {
-        pcl::PCLPointField pf;
-        pf.name = f.name;
-        pf.offset = f.offset;
-        pf.datatype = f.datatype;
-        pf.count = f.count;
-        pc.fields.push_back(pf);
-      }
-      pc.is_bigendian = p->is_bigendian;
-      pc.point_step = p->point_step;
-      pc.row_step = p->row_step;
-      pc.data = p->data;
-      pc.is_dense = p->is_dense;
-      if (pc.data.size() < static_cast<std::size_t>(pc.row_step) * pc.height)
-        throw std::runtime_error("the cloud's data is shorter than its size says");
-      // PCL reads each field at its offset in every point: they must lie inside the point, and
-      // the points inside the rows (a hostile file says otherwise).
-      if (static_cast<std::uint64_t>(pc.point_step) * pc.width > pc.row_step)
-        throw std::runtime_error("the cloud's rows are shorter than its points say");
-      for (const auto& f : pc.fields) {
-        static const unsigned bytes[] = {0, 1, 1, 2, 2, 4, 4, 4, 8};  // sensor_msgs/PointField datatypes 1..8
-        if (f.datatype < 1 || f.datatype > 8)
-          throw std::runtime_error("the cloud's field '" + f.name + "' has the unknown datatype " + std::to_string(f.datatype));
-        if (static_cast<std::uint64_t>(f.offset) + static_cast<std::uint64_t>(bytes[f.datatype]) * std::max<std::uint32_t>(f.count, 1) >
-            pc.point_step)
-          throw std::runtime_error("the cloud's field '" + f.name + "' lies outside its points");
-      }
-      pcl::fromPCLPointCloud2(pc, m.cloud);
-      m.stamp = stampOf(p->header, mi);
-      break;
-    }
-    case Kind::Joints: {
-      auto p = instantiated<sensor_msgs::JointState>(mi);
-      m.names = p->name;
-      m.numbers.assign(p->position.begin(), p->position.end());
-      m.stamp = stampOf(p->header, mi);
-      break;
-    }
-    case Kind::Numbers: m.numbers = instantiated<std_msgs::Float64MultiArray>(mi)->data; break;
-    case Kind::Float64: m.real = instantiated<std_msgs::Float64>(mi)->data; break;
-    case Kind::Int64: m.integer = instantiated<std_msgs::Int64>(mi)->data; break;
-    case Kind::Bool: m.boolean = instantiated<std_msgs::Bool>(mi)->data != 0; break;
-    case Kind::String: m.text = instantiated<std_msgs::String>(mi)->data; break;
-  }
+  withType(m.kind, [&](auto* type) { decode(*instantiated<std::remove_pointer_t<decltype(type)>>(mi), m, reuse); });
+  if (hasHeader(m.kind) && !m.stamp.stamped && stampedZero(mi)) m.stamp.stamped = true;
   return m;
 }
 
-}  // namespace inet::bag::ros1
+}  // namespace inet::ros1

@@ -1,14 +1,7 @@
 #pragma once
-// The one place that includes ROS 1's headers: bag files written and read with rosbag's
-// storage library, messages made from and turned into OpenCV, Eigen and PCL types. ROS 1's
-// message headers do not compile as C++20 (std::allocator<void>::rebind), so this file and
-// RosBag.cpp are C++17 and include no header of the project's. Errors are std::runtime_error
-// with rosbag's reason.
-
-#include <Eigen/Geometry>
-#include <opencv2/core.hpp>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
+// Bag files written and read with rosbag's storage library, as messages (../ros1/Message.h).
+// RosBag.cpp includes ROS 1's headers and is C++17 (see ../ros1/Convert.h); this header
+// includes none. Errors are std::runtime_error with rosbag's reason.
 
 #include <cstdint>
 #include <memory>
@@ -16,55 +9,17 @@
 #include <utility>
 #include <vector>
 
-namespace inet::bag::ros1 {
+#include "Message.h"
 
-/// A message header's stamp: `stamped` false for a value that had none.
-struct StampInfo {
-  bool stamped = false;
-  std::int64_t ns = 0;
-  std::uint64_t seq = 0;
-};
-
-enum class Kind { Image, Camera, Pose, Cloud, Joints, Numbers, Float64, Int64, Bool, String };
-
-/// One message, whichever kind (only the fields of its kind are set).
-struct Message {
-  std::string topic;
-  std::string datatype;        ///< ROS type, e.g. sensor_msgs/Image
-  std::int64_t timeNs = 0;     ///< bag time
-  StampInfo stamp;             ///< header stamp (headerless kinds: not stamped)
-  Kind kind = Kind::Image;
-  cv::Mat image;               ///< Image (BGR for colour)
-  cv::Matx33d K;               ///< Camera
-  cv::Mat distortion;          ///< Camera: 1 x N CV_64F, may be empty
-  cv::Size size;               ///< Camera
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pcl::PointCloud<pcl::PointXYZRGB> cloud;
-  std::vector<std::string> names;  ///< Joints
-  std::vector<double> numbers;     ///< Joints (positions), Numbers
-  double real = 0;
-  std::int64_t integer = 0;
-  bool boolean = false;
-  std::string text;
-};
-
-/// True for the kinds whose message has a std_msgs/Header (a stamp); the std_msgs have none.
-inline bool hasHeader(Kind k) {
-  return k == Kind::Image || k == Kind::Camera || k == Kind::Pose || k == Kind::Cloud || k == Kind::Joints;
-}
-
-/// The ROS type a message of `kind` is written as.
-const char* datatypeOf(Kind kind);
-/// The kind of a ROS type; false when it is not supported.
-bool kindOf(const std::string& datatype, Kind& kind);
+namespace inet::ros1 {
 
 class Writer {
  public:
   enum class Compression { None, LZ4, BZ2 };
   Writer(const std::string& path, Compression c);
   ~Writer();
-  /// Writes `m` on m.topic at m.timeNs (at least 1 ns); `frame` is the header's frame_id.
-  void write(const Message& m, const std::string& frame);
+  /// Writes `m` on m.topic at m.timeNs (at least 1 ns).
+  void write(const Message& m);
   /// Closes the chunk being written after the next message (see IO/Record).
   void closeChunkAfterNext();
   /// Writes the index: the bag is complete.
@@ -97,4 +52,4 @@ class Reader {
   std::unique_ptr<Impl> d_;
 };
 
-}  // namespace inet::bag::ros1
+}  // namespace inet::ros1

@@ -36,13 +36,10 @@ if(TARGET LogicNetRemote)
   target_link_libraries(fuzz_remote PRIVATE protobuf::libprotobuf)
 endif()
 if(TARGET inet_bag_ros1)
-  # The recordings reader (plugins/bag/RosBag.cpp, C++17 like the plug-in's own build of it).
+  # The recordings reader (plugins/bag/RosBag.cpp and plugins/ros1, C++17 like the plug-in's build).
   find_package(rosbag_storage REQUIRED)
-  find_package(sensor_msgs REQUIRED)
-  find_package(PCL 1.13 REQUIRED COMPONENTS common)
   inet_add_fuzzer(fuzz_bag SOURCES FuzzBag.cpp $<TARGET_OBJECTS:inet_bag_ros1>
     INCLUDES ${PROJECT_SOURCE_DIR}/plugins/bag
-    LIBRARIES opencv_core opencv_imgproc Eigen3::Eigen pcl_common ${rosbag_storage_LIBRARIES} ${sensor_msgs_LIBRARIES})
+    LIBRARIES inet_ros1_messages ${rosbag_storage_LIBRARIES})
   set_target_properties(fuzz_bag PROPERTIES CXX_STANDARD 17)
-  target_include_directories(fuzz_bag SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 endif()

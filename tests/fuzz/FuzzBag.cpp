@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = "/proc/self/fd/" + std::to_string(f.fd);
   if (f.fd < 0 || ::pwrite(f.fd, data, size, 0) != static_cast<ssize_t>(size)) return 0;
   try {
-    inet::bag::ros1::Reader r(path);
+    inet::ros1::Reader r(path);
     std::vector<std::string> topics;
     for (const auto& [topic, type] : r.topics()) topics.push_back(topic);
     if (!r.start(topics, 0)) return 0;
