@@ -1,0 +1,23 @@
+# ROS 1 topics as blocks, through roscpp and tf2 (plain CMake, no catkin workspace).
+find_package(roscpp QUIET)
+# tf2_ros's CMake configuration needs catkin (through actionlib's messages): its library and
+# headers are found directly.
+find_library(INET_TF2_ROS_LIBRARY tf2_ros)
+find_library(INET_TF2_LIBRARY tf2)
+find_path(INET_TF2_ROS_INCLUDE_DIR tf2_ros/buffer.h)
+if(NOT roscpp_FOUND OR NOT INET_TF2_ROS_LIBRARY OR NOT INET_TF2_LIBRARY OR NOT INET_TF2_ROS_INCLUDE_DIR
+   OR NOT TARGET inet_ros1_messages)
+  message(STATUS "ros plug-in: roscpp, tf2_ros or the ROS 1 message packages are missing; not built")
+  return()
+endif()
+# The node (RosNode.cpp) includes roscpp: C++17 like ../ros1/Convert.cpp.
+add_library(inet_ros_node STATIC RosNode.cpp)
+set_target_properties(inet_ros_node PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden)
+target_include_directories(inet_ros_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(inet_ros_node SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS} ${INET_TF2_ROS_INCLUDE_DIR})
+target_link_libraries(inet_ros_node PUBLIC inet_ros1_messages ${roscpp_LIBRARIES} ${INET_TF2_ROS_LIBRARY} ${INET_TF2_LIBRARY})
+inet_set_warnings(inet_ros_node)
+inet_add_plugin(inet_ros
+  SOURCES RosPlugin.cpp RosBlocks.cpp
+  LIBRARIES LogicNetVision inet_ros1_values inet_ros_node)

@@ -1,0 +1,365 @@
+#include "RosNode.h"
+
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+#include <type_traits>
+
+#include "Convert.h"
+
+namespace inet::ros1 {
+
+namespace {
+
+std::int64_t wallNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+/// A topic or publisher that registers with the master: again after a restart.
+struct Endpoint {
+  virtual ~Endpoint() = default;
+  virtual void connect() = 0;
+};
+
+/// The process's node: its handle, spinner, the endpoints to register again when the master
+/// restarts, and the thread that watches for that.
+struct NodeState {
+  std::mutex mu;
+  std::unique_ptr<ros::NodeHandle> handle;
+  std::unique_ptr<ros::AsyncSpinner> spinner;
+  std::set<Endpoint*> endpoints;
+  std::thread watcher;
+  std::atomic<bool> stop{false};
+  std::atomic<int> restarts{0};
+  int masterPid = -1;
+
+  ~NodeState() {
+    stop = true;
+    if (watcher.joinable()) watcher.join();
+  }
+
+  static int pidOfMaster() {
+    XmlRpc::XmlRpcValue args, result, payload;
+    args[0] = ros::this_node::getName();
+    if (!ros::master::execute("getPid", args, result, payload, false)) return -1;
+    return payload.getType() == XmlRpc::XmlRpcValue::TypeInt ? static_cast<int>(payload) : -1;
+  }
+
+  // A master with another process id than the one the endpoints registered with: a restart.
+  void watch() {
+    while (!stop) {
+      for (int i = 0; i < 10 && !stop; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (stop || !ros::ok()) break;
+      const int pid = pidOfMaster();
+      if (pid < 0) continue;
+      std::lock_guard<std::mutex> lock(mu);
+      if (pid == masterPid) continue;
+      masterPid = pid;
+      ++restarts;
+      ROS_INFO("the ROS master was restarted: registering %zu topics again", endpoints.size());
+      for (Endpoint* e : endpoints) e->connect();
+    }
+  }
+};
+
+NodeState& state() {
+  static NodeState s;
+  return s;
+}
+
+void add(Endpoint* e) {
+  std::lock_guard<std::mutex> lock(state().mu);
+  e->connect();
+  state().endpoints.insert(e);
+}
+
+void remove(Endpoint* e) {
+  std::lock_guard<std::mutex> lock(state().mu);
+  state().endpoints.erase(e);
+}
+
+ros::NodeHandle& handle() { return *state().handle; }
+
+// Waits on `cv` in slices, so that `cancel` and the end of `timeout` are seen.
+template <class Pred>
+bool waitFor(std::condition_variable& cv, std::unique_lock<std::mutex>& lock, double timeout,
+             const std::atomic<bool>* cancel, Pred ready) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  while (!ready()) {
+    if (cancel && cancel->load()) return false;
+    if (timeout > 0 && std::chrono::steady_clock::now() >= end) return false;
+    if (!ros::ok()) return false;
+    cv.wait_for(lock, std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+}  // namespace
+
+// ---- Node -----------------------------------------------------------------------------------
+
+void Node::ensure(double timeout) {
+  NodeState& s = state();
+  std::lock_guard<std::mutex> lock(s.mu);
+  if (!ros::isInitialized()) {
+    int argc = 0;
+    ros::init(argc, nullptr, "imagenets", ros::init_options::AnonymousName | ros::init_options::NoSigintHandler);
+  }
+  ros::master::setRetryTimeout(ros::WallDuration(std::max(timeout, 0.1)));
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  while (!ros::master::check()) {
+    if (std::chrono::steady_clock::now() >= end)
+      throw std::runtime_error("no ROS master answers at " + ros::master::getURI() +
+                               " (start roscore, or set ROS_MASTER_URI to the robot's master)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (!s.handle) {
+    s.handle = std::make_unique<ros::NodeHandle>();
+    s.spinner = std::make_unique<ros::AsyncSpinner>(2);
+    s.spinner->start();
+    s.masterPid = NodeState::pidOfMaster();
+    s.watcher = std::thread([&s] { s.watch(); });
+  }
+}
+
+std::string Node::name() { return ros::this_node::getName(); }
+std::string Node::masterUri() { return ros::master::getURI(); }
+std::string Node::resolve(const std::string& topic) { return ros::names::resolve(topic); }
+int Node::masterRestarts() { return state().restarts; }
+
+std::string Node::publishedType(const std::string& topic) {
+  ros::master::V_TopicInfo topics;
+  if (!ros::master::getTopics(topics)) return "";
+  const std::string name = resolve(topic);
+  for (const auto& t : topics)
+    if (t.name == name) return t.datatype;
+  return "";
+}
+
+// ---- Subscription ---------------------------------------------------------------------------
+
+struct Subscription::Impl : Endpoint, std::enable_shared_from_this<Subscription::Impl> {
+  std::string topic;
+  Kind kind = Kind::Image;
+  int queue = 1;
+  Policy policy = Policy::Latest;
+
+  struct Entry {
+    std::int64_t arrivedNs;
+    std::function<void(Message&, cv::Mat*)> decode;
+  };
+  std::mutex mu;
+  std::condition_variable arrived;
+  std::deque<Entry> waiting;
+  std::uint64_t received = 0, dropped = 0;
+  ros::Subscriber sub;
+
+  void push(Entry e) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      ++received;
+      waiting.push_back(std::move(e));
+      while (static_cast<int>(waiting.size()) > queue) {
+        waiting.pop_front();
+        ++dropped;
+      }
+    }
+    arrived.notify_one();
+  }
+
+  void connect() override {
+    sub.shutdown();  // (after a master restart: the old registration is gone with the master)
+    withType(kind, [&](auto* type) {
+      using M = std::remove_pointer_t<decltype(type)>;
+      // The callback holds a weak reference: one that runs as the block goes away finds nothing.
+      std::weak_ptr<Impl> self = weak_from_this();
+      boost::function<void(const boost::shared_ptr<const M>&)> cb = [self](const boost::shared_ptr<const M>& msg) {
+        if (auto d = self.lock()) d->push({wallNs(), [msg](Message& m, cv::Mat* reuse) { decode(*msg, m, reuse); }});
+      };
+      // ROS's own queue only hands messages on to ours, which applies the policy and counts.
+      sub = handle().subscribe<M>(topic, 100, cb, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+    });
+  }
+};
+
+Subscription::Subscription(const std::string& topic, Kind kind, int queue, Policy policy)
+    : d_(std::make_shared<Impl>()) {
+  d_->topic = Node::resolve(topic);
+  d_->kind = kind;
+  d_->queue = policy == Policy::Latest ? 1 : std::max(queue, 1);
+  d_->policy = policy;
+  add(d_.get());
+}
+
+Subscription::~Subscription() {
+  remove(d_.get());
+  d_->sub.shutdown();
+}
+
+const std::string& Subscription::topic() const { return d_->topic; }
+
+bool Subscription::take(Message& out, double timeout, const std::atomic<bool>* cancel, cv::Mat* reuse) {
+  Impl::Entry e;
+  {
+    std::unique_lock<std::mutex> lock(d_->mu);
+    if (!waitFor(d_->arrived, lock, timeout, cancel, [&] { return !d_->waiting.empty(); })) return false;
+    e = std::move(d_->waiting.front());
+    d_->waiting.pop_front();
+  }
+  out = Message{};
+  out.topic = d_->topic;
+  out.datatype = datatypeOf(d_->kind);
+  out.kind = d_->kind;
+  out.timeNs = e.arrivedNs;
+  e.decode(out, reuse);
+  return true;
+}
+
+std::uint64_t Subscription::received() const {
+  std::lock_guard<std::mutex> lock(d_->mu);
+  return d_->received;
+}
+std::uint64_t Subscription::dropped() const {
+  std::lock_guard<std::mutex> lock(d_->mu);
+  return d_->dropped;
+}
+int Subscription::publishers() const { return static_cast<int>(d_->sub.getNumPublishers()); }
+
+// ---- Publication ----------------------------------------------------------------------------
+
+struct Publication::Impl : Endpoint {
+  std::string topic;
+  Kind kind = Kind::Image;
+  bool latch = false;
+  int queue = 1;
+  std::mutex mu;
+  ros::Publisher pub;
+
+  void connect() override {
+    std::lock_guard<std::mutex> lock(mu);
+    pub.shutdown();
+    withType(kind, [&](auto* type) {
+      pub = handle().advertise<std::remove_pointer_t<decltype(type)>>(topic, static_cast<std::uint32_t>(queue), latch);
+    });
+  }
+};
+
+Publication::Publication(const std::string& topic, Kind kind, bool latch, int queue) : d_(std::make_shared<Impl>()) {
+  d_->topic = Node::resolve(topic);
+  d_->kind = kind;
+  d_->latch = latch;
+  d_->queue = std::max(queue, 1);
+  add(d_.get());
+}
+
+Publication::~Publication() {
+  remove(d_.get());
+  std::lock_guard<std::mutex> lock(d_->mu);
+  d_->pub.shutdown();
+}
+
+const std::string& Publication::topic() const { return d_->topic; }
+Kind Publication::kind() const { return d_->kind; }
+
+int Publication::subscribers() const {
+  std::lock_guard<std::mutex> lock(d_->mu);
+  return static_cast<int>(d_->pub.getNumSubscribers());
+}
+
+bool Publication::waitForSubscribers(int n, double timeout, const std::atomic<bool>* cancel) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  while (subscribers() < n) {
+    if ((cancel && cancel->load()) || !ros::ok()) return false;
+    if (timeout > 0 && std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+void Publication::publish(const Message& m) {
+  if (m.kind != d_->kind)
+    throw std::runtime_error(std::string("this value is a ") + datatypeOf(m.kind) + ", the topic carries " +
+                             datatypeOf(d_->kind));
+  withType(m.kind, [&](auto* type) {
+    using M = std::remove_pointer_t<decltype(type)>;
+    auto msg = boost::make_shared<M>();
+    encode(m, *msg);
+    std::lock_guard<std::mutex> lock(d_->mu);
+    d_->pub.publish(msg);  // (a shared pointer: a subscriber in this process gets it without a copy)
+  });
+}
+
+// ---- Transforms -----------------------------------------------------------------------------
+
+namespace {
+
+struct Tf {
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener{buffer, handle()};
+  tf2_ros::TransformBroadcaster broadcaster;
+  tf2_ros::StaticTransformBroadcaster fixed;
+};
+
+Tf& tf() {
+  static Tf t;  // (after Node::ensure: it needs the node)
+  return t;
+}
+
+}  // namespace
+
+Eigen::Isometry3d Transforms::lookup(const std::string& target, const std::string& source, std::int64_t stampNs,
+                                     double timeout, const std::atomic<bool>* cancel) {
+  Tf& t = tf();
+  const ros::Time at = stampNs > 0 ? rosTime(stampNs) : ros::Time(0);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  std::string why;
+  for (;;) {
+    why.clear();
+    if (t.buffer.canTransform(target, source, at, &why)) break;
+    if ((cancel && cancel->load()) || std::chrono::steady_clock::now() >= end || !ros::ok())
+      throw std::runtime_error("no transform from '" + source + "' to '" + target + "'" +
+                               (stampNs > 0 ? " at " + std::to_string(stampNs * 1e-9) + " s" : std::string()) +
+                               " within " + std::to_string(timeout) + " s: " + why);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const geometry_msgs::Transform tr = t.buffer.lookupTransform(target, source, at).transform;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(tr.translation.x, tr.translation.y, tr.translation.z);
+  pose.linear() = Eigen::Quaterniond(tr.rotation.w, tr.rotation.x, tr.rotation.y, tr.rotation.z).normalized().toRotationMatrix();
+  return pose;
+}
+
+void Transforms::broadcast(const std::string& parent, const std::string& child, const Eigen::Isometry3d& pose,
+                           std::int64_t stampNs, bool fixed) {
+  Tf& t = tf();
+  geometry_msgs::TransformStamped m;
+  m.transform.translation.x = pose.translation().x();
+  m.transform.translation.y = pose.translation().y();
+  m.transform.translation.z = pose.translation().z();
+  const Eigen::Quaterniond q(pose.linear());
+  m.transform.rotation.x = q.x();
+  m.transform.rotation.y = q.y();
+  m.transform.rotation.z = q.z();
+  m.transform.rotation.w = q.w();
+  m.header.stamp = stampNs > 0 ? rosTime(stampNs) : ros::Time::now();
+  m.header.frame_id = parent;
+  m.child_frame_id = child;
+  if (fixed)
+    t.fixed.sendTransform(m);
+  else
+    t.broadcaster.sendTransform(m);
+}
+
+}  // namespace inet::ros1

@@ -1,0 +1,98 @@
+#pragma once
+// The process's ROS 1 node and its topics, in the terms of ../ros1/Message.h. RosNode.cpp
+// includes roscpp (C++17, see ../ros1/Convert.h); this header includes no ROS header, so the
+// blocks (C++20) use it. Errors are std::runtime_error saying what went wrong; the blocks add
+// the block and parameter.
+
+#include <Eigen/Geometry>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Message.h"
+
+namespace inet::ros1 {
+
+/// The node of this process: started on first use with an anonymous name ("imagenets_..."), no
+/// SIGINT handler of its own and a spinner in the background, unless the program started it
+/// (inet-ros does, with its name and the command line's remappings). When the master is
+/// restarted, the node registers its topics with the new one.
+class Node {
+ public:
+  /// Throws when no master answers within `timeout` seconds, naming the URI asked.
+  static void ensure(double timeout);
+  /// The node's fully qualified name and the master's URI (ROS_MASTER_URI).
+  static std::string name();
+  static std::string masterUri();
+  /// A name as the node resolves it (remappings applied): "image" -> "/ns/image".
+  static std::string resolve(const std::string& topic);
+  /// The type each publisher on the master says `topic` has; "" when the topic is not published.
+  static std::string publishedType(const std::string& topic);
+  /// How often the master was seen to restart (the node registered again each time).
+  static int masterRestarts();
+};
+
+/// A subscriber whose messages a block takes one at a time.
+class Subscription {
+ public:
+  /// Latest: a take gives the newest message and drops the older ones; Queue: messages are
+  /// taken in order, and the oldest is dropped when `queue` are waiting.
+  enum class Policy { Latest, Queue };
+  Subscription(const std::string& topic, Kind kind, int queue, Policy policy);
+  ~Subscription();
+  Subscription(const Subscription&) = delete;
+  Subscription& operator=(const Subscription&) = delete;
+
+  const std::string& topic() const;
+  /// Waits for the next message: up to `timeout` seconds (0: no limit) or until `cancel` is
+  /// set; false then. The message is converted here, in the caller's thread: one that cannot be
+  /// converted throws and the next take goes on with the next message.
+  bool take(Message& out, double timeout, const std::atomic<bool>* cancel, cv::Mat* reuse = nullptr);
+  /// Messages received, and dropped by the policy, since the subscription started.
+  std::uint64_t received() const;
+  std::uint64_t dropped() const;
+  int publishers() const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<Impl> d_;
+};
+
+/// A publisher of one message type.
+class Publication {
+ public:
+  Publication(const std::string& topic, Kind kind, bool latch, int queue);
+  ~Publication();
+  Publication(const Publication&) = delete;
+  Publication& operator=(const Publication&) = delete;
+
+  const std::string& topic() const;
+  Kind kind() const;
+  /// Waits until at least `n` subscribers are connected, up to `timeout` seconds or until
+  /// `cancel` is set; false then.
+  bool waitForSubscribers(int n, double timeout, const std::atomic<bool>* cancel);
+  void publish(const Message& m);
+  int subscribers() const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<Impl> d_;
+};
+
+/// tf2 through the node: one buffer and listener for the process, and a broadcaster.
+class Transforms {
+ public:
+  /// The transform that takes points of frame `source` into frame `target` at `stampNs` (0:
+  /// the latest both have), waiting up to `timeout` seconds; throws with tf2's reason.
+  static Eigen::Isometry3d lookup(const std::string& target, const std::string& source, std::int64_t stampNs,
+                                  double timeout, const std::atomic<bool>* cancel);
+  /// Broadcasts `pose` as the transform from `parent` to `child` at `stampNs` (0: now);
+  /// `fixed`: on /tf_static (latched, for transforms that do not change).
+  static void broadcast(const std::string& parent, const std::string& child, const Eigen::Isometry3d& pose,
+                        std::int64_t stampNs, bool fixed);
+};
+
+}  // namespace inet::ros1

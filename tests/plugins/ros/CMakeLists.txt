@@ -1,0 +1,20 @@
+# The ros plug-in against ROS's own tools, each test in a network namespace of its process
+# (RosTestMain.cpp) with a master of its own: test names start with "Ros.".
+if(NOT TARGET inet_ros)
+  return()
+endif()
+# (PCL's io by file: its CMake component would pull in VTK and Qt5::Core.)
+find_package(PCL 1.13 REQUIRED COMPONENTS common)
+find_library(INET_PCL_IO pcl_io REQUIRED)
+add_executable(inet_ros_tests RosTestMain.cpp TestRos.cpp)
+target_include_directories(inet_ros_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/core)
+target_include_directories(inet_ros_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(inet_ros_tests PRIVATE LogicNet LogicNetVision LogicNetPointCloud GTest::gtest opencv_imgproc
+  opencv_imgcodecs ${INET_PCL_IO} ${PCL_COMMON_LIBRARIES})
+target_compile_definitions(inet_ros_tests PRIVATE
+  INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INET_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_RUN="$<TARGET_FILE:inet-run>")
+inet_set_warnings(inet_ros_tests)
+add_dependencies(inet_ros_tests inet_ros inet_testblocks inet-run)
+gtest_discover_tests(inet_ros_tests PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" LABELS ros TIMEOUT 120
+  DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,488 @@
+// The ros plug-in against ROS's own command-line tools: what `rostopic pub` publishes arrives
+// in Ros/Subscribe converted exactly (types, encodings, stamps, frames); what Ros/Publish sends
+// is what `rostopic echo` prints; images, clouds and compressed images cross to another node
+// (inet-run, another process) exactly; a message of a wrong encoding, size or type fails its
+// pass naming the topic and the next pass goes on; a master restarted under a running node gets
+// its topics registered again; tf2 transforms are looked up at a value's stamp. Every test runs
+// in the network namespace of its process (RosTestMain.cpp) with a master of its own.
+
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <pcl/io/pcd_io.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "BlockHarness.h"
+#include "ChildProcess.h"
+#include "TestUtil.h"
+#include "logicnet/CameraModel.h"
+#include "logicnet/Payloads.h"
+#include "logicnet/PointCloud.h"
+#include "logicnet/Pose.h"
+
+using namespace inet;
+using namespace inet::test;
+using namespace std::chrono_literals;
+
+namespace {
+
+bool masterListening(int port) {
+  const int s = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool ok = s >= 0 && connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  if (s >= 0) close(s);
+  return ok;
+}
+
+/// `rostopic pub -r RATE TOPIC TYPE YAML`, until it is destroyed.
+std::unique_ptr<ChildProcess> rostopicPub(const std::string& topic, const std::string& type, const std::string& yaml,
+                                          int rate = 5) {
+  return std::make_unique<ChildProcess>("/usr/bin/rostopic",
+                                        std::vector<std::string>{"pub", "-r", std::to_string(rate), topic, type, yaml},
+                                        true);
+}
+
+/// What `rostopic echo -n 1 TOPIC` prints (bounded in time).
+std::string rostopicEchoOnce(ChildProcess& echo) {
+  std::string all, line;
+  while (echo.readLine(line, 20s)) all += line + "\n";
+  echo.wait(5s);
+  return all;
+}
+
+std::unique_ptr<ChildProcess> rostopicEcho(const std::string& topic) {
+  return std::make_unique<ChildProcess>("/usr/bin/rostopic", std::vector<std::string>{"echo", "-n", "1", topic}, true);
+}
+
+/// The number after "KEY: " in rostopic's YAML, from `from` on.
+double yamlNumber(const std::string& yaml, const std::string& key, std::size_t from = 0) {
+  const auto at = yaml.find(key + ": ", from);
+  if (at == std::string::npos) return NAN;
+  return std::atof(yaml.c_str() + at + key.size() + 2);
+}
+
+std::string yamlText(const std::string& yaml, const std::string& key) {
+  const auto at = yaml.find(key + ": ");
+  if (at == std::string::npos) return "?";
+  std::string v = yaml.substr(at + key.size() + 2, yaml.find('\n', at) - at - key.size() - 2);
+  if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'')) v = v.substr(1, v.size() - 2);
+  return v;
+}
+
+std::string listOf(const std::vector<int>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "]";
+}
+
+std::vector<int> bytesOf(const cv::Mat& m) {
+  cv::Mat c = m.isContinuous() ? m : m.clone();
+  return std::vector<int>(c.data, c.data + c.total() * c.elemSize());
+}
+
+// (Harnesses are held by pointer: a net's executor refers to it, so neither may move.)
+std::unique_ptr<Harness> subscriber(const std::string& topic, const std::string& type, double timeout = 20) {
+  auto h = std::make_unique<Harness>("Ros/Subscribe");
+  h->set("topic", topic).set("type", type).set("timeout", timeout);
+  return h;
+}
+
+}  // namespace
+
+class Ros : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (const char* why = std::getenv("INET_ROS_TEST_NO_NETNS")) GTEST_FAIL() << why;
+    startMaster();
+  }
+  void startMaster() {
+    master_ = std::make_unique<ChildProcess>("/usr/bin/rosmaster", std::vector<std::string>{"--core", "-p", "11311"}, true);
+    ASSERT_TRUE(master_->started()) << "rosmaster (package ros-core) cannot be started";
+    const auto end = std::chrono::steady_clock::now() + 20s;
+    while (!masterListening(11311) && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(50ms);
+    ASSERT_TRUE(masterListening(11311)) << "the master did not start within 20 s";
+  }
+  void stopMaster() {
+    master_->signal(SIGINT);
+    if (master_->wait(10s) < 0) master_->signal(SIGKILL), master_->wait(5s);
+    master_.reset();
+  }
+  std::unique_ptr<ChildProcess> master_;
+};
+
+TEST_F(Ros, SubscribeTakesWhatRostopicPublishesExactly) {
+  // Every publisher first (each is a Python program that takes a moment to start).
+  cv::Mat png(3, 4, CV_8UC3);
+  cv::randu(png, 0, 256);
+  std::vector<std::uint8_t> pngBytes;
+  ASSERT_TRUE(cv::imencode(".png", png, pngBytes));
+  std::vector<int> pngList(pngBytes.begin(), pngBytes.end());
+  cv::Mat bayer(4, 6, CV_8UC1);
+  cv::randu(bayer, 0, 256);
+  const std::string header = "header: {seq: 0, stamp: {secs: 7, nsecs: 250}, frame_id: 'cam'}";
+  std::vector<std::unique_ptr<ChildProcess>> pubs;
+  pubs.push_back(rostopicPub("/s", "std_msgs/String", "data: 'hello ros'"));
+  pubs.push_back(rostopicPub("/f", "std_msgs/Float64", "data: 2.5"));
+  pubs.push_back(rostopicPub("/i", "std_msgs/Int64", "data: -42"));
+  pubs.push_back(rostopicPub("/b", "std_msgs/Bool", "data: true"));
+  pubs.push_back(rostopicPub("/n", "std_msgs/Float64MultiArray", "{layout: {dim: [], data_offset: 0}, data: [1.5, -2.0, 3.0]}"));
+  pubs.push_back(rostopicPub("/pose", "geometry_msgs/PoseStamped",
+                             "{" + header + ", pose: {position: {x: 1.0, y: 2.0, z: 3.0}, orientation: {x: 0.0, y: 0.0, "
+                             "z: 0.24740395925452294, w: 0.9689124217106447}}}"));
+  pubs.push_back(rostopicPub("/joints", "sensor_msgs/JointState",
+                             "{" + header + ", name: ['pan', 'tilt'], position: [0.1, -0.2], velocity: [], effort: []}"));
+  pubs.push_back(rostopicPub("/info", "sensor_msgs/CameraInfo",
+                             "{" + header + ", height: 480, width: 640, distortion_model: 'plumb_bob', "
+                             "D: [-0.2, 0.05, 0.001, -0.002, 0.01], K: [500.0, 0.0, 320.0, 0.0, 505.0, 240.0, 0.0, 0.0, 1.0], "
+                             "R: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0], "
+                             "P: [500.0, 0.0, 320.0, 0.0, 0.0, 505.0, 240.0, 0.0, 0.0, 0.0, 1.0, 0.0]}"));
+  pubs.push_back(rostopicPub("/rgb", "sensor_msgs/Image",
+                             "{" + header + ", height: 2, width: 2, encoding: 'rgb8', is_bigendian: 0, step: 6, "
+                             "data: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]}"));
+  pubs.push_back(rostopicPub("/mono16", "sensor_msgs/Image",
+                             "{" + header + ", height: 1, width: 2, encoding: 'mono16', is_bigendian: 0, step: 4, "
+                             "data: [1, 2, 3, 4]}"));
+  pubs.push_back(rostopicPub("/bayer", "sensor_msgs/Image",
+                             "{" + header + ", height: 4, width: 6, encoding: 'bayer_rggb8', is_bigendian: 0, step: 6, "
+                             "data: " + listOf(bytesOf(bayer)) + "}"));
+  pubs.push_back(rostopicPub("/png", "sensor_msgs/CompressedImage",
+                             "{" + header + ", format: 'bgr8; png compressed bgr8', data: " + listOf(pngList) + "}"));
+  for (auto& p : pubs) ASSERT_TRUE(p->started());
+
+  {
+    auto h = subscriber("/s", "std_msgs/String");
+    ASSERT_TRUE(h->run()) << h->error();
+    EXPECT_EQ(h->out<std::string>("value"), "hello ros");
+    EXPECT_TRUE(h->output("value").stamp().valid()) << "a headerless message is stamped when it arrives";
+  }
+  {
+    auto h = subscriber("/f", "std_msgs/Float64");
+    ASSERT_TRUE(h->run()) << h->error();
+    EXPECT_EQ(h->out<double>("value"), 2.5);
+  }
+  {
+    auto h = subscriber("/i", "std_msgs/Int64");
+    ASSERT_TRUE(h->run()) << h->error();
+    EXPECT_EQ(h->out<std::int64_t>("value"), -42);
+  }
+  {
+    auto h = subscriber("/b", "std_msgs/Bool");
+    ASSERT_TRUE(h->run()) << h->error();
+    EXPECT_TRUE(h->out<bool>("value"));
+  }
+  {
+    auto h = subscriber("/n", "std_msgs/Float64MultiArray");
+    ASSERT_TRUE(h->run()) << h->error();
+    EXPECT_EQ(h->out<Numbers>("value"), (Numbers{1.5, -2.0, 3.0}));
+  }
+  {
+    auto h = subscriber("/pose", "geometry_msgs/PoseStamped");
+    ASSERT_TRUE(h->run()) << h->error();
+    const Pose& p = h->out<Pose>("value");
+    Pose truth = Pose::Identity();
+    truth.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    truth.translation() = Eigen::Vector3d(1, 2, 3);
+    EXPECT_TRUE(p.isApprox(truth, 1e-12)) << p.matrix();
+    EXPECT_EQ(h->output("value").stamp().ns, 7'000'000'250);
+    EXPECT_EQ(h->out<std::string>("frame"), "cam");
+  }
+  {
+    auto h = subscriber("/joints", "sensor_msgs/JointState");
+    ASSERT_TRUE(h->run()) << h->error();
+    EXPECT_EQ(h->out<Numbers>("value"), (Numbers{0.1, -0.2}));
+  }
+  {
+    auto h = subscriber("/info", "sensor_msgs/CameraInfo");
+    ASSERT_TRUE(h->run()) << h->error();
+    const CameraModel& c = h->out<CameraModel>("value");
+    EXPECT_EQ(c.imageSize, cv::Size(640, 480));
+    EXPECT_EQ(c.K, cv::Matx33d(500, 0, 320, 0, 505, 240, 0, 0, 1));
+    ASSERT_EQ(c.distortion.total(), 5u);
+    EXPECT_EQ(c.distortion.at<double>(0), -0.2);
+    EXPECT_EQ(c.distortion.at<double>(4), 0.01);
+  }
+  {
+    auto h = subscriber("/rgb", "sensor_msgs/Image");
+    ASSERT_TRUE(h->run()) << h->error();
+    const cv::Mat& m = h->out<cv::Mat>("value");
+    ASSERT_EQ(m.type(), CV_8UC3);
+    ASSERT_EQ(m.size(), cv::Size(2, 2));
+    EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(3, 2, 1)) << "rgb8 arrives as BGR";
+    EXPECT_EQ(m.at<cv::Vec3b>(1, 1), cv::Vec3b(12, 11, 10));
+    EXPECT_EQ(h->output("value").stamp().ns, 7'000'000'250);
+  }
+  {
+    auto h = subscriber("/mono16", "sensor_msgs/Image");
+    ASSERT_TRUE(h->run()) << h->error();
+    const cv::Mat& m = h->out<cv::Mat>("value");
+    ASSERT_EQ(m.type(), CV_16UC1);
+    EXPECT_EQ(m.at<std::uint16_t>(0, 0), 0x0201);
+    EXPECT_EQ(m.at<std::uint16_t>(0, 1), 0x0403);
+  }
+  {
+    auto h = subscriber("/bayer", "sensor_msgs/Image");
+    ASSERT_TRUE(h->run()) << h->error();
+    cv::Mat truth;
+    cv::cvtColor(bayer, truth, cv::COLOR_BayerBG2BGR);  // OpenCV's name of the RGGB pattern
+    const cv::Mat& m = h->out<cv::Mat>("value");
+    ASSERT_EQ(m.type(), CV_8UC3);
+    EXPECT_EQ(cv::norm(m, truth, cv::NORM_INF), 0.0);
+  }
+  {
+    auto h = subscriber("/png", "sensor_msgs/CompressedImage");
+    ASSERT_TRUE(h->run()) << h->error();
+    const cv::Mat& m = h->out<cv::Mat>("value");
+    ASSERT_EQ(m.type(), CV_8UC3);
+    EXPECT_EQ(cv::norm(m, png, cv::NORM_INF), 0.0);
+  }
+}
+
+TEST_F(Ros, PublishSendsWhatRostopicEchoPrints) {
+  auto publish = [](const std::string& topic, Value v, const std::string& images = "raw") {
+    auto h = std::make_unique<Harness>("Ros/Publish");
+    h->set("topic", topic).set("latch", true).set("frame", std::string("cam")).set("images", images);
+    h->inputValue("value", std::move(v));
+    EXPECT_TRUE(h->run()) << h->error();
+    return h;
+  };
+  cv::Mat bgr(2, 2, CV_8UC3);
+  for (int i = 0; i < 12; ++i) bgr.data[i] = static_cast<std::uint8_t>(10 + i);
+  Value image = Value::make<cv::Mat>(type::Image, bgr);
+  image.setStamp(Stamp{42'000'000'007, 3});
+  Pose pose = Pose::Identity();
+  pose.translation() = Eigen::Vector3d(0.5, -1.5, 2.25);
+  CameraModel cam;
+  cam.K = cv::Matx33d(600, 0, 319.5, 0, 610, 239.5, 0, 0, 1);
+  cam.imageSize = cv::Size(640, 480);
+  // Latched: each echo gets the message when it connects. The harnesses stay alive (their
+  // publishers with them) until every echo has printed.
+  std::vector<std::unique_ptr<Harness>> hs;
+  hs.push_back(publish("/text", Value::make<std::string>(type::String, "hello")));
+  hs.push_back(publish("/real", Value::make<double>(type::Double, -0.125)));
+  hs.push_back(publish("/image", image));
+  hs.push_back(publish("/pose", Value::make<Pose>(type::Pose, pose)));
+  hs.push_back(publish("/camera", Value::make<CameraModel>(type::Camera, cam)));
+  hs.push_back(publish("/numbers", Value::make<Numbers>(type::Numbers, Numbers{1, 2.5})));
+  auto text = rostopicEcho("/text"), real = rostopicEcho("/real"), img = rostopicEcho("/image"),
+       ps = rostopicEcho("/pose"), camera = rostopicEcho("/camera"), numbers = rostopicEcho("/numbers");
+
+  EXPECT_EQ(yamlText(rostopicEchoOnce(*text), "data"), "hello");
+  EXPECT_EQ(yamlNumber(rostopicEchoOnce(*real), "data"), -0.125);
+  const std::string i = rostopicEchoOnce(*img);
+  EXPECT_EQ(yamlText(i, "encoding"), "bgr8") << i;
+  EXPECT_EQ(yamlNumber(i, "width"), 2);
+  EXPECT_EQ(yamlNumber(i, "height"), 2);
+  EXPECT_EQ(yamlNumber(i, "step"), 6);
+  EXPECT_EQ(yamlNumber(i, "secs"), 42);
+  EXPECT_EQ(yamlNumber(i, "nsecs"), 7);
+  EXPECT_EQ(yamlText(i, "frame_id"), "cam");
+  EXPECT_EQ(yamlText(i, "data"), listOf(bytesOf(bgr)));
+  const std::string p = rostopicEchoOnce(*ps);
+  EXPECT_EQ(yamlNumber(p, "x"), 0.5) << p;
+  EXPECT_EQ(yamlNumber(p, "y"), -1.5);
+  EXPECT_EQ(yamlNumber(p, "z"), 2.25);
+  EXPECT_EQ(yamlNumber(p, "w"), 1.0);
+  const std::string c = rostopicEchoOnce(*camera);
+  EXPECT_EQ(yamlNumber(c, "width"), 640) << c;
+  EXPECT_EQ(yamlText(c, "K"), "[600.0, 0.0, 319.5, 0.0, 610.0, 239.5, 0.0, 0.0, 1.0]");
+  EXPECT_EQ(yamlText(rostopicEchoOnce(*numbers), "data"), "[1.0, 2.5]");
+}
+
+TEST_F(Ros, ImagesAndCloudsCrossToAnotherNodeExactly) {
+  TempDir t;
+  cv::Mat photo = cv::imread("/usr/share/doc/opencv-doc/examples/data/fruits.jpg", cv::IMREAD_COLOR);
+  ASSERT_FALSE(photo.empty()) << "the OpenCV sample data (package opencv-doc) is missing";
+  PointCloud cloud;
+  cv::RNG rng(7);
+  for (int k = 0; k < 5000; ++k) {
+    pcl::PointXYZRGB q;
+    q.x = static_cast<float>(rng.uniform(-2.0, 2.0));
+    q.y = static_cast<float>(rng.uniform(-2.0, 2.0));
+    q.z = static_cast<float>(rng.uniform(0.5, 4.0));
+    q.r = static_cast<std::uint8_t>(k % 256);
+    q.g = static_cast<std::uint8_t>(k * 7 % 256);
+    q.b = static_cast<std::uint8_t>(k * 13 % 256);
+    cloud.push_back(q);
+  }
+  // This process publishes (latched); inet-run, another node in another process, subscribes
+  // and saves what it got.
+  std::vector<std::unique_ptr<Harness>> hs;
+  auto publish = [&](const std::string& topic, Value v, const std::string& images) {
+    auto h = std::make_unique<Harness>("Ros/Publish");
+    h->set("topic", topic).set("latch", true).set("images", images);
+    h->inputValue("value", std::move(v));
+    ASSERT_TRUE(h->run()) << h->error();
+    hs.push_back(std::move(h));
+  };
+  publish("/raw", Value::make<cv::Mat>(type::Image, photo), "raw");
+  publish("/png", Value::make<cv::Mat>(type::Image, photo), "png");
+  publish("/jpeg", Value::make<cv::Mat>(type::Image, photo), "jpeg");
+  publish("/cloud", Value::make<PointCloud>(type::PointCloud, cloud), "raw");
+  const std::string net = t.file("consumer.inet");
+  {
+    std::ofstream f(net);
+    f << "<?xml version=\"1.0\"?>\n<inet version=\"1\">\n";
+    const char* subs[][3] = {{"raw", "/raw", "sensor_msgs/Image"},
+                             {"png", "/png", "sensor_msgs/CompressedImage"},
+                             {"jpeg", "/jpeg", "sensor_msgs/CompressedImage"},
+                             {"cloud", "/cloud", "sensor_msgs/PointCloud2"}};
+    int id = 1;
+    for (auto& s : subs)
+      f << "  <block id=\"" << id++ << "\" type=\"Ros/Subscribe\" name=\"" << s[0] << "\">\n"
+        << "    <param name=\"topic\">" << s[1] << "</param>\n    <param name=\"type\">" << s[2]
+        << "</param>\n    <param name=\"timeout\">20</param>\n  </block>\n";
+    f << "</inet>\n";
+  }
+  ChildProcess run(INET_RUN, {net, "--frames", "1", "--save", "raw.value=" + t.file("raw.png"), "--save",
+                              "png.value=" + t.file("png.png"), "--save", "jpeg.value=" + t.file("jpeg.png"), "--save",
+                              "cloud.value=" + t.file("cloud.pcd")},
+                   true);
+  std::string out, line;
+  while (run.readLine(line, 60s)) out += line + "\n";
+  ASSERT_EQ(run.wait(10s), 0) << out;
+  EXPECT_EQ(cv::norm(cv::imread(t.file("raw.png"), cv::IMREAD_UNCHANGED), photo, cv::NORM_INF), 0.0) << "raw: exact";
+  EXPECT_EQ(cv::norm(cv::imread(t.file("png.png"), cv::IMREAD_UNCHANGED), photo, cv::NORM_INF), 0.0) << "PNG: lossless";
+  // JPEG: what OpenCV's own encoder and decoder make of the photo (cv_bridge uses them).
+  std::vector<std::uint8_t> jpeg;
+  cv::imencode(".jpg", photo, jpeg);
+  const cv::Mat viaJpeg = cv::imdecode(jpeg, cv::IMREAD_UNCHANGED);
+  const cv::Mat got = cv::imread(t.file("jpeg.png"), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(cv::norm(got, viaJpeg, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::PSNR(got, photo), 30.0);
+  pcl::PointCloud<pcl::PointXYZRGB> back;
+  ASSERT_EQ(pcl::io::loadPCDFile(t.file("cloud.pcd"), back), 0);
+  ASSERT_EQ(back.size(), cloud.size());
+  for (std::size_t k = 0; k < cloud.size(); k += 97) {
+    EXPECT_EQ(back[k].x, cloud[k].x);
+    EXPECT_EQ(back[k].z, cloud[k].z);
+    EXPECT_EQ(back[k].getRGBVector3i(), cloud[k].getRGBVector3i());
+  }
+}
+
+TEST_F(Ros, AWrongEncodingSizeOrTypeFailsThePassNamingTheTopicAndTheNextGoesOn) {
+  auto h = subscriber("/camera/image", "sensor_msgs/Image", 20);
+  const std::string header = "header: {stamp: {secs: 1, nsecs: 0}}";
+  {
+    auto bad = rostopicPub("/camera/image", "sensor_msgs/Image",
+                           "{" + header + ", height: 1, width: 2, encoding: 'weird8', step: 2, data: [1, 2]}");
+    EXPECT_FALSE(h->run());
+    EXPECT_NE(h->error().find("/camera/image"), std::string::npos) << h->error();
+    EXPECT_NE(h->error().find("weird8"), std::string::npos) << h->error();
+  }
+  {
+    auto shortData = rostopicPub("/camera/image", "sensor_msgs/Image",
+                                 "{" + header + ", height: 2, width: 2, encoding: 'rgb8', step: 6, data: [1, 2, 3]}");
+    // (A message of the first publisher may still be waiting: the pass after it sees this one.)
+    bool said = false;
+    for (int k = 0; k < 3 && !said; ++k) {
+      EXPECT_FALSE(h->run());
+      said = h->error().find("shorter than its size") != std::string::npos;
+    }
+    EXPECT_TRUE(said) << h->error();
+    EXPECT_NE(h->error().find("/camera/image"), std::string::npos) << h->error();
+  }
+  {
+    auto good = rostopicPub("/camera/image", "sensor_msgs/Image",
+                            "{" + header + ", height: 1, width: 1, encoding: 'mono8', step: 1, data: [77]}");
+    bool ok = false;
+    for (int k = 0; k < 3 && !ok; ++k) ok = h->run();
+    ASSERT_TRUE(ok) << h->error();
+    EXPECT_EQ(h->out<cv::Mat>("value").at<std::uint8_t>(0, 0), 77);
+  }
+  // A topic of another type: said when no message comes.
+  auto text = rostopicPub("/chatter", "std_msgs/String", "data: 'hi'");
+  std::this_thread::sleep_for(1500ms);
+  auto typed = subscriber("/chatter", "sensor_msgs/Image", 2);
+  EXPECT_FALSE(typed->run());
+  EXPECT_NE(typed->error().find("published as std_msgs/String, not sensor_msgs/Image"), std::string::npos) << typed->error();
+}
+
+TEST_F(Ros, ANodeRegistersItsTopicsAgainWhenTheMasterRestarts) {
+  Harness pub("Ros/Publish");
+  pub.set("topic", std::string("/chat"));
+  pub.inputValue("value", Value::make<std::string>(type::String, "still here"));
+  ASSERT_TRUE(pub.run()) << pub.error();
+  auto sub = subscriber("/cmd", "std_msgs/String", 20);
+
+  stopMaster();
+  startMaster();
+  // The node sees the new master within a second and registers /chat and /cmd with it.
+  auto cmd = rostopicPub("/cmd", "std_msgs/String", "data: 'after the restart'");
+  ASSERT_TRUE(sub->run()) << sub->error();
+  EXPECT_EQ(sub->out<std::string>("value"), "after the restart");
+  auto echo = rostopicEcho("/chat");
+  std::string got;
+  std::thread echoer([&] { got = rostopicEchoOnce(*echo); });
+  for (int k = 0; k < 200 && got.empty(); ++k) {
+    EXPECT_TRUE(pub.run()) << pub.error();
+    std::this_thread::sleep_for(100ms);
+  }
+  echoer.join();
+  EXPECT_EQ(yamlText(got, "data"), "still here") << got;
+}
+
+TEST_F(Ros, LookupTransformGivesThePoseAtTheStampOfItsInput) {
+  auto broadcast = [](double x, std::int64_t ns) {
+    Harness h("Ros/PublishTransform");
+    h.set("parent", std::string("world")).set("child", std::string("camera"));
+    Pose p = Pose::Identity();
+    p.translation() = Eigen::Vector3d(x, 1, 0);
+    Value v = Value::make<Pose>(type::Pose, p);
+    v.setStamp(Stamp{ns, 0});
+    h.inputValue("pose", v);
+    EXPECT_TRUE(h.run()) << h.error();
+  };
+  Harness look("Ros/LookupTransform");
+  look.set("target", std::string("world")).set("source", std::string("camera")).set("timeout", 0.5);
+  Value at = Value::make<double>(type::Double, 0.0);
+  at.setStamp(Stamp{101'000'000'000, 0});
+  look.inputValue("at", at);
+  bool ok = false;
+  for (int k = 0; k < 20 && !ok; ++k) {  // until the listener has both transforms
+    broadcast(0.0, 100'000'000'000);
+    broadcast(2.0, 102'000'000'000);
+    ok = look.run();
+  }
+  ASSERT_TRUE(ok) << look.error();
+  // tf2 interpolates linearly between the stamps around the one asked for.
+  EXPECT_NEAR(look.out<Pose>("pose").translation().x(), 1.0, 1e-9);
+  EXPECT_NEAR(look.out<Pose>("pose").translation().y(), 1.0, 1e-9);
+
+  at.setStamp(Stamp{300'000'000'000, 0});
+  look.inputValue("at", at);
+  EXPECT_FALSE(look.run());
+  EXPECT_NE(look.error().find("into the future"), std::string::npos) << look.error();
+  look.set("source", std::string("nowhere"));
+  EXPECT_FALSE(look.run());
+  EXPECT_NE(look.error().find("nowhere"), std::string::npos) << look.error();
+}
+
+TEST_F(Ros, WithoutAMasterABlockSaysWhichMasterItAskedFor) {
+  TempDir t;
+  const std::string net = t.file("lonely.inet");
+  std::ofstream(net) << "<?xml version=\"1.0\"?>\n<inet version=\"1\">\n"
+                        "  <block id=\"1\" type=\"Ros/Subscribe\" name=\"camera\"/>\n</inet>\n";
+  setenv("ROS_MASTER_URI", "http://127.0.0.1:11399", 1);  // (for the child only: this node is not started)
+  ChildProcess run(INET_RUN, {net}, true);
+  setenv("ROS_MASTER_URI", "http://127.0.0.1:11311", 1);
+  std::string out, line;
+  while (run.readLine(line, 30s)) out += line + "\n";
+  EXPECT_NE(run.wait(10s), 0);
+  EXPECT_NE(out.find("camera"), std::string::npos) << out;
+  EXPECT_NE(out.find("no ROS master answers at http://127.0.0.1:11399"), std::string::npos) << out;
+}
