@@ -31,17 +31,25 @@ class Fifo {
     ::mkfifo(path_.c_str(), 0600);
     writer_ = std::thread([this, text = std::move(text), endless] {
       const int fd = ::open(path_.c_str(), O_WRONLY);
-      if (fd < 0) return;
+      if (fd < 0) return void(done_ = true);
       bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
       static const char zeros[65536] = {};
       while (ok && endless && !stop_) ok = ::write(fd, zeros, sizeof zeros) > 0;  // EPIPE when the reader left
       ::close(fd);
+      done_ = true;
     });
   }
   ~Fifo() {
     stop_ = true;
-    // A writer still waiting for a reader is released by opening the other end once.
+    // A writer still waiting for a reader is released by opening the other end; one that was
+    // between two writes when the reader left now writes to this end, which is drained until
+    // the writer has seen stop_ (else it would wait for room in a full pipe for ever).
     const int fd = ::open(path_.c_str(), O_RDONLY | O_NONBLOCK);
+    static char sink[65536];
+    while (!done_) {
+      if (fd >= 0) (void)!::read(fd, sink, sizeof sink);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
     writer_.join();
     if (fd >= 0) ::close(fd);
   }
@@ -49,7 +57,7 @@ class Fifo {
 
  private:
   std::string path_;
-  std::atomic<bool> stop_{false};
+  std::atomic<bool> stop_{false}, done_{false};
   std::thread writer_;
 };
 
