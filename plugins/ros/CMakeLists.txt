@@ -10,14 +10,25 @@ if(NOT roscpp_FOUND OR NOT INET_TF2_ROS_LIBRARY OR NOT INET_TF2_LIBRARY OR NOT I
   message(STATUS "ros plug-in: roscpp, tf2_ros or the ROS 1 message packages are missing; not built")
   return()
 endif()
-# The node (RosNode.cpp) includes roscpp: C++17 like ../ros1/Convert.cpp.
-add_library(inet_ros_node STATIC RosNode.cpp)
-set_target_properties(inet_ros_node PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden)
+# The node (RosNode.cpp) includes roscpp: C++17 like ../ros1/Convert.cpp. A shared library:
+# the plug-in and inet-ros in one process share one node.
+find_path(INET_DIAGNOSTIC_MSGS_INCLUDE_DIR diagnostic_msgs/DiagnosticArray.h)
+add_library(inet_ros_node SHARED RosNode.cpp)
+set_target_properties(inet_ros_node PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+  CXX_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN")
+install(TARGETS inet_ros_node LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 target_include_directories(inet_ros_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(inet_ros_node SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS} ${INET_TF2_ROS_INCLUDE_DIR})
+target_include_directories(inet_ros_node SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS} ${INET_TF2_ROS_INCLUDE_DIR}
+  ${INET_DIAGNOSTIC_MSGS_INCLUDE_DIR})
 target_link_libraries(inet_ros_node PUBLIC inet_ros1_messages ${roscpp_LIBRARIES} ${INET_TF2_ROS_LIBRARY} ${INET_TF2_LIBRARY})
 inet_set_warnings(inet_ros_node)
 inet_add_plugin(inet_ros
   SOURCES RosPlugin.cpp RosBlocks.cpp
   LIBRARIES LogicNetVision inet_ros1_values inet_ros_node)
+
+# inet-ros: a net as a ROS node.
+add_executable(inet-ros inet-ros.cpp)
+target_link_libraries(inet-ros PRIVATE LogicNet LogicNetVision inet_ros1_values inet_ros_node)
+inet_set_warnings(inet-ros)
+add_dependencies(inet-ros inet_ros)
+install(TARGETS inet-ros RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

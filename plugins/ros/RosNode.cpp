@@ -1,5 +1,6 @@
 #include "RosNode.h"
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -109,6 +110,74 @@ bool waitFor(std::condition_variable& cv, std::unique_lock<std::mutex>& lock, do
 }  // namespace
 
 // ---- Node -----------------------------------------------------------------------------------
+
+void Node::init(int& argc, char** argv, const std::string& name) {
+  std::lock_guard<std::mutex> lock(state().mu);
+  if (!ros::isInitialized()) ros::init(argc, argv, name, ros::init_options::NoSigintHandler);
+}
+
+bool Node::ok() { return ros::ok(); }
+void Node::requestShutdown() { ros::requestShutdown(); }
+
+void Node::shutdown() {
+  NodeState& s = state();
+  s.stop = true;
+  if (s.watcher.joinable()) s.watcher.join();
+  {
+    std::lock_guard<std::mutex> lock(s.mu);
+    if (s.spinner) s.spinner->stop();
+  }
+  if (ros::isStarted()) ros::shutdown();
+}
+
+void Node::setParam(const std::string& name, const ParamValue& v) {
+  std::visit([&](const auto& x) { ros::param::set(name, x); }, v);
+}
+
+bool Node::getParam(const std::string& name, ParamValue& v, bool cached) {
+  XmlRpc::XmlRpcValue x;
+  if (!(cached ? ros::param::getCached(name, x) : ros::param::get(name, x))) return false;
+  switch (x.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean: v = static_cast<bool>(x); return true;
+    case XmlRpc::XmlRpcValue::TypeInt: v = static_cast<int>(x); return true;
+    case XmlRpc::XmlRpcValue::TypeDouble: v = static_cast<double>(x); return true;
+    case XmlRpc::XmlRpcValue::TypeString: v = static_cast<std::string>(x); return true;
+    default: return false;
+  }
+}
+
+void Node::publishDiagnostics(const std::vector<DiagnosticStatus>& statuses) {
+  static std::mutex mu;
+  static ros::Publisher pub;
+  std::lock_guard<std::mutex> lock(mu);
+  if (!pub) pub = handle().advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  diagnostic_msgs::DiagnosticArray a;
+  a.header.stamp = ros::Time::now();
+  for (const auto& s : statuses) {
+    diagnostic_msgs::DiagnosticStatus d;
+    d.level = static_cast<std::int8_t>(s.level);
+    d.name = s.name;
+    d.message = s.message;
+    d.hardware_id = s.hardwareId;
+    for (const auto& [k, v] : s.values) {
+      diagnostic_msgs::KeyValue kv;
+      kv.key = k;
+      kv.value = v;
+      d.values.push_back(kv);
+    }
+    a.status.push_back(std::move(d));
+  }
+  pub.publish(a);
+}
+
+void Node::log(int level, const std::string& text) {
+  if (level >= 2)
+    ROS_ERROR("%s", text.c_str());
+  else if (level == 1)
+    ROS_WARN("%s", text.c_str());
+  else
+    ROS_INFO("%s", text.c_str());
+}
 
 void Node::ensure(double timeout) {
   NodeState& s = state();
@@ -296,6 +365,10 @@ void Publication::publish(const Message& m) {
     using M = std::remove_pointer_t<decltype(type)>;
     auto msg = boost::make_shared<M>();
     encode(m, *msg);
+    // ROS reads a header stamp of 0 as "no stamp": a value stamped at exactly 0 (the first
+    // frame of a video) goes out 1 ns later, still stamped.
+    if constexpr (ros::message_traits::HasHeader<M>::value)
+      if (m.stamp.stamped && m.stamp.ns == 0) msg->header.stamp = ros::Time(0, 1);
     std::lock_guard<std::mutex> lock(d_->mu);
     d_->pub.publish(msg);  // (a shared pointer: a subscriber in this process gets it without a copy)
   });

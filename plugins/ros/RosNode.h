@@ -10,20 +10,52 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "Message.h"
 
+// The node is one per process: this library is shared by the plug-in and inet-ros.
+#define INET_ROS_API __attribute__((visibility("default")))
+
 namespace inet::ros1 {
+
+/// A value on the parameter server.
+using ParamValue = std::variant<bool, int, double, std::string>;
+
+/// One entry of a diagnostic_msgs/DiagnosticArray (level: 0 OK, 1 warning, 2 error, 3 stale).
+struct DiagnosticStatus {
+  int level = 0;
+  std::string name, message, hardwareId;
+  std::vector<std::pair<std::string, std::string>> values;
+};
 
 /// The node of this process: started on first use with an anonymous name ("imagenets_..."), no
 /// SIGINT handler of its own and a spinner in the background, unless the program started it
 /// (inet-ros does, with its name and the command line's remappings). When the master is
 /// restarted, the node registers its topics with the new one.
-class Node {
+class INET_ROS_API Node {
  public:
+  /// Starts the node as a program's own, named `name` unless the command line says otherwise:
+  /// the ROS arguments of the command line (remappings FROM:=TO, __name:=, __ns:=, _param:=)
+  /// are applied and taken out of argv. The program keeps its own SIGINT handler.
+  static void init(int& argc, char** argv, const std::string& name);
   /// Throws when no master answers within `timeout` seconds, naming the URI asked.
   static void ensure(double timeout);
+  /// False once the node was asked to end (rosnode kill, requestShutdown()).
+  static bool ok();
+  static void requestShutdown();
+  /// Ends the node: its topics are unregistered from the master.
+  static void shutdown();
+  /// The parameter server; names are resolved as topics are ("~x": the node's private x).
+  /// getParam with `cached`: the master tells the node of every change after the first read.
+  static void setParam(const std::string& name, const ParamValue& v);
+  static bool getParam(const std::string& name, ParamValue& v, bool cached);
+  /// Publishes the statuses on /diagnostics.
+  static void publishDiagnostics(const std::vector<DiagnosticStatus>& statuses);
+  /// Writes to the node's log (and /rosout): level 0 info, 1 warning, 2 error.
+  static void log(int level, const std::string& text);
   /// The node's fully qualified name and the master's URI (ROS_MASTER_URI).
   static std::string name();
   static std::string masterUri();
@@ -36,7 +68,7 @@ class Node {
 };
 
 /// A subscriber whose messages a block takes one at a time.
-class Subscription {
+class INET_ROS_API Subscription {
  public:
   /// Latest: a take gives the newest message and drops the older ones; Queue: messages are
   /// taken in order, and the oldest is dropped when `queue` are waiting.
@@ -62,7 +94,7 @@ class Subscription {
 };
 
 /// A publisher of one message type.
-class Publication {
+class INET_ROS_API Publication {
  public:
   Publication(const std::string& topic, Kind kind, bool latch, int queue);
   ~Publication();
@@ -83,7 +115,7 @@ class Publication {
 };
 
 /// tf2 through the node: one buffer and listener for the process, and a broadcaster.
-class Transforms {
+class INET_ROS_API Transforms {
  public:
   /// The transform that takes points of frame `source` into frame `target` at `stampNs` (0:
   /// the latest both have), waiting up to `timeout` seconds; throws with tf2's reason.

@@ -10,11 +10,12 @@ add_executable(inet_ros_tests RosTestMain.cpp TestRos.cpp)
 target_include_directories(inet_ros_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/core)
 target_include_directories(inet_ros_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(inet_ros_tests PRIVATE LogicNet LogicNetVision LogicNetPointCloud GTest::gtest opencv_imgproc
-  opencv_imgcodecs ${INET_PCL_IO} ${PCL_COMMON_LIBRARIES})
+  opencv_imgcodecs opencv_videoio ${INET_PCL_IO} ${PCL_COMMON_LIBRARIES})
 target_compile_definitions(inet_ros_tests PRIVATE
   INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INET_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_RUN="$<TARGET_FILE:inet-run>")
+  INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_RUN="$<TARGET_FILE:inet-run>" INET_ROS="$<TARGET_FILE:inet-ros>")
 inet_set_warnings(inet_ros_tests)
-add_dependencies(inet_ros_tests inet_ros inet_testblocks inet-run)
+add_dependencies(inet_ros_tests inet_ros inet_testblocks inet-run inet-ros inet_io inet_capture inet_imgproc
+  inet_segmentation inet_pointcloud)
 gtest_discover_tests(inet_ros_tests PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" LABELS ros TIMEOUT 120
   DISCOVERY_TIMEOUT 60)

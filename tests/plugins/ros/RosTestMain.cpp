@@ -1,14 +1,18 @@
 // main() of the ROS tests: the process enters a network namespace of its own before anything
 // else (ROS nodes listen on every interface; inside it there is only a loopback interface, which
 // is brought up), then loads the plug-ins as every block suite does. Masters, publishers and
-// the programs the tests start are children, in the same namespace. A process that cannot have
-// a namespace of its own (no privilege for one) runs no ROS test: they fail, saying why.
+// the programs the tests start are children, in the same namespace, and in a process namespace
+// whose first process runs the tests: when it ends, however it ends (a test that times out is
+// killed), the kernel ends every process the tests started. A process that cannot have
+// namespaces of its own (no privilege for them) runs no ROS test: they fail, saying why.
 
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
 #include <net/if.h>
 #include <sched.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -29,19 +33,23 @@ bool writeFile(const char* path, const std::string& text) {
   return static_cast<bool>(f.flush());
 }
 
-// A network namespace with its loopback up; as root directly, else inside a user namespace
+// Network and process namespaces of its own; as root directly, else inside a user namespace
 // that maps this user to root in it.
-std::string enterNetworkNamespace() {
+std::string enterNamespaces() {
   const uid_t uid = getuid();
   const gid_t gid = getgid();
-  if (unshare(CLONE_NEWNET) != 0) {
-    if (unshare(CLONE_NEWUSER | CLONE_NEWNET) != 0)
+  if (unshare(CLONE_NEWNET | CLONE_NEWPID) != 0) {
+    if (unshare(CLONE_NEWUSER | CLONE_NEWNET | CLONE_NEWPID) != 0)
       return std::string("cannot make a network namespace: ") + std::strerror(errno);
     writeFile("/proc/self/setgroups", "deny");
     if (!writeFile("/proc/self/uid_map", "0 " + std::to_string(uid) + " 1\n") ||
         !writeFile("/proc/self/gid_map", "0 " + std::to_string(gid) + " 1\n"))
       return "cannot map the user into the namespace";
   }
+  return "";
+}
+
+std::string bringLoopbackUp() {
   const int s = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   ifreq ifr{};
   std::strncpy(ifr.ifr_name, "lo", IFNAMSIZ - 1);
@@ -54,8 +62,21 @@ std::string enterNetworkNamespace() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::string why = enterNamespaces();
+  if (why.empty()) {
+    // The tests run in the first process of the new process namespace; this one waits for it.
+    const pid_t tests = fork();
+    if (tests < 0) return 1;
+    if (tests > 0) {
+      int status = 0;
+      while (waitpid(tests, &status, 0) < 0 && errno == EINTR) {
+      }
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // this one killed: the tests and all they started end too
+    why = bringLoopbackUp();
+  }
   ::testing::InitGoogleTest(&argc, argv);
-  const std::string why = enterNetworkNamespace();
   if (!why.empty()) {
     std::cerr << "ROS tests: " << why << "\n";
     setenv("INET_ROS_TEST_NO_NETNS", why.c_str(), 1);

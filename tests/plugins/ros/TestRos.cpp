@@ -14,10 +14,12 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <pcl/io/pcd_io.h>
 
 #include <chrono>
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -485,4 +487,146 @@ TEST_F(Ros, WithoutAMasterABlockSaysWhichMasterItAskedFor) {
   EXPECT_NE(run.wait(10s), 0);
   EXPECT_NE(out.find("camera"), std::string::npos) << out;
   EXPECT_NE(out.find("no ROS master answers at http://127.0.0.1:11399"), std::string::npos) << out;
+}
+
+// ---- inet-ros ---------------------------------------------------------------------------------
+
+namespace {
+
+std::string netPath(const std::string& name) { return std::string(INET_SOURCE_DIR) + "/nets/ros/" + name; }
+
+/// Runs `program args`, returning what it printed (bounded in time).
+std::string runTool(const std::string& program, const std::vector<std::string>& args, int* code = nullptr) {
+  ChildProcess p(program, args, true);
+  std::string out, line;
+  while (p.readLine(line, 20s)) out += line + "\n";
+  const int c = p.wait(10s);
+  if (code) *code = c;
+  return out;
+}
+
+cv::Mat thresholded(const cv::Mat& bgr, double level) {
+  cv::Mat gray, mask;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::threshold(gray, mask, level, 255, cv::THRESH_BINARY);
+  return mask;
+}
+
+}  // namespace
+
+TEST_F(Ros, InetRosRunsANetAsANodeAndTakesParametersWhileItRuns) {
+  ChildProcess node(INET_ROS, {netPath("threshold-node.inet"), "image:=/camera/image", "mask:=/camera/mask",
+                               "__name:=thresholder", "--wait-subscribers", "1"},
+                    true);
+  ASSERT_TRUE(node.started());
+  cv::Mat photo = cv::imread("/usr/share/doc/opencv-doc/examples/data/fruits.jpg", cv::IMREAD_COLOR);
+  ASSERT_FALSE(photo.empty());
+  auto masks = subscriber("/camera/mask", "sensor_msgs/Image", 20);
+  masks->set("messages", std::string("every"));
+  Harness camera("Ros/Publish");
+  camera.set("topic", std::string("/camera/image")).set("subscribers", 1).set("wait", 20.0);
+  // One frame in, one mask out: the subscriber waits in a thread while the frame goes out.
+  auto frameThrough = [&](int k) -> cv::Mat {
+    Value frame = Value::make<cv::Mat>(type::Image, photo);
+    frame.setStamp(Stamp{1'000'000'000LL * (k + 1), static_cast<std::uint64_t>(k)});
+    camera.inputValue("value", frame);
+    bool got = false;
+    std::thread taker([&] { got = masks->run(); });
+    std::this_thread::sleep_for(50ms);
+    EXPECT_TRUE(camera.run()) << camera.error();
+    taker.join();
+    if (!got) return {};
+    EXPECT_EQ(masks->output("value").stamp().ns, 1'000'000'000LL * (k + 1)) << "the mask keeps the frame's stamp";
+    return masks->out<cv::Mat>("value");
+  };
+  cv::Mat first = frameThrough(0);
+  ASSERT_FALSE(first.empty()) << masks->error();
+  EXPECT_EQ(cv::norm(first, thresholded(photo, 128), cv::NORM_INF), 0.0);
+
+  // The block parameters are on the parameter server; a change reaches the next passes.
+  EXPECT_NE(runTool("/usr/bin/rosparam", {"get", "/thresholder/threshold/value"}).find("128"), std::string::npos);
+  runTool("/usr/bin/rosparam", {"set", "/thresholder/threshold/value", "50"});
+  bool changed = false;
+  for (int k = 1; k < 40 && !changed; ++k) {
+    cv::Mat m = frameThrough(k);
+    ASSERT_FALSE(m.empty()) << masks->error();
+    changed = cv::norm(m, thresholded(photo, 50), cv::NORM_INF) == 0;
+    if (!changed) {
+      EXPECT_EQ(cv::norm(m, thresholded(photo, 128), cv::NORM_INF), 0.0) << "a mask of neither level";
+    }
+  }
+  EXPECT_TRUE(changed) << "the new level never reached the net";
+  // A value the block refuses is said and set back.
+  runTool("/usr/bin/rosparam", {"set", "/thresholder/threshold/value", "300"});
+  std::string back;
+  for (int k = 40; k < 80 && back.find("50") == std::string::npos; ++k) {
+    frameThrough(k);
+    back = runTool("/usr/bin/rosparam", {"get", "/thresholder/threshold/value"});
+  }
+  EXPECT_NE(back.find("50"), std::string::npos) << back;
+  // Per-block diagnostics, once a second.
+  std::atomic<bool> echoed{false};
+  std::thread feeder([&] {
+    for (int k = 80; k < 400 && !echoed; ++k) frameThrough(k);
+  });
+  const std::string diag = runTool("/usr/bin/rostopic", {"echo", "-n", "1", "/diagnostics"});
+  echoed = true;
+  feeder.join();
+  EXPECT_NE(diag.find("thresholder: threshold"), std::string::npos) << diag;
+  EXPECT_NE(diag.find("time (ms)"), std::string::npos) << diag;
+
+  EXPECT_NE(runTool("/usr/bin/rosnode", {"list"}).find("/thresholder"), std::string::npos);
+  runTool("/usr/bin/rosnode", {"kill", "/thresholder"});
+  EXPECT_EQ(node.wait(15s), 0) << "rosnode kill ends the node cleanly";
+}
+
+TEST_F(Ros, TwoChainedNodesGiveWhatTheNetGivesInOneProcessFrameForFrame) {
+  constexpr int kFrames = 30;
+  const std::string video = "/usr/share/doc/opencv-doc/examples/data/vtest.avi";
+  // What the Table 4 net gives for the video's frames, computed here with OpenCV.
+  std::vector<cv::Mat> truth;
+  {
+    cv::VideoCapture cap(video);
+    ASSERT_TRUE(cap.isOpened()) << video;
+    cv::Mat f;
+    while (static_cast<int>(truth.size()) < kFrames && cap.read(f)) truth.push_back(thresholded(f, 128));
+  }
+  ASSERT_EQ(static_cast<int>(truth.size()), kFrames);
+  auto masks = subscriber("/camera/mask", "sensor_msgs/Image", 30);
+  masks->set("messages", std::string("every")).set("queue", 1000);
+  std::vector<cv::Mat> got;
+  std::vector<Stamp> stamps;
+  std::string failure;
+  std::thread taker([&] {
+    while (static_cast<int>(got.size()) < kFrames) {
+      if (!masks->run()) {
+        failure = masks->error();
+        return;
+      }
+      got.push_back(masks->out<cv::Mat>("value").clone());
+      stamps.push_back(masks->output("value").stamp());
+    }
+  });
+  std::this_thread::sleep_for(500ms);  // (the test's subscriber is registered before the nodes start)
+  // The consumer's first mask waits for this test's subscriber, the camera's first frame for
+  // the consumer: no frame is lost at the start.
+  ChildProcess consumer(INET_ROS, {netPath("threshold-node.inet"), "image:=/camera/image_raw", "mask:=/camera/mask",
+                                   "--wait-subscribers", "1"},
+                        true);
+  ChildProcess camera(INET_ROS, {netPath("camera-node.inet"), "image:=/camera/image_raw", "--frames",
+                                 std::to_string(kFrames), "--wait-subscribers", "1"},
+                      true);
+  taker.join();
+  ASSERT_TRUE(failure.empty()) << failure;
+  ASSERT_EQ(static_cast<int>(got.size()), kFrames);
+  for (int k = 0; k < kFrames; ++k) {
+    EXPECT_EQ(cv::norm(got[static_cast<std::size_t>(k)], truth[static_cast<std::size_t>(k)], cv::NORM_INF), 0.0)
+        << "frame " << k;
+    if (k > 0) {
+      EXPECT_GT(stamps[static_cast<std::size_t>(k)].ns, stamps[static_cast<std::size_t>(k - 1)].ns) << "frame " << k;
+    }
+  }
+  EXPECT_EQ(camera.wait(20s), 0) << "the camera node ends with its video's frames";
+  consumer.signal(SIGINT);
+  EXPECT_EQ(consumer.wait(15s), 0) << "SIGINT ends the node cleanly";
 }
