@@ -32,3 +32,15 @@ target_link_libraries(inet-ros PRIVATE LogicNet LogicNetVision inet_ros1_values 
 inet_set_warnings(inet-ros)
 add_dependencies(inet-ros inet_ros)
 install(TARGETS inet-ros RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The ROS package "imagenets" (launch files name inet-ros by it): share/imagenets holds its
+# manifest and a link to inet-ros, in the build tree and installed. ROS finds packages in
+# /usr/share, and in the folders of ROS_PACKAGE_PATH (the tests give it the build tree's share).
+set(INET_ROS_PACKAGE_DIR ${PROJECT_BINARY_DIR}/share/imagenets)
+configure_file(package.xml.in ${INET_ROS_PACKAGE_DIR}/package.xml @ONLY)
+add_custom_command(TARGET inet-ros POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:inet-ros> ${INET_ROS_PACKAGE_DIR}/inet-ros)
+install(FILES ${INET_ROS_PACKAGE_DIR}/package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/imagenets)
+install(CODE "file(MAKE_DIRECTORY \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/imagenets\")
+  file(CREATE_LINK ../../${CMAKE_INSTALL_BINDIR}/inet-ros
+    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/imagenets/inet-ros\" SYMBOLIC)")

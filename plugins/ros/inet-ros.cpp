@@ -51,6 +51,8 @@ const char* usage =
     "  --wait-subscribers N     the first message of each output waits until N subscribers\n"
     "                           are connected (default 0)\n"
     "  --frames N               end after N passes (default: until stopped)\n"
+    "  --rate HZ                at most HZ passes a second (a recording played at its camera's\n"
+    "                           pace; default: as fast as the net and its inputs go)\n"
     "  --timeout S              an input with no message for S seconds ends the node, exit code 3\n"
     "                           (default 0: wait for ever)\n"
     "  --threads N              worker threads (default: one per core)\n"
@@ -282,7 +284,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   bool latest = false;
   int queue = 100, waitSubscribers = 0, threads = 0;
-  double timeout = 0;
+  double timeout = 0, rate = 0;
   std::uint64_t frames = 0;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -297,6 +299,10 @@ int main(int argc, char** argv) {
       else if (a == "--wait-subscribers") waitSubscribers = std::stoi(value());
       else if (a == "--frames") frames = std::stoull(value());
       else if (a == "--timeout") timeout = std::stod(value());
+      else if (a == "--rate") {
+        rate = std::stod(value());
+        if (!(rate > 0 && rate <= 10000)) throw std::invalid_argument("--rate takes a number of passes a second, 0 < HZ <= 10000");
+      }
       else if (a == "--threads") threads = std::stoi(value());
       else if (a.rfind("--", 0) == 0) throw std::invalid_argument("unknown option " + a);
       else if (a != netFile) throw std::invalid_argument("one net only: '" + a + "' is a second one");
@@ -382,6 +388,7 @@ int main(int argc, char** argv) {
   const bool paced = !inputs.empty();
   Passes passes = paced ? Passes::untilCancelled() : Passes::untilEndOfStream();
   if (frames) passes.limit = frames;
+  if (rate > 0) passes.minPeriod = std::chrono::milliseconds(static_cast<long>(1000 / rate));
   session->run(passes, &runner);
   while (!paced && !frames && !stopping()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ros1::Node::shutdown();

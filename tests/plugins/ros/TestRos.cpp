@@ -630,3 +630,33 @@ TEST_F(Ros, TwoChainedNodesGiveWhatTheNetGivesInOneProcessFrameForFrame) {
   consumer.signal(SIGINT);
   EXPECT_EQ(consumer.wait(15s), 0) << "SIGINT ends the node cleanly";
 }
+
+TEST_F(Ros, TheLaunchFileRunsTheCameraAndTheTable4NodeTunedByItsArgument) {
+  // ROS finds the package "imagenets" (inet-ros) in the build tree's share folder.
+  setenv("ROS_PACKAGE_PATH", (std::string(INET_BINARY_DIR) + "/share").c_str(), 1);
+  ChildProcess launch("/usr/bin/roslaunch", {std::string(INET_SOURCE_DIR) + "/nets/ros/two-nodes.launch", "level:=60"},
+                      true);
+  ASSERT_TRUE(launch.started());
+  auto masks = subscriber("/camera/mask", "sensor_msgs/Image", 30);
+  masks->set("messages", std::string("every"));
+  std::vector<std::pair<cv::Mat, std::int64_t>> got;
+  for (int k = 0; k < 5; ++k) {
+    ASSERT_TRUE(masks->run()) << masks->error();
+    got.emplace_back(masks->out<cv::Mat>("value").clone(), masks->output("value").stamp().ns);
+  }
+  // Each mask is the threshold at the launch's level of the frame its stamp names (the camera
+  // node stamps frames with their time in the video).
+  cv::VideoCapture cap("/usr/share/doc/opencv-doc/examples/data/vtest.avi");
+  ASSERT_TRUE(cap.isOpened());
+  const double fps = cap.get(cv::CAP_PROP_FPS);
+  std::vector<cv::Mat> frames;
+  cv::Mat f;
+  for (const auto& [mask, ns] : got) {
+    const auto index = static_cast<std::size_t>(std::llround(static_cast<double>(ns) * 1e-9 * fps));
+    while (frames.size() <= index && cap.read(f)) frames.push_back(thresholded(f, 60));
+    ASSERT_LT(index, frames.size()) << "a stamp past the video's end: " << ns;
+    EXPECT_EQ(cv::norm(mask, frames[index], cv::NORM_INF), 0.0) << "frame " << index;
+  }
+  launch.signal(SIGINT);
+  EXPECT_EQ(launch.wait(30s), 0);
+}
