@@ -19,6 +19,7 @@
 #include "RosNode.h"
 #include "logicnet/Error.h"
 #include "logicnet/Net.h"
+#include "logicnet/OpenCvThreads.h"
 #include "logicnet/Session.h"
 #include "logicnet/Types.h"
 
@@ -312,6 +313,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  inet::shareOpenCvThreads();  // OpenCV's loops run on the threads of the block that calls them
   RunOptions options;
   options.threads = threads;
   std::unique_ptr<Session> session;

@@ -53,6 +53,7 @@ BENCHMARKS = [
     ("inet_robot_bench", False),
     ("inet_bag_bench", False),
     ("inet_remote_bench", False),
+    ("inet_ros_bench", False),
     ("inet_bench_designer", True),
     ("inet_bench_view3d", True),
 ]
@@ -621,6 +622,21 @@ class Renderer:
                      self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"), "", "", "",
                      "≤ 50 ms", self.target("a remote parameter edit until its result is back", edit, "≤", 50, fmt=ms_fmt)])
         return self.table(["Benchmark", "Remote", "Local", "Ratio", "Frames delivered", "Added latency", "Target", "Holds"], rows)
+
+    def t_ros(self):
+        rows = []
+        r = "inet_ros_bench"
+        for b, label in (("BM_RosHop/vga/manual_time", "a 640x480 frame to the Table 4 net running as a node (`inet-ros`) and its mask back"),
+                         ("BM_RosHop/1080p/manual_time", "the same with a 1920x1080 frame")):
+            rows.append(["`%s`: %s" % (r, label), self.us_cell(r, b, "framework_median_us"),
+                         self.us_cell(r, b, "baseline_median_us"), self.ratio_cell(self.values(r, b, "ratio_median")),
+                         self.ms_cell(r, b, "hop_ms"), ""])
+        b = "BM_TwoNodeChain/iterations:3/manual_time"
+        rows.append(["`%s`: 100 frames of `vtest.avi` through a camera node and the Table 4 node into the benchmark, per frame" % r,
+                     self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),
+                     self.ratio_cell(self.values(r, b, "ratio_median")), "",
+                     "%s against %s" % (self.num_cell(r, b, "chain_frames_per_s"), self.num_cell(r, b, "local_frames_per_s"))])
+        return self.table(["Benchmark", "Through ROS", "One process", "Ratio", "One hop adds", "Frames/s"], rows)
 
     def t_isolated(self):
         rows = []

@@ -1,0 +1,195 @@
+// The cost of ROS hops, in network and process namespaces of the benchmark's own with a master
+// of its own (RosNamespace.h):
+//  - BM_RosHop/vga, /1080p: a frame published to the Table 4 net running as a node in another
+//    process (inet-ros nets/ros/threshold-node.inet) until its mask is back here (two hops on
+//    loopback and the net), against the same net run in this process (a Session);
+//    "hop_ms" is half the difference: what one hop adds to a frame.
+//  - BM_TwoNodeChain: 100 frames of a video through a camera node and the Table 4 node into
+//    this process, against the same frames decoded and thresholded by a net in this process:
+//    "frames_per_s" of the chain and of the one process.
+
+#include <benchmark/benchmark.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "ChildProcess.h"
+#include "Compare.h"
+#include "MessageValues.h"
+#include "RosNamespace.h"
+#include "RosNode.h"
+#include "logicnet/PluginManager.h"
+#include "logicnet/Session.h"
+#include "logicnet/OpenCvThreads.h"
+#include "logicnet/Types.h"
+
+using namespace inet;
+using namespace std::chrono_literals;
+
+namespace {
+
+const std::string kNets = std::string(INET_SOURCE_DIR) + "/nets/ros/";
+
+bool listening(int port) {
+  const int s = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool ok = s >= 0 && connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  if (s >= 0) close(s);
+  return ok;
+}
+
+cv::Mat photo(cv::Size size) {
+  cv::Mat p = cv::imread("/usr/share/doc/opencv-doc/examples/data/fruits.jpg", cv::IMREAD_COLOR), out;
+  if (p.empty()) return {};
+  cv::resize(p, out, size);
+  return out;
+}
+
+/// The Table 4 net as a node of its own, and this process's ends of its topics.
+struct RemoteNet {
+  std::unique_ptr<test::ChildProcess> node;
+  std::unique_ptr<ros1::Publication> images;
+  std::unique_ptr<ros1::Subscription> masks;
+
+  RemoteNet(const std::string& in, const std::string& out) {
+    masks = std::make_unique<ros1::Subscription>(out, ros1::Kind::Image, 10, ros1::Subscription::Policy::Queue);
+    node = std::make_unique<test::ChildProcess>(
+        INET_ROS, std::vector<std::string>{kNets + "threshold-node.inet", "image:=" + in, "mask:=" + out,
+                                            "--wait-subscribers", "1"});
+    images = std::make_unique<ros1::Publication>(in, ros1::Kind::Image, false, 10);
+    images->waitForSubscribers(1, 30, nullptr);
+  }
+  ~RemoteNet() {
+    node->signal(SIGINT);
+    node->wait(10s);
+  }
+  cv::Mat roundTrip(const cv::Mat& frame, std::uint64_t seq) {
+    ros1::Message m;
+    m.kind = ros1::Kind::Image;
+    m.image = frame;
+    m.stamp = ros1::StampInfo{true, static_cast<std::int64_t>(seq + 1), seq};
+    images->publish(m);
+    ros1::Message back;
+    if (!masks->take(back, 30, nullptr)) return {};
+    return back.image;
+  }
+};
+
+void BM_RosHop(benchmark::State& state, cv::Size size, const char* topic) {
+  const cv::Mat frame = photo(size);
+  if (frame.empty()) return state.SkipWithError("the OpenCV sample data (opencv-doc) is missing");
+  RemoteNet remote(std::string("/") + topic + "/image", std::string("/") + topic + "/mask");
+  Session local(kNets + "threshold-node.inet");
+  // (The first frames open the connections: not timed.)
+  if (remote.roundTrip(frame, 0).empty()) return state.SkipWithError("the node sent no mask back");
+  std::uint64_t seq = 1;
+  cv::Mat a, b;
+  bench::compare(
+      state, [&] { a = remote.roundTrip(frame, seq++); },
+      [&] {
+        Value v = Value::make<cv::Mat>(type::Image, frame);
+        v.setStamp(Stamp{static_cast<std::int64_t>(seq), seq});
+        local.setInput("image", v);
+        local.run();
+        b = local.output("mask.out").get<cv::Mat>();
+      });
+  if (a.empty() || cv::norm(a, b, cv::NORM_INF) != 0) state.SkipWithError("the node's mask differs from the net's");
+  state.counters["hop_ms"] = (state.counters["framework_median_us"] - state.counters["baseline_median_us"]) / 2 / 1000;
+}
+BENCHMARK_CAPTURE(BM_RosHop, vga, cv::Size(640, 480), "vga")->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RosHop, 1080p, cv::Size(1920, 1080), "hd")->UseManualTime()->Unit(benchmark::kMillisecond);
+
+void BM_TwoNodeChain(benchmark::State& state) {
+  constexpr int kFrames = 100;
+  double chainS = 0, localS = 0;
+  int runs = 0;
+  for (auto _ : state) {
+    const std::string t = "/chain" + std::to_string(runs);
+    ros1::Subscription masks(t + "/mask", ros1::Kind::Image, 1000, ros1::Subscription::Policy::Queue);
+    test::ChildProcess consumer(INET_ROS, {kNets + "threshold-node.inet", "image:=" + t + "/image", "mask:=" + t + "/mask",
+                                           "--wait-subscribers", "1"});
+    test::ChildProcess camera(INET_ROS, {kNets + "camera-node.inet", "image:=" + t + "/image", "--frames",
+                                         std::to_string(kFrames), "--wait-subscribers", "1"});
+    ros1::Message m;
+    if (!masks.take(m, 60, nullptr)) return state.SkipWithError("no mask from the chain");
+    const auto t0 = std::chrono::steady_clock::now();  // from the first mask to the last
+    for (int k = 1; k < kFrames; ++k)
+      if (!masks.take(m, 30, nullptr)) return state.SkipWithError("the chain lost a frame");
+    const double chain = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    camera.wait(10s);
+    consumer.signal(SIGINT);
+    consumer.wait(10s);
+    // The same frames through the same blocks in this process.
+    Session video(std::string(INET_SOURCE_DIR) + "/nets/ros/camera-node.inet");
+    Session threshold(kNets + "threshold-node.inet");
+    struct Feed : PassObserver {
+      Session& video;
+      Session& threshold;
+      Feed(Session& v, Session& t) : video(v), threshold(t) {}
+      bool afterPass(std::uint64_t, const RunResult&) override {
+        threshold.setInput("image", video.output("image.out"));
+        threshold.run();
+        return true;
+      }
+    } feed(video, threshold);
+    const auto t1 = std::chrono::steady_clock::now();
+    video.run(Passes::count(kFrames), &feed);
+    const double local = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() *
+                         (kFrames - 1) / kFrames;
+    chainS += chain;
+    localS += local;
+    ++runs;
+    state.SetIterationTime(chain);
+  }
+  state.counters["chain_frames_per_s"] = (kFrames - 1) * runs / chainS;
+  state.counters["local_frames_per_s"] = (kFrames - 1) * runs / localS;
+  state.counters["ratio_median"] = chainS / localS;
+  state.counters["framework_median_us"] = chainS / runs / (kFrames - 1) * 1e6;
+  state.counters["baseline_median_us"] = localS / runs / (kFrames - 1) * 1e6;
+}
+BENCHMARK(BM_TwoNodeChain)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string home;
+  const std::string why = test::enterRosNamespaces(home);
+  if (!why.empty()) {
+    std::cerr << "inet_ros_bench: " << why << "\n";
+    return 1;
+  }
+  if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
+  inet::shareOpenCvThreads();  // as inet-run and the Designer do
+  PluginManager::loadGlobalOnce();
+  benchmark::Initialize(&argc, argv);
+  int rc = 0;
+  {
+    test::ChildProcess master("/usr/bin/rosmaster", {"--core", "-p", "11311"}, true);
+    for (int i = 0; i < 400 && !listening(11311); ++i) std::this_thread::sleep_for(50ms);
+    try {
+      ros1::Node::ensure(10);
+      benchmark::RunSpecifiedBenchmarks();
+    } catch (const std::exception& e) {
+      std::cerr << "inet_ros_bench: " << e.what() << "\n";
+      rc = 1;
+    }
+    ros1::Node::shutdown();
+    master.signal(SIGINT);
+    master.wait(10s);
+  }
+  benchmark::Shutdown();
+  std::system(("rm -rf '" + home + "'").c_str());
+  return rc;
+}
