@@ -134,9 +134,9 @@ void Node::setParam(const std::string& name, const ParamValue& v) {
   std::visit([&](const auto& x) { ros::param::set(name, x); }, v);
 }
 
-bool Node::getParam(const std::string& name, ParamValue& v, bool cached) {
-  XmlRpc::XmlRpcValue x;
-  if (!(cached ? ros::param::getCached(name, x) : ros::param::get(name, x))) return false;
+namespace {
+
+bool toParam(XmlRpc::XmlRpcValue& x, ParamValue& v) {
   switch (x.getType()) {
     case XmlRpc::XmlRpcValue::TypeBoolean: v = static_cast<bool>(x); return true;
     case XmlRpc::XmlRpcValue::TypeInt: v = static_cast<int>(x); return true;
@@ -144,6 +144,31 @@ bool Node::getParam(const std::string& name, ParamValue& v, bool cached) {
     case XmlRpc::XmlRpcValue::TypeString: v = static_cast<std::string>(x); return true;
     default: return false;
   }
+}
+
+void flatten(XmlRpc::XmlRpcValue& x, const std::string& prefix, std::vector<std::pair<std::string, ParamValue>>& out) {
+  if (x.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
+    for (auto& [k, v] : x) flatten(v, prefix.empty() ? k : prefix + "/" + k, out);
+    return;
+  }
+  ParamValue v;
+  if (toParam(x, v)) out.emplace_back(prefix, v);
+}
+
+}  // namespace
+
+bool Node::getParam(const std::string& name, ParamValue& v) {
+  XmlRpc::XmlRpcValue x;
+  return ros::param::get(name, x) && toParam(x, v);
+}
+
+bool Node::getParams(const std::string& ns, std::vector<std::pair<std::string, ParamValue>>& out) {
+  out.clear();
+  XmlRpc::XmlRpcValue x;
+  if (!ros::master::check()) return false;
+  if (!ros::param::get(ns, x)) return true;  // (nothing there: a new master, say)
+  flatten(x, "", out);
+  return true;
 }
 
 void Node::publishDiagnostics(const std::vector<DiagnosticStatus>& statuses) {

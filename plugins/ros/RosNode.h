@@ -49,9 +49,11 @@ class INET_ROS_API Node {
   /// Ends the node: its topics are unregistered from the master.
   static void shutdown();
   /// The parameter server; names are resolved as topics are ("~x": the node's private x).
-  /// getParam with `cached`: the master tells the node of every change after the first read.
   static void setParam(const std::string& name, const ParamValue& v);
-  static bool getParam(const std::string& name, ParamValue& v, bool cached);
+  static bool getParam(const std::string& name, ParamValue& v);
+  /// Every parameter under `ns` in one call, by name relative to it ("block/param"); false
+  /// when the master cannot be asked.
+  static bool getParams(const std::string& ns, std::vector<std::pair<std::string, ParamValue>>& out);
   /// Publishes the statuses on /diagnostics.
   static void publishDiagnostics(const std::vector<DiagnosticStatus>& statuses);
   /// Writes to the node's log (and /rosout): level 0 info, 1 warning, 2 error.

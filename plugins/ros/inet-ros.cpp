@@ -9,7 +9,10 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <atomic>
+#include <chrono>
 #include <map>
+#include <mutex>
 #include <memory>
 #include <string>
 #include <thread>
@@ -40,7 +43,8 @@ const char* usage =
     "                    others give their latest message)\n"
     "  Net/Output NAME   publishes on topic NAME after every pass\n"
     "  ~BLOCK/PARAM      every block parameter, on the parameter server; `rosparam set` changes\n"
-    "                    it from the next pass on (a value the block refuses is set back)\n"
+    "                    it from the next pass on (a value the block refuses is set back); after\n"
+    "                    a master restart the node writes them to the new master\n"
     "  /diagnostics      per-block times and failures, once a second\n"
     "\n"
     "Options:\n"
@@ -112,14 +116,83 @@ struct Output {
   std::unique_ptr<ros1::Publication> pub;
 };
 
-/// A block parameter on the server, and the text it had when last compared.
-struct ServerParam {
-  std::string block, param, key, text;
+/// The block parameters on the parameter server (~BLOCK/PARAM). A thread reads the node's
+/// private namespace in one call ten times a second: values that differ from the net's are
+/// handed to the next pass, and values that are missing (a master started again, a parameter
+/// deleted) are written back, so the server always shows what the net runs with.
+class ServerParams {
+ public:
+  struct Entry {
+    std::string block, param, key;  ///< key: "BLOCK/PARAM", under the node's private namespace
+    ros1::ParamValue value;         ///< what the net has
+  };
+  struct Change {
+    std::size_t entry;
+    ros1::ParamValue value;
+  };
+
+  void add(Entry e) { entries_.push_back(std::move(e)); }
+  std::size_t size() const { return entries_.size(); }
+
+  void start() {
+    watcher_ = std::thread([this] { watch(); });
+  }
+  ~ServerParams() {
+    stop_ = true;
+    if (watcher_.joinable()) watcher_.join();
+  }
+
+  /// The changes seen since the last call.
+  std::vector<Change> take() {
+    std::lock_guard lock(mu_);
+    std::vector<Change> c;
+    for (auto& [k, v] : pending_) c.push_back({k, v});
+    pending_.clear();
+    return c;
+  }
+  const Entry& entry(std::size_t k) const { return entries_[k]; }
+  /// The net took `v` (or, refusing it, keeps `v`): the server is to show it.
+  void settle(std::size_t k, const ros1::ParamValue& v, bool writeBack) {
+    {
+      std::lock_guard lock(mu_);
+      entries_[k].value = v;
+    }
+    if (writeBack) ros1::Node::setParam("~" + entries_[k].key, v);
+  }
+
+ private:
+  void watch() {
+    std::vector<std::pair<std::string, ros1::ParamValue>> all;
+    while (!stop_ && ros1::Node::ok()) {
+      if (ros1::Node::getParams("~", all)) {
+        std::map<std::string, ros1::ParamValue> server(all.begin(), all.end());
+        std::vector<std::pair<std::string, ros1::ParamValue>> missing;
+        {
+          std::lock_guard lock(mu_);
+          for (std::size_t k = 0; k < entries_.size(); ++k) {
+            auto it = server.find(entries_[k].key);
+            if (it == server.end())
+              missing.emplace_back("~" + entries_[k].key, entries_[k].value);
+            else if (textOf(it->second) != textOf(entries_[k].value))
+              pending_[k] = it->second;
+          }
+        }
+        for (const auto& [key, v] : missing) ros1::Node::setParam(key, v);
+      }
+      for (int i = 0; i < 10 && !stop_; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+
+  std::vector<Entry> entries_;
+  std::mutex mu_;
+  std::map<std::size_t, ros1::ParamValue> pending_;
+  std::thread watcher_;
+  std::atomic<bool> stop_{false};
 };
 
 class NodeRunner : public PassObserver {
  public:
-  NodeRunner(Session& s, std::vector<Input>& in, std::vector<Output>& out, std::vector<ServerParam>& params,
+  NodeRunner(Session& s, std::vector<Input>& in, std::vector<Output>& out, ServerParams& params,
              double timeout, int waitSubscribers, std::uint64_t frames)
       : s_(s), in_(in), out_(out), params_(params), timeout_(timeout), waitSubscribers_(waitSubscribers),
         frames_(frames) {}
@@ -195,20 +268,16 @@ class NodeRunner : public PassObserver {
   // Parameters changed on the server since the last pass go into the net; a value the block
   // refuses is said and set back.
   void takeParams() {
-    for (ServerParam& p : params_) {
-      ros1::ParamValue v;
-      if (!ros1::Node::getParam(p.key, v, true)) continue;
-      const std::string text = textOf(v);
-      if (text == p.text) continue;
-      Block* b = s_.net().blockByName(p.block);
-      const ParamSpec* spec = b ? b->findParam(p.param) : nullptr;
+    for (const auto& c : params_.take()) {
+      const ServerParams::Entry& e = params_.entry(c.entry);
+      const std::string text = textOf(c.value);
       try {
-        s_.set(p.block + "." + p.param, text);
-        p.text = text;
-        ros1::Node::log(0, "parameter " + p.key + " = " + text);
-      } catch (const std::exception& e) {
-        ros1::Node::log(2, "parameter " + p.key + ": " + e.what() + "; it stays " + p.text);
-        if (b && spec) ros1::Node::setParam(p.key, toRos(*spec, b->paramValue(p.param)));
+        s_.set(e.block + "." + e.param, text);
+        params_.settle(c.entry, c.value, false);
+        ros1::Node::log(0, "parameter ~" + e.key + " = " + text);
+      } catch (const std::exception& ex) {
+        ros1::Node::log(2, "parameter ~" + e.key + ": " + ex.what() + "; it stays " + textOf(e.value));
+        params_.settle(c.entry, e.value, true);
       }
     }
   }
@@ -249,7 +318,7 @@ class NodeRunner : public PassObserver {
   Session& s_;
   std::vector<Input>& in_;
   std::vector<Output>& out_;
-  std::vector<ServerParam>& params_;
+  ServerParams& params_;
   double timeout_;
   int waitSubscribers_;
   std::uint64_t frames_;
@@ -340,7 +409,7 @@ int main(int argc, char** argv) {
   Net& net = session->net();
   std::vector<Input> inputs;
   std::vector<Output> outputs;
-  std::vector<ServerParam> params;
+  ServerParams params;
   try {
     for (int id : net.blockIds()) {
       Block* b = net.block(id);
@@ -361,20 +430,19 @@ int main(int argc, char** argv) {
       // Every parameter on the server: a value there already (a launch file's) goes into the
       // net, else the net's goes there.
       for (const ParamSpec& spec : b->params()) {
-        ServerParam p{b->name(), spec.name, "~" + b->name() + "/" + spec.name, ""};
+        ServerParams::Entry p{b->name(), spec.name, b->name() + "/" + spec.name, {}};
         ros1::ParamValue v;
-        if (ros1::Node::getParam(p.key, v, false)) {
+        if (ros1::Node::getParam("~" + p.key, v)) {
           try {
             session->set(p.block + "." + p.param, textOf(v));
           } catch (const std::exception& e) {
-            std::cerr << "inet-ros: parameter " << p.key << ": " << e.what() << "\n";
+            std::cerr << "inet-ros: parameter ~" << p.key << ": " << e.what() << "\n";
             return 2;
           }
         }
-        ros1::Node::setParam(p.key, toRos(spec, b->paramValue(spec.name)));
-        ros1::Node::getParam(p.key, v, true);  // (subscribes: the master tells of changes)
-        p.text = textOf(v);
-        params.push_back(std::move(p));
+        p.value = toRos(spec, b->paramValue(spec.name));
+        ros1::Node::setParam("~" + p.key, p.value);
+        params.add(std::move(p));
       }
     }
   } catch (const std::exception& e) {
@@ -384,6 +452,7 @@ int main(int argc, char** argv) {
   ros1::Node::log(0, "running " + netFile + ": " + std::to_string(inputs.size()) + " inputs, " +
                          std::to_string(outputs.size()) + " outputs");
 
+  params.start();
   NodeRunner runner(*session, inputs, outputs, params, timeout, waitSubscribers, frames);
   // With inputs, passes come with their messages; without, the net's stream sources pace them
   // (a net with neither runs once and its node stays until it is stopped).

@@ -514,19 +514,18 @@ cv::Mat thresholded(const cv::Mat& bgr, double level) {
 
 }  // namespace
 
-TEST_F(Ros, InetRosRunsANetAsANodeAndTakesParametersWhileItRuns) {
-  ChildProcess node(INET_ROS, {netPath("threshold-node.inet"), "image:=/camera/image", "mask:=/camera/mask",
-                               "__name:=thresholder", "--wait-subscribers", "1"},
-                    true);
-  ASSERT_TRUE(node.started());
+/// Frames sent to the Table 4 node on /camera/image, masks taken from /camera/mask.
+struct Table4Loop {
   cv::Mat photo = cv::imread("/usr/share/doc/opencv-doc/examples/data/fruits.jpg", cv::IMREAD_COLOR);
-  ASSERT_FALSE(photo.empty());
-  auto masks = subscriber("/camera/mask", "sensor_msgs/Image", 20);
-  masks->set("messages", std::string("every"));
-  Harness camera("Ros/Publish");
-  camera.set("topic", std::string("/camera/image")).set("subscribers", 1).set("wait", 20.0);
-  // One frame in, one mask out: the subscriber waits in a thread while the frame goes out.
-  auto frameThrough = [&](int k) -> cv::Mat {
+  std::unique_ptr<Harness> masks = subscriber("/camera/mask", "sensor_msgs/Image", 20);
+  Harness camera{"Ros/Publish"};
+  Table4Loop() {
+    masks->set("messages", std::string("every"));
+    camera.set("topic", std::string("/camera/image")).set("subscribers", 1).set("wait", 20.0);
+  }
+  /// One frame in, its mask out (empty when none came): the subscriber waits in a thread
+  /// while the frame goes out.
+  cv::Mat through(int k) {
     Value frame = Value::make<cv::Mat>(type::Image, photo);
     frame.setStamp(Stamp{1'000'000'000LL * (k + 1), static_cast<std::uint64_t>(k)});
     camera.inputValue("value", frame);
@@ -538,7 +537,27 @@ TEST_F(Ros, InetRosRunsANetAsANodeAndTakesParametersWhileItRuns) {
     if (!got) return {};
     EXPECT_EQ(masks->output("value").stamp().ns, 1'000'000'000LL * (k + 1)) << "the mask keeps the frame's stamp";
     return masks->out<cv::Mat>("value");
-  };
+  }
+  /// Frames through until the mask is the threshold at `level` (true), at most `n` of them.
+  bool until(double level, int& k, int n) {
+    for (int end = k + n; k < end; ++k) {
+      cv::Mat m = through(k);
+      if (!m.empty() && cv::norm(m, thresholded(photo, level), cv::NORM_INF) == 0) return true;
+    }
+    return false;
+  }
+};
+
+TEST_F(Ros, InetRosRunsANetAsANodeAndTakesParametersWhileItRuns) {
+  ChildProcess node(INET_ROS, {netPath("threshold-node.inet"), "image:=/camera/image", "mask:=/camera/mask",
+                               "__name:=thresholder", "--wait-subscribers", "1"},
+                    true);
+  ASSERT_TRUE(node.started());
+  Table4Loop loop;
+  ASSERT_FALSE(loop.photo.empty());
+  const cv::Mat& photo = loop.photo;
+  auto& masks = loop.masks;
+  auto frameThrough = [&](int k) { return loop.through(k); };
   cv::Mat first = frameThrough(0);
   ASSERT_FALSE(first.empty()) << masks->error();
   EXPECT_EQ(cv::norm(first, thresholded(photo, 128), cv::NORM_INF), 0.0);
@@ -659,4 +678,26 @@ TEST_F(Ros, TheLaunchFileRunsTheCameraAndTheTable4NodeTunedByItsArgument) {
   }
   launch.signal(SIGINT);
   EXPECT_EQ(launch.wait(30s), 0);
+}
+
+TEST_F(Ros, InetRosGoesOnAcrossAMasterRestart) {
+  ChildProcess node(INET_ROS, {netPath("threshold-node.inet"), "image:=/camera/image", "mask:=/camera/mask",
+                               "__name:=thresholder", "--wait-subscribers", "1"},
+                    true);
+  Table4Loop loop;
+  int k = 0;
+  ASSERT_TRUE(loop.until(128, k, 5)) << loop.masks->error();
+  stopMaster();
+  startMaster();
+  // The node writes its parameters to the new master, and its topics work again.
+  std::string level;
+  for (int i = 0; i < 100 && level.find("128") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(100ms);
+    level = runTool("/usr/bin/rosparam", {"get", "/thresholder/threshold/value"});
+  }
+  EXPECT_NE(level.find("128"), std::string::npos) << level;
+  runTool("/usr/bin/rosparam", {"set", "/thresholder/threshold/value", "50"});
+  EXPECT_TRUE(loop.until(50, k, 60)) << "the new level never reached the net after the restart";
+  node.signal(SIGTERM);
+  EXPECT_EQ(node.wait(15s), 0) << "SIGTERM ends the node cleanly";
 }
