@@ -1,10 +1,15 @@
 #include "RosBlocks.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <set>
 
 #include "MessageValues.h"
 #include "RosNode.h"
 #include "logicnet/Error.h"
+#include "logicnet/Net.h"
+#include "logicnet/TextList.h"
 #include "logicnet/Payloads.h"
 #include "logicnet/Pose.h"
 #include "logicnet/Types.h"
@@ -150,6 +155,225 @@ void Subscribe::process(ProcessContext& ctx) {
   ctx.setOutput(kValue, std::move(v));
   ctx.out<std::string>(kFrame, frame);
   ctx.out<std::int64_t>(kDropped, static_cast<std::int64_t>(sub_->dropped()));
+}
+
+// ---- Ros/SubscribeSync ----------------------------------------------------------------------
+
+namespace {
+constexpr const char* kSyncTopics = "image=/camera/image_raw, info=/camera/camera_info";
+constexpr const char* kSyncTypes = "sensor_msgs/Image, sensor_msgs/CameraInfo";
+}  // namespace
+
+BlockInfo SubscribeSync::describe() {
+  return BlockInfo("Ros/SubscribeSync",
+                   "Subscribes to several ROS 1 topics and runs a pass per set of messages, one from each, whose "
+                   "header stamps agree: exactly (a camera's image and camera info, a stereo pair triggered "
+                   "together), or within 'slop' seconds, each message the nearest in time to the others among "
+                   "those that have arrived (sensors with clocks of their own); a set is handed on as soon as it "
+                   "is complete. Messages that find no partner are dropped and counted. "
+                   "One output per topic, of the data type its message type gives; the pass is stamped with "
+                   "the latest stamp of the set. Only stamped message types can be synchronised.")
+      .out(kDropped, type::Int, "Messages dropped so far because they found no partner")
+      .param(ParamSpec::text("topics", kSyncTopics)
+                 .withDoc("The topics, separated by commas, each as NAME=/topic (NAME names its output) or /topic"))
+      .param(ParamSpec::text("types", kSyncTypes)
+                 .withDoc("The message type of each topic, in the same order; fewer: the last one for the rest"))
+      .param(ParamSpec::choice("sync", {"exact", "approximate"}, "exact")
+                 .withDoc("How stamps must agree")
+                 .withChoiceDocs({"equal to the nanosecond", "within 'slop', each message the nearest to the others"}))
+      .param(ParamSpec::real("slop", 0.01, 0, 10, 0.005).withDoc("With sync = approximate: the largest spread of a set's stamps, in seconds"))
+      .param(ParamSpec::integer("queue", 30, 1, 100000).withDoc("Messages of each topic that may wait for partners"))
+      .param(ParamSpec::real("timeout", 5, 0, 86400, 0.5)
+                 .withDoc("Seconds each pass waits for a set; 0: until one comes or the run is stopped"))
+      .flag(Source | Stream | Hardware);
+}
+
+SubscribeSync::SubscribeSync() { configure(kSyncTopics, kSyncTypes); }
+SubscribeSync::~SubscribeSync() = default;
+
+void SubscribeSync::paramChanged(std::string_view name) {
+  if (name == "topics" || name == "types") {
+    configure(param<std::string>("topics"), param<std::string>("types"));
+    refreshInstance();
+  }
+  reset();
+}
+
+void SubscribeSync::reset() {
+  for (Topic& t : topics_) {
+    t.sub.reset();
+    t.waiting.clear();
+  }
+  dropped_ = 0;
+}
+
+void SubscribeSync::configure(const std::string& topicsText, const std::string& typesText) {
+  problem_.clear();
+  topics_.clear();
+  outs_.assign(1, PortSpec{kDropped.name, type::Int, "Messages dropped so far because they found no partner"});
+  const auto items = splitItems(topicsText, ",\n");
+  const auto types = splitItems(typesText, ",\n");
+  std::set<std::string> names{kDropped.name};
+  for (std::size_t k = 0; k < items.size() && problem_.empty(); ++k) {
+    const auto eq = items[k].find('=');
+    std::string port = eq == std::string::npos ? "" : trimmed(items[k].substr(0, eq));
+    const std::string topic = trimmed(eq == std::string::npos ? items[k] : items[k].substr(eq + 1));
+    if (port.empty()) {
+      for (char ch : topic) port += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      while (!port.empty() && port.front() == '_') port.erase(port.begin());
+    }
+    const std::string type = types.empty() ? "sensor_msgs/Image" : types[std::min(k, types.size() - 1)];
+    ros1::Kind kind;
+    if (std::string p = topicProblem(topic); !p.empty())
+      problem_ = "parameter 'topics': " + p.substr(p.find(':') + 2);
+    else if (!ros1::kindOf(type, kind))
+      problem_ = "parameter 'types': '" + type + "' is not a supported message type";
+    else if (!ros1::hasHeader(kind))
+      problem_ = "topic '" + topic + "' cannot be synchronised: " + type + " messages have no header stamp";
+    else if (!isValidBlockName(port) || !names.insert(port).second)
+      problem_ = "parameter 'topics': '" + port + "' is not a usable output name (letters, digits, '_' and '-', once each)";
+    else {
+      outs_.push_back({port, ros1::dataTypeOf(kind), "Topic " + topic + " (" + type + ")"});
+      topics_.push_back({port, topic, static_cast<int>(kind), nullptr, {}});
+    }
+  }
+  if (problem_.empty() && topics_.size() < 2) problem_ = "parameter 'topics' names fewer than two topics to synchronise";
+  if (!problem_.empty()) {
+    topics_.clear();
+    outs_.resize(1);
+  }
+}
+
+void SubscribeSync::validate(std::vector<std::string>& problems) const {
+  if (!problem_.empty()) problems.push_back(problem_);
+}
+
+// A set from the waiting messages, or false. Each topic's messages arrive in stamp order, so
+// a message older than every other topic's oldest can have no partner any more.
+bool SubscribeSync::match(std::vector<Value>& set) {
+  const bool exact = param<std::string>("sync") == "exact";
+  const auto slop = static_cast<std::int64_t>(std::llround(param<double>("slop") * 1e9));
+  auto drop = [&](Topic& t, std::size_t n) {
+    t.waiting.erase(t.waiting.begin(), t.waiting.begin() + static_cast<long>(n));
+    dropped_ += static_cast<std::int64_t>(n);
+  };
+  for (;;) {
+    for (const Topic& t : topics_)
+      if (t.waiting.empty()) return false;
+    // The pivot: the newest of the oldest messages. Anything older than it (by more than the
+    // slop) can no longer be in a set.
+    std::int64_t pivot = INT64_MIN;
+    for (const Topic& t : topics_) pivot = std::max(pivot, t.waiting.front().stamp().ns);
+    const std::int64_t low = exact ? pivot : pivot - slop;
+    for (Topic& t : topics_) {
+      std::size_t n = 0;
+      while (n < t.waiting.size() && t.waiting[n].stamp().ns < low) ++n;
+      // (Approximate: those within the slop before the pivot stay; one may be the nearest.)
+      drop(t, n);
+    }
+    bool wait = false, again = false;
+    std::vector<std::size_t> pick(topics_.size(), 0);
+    for (std::size_t k = 0; k < topics_.size() && !wait && !again; ++k) {
+      const auto& w = topics_[k].waiting;
+      if (w.empty()) {
+        wait = true;
+        break;
+      }
+      if (exact) {
+        if (w.front().stamp().ns != pivot) again = true;  // its oldest is newer: the pivot has no partner
+        continue;
+      }
+      // The message nearest the pivot among those that have arrived (a set within the slop is
+      // handed on at once, not held back for a nearer message that may never come).
+      std::size_t best = 0;
+      while (best + 1 < w.size() && std::llabs(w[best + 1].stamp().ns - pivot) <= std::llabs(w[best].stamp().ns - pivot)) ++best;
+      pick[k] = best;
+    }
+    if (wait) return false;
+    if (!again && !exact) {
+      std::int64_t lo = INT64_MAX, hi = INT64_MIN;
+      for (std::size_t k = 0; k < topics_.size(); ++k) {
+        const std::int64_t s = topics_[k].waiting[pick[k]].stamp().ns;
+        lo = std::min(lo, s);
+        hi = std::max(hi, s);
+      }
+      again = hi - lo > slop;
+    }
+    if (again) {
+      // The pivot's message cannot be matched: drop it and look again.
+      for (Topic& t : topics_)
+        if (t.waiting.front().stamp().ns == pivot) {
+          drop(t, 1);
+          break;
+        }
+      continue;
+    }
+    set.clear();
+    for (std::size_t k = 0; k < topics_.size(); ++k) {
+      Topic& t = topics_[k];
+      set.push_back(t.waiting[pick[k]]);
+      drop(t, pick[k]);
+      t.waiting.erase(t.waiting.begin());
+    }
+    return true;
+  }
+}
+
+void SubscribeSync::process(ProcessContext& ctx) {
+  if (!problem_.empty()) throw Error(problem_);
+  ensureNode();
+  const int queue = param<int>("queue");
+  for (Topic& t : topics_)
+    if (!t.sub)
+      t.sub = std::make_unique<ros1::Subscription>(t.name, static_cast<ros1::Kind>(t.kind), queue,
+                                                   ros1::Subscription::Policy::Queue);
+  // One message of topic t, converted, if one comes within `wait` seconds (a message that
+  // cannot be converted fails the pass, naming the topic).
+  auto pull = [&](Topic& t, double wait, const std::atomic<bool>* cancel) {
+    ros1::Message m;
+    try {
+      if (!t.sub->take(m, wait, cancel)) return false;
+      const bool stamped = m.stamp.stamped;
+      Value v = ros1::toValue(std::move(m));
+      if (!stamped) throw std::runtime_error("a message without a header stamp cannot be synchronised");
+      t.waiting.push_back(std::move(v));
+    } catch (const std::exception& e) {
+      throw Error("topic '" + t.sub->topic() + "': " + e.what());
+    }
+    if (static_cast<int>(t.waiting.size()) > queue) {
+      t.waiting.erase(t.waiting.begin());
+      ++dropped_;
+    }
+    return true;
+  };
+  const double timeout = param<double>("timeout");
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  std::vector<Value> set;
+  for (;;) {
+    std::size_t fewest = 0;
+    for (std::size_t k = 0; k < topics_.size(); ++k) {
+      while (pull(topics_[k], 1e-6, nullptr)) {
+      }
+      if (topics_[k].waiting.size() < topics_[fewest].waiting.size()) fewest = k;
+    }
+    if (match(set)) break;
+    if (ctx.cancelled()) return ctx.skipPass();
+    if (timeout > 0 && std::chrono::steady_clock::now() >= end) {
+      std::string state;
+      for (const Topic& t : topics_)
+        state += (state.empty() ? "" : ", ") + t.sub->topic() + " " +
+                 (t.waiting.empty() ? std::string("none waiting")
+                                    : std::to_string(t.waiting.size()) + " waiting, the newest at " + t.waiting.back().stamp().text());
+      throw Error("no synchronised set within " + formatParam(timeout) + " s (" + state + ")");
+    }
+    pull(topics_[fewest], 0.02, ctx.cancelFlag());  // waits for the topic that has the fewest
+  }
+  Stamp latest = set.front().stamp();
+  for (const Value& v : set)
+    if (v.stamp().ns > latest.ns) latest = v.stamp();
+  ctx.setStamp(latest);
+  ctx.out<std::int64_t>(kDropped, dropped_);
+  for (std::size_t k = 0; k < set.size(); ++k) ctx.setOutput(kDropped + 1 + static_cast<int>(k), set[k]);
 }
 
 // ---- Ros/Publish ----------------------------------------------------------------------------

@@ -36,6 +36,35 @@ class Subscribe : public Block {
   Value last_;  ///< the previous image: its buffer is reused when no one holds it any more
 };
 
+/// Several topics, a pass per set of messages whose stamps agree (exactly, or within 'slop').
+class SubscribeSync : public Block {
+  static constexpr Out kDropped{0, "dropped"};  ///< then one output per topic
+
+ public:
+  static BlockInfo describe();
+  SubscribeSync();
+  ~SubscribeSync() override;
+  const std::vector<PortSpec>& outputs() const override { return outs_; }
+  void validate(std::vector<std::string>& problems) const override;
+  void process(ProcessContext& ctx) override;
+  void reset() override;
+
+ private:
+  void paramChanged(std::string_view name) override;
+  void configure(const std::string& topics, const std::string& types);
+  bool match(std::vector<Value>& set);
+  struct Topic {
+    std::string port, name;
+    int kind = 0;  ///< ros1::Kind
+    std::unique_ptr<ros1::Subscription> sub;
+    std::vector<Value> waiting;  ///< converted messages, oldest first
+  };
+  std::vector<PortSpec> outs_;
+  std::vector<Topic> topics_;
+  std::string problem_;
+  std::int64_t dropped_ = 0;
+};
+
 class Publish : public Block {
   static constexpr In kIn{0, "value"};
   static constexpr Out kPublished{0, "published"}, kSubscribers{1, "subscribers"};

@@ -12,6 +12,7 @@ class RosPlugin : public QObject, public Plugin {
  public:
   void registerBlocks(BlockRegistry& r) override {
     r.add<Subscribe>();
+    r.add<SubscribeSync>();
     r.add<Publish>();
     r.add<LookupTransform>();
     r.add<PublishTransform>();

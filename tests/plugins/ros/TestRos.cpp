@@ -701,3 +701,65 @@ TEST_F(Ros, InetRosGoesOnAcrossAMasterRestart) {
   node.signal(SIGTERM);
   EXPECT_EQ(node.wait(15s), 0) << "SIGTERM ends the node cleanly";
 }
+
+TEST_F(Ros, SubscribeSyncPairsTopicsByTheirStampsExactlyOrWithinTheSlop) {
+  auto run = [&](const std::string& mode, const std::vector<double>& left, const std::vector<double>& right,
+                 const std::string& prefix) {
+    auto sync = std::make_unique<Harness>("Ros/SubscribeSync");
+    sync->set("topics", "left=" + prefix + "/left, right=" + prefix + "/right")
+        .set("types", std::string("sensor_msgs/Image"))
+        .set("sync", mode)
+        .set("slop", 0.01)
+        .set("timeout", 10.0);
+    Harness l("Ros/Publish"), r("Ros/Publish");
+    l.set("topic", prefix + "/left").set("subscribers", 1).set("wait", 20.0);
+    r.set("topic", prefix + "/right").set("subscribers", 1).set("wait", 20.0);
+    auto send = [](Harness& h, double t, int marker) {
+      Value v = Value::make<cv::Mat>(type::Image, cv::Mat(2, 2, CV_8UC1, cv::Scalar(marker)));
+      v.setStamp(Stamp{std::llround(t * 1e9), 0});
+      h.inputValue("value", v);
+      EXPECT_TRUE(h.run()) << h.error();
+    };
+    std::vector<std::pair<double, double>> sets;
+    auto take = [&] {
+      if (!sync->run()) return false;
+      sets.emplace_back(sync->output("left").stamp().seconds(), sync->output("right").stamp().seconds());
+      EXPECT_EQ(sync->output("dropped").stamp().ns,
+                std::max(sync->output("left").stamp().ns, sync->output("right").stamp().ns))
+          << "the pass is stamped with the set's latest stamp";
+      return true;
+    };
+    bool first = false;
+    std::thread taker([&] { first = take(); });  // (subscribes, then waits for the first set)
+    for (double t : left) send(l, t, 1);
+    for (double t : right) send(r, t, 2);
+    taker.join();
+    EXPECT_TRUE(first) << sync->error();
+    while (sets.size() < 3 && take()) {
+    }
+    EXPECT_EQ(sets.size(), 3u) << sync->error();
+    return std::make_pair(sets, sync->number("dropped"));
+  };
+  {
+    auto [sets, dropped] = run("exact", {1, 2, 3, 4}, {1, 3, 4}, "/exact");
+    ASSERT_EQ(sets.size(), 3u);
+    EXPECT_EQ(sets[0], std::make_pair(1.0, 1.0));
+    EXPECT_EQ(sets[1], std::make_pair(3.0, 3.0));
+    EXPECT_EQ(sets[2], std::make_pair(4.0, 4.0));
+    EXPECT_EQ(dropped, 1) << "left's 2 s has no partner";
+  }
+  {
+    auto [sets, dropped] = run("approximate", {1, 2, 3, 4}, {1.004, 2.03, 3.002, 4.009}, "/approx");
+    ASSERT_EQ(sets.size(), 3u);
+    EXPECT_NEAR(sets[0].second, 1.004, 1e-9);
+    EXPECT_NEAR(sets[1].first, 3.0, 1e-9);
+    EXPECT_NEAR(sets[1].second, 3.002, 1e-9);
+    EXPECT_NEAR(sets[2].second, 4.009, 1e-9);
+    EXPECT_EQ(dropped, 2) << "2 s and 2.03 s are more than the slop apart";
+  }
+  Harness text("Ros/SubscribeSync");
+  text.set("topics", std::string("/a, /b")).set("types", std::string("std_msgs/String"));
+  EXPECT_FALSE(text.run());
+  EXPECT_NE(text.error().find("cannot be synchronised: std_msgs/String messages have no header stamp"), std::string::npos)
+      << text.error();
+}
