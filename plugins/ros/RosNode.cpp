@@ -275,7 +275,7 @@ struct Subscription::Impl : Endpoint, std::enable_shared_from_this<Subscription:
 
   void connect() override {
     sub.shutdown();  // (after a master restart: the old registration is gone with the master)
-    withType(kind, [&](auto* type) {
+    withLiveType(kind, [&](auto* type) {
       using M = std::remove_pointer_t<decltype(type)>;
       // The callback holds a weak reference: one that runs as the block goes away finds nothing.
       std::weak_ptr<Impl> self = weak_from_this();
@@ -344,7 +344,7 @@ struct Publication::Impl : Endpoint {
   void connect() override {
     std::lock_guard<std::mutex> lock(mu);
     pub.shutdown();
-    withType(kind, [&](auto* type) {
+    withLiveType(kind, [&](auto* type) {
       pub = handle().advertise<std::remove_pointer_t<decltype(type)>>(topic, static_cast<std::uint32_t>(queue), latch);
     });
   }
@@ -386,7 +386,7 @@ void Publication::publish(const Message& m) {
   if (m.kind != d_->kind)
     throw std::runtime_error(std::string("this value is a ") + datatypeOf(m.kind) + ", the topic carries " +
                              datatypeOf(d_->kind));
-  withType(m.kind, [&](auto* type) {
+  withLiveType(m.kind, [&](auto* type) {
     using M = std::remove_pointer_t<decltype(type)>;
     auto msg = boost::make_shared<M>();
     encode(m, *msg);

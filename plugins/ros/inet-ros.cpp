@@ -52,7 +52,8 @@ const char* usage =
     "                           the parameter server (a launch file's) win over the net's\n"
     "  --latest                 inputs take the newest message (drop what waits) instead of\n"
     "                           every message in order\n"
-    "  --queue N                messages an input keeps waiting (default 100)\n"
+    "  --queue N                messages an input keeps waiting, and an output keeps for a slow\n"
+    "                           subscriber before ROS drops the oldest (default 100)\n"
     "  --wait-subscribers N     the first message of each output waits until N subscribers\n"
     "                           are connected (default 0)\n"
     "  --frames N               end after N passes (default: until stopped)\n"
@@ -193,9 +194,9 @@ class ServerParams {
 class NodeRunner : public PassObserver {
  public:
   NodeRunner(Session& s, std::vector<Input>& in, std::vector<Output>& out, ServerParams& params,
-             double timeout, int waitSubscribers, std::uint64_t frames)
+             double timeout, int waitSubscribers, std::uint64_t frames, int queue)
       : s_(s), in_(in), out_(out), params_(params), timeout_(timeout), waitSubscribers_(waitSubscribers),
-        frames_(frames) {}
+        frames_(frames), queue_(queue) {}
 
   int exitCode = 0;
 
@@ -252,7 +253,7 @@ class NodeRunner : public PassObserver {
       }
       try {
         if (!o.pub) {
-          o.pub = std::make_unique<ros1::Publication>(o.name, m.kind, false, 100);
+          o.pub = std::make_unique<ros1::Publication>(o.name, m.kind, false, queue_);
           if (waitSubscribers_ > 0) o.pub->waitForSubscribers(waitSubscribers_, 0, nullptr);
         }
         o.pub->publish(m);
@@ -322,6 +323,7 @@ class NodeRunner : public PassObserver {
   double timeout_;
   int waitSubscribers_;
   std::uint64_t frames_;
+  int queue_;
   std::int64_t waitedNs_ = 0;
   std::uint64_t passes_ = 0;
   std::chrono::steady_clock::time_point lastDiagnostics_{};
@@ -453,7 +455,7 @@ int main(int argc, char** argv) {
                          std::to_string(outputs.size()) + " outputs");
 
   params.start();
-  NodeRunner runner(*session, inputs, outputs, params, timeout, waitSubscribers, frames);
+  NodeRunner runner(*session, inputs, outputs, params, timeout, waitSubscribers, frames, queue);
   // With inputs, passes come with their messages; without, the net's stream sources pace them
   // (a net with neither runs once and its node stays until it is stopped).
   const bool paced = !inputs.empty();

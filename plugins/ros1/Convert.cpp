@@ -152,6 +152,102 @@ void encode(const Message& m, sensor_msgs::Image& msg) {
     for (int r = 0; r < img.rows; ++r) std::memcpy(msg.data.data() + row * static_cast<std::size_t>(r), img.ptr(r), row);
 }
 
+// ---- ImageValue: sensor_msgs/Image's wire format from and into a cv::Mat -----------------
+
+namespace {
+
+std::string wireEncoding(const ImageValue& m) { return m.image.empty() ? m.encoding : encodingOf(m.image); }
+
+}  // namespace
+
+std::uint32_t serializedLength(const ImageValue& m) {
+  const std::uint32_t header = ros::serialization::serializationLength(m.header);
+  const std::uint64_t data = m.image.empty() ? m.raw.size() : static_cast<std::uint64_t>(m.image.cols) * m.image.elemSize() * m.image.rows;
+  return static_cast<std::uint32_t>(header + 4 + 4 + 4 + wireEncoding(m).size() + 1 + 4 + 4 + data);
+}
+
+void write(ros::serialization::OStream& s, const ImageValue& m) {
+  s.next(m.header);
+  if (m.image.empty()) {
+    s.next(m.height);
+    s.next(m.width);
+    s.next(m.encoding);
+    s.next(m.bigendian);
+    s.next(m.step);
+    s.next(static_cast<std::uint32_t>(m.raw.size()));
+    if (!m.raw.empty()) std::memcpy(s.advance(static_cast<std::uint32_t>(m.raw.size())), m.raw.data(), m.raw.size());
+    return;
+  }
+  const cv::Mat& img = m.image;
+  const auto row = static_cast<std::uint32_t>(static_cast<std::size_t>(img.cols) * img.elemSize());
+  s.next(static_cast<std::uint32_t>(img.rows));
+  s.next(static_cast<std::uint32_t>(img.cols));
+  s.next(encodingOf(img));
+  s.next(static_cast<std::uint8_t>(0));
+  s.next(row);
+  s.next(row * static_cast<std::uint32_t>(img.rows));
+  if (img.isContinuous()) {
+    std::memcpy(s.advance(row * static_cast<std::uint32_t>(img.rows)), img.data, static_cast<std::size_t>(row) * img.rows);
+  } else {
+    for (int r = 0; r < img.rows; ++r) std::memcpy(s.advance(row), img.ptr(r), row);
+  }
+}
+
+void read(ros::serialization::IStream& s, ImageValue& m) {
+  s.next(m.header);
+  s.next(m.height);
+  s.next(m.width);
+  s.next(m.encoding);
+  s.next(m.bigendian);
+  s.next(m.step);
+  std::uint32_t length = 0;
+  s.next(length);
+  const std::uint8_t* data = s.advance(length);  // (throws when the message is shorter)
+  m.image.release();
+  m.raw.clear();
+  bool rgb = false;
+  const int type = typeOfEncoding(m.encoding, rgb);
+  const std::size_t row = type < 0 ? 0 : static_cast<std::size_t>(m.width) * CV_ELEM_SIZE(type);
+  const bool direct = type >= 0 && m.width <= (1u << 20) && m.height <= (1u << 20) && m.step >= row &&
+                      length >= static_cast<std::uint64_t>(m.step) * m.height && (!m.bigendian || CV_ELEM_SIZE1(type) == 1);
+  if (!direct) {  // decode() converts it or says what is wrong
+    m.raw.assign(data, data + length);
+    return;
+  }
+  m.image.create(static_cast<int>(m.height), static_cast<int>(m.width), type);
+  if (m.step == row && m.image.isContinuous())
+    std::memcpy(m.image.data, data, row * m.height);
+  else
+    for (int r = 0; r < m.image.rows; ++r) std::memcpy(m.image.ptr(r), data + static_cast<std::size_t>(m.step) * r, row);
+}
+
+void encode(const Message& m, ImageValue& msg) {
+  if (m.image.dims > 2) throw std::runtime_error("an image of " + std::to_string(m.image.dims) + " dimensions has no message");
+  msg.header = header(m);
+  msg.image = m.image;  // shared, not copied: values are never changed once made
+  msg.encoding = encodingOf(m.image);
+}
+
+void decode(const ImageValue& in, Message& m, cv::Mat* reuse) {
+  if (in.image.empty()) {  // an encoding for cv_bridge, or a message to refuse
+    sensor_msgs::Image msg;
+    msg.header = in.header;
+    msg.height = in.height;
+    msg.width = in.width;
+    msg.encoding = in.encoding;
+    msg.is_bigendian = in.bigendian;
+    msg.step = in.step;
+    msg.data = in.raw;
+    decode(msg, m, reuse);
+    return;
+  }
+  if (in.encoding == "rgb8" || in.encoding == "rgba8")
+    cv::cvtColor(in.image, m.image, in.image.channels() == 3 ? cv::COLOR_RGB2BGR : cv::COLOR_RGBA2BGRA);
+  else
+    m.image = in.image;  // the publisher's own pixels when it is in this process
+  readHeader(in.header, m);
+}
+
 void encode(const Message& m, sensor_msgs::CompressedImage& msg) {
   const cv::Mat& img = m.image;
   const std::string format = m.text.empty() ? "jpeg" : m.text;

@@ -16,9 +16,33 @@
 #include <std_msgs/Int64.h>
 #include <std_msgs/String.h>
 
+#include <ros/serialization.h>
+
 #include "Message.h"
 
 namespace inet::ros1 {
+
+/// An image that travels as sensor_msgs/Image (the same type name, checksum and definition on
+/// the wire) but is a cv::Mat in memory: published without copying the pixels into a message
+/// (they are written straight into roscpp's buffer), read from the wire straight into a
+/// cv::Mat, and between publisher and subscriber of one process handed over as it is (roscpp
+/// passes the pointer): no copy at all. An image whose encoding the direct path does not know,
+/// or whose data is shorter than its size says, is kept as received in `raw` for decode() to
+/// convert or refuse.
+struct ImageValue {
+  std_msgs::Header header;
+  cv::Mat image;         ///< the pixels in the message's encoding (rgb8 not yet made BGR)
+  std::string encoding;
+  std::uint32_t width = 0, height = 0, step = 0;  ///< (as received)
+  std::uint8_t bigendian = 0;
+  std::vector<std::uint8_t> raw;  ///< when `image` is empty: the data as received
+  typedef boost::shared_ptr<ImageValue> Ptr;
+  typedef boost::shared_ptr<const ImageValue> ConstPtr;
+};
+
+std::uint32_t serializedLength(const ImageValue& m);
+void write(ros::serialization::OStream& stream, const ImageValue& m);
+void read(ros::serialization::IStream& stream, ImageValue& m);
 
 ros::Time rosTime(std::int64_t ns);
 std::int64_t nanoseconds(const ros::Time& t);
@@ -43,7 +67,15 @@ decltype(auto) withType(Kind kind, F&& f) {
   return f(static_cast<std_msgs::String*>(nullptr));
 }
 
+/// Like withType(), with images as ImageValue: for live topics.
+template <class F>
+decltype(auto) withLiveType(Kind kind, F&& f) {
+  if (kind == Kind::Image) return f(static_cast<ImageValue*>(nullptr));
+  return withType(kind, std::forward<F>(f));
+}
+
 /// `m` as a ROS message (its header from m.stamp and m.frame).
+void encode(const Message& m, ImageValue& out);
 void encode(const Message& m, sensor_msgs::Image& out);
 void encode(const Message& m, sensor_msgs::CompressedImage& out);
 void encode(const Message& m, sensor_msgs::CameraInfo& out);
@@ -60,6 +92,7 @@ void encode(const Message& m, std_msgs::String& out);
 /// cannot be what it says (an unknown encoding, data shorter than its size, fields outside the
 /// points), checked before anything of the size it claims is allocated. An image goes into
 /// `reuse` when that has the image's size and type and no one else holds it.
+void decode(const ImageValue& in, Message& m, cv::Mat* reuse = nullptr);
 void decode(const sensor_msgs::Image& in, Message& m, cv::Mat* reuse = nullptr);
 void decode(const sensor_msgs::CompressedImage& in, Message& m, cv::Mat* reuse = nullptr);
 void decode(const sensor_msgs::CameraInfo& in, Message& m, cv::Mat* reuse = nullptr);
@@ -73,3 +106,45 @@ void decode(const std_msgs::Bool& in, Message& m, cv::Mat* reuse = nullptr);
 void decode(const std_msgs::String& in, Message& m, cv::Mat* reuse = nullptr);
 
 }  // namespace inet::ros1
+
+namespace ros {
+namespace message_traits {
+template <>
+struct IsMessage<inet::ros1::ImageValue> : TrueType {};
+template <>
+struct IsMessage<const inet::ros1::ImageValue> : TrueType {};
+template <>
+struct HasHeader<inet::ros1::ImageValue> : TrueType {};
+template <>
+struct HasHeader<const inet::ros1::ImageValue> : TrueType {};
+template <>
+struct MD5Sum<inet::ros1::ImageValue> {
+  static const char* value() { return MD5Sum<sensor_msgs::Image>::value(); }
+  static const char* value(const inet::ros1::ImageValue&) { return value(); }
+};
+template <>
+struct DataType<inet::ros1::ImageValue> {
+  static const char* value() { return DataType<sensor_msgs::Image>::value(); }
+  static const char* value(const inet::ros1::ImageValue&) { return value(); }
+};
+template <>
+struct Definition<inet::ros1::ImageValue> {
+  static const char* value() { return Definition<sensor_msgs::Image>::value(); }
+  static const char* value(const inet::ros1::ImageValue&) { return value(); }
+};
+template <>
+struct Header<inet::ros1::ImageValue> {
+  static std_msgs::Header* pointer(inet::ros1::ImageValue& m) { return &m.header; }
+  static const std_msgs::Header* pointer(const inet::ros1::ImageValue& m) { return &m.header; }
+};
+}  // namespace message_traits
+
+namespace serialization {
+template <>
+struct Serializer<inet::ros1::ImageValue> {
+  static void write(OStream& stream, const inet::ros1::ImageValue& m) { inet::ros1::write(stream, m); }
+  static void read(IStream& stream, inet::ros1::ImageValue& m) { inet::ros1::read(stream, m); }
+  static std::uint32_t serializedLength(const inet::ros1::ImageValue& m) { return inet::ros1::serializedLength(m); }
+};
+}  // namespace serialization
+}  // namespace ros

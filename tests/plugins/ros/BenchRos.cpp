@@ -4,6 +4,9 @@
 //    process (inet-ros nets/ros/threshold-node.inet) until its mask is back here (two hops on
 //    loopback and the net), against the same net run in this process (a Session);
 //    "hop_ms" is half the difference: what one hop adds to a frame.
+//  - BM_InProcessHop: two nets in this process joined by a topic (what nodes sharing a process
+//    do): the first publishes the frame, the second subscribes and runs gray and threshold,
+//    against one net with the same blocks. The pixels are not copied (Convert.h, ImageValue).
 //  - BM_TwoNodeChain: 100 frames of a video through a camera node and the Table 4 node into
 //    this process, against the same frames decoded and thresholded by a net in this process:
 //    "frames_per_s" of the chain and of the one process.
@@ -27,6 +30,7 @@
 #include "MessageValues.h"
 #include "RosNamespace.h"
 #include "RosNode.h"
+#include "logicnet/Net.h"
 #include "logicnet/PluginManager.h"
 #include "logicnet/Session.h"
 #include "logicnet/OpenCvThreads.h"
@@ -111,6 +115,73 @@ void BM_RosHop(benchmark::State& state, cv::Size size, const char* topic) {
 BENCHMARK_CAPTURE(BM_RosHop, vga, cv::Size(640, 480), "vga")->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RosHop, 1080p, cv::Size(1920, 1080), "hd")->UseManualTime()->Unit(benchmark::kMillisecond);
 
+std::unique_ptr<Net> table4(bool fromTopic, const std::string& topic) {
+  auto net = std::make_unique<Net>();
+  int src = 0;
+  if (fromTopic) {
+    src = net->addBlock("Ros/Subscribe", "image");
+    net->block(src)->setParam("topic", topic);
+    net->block(src)->setParam("messages", std::string("every"));
+  } else {
+    src = net->addBlock("Net/Input", "image");
+    net->block(src)->setParam("name", std::string("image"));
+    net->block(src)->setParam("type", std::string("image"));
+  }
+  const int gray = net->addBlock("Color/ConvertColor", "gray");
+  net->block(gray)->setParam("conversion", std::string("bgr2gray"));
+  const int threshold = net->addBlock("Segmentation/Threshold", "threshold");
+  net->connect({src, fromTopic ? "value" : "out", gray, "image"});
+  net->connect({gray, "image", threshold, "image"});
+  return net;
+}
+
+void BM_InProcessHop(benchmark::State& state) {
+  const cv::Mat frame = photo(cv::Size(640, 480));
+  if (frame.empty()) return state.SkipWithError("the OpenCV sample data (opencv-doc) is missing");
+  auto camera = std::make_unique<Net>();
+  const int in = camera->addBlock("Net/Input", "frame");
+  camera->block(in)->setParam("name", std::string("frame"));
+  camera->block(in)->setParam("type", std::string("image"));
+  const int pub = camera->addBlock("Ros/Publish", "publish");
+  camera->block(pub)->setParam("topic", std::string("/inprocess/image"));
+  camera->connect({in, "out", pub, "value"});
+  Session publisher(std::move(camera));
+  Session subscriber(table4(true, "/inprocess/image"));
+  Session local(table4(false, ""));
+  std::uint64_t seq = 0;
+  auto feed = [&](Session& s, const char* input) {
+    Value v = Value::make<cv::Mat>(type::Image, frame);
+    v.setStamp(Stamp{static_cast<std::int64_t>(++seq), seq});
+    s.setInput(input, v);
+  };
+  // The subscriber's first pass subscribes; the publisher's first message waits for it.
+  std::thread first([&] { subscriber.run(); });
+  std::this_thread::sleep_for(200ms);
+  for (int i = 0; i < 50 && ros1::Node::ok(); ++i) {
+    feed(publisher, "frame");
+    publisher.run();
+    std::this_thread::sleep_for(20ms);
+    if (!subscriber.output("threshold.image").empty()) break;
+  }
+  first.join();
+  cv::Mat a, b;
+  bench::compare(
+      state,
+      [&] {
+        feed(publisher, "frame");
+        publisher.run();
+        subscriber.run();
+        a = subscriber.output("threshold.image").get<cv::Mat>();
+      },
+      [&] {
+        feed(local, "image");
+        local.run();
+        b = local.output("threshold.image").get<cv::Mat>();
+      });
+  if (a.empty() || cv::norm(a, b, cv::NORM_INF) != 0) state.SkipWithError("the two nets' mask differs from the one net's");
+}
+BENCHMARK(BM_InProcessHop)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
 void BM_TwoNodeChain(benchmark::State& state) {
   constexpr int kFrames = 100;
   double chainS = 0, localS = 0;
@@ -118,10 +189,12 @@ void BM_TwoNodeChain(benchmark::State& state) {
   for (auto _ : state) {
     const std::string t = "/chain" + std::to_string(runs);
     ros1::Subscription masks(t + "/mask", ros1::Kind::Image, 1000, ros1::Subscription::Policy::Queue);
+    // (Queues for every frame: the camera runs ahead of the consumer, and ROS drops what a
+    // full queue cannot take.)
     test::ChildProcess consumer(INET_ROS, {kNets + "threshold-node.inet", "image:=" + t + "/image", "mask:=" + t + "/mask",
-                                           "--wait-subscribers", "1"});
+                                           "--wait-subscribers", "1", "--queue", "1000"});
     test::ChildProcess camera(INET_ROS, {kNets + "camera-node.inet", "image:=" + t + "/image", "--frames",
-                                         std::to_string(kFrames), "--wait-subscribers", "1"});
+                                         std::to_string(kFrames), "--wait-subscribers", "1", "--queue", "1000"});
     ros1::Message m;
     if (!masks.take(m, 60, nullptr)) return state.SkipWithError("no mask from the chain");
     const auto t0 = std::chrono::steady_clock::now();  // from the first mask to the last

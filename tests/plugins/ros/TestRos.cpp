@@ -763,3 +763,22 @@ TEST_F(Ros, SubscribeSyncPairsTopicsByTheirStampsExactlyOrWithinTheSlop) {
   EXPECT_NE(text.error().find("cannot be synchronised: std_msgs/String messages have no header stamp"), std::string::npos)
       << text.error();
 }
+
+TEST_F(Ros, AnImageBetweenNetsOfOneProcessIsNotCopied) {
+  // Two nets in one process (two nodelets in a manager, say): the subscriber gets the
+  // publisher's pixels themselves; another process gets them through the wire (the other tests).
+  cv::Mat frame(480, 640, CV_8UC3);
+  cv::randu(frame, 0, 256);
+  auto sub = subscriber("/local/image", "sensor_msgs/Image", 20);
+  Harness pub("Ros/Publish");
+  pub.set("topic", std::string("/local/image")).set("subscribers", 1).set("wait", 20.0);
+  pub.inputValue("value", Value::make<cv::Mat>(type::Image, frame));
+  bool got = false;
+  std::thread taker([&] { got = sub->run(); });
+  std::this_thread::sleep_for(100ms);
+  EXPECT_TRUE(pub.run()) << pub.error();
+  taker.join();
+  ASSERT_TRUE(got) << sub->error();
+  EXPECT_EQ(sub->out<cv::Mat>("value").data, frame.data) << "the pixels were copied";
+  EXPECT_EQ(cv::norm(sub->out<cv::Mat>("value"), frame, cv::NORM_INF), 0.0);
+}
