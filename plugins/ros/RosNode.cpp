@@ -1,6 +1,7 @@
 #include "RosNode.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -9,9 +10,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
 #include <deque>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -24,14 +25,13 @@ namespace inet::ros1 {
 
 namespace {
 
-std::int64_t wallNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
 /// A topic or publisher that registers with the master: again after a restart.
 struct Endpoint {
   virtual ~Endpoint() = default;
   virtual void connect() = 0;
+  /// The nodes that publish each topic, as the master says (subscriptions want to know
+  /// whether any of them is another process).
+  virtual void publishers(const std::map<std::string, std::vector<std::string>>& /*byTopic*/) {}
 };
 
 /// The process's node: its handle, spinner, the endpoints to register again when the master
@@ -44,6 +44,7 @@ struct NodeState {
   std::thread watcher;
   std::atomic<bool> stop{false};
   std::atomic<int> restarts{0};
+  std::atomic<bool> started{false};  ///< the handle, spinner and watcher are there
   int masterPid = -1;
 
   ~NodeState() {
@@ -59,13 +60,34 @@ struct NodeState {
   }
 
   // A master with another process id than the one the endpoints registered with: a restart.
+  // Who publishes what: [[topic, [node, ...]], ...] of getSystemState.
+  static bool publishersByTopic(std::map<std::string, std::vector<std::string>>& out) {
+    XmlRpc::XmlRpcValue args, result, payload;
+    args[0] = ros::this_node::getName();
+    if (!ros::master::execute("getSystemState", args, result, payload, false)) return false;
+    if (payload.getType() != XmlRpc::XmlRpcValue::TypeArray || payload.size() < 1) return false;
+    XmlRpc::XmlRpcValue& pubs = payload[0];
+    for (int i = 0; i < pubs.size(); ++i) {
+      if (pubs[i].getType() != XmlRpc::XmlRpcValue::TypeArray || pubs[i].size() < 2) continue;
+      std::vector<std::string>& nodes = out[static_cast<std::string>(pubs[i][0])];
+      for (int k = 0; k < pubs[i][1].size(); ++k) nodes.push_back(static_cast<std::string>(pubs[i][1][k]));
+    }
+    return true;
+  }
+
+  // Every half second: a master with another process id than the one the endpoints registered
+  // with is a restart; and the subscriptions hear who publishes their topics.
   void watch() {
     while (!stop) {
       for (int i = 0; i < 10 && !stop; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
       if (stop || !ros::ok()) break;
       const int pid = pidOfMaster();
       if (pid < 0) continue;
+      std::map<std::string, std::vector<std::string>> byTopic;
+      const bool known = publishersByTopic(byTopic);
       std::lock_guard<std::mutex> lock(mu);
+      if (known)
+        for (Endpoint* e : endpoints) e->publishers(byTopic);
       if (pid == masterPid) continue;
       masterPid = pid;
       ++restarts;
@@ -92,20 +114,6 @@ void remove(Endpoint* e) {
 }
 
 ros::NodeHandle& handle() { return *state().handle; }
-
-// Waits on `cv` in slices, so that `cancel` and the end of `timeout` are seen.
-template <class Pred>
-bool waitFor(std::condition_variable& cv, std::unique_lock<std::mutex>& lock, double timeout,
-             const std::atomic<bool>* cancel, Pred ready) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
-  while (!ready()) {
-    if (cancel && cancel->load()) return false;
-    if (timeout > 0 && std::chrono::steady_clock::now() >= end) return false;
-    if (!ros::ok()) return false;
-    cv.wait_for(lock, std::chrono::milliseconds(20));
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -206,6 +214,7 @@ void Node::log(int level, const std::string& text) {
 
 void Node::ensure(double timeout) {
   NodeState& s = state();
+  if (s.started) return;  // (every pass of every ROS block asks: no call to the master then)
   std::lock_guard<std::mutex> lock(s.mu);
   if (!ros::isInitialized()) {
     int argc = 0;
@@ -225,6 +234,7 @@ void Node::ensure(double timeout) {
     s.spinner->start();
     s.masterPid = NodeState::pidOfMaster();
     s.watcher = std::thread([&s] { s.watch(); });
+    s.started = true;
   }
 }
 
@@ -244,6 +254,15 @@ std::string Node::publishedType(const std::string& topic) {
 
 // ---- Subscription ---------------------------------------------------------------------------
 
+// A subscription's messages go into a callback queue of its own, which take() serves on the
+// block's thread: a message published in this process just before the take (roscpp queues it
+// on the publisher's thread) is taken at once, and one from another process wakes the taking
+// thread itself, with no thread in between either way. While no take waits, a pump thread
+// hands messages on to `waiting`, so that the policy drops and counts what a slow net does not
+// take and nothing piles up in roscpp's queue: when another process publishes the topic, at
+// once (it reads the message off the wire while the net works on the previous one); when only
+// this process does, every 10 ms (a message passed on in memory is no work, and a pump woken
+// by every message would take a core from the net).
 struct Subscription::Impl : Endpoint, std::enable_shared_from_this<Subscription::Impl> {
   std::string topic;
   Kind kind = Kind::Image;
@@ -255,10 +274,27 @@ struct Subscription::Impl : Endpoint, std::enable_shared_from_this<Subscription:
     std::function<void(Message&, cv::Mat*)> decode;
   };
   std::mutex mu;
-  std::condition_variable arrived;
   std::deque<Entry> waiting;
   std::uint64_t received = 0, dropped = 0;
+  ros::CallbackQueue callbacks;
+  std::mutex subMu;  // (connect() runs on the master watcher's thread too)
   ros::Subscriber sub;
+  std::thread pump;
+  std::atomic<bool> stop{false}, taking{false};
+  std::atomic<bool> remote{true};  ///< another process publishes the topic (or it is not known yet)
+
+  void publishers(const std::map<std::string, std::vector<std::string>>& byTopic) override {
+    auto it = byTopic.find(topic);
+    bool other = false;
+    if (it != byTopic.end())
+      for (const std::string& n : it->second) other = other || n != ros::this_node::getName();
+    remote = other;
+  }
+
+  // Wakes a take() that waits on the callback queue while the pump handed a message on.
+  struct WakeUp : ros::CallbackInterface {
+    CallResult call() override { return Success; }
+  };
 
   void push(Entry e) {
     {
@@ -270,20 +306,47 @@ struct Subscription::Impl : Endpoint, std::enable_shared_from_this<Subscription:
         ++dropped;
       }
     }
-    arrived.notify_one();
+    if (taking && std::this_thread::get_id() == pump.get_id()) callbacks.addCallback(boost::make_shared<WakeUp>());
+  }
+
+  void startPump() {
+    pump = std::thread([this] {
+      while (!stop) {
+        if (taking) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        } else if (remote) {
+          callbacks.callAvailable(ros::WallDuration(0.01));
+        } else {
+          callbacks.callAvailable();
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+      }
+    });
+  }
+
+  void stopPump() {
+    stop = true;
+    if (pump.joinable()) pump.join();
   }
 
   void connect() override {
+    std::lock_guard<std::mutex> lock(subMu);
     sub.shutdown();  // (after a master restart: the old registration is gone with the master)
     withLiveType(kind, [&](auto* type) {
       using M = std::remove_pointer_t<decltype(type)>;
       // The callback holds a weak reference: one that runs as the block goes away finds nothing.
       std::weak_ptr<Impl> self = weak_from_this();
-      boost::function<void(const boost::shared_ptr<const M>&)> cb = [self](const boost::shared_ptr<const M>& msg) {
-        if (auto d = self.lock()) d->push({wallNs(), [msg](Message& m, cv::Mat* reuse) { decode(*msg, m, reuse); }});
+      boost::function<void(const ros::MessageEvent<M const>&)> cb = [self](const ros::MessageEvent<M const>& ev) {
+        auto d = self.lock();
+        if (!d) return;
+        boost::shared_ptr<const M> msg = ev.getConstMessage();
+        d->push({nanoseconds(ev.getReceiptTime()), [msg](Message& m, cv::Mat* reuse) { decode(*msg, m, reuse); }});
       };
-      // ROS's own queue only hands messages on to ours, which applies the policy and counts.
-      sub = handle().subscribe<M>(topic, 100, cb, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+      ros::SubscribeOptions ops;
+      ops.template initByFullCallbackType<const ros::MessageEvent<M const>&>(topic, 100, cb);
+      ops.callback_queue = &callbacks;
+      ops.transport_hints = ros::TransportHints().tcpNoDelay();
+      sub = handle().subscribe(ops);
     });
   }
 };
@@ -295,22 +358,41 @@ Subscription::Subscription(const std::string& topic, Kind kind, int queue, Polic
   d_->queue = policy == Policy::Latest ? 1 : std::max(queue, 1);
   d_->policy = policy;
   add(d_.get());
+  d_->startPump();
 }
 
 Subscription::~Subscription() {
   remove(d_.get());
-  d_->sub.shutdown();
+  {
+    std::lock_guard<std::mutex> lock(d_->subMu);
+    d_->sub.shutdown();
+  }
+  d_->stopPump();
 }
 
 const std::string& Subscription::topic() const { return d_->topic; }
 
 bool Subscription::take(Message& out, double timeout, const std::atomic<bool>* cancel, cv::Mat* reuse) {
   Impl::Entry e;
-  {
-    std::unique_lock<std::mutex> lock(d_->mu);
-    if (!waitFor(d_->arrived, lock, timeout, cancel, [&] { return !d_->waiting.empty(); })) return false;
-    e = std::move(d_->waiting.front());
-    d_->waiting.pop_front();
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  struct Taking {
+    std::atomic<bool>& flag;
+    explicit Taking(std::atomic<bool>& f) : flag(f) { flag = true; }
+    ~Taking() { flag = false; }
+  } taking(d_->taking);
+  d_->callbacks.callAvailable();  // what is queued already
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(d_->mu);
+      if (!d_->waiting.empty()) {
+        e = std::move(d_->waiting.front());
+        d_->waiting.pop_front();
+        break;
+      }
+    }
+    const double left = std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count();
+    if ((cancel && cancel->load()) || !ros::ok() || (timeout > 0 && left <= 0)) return false;
+    d_->callbacks.callAvailable(ros::WallDuration(timeout > 0 ? std::min(left, 0.02) : 0.02));
   }
   out = Message{};
   out.topic = d_->topic;
@@ -329,7 +411,10 @@ std::uint64_t Subscription::dropped() const {
   std::lock_guard<std::mutex> lock(d_->mu);
   return d_->dropped;
 }
-int Subscription::publishers() const { return static_cast<int>(d_->sub.getNumPublishers()); }
+int Subscription::publishers() const {
+  std::lock_guard<std::mutex> lock(d_->subMu);
+  return static_cast<int>(d_->sub.getNumPublishers());
+}
 
 // ---- Publication ----------------------------------------------------------------------------
 

@@ -631,10 +631,12 @@ class Renderer:
             rows.append(["`%s`: %s" % (r, label), self.us_cell(r, b, "framework_median_us"),
                          self.us_cell(r, b, "baseline_median_us"), self.ratio_cell(self.values(r, b, "ratio_median")),
                          self.ms_cell(r, b, "hop_ms"), ""])
-        b = "BM_InProcessHop/manual_time"
-        rows.append(["`%s`: two nets in the benchmark's process joined by a topic (the first publishes a 640x480 frame, the second subscribes and thresholds it) against one net with the same blocks" % r,
-                     self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),
-                     self.ratio_cell(self.values(r, b, "ratio_median")), "", ""])
+        for b, label, target in (("BM_InProcessHop/vga/manual_time", "two nets in the benchmark's process joined by a topic (the first publishes a 640x480 frame, the second subscribes and thresholds it) against one net with the same blocks", None),
+                                 ("BM_InProcessHop/1080p/manual_time", "the same with a 1920x1080 frame", 1.05)):
+            v = self.values(r, b, "ratio_median")
+            rows.append(["`%s`: %s" % (r, label), self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),
+                         self.ratio_cell(v) + (" (target ≤ 1.05: %s)" % self.target("a 1080p hop between two nets of one process, against one net", v, "≤", target) if target else ""),
+                         "", ""])
         b = "BM_TwoNodeChain/iterations:3/manual_time"
         rows.append(["`%s`: 100 frames of `vtest.avi` through a camera node and the Table 4 node into the benchmark, per frame" % r,
                      self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),

@@ -4,9 +4,10 @@
 //    process (inet-ros nets/ros/threshold-node.inet) until its mask is back here (two hops on
 //    loopback and the net), against the same net run in this process (a Session);
 //    "hop_ms" is half the difference: what one hop adds to a frame.
-//  - BM_InProcessHop: two nets in this process joined by a topic (what nodes sharing a process
-//    do): the first publishes the frame, the second subscribes and runs gray and threshold,
-//    against one net with the same blocks. The pixels are not copied (Convert.h, ImageValue).
+//  - BM_InProcessHop/vga, /1080p: two nets in this process joined by a topic (what nodes sharing
+//    a process do): the first publishes the frame, the second subscribes and runs gray and
+//    threshold, against one net with the same blocks. The pixels are not copied (Convert.h,
+//    ImageValue), and the message is taken on the subscriber's thread (RosNode.cpp).
 //  - BM_TwoNodeChain: 100 frames of a video through a camera node and the Table 4 node into
 //    this process, against the same frames decoded and thresholded by a net in this process:
 //    "frames_per_s" of the chain and of the one process.
@@ -135,18 +136,19 @@ std::unique_ptr<Net> table4(bool fromTopic, const std::string& topic) {
   return net;
 }
 
-void BM_InProcessHop(benchmark::State& state) {
-  const cv::Mat frame = photo(cv::Size(640, 480));
+void BM_InProcessHop(benchmark::State& state, cv::Size size, const char* name) {
+  const cv::Mat frame = photo(size);
   if (frame.empty()) return state.SkipWithError("the OpenCV sample data (opencv-doc) is missing");
   auto camera = std::make_unique<Net>();
   const int in = camera->addBlock("Net/Input", "frame");
   camera->block(in)->setParam("name", std::string("frame"));
   camera->block(in)->setParam("type", std::string("image"));
   const int pub = camera->addBlock("Ros/Publish", "publish");
-  camera->block(pub)->setParam("topic", std::string("/inprocess/image"));
+  const std::string topic = std::string("/inprocess/") + name;
+  camera->block(pub)->setParam("topic", topic);
   camera->connect({in, "out", pub, "value"});
   Session publisher(std::move(camera));
-  Session subscriber(table4(true, "/inprocess/image"));
+  Session subscriber(table4(true, topic));
   Session local(table4(false, ""));
   std::uint64_t seq = 0;
   auto feed = [&](Session& s, const char* input) {
@@ -165,12 +167,20 @@ void BM_InProcessHop(benchmark::State& state) {
   }
   first.join();
   cv::Mat a, b;
+  double pubS = 0, subS = 0;
+  int hops = 0;
   bench::compare(
       state,
       [&] {
+        auto t0 = std::chrono::steady_clock::now();
         feed(publisher, "frame");
         publisher.run();
+        auto t1 = std::chrono::steady_clock::now();
         subscriber.run();
+        auto t2 = std::chrono::steady_clock::now();
+        pubS += std::chrono::duration<double>(t1 - t0).count();
+        subS += std::chrono::duration<double>(t2 - t1).count();
+        ++hops;
         a = subscriber.output("threshold.image").get<cv::Mat>();
       },
       [&] {
@@ -179,8 +189,11 @@ void BM_InProcessHop(benchmark::State& state) {
         b = local.output("threshold.image").get<cv::Mat>();
       });
   if (a.empty() || cv::norm(a, b, cv::NORM_INF) != 0) state.SkipWithError("the two nets' mask differs from the one net's");
+  state.counters["publish_us"] = pubS / hops * 1e6;
+  state.counters["subscribe_us"] = subS / hops * 1e6;
 }
-BENCHMARK(BM_InProcessHop)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_InProcessHop, vga, cv::Size(640, 480), "vga")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_InProcessHop, 1080p, cv::Size(1920, 1080), "hd")->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 void BM_TwoNodeChain(benchmark::State& state) {
   constexpr int kFrames = 100;
