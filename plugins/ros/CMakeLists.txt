@@ -26,9 +26,16 @@ inet_add_plugin(inet_ros
   SOURCES RosPlugin.cpp RosBlocks.cpp
   LIBRARIES LogicNetVision inet_ros1_values inet_ros_node)
 
+# A net as the work of a node (NetNode.h), for inet-ros and the nodelet.
+add_library(inet_ros_net SHARED NetNode.cpp)
+set_target_properties(inet_ros_net PROPERTIES CXX_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN")
+target_link_libraries(inet_ros_net PUBLIC inet_ros_node PRIVATE LogicNet LogicNetVision inet_ros1_values)
+inet_set_warnings(inet_ros_net)
+install(TARGETS inet_ros_net LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
 # inet-ros: a net as a ROS node.
 add_executable(inet-ros inet-ros.cpp)
-target_link_libraries(inet-ros PRIVATE LogicNet LogicNetVision inet_ros1_values inet_ros_node)
+target_link_libraries(inet-ros PRIVATE LogicNet LogicNetVision inet_ros_net)
 inet_set_warnings(inet-ros)
 add_dependencies(inet-ros inet_ros)
 install(TARGETS inet-ros RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -44,3 +51,35 @@ install(FILES ${INET_ROS_PACKAGE_DIR}/package.xml DESTINATION ${CMAKE_INSTALL_DA
 install(CODE "file(MAKE_DIRECTORY \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/imagenets\")
   file(CREATE_LINK ../../${CMAKE_INSTALL_BINDIR}/inet-ros
     \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/imagenets/inet-ros\" SYMBOLIC)")
+
+# imagenets/NetNodelet: nets in a nodelet manager. nodelet's CMake configuration needs catkin
+# (through bondcpp): its library and headers are found directly.
+find_library(INET_NODELET_LIBRARY nodeletlib)
+find_path(INET_NODELET_INCLUDE_DIR nodelet/nodelet.h)
+find_path(INET_PLUGINLIB_INCLUDE_DIR pluginlib/class_list_macros.hpp PATH_SUFFIXES pluginlib)
+find_path(INET_CLASS_LOADER_INCLUDE_DIR class_loader/class_loader.hpp PATH_SUFFIXES class_loader)
+find_library(INET_CLASS_LOADER_LIBRARY class_loader)
+# (Debian's class_loader includes rcpputils and rcutils, from their own folders.)
+find_path(INET_RCPPUTILS_INCLUDE_DIR rcpputils/shared_library.hpp PATH_SUFFIXES rcpputils)
+find_path(INET_RCUTILS_INCLUDE_DIR rcutils/types.h PATH_SUFFIXES rcutils)
+if(INET_NODELET_LIBRARY AND INET_NODELET_INCLUDE_DIR AND INET_PLUGINLIB_INCLUDE_DIR AND INET_CLASS_LOADER_LIBRARY
+   AND INET_CLASS_LOADER_INCLUDE_DIR AND INET_RCPPUTILS_INCLUDE_DIR AND INET_RCUTILS_INCLUDE_DIR)
+  add_library(inet_nodelet SHARED NetNodelet.cpp)
+  set_target_properties(inet_nodelet PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+    CXX_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN")
+  target_include_directories(inet_nodelet SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS} ${INET_NODELET_INCLUDE_DIR}
+    ${INET_PLUGINLIB_INCLUDE_DIR} ${INET_CLASS_LOADER_INCLUDE_DIR} ${INET_RCPPUTILS_INCLUDE_DIR} ${INET_RCUTILS_INCLUDE_DIR})
+  target_link_libraries(inet_nodelet PRIVATE inet_ros_net ${INET_NODELET_LIBRARY} ${INET_CLASS_LOADER_LIBRARY}
+    ${roscpp_LIBRARIES})
+  inet_set_warnings(inet_nodelet)
+  install(TARGETS inet_nodelet LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # pluginlib finds the library by a path relative to the package's folder (share/imagenets).
+  set(INET_NODELET_LIBRARY ../../lib/libinet_nodelet)
+  configure_file(nodelet_plugins.xml.in ${INET_ROS_PACKAGE_DIR}/nodelet_plugins.xml @ONLY)
+  set(INET_NODELET_LIBRARY ../../${CMAKE_INSTALL_LIBDIR}/libinet_nodelet)
+  configure_file(nodelet_plugins.xml.in ${CMAKE_CURRENT_BINARY_DIR}/installed/nodelet_plugins.xml @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/installed/nodelet_plugins.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/imagenets)
+  add_dependencies(inet-ros inet_nodelet)
+else()
+  message(STATUS "ros plug-in: nodelet or pluginlib missing; the nodelet imagenets/NetNodelet is not built")
+endif()

@@ -45,6 +45,7 @@ struct NodeState {
   std::atomic<bool> stop{false};
   std::atomic<int> restarts{0};
   std::atomic<bool> started{false};  ///< the handle, spinner and watcher are there
+  bool ownsRos = false;              ///< ros::init was called here, not by the program
   int masterPid = -1;
 
   ~NodeState() {
@@ -121,7 +122,10 @@ ros::NodeHandle& handle() { return *state().handle; }
 
 void Node::init(int& argc, char** argv, const std::string& name) {
   std::lock_guard<std::mutex> lock(state().mu);
-  if (!ros::isInitialized()) ros::init(argc, argv, name, ros::init_options::NoSigintHandler);
+  if (!ros::isInitialized()) {
+    ros::init(argc, argv, name, ros::init_options::NoSigintHandler);
+    state().ownsRos = true;
+  }
 }
 
 bool Node::ok() { return ros::ok(); }
@@ -219,6 +223,7 @@ void Node::ensure(double timeout) {
   if (!ros::isInitialized()) {
     int argc = 0;
     ros::init(argc, nullptr, "imagenets", ros::init_options::AnonymousName | ros::init_options::NoSigintHandler);
+    s.ownsRos = true;
   }
   ros::master::setRetryTimeout(ros::WallDuration(std::max(timeout, 0.1)));
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
@@ -230,8 +235,11 @@ void Node::ensure(double timeout) {
   }
   if (!s.handle) {
     s.handle = std::make_unique<ros::NodeHandle>();
-    s.spinner = std::make_unique<ros::AsyncSpinner>(2);
-    s.spinner->start();
+    // A program that started ROS itself (a nodelet manager) spins its global queue itself.
+    if (s.ownsRos) {
+      s.spinner = std::make_unique<ros::AsyncSpinner>(2);
+      s.spinner->start();
+    }
     s.masterPid = NodeState::pidOfMaster();
     s.watcher = std::thread([&s] { s.watch(); });
     s.started = true;

@@ -650,11 +650,15 @@ TEST_F(Ros, TwoChainedNodesGiveWhatTheNetGivesInOneProcessFrameForFrame) {
   EXPECT_EQ(consumer.wait(15s), 0) << "SIGINT ends the node cleanly";
 }
 
-TEST_F(Ros, TheLaunchFileRunsTheCameraAndTheTable4NodeTunedByItsArgument) {
-  // ROS finds the package "imagenets" (inet-ros) in the build tree's share folder.
+namespace {
+
+// Runs a launch file of nets/ros with level:=60 and checks that the masks on /camera/mask are the
+// threshold at 60 of the frames their stamps name (the camera stamps frames with their time in
+// the video); SIGINT ends the launch.
+void checkTable4Launch(const std::string& file) {
+  // ROS finds the package "imagenets" (inet-ros, the nodelet) in the build tree's share folder.
   setenv("ROS_PACKAGE_PATH", (std::string(INET_BINARY_DIR) + "/share").c_str(), 1);
-  ChildProcess launch("/usr/bin/roslaunch", {std::string(INET_SOURCE_DIR) + "/nets/ros/two-nodes.launch", "level:=60"},
-                      true);
+  ChildProcess launch("/usr/bin/roslaunch", {std::string(INET_SOURCE_DIR) + "/nets/ros/" + file, "level:=60"}, true);
   ASSERT_TRUE(launch.started());
   auto masks = subscriber("/camera/mask", "sensor_msgs/Image", 30);
   masks->set("messages", std::string("every"));
@@ -663,8 +667,6 @@ TEST_F(Ros, TheLaunchFileRunsTheCameraAndTheTable4NodeTunedByItsArgument) {
     ASSERT_TRUE(masks->run()) << masks->error();
     got.emplace_back(masks->out<cv::Mat>("value").clone(), masks->output("value").stamp().ns);
   }
-  // Each mask is the threshold at the launch's level of the frame its stamp names (the camera
-  // node stamps frames with their time in the video).
   cv::VideoCapture cap("/usr/share/doc/opencv-doc/examples/data/vtest.avi");
   ASSERT_TRUE(cap.isOpened());
   const double fps = cap.get(cv::CAP_PROP_FPS);
@@ -678,6 +680,14 @@ TEST_F(Ros, TheLaunchFileRunsTheCameraAndTheTable4NodeTunedByItsArgument) {
   }
   launch.signal(SIGINT);
   EXPECT_EQ(launch.wait(30s), 0);
+}
+
+}  // namespace
+
+TEST_F(Ros, TheLaunchFileRunsTheCameraAndTheTable4NodeTunedByItsArgument) { checkTable4Launch("two-nodes.launch"); }
+
+TEST_F(Ros, TheNetsRunAsNodeletsOfOneManager) {
+  checkTable4Launch("nodelets.launch");
 }
 
 TEST_F(Ros, InetRosGoesOnAcrossAMasterRestart) {
