@@ -13,7 +13,7 @@ libaravis-dev
 librosbag-storage-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev python3-rosbag
 libroscpp-dev libcv-bridge-dev libimage-transport-dev libtf2-ros-dev libnodeletlib-dev libnodeletlib-tools
 libdiagnostic-msgs-dev ros-core python3-rostopic python3-rosnode python3-sensor-msgs python3-geometry-msgs python3-std-msgs
-python3-diagnostic-msgs python3-rosparam
+python3-diagnostic-msgs python3-rosparam python3-rospy python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev
 clang-14 libclang-rt-14-dev
 libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc openssl python3-grpcio python3-protobuf
 xvfb xauth python3"

@@ -98,13 +98,27 @@ class ServerParams {
     return c;
   }
   const Entry& entry(std::size_t k) const { return entries_[k]; }
-  /// The net took `v` (or, refusing it, keeps `v`): the server is to show it.
+  /// The net took `v` (or, refusing it, keeps `v`): the server and dynamic_reconfigure's
+  /// clients are to show it.
   void settle(std::size_t k, const ParamValue& v, bool writeBack) {
     {
       std::lock_guard lock(mu_);
       entries_[k].value = v;
     }
     if (writeBack) Node::setParam(prefix_ + entries_[k].key, v);
+    if (reconfigure_) reconfigure_->update({{entries_[k].key, v}});
+  }
+  void setReconfigure(Reconfigure* r) { reconfigure_ = r; }
+  /// The value the net has for "BLOCK/PARAM" (any thread); false for an unknown name.
+  bool current(const std::string& key, ParamValue& v, std::size_t& index) {
+    std::lock_guard lock(mu_);
+    for (std::size_t k = 0; k < entries_.size(); ++k)
+      if (entries_[k].key == key) {
+        v = entries_[k].value;
+        index = k;
+        return true;
+      }
+    return false;
   }
 
  private:
@@ -136,6 +150,7 @@ class ServerParams {
   std::thread watcher_;
   std::atomic<bool> stop_{false};
   std::string ns_, prefix_;
+  Reconfigure* reconfigure_ = nullptr;
 };
 
 class NodeRunner : public PassObserver {
@@ -288,6 +303,33 @@ struct NetNode::Impl {
   std::vector<Input> inputs;
   std::vector<Output> outputs;
   std::unique_ptr<ServerParams> params;
+  std::vector<ParamSpec> specs;  ///< of params' entries, in their order
+  std::unique_ptr<Reconfigure> reconfigure;
+
+  // dynamic_reconfigure: a value a client asks for goes to the parameter server (the next pass
+  // takes it from there) when the block's parameter accepts it; a refusal keeps the net's.
+  bool apply(const std::string& key, ParamValue& value) {
+    ParamValue now;
+    std::size_t k = 0;
+    if (!params->current(key, now, k)) {
+      Node::log(1, "dynamic_reconfigure: the net has no parameter " + key);
+      return false;
+    }
+    std::string error;
+    auto parsed = specs[k].parse(textOf(value), error);
+    if (parsed && error.empty()) error = specs[k].check(*parsed);
+    if (!parsed || !error.empty()) {
+      // (What stays is the last value accepted: on the server, taken by the next pass.)
+      ParamValue kept = now;
+      Node::getParam(params->prefix() + key, kept);
+      Node::log(2, "parameter " + params->prefix() + key + ": " + error + "; it stays " + textOf(kept));
+      value = kept;
+      return false;
+    }
+    value = toRos(specs[k], *parsed);
+    Node::setParam(params->prefix() + key, value);
+    return true;
+  }
 };
 
 NetNode::NetNode(const NetNodeOptions& o) : d_(std::make_unique<Impl>()) {
@@ -345,8 +387,39 @@ NetNode::NetNode(const NetNodeOptions& o) : d_(std::make_unique<Impl>()) {
       p.value = toRos(spec, b->paramValue(spec.name));
       Node::setParam(d_->params->prefix() + p.key, p.value);
       d_->params->add(std::move(p));
+      d_->specs.push_back(spec);
     }
   }
+  // The same parameters for rqt_reconfigure and dynparam.
+  std::vector<ReconfigureParam> described;
+  for (std::size_t k = 0; k < d_->specs.size(); ++k) {
+    const ParamSpec& spec = d_->specs[k];
+    const ServerParams::Entry& e = d_->params->entry(k);
+    ReconfigureParam r;
+    r.name = e.key;
+    r.description = spec.doc.empty() ? spec.rangeText() : spec.doc + " (" + spec.rangeText() + ")";
+    r.value = e.value;
+    r.dflt = toRos(spec, spec.defaultValue);
+    if (spec.kind == ParamKind::Int) {
+      r.min = static_cast<int>(spec.min);
+      r.max = static_cast<int>(spec.max);
+    } else if (spec.kind == ParamKind::Double) {
+      r.min = spec.min;
+      r.max = spec.max;
+    } else if (spec.kind == ParamKind::Bool) {
+      r.min = false;
+      r.max = true;
+    } else {
+      r.min = std::string();
+      r.max = std::string();
+      r.choices = spec.choices;
+    }
+    described.push_back(std::move(r));
+  }
+  Impl* d = d_.get();
+  d_->reconfigure = std::make_unique<Reconfigure>(
+      o.paramNamespace, std::move(described), [d](const std::string& key, ParamValue& v) { return d->apply(key, v); });
+  d_->params->setReconfigure(d_->reconfigure.get());
   Node::log(0, "running " + o.net + ": " + std::to_string(d_->inputs.size()) + " inputs, " +
                    std::to_string(d_->outputs.size()) + " outputs");
 }

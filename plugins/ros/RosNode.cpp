@@ -1,6 +1,8 @@
 #include "RosNode.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/ConfigDescription.h>
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
@@ -490,6 +492,158 @@ void Publication::publish(const Message& m) {
     std::lock_guard<std::mutex> lock(d_->mu);
     d_->pub.publish(msg);  // (a shared pointer: a subscriber in this process gets it without a copy)
   });
+}
+
+// ---- Reconfigure ----------------------------------------------------------------------------
+
+namespace {
+
+const char* reconfigureType(const ParamValue& v) {
+  switch (v.index()) {
+    case 0: return "bool";
+    case 1: return "int";
+    case 2: return "double";
+    default: return "str";
+  }
+}
+
+void addTo(dynamic_reconfigure::Config& c, const std::string& name, const ParamValue& v) {
+  if (auto* b = std::get_if<bool>(&v)) {
+    dynamic_reconfigure::BoolParameter p;
+    p.name = name;
+    p.value = *b;
+    c.bools.push_back(p);
+  } else if (auto* i = std::get_if<int>(&v)) {
+    dynamic_reconfigure::IntParameter p;
+    p.name = name;
+    p.value = *i;
+    c.ints.push_back(p);
+  } else if (auto* d = std::get_if<double>(&v)) {
+    dynamic_reconfigure::DoubleParameter p;
+    p.name = name;
+    p.value = *d;
+    c.doubles.push_back(p);
+  } else {
+    dynamic_reconfigure::StrParameter p;
+    p.name = name;
+    p.value = std::get<std::string>(v);
+    c.strs.push_back(p);
+  }
+}
+
+// A Python literal as rqt_reconfigure reads an edit_method: the choices of a list.
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
+  return q + "'";
+}
+
+std::string enumMethod(const std::vector<std::string>& choices) {
+  std::string e = "{'enum': [";
+  for (std::size_t k = 0; k < choices.size(); ++k)
+    e += std::string(k ? ", " : "") + "{'name': " + quoted(choices[k]) + ", 'type': 'str', 'value': " + quoted(choices[k]) +
+         ", 'srcline': 0, 'srcfile': '', 'description': '', 'cconsttype': 'const char * const', 'ctype': 'std::string'}";
+  return e + "], 'enum_description': 'choices'}";
+}
+
+}  // namespace
+
+struct Reconfigure::Impl {
+  std::vector<ReconfigureParam> params;
+  Apply apply;
+  std::mutex mu;
+  ros::CallbackQueue queue;
+  std::unique_ptr<ros::NodeHandle> nh;
+  std::unique_ptr<ros::AsyncSpinner> spinner;
+  ros::ServiceServer service;
+  ros::Publisher descriptions, updates;
+
+  dynamic_reconfigure::Config config() {
+    dynamic_reconfigure::Config c;
+    for (const auto& p : params) addTo(c, p.name, p.value);
+    dynamic_reconfigure::GroupState g;
+    g.name = "Default";
+    g.state = true;
+    c.groups.push_back(g);
+    return c;
+  }
+
+  bool set(dynamic_reconfigure::Reconfigure::Request& req, dynamic_reconfigure::Reconfigure::Response& res) {
+    std::vector<std::pair<std::string, ParamValue>> asked;
+    for (const auto& b : req.config.bools) asked.emplace_back(b.name, static_cast<bool>(b.value));
+    for (const auto& i : req.config.ints) asked.emplace_back(i.name, static_cast<int>(i.value));
+    for (const auto& d : req.config.doubles) asked.emplace_back(d.name, d.value);
+    for (const auto& s : req.config.strs) asked.emplace_back(s.name, s.value);
+    for (auto& [name, v] : asked) {
+      ParamValue value = v;
+      apply(name, value);
+      std::lock_guard<std::mutex> lock(mu);
+      for (auto& p : params)
+        if (p.name == name) p.value = value;
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    res.config = config();
+    updates.publish(res.config);
+    return true;
+  }
+};
+
+Reconfigure::Reconfigure(const std::string& ns, std::vector<ReconfigureParam> params, Apply apply)
+    : d_(std::make_unique<Impl>()) {
+  d_->params = std::move(params);
+  d_->apply = std::move(apply);
+  d_->nh = std::make_unique<ros::NodeHandle>(ns);
+  d_->nh->setCallbackQueue(&d_->queue);
+  dynamic_reconfigure::ConfigDescription desc;
+  dynamic_reconfigure::Group g;
+  g.name = "Default";
+  g.type = "";
+  g.parent = 0;
+  g.id = 0;
+  for (const auto& p : d_->params) {
+    dynamic_reconfigure::ParamDescription pd;
+    pd.name = p.name;
+    pd.type = reconfigureType(p.value);
+    pd.level = 0;
+    pd.description = p.description;
+    if (!p.choices.empty()) pd.edit_method = enumMethod(p.choices);
+    g.parameters.push_back(pd);
+    addTo(desc.dflt, p.name, p.dflt);
+    addTo(desc.min, p.name, p.min);
+    addTo(desc.max, p.name, p.max);
+  }
+  desc.groups.push_back(g);
+  dynamic_reconfigure::GroupState gs;
+  gs.name = "Default";
+  gs.state = true;
+  for (auto* c : {&desc.dflt, &desc.min, &desc.max}) c->groups.push_back(gs);
+  d_->descriptions = d_->nh->advertise<dynamic_reconfigure::ConfigDescription>("parameter_descriptions", 1, true);
+  d_->updates = d_->nh->advertise<dynamic_reconfigure::Config>("parameter_updates", 1, true);
+  d_->descriptions.publish(desc);
+  {
+    std::lock_guard<std::mutex> lock(d_->mu);
+    d_->updates.publish(d_->config());
+  }
+  d_->service = d_->nh->advertiseService("set_parameters", &Impl::set, d_.get());
+  d_->spinner = std::make_unique<ros::AsyncSpinner>(1, &d_->queue);
+  d_->spinner->start();
+}
+
+Reconfigure::~Reconfigure() {
+  d_->spinner->stop();
+  d_->service.shutdown();
+}
+
+void Reconfigure::update(const std::vector<std::pair<std::string, ParamValue>>& values) {
+  std::lock_guard<std::mutex> lock(d_->mu);
+  bool changed = false;
+  for (const auto& [name, v] : values)
+    for (auto& p : d_->params)
+      if (p.name == name && p.value != v) {
+        p.value = v;
+        changed = true;
+      }
+  if (changed) d_->updates.publish(d_->config());
 }
 
 // ---- Transforms -----------------------------------------------------------------------------

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <atomic>
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -114,6 +115,34 @@ class INET_ROS_API Publication {
  private:
   struct Impl;
   std::shared_ptr<Impl> d_;
+};
+
+/// One parameter as dynamic_reconfigure describes it: rqt_reconfigure shows it (a slider for
+/// a number, a check box, a list for `choices`), dynparam and its Python client set it.
+struct ReconfigureParam {
+  std::string name, description;
+  ParamValue value, min, max, dflt;  ///< (min and max: numbers only)
+  std::vector<std::string> choices;  ///< a text parameter with a list of values
+};
+
+/// dynamic_reconfigure's protocol, served for parameters known only at run time: the service
+/// NS/set_parameters and the latched topics NS/parameter_descriptions and NS/parameter_updates,
+/// on a thread of its own.
+class INET_ROS_API Reconfigure {
+ public:
+  /// `apply` gets each value a client asks for and returns false to refuse it (then it sets
+  /// `value` to the one that stays); it runs on the service's thread.
+  using Apply = std::function<bool(const std::string& name, ParamValue& value)>;
+  Reconfigure(const std::string& ns, std::vector<ReconfigureParam> params, Apply apply);
+  ~Reconfigure();
+  Reconfigure(const Reconfigure&) = delete;
+  Reconfigure& operator=(const Reconfigure&) = delete;
+  /// Values that changed another way (rosparam set, a refusal): told to the clients.
+  void update(const std::vector<std::pair<std::string, ParamValue>>& values);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> d_;
 };
 
 /// tf2 through the node: one buffer and listener for the process, and a broadcaster.

@@ -583,10 +583,21 @@ TEST_F(Ros, InetRosRunsANetAsANodeAndTakesParametersWhileItRuns) {
     back = runTool("/usr/bin/rosparam", {"get", "/thresholder/threshold/value"});
   }
   EXPECT_NE(back.find("50"), std::string::npos) << back;
+  // dynamic_reconfigure's own client (what rqt_reconfigure uses) sees every block parameter,
+  // with the choices of a list, and tunes the net; a refused value keeps the last one.
+  const std::string script = std::string(INET_SOURCE_DIR) + "/tests/plugins/ros/reconfigure.py";
+  std::string dr = runTool("/usr/bin/python3", {script, "/thresholder", "threshold/value", "80"});
+  EXPECT_NE(dr.find("described threshold/value double"), std::string::npos) << dr;
+  EXPECT_NE(dr.find("described threshold/type str choices"), std::string::npos) << dr;
+  EXPECT_NE(dr.find("now threshold/value 80.0"), std::string::npos) << dr;
+  int k80 = 100;
+  EXPECT_TRUE(loop.until(80, k80, 40)) << "the level set by dynamic_reconfigure never reached the net";
+  dr = runTool("/usr/bin/python3", {script, "/thresholder", "threshold/value", "999"});
+  EXPECT_NE(dr.find("now threshold/value 80.0"), std::string::npos) << dr;
   // Per-block diagnostics, once a second.
   std::atomic<bool> echoed{false};
   std::thread feeder([&] {
-    for (int k = 80; k < 400 && !echoed; ++k) frameThrough(k);
+    for (int k = 200; k < 500 && !echoed; ++k) frameThrough(k);
   });
   const std::string diag = runTool("/usr/bin/rostopic", {"echo", "-n", "1", "/diagnostics"});
   echoed = true;
