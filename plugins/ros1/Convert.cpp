@@ -158,7 +158,11 @@ namespace {
 
 std::string wireEncoding(const ImageValue& m) { return m.image.empty() ? m.encoding : encodingOf(m.image); }
 
+thread_local cv::Mat* lentImage = nullptr;
+
 }  // namespace
+
+void lendImageBuffer(cv::Mat* image) { lentImage = image; }
 
 std::uint32_t serializedLength(const ImageValue& m) {
   const std::uint32_t header = ros::serialization::serializationLength(m.header);
@@ -214,7 +218,13 @@ void read(ros::serialization::IStream& s, ImageValue& m) {
     m.raw.assign(data, data + length);
     return;
   }
-  m.image.create(static_cast<int>(m.height), static_cast<int>(m.width), type);
+  cv::Mat* lent = lentImage;
+  lentImage = nullptr;
+  if (lent && lent->rows == static_cast<int>(m.height) && lent->cols == static_cast<int>(m.width) &&
+      lent->type() == type && lent->u && lent->u->refcount == 1)
+    m.image = *lent;  // the buffer of an earlier frame that no one holds any more
+  else
+    m.image.create(static_cast<int>(m.height), static_cast<int>(m.width), type);
   if (m.step == row && m.image.isContinuous())
     std::memcpy(m.image.data, data, row * m.height);
   else

@@ -40,6 +40,11 @@ struct ImageValue {
   typedef boost::shared_ptr<const ImageValue> ConstPtr;
 };
 
+/// For the next ImageValue read on this thread: an image to read into when it has the
+/// message's size and type and no one else holds it (a replay lends the frame the net has let
+/// go of: no allocation per frame). nullptr takes the loan back.
+void lendImageBuffer(cv::Mat* image);
+
 std::uint32_t serializedLength(const ImageValue& m);
 void write(ros::serialization::OStream& stream, const ImageValue& m);
 void read(ros::serialization::IStream& stream, ImageValue& m);
