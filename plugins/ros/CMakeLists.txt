@@ -74,9 +74,9 @@ if(INET_NODELET_LIBRARY AND INET_NODELET_INCLUDE_DIR AND INET_PLUGINLIB_INCLUDE_
   inet_set_warnings(inet_nodelet)
   install(TARGETS inet_nodelet LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   # pluginlib finds the library by a path relative to the package's folder (share/imagenets).
-  set(INET_NODELET_LIBRARY ../../lib/libinet_nodelet)
+  set(INET_NODELET_PLUGIN ../../lib/libinet_nodelet)
   configure_file(nodelet_plugins.xml.in ${INET_ROS_PACKAGE_DIR}/nodelet_plugins.xml @ONLY)
-  set(INET_NODELET_LIBRARY ../../${CMAKE_INSTALL_LIBDIR}/libinet_nodelet)
+  set(INET_NODELET_PLUGIN ../../${CMAKE_INSTALL_LIBDIR}/libinet_nodelet)
   configure_file(nodelet_plugins.xml.in ${CMAKE_CURRENT_BINARY_DIR}/installed/nodelet_plugins.xml @ONLY)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/installed/nodelet_plugins.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/imagenets)
   add_dependencies(inet-ros inet_nodelet)

@@ -631,12 +631,19 @@ class Renderer:
             rows.append(["`%s`: %s" % (r, label), self.us_cell(r, b, "framework_median_us"),
                          self.us_cell(r, b, "baseline_median_us"), self.ratio_cell(self.values(r, b, "ratio_median")),
                          self.ms_cell(r, b, "hop_ms"), ""])
-        for b, label, target in (("BM_InProcessHop/vga/manual_time", "two nets in the benchmark's process joined by a topic (the first publishes a 640x480 frame, the second subscribes and thresholds it) against one net with the same blocks", None),
-                                 ("BM_InProcessHop/1080p/manual_time", "the same with a 1920x1080 frame", 1.05)):
-            v = self.values(r, b, "ratio_median")
+        for b, label in (("BM_InProcessHop/vga/manual_time", "two nets in the benchmark's process joined by a topic, on one thread (the first publishes a 640x480 frame, the second subscribes and thresholds it) against one net with the same blocks"),
+                         ("BM_InProcessHop/1080p/manual_time", "the same with a 1920x1080 frame")):
             rows.append(["`%s`: %s" % (r, label), self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),
-                         self.ratio_cell(v) + (" (target ≤ 1.05: %s)" % self.target("a 1080p hop between two nets of one process, against one net", v, "≤", target) if target else ""),
-                         "", ""])
+                         self.ratio_cell(self.values(r, b, "ratio_median")), "", ""])
+        for b, label, target in (("BM_NodeletHop/vga/manual_time", "the Table 4 net as a nodelet (`imagenets/NetNodelet`) loaded into the benchmark's process as a manager loads it: a 640x480 frame in and its mask out, two hops between threads; the ratio in brackets is what one hop adds to the net", None),
+                                 ("BM_NodeletHop/1080p/manual_time", "the same with a 1920x1080 frame", 1.05)):
+            v = self.values(r, b, "ratio_median")
+            one = self.values(r, b, "one_hop_ratio")
+            cell = self.ratio_cell(v) + " (one hop: %s)" % self.ratio_cell(one)
+            if target:
+                cell += " (target for one hop ≤ 1.05: %s)" % self.target("a nodelet hop at 1080p, against the net in one process", one, "≤", target)
+            rows.append(["`%s`: %s" % (r, label), self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),
+                         cell, self.us_cell(r, b, "hop_us"), ""])
         b = "BM_TwoNodeChain/iterations:3/manual_time"
         rows.append(["`%s`: 100 frames of `vtest.avi` through a camera node and the Table 4 node into the benchmark, per frame" % r,
                      self.us_cell(r, b, "framework_median_us"), self.us_cell(r, b, "baseline_median_us"),

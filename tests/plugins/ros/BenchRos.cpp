@@ -8,6 +8,11 @@
 //    a process do): the first publishes the frame, the second subscribes and runs gray and
 //    threshold, against one net with the same blocks. The pixels are not copied (Convert.h,
 //    ImageValue), and the message is taken on the subscriber's thread (RosNode.cpp).
+//  - BM_NodeletHop/vga, /1080p: the Table 4 net as a nodelet (imagenets/NetNodelet) loaded into
+//    this process, as a nodelet manager loads it: a frame published here, its mask taken here
+//    (two hops between threads of one process), against the same net in a Session; "hop_us"
+//    is half the difference, "one_hop_ratio" what one hop adds to the net (a nodelet fed by
+//    another).
 //  - BM_TwoNodeChain: 100 frames of a video through a camera node and the Table 4 node into
 //    this process, against the same frames decoded and thresholded by a net in this process:
 //    "frames_per_s" of the chain and of the one process.
@@ -24,8 +29,10 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <thread>
 
+#include "BenchNodelet.h"
 #include "ChildProcess.h"
 #include "Compare.h"
 #include "MessageValues.h"
@@ -195,6 +202,53 @@ void BM_InProcessHop(benchmark::State& state, cv::Size size, const char* name) {
 BENCHMARK_CAPTURE(BM_InProcessHop, vga, cv::Size(640, 480), "vga")->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_InProcessHop, 1080p, cv::Size(1920, 1080), "hd")->UseManualTime()->Unit(benchmark::kMicrosecond);
 
+void BM_NodeletHop(benchmark::State& state, cv::Size size, const char* name) {
+  const cv::Mat frame = photo(size);
+  if (frame.empty()) return state.SkipWithError("the OpenCV sample data (opencv-doc) is missing");
+  // Loaded once (the benchmark runs this function more than once), unloaded as the process
+  // ends, as a manager's nodelets are.
+  static bench::InProcessNodelets nodelets;
+  static std::set<std::string> loaded;
+  const std::string in = std::string("/nodelet/") + name + "/image", out = std::string("/nodelet/") + name + "/mask";
+  ros1::Subscription masks(out, ros1::Kind::Image, 10, ros1::Subscription::Policy::Queue);
+  if (loaded.insert(name).second &&
+      !nodelets.load(std::string("table4_") + name, "imagenets/NetNodelet", {{"net", kNets + "threshold-node.inet"}},
+                     {{"/image", in}, {"/mask", out}}))
+    return state.SkipWithError("the nodelet imagenets/NetNodelet cannot be loaded (ROS_PACKAGE_PATH?)");
+  ros1::Publication images(in, ros1::Kind::Image, false, 10);
+  if (!images.waitForSubscribers(1, 30, nullptr)) return state.SkipWithError("the nodelet did not subscribe");
+  std::uint64_t seq = 0;
+  auto roundTrip = [&]() -> cv::Mat {
+    ros1::Message m;
+    m.kind = ros1::Kind::Image;
+    m.image = frame;
+    ++seq;
+    m.stamp = ros1::StampInfo{true, static_cast<std::int64_t>(seq), seq};
+    images.publish(m);
+    ros1::Message back;
+    return masks.take(back, 30, nullptr) ? back.image : cv::Mat();
+  };
+  if (roundTrip().empty()) return state.SkipWithError("the nodelet sent no mask");
+  Session local(kNets + "threshold-node.inet");
+  cv::Mat a, b;
+  bench::compare(
+      state, [&] { a = roundTrip(); },
+      [&] {
+        Value v = Value::make<cv::Mat>(type::Image, frame);
+        v.setStamp(Stamp{static_cast<std::int64_t>(++seq), seq});
+        local.setInput("image", v);
+        local.run();
+        b = local.output("mask.out").get<cv::Mat>();
+      });
+  if (a.empty() || cv::norm(a, b, cv::NORM_INF) != 0) state.SkipWithError("the nodelet's mask differs from the net's");
+  const double hop = (state.counters["framework_median_us"] - state.counters["baseline_median_us"]) / 2;
+  state.counters["hop_us"] = hop;
+  // What one hop adds to the net: a nodelet fed by another.
+  state.counters["one_hop_ratio"] = (state.counters["baseline_median_us"] + hop) / state.counters["baseline_median_us"];
+}
+BENCHMARK_CAPTURE(BM_NodeletHop, vga, cv::Size(640, 480), "vga")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_NodeletHop, 1080p, cv::Size(1920, 1080), "hd")->UseManualTime()->Unit(benchmark::kMicrosecond);
+
 void BM_TwoNodeChain(benchmark::State& state) {
   constexpr int kFrames = 100;
   double chainS = 0, localS = 0;
@@ -257,6 +311,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (!std::getenv("INET_PLUGIN_PATH")) setenv("INET_PLUGIN_PATH", INET_TEST_PLUGIN_DIR, 1);
+  setenv("ROS_PACKAGE_PATH", (std::string(INET_BINARY_DIR) + "/share").c_str(), 1);  // (the nodelet)
   inet::shareOpenCvThreads();  // as inet-run and the Designer do
   PluginManager::loadGlobalOnce();
   benchmark::Initialize(&argc, argv);

@@ -21,15 +21,20 @@ gtest_discover_tests(inet_ros_tests PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" LA
   DISCOVERY_TIMEOUT 60)
 
 # The cost of ROS hops (BenchRos.cpp), for the performance page; a short run is a test.
-if(INET_BUILD_BENCHMARKS)
+if(INET_BUILD_BENCHMARKS AND TARGET inet_nodelet)
   find_package(benchmark REQUIRED)
-  add_executable(inet_ros_bench BenchRos.cpp)
+  find_package(roscpp REQUIRED)
+  add_library(inet_ros_bench_nodelet OBJECT BenchNodelet.cpp)
+  set_target_properties(inet_ros_bench_nodelet PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+  target_include_directories(inet_ros_bench_nodelet SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS} ${INET_NODELET_INCLUDE_DIR})
+  inet_set_warnings(inet_ros_bench_nodelet)
+  add_executable(inet_ros_bench BenchRos.cpp $<TARGET_OBJECTS:inet_ros_bench_nodelet>)
   target_include_directories(inet_ros_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/bench)
   target_link_libraries(inet_ros_bench PRIVATE LogicNet LogicNetVision inet_ros1_values inet_ros_node benchmark::benchmark
-    opencv_imgproc opencv_imgcodecs)
+    opencv_imgproc opencv_imgcodecs ${INET_NODELET_LIBRARY} ${roscpp_LIBRARIES})
   target_compile_definitions(inet_ros_bench PRIVATE INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}"
-    INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INET_ROS="$<TARGET_FILE:inet-ros>")
-  add_dependencies(inet_ros_bench inet_ros inet-ros inet_io inet_capture inet_imgproc inet_segmentation)
+    INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INET_BINARY_DIR="${PROJECT_BINARY_DIR}" INET_ROS="$<TARGET_FILE:inet-ros>")
+  add_dependencies(inet_ros_bench inet_ros inet-ros inet_nodelet inet_io inet_capture inet_imgproc inet_segmentation)
   inet_set_warnings(inet_ros_bench)
   add_test(NAME Ros.BenchSmoke COMMAND inet_ros_bench --benchmark_min_time=0.01)
   set_tests_properties(Ros.BenchSmoke PROPERTIES ENVIRONMENT "${INET_TEST_ENV}" TIMEOUT 300 LABELS ros)
