@@ -202,12 +202,14 @@ void BM_InProcessHop(benchmark::State& state, cv::Size size, const char* name) {
 BENCHMARK_CAPTURE(BM_InProcessHop, vga, cv::Size(640, 480), "vga")->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_InProcessHop, 1080p, cv::Size(1920, 1080), "hd")->UseManualTime()->Unit(benchmark::kMicrosecond);
 
+std::unique_ptr<bench::InProcessNodelets> gNodelets;  ///< (made and ended by main)
+
 void BM_NodeletHop(benchmark::State& state, cv::Size size, const char* name) {
   const cv::Mat frame = photo(size);
   if (frame.empty()) return state.SkipWithError("the OpenCV sample data (opencv-doc) is missing");
-  // Loaded once (the benchmark runs this function more than once), unloaded as the process
-  // ends, as a manager's nodelets are.
-  static bench::InProcessNodelets nodelets;
+  // Loaded once (the benchmark runs this function more than once), unloaded by main() before
+  // the node ends, as a manager's nodelets are.
+  bench::InProcessNodelets& nodelets = *gNodelets;
   static std::set<std::string> loaded;
   const std::string in = std::string("/nodelet/") + name + "/image", out = std::string("/nodelet/") + name + "/mask";
   ros1::Subscription masks(out, ros1::Kind::Image, 10, ros1::Subscription::Policy::Queue);
@@ -321,7 +323,9 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 400 && !listening(11311); ++i) std::this_thread::sleep_for(50ms);
     try {
       ros1::Node::ensure(10);
+      gNodelets = std::make_unique<bench::InProcessNodelets>();
       benchmark::RunSpecifiedBenchmarks();
+      gNodelets.reset();
     } catch (const std::exception& e) {
       std::cerr << "inet_ros_bench: " << e.what() << "\n";
       rc = 1;
