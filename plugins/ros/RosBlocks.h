@@ -33,7 +33,7 @@ class Subscribe : public Block {
   void paramChanged(std::string_view name) override;
   std::vector<PortSpec> outs_;
   std::unique_ptr<ros1::Subscription> sub_;
-  Value last_;  ///< the previous image: its buffer is reused when no one holds it any more
+  Value last_;  ///< the previous image: a frame from the wire is read into it when no one holds it
 };
 
 /// Several topics, a pass per set of messages whose stamps agree (exactly, or within 'slop').

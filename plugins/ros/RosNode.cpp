@@ -385,11 +385,18 @@ const std::string& Subscription::topic() const { return d_->topic; }
 bool Subscription::take(Message& out, double timeout, const std::atomic<bool>* cancel, cv::Mat* reuse) {
   Impl::Entry e;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  // (An image read off the wire on this thread goes into `reuse` when it fits: Convert.h.)
   struct Taking {
     std::atomic<bool>& flag;
-    explicit Taking(std::atomic<bool>& f) : flag(f) { flag = true; }
-    ~Taking() { flag = false; }
-  } taking(d_->taking);
+    Taking(std::atomic<bool>& f, cv::Mat* reuse) : flag(f) {
+      flag = true;
+      lendImageBuffer(reuse);
+    }
+    ~Taking() {
+      lendImageBuffer(nullptr);
+      flag = false;
+    }
+  } taking(d_->taking, reuse);
   d_->callbacks.callAvailable();  // what is queued already
   for (;;) {
     {
