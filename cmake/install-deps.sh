@@ -11,7 +11,7 @@ liburdfdom-dev libassimp-dev liborocos-kdl-dev libkdl-parser-dev
 libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good
 libaravis-dev
 librosbag-storage-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev python3-rosbag
-libroscpp-dev libcv-bridge-dev libimage-transport-dev libtf2-ros-dev libnodeletlib-dev libnodeletlib-tools
+libroscpp-dev libcv-bridge-dev libtf2-ros-dev libpcl-conversions-dev libnodeletlib-dev libnodeletlib-tools
 libdiagnostic-msgs-dev ros-core python3-rostopic python3-rosnode python3-sensor-msgs python3-geometry-msgs python3-std-msgs
 python3-diagnostic-msgs python3-rosparam python3-rospy python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev
 clang-14 libclang-rt-14-dev

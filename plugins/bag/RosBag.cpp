@@ -85,8 +85,8 @@ void Writer::close() {
 void Writer::closeChunkAfterNext() { d_->closeChunk = true; }
 
 void Writer::write(const Message& m) {
-  // (Images as ImageValue: their pixels go into the bag with no message in between.)
-  withLiveType(m.kind, [&](auto* type) {
+  // (Images, as ImageValue: their pixels go into the bag with no message in between.)
+  withType(m.kind, [&](auto* type) {
     std::remove_pointer_t<decltype(type)> msg;
     encode(m, msg);
     d_->put(m, msg);
@@ -329,15 +329,9 @@ Message Reader::next(cv::Mat* reuse) {
   m.timeNs = nanoseconds(mi.getTime());
   ++d_->it;
   if (!kindOf(m.datatype, m.kind)) throw std::runtime_error("messages of type '" + m.datatype + "' are not supported");
-  // Images as ImageValue: read from the bag's buffer straight into an image (the one lent).
-  if (m.kind == Kind::Image) lendImageBuffer(reuse);
-  try {
-    withLiveType(m.kind, [&](auto* type) { decode(*instantiated<std::remove_pointer_t<decltype(type)>>(mi), m, reuse); });
-  } catch (...) {
-    lendImageBuffer(nullptr);
-    throw;
-  }
-  lendImageBuffer(nullptr);
+  // Images (ImageValue) are read from the bag's buffer straight into the frame lent.
+  ImageLoan loan(m.kind == Kind::Image ? reuse : nullptr);
+  withType(m.kind, [&](auto* type) { decode(*instantiated<std::remove_pointer_t<decltype(type)>>(mi), m); });
   if (hasHeader(m.kind) && !m.stamp.stamped && stampedZero(mi)) m.stamp.stamped = true;
   return m;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <set>
 
 #include "MessageValues.h"
@@ -33,6 +34,12 @@ ros1::Kind kindOfParam(const Block& b) {
   ros1::Kind k = ros1::Kind::Image;
   ros1::kindOf(b.param<std::string>("type"), k);
   return k;
+}
+
+/// A problem for each of the `params` of `b` that is empty: they name tf2 frames.
+void requireFrames(const Block& b, std::initializer_list<const char*> params, std::vector<std::string>& problems) {
+  for (const char* p : params)
+    if (b.param<std::string>(p).empty()) problems.push_back("parameter '" + std::string(p) + "' names no frame");
 }
 
 std::string topicProblem(const std::string& topic) {
@@ -479,8 +486,7 @@ BlockInfo LookupTransform::describe() {
 }
 
 void LookupTransform::validate(std::vector<std::string>& problems) const {
-  if (param<std::string>("target").empty()) problems.push_back("parameter 'target' names no frame");
-  if (param<std::string>("source").empty()) problems.push_back("parameter 'source' names no frame");
+  requireFrames(*this, {"target", "source"}, problems);
 }
 
 void LookupTransform::process(ProcessContext& ctx) {
@@ -512,8 +518,7 @@ BlockInfo PublishTransform::describe() {
 }
 
 void PublishTransform::validate(std::vector<std::string>& problems) const {
-  if (param<std::string>("parent").empty()) problems.push_back("parameter 'parent' names no frame");
-  if (param<std::string>("child").empty()) problems.push_back("parameter 'child' names no frame");
+  requireFrames(*this, {"parent", "child"}, problems);
 }
 
 void PublishTransform::process(ProcessContext& ctx) {

@@ -45,7 +45,6 @@ struct NodeState {
   std::set<Endpoint*> endpoints;
   std::thread watcher;
   std::atomic<bool> stop{false};
-  std::atomic<int> restarts{0};
   std::atomic<bool> started{false};  ///< the handle, spinner and watcher are there
   bool ownsRos = false;              ///< ros::init was called here, not by the program
   int masterPid = -1;
@@ -93,7 +92,6 @@ struct NodeState {
         for (Endpoint* e : endpoints) e->publishers(byTopic);
       if (pid == masterPid) continue;
       masterPid = pid;
-      ++restarts;
       ROS_INFO("the ROS master was restarted: registering %zu topics again", endpoints.size());
       for (Endpoint* e : endpoints) e->connect();
     }
@@ -251,7 +249,6 @@ void Node::ensure(double timeout) {
 std::string Node::name() { return ros::this_node::getName(); }
 std::string Node::masterUri() { return ros::master::getURI(); }
 std::string Node::resolve(const std::string& topic) { return ros::names::resolve(topic); }
-int Node::masterRestarts() { return state().restarts; }
 
 std::string Node::publishedType(const std::string& topic) {
   ros::master::V_TopicInfo topics;
@@ -277,15 +274,14 @@ struct Subscription::Impl : Endpoint, std::enable_shared_from_this<Subscription:
   std::string topic;
   Kind kind = Kind::Image;
   int queue = 1;
-  Policy policy = Policy::Latest;
 
   struct Entry {
     std::int64_t arrivedNs;
-    std::function<void(Message&, cv::Mat*)> decode;
+    std::function<void(Message&)> decode;
   };
   std::mutex mu;
   std::deque<Entry> waiting;
-  std::uint64_t received = 0, dropped = 0;
+  std::uint64_t dropped = 0;
   ros::CallbackQueue callbacks;
   std::mutex subMu;  // (connect() runs on the master watcher's thread too)
   ros::Subscriber sub;
@@ -309,7 +305,6 @@ struct Subscription::Impl : Endpoint, std::enable_shared_from_this<Subscription:
   void push(Entry e) {
     {
       std::lock_guard<std::mutex> lock(mu);
-      ++received;
       waiting.push_back(std::move(e));
       while (static_cast<int>(waiting.size()) > queue) {
         waiting.pop_front();
@@ -342,7 +337,7 @@ struct Subscription::Impl : Endpoint, std::enable_shared_from_this<Subscription:
   void connect() override {
     std::lock_guard<std::mutex> lock(subMu);
     sub.shutdown();  // (after a master restart: the old registration is gone with the master)
-    withLiveType(kind, [&](auto* type) {
+    withType(kind, [&](auto* type) {
       using M = std::remove_pointer_t<decltype(type)>;
       // The callback holds a weak reference: one that runs as the block goes away finds nothing.
       std::weak_ptr<Impl> self = weak_from_this();
@@ -350,7 +345,7 @@ struct Subscription::Impl : Endpoint, std::enable_shared_from_this<Subscription:
         auto d = self.lock();
         if (!d) return;
         boost::shared_ptr<const M> msg = ev.getConstMessage();
-        d->push({nanoseconds(ev.getReceiptTime()), [msg](Message& m, cv::Mat* reuse) { decode(*msg, m, reuse); }});
+        d->push({nanoseconds(ev.getReceiptTime()), [msg](Message& m) { decode(*msg, m); }});
       };
       ros::SubscribeOptions ops;
       ops.template initByFullCallbackType<const ros::MessageEvent<M const>&>(topic, 100, cb);
@@ -366,7 +361,6 @@ Subscription::Subscription(const std::string& topic, Kind kind, int queue, Polic
   d_->topic = Node::resolve(topic);
   d_->kind = kind;
   d_->queue = policy == Policy::Latest ? 1 : std::max(queue, 1);
-  d_->policy = policy;
   add(d_.get());
   d_->startPump();
 }
@@ -385,18 +379,12 @@ const std::string& Subscription::topic() const { return d_->topic; }
 bool Subscription::take(Message& out, double timeout, const std::atomic<bool>* cancel, cv::Mat* reuse) {
   Impl::Entry e;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
-  // (An image read off the wire on this thread goes into `reuse` when it fits: Convert.h.)
   struct Taking {
     std::atomic<bool>& flag;
-    Taking(std::atomic<bool>& f, cv::Mat* reuse) : flag(f) {
-      flag = true;
-      lendImageBuffer(reuse);
-    }
-    ~Taking() {
-      lendImageBuffer(nullptr);
-      flag = false;
-    }
-  } taking(d_->taking, reuse);
+    explicit Taking(std::atomic<bool>& f) : flag(f) { flag = true; }
+    ~Taking() { flag = false; }
+  } taking(d_->taking);
+  ImageLoan loan(reuse);  // (an image read off the wire on this thread goes into `reuse`)
   d_->callbacks.callAvailable();  // what is queued already
   for (;;) {
     {
@@ -416,14 +404,10 @@ bool Subscription::take(Message& out, double timeout, const std::atomic<bool>* c
   out.datatype = datatypeOf(d_->kind);
   out.kind = d_->kind;
   out.timeNs = e.arrivedNs;
-  e.decode(out, reuse);
+  e.decode(out);
   return true;
 }
 
-std::uint64_t Subscription::received() const {
-  std::lock_guard<std::mutex> lock(d_->mu);
-  return d_->received;
-}
 std::uint64_t Subscription::dropped() const {
   std::lock_guard<std::mutex> lock(d_->mu);
   return d_->dropped;
@@ -446,7 +430,7 @@ struct Publication::Impl : Endpoint {
   void connect() override {
     std::lock_guard<std::mutex> lock(mu);
     pub.shutdown();
-    withLiveType(kind, [&](auto* type) {
+    withType(kind, [&](auto* type) {
       pub = handle().advertise<std::remove_pointer_t<decltype(type)>>(topic, static_cast<std::uint32_t>(queue), latch);
     });
   }
@@ -488,7 +472,7 @@ void Publication::publish(const Message& m) {
   if (m.kind != d_->kind)
     throw std::runtime_error(std::string("this value is a ") + datatypeOf(m.kind) + ", the topic carries " +
                              datatypeOf(d_->kind));
-  withLiveType(m.kind, [&](auto* type) {
+  withType(m.kind, [&](auto* type) {
     using M = std::remove_pointer_t<decltype(type)>;
     auto msg = boost::make_shared<M>();
     encode(m, *msg);

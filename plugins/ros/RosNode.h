@@ -66,8 +66,6 @@ class INET_ROS_API Node {
   static std::string resolve(const std::string& topic);
   /// The type each publisher on the master says `topic` has; "" when the topic is not published.
   static std::string publishedType(const std::string& topic);
-  /// How often the master was seen to restart (the node registered again each time).
-  static int masterRestarts();
 };
 
 /// A subscriber whose messages a block takes one at a time.
@@ -86,8 +84,7 @@ class INET_ROS_API Subscription {
   /// set; false then. The message is converted here, in the caller's thread: one that cannot be
   /// converted throws and the next take goes on with the next message.
   bool take(Message& out, double timeout, const std::atomic<bool>* cancel, cv::Mat* reuse = nullptr);
-  /// Messages received, and dropped by the policy, since the subscription started.
-  std::uint64_t received() const;
+  /// Messages dropped by the policy since the subscription started.
   std::uint64_t dropped() const;
   int publishers() const;
 

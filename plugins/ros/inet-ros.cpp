@@ -2,18 +2,12 @@
 // parameters on the parameter server under the node's private namespace (~BLOCK/PARAM),
 // diagnostics. SIGINT, SIGTERM and `rosnode kill` end it.
 
+#include <atomic>
 #include <csignal>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <atomic>
-#include <chrono>
-#include <map>
-#include <mutex>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "NetNode.h"
@@ -24,8 +18,11 @@ namespace {
 
 using namespace inet;
 
-volatile std::sig_atomic_t stopRequested = 0;
-extern "C" void onSignal(int) { stopRequested = 1; }
+// Set by SIGINT and SIGTERM; the runner reads it between passes (a lock-free atomic may be
+// set in a signal handler).
+std::atomic<bool> stopRequested{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+extern "C" void onSignal(int) { stopRequested = true; }
 
 const char* usage =
     "Usage: inet-ros NET [options] [ROS arguments]\n"
@@ -144,17 +141,7 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  // (A signal handler may only set a flag of this kind; the runner reads it between passes.)
-  static std::atomic<bool> stop{false};
-  std::thread watcher([] {
-    while (!stop) {
-      if (stopRequested) stop = true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  });
-  const int code = node->run(stop);
-  stop = true;
-  watcher.join();
+  const int code = node->run(stopRequested);
   node.reset();
   ros1::Node::shutdown();
   return code;

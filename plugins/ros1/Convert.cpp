@@ -2,6 +2,7 @@
 
 #include <cv_bridge/cv_bridge.h>
 #include <pcl/conversions.h>
+#include <pcl_conversions/pcl_conversions.h>
 #include <sensor_msgs/image_encodings.h>
 
 #include <opencv2/imgproc.hpp>
@@ -80,6 +81,17 @@ int typeOfEncoding(const std::string& e, bool& rgb) {
   return -1;
 }
 
+// Why an image message cannot be what it says, or "": its size checked against its data
+// before anything of the size it claims is allocated (`pixel`: bytes a pixel).
+std::string sizeProblem(std::uint32_t width, std::uint32_t height, std::uint32_t step, std::size_t bytes,
+                        std::size_t pixel, const std::string& encoding) {
+  const std::size_t row = static_cast<std::size_t>(width) * pixel;
+  if (width <= (1u << 20) && height <= (1u << 20) && step >= row && bytes >= static_cast<std::size_t>(step) * height)
+    return "";
+  return "the " + std::to_string(width) + "x" + std::to_string(height) + " " + encoding + " image's data (" +
+         std::to_string(bytes) + " bytes, step " + std::to_string(step) + ") is shorter than its size says";
+}
+
 // An encoding the direct path does not know (Bayer, YUV 4:2:2, 16-bit colour...): converted
 // by cv_bridge to BGR (colour) or kept (gray), after the data's size is checked.
 void decodeOther(const sensor_msgs::Image& p, Message& m) {
@@ -91,12 +103,9 @@ void decodeOther(const sensor_msgs::Image& p, Message& m) {
   } catch (const std::exception&) {
   }
   if (bits <= 0 || channels <= 0) throw std::runtime_error("image encoding '" + p.encoding + "' is not supported");
-  const std::size_t row = static_cast<std::size_t>(p.width) * static_cast<std::size_t>(bits / 8 * channels);
-  if (p.width > (1u << 20) || p.height > (1u << 20) || p.step < row ||
-      p.data.size() < static_cast<std::size_t>(p.step) * p.height)
-    throw std::runtime_error("the " + std::to_string(p.width) + "x" + std::to_string(p.height) + " " + p.encoding +
-                             " image's data (" + std::to_string(p.data.size()) + " bytes, step " +
-                             std::to_string(p.step) + ") is shorter than its size says");
+  const std::string size =
+      sizeProblem(p.width, p.height, p.step, p.data.size(), static_cast<std::size_t>(bits / 8 * channels), p.encoding);
+  if (!size.empty()) throw std::runtime_error(size);
   const bool colour = enc::isColor(p.encoding) || enc::isBayer(p.encoding) || p.encoding == enc::YUV422;
   const std::string target = !colour ? std::string() : bits == 16 && !enc::isBayer(p.encoding) ? "bgr16" : "bgr8";
   cv_bridge::CvImagePtr image;
@@ -135,23 +144,6 @@ std::vector<std::string> supportedDatatypes() {
 
 // ---- encode ---------------------------------------------------------------------------------
 
-void encode(const Message& m, sensor_msgs::Image& msg) {
-  const cv::Mat& img = m.image;
-  if (img.dims > 2) throw std::runtime_error("an image of " + std::to_string(img.dims) + " dimensions has no message");
-  msg.header = header(m);
-  msg.height = static_cast<std::uint32_t>(img.rows);
-  msg.width = static_cast<std::uint32_t>(img.cols);
-  msg.encoding = encodingOf(img);
-  msg.is_bigendian = 0;
-  const std::size_t row = static_cast<std::size_t>(img.cols) * img.elemSize();
-  msg.step = static_cast<std::uint32_t>(row);
-  msg.data.resize(row * static_cast<std::size_t>(img.rows));
-  if (img.isContinuous())
-    std::memcpy(msg.data.data(), img.data, msg.data.size());
-  else
-    for (int r = 0; r < img.rows; ++r) std::memcpy(msg.data.data() + row * static_cast<std::size_t>(r), img.ptr(r), row);
-}
-
 // ---- ImageValue: sensor_msgs/Image's wire format from and into a cv::Mat -----------------
 
 namespace {
@@ -162,7 +154,8 @@ thread_local cv::Mat* lentImage = nullptr;
 
 }  // namespace
 
-void lendImageBuffer(cv::Mat* image) { lentImage = image; }
+ImageLoan::ImageLoan(cv::Mat* image) { lentImage = image; }
+ImageLoan::~ImageLoan() { lentImage = nullptr; }
 
 std::uint32_t serializedLength(const ImageValue& m) {
   const std::uint32_t header = ros::serialization::serializationLength(m.header);
@@ -212,8 +205,8 @@ void read(ros::serialization::IStream& s, ImageValue& m) {
   bool rgb = false;
   const int type = typeOfEncoding(m.encoding, rgb);
   const std::size_t row = type < 0 ? 0 : static_cast<std::size_t>(m.width) * CV_ELEM_SIZE(type);
-  const bool direct = type >= 0 && m.width <= (1u << 20) && m.height <= (1u << 20) && m.step >= row &&
-                      length >= static_cast<std::uint64_t>(m.step) * m.height && (!m.bigendian || CV_ELEM_SIZE1(type) == 1);
+  const bool direct = type >= 0 && (!m.bigendian || CV_ELEM_SIZE1(type) == 1) &&
+                      sizeProblem(m.width, m.height, m.step, length, CV_ELEM_SIZE(type), m.encoding).empty();
   if (!direct) {  // decode() converts it or says what is wrong
     m.raw.assign(data, data + length);
     return;
@@ -238,8 +231,13 @@ void encode(const Message& m, ImageValue& msg) {
   msg.encoding = encodingOf(m.image);
 }
 
-void decode(const ImageValue& in, Message& m, cv::Mat* reuse) {
-  if (in.image.empty()) {  // an encoding for cv_bridge, or a message to refuse
+void decode(const ImageValue& in, Message& m) {
+  if (in.image.empty()) {  // read() kept it as received: an encoding for cv_bridge, or one to refuse
+    bool rgb = false;
+    const int type = typeOfEncoding(in.encoding, rgb);
+    if (type >= 0 && in.bigendian && CV_ELEM_SIZE1(type) > 1) throw std::runtime_error("big-endian images are not supported");
+    if (type >= 0)
+      throw std::runtime_error(sizeProblem(in.width, in.height, in.step, in.raw.size(), CV_ELEM_SIZE(type), in.encoding));
     sensor_msgs::Image msg;
     msg.header = in.header;
     msg.height = in.height;
@@ -248,7 +246,7 @@ void decode(const ImageValue& in, Message& m, cv::Mat* reuse) {
     msg.is_bigendian = in.bigendian;
     msg.step = in.step;
     msg.data = in.raw;
-    decode(msg, m, reuse);
+    decodeOther(msg, m);
     return;
   }
   if (in.encoding == "rgb8" || in.encoding == "rgba8")
@@ -301,22 +299,8 @@ void encode(const Message& m, geometry_msgs::PoseStamped& msg) {
 void encode(const Message& m, sensor_msgs::PointCloud2& msg) {
   pcl::PCLPointCloud2 pc;
   pcl::toPCLPointCloud2(m.cloud, pc);
+  pcl_conversions::moveFromPCL(pc, msg);
   msg.header = header(m);
-  msg.height = pc.height;
-  msg.width = pc.width;
-  for (const auto& f : pc.fields) {
-    sensor_msgs::PointField pf;
-    pf.name = f.name;
-    pf.offset = f.offset;
-    pf.datatype = f.datatype;
-    pf.count = f.count;
-    msg.fields.push_back(pf);
-  }
-  msg.is_bigendian = pc.is_bigendian;
-  msg.point_step = pc.point_step;
-  msg.row_step = pc.row_step;
-  msg.data = std::move(pc.data);
-  msg.is_dense = pc.is_dense;
 }
 
 void encode(const Message& m, sensor_msgs::JointState& msg) {
@@ -333,37 +317,7 @@ void encode(const Message& m, std_msgs::String& msg) { msg.data = m.text; }
 
 // ---- decode ---------------------------------------------------------------------------------
 
-void decode(const sensor_msgs::Image& p, Message& m, cv::Mat* reuse) {
-  bool rgb = false;
-  const int type = typeOfEncoding(p.encoding, rgb);
-  if (type < 0) {
-    decodeOther(p, m);
-    return;
-  }
-  // (Checked before the image is made: a hostile size must not allocate what it says.)
-  const std::size_t row = static_cast<std::size_t>(p.width) * CV_ELEM_SIZE(type);
-  if (p.width > (1u << 20) || p.height > (1u << 20) || p.step < row ||
-      p.data.size() < static_cast<std::size_t>(p.step) * p.height)
-    throw std::runtime_error("the " + std::to_string(p.width) + "x" + std::to_string(p.height) + " " + p.encoding +
-                             " image's data (" + std::to_string(p.data.size()) + " bytes, step " +
-                             std::to_string(p.step) + ") is shorter than its size says");
-  if (p.is_bigendian && CV_ELEM_SIZE1(type) > 1) throw std::runtime_error("big-endian images are not supported");
-  cv::Mat img;
-  if (reuse && reuse->rows == static_cast<int>(p.height) && reuse->cols == static_cast<int>(p.width) &&
-      reuse->type() == type && !rgb && reuse->u && reuse->u->refcount == 1)
-    img = *reuse;  // the buffer of an earlier frame that no one holds any more
-  else
-    img.create(static_cast<int>(p.height), static_cast<int>(p.width), type);
-  if (p.step == row && img.isContinuous())
-    std::memcpy(img.data, p.data.data(), row * p.height);
-  else
-    for (int r = 0; r < img.rows; ++r) std::memcpy(img.ptr(r), p.data.data() + static_cast<std::size_t>(p.step) * r, row);
-  if (rgb) cv::cvtColor(img, img, img.channels() == 3 ? cv::COLOR_RGB2BGR : cv::COLOR_RGBA2BGRA);
-  m.image = img;
-  readHeader(p.header, m);
-}
-
-void decode(const sensor_msgs::CompressedImage& p, Message& m, cv::Mat*) {
+void decode(const sensor_msgs::CompressedImage& p, Message& m) {
   if (p.data.empty()) throw std::runtime_error("the compressed image has no data");
   cv_bridge::CvImagePtr image;
   try {
@@ -381,14 +335,14 @@ void decode(const sensor_msgs::CompressedImage& p, Message& m, cv::Mat*) {
   readHeader(p.header, m);
 }
 
-void decode(const sensor_msgs::CameraInfo& p, Message& m, cv::Mat*) {
+void decode(const sensor_msgs::CameraInfo& p, Message& m) {
   for (int i = 0; i < 9; ++i) m.K.val[i] = p.K[static_cast<std::size_t>(i)];
   m.size = cv::Size(static_cast<int>(p.width), static_cast<int>(p.height));
   if (!p.D.empty()) m.distortion = cv::Mat(1, static_cast<int>(p.D.size()), CV_64F, const_cast<double*>(p.D.data())).clone();
   readHeader(p.header, m);
 }
 
-void decode(const geometry_msgs::PoseStamped& p, Message& m, cv::Mat*) {
+void decode(const geometry_msgs::PoseStamped& p, Message& m) {
   m.pose.translation() = Eigen::Vector3d(p.pose.position.x, p.pose.position.y, p.pose.position.z);
   Eigen::Quaterniond q(p.pose.orientation.w, p.pose.orientation.x, p.pose.orientation.y, p.pose.orientation.z);
   if (!(q.norm() > 1e-9)) throw std::runtime_error("the pose's orientation is not a rotation (a quaternion of length 0)");
@@ -396,21 +350,9 @@ void decode(const geometry_msgs::PoseStamped& p, Message& m, cv::Mat*) {
   readHeader(p.header, m);
 }
 
-void decode(const sensor_msgs::PointCloud2& p, Message& m, cv::Mat*) {
+void decode(const sensor_msgs::PointCloud2& p, Message& m) {
   pcl::PCLPointCloud2 pc;
-  pc.height = p.height;
-  pc.width = p.width;
-  for (const auto& f : p.fields) {
-    pcl::PCLPointField pf;
-    pf.name = f.name;
-    pf.offset = f.offset;
-    pf.datatype = f.datatype;
-    pf.count = f.count;
-    pc.fields.push_back(pf);
-  }
-  pc.is_bigendian = p.is_bigendian;
-  pc.point_step = p.point_step;
-  pc.row_step = p.row_step;
+  pcl_conversions::toPCL(p, pc);
   if (p.data.size() < static_cast<std::size_t>(p.row_step) * p.height)
     throw std::runtime_error("the cloud's data is shorter than its size says");
   // PCL reads each field at its offset in every point: they must lie inside the point, and the
@@ -425,13 +367,11 @@ void decode(const sensor_msgs::PointCloud2& p, Message& m, cv::Mat*) {
         pc.point_step)
       throw std::runtime_error("the cloud's field '" + f.name + "' lies outside its points");
   }
-  pc.data = p.data;
-  pc.is_dense = p.is_dense;
   pcl::fromPCLPointCloud2(pc, m.cloud);
   readHeader(p.header, m);
 }
 
-void decode(const sensor_msgs::JointState& p, Message& m, cv::Mat*) {
+void decode(const sensor_msgs::JointState& p, Message& m) {
   if (!p.position.empty() && p.position.size() != p.name.size())
     throw std::runtime_error("the joint state names " + std::to_string(p.name.size()) + " joints and has " +
                              std::to_string(p.position.size()) + " positions");
@@ -440,10 +380,10 @@ void decode(const sensor_msgs::JointState& p, Message& m, cv::Mat*) {
   readHeader(p.header, m);
 }
 
-void decode(const std_msgs::Float64MultiArray& p, Message& m, cv::Mat*) { m.numbers = p.data; }
-void decode(const std_msgs::Float64& p, Message& m, cv::Mat*) { m.real = p.data; }
-void decode(const std_msgs::Int64& p, Message& m, cv::Mat*) { m.integer = p.data; }
-void decode(const std_msgs::Bool& p, Message& m, cv::Mat*) { m.boolean = p.data != 0; }
-void decode(const std_msgs::String& p, Message& m, cv::Mat*) { m.text = p.data; }
+void decode(const std_msgs::Float64MultiArray& p, Message& m) { m.numbers = p.data; }
+void decode(const std_msgs::Float64& p, Message& m) { m.real = p.data; }
+void decode(const std_msgs::Int64& p, Message& m) { m.integer = p.data; }
+void decode(const std_msgs::Bool& p, Message& m) { m.boolean = p.data != 0; }
+void decode(const std_msgs::String& p, Message& m) { m.text = p.data; }
 
 }  // namespace inet::ros1

@@ -40,10 +40,16 @@ struct ImageValue {
   typedef boost::shared_ptr<const ImageValue> ConstPtr;
 };
 
-/// For the next ImageValue read on this thread: an image to read into when it has the
+/// While it lives, the ImageValue read on this thread goes into `image` when that has the
 /// message's size and type and no one else holds it (a replay lends the frame the net has let
-/// go of: no allocation per frame). nullptr takes the loan back.
-void lendImageBuffer(cv::Mat* image);
+/// go of: no allocation per frame). nullptr lends nothing.
+class ImageLoan {
+ public:
+  explicit ImageLoan(cv::Mat* image);
+  ~ImageLoan();
+  ImageLoan(const ImageLoan&) = delete;
+  ImageLoan& operator=(const ImageLoan&) = delete;
+};
 
 std::uint32_t serializedLength(const ImageValue& m);
 void write(ros::serialization::OStream& stream, const ImageValue& m);
@@ -52,12 +58,12 @@ void read(ros::serialization::IStream& stream, ImageValue& m);
 ros::Time rosTime(std::int64_t ns);
 std::int64_t nanoseconds(const ros::Time& t);
 
-/// Calls f(static_cast<M*>(nullptr)) with M the ROS type of `kind`: one place that maps kinds
-/// to types, for every writer, reader, publisher and subscriber.
+/// Calls f(static_cast<M*>(nullptr)) with M the ROS type of `kind` (images: ImageValue): one
+/// place that maps kinds to types, for every writer, reader, publisher and subscriber.
 template <class F>
 decltype(auto) withType(Kind kind, F&& f) {
   switch (kind) {
-    case Kind::Image: return f(static_cast<sensor_msgs::Image*>(nullptr));
+    case Kind::Image: return f(static_cast<ImageValue*>(nullptr));
     case Kind::Compressed: return f(static_cast<sensor_msgs::CompressedImage*>(nullptr));
     case Kind::Camera: return f(static_cast<sensor_msgs::CameraInfo*>(nullptr));
     case Kind::Pose: return f(static_cast<geometry_msgs::PoseStamped*>(nullptr));
@@ -72,16 +78,8 @@ decltype(auto) withType(Kind kind, F&& f) {
   return f(static_cast<std_msgs::String*>(nullptr));
 }
 
-/// Like withType(), with images as ImageValue: for live topics.
-template <class F>
-decltype(auto) withLiveType(Kind kind, F&& f) {
-  if (kind == Kind::Image) return f(static_cast<ImageValue*>(nullptr));
-  return withType(kind, std::forward<F>(f));
-}
-
 /// `m` as a ROS message (its header from m.stamp and m.frame).
 void encode(const Message& m, ImageValue& out);
-void encode(const Message& m, sensor_msgs::Image& out);
 void encode(const Message& m, sensor_msgs::CompressedImage& out);
 void encode(const Message& m, sensor_msgs::CameraInfo& out);
 void encode(const Message& m, geometry_msgs::PoseStamped& out);
@@ -95,20 +93,18 @@ void encode(const Message& m, std_msgs::String& out);
 
 /// A ROS message into `m` (its kind's fields, stamp and frame); throws for a message that
 /// cannot be what it says (an unknown encoding, data shorter than its size, fields outside the
-/// points), checked before anything of the size it claims is allocated. An image goes into
-/// `reuse` when that has the image's size and type and no one else holds it.
-void decode(const ImageValue& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const sensor_msgs::Image& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const sensor_msgs::CompressedImage& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const sensor_msgs::CameraInfo& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const geometry_msgs::PoseStamped& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const sensor_msgs::PointCloud2& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const sensor_msgs::JointState& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const std_msgs::Float64MultiArray& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const std_msgs::Float64& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const std_msgs::Int64& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const std_msgs::Bool& in, Message& m, cv::Mat* reuse = nullptr);
-void decode(const std_msgs::String& in, Message& m, cv::Mat* reuse = nullptr);
+/// points), checked before anything of the size it claims is allocated.
+void decode(const ImageValue& in, Message& m);
+void decode(const sensor_msgs::CompressedImage& in, Message& m);
+void decode(const sensor_msgs::CameraInfo& in, Message& m);
+void decode(const geometry_msgs::PoseStamped& in, Message& m);
+void decode(const sensor_msgs::PointCloud2& in, Message& m);
+void decode(const sensor_msgs::JointState& in, Message& m);
+void decode(const std_msgs::Float64MultiArray& in, Message& m);
+void decode(const std_msgs::Float64& in, Message& m);
+void decode(const std_msgs::Int64& in, Message& m);
+void decode(const std_msgs::Bool& in, Message& m);
+void decode(const std_msgs::String& in, Message& m);
 
 }  // namespace inet::ros1
 

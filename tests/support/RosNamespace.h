@@ -5,8 +5,10 @@
 // of the new process namespace, a child of this one: when it ends, however it ends (killed by a
 // test's timeout), the kernel ends every process it started (masters, publishers, nodes).
 
+#include <arpa/inet.h>
 #include <fcntl.h>
 #include <net/if.h>
+#include <netinet/in.h>
 #include <sched.h>
 #include <signal.h>
 #include <sys/ioctl.h>
@@ -16,10 +18,15 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <thread>
+
+#include "ChildProcess.h"
 
 namespace inet::test {
 
@@ -90,6 +97,26 @@ inline std::string enterRosNamespaces(std::string& rosHome) {
     setenv("ROS_LOG_DIR", (rosHome + "/log").c_str(), 1);
   }
   return why;
+}
+
+/// The namespace's master (rosmaster, of ros-core) at 127.0.0.1:11311; nullptr when it does not
+/// answer within 20 s.
+inline std::unique_ptr<ChildProcess> startRosMaster() {
+  auto master = std::make_unique<ChildProcess>("/usr/bin/rosmaster", std::vector<std::string>{"--core", "-p", "11311"}, true);
+  auto listening = [] {
+    const int s = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(11311);
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const bool ok = s >= 0 && connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+    if (s >= 0) close(s);
+    return ok;
+  };
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (master->started() && !listening() && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  return master->started() && listening() ? std::move(master) : nullptr;
 }
 
 }  // namespace inet::test

@@ -19,9 +19,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -50,17 +47,6 @@ using namespace std::chrono_literals;
 namespace {
 
 const std::string kNets = std::string(INET_SOURCE_DIR) + "/nets/ros/";
-
-bool listening(int port) {
-  const int s = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const bool ok = s >= 0 && connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  if (s >= 0) close(s);
-  return ok;
-}
 
 cv::Mat photo(cv::Size size) {
   cv::Mat p = cv::imread("/usr/share/doc/opencv-doc/examples/data/fruits.jpg", cv::IMREAD_COLOR), out;
@@ -319,9 +305,9 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   int rc = 0;
   {
-    test::ChildProcess master("/usr/bin/rosmaster", {"--core", "-p", "11311"}, true);
-    for (int i = 0; i < 400 && !listening(11311); ++i) std::this_thread::sleep_for(50ms);
+    auto master = test::startRosMaster();
     try {
+      if (!master) throw std::runtime_error("rosmaster (package ros-core) did not start and answer within 20 s");
       ros1::Node::ensure(10);
       gNodelets = std::make_unique<bench::InProcessNodelets>();
       benchmark::RunSpecifiedBenchmarks();
@@ -331,8 +317,10 @@ int main(int argc, char** argv) {
       rc = 1;
     }
     ros1::Node::shutdown();
-    master.signal(SIGINT);
-    master.wait(10s);
+    if (master) {
+      master->signal(SIGINT);
+      master->wait(10s);
+    }
   }
   benchmark::Shutdown();
   std::system(("rm -rf '" + home + "'").c_str());

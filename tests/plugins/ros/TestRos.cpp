@@ -8,9 +8,6 @@
 
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -28,6 +25,7 @@
 
 #include "BlockHarness.h"
 #include "ChildProcess.h"
+#include "RosNamespace.h"
 #include "TestUtil.h"
 #include "logicnet/CameraModel.h"
 #include "logicnet/Payloads.h"
@@ -39,17 +37,6 @@ using namespace inet::test;
 using namespace std::chrono_literals;
 
 namespace {
-
-bool masterListening(int port) {
-  const int s = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const bool ok = s >= 0 && connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  if (s >= 0) close(s);
-  return ok;
-}
 
 /// `rostopic pub -r RATE TOPIC TYPE YAML`, until it is destroyed.
 std::unique_ptr<ChildProcess> rostopicPub(const std::string& topic, const std::string& type, const std::string& yaml,
@@ -113,11 +100,8 @@ class Ros : public ::testing::Test {
     startMaster();
   }
   void startMaster() {
-    master_ = std::make_unique<ChildProcess>("/usr/bin/rosmaster", std::vector<std::string>{"--core", "-p", "11311"}, true);
-    ASSERT_TRUE(master_->started()) << "rosmaster (package ros-core) cannot be started";
-    const auto end = std::chrono::steady_clock::now() + 20s;
-    while (!masterListening(11311) && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(50ms);
-    ASSERT_TRUE(masterListening(11311)) << "the master did not start within 20 s";
+    master_ = startRosMaster();
+    ASSERT_TRUE(master_) << "rosmaster (package ros-core) did not start and answer within 20 s";
   }
   void stopMaster() {
     master_->signal(SIGINT);
