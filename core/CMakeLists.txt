@@ -8,6 +8,7 @@ add_library(LogicNet SHARED
   src/CoreBlocks.cpp
   src/CrashReport.cpp
   src/Events.cpp
+  src/ForEachBlock.cpp
   src/Executor.cpp
   src/FeedbackDriver.cpp
   src/NetMirror.cpp
@@ -30,6 +31,7 @@ add_library(LogicNet SHARED
   src/Session.cpp
   src/SubNetSplit.cpp
   src/Threads.cpp
+  src/Lists.cpp
   src/Types.cpp
   src/Value.cpp
   src/ReadFile.cpp

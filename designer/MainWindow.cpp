@@ -136,7 +136,7 @@ MainWindow::MainWindow() : doc_(std::make_unique<Document>(std::make_unique<Net>
   connect(&undoGroup_, &QUndoGroup::cleanChanged, this, [this] { updateTitle(); });
   connect(scene_, &NetScene::blockDoubleClicked, this, [this](int id) {
     const Block* b = net()->block(id);
-    if (b && b->type() == kSubNetType) QTimer::singleShot(0, this, [this, id] { enterSubNet(id); });
+    if (b && runsSubNet(b->type())) QTimer::singleShot(0, this, [this, id] { enterSubNet(id); });
   });
   connect(scene_, &NetScene::blockContextMenu, this, [this](int id, QPoint at) {
     QTimer::singleShot(0, this, [this, id, at] { showBlockMenu(id, at); });
@@ -1063,7 +1063,7 @@ void MainWindow::showBlockMenu(int blockId, QPoint screenPos) {
   if (!b) return;
   auto* m = new QMenu(this);
   m->setAttribute(Qt::WA_DeleteOnClose);
-  if (b->type() == kSubNetType) m->addAction(tr("&Enter sub-net"), this, [this, blockId] { enterSubNet(blockId); });
+  if (runsSubNet(b->type())) m->addAction(tr("&Enter sub-net"), this, [this, blockId] { enterSubNet(blockId); });
   m->addAction(tr("&Group into sub-net..."), this, [this] { navigator_->groupSelectionWithDialog(); });
   m->addSeparator();
   m->addAction(tr("&Copy"), this, [this] { copySelection(); });

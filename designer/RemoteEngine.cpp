@@ -311,7 +311,7 @@ void RemoteEngine::run() {
   // was saved at its own level): the engine is told.
   if (isolated_ && local_ && !replaceTimer_.isActive())
     for (int id : local_->blockIds())
-      if (local_->block(id)->isDirty() && local_->block(id)->type() == kSubNetType) {
+      if (local_->block(id)->isDirty() && runsSubNet(local_->block(id)->type())) {
         sendNet(tr("the net"));
         break;
       }

@@ -138,8 +138,8 @@ bool SubNetNavigator::enterSubNet(int blockId) {
     return false;
   }
   const Block* b = window_.net()->block(blockId);
-  if (!b || b->type() != kSubNetType) {
-    status->showMessage(tr("Only a Net/SubNet block can be entered"), 5000);
+  if (!b || !runsSubNet(b->type())) {
+    status->showMessage(tr("Only a Net/SubNet or Net/ForEach block can be entered"), 5000);
     return false;
   }
   if (window_.runner()->isRunning()) {
@@ -237,7 +237,7 @@ void SubNetNavigator::reloadSubNetBlocks() {
   Net& net = *window_.net();
   std::vector<int> subnets;
   for (int id : net.blockIds())
-    if (net.block(id)->type() == kSubNetType) subnets.push_back(id);
+    if (runsSubNet(net.block(id)->type())) subnets.push_back(id);
   if (subnets.empty()) return;
   auto reload = [&net, subnets] {
     for (int id : subnets) {

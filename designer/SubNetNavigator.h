@@ -22,6 +22,9 @@ namespace inet::designer {
 
 /// The block type that runs a net of its own.
 inline constexpr const char* kSubNetType = "Net/SubNet";
+inline constexpr const char* kForEachType = "Net/ForEach";
+/// True for the blocks that run a sub-net file (Net/SubNet, Net/ForEach): they can be entered.
+inline bool runsSubNet(const std::string& type) { return type == kSubNetType || type == kForEachType; }
 
 /// The levels of sub-nets entered in a window, and the edits that make and use sub-nets.
 class SubNetNavigator : public QObject {

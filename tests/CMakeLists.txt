@@ -22,6 +22,7 @@ add_executable(inet_core_tests
   core/TestDetached.cpp
   core/TestFeedback.cpp
   core/TestFeedbackStrategies.cpp
+  core/TestForEach.cpp
   core/TestSubNet.cpp
   core/TestSubNetSplit.cpp
   core/TestPlugins.cpp

@@ -16,6 +16,7 @@ constexpr Out kOut{0, "out"};
 
 void registerCoreBlocks(BlockRegistry& r) {
   r.add<SubNetBlock>();
+  r.add<ForEachBlock>();
   r.add<NetInputBlock>();
   r.add<NetOutputBlock>();
 }
@@ -103,11 +104,32 @@ BlockInfo SubNetBlock::describe() {
 }
 
 const Net* subNetInner(const Block& block) {
-  const auto* s = dynamic_cast<const SubNetBlock*>(&block);
+  const auto* s = dynamic_cast<const RunsSubNet*>(&block);
   return s ? s->inner() : nullptr;
 }
 
-SubNetBlock::SubNetBlock() : params_(describe().params) {}
+SubNetInterface::SubNetInterface(Net& inner) {
+  for (int id : inner.blockIds()) {
+    Block* b = inner.block(id);
+    if (auto* in = dynamic_cast<NetInputBlock*>(b))
+      ins.push_back(in);
+    else if (auto* out = dynamic_cast<NetOutputBlock*>(b))
+      outs.push_back(out);
+  }
+  for (const auto& e : inner.exposedParams()) {
+    Block* b = inner.block(e.block);
+    const ParamSpec* spec = b ? b->findParam(e.param) : nullptr;
+    if (!spec) continue;
+    ParamSpec s = *spec;
+    s.name = e.as;
+    s.defaultValue = b->paramValue(e.param);  // the sub-net's own setting is the default
+    s.doc = "Exposed from '" + b->name() + "." + e.param + "'" + (spec->doc.empty() ? "" : ": " + spec->doc);
+    params.push_back(std::move(s));
+    targets.emplace_back(b, e.param);
+  }
+}
+
+SubNetBlock::SubNetBlock() : RunsSubNet(describe().params) {}
 SubNetBlock::~SubNetBlock() = default;
 
 void SubNetBlock::paramChanged(std::string_view name) {
@@ -141,27 +163,14 @@ void SubNetBlock::load() {
     }
   }
   if (inner_) {
-    for (int id : inner_->blockIds()) {
-      Block* b = inner_->block(id);
-      if (auto* in = dynamic_cast<NetInputBlock*>(b)) {
-        inBlocks_.push_back(in);
-        ins_.push_back({in->portName(), in->portType(), "Sub-net input '" + in->portName() + "'", false});
-      } else if (auto* out = dynamic_cast<NetOutputBlock*>(b)) {
-        outBlocks_.push_back(out);
-        outs_.push_back({out->portName(), out->param<std::string>("type"), "Sub-net output '" + out->portName() + "'"});
-      }
-    }
-    for (const auto& e : inner_->exposedParams()) {
-      Block* b = inner_->block(e.block);
-      const ParamSpec* spec = b ? b->findParam(e.param) : nullptr;
-      if (!spec) continue;
-      ParamSpec s = *spec;
-      s.name = e.as;
-      s.defaultValue = b->paramValue(e.param);  // the sub-net's own setting is the default
-      s.doc = "Exposed from '" + b->name() + "." + e.param + "'" + (spec->doc.empty() ? "" : ": " + spec->doc);
-      params_.push_back(std::move(s));
-      exposedTargets_.emplace_back(b, e.param);
-    }
+    SubNetInterface io(*inner_);
+    for (NetInputBlock* in : io.ins) ins_.push_back({in->portName(), in->portType(), "Sub-net input '" + in->portName() + "'", false});
+    for (NetOutputBlock* out : io.outs)
+      outs_.push_back({out->portName(), out->param<std::string>("type"), "Sub-net output '" + out->portName() + "'"});
+    inBlocks_ = std::move(io.ins);
+    outBlocks_ = std::move(io.outs);
+    params_.insert(params_.end(), io.params.begin(), io.params.end());
+    exposedTargets_ = std::move(io.targets);
     RunOptions o;
     o.threads = -1;
     o.subnet = true;
@@ -170,24 +179,28 @@ void SubNetBlock::load() {
   refreshInstance();  // keeps 'net' (and exposed values that still exist) by name
 }
 
-void SubNetBlock::validate(std::vector<std::string>& problems) const {
-  if (param<std::string>("net").empty()) {
+void validateSubNet(const std::string& file, const Net* inner, const std::string& loadError,
+                    const std::vector<PortSpec>& ins, const std::vector<PortSpec>& outs, std::vector<std::string>& problems) {
+  if (file.empty()) {
     problems.push_back("parameter 'net' names no .inet file");
     return;
   }
-  if (!loadError_.empty()) {
-    problems.push_back("cannot load its sub-net: " + loadError_);
+  if (!loadError.empty()) {
+    problems.push_back("cannot load its sub-net: " + loadError);
     return;
   }
-  if (!inner_) return;
-  for (const Problem& p : inner_->validate())
-    problems.push_back("in sub-net '" + param<std::string>("net") + "': " + p.text);
+  if (!inner) return;
+  for (const Problem& p : inner->validate()) problems.push_back("in sub-net '" + file + "': " + p.text);
   std::vector<std::string> names;
-  for (const auto& p : ins_) names.push_back("in:" + p.name);
-  for (const auto& p : outs_) names.push_back("out:" + p.name);
+  for (const auto& p : ins) names.push_back("in:" + p.name);
+  for (const auto& p : outs) names.push_back("out:" + p.name);
   std::sort(names.begin(), names.end());
   for (std::size_t i = 1; i < names.size(); ++i)
     if (names[i] == names[i - 1]) problems.push_back("its sub-net has two ports named '" + names[i].substr(names[i].find(':') + 1) + "'");
+}
+
+void SubNetBlock::validate(std::vector<std::string>& problems) const {
+  validateSubNet(param<std::string>("net"), inner_.get(), loadError_, ins_, outs_, problems);
 }
 
 void SubNetBlock::reset() {

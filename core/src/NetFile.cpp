@@ -69,7 +69,7 @@ struct Reader {
   }
 };
 
-bool isSubNetBlock(const Block* b) { return b && b->type() == "Net/SubNet"; }
+bool isSubNetBlock(const Block* b) { return b && (b->type() == "Net/SubNet" || b->type() == "Net/ForEach"); }
 
 std::optional<long long> toInt(const char* s) {
   if (!s) return std::nullopt;

@@ -155,8 +155,8 @@ void NetMirror::give(const RunData& run) {
       }
     if (!changed) continue;
     // What a sub-net's blocks computed inside, for a look into the sub-net after the run.
-    const auto* ranSub = dynamic_cast<const SubNetBlock*>(&from);
-    auto* mySub = dynamic_cast<SubNetBlock*>(to);
+    const auto* ranSub = dynamic_cast<const RunsSubNet*>(&from);
+    auto* mySub = dynamic_cast<RunsSubNet*>(to);
     if (ranSub && mySub && ranSub->inner() && mySub->inner()) mySub->inner()->adoptOutputs(*ranSub->inner());
   }
   // The values feedback loops chose, unless the parameter was edited since the pass began.

@@ -11,9 +11,14 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "logicnet/Lists.h"
 #include "logicnet/Param.h"
 
 namespace inet {
+
+namespace detail {
+TypeInfo listTypeInfo(const TypeInfo& element);  // Lists.cpp
+}
 
 namespace {
 
@@ -133,6 +138,11 @@ TypeRegistry::TypeRegistry() {
        {{viewkind::Table, {}}}},
   };
   for (auto& t : core) types_.push_back(std::make_shared<const TypeInfo>(std::move(t)));
+  registerListType(type::Numbers, type::Double, [](const Value& v) {
+    std::vector<Value> items;
+    for (double x : v.get<std::vector<double>>()) items.push_back(Value::make<double>(type::Double, x));
+    return items;
+  });
 }
 
 bool TypeRegistry::add(TypeInfo info) {
@@ -184,6 +194,13 @@ std::shared_ptr<const TypeInfo> TypeRegistry::find(std::string_view id) const {
     return nullptr;
   };
   if (auto t = look()) return t;
+  // "T[]": the list type of a known T, made on its first lookup (T itself may come on demand).
+  if (id.size() > 2 && id.ends_with("[]")) {
+    auto element = find(id.substr(0, id.size() - 2));
+    if (!element) return nullptr;
+    instance().add(detail::listTypeInfo(*element));  // (the one registry: find() is const to its callers only)
+    return look();
+  }
   if (demand::provide(demand::What::Type, id)) return look();  // a deferred plug-in's type
   return nullptr;
 }
@@ -208,6 +225,12 @@ std::vector<TypeInfo> TypeRegistry::all() const {
 
 bool TypeRegistry::accepts(std::string_view to, std::string_view from) const {
   if (to == from || to == type::Any || from == type::Any) return true;
+  if (to.size() > 2 && to.ends_with("[]")) {
+    // A list takes lists of what its element takes, and types that are lists of such elements
+    // (numbers into double[]); elementsOf() reads both.
+    const std::string element = elementTypeOf(from);
+    return !element.empty() && accepts(to.substr(0, to.size() - 2), element);
+  }
   auto t = find(to);
   return t && std::find(t->accepts.begin(), t->accepts.end(), from) != t->accepts.end();
 }

@@ -8,6 +8,7 @@
 #include "CalibPlugin.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Checks.h"
+#include "logicnet/Lists.h"
 #include "logicnet/Payloads.h"
 
 namespace inet::calib {
@@ -17,6 +18,10 @@ std::string sizeText(const cv::Size& s) { return std::to_string(s.width) + "x" +
 
 ParamSpec viewsParam(std::int64_t def, const std::string& what) {
   return ParamSpec::integer("views", def, 1, 500).withDoc("Number of views, 1 to 500: " + what);
+}
+ParamSpec viewsOrListParam(std::int64_t def, const std::string& what) {
+  return ParamSpec::integer("views", def, 0, 500)
+      .withDoc("Number of views given one by one, 0 to 500: " + what + "; 0 when the views come as lists");
 }
 ParamSpec minViewsParam() {
   return ParamSpec::integer("min-views", 3, 1, 500)
@@ -31,39 +36,55 @@ ParamSpec heightParam() {
       .withDoc("Image height in pixels, used when no image input is linked; 0 = take it from the images");
 }
 
-/// The image size: from the linked image inputs (which must all agree), else from the parameters.
-cv::Size viewSize(const Block& b, ProcessContext& ctx, const std::vector<int>& imageInputs) {
+/// A view's value and its name in messages: an input ("corners3") or a list's element ("view-corners[3]").
+struct Named {
+  Value value;
+  std::string name;
+};
+Named named(const ProcessContext& ctx, int i) { return {ctx.has(i) ? ctx.value(i) : Value(), inputName(ctx, i)}; }
+/// The elements of list input `i` (none when it is not linked), named after it.
+void appendElements(const ProcessContext& ctx, int i, std::vector<Named>& to) {
+  if (!ctx.has(i)) return;
+  const std::vector<Value> items = elementsOf(ctx.value(i));
+  for (std::size_t k = 0; k < items.size(); ++k) to.push_back({items[k], inputName(ctx, i) + "[" + std::to_string(k) + "]"});
+}
+
+/// The image size: from the images given (which must all agree), else from the parameters.
+cv::Size viewSize(const Block& b, const std::vector<Named>& images) {
   cv::Size size;
-  int first = -1;
-  for (int i : imageInputs) {
-    if (!ctx.has(i)) continue;
-    const cv::Mat& img = requireImage(ctx, i);
-    if (first < 0) {
+  const Named* first = nullptr;
+  for (const Named& i : images) {
+    if (i.value.empty()) continue;
+    if (!i.value.is<cv::Mat>() || i.value.get<cv::Mat>().empty())
+      throw Error("input '" + i.name + "' is not an image (" + i.value.describe() + ")");
+    const cv::Mat& img = i.value.get<cv::Mat>();
+    if (!first) {
       size = img.size();
-      first = i;
+      first = &i;
     } else if (img.size() != size) {
-      throw Error("views of different sizes: input '" + inputName(ctx, i) + "' is " + sizeText(img.size()) +
-                  " but '" + inputName(ctx, first) + "' is " + sizeText(size) +
-                  "; calibrate each camera resolution separately");
+      throw Error("views of different sizes: input '" + i.name + "' is " + sizeText(img.size()) + " but '" + first->name +
+                  "' is " + sizeText(size) + "; calibrate each camera resolution separately");
     }
   }
-  if (first >= 0) return size;
+  if (first) return size;
   size = cv::Size(b.param<int>("image-width"), b.param<int>("image-height"));
   if (size.width <= 0 || size.height <= 0)
     throw Error("the image size is unknown: link an image input or set 'image-width' and 'image-height'");
   return size;
 }
 
-/// The points at input `i`: empty (no board), or exactly the board's count, inside the image.
-const Points2D& viewPoints(ProcessContext& ctx, int i, std::size_t expected, const cv::Size& size) {
-  const auto& pts = ctx.in<Points2D>(i);
+/// The points of a view: empty (no board), or exactly the board's count, inside the image.
+const Points2D& viewPoints(const Named& view, std::size_t expected, const cv::Size& size) {
+  if (!view.value.is<Points2D>())
+    throw Error("input '" + view.name + "' holds no board points (" + view.value.describe() + ")");
+  const auto& pts = view.value.get<Points2D>();
   if (pts.empty()) return pts;
   if (pts.size() != expected)
-    throw Error("input '" + inputName(ctx, i) + "' has " + std::to_string(pts.size()) + " points but the board has " +
+    throw Error("input '" + view.name + "' has " + std::to_string(pts.size()) + " points but the board has " +
                 std::to_string(expected) + ": check 'columns', 'rows' and 'pattern'");
   for (const auto& p : pts)
     if (p.x < 0 || p.y < 0 || p.x > static_cast<float>(size.width) || p.y > static_cast<float>(size.height))
-      throw Error("input '" + inputName(ctx, i) + "' has a point at (" + formatParam(double(p.x)) + ", " +
+      throw Error("input '" + view.name + "' has a point at (" + formatParam(double(p.x)) + ", " +
                   formatParam(double(p.y)) + "), outside the " + sizeText(size) + " image: is the image size right?");
   return pts;
 }
@@ -87,6 +108,7 @@ CameraModel modelOf(const cv::Mat& K, const cv::Mat& D, cv::Size size) {
 // ---- Calibration/CalibrateCamera ------------------------------------------------------------
 
 class CalibrateCamera : public Block {
+  static constexpr In kViewCorners{0, "view-corners"}, kViewImages{1, "view-images"};
   static constexpr InGroup kCorners{0, "corners"}, kImages{1, "image"};
   static constexpr Out kCamera{0, "camera"}, kRms{1, "rms"}, kViewErrors{2, "view-errors"}, kPoses{3, "poses"},
                        kViewsUsed{4, "views-used"};
@@ -95,12 +117,16 @@ class CalibrateCamera : public Block {
   static BlockInfo describe() {
     return BlockInfo("Calibration/CalibrateCamera",
                      "Computes a camera's intrinsics (focal lengths, principal point) and lens distortion from "
-                     "many views of a flat calibration board (cv::calibrateCamera, Zhang's method). Link each "
-                     "view's detected points to 'corners0' .. 'corners<views-1>'; views with empty points (board "
-                     "not found) are skipped and listed in the log. Link the views' images to 'image0' .. "
-                     "'image<views-1>' (only their size is used, and all must agree), or set the image size as "
-                     "parameters. The RMS reprojection error in pixels says how well the model fits: below 0.5 "
+                     "many views of a flat calibration board (cv::calibrateCamera, Zhang's method). Give the "
+                     "views' detected points as one list ('view-corners', from a Net/ForEach over the image files) "
+                     "or one by one ('corners0' .. 'corners<views-1>'), or both (the list's views come after); "
+                     "views with empty points (board not found) are skipped and listed in the log. Give the views' "
+                     "images the same way ('view-images', 'image0' ..; only their size is used, and all must "
+                     "agree), or set the image size as parameters. The RMS reprojection error in pixels says how well the model fits: below 0.5 "
                      "is a good calibration.")
+        .in(kViewCorners, listTypeOf(type::Points2D),
+            "Optional: the board points of many views, one element per view (empty: no board, skipped)", true)
+        .in(kViewImages, listTypeOf(type::Image), "Optional: the views' images, only their size is used", true)
         .repeatedIn(kCorners, type::Points2D, "Board points found in view {} (empty: no board, the view is skipped)",
                     "views")
         .repeatedIn(kImages, type::Image, "Optional: view {}'s image, only its size is used", "views", true)
@@ -110,7 +136,7 @@ class CalibrateCamera : public Block {
         .out(kPoses, type::Matrix,
              "One row per used view: rvec (Rodrigues, radians) then tvec (mm), board-to-camera; N x 6 CV_64F")
         .out(kViewsUsed, type::Int, "How many views had a board and went into the calibration")
-        .param(viewsParam(3, "inputs corners0 .. corners<views-1> and image0 .. image<views-1>"))
+        .param(viewsOrListParam(3, "inputs corners0 .. corners<views-1> and image0 .. image<views-1>"))
         .param(patternParam())
         .param(columnsParam())
         .param(rowsParam())
@@ -133,21 +159,24 @@ class CalibrateCamera : public Block {
   }
 
   void process(ProcessContext& ctx) override {
-    const int n = ctx.count(kCorners);
-    std::vector<int> imageInputs;
-    for (int i = 0; i < ctx.count(kImages); ++i) imageInputs.push_back(ctx.index(kImages[i]));
-    const cv::Size size = viewSize(*this, ctx, imageInputs);
+    std::vector<Named> views, images;
+    for (int i = 0; i < ctx.count(kCorners); ++i) views.push_back(named(ctx, ctx.index(kCorners[i])));
+    appendElements(ctx, kViewCorners, views);
+    for (int i = 0; i < ctx.count(kImages); ++i) images.push_back(named(ctx, ctx.index(kImages[i])));
+    appendElements(ctx, kViewImages, images);
+    const int n = static_cast<int>(views.size());
+    if (n == 0) throw Error("no views: link a list to 'view-corners', or set 'views' and link corners0 ..");
+    const cv::Size size = viewSize(*this, images);
     const auto board = boardPointsOf(*this);
     std::vector<std::vector<cv::Point3f>> objectPoints;
     std::vector<Points2D> imagePoints;
     std::vector<int> used, skipped;
     for (int i = 0; i < n; ++i) {
-      const int corners = ctx.index(kCorners[i]);
-      const auto& pts = viewPoints(ctx, corners, board.size(), size);
+      const Named& view = views[static_cast<std::size_t>(i)];
+      const auto& pts = viewPoints(view, board.size(), size);
       if (pts.empty()) {
         skipped.push_back(i);
-        ctx.log(LogLevel::Warning, "view " + std::to_string(i) + " (input '" + inputName(ctx, corners) +
-                                       "') has no board: skipped");
+        ctx.log(LogLevel::Warning, "view " + std::to_string(i) + " (input '" + view.name + "') has no board: skipped");
         continue;
       }
       used.push_back(i);
@@ -249,14 +278,14 @@ class StereoCalibrate : public Block {
 
   void process(ProcessContext& ctx) override {
     const int n = ctx.count(kLeft);
-    const cv::Size size = viewSize(*this, ctx, {kImage});
+    const cv::Size size = viewSize(*this, {named(ctx, kImage)});
     const auto board = boardPointsOf(*this);
     std::vector<std::vector<cv::Point3f>> objectPoints;
     std::vector<Points2D> left, right;
     std::vector<int> used, skipped;
     for (int i = 0; i < n; ++i) {
-      const auto& l = viewPoints(ctx, ctx.index(kLeft[i]), board.size(), size);
-      const auto& r = viewPoints(ctx, ctx.index(kRight[i]), board.size(), size);
+      const auto& l = viewPoints(named(ctx, ctx.index(kLeft[i])), board.size(), size);
+      const auto& r = viewPoints(named(ctx, ctx.index(kRight[i])), board.size(), size);
       if (l.empty() || r.empty()) {
         skipped.push_back(i);
         ctx.log(LogLevel::Warning, "pair " + std::to_string(i) + ": no board in the " +

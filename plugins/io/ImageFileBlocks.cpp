@@ -9,9 +9,12 @@ BlockInfo LoadImage::describe() {
   return BlockInfo("IO/LoadImage",
                    "Reads an image file (PNG, JPEG, TIFF, BMP, PNM, WebP, EXR ...). Colour images come as "
                    "8-bit BGR, as OpenCV reads them; EXIF orientation is applied in colour and gray modes.")
+      .in(kPath, type::String,
+           "Optional: the file to read, instead of parameter 'path' (a file name that a Net/ForEach hands in)", true)
       .out(kImage, type::Image, "The image")
       .param(ParamSpec::path("path", "", "Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm *.ppm *.webp *.exr)")
-                 .withDoc("The file to read; relative paths are relative to the folder of the net"))
+                 .withDoc("The file to read (unless input 'path' is linked); relative paths are relative to the "
+                          "folder of the net"))
       .param(ParamSpec::choice("mode", {"color", "gray", "unchanged"})
                  .withDoc("How to read the file")
                  .withChoiceDocs({"3-channel 8-bit BGR", "1-channel 8-bit gray",
@@ -22,8 +25,10 @@ BlockInfo LoadImage::describe() {
 }
 
 void LoadImage::process(ProcessContext& ctx) {
-  std::string path = param<std::string>("path");
-  if (path.empty()) throw Error("parameter 'path' is empty: choose an image file");
+  const bool linked = ctx.has(kPath);
+  const std::string path = linked ? ctx.in<std::string>(kPath) : param<std::string>("path");
+  if (path.empty())
+    throw Error(linked ? "input 'path' is an empty file name" : "parameter 'path' is empty: choose an image file");
   std::string file = resolvePath(baseDir(), path);
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw Error("image file '" + file + "' does not exist");

@@ -5,6 +5,7 @@ namespace inet::io {
 
 /// IO/LoadImage: reads one image file (colour, gray or unchanged).
 class LoadImage : public Block {
+  static constexpr In kPath{0, "path"};
   static constexpr Out kImage{0, "image"};
 
  public:

@@ -1,5 +1,6 @@
 #include <QObject>
 
+#include "FileListBlocks.h"
 #include "ImageFileBlocks.h"
 #include "PatternBlocks.h"
 #include "StreamBlocks.h"
@@ -17,6 +18,7 @@ class IoPlugin : public QObject, public Plugin {
     r.add<LoadImage>();
     r.add<SaveImage>();
     r.add<ImageSequence>();
+    r.add<ListFiles>();
     r.add<ConstantImage>();
     r.add<TestPattern>();
     r.add<WriteCsv>();

@@ -1,6 +1,6 @@
 #include "StreamBlocks.h"
 
-#include <fnmatch.h>
+#include "FileListBlocks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,20 +24,14 @@ bool isImageFile(const fs::path& p) {
 }  // namespace
 
 std::vector<std::string> listImages(const std::string& pattern) {
-  std::vector<std::string> out;
   std::error_code ec;
   fs::path p(pattern);
-  if (fs::is_directory(p, ec)) {
-    for (const auto& e : fs::directory_iterator(p, ec))
-      if (e.is_regular_file(ec) && isImageFile(e.path())) out.push_back(e.path().string());
-  } else {
-    fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-    std::string glob = p.filename().string();
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.is_regular_file(ec) && fnmatch(glob.c_str(), e.path().filename().c_str(), 0) == 0)
-        out.push_back(e.path().string());
+  if (!fs::is_directory(p, ec)) {
+    const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+    return matchingFiles(dir.string(), {p.filename().string()}, false);
   }
-  std::sort(out.begin(), out.end());
+  std::vector<std::string> out = matchingFiles(p.string(), {}, false);
+  out.erase(std::remove_if(out.begin(), out.end(), [](const std::string& f) { return !isImageFile(f); }), out.end());
   return out;
 }
 

@@ -526,7 +526,7 @@ class Renderer:
 
     def t_scaling(self):
         rows = []
-        for exe, fam, label in (("inet_bench_calib", "BM_DetectScaling", "the 13 detections of `calibrate-camera.inet`"),
+        for exe, fam, label in (("inet_bench_calib", "BM_DetectScaling", "the 13 detections of `calibrate-camera-fig7.inet`"),
                                 ("inet_bench_calib", "BM_CalibrateScaling", "the whole calibration net"),
                                 ("inet_bench", "BM_TwoBranchesScaling", "the two-branch net (OpenCV single-threaded)")):
             runs = self.data.get("benchmarks", {}).get(exe, {}).get("runs", {})
@@ -582,7 +582,7 @@ class Renderer:
                          self.us_cell(exe, b, "baseline_median_us"), figure, t, holds])
 
         row("inet_bench_calib", "BM_DetectNetVsSerialLoop/manual_time",
-            "the 13 detections (LoadImage + FindChessboard) of `calibrate-camera.inet` against the same calls in a serial loop", "calibration detections, speed-up over a serial loop",
+            "the 13 detections (LoadImage + FindChessboard) of `calibrate-camera-fig7.inet` against the same calls in a serial loop", "calibration detections, speed-up over a serial loop",
             ("≥", 1.8), speedup=True)
         row("inet_bench_calib", "BM_DetectNetTwoThreadsVsOne/manual_time", "the detections on all cores against one thread", None, speedup=True)
         row("inet_bench_calib", "BM_DetectTbbFlowGraphVsSerialLoop/manual_time",
@@ -591,6 +591,12 @@ class Renderer:
         row("inet_bench_calib", "BM_CalibrateNetVsTbbFlowGraph/manual_time",
             "the whole calibration net (detections, then `cv::calibrateCamera`) against the oneTBB flow graph", "calibration net against a oneTBB flow graph", ("≤", 1.03))
         row("inet_bench_calib", "BM_CalibrateNetVsSerialLoop/manual_time", "the whole calibration net against the serial loop", None, speedup=True)
+        row("inet_bench_calib", "BM_CalibrateForEachVsThirteenBlocks/manual_time",
+            "`calibrate-camera.inet` (a folder, one `Net/ForEach` over the files) against the Fig. 7 net of 13 block pairs",
+            "calibration with Net/ForEach against 13 block pairs", ("≤", 1.05))
+        row("inet_bench_calib", "BM_CalibrateForEachVsTbbParallelFor/manual_time",
+            "the same against the files detected by hand in a oneTBB `parallel_for`, then calibrated",
+            "calibration with Net/ForEach against a oneTBB parallel_for", ("≤", 1.05))
         row("inet_bench_stereo", "StereoNet/memory/manual_time", "`stereo-pointcloud.inet` at VGA, images from memory", "stereo net, images from memory", ("≤", 1.03))
         row("inet_bench_stereo", "StereoNet/files/manual_time", "the same with JPEG decoding in the net", "stereo net with JPEG decoding", ("≤", 1.03))
         row("inet_bench_pointcloud", "BM_TableObjects/manual_time", "`table-objects.inet` from the depth image on", None)

@@ -52,7 +52,7 @@ class DesignerDemosGui : public DesignerFixture {
   // A net opened is framed, and stays framed while the window's docks settle or a dock comes
   // and goes, until the user zooms or clicks the canvas.
   void anOpenedNetStaysFramedUntilTheUserMovesIt() {
-    QVERIFY(w_->openFile(INET_SOURCE_DIR "/nets/calibrate-camera.inet", true));
+    QVERIFY(w_->openFile(INET_SOURCE_DIR "/nets/calibrate-camera-fig7.inet", true));
     NetView* view = w_->view();
     auto allVisible = [&] {
       const QRectF shown = view->mapToScene(view->viewport()->rect()).boundingRect();

@@ -181,8 +181,15 @@ class DesignerEditingGui : public DesignerFixture {
     const Link* l = w_->net()->linkInto(thr, "image");
     QVERIFY(l && l->fromBlock == load && l->fromPort == "image");
     QCOMPARE(w_->net()->links().size(), std::size_t(1));
-    // LoadImage has no input at all: refused, with the reason.
+    // LoadImage's only input takes a file name, not a number: refused, with the reason.
     drag(portAt(thr, false, "threshold"), toView(w_->scene()->blockItem(load)->mapToScene(QPointF(95, 45))));
+    QCOMPARE(w_->net()->links().size(), std::size_t(1));
+    QVERIFY2(status().contains("Link refused") && status().contains("accepts string"), qPrintable(status()));
+    // Test/Pattern has no input at all: refused, saying so.
+    int pattern = addFromPalette("TestPattern");
+    QVERIFY(pattern);
+    key(Qt::Key_F);
+    drag(portAt(thr, false, "threshold"), toView(w_->scene()->blockItem(pattern)->mapToScene(QPointF(95, 45))));
     QCOMPARE(w_->net()->links().size(), std::size_t(1));
     QVERIFY2(status().contains("has no free input"), qPrintable(status()));
   }

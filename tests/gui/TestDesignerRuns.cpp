@@ -572,19 +572,21 @@ class DesignerRunsGui : public DesignerFixture {
     BlockItem* item = w_->scene()->blockItem(thr);
     const QImage screen = viewport()->grab().toImage();
     saveShot(screen, "designer-thumbnails");
+    // The thumbnail's rectangle on the screen shows the thumbnail (scaled as the canvas is
+    // zoomed): nearly every pixel within a small difference, edges aside.
     const QRectF tr = item->thumbnailRect();
+    const QPoint topLeft = toView(item->mapToScene(tr.topLeft())) * screen.devicePixelRatio();
+    const QPoint bottomRight = toView(item->mapToScene(tr.bottomRight())) * screen.devicePixelRatio();
+    const QRect shown = QRect(topLeft, bottomRight).adjusted(1, 1, -1, -1);
+    QVERIFY(shown.width() > 20 && shown.height() > 20);
+    const QImage drawn = screen.copy(shown).convertToFormat(QImage::Format_Grayscale8);
+    const QImage want = t.scaled(shown.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation).convertToFormat(QImage::Format_Grayscale8);
     int agree = 0, tried = 0;
-    for (double fx : {0.2, 0.5, 0.8})
-      for (double fy : {0.2, 0.5, 0.8}) {
-        QPointF at(tr.left() + fx * tr.width(), tr.top() + fy * tr.height());
-        QPoint s = toView(item->mapToScene(at)) * screen.devicePixelRatio();
-        const int expected = small.empty() ? 0 : cv::Mat(mask).at<uchar>(static_cast<int>(fy * 480), static_cast<int>(fx * 512));
-        const int seen = qGray(screen.pixel(s));
-        ++tried;
-        agree += (expected > 127) == (seen > 127);
-      }
-    qInfo("thumbnail %dx%d; %d of %d sampled screen pixels agree with the mask", t.width(), t.height(), agree, tried);
-    QVERIFY(agree >= tried - 2);  // samples on an edge may fall either side
+    for (int y = 0; y < drawn.height(); ++y)
+      for (int x = 0; x < drawn.width(); ++x, ++tried) agree += std::abs(qGray(drawn.pixel(x, y)) - qGray(want.pixel(x, y))) < 64;
+    qInfo("thumbnail %dx%d shown %dx%d; %d of %d screen pixels agree with it", t.width(), t.height(), shown.width(),
+          shown.height(), agree, tried);
+    QVERIFY(agree >= tried * 9 / 10);
     // An edit rebuilds the items: the thumbnails stay until the next run.
     QCOMPARE(w_->setParam(thr, "value", "150"), QString());
     QVERIFY(!w_->scene()->blockItem(thr)->thumbnail().isNull());

@@ -422,6 +422,20 @@ class DesignerSubNetsGui : public DesignerFixture {
     QCOMPARE(differingRows(w_->viewer()->image(), rgb), 0);
   }
 
+  // A Net/ForEach is entered like a sub-net: the level is its sub-net, whose blocks show what
+  // they computed for the last element they ran in the outer net's run.
+  void forEachIsEnteredLikeASubNet() {
+    QVERIFY(w_->openFile(INET_SOURCE_DIR "/nets/calibrate-camera.inet", true));
+    QVERIFY(run());
+    QCOMPARE(w_->runner()->lastResult().status, RunStatus::Done);
+    QCOMPARE(w_->net()->blockByName("calibrate")->output("views-used").describe(), std::string("13"));
+    QVERIFY(w_->enterSubNet(w_->net()->blockByName("boards")->id()));
+    QVERIFY(w_->net()->blockByName("board"));
+    QTRY_COMPARE_WITH_TIMEOUT(w_->net()->blockByName("board")->output("corners").describe(), std::string("54 points"), 5000);
+    QVERIFY(w_->leaveTo(0));
+    QVERIFY(w_->net()->blockByName("boards"));
+  }
+
   // Sub-nets 6: an output removed inside: coming back drops the outer link from it as one
   // undoable step, and older snapshots that still name the port load without that link.
   void portRemovedInsideDropsItsOuterLink() {

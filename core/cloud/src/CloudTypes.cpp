@@ -2,6 +2,7 @@
 // Registered when the library is loaded; their file formats come with LogicNetCloudFiles.
 #include <string>
 
+#include "logicnet/Lists.h"
 #include "logicnet/PointCloud.h"
 #include "logicnet/Types.h"
 
@@ -32,6 +33,11 @@ void addCloudTypes() {
            },
            {},
            {{viewkind::Clouds, {}}}});
+  registerListType(type::Clouds, type::PointCloud, [](const Value& v) {
+    std::vector<Value> items;
+    for (const PointCloud& c : v.get<Clouds>()) items.push_back(Value::make<PointCloud>(type::PointCloud, c));
+    return items;
+  });
 }
 
 }  // namespace

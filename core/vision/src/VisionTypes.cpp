@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "logicnet/CameraModel.h"
+#include "logicnet/Lists.h"
 #include "logicnet/Payloads.h"
 #include "logicnet/Pose.h"
 #include "logicnet/Types.h"
@@ -271,6 +272,25 @@ void addVisionTypes() {
            {shapes<Contours>([](const std::vector<cv::Point>& c, Overlay& o) { o.polygons.push_back(c); })}});
   reg.add({type::Rects, "Rectangles", "#5c6bc0", "axis-aligned rectangles", {}, counted<Rects>("rectangle", "rectangles"), {},
            {shapes<Rects>([](const cv::Rect& r, Overlay& o) { o.rects.push_back(r); })}});
+  // One rectangle: the element of a rects list (Net/ForEach maps over the rectangles found).
+  reg.add({"rect", "Rectangle", "#7986cb", "one axis-aligned rectangle (cv::Rect)", {},
+           [](const Value& v) {
+             const cv::Rect& r = v.get<cv::Rect>();
+             return "rectangle " + std::to_string(r.width) + 'x' + std::to_string(r.height) + " at " + std::to_string(r.x) +
+                    ',' + std::to_string(r.y);
+           },
+           {},
+           {{viewkind::Shapes, [](const Value& v) {
+              Overlay o;
+              o.count = 1;
+              o.rects.push_back(v.get<cv::Rect>());
+              return Value::make<Overlay>(type::Any, std::move(o));
+            }}}});
+  registerListType(type::Rects, "rect", [](const Value& v) {
+    std::vector<Value> items;
+    for (const cv::Rect& r : v.get<Rects>()) items.push_back(Value::make<cv::Rect>("rect", r));
+    return items;
+  });
   reg.add({type::RotatedRects, "Rotated rectangles", "#7e57c2", "rectangles with centre, size and angle", {},
            counted<RotatedRects>("rotated rectangle", "rotated rectangles"), {},
            {shapes<RotatedRects>([](const cv::RotatedRect& r, Overlay& o) {

@@ -1,10 +1,13 @@
 // The camera-calibration net of the paper's Fig. 7 (13 views -> 13 chessboard detections ->
-// one calibration) against hand-written baselines doing the same work in the same process:
+// one calibration), and the same from a folder with a Net/ForEach, against hand-written
+// baselines doing the same work in the same process:
 //  - the same OpenCV calls in a serial loop (the detection speed-up of the parallel net), and
 //  - a oneTBB flow graph of the same shape (the engine's end-to-end overhead).
 // Each benchmark prints framework_us, baseline_us and ratio = framework / baseline.
 
+#include <tbb/blocked_range.h>
 #include <tbb/flow_graph.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <cstdlib>
@@ -67,12 +70,17 @@ double calibrate(const std::vector<std::vector<cv::Point2f>>& views) {
   return cv::calibrateCamera(obj, img, cv::Size(640, 480), K, D, rv, tv);
 }
 
-/// calibrate-camera.inet without its SaveCamera block (the baselines write no file).
-std::unique_ptr<Net> calibrationNet() {
-  auto net = loadNet(std::string(INET_SOURCE_DIR) + "/nets/calibrate-camera.inet");
+/// A demo net without its SaveCamera block (the baselines write no file).
+std::unique_ptr<Net> withoutSave(const std::string& name) {
+  auto net = loadNet(std::string(INET_SOURCE_DIR) + "/nets/" + name);
   if (Block* save = net->blockByName("save")) net->removeBlock(save->id());
   return net;
 }
+
+/// The Fig. 7 layout: 13 LoadImage -> FindChessboard chains into one calibration.
+std::unique_ptr<Net> calibrationNet() { return withoutSave("calibrate-camera-fig7.inet"); }
+/// The same from a folder: IO/ListFiles -> Net/ForEach(find-board.inet) -> the calibration.
+std::unique_ptr<Net> forEachNet() { return withoutSave("calibrate-camera.inet"); }
 
 /// The 13 LoadImage -> FindChessboard chains of the calibration net, without the calibration.
 std::unique_ptr<Net> detectionNet() {
@@ -230,6 +238,41 @@ void BM_CalibrateNetVsTbbFlowGraph(benchmark::State& state) {
       });
 }
 BENCHMARK(BM_CalibrateNetVsTbbFlowGraph)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// The folder net (one Net/ForEach mapping the detection sub-net over the listed files) against
+// the Fig. 7 net of 13 block pairs: what the mapping costs.
+void BM_CalibrateForEachVsThirteenBlocks(benchmark::State& state) {
+  auto forEach = forEachNet(), blocks = calibrationNet();
+  Executor a(*forEach, options()), b(*blocks, options());
+  check(a.run());
+  check(b.run());
+  bench::compare(state, [&] { check(a.run()); }, [&] { check(b.run()); });
+}
+BENCHMARK(BM_CalibrateForEachVsThirteenBlocks)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// The folder net against the same work by hand: the files listed, a oneTBB parallel_for over
+// them (read, detect) in an arena of the same threads, then the calibration.
+void BM_CalibrateForEachVsTbbParallelFor(benchmark::State& state) {
+  auto net = forEachNet();
+  Executor ex(*net, options());
+  check(ex.run());
+  tbb::task_arena arena(kThreads);
+  double rms = 0;
+  bench::compare(
+      state, [&] { check(ex.run()); },
+      [&] {
+        const auto f = files();
+        std::vector<std::vector<cv::Point2f>> views(f.size());
+        arena.execute([&] {
+          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) views[i] = detect(f[i]);
+          });
+        });
+        rms = calibrate(views);
+        benchmark::DoNotOptimize(rms);
+      });
+}
+BENCHMARK(BM_CalibrateForEachVsTbbParallelFor)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 // Scaling: the detections and the whole calibration on 1..N threads against one, with the
 // bound the nets' work and span allow on larger machines (Scaling.h).

@@ -22,9 +22,9 @@ cv::Mat matOf(const cv::Matx33d& m) { return cv::Mat(m).clone(); }
 bool overlap(const TraceObserver::Span& a, const TraceObserver::Span& b) { return a.start < b.end && b.start < a.end; }
 }  // namespace
 
-TEST(CalibNets, CalibrateCameraEqualsOpenCVAndDetectsInParallel) {
+TEST(CalibNets, CalibrateCameraFig7EqualsOpenCVAndDetectsInParallel) {
   TempDir tmp;
-  auto net = demo("calibrate-camera.inet");
+  auto net = demo("calibrate-camera-fig7.inet");
   net->setParamText("save.path", tmp.file("left-camera.yml"));
   TraceObserver trace;
   RunOptions o;
@@ -93,8 +93,8 @@ TEST(CalibNets, CalibrateCameraEqualsOpenCVAndDetectsInParallel) {
   std::cout << "overlapping detection pairs with 2 threads: " << pairs << " (pass " << passes << ")\n";
 }
 
-TEST(CalibNets, CalibrateCameraSkipsAViewWithoutABoard) {
-  auto net = demo("calibrate-camera.inet");
+TEST(CalibNets, CalibrateCameraFig7SkipsAViewWithoutABoard) {
+  auto net = demo("calibrate-camera-fig7.inet");
   // A view of something else: the board is not found there; the calibration uses the others.
   net->blockByName("left05")->setParam("path", kData + "/aloeL.jpg");
   net->removeBlock(net->blockByName("save")->id());  // no camera file from this test
@@ -120,6 +120,77 @@ TEST(CalibNets, CalibrateCameraSkipsAViewWithoutABoard) {
   }
   EXPECT_TRUE(warnedDetect);
   EXPECT_TRUE(warnedCal);
+}
+
+// The folder version: IO/ListFiles -> Net/ForEach(find-board.inet) -> one calibration. The
+// same camera as plain OpenCV on the same files, for either camera by one parameter.
+TEST(CalibNets, CalibrateCameraFromAFolderEqualsOpenCVForEitherCamera) {
+  for (const std::string side : {"left", "right"}) {
+    TempDir tmp;
+    auto net = demo("calibrate-camera.inet");
+    net->setParamText("save.path", tmp.file(side + "-camera.yml"));
+    if (side == "right") net->setParamText("views.pattern", "right[0-9][0-9].jpg");
+    Executor ex(*net, {.threads = 2});
+    RunResult r = ex.run();
+    ASSERT_EQ(r.status, RunStatus::Done) << allProblems(r.problems) << allProblems(r.failures);
+    std::vector<std::vector<cv::Point3f>> obj;
+    std::vector<Points2D> img;
+    for (const auto& v : calibViews()) {
+      bool found = false;
+      img.push_back(referenceCorners(grayView(side + v + ".jpg"), &found));
+      ASSERT_TRUE(found) << side << v;
+      obj.push_back(board96());
+    }
+    cv::Mat K = cv::Mat::eye(3, 3, CV_64F), D;
+    std::vector<cv::Mat> rv, tv;
+    const double rms = cv::calibrateCamera(obj, img, cv::Size(640, 480), K, D, rv, tv);
+    const Block& cal = *net->blockByName("calibrate");
+    const auto& cam = cal.output("camera").get<CameraModel>();
+    EXPECT_LT(relDiff(matOf(cam.K), K), 1e-9) << side << "\n" << cv::Mat(cam.K) << "\n" << K;
+    EXPECT_LT(relDiff(cam.distortion, D.reshape(1, 1)), 1e-9) << side;
+    EXPECT_NEAR(number(cal, "rms"), rms, 1e-12) << side;
+    EXPECT_EQ(number(cal, "views-used"), 13);
+    // A camera worth keeping: sub-pixel fit, the principal point near the centre of the image.
+    EXPECT_LT(rms, 0.5) << side;
+    EXPECT_NEAR(cam.K(0, 2), 320, 40) << side;
+    EXPECT_NEAR(cam.K(1, 2), 240, 40) << side;
+    EXPECT_TRUE(std::filesystem::exists(tmp.file(side + "-camera.yml")));
+    std::cout << side << ": rms " << rms << " px, fx " << cam.K(0, 0) << "\n";
+  }
+}
+
+// A folder with a view that shows no board and a file that is no image: the view is skipped,
+// the file fails its element (named by index) and, with on-failure = skip, the rest calibrate.
+TEST(CalibNets, CalibrateCameraFromAFolderSkipsWhatHasNoBoard) {
+  TempDir dir;
+  for (const char* v : {"01", "02", "03", "04"})
+    std::filesystem::copy_file(kData + "/left" + std::string(v) + ".jpg", dir.file("view" + std::string(v) + ".jpg"));
+  cv::imwrite(dir.file("view05.jpg"), cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));  // a gray wall
+  dir.write("view06.jpg", "not a JPEG");
+  auto net = demo("calibrate-camera.inet");
+  net->removeBlock(net->blockByName("save")->id());
+  net->setParamText("views.folder", dir.path.string());
+  net->setParamText("views.pattern", "view*.jpg");
+  EventLog log;
+  Executor ex(*net, {.log = &log});
+  RunResult r = ex.run();
+  ASSERT_EQ(r.status, RunStatus::Failed);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_EQ(r.failures[0].blockId, net->blockByName("boards")->id());
+  EXPECT_TRUE(contains(r.failures[0].text, "1 of 6 elements")) << r.failures[0].text;
+  EXPECT_TRUE(contains(r.failures[0].text, "element 5: ")) << r.failures[0].text;
+  EXPECT_TRUE(contains(r.failures[0].text, "view06.jpg' is not an image")) << r.failures[0].text;
+
+  net->setParamText("boards.on-failure", "skip");
+  log.clear();
+  r = ex.run();
+  ASSERT_EQ(r.status, RunStatus::Done) << allProblems(r.failures);
+  const Block& cal = *net->blockByName("calibrate");
+  EXPECT_EQ(number(cal, "views-used"), 4);
+  bool skipped = false;
+  for (const auto& e : log.events())
+    skipped |= e.level == LogLevel::Warning && contains(e.text, "view 4 (input 'view-corners[4]') has no board: skipped");
+  EXPECT_TRUE(skipped);
 }
 
 TEST(CalibNets, StereoCalibrateEqualsOpenCVAndRectifiesRows) {
@@ -203,7 +274,9 @@ TEST(CalibNets, DemoNetsRunWithInetRun) {
   TempDir tmp;
   std::filesystem::create_directories(tmp.path / "nets");
   std::filesystem::create_directories(tmp.path / "out");
-  for (const char* n : {"calibrate-camera.inet", "stereo-calibrate.inet"}) {
+  std::filesystem::create_directories(tmp.path / "nets" / "subnets");
+  std::filesystem::copy_file(sourceDir() + "/nets/subnets/find-board.inet", tmp.path / "nets" / "subnets" / "find-board.inet");
+  for (const char* n : {"calibrate-camera.inet", "calibrate-camera-fig7.inet", "stereo-calibrate.inet"}) {
     std::filesystem::copy_file(sourceDir() + "/nets/" + n, tmp.path / "nets" / n);
     std::string cmd = std::string(INET_RUN) + " " + (tmp.path / "nets" / n).string() + " --frames 3 --quiet";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;

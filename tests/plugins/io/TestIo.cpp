@@ -9,6 +9,7 @@
 #include "BlockHarness.h"
 #include "TestUtil.h"
 #include "logicnet/CameraModel.h"
+#include "logicnet/Lists.h"
 
 using namespace inet;
 using namespace inet::test;
@@ -257,6 +258,78 @@ TEST(LoadImage, ModesMatchImread) {
   ASSERT_TRUE(h.run());
   EXPECT_EQ(cv::norm(h.out<cv::Mat>("image"), cv::imread(kData + "/fruits.jpg", cv::IMREAD_COLOR | cv::IMREAD_IGNORE_ORIENTATION),
                      cv::NORM_INF), 0);
+}
+
+TEST(LoadImage, AFileNameAtItsInputWinsOverTheParameter) {
+  Harness h("IO/LoadImage");
+  h.set("path", kData + "/opencv-logo.png").setText("mode", "gray").input<std::string>("path", kData + "/left03.jpg");
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(cv::norm(h.out<cv::Mat>("image"), cv::imread(kData + "/left03.jpg", cv::IMREAD_GRAYSCALE), cv::NORM_INF), 0);
+  h.input<std::string>("path", "");
+  ASSERT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "input 'path' is an empty file name")) << h.error();
+  h.input<std::string>("path", kData + "/no-such.png");
+  ASSERT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "no-such.png' does not exist")) << h.error();
+}
+
+TEST(ListFiles, MatchingFilesSortedByPathLikeTheShellDoes) {
+  TempDir t;
+  for (const char* f : {"b2.png", "a1.png", "c.jpg", "notes.txt", "sub/d.png", "sub/deeper/e.png"}) {
+    std::filesystem::create_directories(std::filesystem::path(t.file(f)).parent_path());
+    t.write(f, "x");
+  }
+  Harness h("IO/ListFiles");
+  EXPECT_EQ(h.block().outputs()[0].type, "string[]");
+  h.set("folder", t.path.string()).set("pattern", std::string("*.png"));
+  ASSERT_TRUE(h.run()) << h.error();
+  auto names = [&] {
+    std::vector<std::string> out;
+    for (const Value& v : elementsOf(h.output("files"))) out.push_back(std::filesystem::path(v.get<std::string>()).lexically_relative(t.path).string());
+    return out;
+  };
+  EXPECT_EQ(names(), (std::vector<std::string>{"a1.png", "b2.png"}));
+  EXPECT_EQ(h.number("count"), 2);
+  h.set("pattern", std::string("*.png; *.jpg"));
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(names(), (std::vector<std::string>{"a1.png", "b2.png", "c.jpg"}));
+  h.set("pattern", std::string("[ab]?.png")).set("recursive", true);
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(names(), (std::vector<std::string>{"a1.png", "b2.png"}));
+  h.set("pattern", std::string("*.png"));
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(names(), (std::vector<std::string>{"a1.png", "b2.png", "sub/d.png", "sub/deeper/e.png"}));
+  // The same as the shell's glob on OpenCV's sample data.
+  h.set("folder", kData).set("pattern", std::string("left[0-9][0-9].jpg")).set("recursive", false);
+  ASSERT_TRUE(h.run()) << h.error();
+  std::vector<std::string> want;
+  for (const auto& e : std::filesystem::directory_iterator(kData)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() == 10 && n.rfind("left", 0) == 0 && std::isdigit(static_cast<unsigned char>(n[4])) &&
+        std::isdigit(static_cast<unsigned char>(n[5])) && e.path().extension() == ".jpg")
+      want.push_back(e.path().string());
+  }
+  std::sort(want.begin(), want.end());
+  ASSERT_EQ(want.size(), 13u);
+  std::vector<std::string> got;
+  for (const Value& v : elementsOf(h.output("files"))) got.push_back(v.get<std::string>());
+  EXPECT_EQ(got, want);
+}
+
+TEST(ListFiles, AMissingFolderOrNoMatchSaysWhere) {
+  TempDir t;
+  Harness h("IO/ListFiles");
+  ASSERT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "parameter 'folder' is empty")) << h.error();
+  h.set("folder", t.file("nowhere"));
+  ASSERT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "folder '" + t.file("nowhere") + "' does not exist")) << h.error();
+  h.set("folder", t.write("plain", "x"));
+  ASSERT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "is not a folder")) << h.error();
+  h.set("folder", t.path.string()).set("pattern", std::string("*.png"));
+  ASSERT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "no file in '" + t.path.string() + "' matches '*.png'")) << h.error();
 }
 
 TEST(SaveImage, WritesLosslesslyAndReportsUnwritablePaths) {

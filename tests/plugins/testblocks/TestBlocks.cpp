@@ -1,5 +1,7 @@
 // Blocks for the engine's own tests. Not installed; the tests load them through INET_PLUGIN_PATH.
 
+#include <algorithm>
+#include <atomic>
 #include <vector>
 #include <cstdlib>
 #include <memory>
@@ -112,6 +114,53 @@ class Constant : public Block {
         .flag(Source);
   }
   void process(ProcessContext& ctx) override { ctx.out(kValue, param<double>("value")); }
+};
+
+class Sequence : public Block {
+  static constexpr Out kValues{0, "values"};
+
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Test/Sequence", "Outputs the numbers start, start + step, ... ('count' of them).")
+        .out(kValues, type::Numbers, "The numbers")
+        .param(ParamSpec::integer("count", 10, 0, 100000).withDoc("How many"))
+        .param(ParamSpec::real("start", 0, -1e9, 1e9).withDoc("The first"))
+        .param(ParamSpec::real("step", 1, -1e9, 1e9).withDoc("The difference between two"))
+        .flag(Source);
+  }
+  void process(ProcessContext& ctx) override {
+    std::vector<double> v;
+    for (std::int64_t i = 0; i < param<std::int64_t>("count"); ++i)
+      v.push_back(param<double>("start") + static_cast<double>(i) * param<double>("step"));
+    ctx.out(kValues, std::move(v));
+  }
+};
+
+// How many Test/Overlap blocks run at this moment, in any net of the process.
+std::atomic<int> g_overlapping{0};
+
+class Overlap : public Block {
+  static constexpr In kIn{0, "in"};
+  static constexpr Out kPeak{0, "peak"};
+
+ public:
+  static BlockInfo describe() {
+    return BlockInfo("Test/Overlap",
+                     "Waits 'ms', then outputs the most Test/Overlap blocks seen running at once meanwhile.")
+        .in(kIn, type::Any, "Anything", true)
+        .out(kPeak, type::Int, "The most that ran at once, this one included")
+        .param(ParamSpec::integer("ms", 20, 0, 600000).withDoc("Milliseconds to wait"));
+  }
+  void process(ProcessContext& ctx) override {
+    int peak = ++g_overlapping;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(param<std::int64_t>("ms"));
+    while (std::chrono::steady_clock::now() < end && !ctx.cancelled()) {
+      peak = std::max(peak, g_overlapping.load());
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    --g_overlapping;
+    ctx.out<std::int64_t>(kPeak, peak);
+  }
 };
 
 class Delay : public Block {
@@ -388,6 +437,8 @@ class TestBlocksPlugin : public QObject, public Plugin {
     r.add<SkipOdd>();
     r.add<Constant>();
     r.add<Delay>();
+    r.add<Sequence>();
+    r.add<Overlap>();
     r.add<Throw>();
     r.add<Pass>();
     r.add<Nop>();
