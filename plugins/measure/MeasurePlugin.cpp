@@ -23,6 +23,7 @@ class MeasurePlugin : public QObject, public Plugin {
     r.add<Psnr>();
     r.add<Ssim>();
     r.add<BetweenClassVariance>();
+    r.add<KapurEntropy>();
   }
 };
 

@@ -133,19 +133,73 @@ BlockInfo BetweenClassVariance::describe() {
                  .withDoc("Threshold in gray levels, 0 to 255: class 0 is <= t, class 1 is > t (as cv::threshold)"));
 }
 
-void BetweenClassVariance::process(ProcessContext& ctx) {
-  const cv::Mat& in = requireImage(ctx, kImage);
+namespace {
+// The gray image at input 0 and the threshold of a two-class criterion: input 't' when it is
+// linked, else the parameter.
+std::pair<const cv::Mat*, int> grayAndThreshold(const Block& b, ProcessContext& ctx, In image, In tInput) {
+  const cv::Mat& in = requireImage(ctx, image);
   if (in.type() != CV_8UC1)
     throw Error("input 'image' must be 8-bit single-channel, got " + cv::typeToString(in.type()) +
                 " (convert to gray first)");
-  int t = param<int>("t");
-  if (ctx.has(kT)) {
-    double v = ctx.number(kT);
+  int t = b.param<int>("t");
+  if (ctx.has(tInput)) {
+    double v = ctx.number(tInput);
     if (!(v >= 0 && v < 256))
       throw Error("input 't' is " + std::to_string(v) + ", outside the gray levels 0 to 255");
     t = static_cast<int>(std::floor(v));
   }
-  ctx.out(kVariance, betweenClassVariance(in, t));
+  return {&in, t};
+}
+}  // namespace
+
+void BetweenClassVariance::process(ProcessContext& ctx) {
+  const auto [in, t] = grayAndThreshold(*this, ctx, kImage, kT);
+  ctx.out(kVariance, betweenClassVariance(*in, t));
+}
+
+double kapurEntropy(const cv::Mat& gray, int t) {
+  CV_Assert(gray.type() == CV_8UC1);
+  int channel = 0, bins = 256;
+  float range[] = {0, 256};
+  const float* ranges[] = {range};
+  cv::Mat hist;
+  cv::calcHist(&gray, 1, &channel, cv::Mat(), hist, 1, &bins, ranges);
+  const double n = static_cast<double>(gray.total());
+  double p0 = 0;
+  for (int i = 0; i <= t; ++i) p0 += hist.at<float>(i) / n;
+  const double p1 = 1.0 - p0;
+  if (p0 <= 0 || p1 <= 1e-15) return 0;  // one class is empty
+  double h0 = 0, h1 = 0;
+  for (int i = 0; i < 256; ++i) {
+    if (hist.at<float>(i) == 0) continue;
+    const double p = hist.at<float>(i) / n;
+    if (i <= t)
+      h0 -= (p / p0) * std::log2(p / p0);
+    else
+      h1 -= (p / p1) * std::log2(p / p1);
+  }
+  return h0 + h1;
+}
+
+BlockInfo KapurEntropy::describe() {
+  return BlockInfo("Measure/KapurEntropy",
+                   "Kapur, Sahoo and Wong's maximum-entropy criterion for a threshold t: the entropy of the "
+                   "gray levels <= t plus that of the levels > t, each class's histogram normalised by its "
+                   "share of the pixels. A feedback loop that maximises it over t in 0..255 finds Kapur's "
+                   "threshold, which separates objects from background by the information in the histogram "
+                   "(robust where the two classes differ much in size, unlike Otsu's). Link a threshold "
+                   "block's 'threshold' output into 't' to rate the level that block used.")
+      .in(kImage, type::Image, "8-bit single-channel image (the gray image being thresholded, not the result)")
+      .in(kT, type::Double, "Optional threshold in gray levels, 0 to 255 (rounded down to an integer); overrides "
+          "the parameter", true)
+      .out(kEntropy, type::Double, "H0 + H1 in bits, 0 to 16; 0 when a class is empty")
+      .param(ParamSpec::integer("t", 128, 0, 255)
+                 .withDoc("Threshold in gray levels, 0 to 255: class 0 is <= t, class 1 is > t (as cv::threshold)"));
+}
+
+void KapurEntropy::process(ProcessContext& ctx) {
+  const auto [in, t] = grayAndThreshold(*this, ctx, kImage, kT);
+  ctx.out(kEntropy, kapurEntropy(*in, t));
 }
 
 }  // namespace inet::measure

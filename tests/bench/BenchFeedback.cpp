@@ -16,21 +16,25 @@ using namespace inet;
 
 namespace {
 
-// Measure/Entropy's computation: the Shannon entropy of the 256-bin histogram, in bits.
-double entropyBits(const cv::Mat& img8) {
+// Kapur's criterion H0 + H1 for threshold t, as a hand-written program computes it: the gray
+// histogram, then the entropies of the two classes.
+double kapurBits(const cv::Mat& g, int t) {
   int channel = 0, bins = 256;
   float range[] = {0, 256};
   const float* ranges[] = {range};
   cv::Mat hist;
-  cv::calcHist(&img8, 1, &channel, cv::Mat(), hist, 1, &bins, ranges);
-  double total = 0, h = 0;
-  for (int i = 0; i < bins; ++i) total += hist.at<float>(i);
-  for (int i = 0; i < bins; ++i)
-    if (float c = hist.at<float>(i); c > 0) h -= c / total * std::log2(c / total);
-  return h;
+  cv::calcHist(&g, 1, &channel, cv::Mat(), hist, 1, &bins, ranges);
+  const double n = static_cast<double>(g.total());
+  double P[2] = {0, 0};
+  for (int i = 0; i < 256; ++i) P[i > t] += hist.at<float>(i) / n;
+  if (P[0] <= 0 || P[1] <= 1e-15) return 0;
+  double H = 0;
+  for (int i = 0; i < 256; ++i)
+    if (const double p = hist.at<float>(i) / n; p > 0) H -= (p / P[i > t]) * std::log2(p / P[i > t]);
+  return H;
 }
 
-// nets/entropy-threshold.inet: load, gray, then 256 passes of threshold and entropy.
+// nets/entropy-threshold.inet: load, gray, then 256 passes of threshold and Kapur's criterion.
 void BM_Fig6EntropySweep(benchmark::State& state) {
   auto net = loadNet(INET_SOURCE_DIR "/nets/entropy-threshold.inet");
   RunOptions o;
@@ -49,12 +53,12 @@ void BM_Fig6EntropySweep(benchmark::State& state) {
       },
       [&] {
         cv::Mat bin;
-        double best = INFINITY;
+        double best = -INFINITY;
         int bestT = 0;
         for (int t = 0; t < 256; ++t) {
           cv::threshold(g, bin, t, 255, cv::THRESH_BINARY);
-          double e = entropyBits(bin);
-          if (e != 0 && e < best) best = e, bestT = t;
+          double e = kapurBits(g, t);
+          if (e > best) best = e, bestT = t;
         }
         cv::threshold(g, bin, bestT, 255, cv::THRESH_BINARY);  // the net leaves the chosen result too
         sink = best;

@@ -472,7 +472,7 @@ class Renderer:
                      "≤ 2 µs", self.target("a feedback iteration (µs)", v, "≤", 2.0)])
         b = "BM_Fig6EntropySweep/manual_time"
         v = self.values("inet_bench", b, "ratio_median")
-        rows.append(["`BM_Fig6EntropySweep`: the Fig. 6 net (256 passes of threshold and entropy) against the same calls in a loop",
+        rows.append(["`BM_Fig6EntropySweep`: the Fig. 6 net (256 passes of threshold and Kapur's criterion) against the same calls in a loop",
                      "ratio " + self.ratio_cell(v), "≤ 1.05", self.target("Fig. 6 entropy sweep", v, "≤", 1.05)])
         for up in (0, 10, 1000):
             b = "BM_FeedbackOverheadWithUpstream/upstream:%d/iterations:1000/manual_time" % up

@@ -436,10 +436,11 @@ class DesignerEditingGui : public DesignerFixture {
   </block>
   <block id="2" type="Color/ConvertColor" name="gray" x="250" y="0"/>
   <block id="3" type="Segmentation/Threshold" name="threshold" x="500" y="0"/>
-  <block id="4" type="Measure/Entropy" name="entropy" x="750" y="0"/>
+  <block id="4" type="Measure/KapurEntropy" name="entropy" x="750" y="0"/>
   <link from="1" out="image" to="2" in="image"/>
   <link from="2" out="image" to="3" in="image"/>
-  <link from="3" out="image" to="4" in="image"/>
+  <link from="2" out="image" to="4" in="image"/>
+  <link from="3" out="threshold" to="4" in="t"/>
 </inet>
 )";
     QTemporaryDir dir;
@@ -466,10 +467,14 @@ class DesignerEditingGui : public DesignerFixture {
     QCOMPARE(rule->params[0].to, 255.0);
     QCOMPARE(rule->params[0].step, 1.0);
     QCOMPARE(rule->objective, Objective::Minimize);
-    typeInto(editor<QLineEdit>("feedback-ignore"), "0");
+    // Kapur's criterion is to be maximised.
+    QComboBox* objective = editor<QComboBox>("feedback-objective");
+    QVERIFY(objective);
+    objective->setCurrentText("maximize");
+    settle();
     typeInto(editor<QLineEdit>("feedback-initial-value"), "0");
     rule = n.feedback(thr);
-    QCOMPARE(rule->ignore, std::vector<double>{0.0});
+    QCOMPARE(rule->objective, Objective::Maximize);
     QVERIFY(rule->params[0].initial && *rule->params[0].initial == 0.0);
     // The block now has a 'feedback' input: link the evaluator into it.
     QVERIFY(!portAt(thr, true, FeedbackInput).isNull());
@@ -501,11 +506,11 @@ class DesignerEditingGui : public DesignerFixture {
       w_->grab().save(QString(shot) + "/designer-feedback-rule.png");
 
     // Changing the objective is one more edit; undo takes everything back.
-    QComboBox* objective = editor<QComboBox>("feedback-objective");
+    objective = editor<QComboBox>("feedback-objective");
     QVERIFY(objective);
-    objective->setCurrentText("maximize");
+    objective->setCurrentText("minimize");
     settle();
-    QCOMPARE(n.feedback(thr)->objective, Objective::Maximize);
+    QCOMPARE(n.feedback(thr)->objective, Objective::Minimize);
     while (w_->undoStack()->index() > undoBefore) key(Qt::Key_Z, Qt::ControlModifier);
     QVERIFY(!w_->net()->feedback(thr));
     QVERIFY(!w_->net()->linkInto(thr, FeedbackInput));

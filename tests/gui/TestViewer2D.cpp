@@ -582,9 +582,9 @@ class Viewer2DGui : public QObject {
   }
 
   void feedbackHistoryOfTheShippedNet() {
-    // The Fig. 6 net: the threshold swept over 0..255, the entropy of the result fed back.
+    // The Fig. 6 net: the threshold swept over 0..255, Kapur's entropy of the two classes fed back.
     PluginManager::loadGlobalOnce();
-    for (const char* t : {"IO/LoadImage", "Color/ConvertColor", "Segmentation/Threshold", "Measure/Entropy", "View/Plot"})
+    for (const char* t : {"IO/LoadImage", "Color/ConvertColor", "Segmentation/Threshold", "Measure/KapurEntropy", "View/Plot"})
       if (!BlockRegistry::global().find(t)) QSKIP(qPrintable(QString("%1 is not loaded (INET_PLUGIN_PATH)").arg(t)));
     auto net = loadNet(INET_SOURCE_DIR "/nets/entropy-threshold.inet");
     Executor ex(*net, {});

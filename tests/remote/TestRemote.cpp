@@ -581,7 +581,7 @@ TEST(RemoteEngine, EventsAndFailuresReachTheWatcher) {
 }
 
 TEST(RemoteEngine, FeedbackLoopsReportTheirOutcomeAndHistory) {
-  // The Fig. 6 net: a sweep of the threshold for the least entropy of the result.
+  // The Fig. 6 net: a sweep of the threshold for the largest Kapur entropy.
   Session s(sourceDir() + "/nets/entropy-threshold.inet");
   Session local(sourceDir() + "/nets/entropy-threshold.inet");
   const RunResult here = local.run();

@@ -393,6 +393,54 @@ TEST(Measure, BetweenClassVarianceInAFeedbackLoopFindsOtsusThreshold) {
   }
 }
 
+// Kapur's criterion through the algebraic form H_k = log2(P_k) - sum(p_i log2 p_i) / P_k of
+// calcHist's histogram (the block sums the definition -(p_i/P_k) log2(p_i/P_k) directly).
+double kapurReference(const cv::Mat& g, int t) {
+  const cv::Mat hist = hist1d(g, 0, 256, 0, 256);
+  const double n = static_cast<double>(g.total());
+  double P[2] = {0, 0}, S[2] = {0, 0};
+  for (int i = 0; i < 256; ++i) {
+    const double p = hist.at<float>(i) / n;
+    if (p == 0) continue;
+    P[i > t] += p;
+    S[i > t] += p * std::log2(p);
+  }
+  if (P[0] <= 0 || P[1] <= 1e-15) return 0;
+  return (std::log2(P[0]) - S[0] / P[0]) + (std::log2(P[1]) - S[1] / P[1]);
+}
+
+TEST(Measure, KapurEntropyEqualsItsDefinition) {
+  // Every level equally often: H(t) = log2(t + 1) + log2(255 - t), largest (14 bits) at 127.
+  cv::Mat ramp(64, 256, CV_8UC1);
+  for (int y = 0; y < ramp.rows; ++y)
+    for (int x = 0; x < ramp.cols; ++x) ramp.at<uchar>(y, x) = static_cast<uchar>(x);
+  Harness u("Measure/KapurEntropy");
+  u.input("image", ramp);
+  for (int t : {0, 10, 127, 200, 254}) {
+    u.set("t", std::int64_t{t});
+    ASSERT_TRUE(u.run()) << u.error();
+    EXPECT_NEAR(u.number("entropy"), std::log2(t + 1.0) + std::log2(255.0 - t), 1e-12) << t;
+  }
+  u.set("t", std::int64_t{255});
+  ASSERT_TRUE(u.run());
+  EXPECT_EQ(u.number("entropy"), 0) << "one class is empty";
+
+  for (const char* name : {"fruits.jpg", "sudoku.png", "baboon.jpg", "smarties.png"}) {
+    const cv::Mat g = gray(name);
+    Harness h("Measure/KapurEntropy");
+    h.input("image", g);
+    for (int t = 0; t < 256; t += 5) {
+      h.set("t", std::int64_t{t});
+      ASSERT_TRUE(h.run()) << h.error();
+      EXPECT_NEAR(h.number("entropy"), kapurReference(g, t), 1e-9) << name << " t " << t;
+    }
+    // The threshold input wins over the parameter (rounded down).
+    h.input("t", 99.7, type::Double);
+    ASSERT_TRUE(h.run());
+    EXPECT_NEAR(h.number("entropy"), kapurReference(g, 99), 1e-9) << name;
+  }
+}
+
 TEST(Measure, BadInputsAreRefusedWithTheirPort) {
   cv::Mat bgr = load("fruits.jpg"), g = gray("fruits.jpg");
   cv::Mat small(10, 10, CV_8UC1, cv::Scalar(1)), empty;
@@ -424,6 +472,8 @@ TEST(Measure, BadInputsAreRefusedWithTheirPort) {
       {"Measure/SSIM", {{"image", empty}, {"reference", g}}, "input 'image' is empty"},
       {"Measure/BetweenClassVariance", {{"image", bgr}}, "input 'image' must be 8-bit single-channel, got CV_8UC3"},
       {"Measure/BetweenClassVariance", {{"image", empty}}, "input 'image' is empty"},
+      {"Measure/KapurEntropy", {{"image", bgr}}, "input 'image' must be 8-bit single-channel, got CV_8UC3"},
+      {"Measure/KapurEntropy", {{"image", empty}}, "input 'image' is empty"},
   };
   for (const auto& c : cases) {
     Harness h(c.type);
@@ -431,6 +481,10 @@ TEST(Measure, BadInputsAreRefusedWithTheirPort) {
     EXPECT_FALSE(h.run()) << c.type;
     EXPECT_TRUE(contains(h.error(), c.message)) << c.type << ": " << h.error();
   }
+  Harness kt("Measure/KapurEntropy");
+  kt.input("image", g).input("t", 300.0, type::Double);
+  EXPECT_FALSE(kt.run());
+  EXPECT_TRUE(contains(kt.error(), "input 't' is 300")) << kt.error();
   // Parameters that contradict the input.
   Harness ch("Measure/Histogram");
   ch.set("channel", std::int64_t{1}).input("image", g);

@@ -32,18 +32,6 @@ cv::Mat gray(const std::string& file) {
   return g;
 }
 
-double entropyBits(const cv::Mat& img8) {
-  int channel = 0, bins = 256;
-  float range[] = {0, 256};
-  const float* ranges[] = {range};
-  cv::Mat hist;
-  cv::calcHist(&img8, 1, &channel, cv::Mat(), hist, 1, &bins, ranges);
-  double total = img8.total(), h = 0;
-  for (int i = 0; i < bins; ++i)
-    if (float c = hist.at<float>(i); c > 0) h -= c / total * std::log2(c / total);
-  return h;
-}
-
 const FeedbackResult& loopOn(const RunResult& r, const std::string& block) {
   for (const auto& f : r.feedback)
     if (f.blockName == block) return f;
@@ -55,33 +43,61 @@ bool same(const cv::Mat& a, const cv::Mat& b) {
 }
 }  // namespace
 
-TEST(FeedbackNets, EntropyThresholdMatchesAHandWrittenSweep) {
+// Kapur's criterion from calcHist's histogram, by the algebraic form H_k = log2(P_k) -
+// sum(p_i log2 p_i) / P_k of each class (the block sums the definition directly).
+double kapurBits(const cv::Mat& g, int t) {
+  int channel = 0, bins = 256;
+  float range[] = {0, 256};
+  const float* ranges[] = {range};
+  cv::Mat hist;
+  cv::calcHist(&g, 1, &channel, cv::Mat(), hist, 1, &bins, ranges);
+  const double n = static_cast<double>(g.total());
+  double P[2] = {0, 0}, S[2] = {0, 0};
+  for (int i = 0; i < 256; ++i)
+    if (const double p = hist.at<float>(i) / n; p > 0) {
+      P[i > t] += p;
+      S[i > t] += p * std::log2(p);
+    }
+  if (P[0] <= 0 || P[1] <= 1e-15) return 0;
+  return (std::log2(P[0]) - S[0] / P[0]) + (std::log2(P[1]) - S[1] / P[1]);
+}
+
+TEST(FeedbackNets, EntropyThresholdFindsKapursLevelAndSegmentsTheFruit) {
   auto net = demo("entropy-threshold.inet");
   RunResult r = runOnce(*net);
   const FeedbackResult& fb = loopOn(r, "threshold");
 
   cv::Mat g = gray("fruits.jpg"), bin;
   std::vector<double> curve(256);
-  int best = -1;
+  int best = 0;
   for (int t = 0; t < 256; ++t) {
-    cv::threshold(g, bin, t, 255, cv::THRESH_BINARY);
-    curve[static_cast<std::size_t>(t)] = entropyBits(bin);
-    double e = curve[static_cast<std::size_t>(t)];
-    if (e != 0 && (best < 0 || e < curve[static_cast<std::size_t>(best)])) best = t;
+    curve[static_cast<std::size_t>(t)] = kapurBits(g, t);
+    if (curve[static_cast<std::size_t>(t)] > curve[static_cast<std::size_t>(best)]) best = t;
   }
-  ASSERT_GE(best, 0);
   EXPECT_EQ(fb.outcome, FeedbackOutcome::Converged);
   EXPECT_EQ(fb.iterations, 255) << "256 levels, the first pass at the initial value 0 included";
   EXPECT_DOUBLE_EQ(fb.chosen.at(0), best);
-  EXPECT_NEAR(fb.criterion.value_or(-1), curve[static_cast<std::size_t>(best)], 1e-12);
-  // The entropy curve: one row per level, the level and its entropy.
+  EXPECT_NEAR(fb.criterion.value_or(-1), curve[static_cast<std::size_t>(best)], 1e-9);
+  // The criterion's curve: one row per level, the level and its value.
   ASSERT_EQ(fb.history.size(), 256u);
   for (const auto& s : fb.history) {
     ASSERT_TRUE(s.valid);
-    EXPECT_NEAR(s.criterion, curve[static_cast<std::size_t>(s.params[0])], 1e-12) << "level " << s.params[0];
+    EXPECT_NEAR(s.criterion, curve[static_cast<std::size_t>(s.params[0])], 1e-9) << "level " << s.params[0];
   }
   cv::threshold(g, bin, best, 255, cv::THRESH_BINARY);
-  EXPECT_TRUE(same(net->blockByName("threshold")->output("image").get<cv::Mat>(), bin));
+  const cv::Mat& result = net->blockByName("threshold")->output("image").get<cv::Mat>();
+  EXPECT_TRUE(same(result, bin));
+  // A segmentation worth keeping: the fruit (bright) apart from the dark background, neither
+  // class a sliver; the level lies between the two peaks of the histogram, and Otsu's level
+  // (the other classic criterion) is near.
+  const double foreground = cv::countNonZero(result) / static_cast<double>(result.total());
+  EXPECT_GT(foreground, 0.02);
+  EXPECT_LT(foreground, 0.98);
+  cv::Mat otsuBin;
+  const double otsu = cv::threshold(g, otsuBin, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  EXPECT_LT(std::abs(best - otsu), 40) << "Kapur " << best << ", Otsu " << otsu;
+  std::cout << "Kapur's level on fruits.jpg: " << best << " (" << fb.criterion.value_or(0) << " bits), foreground "
+            << 100 * foreground << " %, Otsu's level " << otsu << "\n";
 
   // In the Designer the curve is plotted, with the chosen level marked.
   auto again = demo("entropy-threshold.inet");
