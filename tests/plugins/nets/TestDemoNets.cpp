@@ -153,6 +153,47 @@ TEST(DemoNets, ColorTrackingByHsvRange) {
   EXPECT_EQ(number(*net->blockByName("coverage"), "count"), cv::countNonZero(clean));
 }
 
+// Every demo that segments an image gives a mask a user would keep: neither class a sliver
+// (2 to 98 % foreground), and the objects counted where the picture says how many there are.
+TEST(DemoNets, SegmentationDemosGiveMasksWorthKeeping) {
+  struct Case {
+    const char* net;
+    const char* mask;   // block.port of the binary result
+    int objects = -1;   // block.port "count" holds this many objects, when known
+    const char* count = nullptr;
+  };
+  const Case cases[] = {
+      {"gray-threshold.inet", "threshold.image"},
+      {"otsu-by-feedback.inet", "threshold.image"},
+      {"entropy-threshold.inet", "threshold.image"},
+      {"goal-area.inet", "threshold.image"},
+      {"cascaded.inet", "segment.mask"},
+      {"count-objects.inet", "despeckle.image", 13, "large.count"},  // the sweets of smarties.png
+      {"color-tracking.inet", "clean.image"},
+  };
+  for (const Case& c : cases) {
+    auto net = demo(c.net);
+    for (const char* sink : {"save", "write"})
+      if (Block* b = net->blockByName(sink)) net->removeBlock(b->id());
+    runOnce(*net);
+    const std::string mask(c.mask);
+    const Block* b = net->blockByName(mask.substr(0, mask.find('.')));
+    ASSERT_TRUE(b) << c.net << ": " << c.mask;
+    const cv::Mat& m = b->output(mask.substr(mask.find('.') + 1)).get<cv::Mat>();
+    ASSERT_EQ(m.type(), CV_8UC1) << c.net;
+    const double share = cv::countNonZero(m) / static_cast<double>(m.total());
+    EXPECT_GT(share, 0.02) << c.net;
+    EXPECT_LT(share, 0.98) << c.net;
+    if (c.count) {
+      const std::string port(c.count);
+      const Block* counter = net->blockByName(port.substr(0, port.find('.')));
+      ASSERT_TRUE(counter) << c.net;
+      EXPECT_EQ(number(*counter, port.substr(port.find('.') + 1).c_str()), c.objects) << c.net;
+    }
+    std::cout << c.net << ": " << 100 * share << " % foreground\n";
+  }
+}
+
 TEST(DemoNets, EveryDemoNetRunsWithInetRun) {
   // A copy of nets/ in a temporary folder: nets write their files to ../out/, which is then
   // the temporary folder's out/ and not the source tree's.
