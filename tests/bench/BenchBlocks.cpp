@@ -4,6 +4,8 @@
 #include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+#include <opencv2/xphoto.hpp>
 
 #include "Compare.h"
 #include "logicnet/BlockRegistry.h"
@@ -20,6 +22,7 @@ struct Case {
   bool gray;    // feed the gray image instead of the colour one
   bool second;  // the block has a second image input 'b' (fed with a blurred copy)
   std::function<cv::Mat(const cv::Mat& in, const cv::Mat& other)> baseline;
+  bool small = false;  // a call that takes seconds at 1080p: on the image at 640 x 360
 };
 
 const cv::Mat& colour1080p() {
@@ -40,12 +43,21 @@ const cv::Mat& gray1080p() {
   return g;
 }
 
+// The 1080p images at a third of their size.
+const cv::Mat& smallOf(const cv::Mat& big) {
+  static cv::Mat colour, gray;
+  cv::Mat& out = big.channels() == 1 ? gray : colour;
+  if (out.empty()) cv::resize(big, out, cv::Size(640, 360), 0, 0, cv::INTER_AREA);
+  return out;
+}
+
 void runCase(benchmark::State& state, const Case& c) {
   if (!BlockRegistry::global().find(c.type)) {
     state.SkipWithError((std::string(c.type) + " is not loaded").c_str());
     return;
   }
-  const cv::Mat& in = c.gray ? gray1080p() : colour1080p();
+  const cv::Mat& full = c.gray ? gray1080p() : colour1080p();
+  const cv::Mat& in = c.small ? smallOf(full) : full;
   cv::Mat other;
   cv::GaussianBlur(in, other, cv::Size(9, 9), 0);
   auto net = std::make_unique<Net>();
@@ -122,6 +134,26 @@ const std::vector<Case>& cases() {
        [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::createCLAHE(2.0, cv::Size(8, 8))->apply(in, o); return o; }},
       {"AbsDiff", "Arithmetic/AbsDiff", {}, false, true,
        [](const cv::Mat& in, const cv::Mat& other) { cv::Mat o; cv::absdiff(in, other, o); return o; }},
+      // The photo plug-in (OpenCV's photo and xphoto modules), with the blocks' defaults.
+      {"WhiteBalance", "Photo/WhiteBalance", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) {
+         cv::Mat o;
+         auto wb = cv::xphoto::createGrayworldWB();
+         wb->setSaturationThreshold(0.9f);
+         wb->balanceWhite(in, o);
+         return o;
+       }},
+      {"EdgePreservingFilter", "Photo/EdgePreservingFilter", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::edgePreservingFilter(in, o, cv::RECURS_FILTER, 60, 0.4f); return o; },
+       true},
+      {"DetailEnhance", "Photo/DetailEnhance", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::detailEnhance(in, o, 10, 0.15f); return o; }, true},
+      {"Stylization", "Photo/Stylization", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::stylization(in, o, 60, 0.45f); return o; }, true},
+      {"Denoise", "Photo/Denoise", {}, true, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::fastNlMeansDenoising(in, o, 3, 7, 21); return o; }, true},
+      {"OilPainting", "Photo/OilPainting", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::xphoto::oilPainting(in, o, 10, 1); return o; }, true},
   };
   return list;
 }

@@ -555,6 +555,12 @@ class Renderer:
         ("EqualizeHist", "Color/EqualizeHist", "`equalizeHist`, gray"),
         ("CLAHE", "Color/CLAHE", "`CLAHE` clip 2, 8x8, gray"),
         ("AbsDiff", "Arithmetic/AbsDiff", "`absdiff`, colour"),
+        ("WhiteBalance", "Photo/WhiteBalance", "`xphoto::GrayworldWB`, colour"),
+        ("EdgePreservingFilter", "Photo/EdgePreservingFilter", "`edgePreservingFilter` recursive, colour, 640x360"),
+        ("DetailEnhance", "Photo/DetailEnhance", "`detailEnhance`, colour, 640x360"),
+        ("Stylization", "Photo/Stylization", "`stylization`, colour, 640x360"),
+        ("Denoise", "Photo/Denoise", "`fastNlMeansDenoising` h 3, gray, 640x360"),
+        ("OilPainting", "Photo/OilPainting", "`xphoto::oilPainting` 10, colour, 640x360"),
     ]
 
     def t_blocks(self):

@@ -52,7 +52,8 @@ add_executable(inet_designer_gui_tests
   ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerSubNets.cpp
   ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerAutosave.cpp
   ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerUndo.cpp
-  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerDemos.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerDemos.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gui/TestDesignerPalette.cpp)
 set_target_properties(inet_designer_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(inet_designer_gui_tests PRIVATE inet_gui_test_main imagenet_designer_lib Qt6::Test opencv_imgproc
   opencv_imgcodecs opencv_videoio opencv_features2d)
@@ -64,7 +65,7 @@ target_compile_definitions(inet_designer_gui_tests PRIVATE INET_SOURCE_DIR="${PR
   INET_LOCK_HOLDER="$<TARGET_FILE:inet_lock_holder>" INET_DESIGNER="$<TARGET_FILE:imagenet-designer>")
 add_dependencies(inet_designer_gui_tests inet_lock_holder imagenet-designer inet-run)
 inet_set_warnings(inet_designer_gui_tests)
-add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_capture inet_imgproc inet_segmentation inet_measure inet_viz inet_features)
+add_dependencies(inet_designer_gui_tests inet_testblocks inet_io inet_capture inet_imgproc inet_segmentation inet_measure inet_viz inet_features inet_photo)
 foreach(p inet_robot inet_pointcloud)
   if(TARGET ${p})
     add_dependencies(inet_designer_gui_tests ${p})
