@@ -72,8 +72,10 @@ void Resize::run(ProcessContext& ctx) {
 BlockInfo Crop::describe() {
   return BlockInfo("Geometry/Crop",
                    "Cuts a rectangle out of an image. The output shares the input's pixels (no copy); the "
-                   "rectangle must lie inside the image.")
+                   "rectangle must lie inside the image. The rectangle is the parameters', or the one at input "
+                   "'rect' (an element of a rects list, when a Net/ForEach maps a sub-net over the objects found).")
       .in(kImage, type::Image, "Input image, any depth and channel count")
+      .in(kRect, "rect", "Optional: the rectangle to cut, instead of the parameters", true)
       .out(kResult, type::Image, "The rectangle, 'width' x 'height' pixels, same type")
       .param(ParamSpec::integer("x", 0, 0, 100000).withDoc("Left edge in pixels"))
       .param(ParamSpec::integer("y", 0, 0, 100000).withDoc("Top edge in pixels"))
@@ -83,10 +85,14 @@ BlockInfo Crop::describe() {
 
 void Crop::run(ProcessContext& ctx) {
   const cv::Mat& in = requireImage(ctx, kImage);
-  cv::Rect r(param<int>("x"), param<int>("y"), param<int>("width"), param<int>("height"));
-  if (r.x + r.width > in.cols || r.y + r.height > in.rows)
-    throw Error("rectangle " + sizeText(r.width, r.height) + " at (" + std::to_string(r.x) + ", " +
-                std::to_string(r.y) + ") lies outside the " + sizeText(in.cols, in.rows) + " image");
+  const bool linked = ctx.has(kRect);
+  const cv::Rect r = linked ? ctx.in<cv::Rect>(kRect)
+                            : cv::Rect(param<int>("x"), param<int>("y"), param<int>("width"), param<int>("height"));
+  if (r.width <= 0 || r.height <= 0) throw Error("input 'rect' is an empty rectangle");
+  if (r.x < 0 || r.y < 0 || r.x + r.width > in.cols || r.y + r.height > in.rows)
+    throw Error(std::string(linked ? "input 'rect': " : "") + "rectangle " + sizeText(r.width, r.height) + " at (" +
+                std::to_string(r.x) + ", " + std::to_string(r.y) + ") lies outside the " + sizeText(in.cols, in.rows) +
+                " image");
   ctx.out(kResult, in(r));
 }
 

@@ -7,7 +7,8 @@ namespace inet::imgproc {
 /// Geometry/Resize: cv::resize to a size or by a factor.
 INET_IMGPROC_BLOCK(Resize, static constexpr In kImage{0, "image"}; static constexpr Out kResult{0, "image"};);
 /// Geometry/Crop: a rectangle of the input, sharing its pixels.
-INET_IMGPROC_BLOCK(Crop, static constexpr In kImage{0, "image"}; static constexpr Out kResult{0, "image"};);
+INET_IMGPROC_BLOCK(Crop, static constexpr In kImage{0, "image"}; static constexpr In kRect{1, "rect"};
+                   static constexpr Out kResult{0, "image"};);
 /// Geometry/Flip: cv::flip.
 INET_IMGPROC_BLOCK(Flip, static constexpr In kImage{0, "image"}; static constexpr Out kResult{0, "image"};);
 /// Geometry/Rotate: cv::rotate by a multiple of 90 degrees.

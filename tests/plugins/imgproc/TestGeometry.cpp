@@ -58,6 +58,21 @@ TEST(Geometry, CropSharesThePixelsOfTheInput) {
   EXPECT_TRUE(sameMat(runOn(all, bgr), bgr));
 }
 
+// The rectangle at input 'rect' (one element of a rects list) wins over the parameters.
+TEST(Geometry, CropTakesItsRectangleFromItsInput) {
+  cv::Mat bgr = sample("fruits.jpg");
+  Harness h("Geometry/Crop");
+  h.set("width", std::int64_t{5}).input("image", bgr).input("rect", cv::Rect(30, 40, 64, 32), "rect");
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_TRUE(sameMat(h.out<cv::Mat>("image"), bgr(cv::Rect(30, 40, 64, 32))));
+  h.input("rect", cv::Rect(500, 40, 64, 32), "rect");
+  ASSERT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "input 'rect': rectangle 64x32 at (500, 40) lies outside the 512x480 image")) << h.error();
+  h.input("rect", cv::Rect(3, 4, 0, 10), "rect");
+  ASSERT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "input 'rect' is an empty rectangle")) << h.error();
+}
+
 TEST(Geometry, CropOutsideTheImageIsRefused) {
   cv::Mat gray(100, 200, CV_8UC1, cv::Scalar(1));
   for (auto [x, y, w, hh] : {std::tuple{150, 0, 51, 10}, {0, 95, 10, 6}, {300, 300, 1, 1}}) {

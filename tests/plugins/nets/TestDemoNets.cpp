@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 #include <tuple>
 
 #include <opencv2/calib3d.hpp>
@@ -15,6 +16,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "TestUtil.h"
+#include "logicnet/Lists.h"
 #include "logicnet/Payloads.h"
 
 using namespace inet;
@@ -192,6 +194,32 @@ TEST(DemoNets, SegmentationDemosGiveMasksWorthKeeping) {
     }
     std::cout << c.net << ": " << 100 * share << " % foreground\n";
   }
+}
+
+// A sub-net mapped over the objects found: one mean colour per sweet, each the mean of the
+// sweet's own pixels, and the sweets' colours are the many colours of smarties.png.
+TEST(DemoNets, ObjectColoursGivesOneColourPerObject) {
+  auto net = demo("object-colours.inet");
+  runOnce(*net);
+  const auto& rects = net->blockByName("boxes")->output("rects").get<Rects>();
+  const cv::Mat& mask = net->blockByName("despeckle")->output("image").get<cv::Mat>();
+  const cv::Mat image = cv::imread(kData + "/smarties.png");
+  const std::vector<Value> colours = elementsOf(net->blockByName("colours")->output("colour"));
+  ASSERT_EQ(rects.size(), 13u);
+  ASSERT_EQ(colours.size(), rects.size());
+  std::set<int> hues;
+  for (std::size_t i = 0; i < rects.size(); ++i) {
+    const cv::Scalar want = cv::mean(image(rects[i]), mask(rects[i]));
+    const auto& got = colours[i].get<Numbers>();
+    ASSERT_EQ(got.size(), 3u);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[static_cast<std::size_t>(c)], want[c], 1e-9) << "sweet " << i;
+    // Not the white table: a saturated colour.
+    EXPECT_GT(*std::max_element(got.begin(), got.end()) - *std::min_element(got.begin(), got.end()), 30) << "sweet " << i;
+    cv::Mat px(1, 1, CV_8UC3, cv::Scalar(got[0], got[1], got[2])), hsv;
+    cv::cvtColor(px, hsv, cv::COLOR_BGR2HSV);
+    hues.insert(hsv.at<cv::Vec3b>(0, 0)[0] / 15);  // 30-degree bins of OpenCV's 0..180 hue
+  }
+  EXPECT_GE(hues.size(), 4u) << "the sweets come in several colours";
 }
 
 TEST(DemoNets, EveryDemoNetRunsWithInetRun) {
