@@ -7,6 +7,7 @@ add_library(LogicNet SHARED
   src/BlockRegistry.cpp
   src/CoreBlocks.cpp
   src/CrashReport.cpp
+  src/DataPath.cpp
   src/Events.cpp
   src/ForEachBlock.cpp
   src/Executor.cpp
@@ -43,7 +44,8 @@ target_include_directories(LogicNet PUBLIC
 target_link_libraries(LogicNet
   PUBLIC Qt6::Core
   PRIVATE TBB::tbb tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
-target_compile_definitions(LogicNet PRIVATE INET_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+target_compile_definitions(LogicNet PRIVATE INET_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+  INET_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/imagenets/data")
 set_target_properties(LogicNet PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME LogicNet)
 inet_set_warnings(LogicNet)

@@ -1,6 +1,7 @@
 #include "CaptureBlocks.h"
 
 #include "logicnet/CameraFile.h"
+#include "logicnet/DataPath.h"
 
 #include <chrono>
 #include <cmath>
@@ -61,7 +62,8 @@ BlockInfo VideoFile::describe() {
       .out(kFps, type::Double, "Frames per second stored in the file (0 when unknown)")
       .out(kCamera, type::Camera, "The camera model of 'calibration'; no value when it is not set")
       .param(ParamSpec::path("path", "", "Videos (*.avi *.mp4 *.mkv *.mov *.webm)")
-                 .withDoc("The video file; relative to the net's folder"))
+                 .withDoc("The video file; a relative path is looked for in the net's folder, then on the data "
+                          "search path (INET_DATA_PATH, the installed data, OpenCV's sample data)"))
       .param(ParamSpec::boolean("loop", false).withDoc("Start again after the last frame instead of ending the stream"))
       .param(Calibration::param())
       .flag(Source | Stream);
@@ -79,10 +81,10 @@ void VideoFile::reset() {
 }
 
 void VideoFile::open() {
-  std::string file = resolvePath(baseDir(), param<std::string>("path"));
-  if (param<std::string>("path").empty()) throw Error("parameter 'path' is empty: choose a video file");
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw Error("video file '" + file + "' does not exist");
+  const std::string given = param<std::string>("path");
+  if (given.empty()) throw Error("parameter 'path' is empty: choose a video file");
+  const std::string file = findDataFile(baseDir(), given);
+  if (file.empty()) throw Error("video file " + dataNotFound(baseDir(), given));
   if (!cap_.open(file, cv::CAP_FFMPEG))
     throw Error("'" + file + "' cannot be opened as a video");
   if (!cap_.read(ahead_) || ahead_.empty()) throw Error("'" + file + "' has no frames");

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "logicnet/Lists.h"
+#include "logicnet/DataPath.h"
 
 namespace fs = std::filesystem;
 
@@ -60,7 +61,9 @@ BlockInfo ListFiles::describe() {
       .out(kFiles, listTypeOf(type::String), "The paths of the files, sorted")
       .out(kCount, type::Int, "How many files were found")
       .param(ParamSpec::path("folder", "").withDoc(
-          "The folder to list; a relative folder is relative to the folder of the net"))
+          "The folder to list; a relative folder is looked for in the folder of the net, then on the data "
+          "search path (INET_DATA_PATH, the installed data, OpenCV's sample data). Empty: the net's folder, "
+          "then each folder of the data search path, the first that has files matching 'pattern'"))
       .param(ParamSpec::text("pattern", "*").withDoc(
           "Shell patterns for the file names (* any text, ? one character, [abc] one of them), several separated "
           "by ';' (*.jpg;*.png)"))
@@ -70,16 +73,32 @@ BlockInfo ListFiles::describe() {
 
 void ListFiles::process(ProcessContext& ctx) {
   const std::string given = param<std::string>("folder");
-  if (given.empty()) throw Error("parameter 'folder' is empty: choose the folder to list");
-  const std::string folder = resolvePath(baseDir(), given);
-  std::error_code ec;
-  if (!fs::exists(folder, ec)) throw Error("folder '" + folder + "' does not exist");
-  if (!fs::is_directory(folder, ec)) throw Error("'" + folder + "' is not a folder");
   const std::string pattern = param<std::string>("pattern");
-  std::vector<std::string> files = matchingFiles(folder, patternsOf(pattern), param<bool>("recursive"));
-  if (files.empty())
-    throw Error("no file in '" + folder + "'" + (param<bool>("recursive") ? " or its sub-folders" : "") +
-                " matches '" + pattern + "'");
+  const bool recursive = param<bool>("recursive");
+  const std::string where = recursive ? " or its sub-folders" : "";
+  std::vector<std::string> files;
+  if (given.empty()) {
+    // The net's folder, then each folder of the data search path: the first with a match.
+    std::vector<std::string> places{baseDir().empty() ? fs::current_path().string() : baseDir()};
+    for (const std::string& dir : dataSearchPath()) places.push_back(dir);
+    std::string looked;
+    for (const std::string& place : places) {
+      std::error_code ec;
+      if (fs::is_directory(place, ec)) files = matchingFiles(place, patternsOf(pattern), recursive);
+      if (!files.empty()) break;
+      looked += (looked.empty() ? "" : ", ") + place;
+    }
+    if (files.empty())
+      throw Error("no file matches '" + pattern + "' in the net's folder or on the data search path (looked in " +
+                  looked + where + ")");
+  } else {
+    const std::string folder = findDataFile(baseDir(), given);
+    if (folder.empty()) throw Error("folder " + dataNotFound(baseDir(), given));
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) throw Error("'" + folder + "' is not a folder");
+    files = matchingFiles(folder, patternsOf(pattern), recursive);
+    if (files.empty()) throw Error("no file in '" + folder + "'" + where + " matches '" + pattern + "'");
+  }
   std::vector<Value> items;
   items.reserve(files.size());
   for (auto& f : files) items.push_back(Value::make<std::string>(type::String, std::move(f)));

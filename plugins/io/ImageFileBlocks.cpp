@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "logicnet/DataPath.h"
+
 namespace inet::io {
 
 BlockInfo LoadImage::describe() {
@@ -13,8 +15,9 @@ BlockInfo LoadImage::describe() {
            "Optional: the file to read, instead of parameter 'path' (a file name that a Net/ForEach hands in)", true)
       .out(kImage, type::Image, "The image")
       .param(ParamSpec::path("path", "", "Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm *.ppm *.webp *.exr)")
-                 .withDoc("The file to read (unless input 'path' is linked); relative paths are relative to the "
-                          "folder of the net"))
+                 .withDoc("The file to read (unless input 'path' is linked); a relative path is looked for in "
+                          "the folder of the net, then on the data search path (INET_DATA_PATH, the installed "
+                          "data, OpenCV's sample data)"))
       .param(ParamSpec::choice("mode", {"color", "gray", "unchanged"})
                  .withDoc("How to read the file")
                  .withChoiceDocs({"3-channel 8-bit BGR", "1-channel 8-bit gray",
@@ -29,9 +32,8 @@ void LoadImage::process(ProcessContext& ctx) {
   const std::string path = linked ? ctx.in<std::string>(kPath) : param<std::string>("path");
   if (path.empty())
     throw Error(linked ? "input 'path' is an empty file name" : "parameter 'path' is empty: choose an image file");
-  std::string file = resolvePath(baseDir(), path);
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw Error("image file '" + file + "' does not exist");
+  const std::string file = findDataFile(baseDir(), path);
+  if (file.empty()) throw Error("image file " + dataNotFound(baseDir(), path));
   static const int flags[] = {cv::IMREAD_COLOR, cv::IMREAD_GRAYSCALE, cv::IMREAD_UNCHANGED};
   int f = flags[param<int>("mode")];
   if (!param<bool>("orientation") && f != cv::IMREAD_UNCHANGED) f |= cv::IMREAD_IGNORE_ORIENTATION;

@@ -1,6 +1,7 @@
 #include "StreamBlocks.h"
 
 #include "FileListBlocks.h"
+#include "logicnet/DataPath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,16 @@ bool isImageFile(const fs::path& p) {
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   static const char* exts[] = {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp", ".pgm", ".ppm", ".pnm", ".webp", ".exr", ".hdr"};
   return std::any_of(std::begin(exts), std::end(exts), [&](const char* x) { return e == x; });
+}
+
+// The pattern with its folder found as a data file is (the net's folder, then the data search
+// path): a folder, or a folder and a file-name pattern.
+std::string locatedPattern(const std::string& base, const std::string& pattern) {
+  if (std::string folder = findDataFile(base, pattern); !folder.empty()) return folder;
+  const fs::path p(pattern);
+  if (p.parent_path().empty()) return resolvePath(base, pattern);
+  const std::string dir = findDataFile(base, p.parent_path().string());
+  return dir.empty() ? resolvePath(base, pattern) : (fs::path(dir) / p.filename()).string();
 }
 
 }  // namespace
@@ -72,11 +83,11 @@ void ImageSequence::process(ProcessContext& ctx) {
   std::string pattern = param<std::string>("pattern");
   if (pattern.empty()) throw Error("parameter 'pattern' is empty: give a folder or a pattern such as data/left*.jpg");
   if (!listed_) {
-    files_ = listImages(resolvePath(baseDir(), pattern));
+    files_ = listImages(locatedPattern(baseDir(), pattern));
     listed_ = true;
     next_ = 0;
   }
-  if (files_.empty()) throw Error("no image files match '" + resolvePath(baseDir(), pattern) + "'");
+  if (files_.empty()) throw Error("no image files match '" + locatedPattern(baseDir(), pattern) + "'");
   if (next_ >= files_.size()) next_ = 0;  // loop, or a run after the end: start over
   const std::string& file = files_[next_];
   cv::Mat img = cv::imread(file, kReadFlags[param<int>("mode")]);

@@ -37,6 +37,7 @@
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Executor.h"
 #include "logicnet/NetFile.h"
+#include "logicnet/DataPath.h"
 #include "logicnet/Types.h"
 
 using namespace inet;
@@ -60,6 +61,9 @@ class DesignerEditingGui : public DesignerFixture {
     // The same blocks, parameters and links as the demo net of the task (with value 97).
     auto demo = loadNet(QString(INET_SOURCE_DIR "/nets/gray-threshold.inet").toStdString());
     demo->setParamText("threshold.value", "97");
+    // The demo names its image on the data search path; the user typed the whole path of it.
+    QCOMPARE(findDataFile(INET_SOURCE_DIR "/nets", demo->blockByName("load")->param<std::string>("path")), kFruits.toStdString());
+    demo->setParamText("load.path", kFruits.toStdString());
     for (const char* name : {"load", "gray", "threshold"}) {
       const Block* a = n.blockByName(name);
       const Block* b = demo->blockByName(name);

@@ -20,6 +20,7 @@
 
 #include "Compare.h"
 #include "logicnet/ChildEngine.h"
+#include "logicnet/DataPath.h"
 #include "logicnet/NetFile.h"
 #include "logicnet/RemoteClient.h"
 #include "logicnet/Session.h"
@@ -66,7 +67,9 @@ std::string secondName(const std::string& image) {
 
 void Table4(benchmark::State& state, bool wholeNet) {
   Session local(table4());
-  const std::string image = formatParam(local.net().blockByName("load")->paramValue("path"));
+  // The net names its image on the data search path; the edits give whole paths.
+  const std::string image =
+      findDataFile(std::string(INET_SOURCE_DIR) + "/nets", formatParam(local.net().blockByName("load")->paramValue("path")));
   const std::string other = secondName(image);
   remote::ChildEngine engine({.program = INET_RUN});
   engine.start();

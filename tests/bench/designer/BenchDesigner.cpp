@@ -26,6 +26,7 @@
 #include "MainWindow.h"
 #include "Minimap.h"
 #include "ViewerWidget.h"
+#include "logicnet/DataPath.h"
 #include "logicnet/RemoteServer.h"
 #include "logicnet/Session.h"
 #include <opencv2/imgcodecs.hpp>
@@ -452,7 +453,9 @@ void BM_IsolatedTable4ToViewer(benchmark::State& state) {
   }
   isolated.show();
   local.show();
-  const std::string image = formatParam(local.net()->blockByName("load")->paramValue("path"));
+  // The net names its image on the data search path; the edits give whole paths.
+  const std::string image =
+      findDataFile(INET_SOURCE_DIR "/nets", formatParam(local.net()->blockByName("load")->paramValue("path")));
   const auto link = std::filesystem::temp_directory_path() / "imagenets-bench-viewer-fruits.jpg";
   std::error_code ec;
   std::filesystem::remove(link, ec);

@@ -9,6 +9,7 @@
 #include "BlockHarness.h"
 #include "TestUtil.h"
 #include "logicnet/CameraModel.h"
+#include "logicnet/DataPath.h"
 #include "logicnet/Lists.h"
 
 using namespace inet;
@@ -316,14 +317,53 @@ TEST(ListFiles, MatchingFilesSortedByPathLikeTheShellDoes) {
   EXPECT_EQ(got, want);
 }
 
+// A net names its data by a relative path: found beside the net, else on the data search path
+// ($INET_DATA_PATH, the installed data, OpenCV's sample data), and when nowhere, every place is named.
+TEST(DataPath, RelativeDataIsFoundBesideTheNetThenOnTheSearchPath) {
+  TempDir net, mine;
+  cv::Mat own(8, 8, CV_8UC1, cv::Scalar(7));
+  cv::imwrite(mine.file("fruits.jpg"), cv::Mat(8, 8, CV_8UC3, cv::Scalar(1, 2, 3)));
+  Harness h("IO/LoadImage");
+  h.block().setBaseDir(net.path.string());
+  h.set("path", std::string("fruits.jpg"));
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(cv::norm(h.out<cv::Mat>("image"), cv::imread(kData + "/fruits.jpg"), cv::NORM_INF), 0) << "OpenCV's sample";
+  // INET_DATA_PATH comes before the installed data and OpenCV's samples.
+  setenv("INET_DATA_PATH", ("/no/such/folder:" + mine.path.string()).c_str(), 1);
+  EXPECT_EQ(findDataFile(net.path.string(), "fruits.jpg"), mine.file("fruits.jpg"));
+  h.block().markDirty();
+  ASSERT_TRUE(h.run()) << h.error();
+  EXPECT_EQ(h.out<cv::Mat>("image").size(), cv::Size(8, 8));
+  // Beside the net comes first of all.
+  cv::imwrite(net.file("fruits.jpg"), own);
+  EXPECT_EQ(findDataFile(net.path.string(), "fruits.jpg"), net.file("fruits.jpg"));
+  unsetenv("INET_DATA_PATH");
+  // Nowhere: the message names every place looked, in order.
+  h.set("path", std::string("no-such-photo.png"));
+  ASSERT_FALSE(h.run());
+  const std::string e = h.error();
+  EXPECT_TRUE(contains(e, "image file 'no-such-photo.png' is not in " + net.path.string() + ", ")) << e;
+  EXPECT_TRUE(contains(e, "/share/imagenets/data")) << e;
+  EXPECT_TRUE(contains(e, " or " + kData)) << e;
+  EXPECT_EQ(findDataFile(net.path.string(), "no-such-photo.png"), "");
+  EXPECT_EQ(findDataFile("", kData + "/fruits.jpg"), kData + "/fruits.jpg") << "an absolute path as it is";
+  EXPECT_EQ(dataSearchPath().back(), kData);
+}
+
 TEST(ListFiles, AMissingFolderOrNoMatchSaysWhere) {
   TempDir t;
   Harness h("IO/ListFiles");
+  h.set("pattern", std::string("no-such-file-*.jpg"));
   ASSERT_FALSE(h.run());
-  EXPECT_TRUE(contains(h.error(), "parameter 'folder' is empty")) << h.error();
+  EXPECT_TRUE(contains(h.error(), "no file matches 'no-such-file-*.jpg' in the net's folder or on the data search path")) << h.error();
+  EXPECT_TRUE(contains(h.error(), kData)) << "every place looked: " << h.error();
   h.set("folder", t.file("nowhere"));
   ASSERT_FALSE(h.run());
   EXPECT_TRUE(contains(h.error(), "folder '" + t.file("nowhere") + "' does not exist")) << h.error();
+  h.set("folder", std::string("nowhere-relative"));
+  ASSERT_FALSE(h.run());
+  EXPECT_TRUE(contains(h.error(), "folder 'nowhere-relative' is not in ")) << h.error();
+  EXPECT_TRUE(contains(h.error(), kData)) << h.error();
   h.set("folder", t.write("plain", "x"));
   ASSERT_FALSE(h.run());
   EXPECT_TRUE(contains(h.error(), "is not a folder")) << h.error();
