@@ -128,7 +128,7 @@ endfunction()
 # Blocks that take their process down (Test/Crash), named by the crash report of inet-run.
 inet_add_block_tests(inet_crash_tests SOURCES core/TestCrashReport.cpp core/TestFaults.cpp)
 
-foreach(plugin io genicam imgproc photo segmentation shape features video detect measure scalar sync viz calib stereo pointcloud robot bag ros nets)
+foreach(plugin io genicam imgproc photo ximgproc analysis segmentation shape features video detect measure scalar sync viz calib stereo pointcloud robot bag ros nets)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${plugin}/CMakeLists.txt)
     add_subdirectory(plugins/${plugin})
   endif()
