@@ -31,7 +31,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # Qt6 only. OpenCV components are listed one by one: highgui, cvv and ccalib link Qt5.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio video calib3d features2d objdetect photo xphoto aruco ximgproc wechat_qrcode)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio video calib3d features2d objdetect photo xphoto aruco ximgproc wechat_qrcode bgsegm saliency img_hash)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(tinyxml2 REQUIRED)
