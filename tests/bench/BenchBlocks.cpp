@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 #include <opencv2/xphoto.hpp>
+#include <opencv2/ximgproc.hpp>
+#include <opencv2/img_hash.hpp>
 
 #include "Compare.h"
 #include "logicnet/BlockRegistry.h"
@@ -146,14 +148,40 @@ const std::vector<Case>& cases() {
       {"EdgePreservingFilter", "Photo/EdgePreservingFilter", {}, false, false,
        [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::edgePreservingFilter(in, o, cv::RECURS_FILTER, 60, 0.4f); return o; },
        true},
-      {"DetailEnhance", "Photo/DetailEnhance", {}, false, false,
-       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::detailEnhance(in, o, 10, 0.15f); return o; }, true},
       {"Stylization", "Photo/Stylization", {}, false, false,
        [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::stylization(in, o, 60, 0.45f); return o; }, true},
       {"Denoise", "Photo/Denoise", {}, true, false,
        [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::fastNlMeansDenoising(in, o, 3, 7, 21); return o; }, true},
       {"OilPainting", "Photo/OilPainting", {}, false, false,
        [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::xphoto::oilPainting(in, o, 10, 1); return o; }, true},
+      // The ximgproc plug-in (edge-aware filters, local thresholds), with the blocks' defaults.
+      {"GuidedFilter", "Filter/GuidedFilter", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::ximgproc::guidedFilter(in, in, o, 8, 100); return o; }, true},
+      {"DomainTransform", "Filter/DomainTransform", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::ximgproc::dtFilter(in, in, o, 10, 25, cv::ximgproc::DTF_NC, 3); return o; },
+       true},
+      {"RollingGuidance", "Filter/RollingGuidance", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::ximgproc::rollingGuidanceFilter(in, o, -1, 25, 3, 4); return o; },
+       true},
+      {"FastGlobalSmoother", "Filter/FastGlobalSmoother", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) {
+         cv::Mat o;
+         cv::ximgproc::fastGlobalSmootherFilter(in, in, o, 100, 5, 0.25, 3);
+         return o;
+       },
+       true},
+      {"JointBilateral", "Filter/JointBilateral", {}, false, true,
+       [](const cv::Mat& in, const cv::Mat& other) { cv::Mat o; cv::ximgproc::jointBilateralFilter(other, in, o, -1, 25, 5); return o; },
+       true},
+      {"NiblackThreshold", "Segmentation/NiblackThreshold", {}, true, false,
+       [](const cv::Mat& in, const cv::Mat&) {
+         cv::Mat o;
+         cv::ximgproc::niBlackThreshold(in, o, 255, cv::THRESH_BINARY, 31, 0.2, cv::ximgproc::BINARIZATION_SAUVOLA, 128);
+         return o;
+       }},
+      // The analysis plug-in: a perceptual hash of the 1080p photo.
+      {"PHash", "Hash/PHash", {}, false, false,
+       [](const cv::Mat& in, const cv::Mat&) { cv::Mat o; cv::img_hash::PHash::create()->compute(in, o); return o; }},
   };
   return list;
 }

@@ -2,10 +2,10 @@ find_package(benchmark REQUIRED)
 add_executable(inet_bench BenchMain.cpp BenchEngine.cpp BenchImage.cpp BenchBlocks.cpp BenchFeedback.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BENCH_GSTREAMER REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app-1.0 gstreamer-video-1.0)
-target_link_libraries(inet_bench PRIVATE LogicNet LogicNetVision benchmark::benchmark TBB::tbb opencv_imgproc opencv_imgcodecs opencv_photo opencv_xphoto
+target_link_libraries(inet_bench PRIVATE LogicNet LogicNetVision benchmark::benchmark TBB::tbb opencv_imgproc opencv_imgcodecs opencv_photo opencv_xphoto opencv_ximgproc opencv_img_hash
   PkgConfig::BENCH_GSTREAMER)
 target_compile_definitions(inet_bench PRIVATE INET_TEST_PLUGIN_DIR="${INET_TEST_PLUGIN_DIR}" INET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(inet_bench inet_testblocks inet_io inet_capture inet_imgproc inet_segmentation inet_measure inet_viz inet_photo)
+add_dependencies(inet_bench inet_testblocks inet_io inet_capture inet_imgproc inet_segmentation inet_measure inet_viz inet_photo inet_ximgproc inet_analysis)
 inet_set_warnings(inet_bench)
 
 # Allocation and resident-set checks: asserted, since they do not depend on the machine's speed.

@@ -557,10 +557,16 @@ class Renderer:
         ("AbsDiff", "Arithmetic/AbsDiff", "`absdiff`, colour"),
         ("WhiteBalance", "Photo/WhiteBalance", "`xphoto::GrayworldWB`, colour"),
         ("EdgePreservingFilter", "Photo/EdgePreservingFilter", "`edgePreservingFilter` recursive, colour, 640x360"),
-        ("DetailEnhance", "Photo/DetailEnhance", "`detailEnhance`, colour, 640x360"),
         ("Stylization", "Photo/Stylization", "`stylization`, colour, 640x360"),
         ("Denoise", "Photo/Denoise", "`fastNlMeansDenoising` h 3, gray, 640x360"),
         ("OilPainting", "Photo/OilPainting", "`xphoto::oilPainting` 10, colour, 640x360"),
+        ("GuidedFilter", "Filter/GuidedFilter", "`ximgproc::guidedFilter` r 8, colour, 640x360"),
+        ("DomainTransform", "Filter/DomainTransform", "`ximgproc::dtFilter` NC, colour, 640x360"),
+        ("RollingGuidance", "Filter/RollingGuidance", "`ximgproc::rollingGuidanceFilter`, colour, 640x360"),
+        ("FastGlobalSmoother", "Filter/FastGlobalSmoother", "`ximgproc::fastGlobalSmootherFilter`, colour, 640x360"),
+        ("JointBilateral", "Filter/JointBilateral", "`ximgproc::jointBilateralFilter`, colour, 640x360"),
+        ("NiblackThreshold", "Segmentation/NiblackThreshold", "`ximgproc::niBlackThreshold` Sauvola 31, gray"),
+        ("PHash", "Hash/PHash", "`img_hash::PHash`, colour"),
     ]
 
     def t_blocks(self):
