@@ -18,7 +18,7 @@ which=${*:-asan tsan}
 blocks="inet_crash_tests inet_bag_tests inet_calib_tests inet_detect_tests inet_features_tests inet_genicam_tests
   inet_imgproc_tests inet_io_tests inet_measure_tests inet_net_tests inet_pointcloud_tests inet_robot_tests
   inet_robot_device_tests inet_scalar_tests inet_segmentation_tests inet_shape_tests inet_stereo_tests
-  inet_sync_tests inet_video_tests inet_viz_tests"
+  inet_sync_tests inet_video_tests inet_viz_tests inet_photo_tests inet_ximgproc_tests inet_analysis_tests"
 for preset in $which; do
   start=$(date +%s)
   cmake --preset "$preset" -DINET_BUILD_DESIGNER=OFF >/dev/null
