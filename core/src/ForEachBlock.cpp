@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "CoreBlocks.h"
+#include "TsanOrder.h"
 #include "logicnet/BlockRegistry.h"
 #include "logicnet/Lists.h"
 #include "logicnet/NetFile.h"
@@ -248,11 +249,15 @@ void ForEachBlock::process(ProcessContext& ctx) {
     }
     if (in) release(in);
   };
-  if (param<bool>("parallel") && n > 1)
+  if (param<bool>("parallel") && n > 1) {
+    tsan::handOver();  // (oneTBB's hand-over of the ranges to its workers, stated for TSan)
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      tsan::takeOver();
       for (std::size_t e = r.begin(); e != r.end(); ++e) runOne(e);
+      tsan::handOver();
     });
-  else
+    tsan::takeOver();
+  } else
     for (std::size_t e = 0; e < n; ++e) runOne(e);
   if (ctx.cancelled()) return;
 

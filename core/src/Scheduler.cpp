@@ -8,28 +8,15 @@
 #include <string>
 
 #include "BlockAccess.h"
+#include "TsanOrder.h"
 #include "logicnet/CrashReport.h"
 #include "logicnet/Memory.h"
 #include "logicnet/Threads.h"
 
 namespace inet {
 
-// oneTBB is not built with ThreadSanitizer, so TSan cannot see the ordering its task queues
-// give. These annotations state it: everything before a spawn (or a wait) happens before the
-// spawned task (or what follows the wait). They compile to nothing in other builds.
-#if defined(__SANITIZE_THREAD__)
-#include <sanitizer/tsan_interface.h>
-namespace {
-char g_tsanOrder;
-inline void handOver() { __tsan_release(&g_tsanOrder); }
-inline void takeOver() { __tsan_acquire(&g_tsanOrder); }
-}  // namespace
-#else
-namespace {
-inline void handOver() {}
-inline void takeOver() {}
-}  // namespace
-#endif
+using tsan::handOver;  // (TsanOrder.h)
+using tsan::takeOver;
 
 class WorkerArena::Nicer : public tbb::task_scheduler_observer {
  public:
