@@ -15,10 +15,6 @@ bool present(const fs::path& p) {
   return fs::exists(p, ec);
 }
 
-std::string netFolder(const std::string& base) {
-  std::error_code ec;
-  return base.empty() ? fs::current_path(ec).string() : base;
-}
 }  // namespace
 
 std::vector<std::string> dataSearchPath() {
@@ -36,20 +32,25 @@ std::vector<std::string> dataSearchPath() {
   return dirs;
 }
 
+std::vector<std::string> dataPlaces(const std::string& base) {
+  std::error_code ec;
+  std::vector<std::string> places{base.empty() ? fs::current_path(ec).string() : base};
+  for (std::string& dir : dataSearchPath()) places.push_back(std::move(dir));
+  return places;
+}
+
 std::string findDataFile(const std::string& base, const std::string& path) {
   if (path.empty()) return {};
   const fs::path p(path);
   if (p.is_absolute()) return present(p) ? path : std::string();
-  if (const fs::path here = (fs::path(netFolder(base)) / p).lexically_normal(); present(here)) return here.string();
-  for (const std::string& dir : dataSearchPath())
+  for (const std::string& dir : dataPlaces(base))
     if (const fs::path there = (fs::path(dir) / p).lexically_normal(); present(there)) return there.string();
   return {};
 }
 
 std::string dataNotFound(const std::string& base, const std::string& path) {
   if (fs::path(path).is_absolute()) return "'" + path + "' does not exist";
-  std::vector<std::string> places{netFolder(base)};
-  for (const std::string& dir : dataSearchPath()) places.push_back(dir);
+  const std::vector<std::string> places = dataPlaces(base);
   std::string text = "'" + path + "' is not in ";
   for (std::size_t i = 0; i < places.size(); ++i)
     text += (i == 0 ? "" : i + 1 == places.size() ? " or " : ", ") + places[i];

@@ -79,10 +79,8 @@ void ListFiles::process(ProcessContext& ctx) {
   std::vector<std::string> files;
   if (given.empty()) {
     // The net's folder, then each folder of the data search path: the first with a match.
-    std::vector<std::string> places{baseDir().empty() ? fs::current_path().string() : baseDir()};
-    for (const std::string& dir : dataSearchPath()) places.push_back(dir);
     std::string looked;
-    for (const std::string& place : places) {
+    for (const std::string& place : dataPlaces(baseDir())) {
       std::error_code ec;
       if (fs::is_directory(place, ec)) files = matchingFiles(place, patternsOf(pattern), recursive);
       if (!files.empty()) break;

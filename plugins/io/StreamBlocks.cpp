@@ -83,11 +83,12 @@ void ImageSequence::process(ProcessContext& ctx) {
   std::string pattern = param<std::string>("pattern");
   if (pattern.empty()) throw Error("parameter 'pattern' is empty: give a folder or a pattern such as data/left*.jpg");
   if (!listed_) {
-    files_ = listImages(locatedPattern(baseDir(), pattern));
+    located_ = locatedPattern(baseDir(), pattern);
+    files_ = listImages(located_);
     listed_ = true;
     next_ = 0;
   }
-  if (files_.empty()) throw Error("no image files match '" + locatedPattern(baseDir(), pattern) + "'");
+  if (files_.empty()) throw Error("no image files match '" + located_ + "'");
   if (next_ >= files_.size()) next_ = 0;  // loop, or a run after the end: start over
   const std::string& file = files_[next_];
   cv::Mat img = cv::imread(file, kReadFlags[param<int>("mode")]);

@@ -24,6 +24,7 @@ class ImageSequence : public Block {
 
  private:
   std::vector<std::string> files_;
+  std::string located_;  // the pattern as found (its folder on the data search path)
   std::size_t next_ = 0;
   std::uint64_t seq_ = 0;  // images handed on since the start, over every round of a loop
   bool listed_ = false;

@@ -17,6 +17,10 @@ namespace inet {
 /// sample data (/usr/share/doc/opencv-doc/examples/data).
 std::vector<std::string> dataSearchPath();
 
+/// Every place a relative data file is looked for, in order: the net's folder `base` (the
+/// working folder when `base` is empty), then dataSearchPath().
+std::vector<std::string> dataPlaces(const std::string& base);
+
 /// The file or folder `path` names: an absolute path as it is when it exists; a relative one in
 /// the net's folder `base` (the working folder when `base` is empty), else in the first folder of
 /// dataSearchPath() that has it. "" when none has it.

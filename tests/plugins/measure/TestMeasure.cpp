@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "BlockHarness.h"
+#include "KapurReference.h"
 #include "TestUtil.h"
 #include "logicnet/Payloads.h"
 
@@ -391,22 +392,6 @@ TEST(Measure, BetweenClassVarianceInAFeedbackLoopFindsOtsusThreshold) {
     EXPECT_EQ(fb.chosen[0], otsu) << name << ": " << fb.message;
     EXPECT_EQ(h.block().param<int>("t"), static_cast<int>(otsu));
   }
-}
-
-// Kapur's criterion through the algebraic form H_k = log2(P_k) - sum(p_i log2 p_i) / P_k of
-// calcHist's histogram (the block sums the definition -(p_i/P_k) log2(p_i/P_k) directly).
-double kapurReference(const cv::Mat& g, int t) {
-  const cv::Mat hist = hist1d(g, 0, 256, 0, 256);
-  const double n = static_cast<double>(g.total());
-  double P[2] = {0, 0}, S[2] = {0, 0};
-  for (int i = 0; i < 256; ++i) {
-    const double p = hist.at<float>(i) / n;
-    if (p == 0) continue;
-    P[i > t] += p;
-    S[i > t] += p * std::log2(p);
-  }
-  if (P[0] <= 0 || P[1] <= 1e-15) return 0;
-  return (std::log2(P[0]) - S[0] / P[0]) + (std::log2(P[1]) - S[1] / P[1]);
 }
 
 TEST(Measure, KapurEntropyEqualsItsDefinition) {

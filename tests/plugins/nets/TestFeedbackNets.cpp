@@ -10,6 +10,7 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
+#include "KapurReference.h"
 #include "TestUtil.h"
 #include "logicnet/Payloads.h"
 
@@ -43,25 +44,6 @@ bool same(const cv::Mat& a, const cv::Mat& b) {
 }
 }  // namespace
 
-// Kapur's criterion from calcHist's histogram, by the algebraic form H_k = log2(P_k) -
-// sum(p_i log2 p_i) / P_k of each class (the block sums the definition directly).
-double kapurBits(const cv::Mat& g, int t) {
-  int channel = 0, bins = 256;
-  float range[] = {0, 256};
-  const float* ranges[] = {range};
-  cv::Mat hist;
-  cv::calcHist(&g, 1, &channel, cv::Mat(), hist, 1, &bins, ranges);
-  const double n = static_cast<double>(g.total());
-  double P[2] = {0, 0}, S[2] = {0, 0};
-  for (int i = 0; i < 256; ++i)
-    if (const double p = hist.at<float>(i) / n; p > 0) {
-      P[i > t] += p;
-      S[i > t] += p * std::log2(p);
-    }
-  if (P[0] <= 0 || P[1] <= 1e-15) return 0;
-  return (std::log2(P[0]) - S[0] / P[0]) + (std::log2(P[1]) - S[1] / P[1]);
-}
-
 TEST(FeedbackNets, EntropyThresholdFindsKapursLevelAndSegmentsTheFruit) {
   auto net = demo("entropy-threshold.inet");
   RunResult r = runOnce(*net);
@@ -71,7 +53,7 @@ TEST(FeedbackNets, EntropyThresholdFindsKapursLevelAndSegmentsTheFruit) {
   std::vector<double> curve(256);
   int best = 0;
   for (int t = 0; t < 256; ++t) {
-    curve[static_cast<std::size_t>(t)] = kapurBits(g, t);
+    curve[static_cast<std::size_t>(t)] = kapurReference(g, t);
     if (curve[static_cast<std::size_t>(t)] > curve[static_cast<std::size_t>(best)]) best = t;
   }
   EXPECT_EQ(fb.outcome, FeedbackOutcome::Converged);
